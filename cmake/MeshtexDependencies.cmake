@@ -1,0 +1,43 @@
+# Dependency lookup for meshtex on Debian 12, with workarounds for the
+# packaging bugs documented in shared/reference/io.md section 1.
+
+find_package(Threads REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+# OpenMesh 9.0 ships no version file, so no version may be asked for; its
+# targets are not namespaced.
+find_package(OpenMesh REQUIRED)
+if(NOT TARGET OpenMeshCore)
+  message(FATAL_ERROR "OpenMesh found but target OpenMeshCore is missing")
+endif()
+
+# OpenImageIO 2.4.7's target lists /usr/include/opencv4, which only exists
+# when libopencv-dev is installed; CMake then refuses to generate. Drop it.
+find_package(OpenImageIO CONFIG REQUIRED)
+get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _oiio_inc EXCLUDE REGEX "opencv4")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc}")
+
+# Draco 1.5.5 is built with transcoder support: some of its headers include
+# <Eigen/Geometry> without depending on Eigen. Add Eigen to its interface.
+find_package(draco CONFIG REQUIRED)
+set_property(TARGET draco::draco APPEND PROPERTY
+  INTERFACE_LINK_LIBRARIES Eigen3::Eigen)
+
+# OpenSubdiv 3.5.0's config references libosdCPU.a / libosdGPU.a, which
+# libosd-dev does not ship, so find_package(OpenSubdiv) is a hard error.
+# Find the header and the shared CPU library directly.
+find_path(OSD_INCLUDE_DIR opensubdiv/version.h REQUIRED)
+find_library(OSD_CPU_LIBRARY osdCPU REQUIRED)
+add_library(meshtex_opensubdiv INTERFACE)
+target_include_directories(meshtex_opensubdiv SYSTEM INTERFACE ${OSD_INCLUDE_DIR})
+target_link_libraries(meshtex_opensubdiv INTERFACE ${OSD_CPU_LIBRARY})
+add_library(OpenSubdiv::osdCPU ALIAS meshtex_opensubdiv)
+
+# CGAL is header-only; keep it to the few translation units that need it.
+find_package(CGAL REQUIRED)

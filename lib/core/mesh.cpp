@@ -1,0 +1,100 @@
+// Mesh invariants, triangulation and bounds.
+#include <meshtex/core.h>
+
+#include <fmt/format.h>
+
+namespace meshtex {
+
+void Mesh::add_face(std::initializer_list<uint32_t> vertices) {
+    face_vertices.insert(face_vertices.end(), vertices.begin(), vertices.end());
+    face_offsets.push_back(uint32_t(face_vertices.size()));
+}
+
+bool Mesh::is_triangle_mesh() const {
+    for (size_t f = 0; f < face_count(); ++f)
+        if (face_size(f) != 3) return false;
+    return true;
+}
+
+static std::string find_channel_defect(const Mesh& mesh, const Channel& channel, const char* name) {
+    if (!channel.present()) return {};
+    if (channel.indices.size() != mesh.corner_count())
+        return fmt::format("{} has {} corner indices for {} corners", name, channel.indices.size(),
+                           mesh.corner_count());
+    if (channel.dimension <= 0 || channel.values.size() % channel.dimension != 0)
+        return fmt::format("{} values are not a multiple of dimension {}", name, channel.dimension);
+    size_t count = channel.value_count();
+    for (size_t c = 0; c < channel.indices.size(); ++c)
+        if (channel.indices[c] >= count)
+            return fmt::format("{} index {} out of range at corner {}", name, channel.indices[c], c);
+    for (size_t i = 0; i < channel.values.size(); ++i)
+        if (!std::isfinite(channel.values[i]))
+            return fmt::format("non-finite {} value {}", name, i / channel.dimension);
+    return {};
+}
+
+std::string find_mesh_defect(const Mesh& mesh) {
+    if (mesh.face_offsets.empty() || mesh.face_offsets[0] != 0) return "face offsets do not start at 0";
+    if (mesh.face_offsets.back() != mesh.face_vertices.size()) return "face offsets do not end at the corner count";
+    for (size_t f = 0; f < mesh.face_count(); ++f)
+        if (mesh.face_offsets[f + 1] < mesh.face_offsets[f] + 3)
+            return fmt::format("face {} has fewer than 3 corners", f);
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const Vec3& p = mesh.positions[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            return fmt::format("non-finite position at vertex {}", i);
+    }
+    for (size_t c = 0; c < mesh.face_vertices.size(); ++c)
+        if (mesh.face_vertices[c] >= mesh.positions.size())
+            return fmt::format("vertex index {} out of range at corner {}", mesh.face_vertices[c], c);
+    for (auto [channel, name] : {std::pair{&mesh.uv, "uv"}, {&mesh.normal, "normal"}, {&mesh.tangent, "tangent"}})
+        if (auto defect = find_channel_defect(mesh, *channel, name); !defect.empty()) return defect;
+    for (const auto& crease : mesh.creases)
+        if (crease.v0 >= mesh.positions.size() || crease.v1 >= mesh.positions.size() || !(crease.sharpness >= 0))
+            return fmt::format("invalid crease {} {}", crease.v0, crease.v1);
+    for (const auto& corner : mesh.corners)
+        if (corner.vertex >= mesh.positions.size() || !(corner.sharpness >= 0))
+            return fmt::format("invalid vertex corner {}", corner.vertex);
+    return {};
+}
+
+size_t triangulate(Mesh& mesh) {
+    if (mesh.is_triangle_mesh()) return 0;
+    size_t split = 0;
+    Mesh out;
+    out.face_offsets.reserve(mesh.corner_count());
+    std::vector<uint32_t> corner_of;   // new corner -> old corner
+    corner_of.reserve(mesh.corner_count() * 3);
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        uint32_t b = mesh.face_begin(f), n = mesh.face_size(f);
+        split += n > 3;
+        for (uint32_t k = 1; k + 1 < n; ++k) {
+            for (uint32_t c : {b, b + k, b + k + 1}) corner_of.push_back(c);
+            out.face_offsets.push_back(uint32_t(corner_of.size()));
+        }
+    }
+    auto remap = [&](const std::vector<uint32_t>& per_corner) {
+        std::vector<uint32_t> result;
+        if (per_corner.empty()) return result;
+        result.reserve(corner_of.size());
+        for (uint32_t c : corner_of) result.push_back(per_corner[c]);
+        return result;
+    };
+    mesh.face_vertices = remap(mesh.face_vertices);
+    mesh.uv.indices = remap(mesh.uv.indices);
+    mesh.normal.indices = remap(mesh.normal.indices);
+    mesh.tangent.indices = remap(mesh.tangent.indices);
+    mesh.face_offsets = std::move(out.face_offsets);
+    return split;
+}
+
+Box3 bounding_box(const std::vector<Vec3>& points) {
+    Box3 box;
+    for (const Vec3& p : points) {
+        box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y), std::min(box.min.z, p.z)};
+        box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y), std::max(box.max.z, p.z)};
+    }
+    return box;
+}
+
+}  // namespace meshtex

@@ -1,0 +1,234 @@
+// meshtex core: the mesh and image data model, errors, and deterministic
+// parallel loops. Every other module speaks in these types.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace meshtex {
+
+// ---------------------------------------------------------------------------
+// Small vector types. Geometry is double everywhere in the library.
+
+struct Vec2 {
+    double x = 0, y = 0;
+    friend Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+    friend Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+    friend Vec2 operator*(Vec2 a, double s) { return {a.x * s, a.y * s}; }
+    friend bool operator==(Vec2, Vec2) = default;
+};
+
+struct Vec3 {
+    double x = 0, y = 0, z = 0;
+    friend Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+    friend Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+    friend Vec3 operator*(Vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+    friend bool operator==(Vec3, Vec3) = default;
+};
+
+inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(Vec3 a, Vec3 b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double length(Vec3 v) { return std::sqrt(dot(v, v)); }
+inline double cross2(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+
+// ---------------------------------------------------------------------------
+// Mesh: a polygon mesh as flat arrays, the shape of OBJ, of OpenSubdiv's
+// TopologyDescriptor and of Draco's corners, so seams cost nothing.
+//
+// Face f has corners face_offsets[f] .. face_offsets[f+1]-1; corner c refers
+// to position face_vertices[c]. A face-varying channel has its own value
+// array and, when present, one index per corner, so a vertex on a UV seam
+// simply has two corners pointing at two UV values.
+
+struct Channel {
+    int dimension = 0;                // components per value (uv 2, normal 3, tangent 4)
+    std::vector<double> values;       // value_count() * dimension numbers
+    std::vector<uint32_t> indices;    // one per corner, or empty: channel absent
+
+    bool present() const { return !indices.empty(); }
+    size_t value_count() const { return dimension ? values.size() / dimension : 0; }
+    const double* value(size_t i) const { return values.data() + i * dimension; }
+};
+
+// OpenSubdiv-style sharpness: 0 smooth, 10 or more infinitely sharp.
+struct EdgeCrease {
+    uint32_t v0, v1;
+    double sharpness;
+};
+struct VertexCorner {
+    uint32_t vertex;
+    double sharpness;
+};
+
+struct Mesh {
+    std::vector<Vec3> positions;
+    std::vector<uint32_t> face_offsets{0};   // face_count() + 1 entries, starts at 0
+    std::vector<uint32_t> face_vertices;     // one position index per corner
+
+    Channel uv{2, {}, {}};          // UV origin bottom left (OBJ convention)
+    Channel normal{3, {}, {}};
+    Channel tangent{4, {}, {}};     // xyz + handedness sign (MikkTSpace)
+
+    std::vector<EdgeCrease> creases;
+    std::vector<VertexCorner> corners;
+
+    size_t vertex_count() const { return positions.size(); }
+    size_t face_count() const { return face_offsets.size() - 1; }
+    size_t corner_count() const { return face_vertices.size(); }
+    uint32_t face_size(size_t f) const { return face_offsets[f + 1] - face_offsets[f]; }
+    uint32_t face_begin(size_t f) const { return face_offsets[f]; }
+
+    // Appends a face over the given position indices; channel indices are the
+    // caller's to append (or none).
+    void add_face(std::initializer_list<uint32_t> vertices);
+    bool is_triangle_mesh() const;
+};
+
+// Checks the structural invariants every reader must establish: offsets
+// monotonic from 0, faces of 3 or more corners, indices in range, channel
+// index arrays empty or one per corner, values finite, crease and corner
+// vertices in range. Returns an empty string when valid, else what is wrong
+// (with the first offending element) for the caller to put in an Error.
+std::string find_mesh_defect(const Mesh& mesh);
+
+// Splits every face of more than three corners into a fan of triangles,
+// carrying face-varying indices along. Faces that are already triangles keep
+// their order; a face of n corners becomes n-2 consecutive triangles.
+// Cost O(corners). Returns how many faces were split.
+size_t triangulate(Mesh& mesh);
+
+// Axis-aligned bounding box of the positions (empty mesh: min > max).
+struct Box3 {
+    Vec3 min{HUGE_VAL, HUGE_VAL, HUGE_VAL};
+    Vec3 max{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    bool empty() const { return min.x > max.x; }
+    Vec3 size() const { return max - min; }
+};
+Box3 bounding_box(const std::vector<Vec3>& points);
+
+// ---------------------------------------------------------------------------
+// Mesh statistics (meshtex-info, meshtex-check). Edges are unordered vertex
+// pairs; an edge used by one face is a boundary edge, by more than two faces
+// non-manifold. A vertex is non-manifold when the faces around it do not
+// form one fan (bow tie) or it lies on a non-manifold edge.
+
+struct MeshStatistics {
+    size_t vertices = 0, faces = 0, corners = 0, edges = 0;
+    size_t triangles = 0, quads = 0, polygons = 0;   // faces by size: 3, 4, more
+    size_t uv_values = 0, normal_values = 0, tangent_values = 0;
+    size_t creases = 0, vertex_corners = 0;
+    Box3 bounds;
+    size_t components = 0;            // connected by shared vertices, isolated vertices excluded
+    size_t isolated_vertices = 0;
+    size_t boundary_edges = 0, boundary_loops = 0;
+    size_t non_manifold_edges = 0, non_manifold_vertices = 0;
+    long long euler_characteristic = 0;   // V - E + F over referenced vertices
+    // genus from chi = 2C - 2g - b, meaningful only for manifold meshes
+    double genus = 0;
+    bool manifold = true;
+    size_t degenerate_faces = 0;      // zero area (within 1e-12 of the bbox diagonal squared)
+    size_t repeated_vertex_faces = 0; // a face naming the same vertex twice
+    // UVs (present only if the mesh has them)
+    Vec2 uv_min{HUGE_VAL, HUGE_VAL}, uv_max{-HUGE_VAL, -HUGE_VAL};
+    double uv_area = 0;               // sum of |signed area| in UV space
+    size_t flipped_uv_faces = 0;      // UV winding opposite to the majority
+    size_t zero_area_uv_faces = 0;
+    double surface_area = 0;
+};
+MeshStatistics compute_statistics(const Mesh& mesh);
+
+// ---------------------------------------------------------------------------
+// Image: float data for data maps (height, normal, masks), any channel
+// count, rows from the top, channels interleaved. No colour space is implied;
+// the io module never converts.
+
+struct Image {
+    int width = 0, height = 0, channels = 0;
+    std::vector<float> pixels;   // width * height * channels
+
+    Image() = default;
+    Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.0f) {}
+    float& at(int x, int y, int c) { return pixels[(size_t(y) * width + x) * channels + c]; }
+    float at(int x, int y, int c) const { return pixels[(size_t(y) * width + x) * channels + c]; }
+    bool empty() const { return pixels.empty(); }
+};
+
+// ---------------------------------------------------------------------------
+// Errors. Library functions throw Error for anything a user's input or
+// environment can cause; the exit status travels with it so programs map it
+// without guessing. Broken internal preconditions are asserts.
+
+enum class ExitStatus : int {
+    Success = 0,
+    ProblemsFound = 1,     // ran, but found problems (check, diff over threshold)
+    Usage = 2,
+    InvalidInput = 3,      // unreadable or invalid input
+    OutputFailed = 4,      // output could not be written
+    Unsupported = 5,       // unsupported feature or format
+    Internal = 70,
+};
+
+class Error : public std::runtime_error {
+public:
+    // file: the file the problem is in ("" if none, "-" for standard input);
+    // where: a location inside it ("line 12", "byte 84", "face 3"), or "".
+    Error(ExitStatus status, std::string file, const std::string& what, std::string where = {})
+        : std::runtime_error(what), status_(status), file_(std::move(file)), where_(std::move(where)) {}
+    ExitStatus status() const { return status_; }
+    const std::string& file() const { return file_; }
+    const std::string& where() const { return where_; }
+
+private:
+    ExitStatus status_;
+    std::string file_, where_;
+};
+
+// Warnings and notes that a library call wants the user to see (data dropped
+// by a writer, faces changed by a reader). Programs print them to stderr.
+struct Diagnostics {
+    std::vector<std::string> warnings;
+    std::vector<std::string> notes;    // shown with -v
+    void warn(std::string message) { warnings.push_back(std::move(message)); }
+    void note(std::string message) { notes.push_back(std::move(message)); }
+};
+
+// ---------------------------------------------------------------------------
+// Deterministic parallel loops. The range is cut into chunks of `grain`
+// items that do not depend on the thread count, so a loop whose chunks write
+// disjoint outputs, and a reduction combined in chunk order, give identical
+// results for any number of threads.
+
+// Limits every later parallel loop to n threads (0: all cores).
+void set_thread_count(int n);
+int thread_count();
+
+// Calls body(begin, end) for consecutive chunks of [0, count), possibly on
+// several threads at once.
+void parallel_for(size_t count, size_t grain, const std::function<void(size_t, size_t)>& body);
+
+// Reduces chunk results in chunk order: result = combine(...combine(combine(
+// identity, chunk0), chunk1)..., chunkN).
+template <class T, class ChunkFn, class CombineFn>
+T parallel_reduce(size_t count, size_t grain, T identity, ChunkFn chunk, CombineFn combine) {
+    if (grain == 0) grain = 1;
+    size_t chunks = (count + grain - 1) / grain;
+    std::vector<T> partial(chunks, identity);
+    parallel_for(chunks, 1, [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i)
+            partial[i] = chunk(i * grain, std::min(count, (i + 1) * grain));
+    });
+    T result = identity;
+    for (auto& p : partial) result = combine(std::move(result), std::move(p));
+    return result;
+}
+
+}  // namespace meshtex

@@ -1,0 +1,113 @@
+// meshtex io: mesh and image files. Readers take the whole file as bytes
+// (slurped from a file or a pipe, so no reader ever seeks or hangs), sniff and
+// validate it, and either return a mesh that satisfies find_mesh_defect() or
+// throw Error(InvalidInput) naming the file and where it went wrong. Writers
+// return the file's bytes; the cli module commits them atomically.
+#pragma once
+
+#include <meshtex/core.h>
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace meshtex {
+
+enum class MeshFormat { Obj, Ply, Off, Stl, Om, Drc, Gltf, Glb };
+
+// "obj", "ply", ...; the lower-case extension without the dot.
+const char* mesh_format_name(MeshFormat format);
+// From a name as given to --input-format / --output-format (case-insensitive).
+std::optional<MeshFormat> mesh_format_from_name(std::string_view name);
+// From a path's extension (case-insensitive); nullopt for none or unknown.
+std::optional<MeshFormat> mesh_format_from_path(std::string_view path);
+// From the content's first bytes: PLY, OFF, OM, DRC, GLB and glTF JSON have
+// magic; binary STL is recognised by its size (84 + 50 n), ASCII STL by
+// "solid" followed by "facet"; OBJ by its statements. nullopt if unknown.
+std::optional<MeshFormat> sniff_mesh_format(std::string_view bytes);
+
+// Picks the format of input `bytes` named `path`: the declared format if
+// given, else the sniffed content (a PLY named .obj is read as PLY, as
+// OpenImageIO does for images), else the extension. Throws
+// Error(Unsupported) when none of them names a format meshtex reads.
+MeshFormat detect_mesh_format(std::string_view bytes, std::string_view path,
+                              std::optional<MeshFormat> declared);
+
+// What each format can hold. write_mesh drops what the target cannot hold
+// (with a warning each) before calling the format's writer, so writers never
+// have to decide that themselves.
+struct FormatCapabilities {
+    bool polygons;      // faces of more than 3 corners (else triangulated)
+    bool uv, normals, tangents;
+    bool creases;       // edge creases and vertex corners
+    bool split_at_seams;  // per-vertex attributes only: seam vertices are duplicated
+};
+FormatCapabilities mesh_format_capabilities(MeshFormat format);
+
+struct MeshReadOptions {
+    // Name used in error messages ("-" for standard input).
+    std::string name;
+};
+
+// Parses `bytes` as `format`. Throws Error(InvalidInput) on any defect, with
+// a location; Error(Unsupported) for valid files using features meshtex does
+// not read (e.g. a glTF with sparse accessors). Warnings (skipped statements,
+// faces the reader had to change) go to `diag`. Never allocates more than a
+// small multiple of bytes.size(), whatever counts a header claims.
+Mesh read_mesh(std::string_view bytes, MeshFormat format, const MeshReadOptions& options,
+               Diagnostics& diag);
+
+struct DracoOptions {
+    // Quantization bits per attribute, 0 = lossless (no quantization).
+    int position_bits = 11, uv_bits = 10, normal_bits = 8, tangent_bits = 8;
+    int compression_level = 7;        // 0..10, as draco_encoder's -cl
+    bool preserve_order = false;      // sequential encoding: keeps face order
+};
+
+struct MeshWriteOptions {
+    bool ascii = false;               // PLY and STL: ASCII instead of binary
+    DracoOptions draco;
+    std::string generator = "meshtex";  // written where a format has a field for it
+};
+
+// Serialises `mesh` (which must satisfy find_mesh_defect() == "") as `format`.
+// Whatever the format cannot hold is dropped or converted (polygons
+// triangulated, seams split into vertices) with one warning each in `diag`.
+// Deterministic: same mesh and options, same bytes.
+std::string write_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
+                       Diagnostics& diag);
+
+// The largest position and UV differences between two meshes with the same
+// corners in the same order (or, when faces were reordered, matched by
+// nearest corner): used to report Draco's quantization error.
+struct MeshDifference {
+    double max_position_error = 0;
+    double max_uv_error = 0;
+    double max_normal_error = 0;
+    bool topology_matches = false;
+};
+MeshDifference compare_meshes(const Mesh& reference, const Mesh& other);
+
+// ---------------------------------------------------------------------------
+// Images, through OpenImageIO. Pixels are read as float without any colour
+// conversion (height and normal maps are data).
+
+// Reads an image held in memory. `name` carries the extension hint and is used
+// in errors. Throws Error(InvalidInput) for unreadable data.
+Image read_image(std::string_view bytes, const std::string& name);
+
+enum class PixelType { UInt8, UInt16, Half, Float };
+
+struct ImageWriteOptions {
+    PixelType type = PixelType::UInt8;
+    // Tag written as oiio:ColorSpace; data maps should say "Raw"/"linear".
+    std::string color_space;
+};
+
+// Encodes `image` in the format `name`'s extension names (png, exr, tif,
+// ...). Values are clamped to [0, 1] for integer types and rounded to
+// nearest. No timestamps or software tags: same image, same bytes. Throws
+// Error(Unsupported) for a format/type combination OpenImageIO cannot write.
+std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options);
+
+}  // namespace meshtex

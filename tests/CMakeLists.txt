@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The public test data lives beside the project (../shared/data); tests that
+# use it skip with a message where it is absent, as in a user's clone.
+set(MESHTEX_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data")
+
+# One GoogleTest binary per module: tests/<module>/*.cpp -> meshtex-test-<module>.
+foreach(module core io cli)
+  file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(NOT _tests)
+    continue()
+  endif()
+  add_executable(meshtex-test-${module} ${_tests})
+  target_include_directories(meshtex-test-${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(meshtex-test-${module} PRIVATE meshtex GTest::gtest_main GTest::gmock)
+  target_compile_definitions(meshtex-test-${module} PRIVATE
+    MESHTEX_SHARED_DATA="${MESHTEX_SHARED_DATA}"
+    MESHTEX_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  gtest_discover_tests(meshtex-test-${module} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 120)
+endforeach()
+if(TARGET meshtex-test-io)
+  target_link_libraries(meshtex-test-io PRIVATE OpenMeshCore draco::draco)
+endif()
+
+# End-to-end tests: each tests/e2e/*.sh runs the real programs on real files
+# and pipes. They get the program directory and the shared data directory.
+file(GLOB _e2e CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.sh)
+foreach(script IN LISTS _e2e)
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME e2e.${name} COMMAND bash ${script})
+  set_tests_properties(e2e.${name} PROPERTIES
+    TIMEOUT 300
+    ENVIRONMENT "MESHTEX_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};MESHTEX_SHARED_DATA=${MESHTEX_SHARED_DATA};MESHTEX_SOURCE=${CMAKE_SOURCE_DIR}"
+    SKIP_RETURN_CODE 77)
+endforeach()
+
+if(MESHTEX_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
