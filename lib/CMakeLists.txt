@@ -20,3 +20,8 @@ target_link_libraries(meshtex
 # Third-party headers stay inside the modules (see DESIGN.md); the adapter
 # headers in include/meshtex/adapters/ are the exception and link on demand.
 target_compile_definitions(meshtex PRIVATE _USE_MATH_DEFINES)
+
+# CGAL is header-only and heavy: only the CGAL adapter compiles it, with the
+# rounding mode flag CGAL's interval arithmetic requires.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/cgal_view.cpp
+  PROPERTIES COMPILE_OPTIONS "-frounding-math")

@@ -7,6 +7,7 @@
 
 #include <meshtex/core.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -47,6 +48,10 @@ FormatCapabilities mesh_format_capabilities(MeshFormat format);
 struct MeshReadOptions {
     // Name used in error messages ("-" for standard input).
     std::string name;
+    // Loads a file a mesh refers to (a glTF's external buffer) by its URI,
+    // relative to the mesh; the cli records it for depfiles. Unset: such
+    // references are Error(Unsupported).
+    std::function<std::string(const std::string& uri)> load_resource;
 };
 
 // Parses `bytes` as `format`. Throws Error(InvalidInput) on any defect, with
