@@ -1,0 +1,130 @@
+// Atomic output: every output is written to a temporary file in the target's
+// directory and renamed into place only when the whole run succeeded, so a
+// failed run leaves no partial file and an existing output is never damaged.
+// rename() within one directory is atomic on POSIX file systems.
+#include <meshtex/cli.h>
+
+#include <fmt/format.h>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+namespace meshtex::cli {
+
+static std::string directory_of(const std::string& path) {
+    size_t slash = path.find_last_of('/');
+    if (slash == std::string::npos) return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+static std::string base_of(const std::string& path) {
+    size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+static void write_all(int fd, const std::string& bytes, const std::string& path) {
+    size_t done = 0;
+    while (done < bytes.size()) {
+        ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot write: {}", std::strerror(errno)));
+        done += size_t(n);
+    }
+}
+
+// Writes `bytes` to a new temporary file in `path`'s directory and returns
+// its name; on failure nothing is left behind.
+static std::string write_temp_beside(const std::string& path, const std::string& bytes) {
+    std::string temp = directory_of(path) + "/." + base_of(path) + ".tmp-XXXXXX";
+    int fd = ::mkstemp(temp.data());
+    if (fd < 0) throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot create: {}", std::strerror(errno)));
+    // mkstemp creates 0600; give the file the mode a plain open() would.
+    mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd, 0666 & ~mask);
+    try {
+        write_all(fd, bytes, path);
+    } catch (...) {
+        ::close(fd);
+        ::unlink(temp.c_str());
+        throw;
+    }
+    if (::close(fd) != 0) {
+        ::unlink(temp.c_str());
+        throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot write: {}", std::strerror(errno)));
+    }
+    return temp;
+}
+
+static void rename_into_place(const std::string& temp, const std::string& path) {
+    if (::rename(temp.c_str(), path.c_str()) != 0) {
+        int error = errno;
+        ::unlink(temp.c_str());
+        throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot rename into place: {}", std::strerror(error)));
+    }
+}
+
+void Program::write_file(const std::string& path, std::string bytes) {
+    if (path == "-") {
+        for (const auto& staged : outputs_)
+            if (staged.path == "-")
+                throw Error(ExitStatus::Usage, "", "more than one output goes to standard output");
+        outputs_.push_back({path, "", std::move(bytes)});
+        return;
+    }
+    struct stat target{};
+    if (::stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
+        throw Error(ExitStatus::OutputFailed, path, "is a directory");
+    std::string temp = write_temp_beside(path, bytes);
+    outputs_.push_back({path, std::move(temp), std::move(bytes)});
+}
+
+void Program::commit_outputs() {
+    for (auto& staged : outputs_) {
+        if (staged.committed) continue;
+        if (staged.path == "-")
+            write_all(STDOUT_FILENO, staged.bytes, "standard output");
+        else
+            rename_into_place(staged.temp, staged.path);
+        staged.committed = true;
+        staged.temp.clear();
+        staged.bytes.clear();
+        staged.bytes.shrink_to_fit();
+    }
+}
+
+void Program::discard_outputs() {
+    for (auto& staged : outputs_)
+        if (!staged.temp.empty()) ::unlink(staged.temp.c_str());
+    outputs_.clear();
+}
+
+// Make syntax: spaces and '#' escaped with a backslash, '$' doubled.
+static std::string make_escape(const std::string& path) {
+    std::string out;
+    for (char c : path) {
+        if (c == ' ' || c == '#') out += '\\';
+        if (c == '$') out += '$';
+        out += c;
+    }
+    return out;
+}
+
+void Program::write_depfile() {
+    std::string targets;
+    for (const auto& staged : outputs_)
+        if (staged.path != "-") targets += (targets.empty() ? "" : " ") + make_escape(staged.path);
+    if (targets.empty()) throw Error(ExitStatus::Usage, depfile_path_, "--depfile needs an output file (not standard output)");
+    std::string rule = targets + ":";
+    for (const auto& input : inputs_)
+        if (input != "-") rule += " " + make_escape(input);
+    rule += "\n";
+    rename_into_place(write_temp_beside(depfile_path_, rule), depfile_path_);
+}
+
+}  // namespace meshtex::cli

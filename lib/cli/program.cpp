@@ -1,0 +1,204 @@
+// Program: flag parsing, exit statuses, diagnostics and the run lifecycle.
+#include <meshtex/cli.h>
+#include <meshtex/version.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <new>
+
+namespace meshtex::cli {
+
+Program::Program(std::string name, std::string summary)
+    : name_(std::move(name)), summary_(std::move(summary)), app_(std::make_unique<CLI::App>(summary_, name_)) {
+    CLI::App& app = *app_;
+    app.option_defaults()->always_capture_default();
+    app.get_formatter()->column_width(34);
+    app.set_version_flag("--version", version_string(name_), "Print the version and the libraries' versions");
+    app.add_flag_function("-q,--quiet", [this](int64_t) { verbosity_ = Verbosity::Quiet; },
+                          "Print errors only");
+    app.add_flag_function("-v,--verbose", [this](int64_t n) { verbosity_ = n > 1 ? Verbosity::Debug : Verbosity::Verbose; },
+                          "Print information too (-vv: debug)");
+    app.add_flag("--progress", progress_, "Show a progress bar even when standard error is not a terminal");
+    app.add_option("--threads", threads_, "Worker threads (0: all cores); results do not depend on it")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--report", report_path_, "Write a JSON report of counts, timings and measured errors");
+    app.add_option("--depfile", depfile_path_, "Write a Make rule naming every file read");
+    if (::isatty(STDERR_FILENO)) progress_ = true;
+}
+
+Program::~Program() { discard_outputs(); }
+
+CLI::App& Program::app() { return *app_; }
+
+static std::string format_names() {
+    return "obj, ply, off, stl, om, drc, gltf, glb";
+}
+
+static std::optional<MeshFormat> parse_format(const std::string& name) {
+    if (name.empty()) return std::nullopt;
+    auto format = mesh_format_from_name(name);
+    if (!format) throw Error(ExitStatus::Usage, "", fmt::format("unknown mesh format '{}' (known: {})", name, format_names()));
+    return format;
+}
+
+void Program::add_mesh_format_flags(bool input, bool output) {
+    if (input)
+        app_->add_option("--input-format", input_format_name_,
+                         "Input mesh format when it cannot be told from content or name (" + format_names() + ")");
+    if (output)
+        app_->add_option("--output-format", output_format_name_,
+                         "Output mesh format, needed for standard output (" + format_names() + ")");
+}
+
+std::optional<MeshFormat> Program::input_format() const { return parse_format(input_format_name_); }
+std::optional<MeshFormat> Program::output_format() const { return parse_format(output_format_name_); }
+
+// ---------------------------------------------------------------------------
+// Diagnostics
+
+static std::string diagnostic_line(const std::string& program, const char* kind, const std::string& file,
+                                   const std::string& message, const std::string& where = {}) {
+    std::string line = fmt::format("{}: {}: ", program, kind);
+    if (!file.empty()) line += (file == "-" ? std::string("<stdin>") : file) + ": ";
+    line += message;
+    if (!where.empty()) line += " (" + where + ")";
+    return line;
+}
+
+void Program::warning(const std::string& file, const std::string& message) {
+    std::string line = diagnostic_line(name_, "warning", file, message);
+    warnings_.push_back(line.substr(name_.size() + 2));
+    if (verbosity_ >= Verbosity::Normal) std::fprintf(stderr, "%s\n", line.c_str());
+}
+
+void Program::note(const std::string& file, const std::string& message) {
+    if (verbosity_ >= Verbosity::Verbose)
+        std::fprintf(stderr, "%s\n", diagnostic_line(name_, "note", file, message).c_str());
+}
+
+void Program::print(const Diagnostics& diag, const std::string& file) {
+    for (const auto& w : diag.warnings) warning(file, w);
+    for (const auto& n : diag.notes) note(file, n);
+}
+
+// ---------------------------------------------------------------------------
+// Meshes
+
+Mesh Program::read_mesh(const std::string& path) {
+    std::string bytes = read_file(path);
+    MeshFormat format = detect_mesh_format(bytes, path, input_format());
+    MeshReadOptions options;
+    options.name = path;
+    options.load_resource = [this, path](const std::string& uri) {
+        if (path == "-")
+            throw Error(ExitStatus::Unsupported, path, fmt::format("cannot resolve '{}' relative to standard input", uri));
+        size_t slash = path.find_last_of('/');
+        std::string base = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+        return read_file(uri.starts_with('/') ? uri : base + uri);
+    };
+    Diagnostics diag;
+    Mesh mesh = meshtex::read_mesh(bytes, format, options, diag);
+    print(diag, path);
+    report_.set("/input_format", mesh_format_name(format));
+    return mesh;
+}
+
+MeshFormat Program::output_format_for(const std::string& path) const {
+    if (auto declared = output_format()) return *declared;
+    if (path != "-")
+        if (auto by_name = mesh_format_from_path(path)) return *by_name;
+    if (path == "-") throw Error(ExitStatus::Usage, "", "writing to standard output needs --output-format");
+    throw Error(ExitStatus::Usage, path, "unknown output format (use a known extension or --output-format)");
+}
+
+std::string_view Program::write_mesh(const std::string& path, const Mesh& mesh, const MeshWriteOptions& options) {
+    MeshFormat format = output_format_for(path);
+    MeshWriteOptions with_generator = options;
+    with_generator.generator = fmt::format("{} {}", name_, MESHTEX_VERSION_STRING);
+    Diagnostics diag;
+    std::string bytes = meshtex::write_mesh(mesh, format, with_generator, diag);
+    print(diag, path);
+    write_file(path, std::move(bytes));
+    report_.set("/output_format", mesh_format_name(format));
+    return outputs_.back().bytes;
+}
+
+// ---------------------------------------------------------------------------
+// The run
+
+static int status_code(ExitStatus s) { return static_cast<int>(s); }
+
+int Program::run(int argc, char** argv, const std::function<int()>& body) {
+    try {
+        app_->parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::fputs(app_->help().c_str(), stdout);
+        return 0;
+    } catch (const CLI::CallForAllHelp&) {
+        std::fputs(app_->help("", CLI::AppFormatMode::All).c_str(), stdout);
+        return 0;
+    } catch (const CLI::CallForVersion&) {
+        std::printf("%s\n", version_string(name_).c_str());
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "%s: error: %s (see --help)\n", name_.c_str(), e.what());
+        return status_code(ExitStatus::Usage);
+    }
+    set_thread_count(threads_);
+    report_.set("/tool", name_);
+    report_.set("/version", std::string(MESHTEX_VERSION_STRING));
+    report_.set("/threads", thread_count());
+
+    int status = 0;
+    std::string error;
+    try {
+        status = body();
+        if (!depfile_path_.empty() &&
+            std::none_of(outputs_.begin(), outputs_.end(), [](const StagedOutput& o) { return o.path != "-"; }))
+            throw Error(ExitStatus::Usage, "", "--depfile needs an output file (not standard output)");
+        commit_outputs();
+        if (!depfile_path_.empty()) write_depfile();
+    } catch (const Error& e) {
+        error = diagnostic_line(name_, "error", e.file(), e.what(), e.where());
+        status = status_code(e.status());
+    } catch (const std::bad_alloc&) {
+        error = diagnostic_line(name_, "error", "", "out of memory");
+        status = status_code(ExitStatus::Internal);
+    } catch (const std::exception& e) {
+        error = diagnostic_line(name_, "error", "", fmt::format("internal error: {}", e.what()));
+        status = status_code(ExitStatus::Internal);
+    }
+    if (!error.empty()) {
+        discard_outputs();
+        std::fprintf(stderr, "%s\n", error.c_str());
+    }
+    if (!report_path_.empty()) write_report(status, error);
+    return status;
+}
+
+void Program::write_report(int status, const std::string& error) {
+    report_.set("/inputs", inputs_);
+    std::vector<std::string> outputs;
+    for (const auto& staged : outputs_) outputs.push_back(staged.path);
+    report_.set("/outputs", outputs);
+    report_.set("/warnings", warnings_);
+    report_.set("/exit_status", status);
+    if (!error.empty()) report_.set("/error", error.substr(name_.size() + 2));
+    std::string text = report_.dump();
+    try {
+        if (report_path_ == "-") {
+            std::fputs(text.c_str(), stdout);
+            return;
+        }
+        write_file(report_path_, std::move(text));
+        commit_outputs();
+    } catch (const Error& e) {
+        std::fprintf(stderr, "%s\n", diagnostic_line(name_, "error", e.file(), e.what()).c_str());
+    }
+}
+
+}  // namespace meshtex::cli

@@ -1,0 +1,42 @@
+# Shared helpers for the end-to-end tests. Each test script sources this,
+# runs the real programs from $MESHTEX_BIN in a scratch directory, and exits
+# non-zero on the first failed expectation.
+set -uo pipefail
+
+: "${MESHTEX_BIN:?MESHTEX_BIN must name the program directory}"
+: "${MESHTEX_SOURCE:?MESHTEX_SOURCE must name the source directory}"
+export PATH="$MESHTEX_BIN:$PATH"
+SAMPLES="$MESHTEX_SOURCE/samples"
+SCRATCH=$(mktemp -d)
+trap 'rm -rf "$SCRATCH"' EXIT
+cd "$SCRATCH" || exit 1
+
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+
+# expect_status N DESCRIPTION -- COMMAND...: runs COMMAND (stdout to out.txt,
+# stderr to err.txt, 20 s limit) and checks its exit status.
+expect_status() {
+  local want=$1 what=$2; shift 3
+  timeout 20 "$@" >out.txt 2>err.txt
+  local got=$?
+  if [ "$got" -eq "$want" ]; then pass "$what (exit $got)"; else fail "$what: exit $got, want $want; stderr: $(head -c 400 err.txt)"; fi
+}
+
+# expect_one_error_line PROGRAM: err.txt holds exactly one line, in the
+# contract's format "PROGRAM: error: ...".
+expect_one_error_line() {
+  local lines; lines=$(wc -l <err.txt)
+  if [ "$lines" -eq 1 ] && grep -q "^$1: error: " err.txt; then pass "one error line: $(cat err.txt)"
+  else fail "want one '$1: error:' line, got $lines: $(head -c 400 err.txt)"; fi
+}
+
+json_get() {  # json_get FILE PYTHON-EXPRESSION-ON-d
+  python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
+}
+
+finish() {
+  if [ "$failures" -ne 0 ]; then echo "$failures expectation(s) failed" >&2; exit 1; fi
+  echo "all expectations met"
+}

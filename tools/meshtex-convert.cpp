@@ -1,0 +1,75 @@
+// meshtex-convert: any supported mesh format to any other, keeping what both
+// formats can hold, warning about what the output drops, and measuring what
+// a lossy output (Draco quantization, 32-bit floats) changed.
+#include <meshtex/cli.h>
+#include <meshtex/io.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+using namespace meshtex;
+
+// Formats that store positions in fewer bits than the double they came from.
+static bool is_lossy(MeshFormat format) {
+    return format == MeshFormat::Drc || format == MeshFormat::Stl || format == MeshFormat::Gltf ||
+           format == MeshFormat::Glb;
+}
+
+int main(int argc, char** argv) {
+    cli::Program program("meshtex-convert",
+                         "Convert a mesh between OBJ, PLY, OFF, STL, OM, DRC (Draco), glTF and GLB.");
+    CLI::App& app = program.app();
+    std::string input = "-", output = "-", measure = "auto";
+    MeshWriteOptions options;
+    app.add_option("INPUT", input, "Input mesh (- for standard input)");
+    app.add_option("-o,--output", output, "Output mesh (- for standard output)");
+    program.add_mesh_format_flags(true, true);
+    app.add_flag("--ascii", options.ascii, "PLY and STL: write text instead of binary");
+    app.add_option("--draco-position-bits", options.draco.position_bits, "DRC: position quantization bits (0: lossless)")
+        ->check(CLI::Range(0, 30));
+    app.add_option("--draco-uv-bits", options.draco.uv_bits, "DRC: UV quantization bits (0: lossless)")
+        ->check(CLI::Range(0, 30));
+    app.add_option("--draco-normal-bits", options.draco.normal_bits, "DRC: normal quantization bits (0: lossless)")
+        ->check(CLI::Range(0, 30));
+    app.add_option("--draco-tangent-bits", options.draco.tangent_bits, "DRC: tangent quantization bits (0: lossless)")
+        ->check(CLI::Range(0, 30));
+    app.add_option("--draco-level", options.draco.compression_level, "DRC: compression level, as draco_encoder -cl")
+        ->check(CLI::Range(0, 10));
+    app.add_flag("--draco-preserve-order", options.draco.preserve_order,
+                 "DRC: sequential encoding, which keeps face order (compresses less)");
+    app.add_option("--measure-error", measure,
+                   "Re-read the output and report the largest position, UV and normal change: auto (lossy formats), always, never")
+        ->check(CLI::IsMember({"auto", "always", "never"}));
+
+    return program.run(argc, argv, [&] {
+        Mesh mesh;
+        {
+            cli::Stage stage(program, "read");
+            mesh = program.read_mesh(input);
+        }
+        MeshFormat format = program.output_format_for(output);
+        std::string_view bytes;
+        {
+            cli::Stage stage(program, "write");
+            bytes = program.write_mesh(output, mesh, options);
+        }
+        auto& report = program.report();
+        report.set("/counts/vertices", mesh.vertex_count());
+        report.set("/counts/faces", mesh.face_count());
+        report.set("/counts/corners", mesh.corner_count());
+        report.set("/bytes/output", bytes.size());
+        if (measure == "always" || (measure == "auto" && is_lossy(format))) {
+            cli::Stage stage(program, "measure");
+            Diagnostics ignored;
+            Mesh reread = read_mesh(bytes, format, {output, {}}, ignored);
+            MeshDifference diff = compare_meshes(mesh, reread);
+            report.set("/error/max_position", diff.max_position_error);
+            report.set("/error/max_uv", diff.max_uv_error);
+            report.set("/error/max_normal", diff.max_normal_error);
+            report.set("/error/order_preserved", diff.topology_matches);
+            program.note(output, fmt::format("largest change: position {:.3g}, uv {:.3g}, normal {:.3g}",
+                                             diff.max_position_error, diff.max_uv_error, diff.max_normal_error));
+        }
+        return 0;
+    });
+}

@@ -1,0 +1,116 @@
+// meshtex-info: what a mesh holds: counts, bounds, attributes, topology and
+// UV statistics, as text or JSON.
+#include <meshtex/cli.h>
+#include <meshtex/core.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+using namespace meshtex;
+
+static cli::JsonObject statistics_json(const std::string& path, const MeshStatistics& s, bool has_uv,
+                                       bool has_normal, bool has_tangent) {
+    cli::JsonObject j;
+    j.set("/file", path);
+    j.set("/counts/vertices", s.vertices);
+    j.set("/counts/faces", s.faces);
+    j.set("/counts/triangles", s.triangles);
+    j.set("/counts/quads", s.quads);
+    j.set("/counts/polygons", s.polygons);
+    j.set("/counts/corners", s.corners);
+    j.set("/counts/edges", s.edges);
+    j.set("/counts/uv_values", s.uv_values);
+    j.set("/counts/normal_values", s.normal_values);
+    j.set("/counts/tangent_values", s.tangent_values);
+    j.set("/counts/creases", s.creases);
+    j.set("/counts/vertex_corners", s.vertex_corners);
+    j.set("/attributes/uv", has_uv);
+    j.set("/attributes/normal", has_normal);
+    j.set("/attributes/tangent", has_tangent);
+    j.set("/bounds/min", std::vector<double>{s.bounds.min.x, s.bounds.min.y, s.bounds.min.z});
+    j.set("/bounds/max", std::vector<double>{s.bounds.max.x, s.bounds.max.y, s.bounds.max.z});
+    j.set("/topology/components", s.components);
+    j.set("/topology/isolated_vertices", s.isolated_vertices);
+    j.set("/topology/boundary_edges", s.boundary_edges);
+    j.set("/topology/boundary_loops", s.boundary_loops);
+    j.set("/topology/non_manifold_edges", s.non_manifold_edges);
+    j.set("/topology/non_manifold_vertices", s.non_manifold_vertices);
+    j.set("/topology/manifold", s.manifold);
+    j.set("/topology/euler_characteristic", static_cast<long long>(s.euler_characteristic));
+    if (s.manifold) j.set("/topology/genus", s.genus);
+    j.set("/geometry/surface_area", s.surface_area);
+    j.set("/geometry/degenerate_faces", s.degenerate_faces);
+    j.set("/geometry/repeated_vertex_faces", s.repeated_vertex_faces);
+    if (has_uv) {
+        j.set("/uv/min", std::vector<double>{s.uv_min.x, s.uv_min.y});
+        j.set("/uv/max", std::vector<double>{s.uv_max.x, s.uv_max.y});
+        j.set("/uv/area", s.uv_area);
+        j.set("/uv/flipped_faces", s.flipped_uv_faces);
+        j.set("/uv/zero_area_faces", s.zero_area_uv_faces);
+    }
+    return j;
+}
+
+static std::string statistics_text(const std::string& path, const MeshStatistics& s, const Mesh& mesh) {
+    std::string attributes;
+    for (auto [present, name] : {std::pair{mesh.uv.present(), "uv"}, {mesh.normal.present(), "normal"},
+                                 {mesh.tangent.present(), "tangent"},
+                                 {!mesh.creases.empty() || !mesh.corners.empty(), "creases"}})
+        if (present) attributes += std::string(attributes.empty() ? "" : ", ") + name;
+    std::string t;
+    auto line = [&](const char* key, const std::string& value) { t += fmt::format("{:<24}{}\n", key, value); };
+    line("file", path == "-" ? "<stdin>" : path);
+    line("vertices", fmt::format("{}", s.vertices));
+    line("faces", fmt::format("{} ({} triangles, {} quads, {} polygons)", s.faces, s.triangles, s.quads, s.polygons));
+    line("corners", fmt::format("{}", s.corners));
+    line("edges", fmt::format("{}", s.edges));
+    line("attributes", attributes.empty() ? "none" : attributes);
+    line("uv values", fmt::format("{}", s.uv_values));
+    line("normal values", fmt::format("{}", s.normal_values));
+    line("tangent values", fmt::format("{}", s.tangent_values));
+    line("creases / corners", fmt::format("{} / {}", s.creases, s.vertex_corners));
+    line("bounds min", fmt::format("{:.9g} {:.9g} {:.9g}", s.bounds.min.x, s.bounds.min.y, s.bounds.min.z));
+    line("bounds max", fmt::format("{:.9g} {:.9g} {:.9g}", s.bounds.max.x, s.bounds.max.y, s.bounds.max.z));
+    Vec3 size = s.bounds.size();
+    line("bounds size", fmt::format("{:.9g} {:.9g} {:.9g}", size.x, size.y, size.z));
+    line("surface area", fmt::format("{:.9g}", s.surface_area));
+    line("components", fmt::format("{}", s.components));
+    line("isolated vertices", fmt::format("{}", s.isolated_vertices));
+    line("boundary edges", fmt::format("{} in {} loops", s.boundary_edges, s.boundary_loops));
+    line("non-manifold", fmt::format("{} edges, {} vertices", s.non_manifold_edges, s.non_manifold_vertices));
+    line("euler characteristic", fmt::format("{}", s.euler_characteristic));
+    line("genus", s.manifold ? fmt::format("{:g}", s.genus) : std::string("n/a (not manifold)"));
+    line("degenerate faces", fmt::format("{} zero-area, {} with a repeated vertex", s.degenerate_faces, s.repeated_vertex_faces));
+    if (mesh.uv.present()) {
+        line("uv range", fmt::format("[{:.9g}, {:.9g}] x [{:.9g}, {:.9g}]", s.uv_min.x, s.uv_max.x, s.uv_min.y, s.uv_max.y));
+        line("uv area", fmt::format("{:.9g}", s.uv_area));
+        line("uv faces", fmt::format("{} flipped, {} zero-area", s.flipped_uv_faces, s.zero_area_uv_faces));
+    }
+    return t;
+}
+
+int main(int argc, char** argv) {
+    cli::Program program("meshtex-info", "Print what a mesh holds: counts, bounds, attributes, topology and UV statistics.");
+    std::string input = "-";
+    bool json = false;
+    program.app().add_option("MESH", input, "Mesh file (- for standard input)");
+    program.app().add_flag("--json", json, "Print JSON instead of text");
+    program.add_mesh_format_flags(true, false);
+    return program.run(argc, argv, [&] {
+        Mesh mesh;
+        {
+            cli::Stage stage(program, "read");
+            mesh = program.read_mesh(input);
+        }
+        MeshStatistics stats;
+        {
+            cli::Stage stage(program, "analyse");
+            stats = compute_statistics(mesh);
+        }
+        cli::JsonObject summary =
+            statistics_json(input, stats, mesh.uv.present(), mesh.normal.present(), mesh.tangent.present());
+        program.report().append("/meshes", summary);
+        program.write_file("-", json ? summary.dump() : statistics_text(input, stats, mesh));
+        return 0;
+    });
+}
