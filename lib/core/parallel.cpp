@@ -4,12 +4,10 @@
 #include <meshtex/core.h>
 
 #include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <memory>
 
 namespace meshtex {
 
@@ -29,7 +27,9 @@ void parallel_for(size_t count, size_t grain, const std::function<void(size_t, s
         for (size_t i = 0; i < chunks; ++i) run_chunk(i);
         return;
     }
-    tbb::task_arena arena(threads);
+    // More workers than cores only makes TBB warn; chunking, not the worker
+    // count, is what the results depend on.
+    tbb::task_arena arena(std::min(threads, tbb::info::default_concurrency()));
     arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<size_t>(0, chunks, 1),
                           [&](const tbb::blocked_range<size_t>& r) {

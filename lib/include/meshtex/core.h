@@ -140,7 +140,7 @@ struct MeshStatistics {
     // UVs (present only if the mesh has them)
     Vec2 uv_min{HUGE_VAL, HUGE_VAL}, uv_max{-HUGE_VAL, -HUGE_VAL};
     double uv_area = 0;               // sum of |signed area| in UV space
-    size_t flipped_uv_faces = 0;      // UV winding opposite to the majority
+    size_t flipped_uv_faces = 0;      // UV signed area negative (clockwise): texture mirrored
     size_t zero_area_uv_faces = 0;
     double surface_area = 0;
 };

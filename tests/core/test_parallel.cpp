@@ -1,0 +1,152 @@
+// parallel_for and parallel_reduce: complete coverage, chunking fixed by the
+// grain alone, and reductions bit-identical for any thread count.
+#include <meshtex/core.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace meshtex {
+namespace {
+
+const int thread_counts[] = {1, 2, 3, 8};
+
+class Parallel : public testing::Test {
+protected:
+    void TearDown() override { set_thread_count(0); }
+};
+
+using Chunks = std::vector<std::pair<size_t, size_t>>;
+
+Chunks expected_chunks(size_t count, size_t grain) {
+    Chunks chunks;
+    for (size_t begin = 0; begin < count; begin += grain) chunks.push_back({begin, std::min(count, begin + grain)});
+    return chunks;
+}
+
+TEST_F(Parallel, ForCoversEveryIndexOnceInGrainSizedChunks) {
+    for (int threads : thread_counts) {
+        set_thread_count(threads);
+        for (size_t count : {0, 1, 999, 1000, 1001, 12345}) {
+            for (size_t grain : {1, 7, 1000, 100000}) {
+                SCOPED_TRACE(testing::Message() << threads << " threads, count " << count << ", grain " << grain);
+                std::vector<std::atomic<int>> hits(count);
+                std::mutex mutex;
+                Chunks chunks;
+                parallel_for(count, grain, [&](size_t begin, size_t end) {
+                    for (size_t i = begin; i < end; ++i) hits[i].fetch_add(1, std::memory_order_relaxed);
+                    std::lock_guard lock(mutex);
+                    chunks.push_back({begin, end});
+                });
+                size_t wrong = 0;
+                for (const auto& h : hits) wrong += h.load() != 1;
+                EXPECT_EQ(wrong, 0u);
+                std::sort(chunks.begin(), chunks.end());
+                EXPECT_EQ(chunks, expected_chunks(count, grain));
+            }
+        }
+    }
+}
+
+TEST_F(Parallel, GrainZeroMeansOneItemPerChunk) {
+    set_thread_count(2);
+    std::atomic<size_t> calls = 0, items = 0;
+    parallel_for(50, 0, [&](size_t begin, size_t end) {
+        ++calls;
+        items += end - begin;
+    });
+    EXPECT_EQ(calls.load(), 50u);
+    EXPECT_EQ(items.load(), 50u);
+}
+
+TEST_F(Parallel, OneThreadRunsChunksInOrderOnTheCaller) {
+    set_thread_count(1);
+    Chunks chunks;
+    bool on_caller = true;
+    auto caller = std::this_thread::get_id();
+    parallel_for(10, 3, [&](size_t begin, size_t end) {
+        chunks.push_back({begin, end});
+        on_caller = on_caller && std::this_thread::get_id() == caller;
+    });
+    EXPECT_EQ(chunks, expected_chunks(10, 3));
+    EXPECT_TRUE(on_caller);
+}
+
+TEST_F(Parallel, ThreadCountIsSetOrDefaultsToTheMachine) {
+    set_thread_count(3);
+    EXPECT_EQ(thread_count(), 3);
+    set_thread_count(0);
+    int machine = thread_count();
+    EXPECT_GE(machine, 1);
+    set_thread_count(-4);
+    EXPECT_EQ(thread_count(), machine);
+}
+
+// Values spread over 60 binary orders of magnitude with alternating signs, so
+// that every regrouping of the sum rounds differently.
+std::vector<double> order_sensitive_values(size_t count) {
+    std::vector<double> values(count);
+    for (size_t i = 0; i < count; ++i)
+        values[i] = std::ldexp(1.0 + double(i % 7) / 7, int(i * 7919 % 61) - 30) * (i % 2 ? -1 : 1);
+    return values;
+}
+
+TEST_F(Parallel, ReduceOfAFloatingPointSumIsBitIdenticalForAnyThreadCount) {
+    const size_t count = 100003, grain = 1000;
+    std::vector<double> values = order_sensitive_values(count);
+
+    // Independent calculation: sum each chunk from zero, then the chunk sums in order.
+    double expected = 0;
+    for (auto [begin, end] : expected_chunks(count, grain)) {
+        double chunk = 0;
+        for (size_t i = begin; i < end; ++i) chunk += values[i];
+        expected += chunk;
+    }
+    double left_to_right = 0;
+    for (double v : values) left_to_right += v;
+    ASSERT_NE(expected, left_to_right) << "the data must make the grouping visible";
+
+    auto chunk_sum = [&](size_t begin, size_t end) {
+        double sum = 0;
+        for (size_t i = begin; i < end; ++i) sum += values[i];
+        return sum;
+    };
+    for (int threads : thread_counts) {
+        SCOPED_TRACE(threads);
+        set_thread_count(threads);
+        double sum = parallel_reduce(count, grain, 0.0, chunk_sum, [](double a, double b) { return a + b; });
+        EXPECT_EQ(std::bit_cast<uint64_t>(sum), std::bit_cast<uint64_t>(expected));
+    }
+}
+
+TEST_F(Parallel, ReduceCombinesChunksInChunkOrder) {
+    // String concatenation does not commute: any reordering shows.
+    std::string expected = "^";
+    for (auto [begin, end] : expected_chunks(1000, 37)) expected += std::to_string(begin) + "-" + std::to_string(end) + ",";
+    for (int threads : thread_counts) {
+        SCOPED_TRACE(threads);
+        set_thread_count(threads);
+        std::string result = parallel_reduce(
+            1000, 37, std::string("^"),
+            [](size_t begin, size_t end) { return std::to_string(begin) + "-" + std::to_string(end) + ","; },
+            [](std::string a, const std::string& b) { return a + b; });
+        EXPECT_EQ(result, expected);
+    }
+}
+
+TEST_F(Parallel, ReduceOfNothingIsTheIdentity) {
+    bool called = false;
+    int result = parallel_reduce(0, 10, 42, [&](size_t, size_t) { called = true; return 0; },
+                                 [](int a, int b) { return a + b; });
+    EXPECT_EQ(result, 42);
+    EXPECT_FALSE(called);
+}
+
+}  // namespace
+}  // namespace meshtex
