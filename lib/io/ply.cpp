@@ -1,14 +1,837 @@
-// ply reader and writer (placeholder until implemented).
+// PLY reader and writer.
+//
+// Format: Greg Turk, "The PLY Polygon File Format" (1994): a text header of
+// `element` and `property` lines, then the element records in ASCII or
+// binary (either byte order). Texture coordinates follow the conventions of
+// MeshLab/vcglib: per vertex `u v` (or `s t`, `texture_u texture_v`,
+// `texture_s texture_t`), or a per-face list `texcoord` holding u v for each
+// corner of the face ("wedge" UVs, which keep seams).
+//
+// The reader never trusts a count: every element count is checked against
+// the body's size before anything is reserved, and every list count against
+// the bytes that remain.
 #include "formats.h"
+
+#include <fmt/format.h>
+
+#include <bit>
+#include <cassert>
+#include <charconv>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <set>
+#include <type_traits>
 
 namespace meshtex::io {
 
-Mesh read_ply(std::string_view, const MeshReadOptions& options, Diagnostics&) {
-    throw Error(ExitStatus::Unsupported, options.name, "ply reading is not implemented yet");
+namespace {
+
+// ---------------------------------------------------------------------------
+// Scalar types (Turk 1994, "property" types; the sized aliases are from
+// later versions of the ply library and are common in practice).
+
+enum class Scalar : uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+size_t scalar_size(Scalar s) {
+    static constexpr size_t sizes[] = {1, 1, 2, 2, 4, 4, 4, 8};
+    return sizes[size_t(s)];
 }
 
-std::string write_ply(const Mesh&, const MeshWriteOptions&, Diagnostics&) {
-    throw Error(ExitStatus::Unsupported, "", "ply writing is not implemented yet");
+bool is_integer(Scalar s) { return s < Scalar::Float32; }
+
+std::optional<Scalar> scalar_from_name(std::string_view name) {
+    static constexpr std::pair<std::string_view, Scalar> names[] = {
+        {"char", Scalar::Int8},     {"int8", Scalar::Int8},       {"uchar", Scalar::UInt8},
+        {"uint8", Scalar::UInt8},   {"short", Scalar::Int16},     {"int16", Scalar::Int16},
+        {"ushort", Scalar::UInt16}, {"uint16", Scalar::UInt16},   {"int", Scalar::Int32},
+        {"int32", Scalar::Int32},   {"uint", Scalar::UInt32},     {"uint32", Scalar::UInt32},
+        {"float", Scalar::Float32}, {"float32", Scalar::Float32}, {"double", Scalar::Float64},
+        {"float64", Scalar::Float64}};
+    for (auto [n, s] : names)
+        if (n == name) return s;
+    return std::nullopt;
+}
+
+// The range of an integer type, for checking ASCII values against their declaration.
+std::pair<int64_t, int64_t> integer_range(Scalar s) {
+    switch (s) {
+        case Scalar::Int8: return {INT8_MIN, INT8_MAX};
+        case Scalar::UInt8: return {0, UINT8_MAX};
+        case Scalar::Int16: return {INT16_MIN, INT16_MAX};
+        case Scalar::UInt16: return {0, UINT16_MAX};
+        case Scalar::Int32: return {INT32_MIN, INT32_MAX};
+        default: return {0, UINT32_MAX};
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Header.
+
+struct Property {
+    std::string name;
+    Scalar type;                       // the item type, for a list
+    bool list = false;
+    Scalar count_type = Scalar::UInt8;
+};
+
+struct Element {
+    std::string name;
+    uint64_t count = 0;
+    std::vector<Property> properties;
+    size_t line = 0;                   // header line, for errors
+
+    bool has_lists() const {
+        return std::any_of(properties.begin(), properties.end(), [](const Property& p) { return p.list; });
+    }
+    // Bytes of a binary record whose lists are all empty.
+    size_t min_record_size() const {
+        size_t size = 0;
+        for (const Property& p : properties) size += scalar_size(p.list ? p.count_type : p.type);
+        return size;
+    }
+};
+
+enum class Encoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
+
+struct Header {
+    Encoding encoding = Encoding::Ascii;
+    std::vector<Element> elements;
+    size_t body_offset = 0;            // first byte after end_header's newline
+    size_t body_line = 0;              // the line the body starts on
+};
+
+// A header longer than this is not a header (OpenMesh 9 hangs on a header cut
+// inside `end_header`; we stop here instead).
+constexpr size_t kMaxHeaderBytes = 64 * 1024;
+
+std::vector<std::string_view> split_words(std::string_view line) {
+    std::vector<std::string_view> words;
+    size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        size_t start = i;
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+        if (i > start) words.push_back(line.substr(start, i - start));
+    }
+    return words;
+}
+
+class HeaderParser {
+public:
+    HeaderParser(std::string_view bytes, const MeshReadOptions& options) : bytes_(bytes), options_(options) {}
+
+    Header parse() {
+        std::string_view window = bytes_.substr(0, kMaxHeaderBytes);
+        size_t pos = 0;
+        bool have_format = false;
+        for (;;) {
+            size_t eol = window.find('\n', pos);
+            if (eol == std::string_view::npos)
+                fail(options_, "truncated or missing PLY header (no 'end_header' line in the first 64 KiB)");
+            std::string_view line = window.substr(pos, eol - pos);
+            if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+            pos = eol + 1;
+            ++line_;
+            if (line_ == 1) {
+                if (line != "ply") error("not a PLY file (the first line is not 'ply')");
+                continue;
+            }
+            std::vector<std::string_view> words = split_words(line);
+            if (words.empty() || words[0] == "comment" || words[0] == "obj_info") continue;
+            if (words[0] == "end_header") break;
+            if (words[0] == "format") {
+                parse_format(words);
+                have_format = true;
+            } else if (words[0] == "element") {
+                parse_element(words);
+            } else if (words[0] == "property") {
+                parse_property(words);
+            } else {
+                error(fmt::format("unknown PLY header keyword '{}'", words[0]));
+            }
+        }
+        if (!have_format) error("PLY header has no 'format' line");
+        header_.body_offset = pos;
+        header_.body_line = line_ + 1;
+        return std::move(header_);
+    }
+
+private:
+    [[noreturn]] void error(const std::string& what) { fail(options_, what, fmt::format("line {}", line_)); }
+
+    void parse_format(const std::vector<std::string_view>& words) {
+        if (words.size() != 3) error("expected 'format <encoding> 1.0'");
+        if (words[1] == "ascii") header_.encoding = Encoding::Ascii;
+        else if (words[1] == "binary_little_endian") header_.encoding = Encoding::BinaryLittleEndian;
+        else if (words[1] == "binary_big_endian") header_.encoding = Encoding::BinaryBigEndian;
+        else error(fmt::format("unknown PLY format '{}'", words[1]));
+        if (words[2] != "1.0")
+            throw Error(ExitStatus::Unsupported, options_.name,
+                        fmt::format("unsupported PLY version '{}' (meshtex reads 1.0)", words[2]),
+                        fmt::format("line {}", line_));
+    }
+
+    void parse_element(const std::vector<std::string_view>& words) {
+        if (words.size() != 3) error("expected 'element <name> <count>'");
+        Element element;
+        element.name = words[1];
+        element.line = line_;
+        auto [end, ec] = std::from_chars(words[2].data(), words[2].data() + words[2].size(), element.count);
+        if (ec != std::errc() || end != words[2].data() + words[2].size())
+            error(fmt::format("invalid count '{}' for element '{}'", words[2], words[1]));
+        for (const Element& e : header_.elements)
+            if (e.name == element.name && (e.name == "vertex" || e.name == "face"))
+                error(fmt::format("element '{}' declared twice", e.name));
+        header_.elements.push_back(std::move(element));
+    }
+
+    Scalar type(std::string_view name) {
+        if (auto s = scalar_from_name(name)) return *s;
+        error(fmt::format("unknown PLY type '{}'", name));
+    }
+
+    void parse_property(const std::vector<std::string_view>& words) {
+        if (header_.elements.empty()) error("property before any element");
+        Property property;
+        if (words.size() == 3 && words[1] != "list") {
+            property.type = type(words[1]);
+            property.name = words[2];
+        } else if (words.size() == 5 && words[1] == "list") {
+            property.list = true;
+            property.count_type = type(words[2]);
+            property.type = type(words[3]);
+            property.name = words[4];
+            if (!is_integer(property.count_type)) error("list count type must be an integer type");
+        } else {
+            error("expected 'property <type> <name>' or 'property list <count type> <item type> <name>'");
+        }
+        header_.elements.back().properties.push_back(std::move(property));
+    }
+
+    std::string_view bytes_;
+    const MeshReadOptions& options_;
+    Header header_;
+    size_t line_ = 0;
+};
+
+// Rejects counts the body cannot hold, before anything is reserved: a binary
+// record needs at least its fixed-size part, an ASCII number at least two
+// bytes (a digit and a separator).
+void check_counts(const Header& header, size_t body_size, const MeshReadOptions& options) {
+    uint64_t remaining = body_size + (header.encoding == Encoding::Ascii);   // the last number needs no separator
+    for (const Element& e : header.elements) {
+        uint64_t record = header.encoding == Encoding::Ascii ? 2 * e.properties.size() : e.min_record_size();
+        if (record && e.count > remaining / record)
+            fail(options,
+                 fmt::format("element '{}' claims {} records, more than the {} bytes after the header can hold",
+                             e.name, e.count, body_size),
+                 fmt::format("line {}", e.line));
+        remaining -= e.count * record;
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Body sources: the same element readers run over binary and ASCII bodies.
+
+template <class T>
+T swap_bytes(T v) {
+    if constexpr (sizeof(T) == 2) return T(__builtin_bswap16(v));
+    else if constexpr (sizeof(T) == 4) return T(__builtin_bswap32(v));
+    else return T(__builtin_bswap64(v));
+}
+
+template <class T, bool kSwap>
+T load(const char* p) {
+    using Bits = std::conditional_t<sizeof(T) == 1, uint8_t,
+                 std::conditional_t<sizeof(T) == 2, uint16_t, std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>>;
+    Bits bits;
+    std::memcpy(&bits, p, sizeof bits);
+    if constexpr (kSwap && sizeof(T) > 1) bits = swap_bytes(bits);
+    return std::bit_cast<T>(bits);
+}
+
+// Where the readers are, for error messages.
+struct Location {
+    const char* element = "";
+    uint64_t record = 0;
+};
+
+template <bool kSwap>
+class BinarySource {
+public:
+    BinarySource(std::string_view bytes, size_t offset, const MeshReadOptions& options)
+        : bytes_(bytes), pos_(offset), options_(options) {}
+
+    Location at;
+
+    double number(Scalar s) {
+        need(scalar_size(s));
+        const char* p = bytes_.data() + pos_;
+        pos_ += scalar_size(s);
+        switch (s) {
+            case Scalar::Int8: return load<int8_t, kSwap>(p);
+            case Scalar::UInt8: return load<uint8_t, kSwap>(p);
+            case Scalar::Int16: return load<int16_t, kSwap>(p);
+            case Scalar::UInt16: return load<uint16_t, kSwap>(p);
+            case Scalar::Int32: return load<int32_t, kSwap>(p);
+            case Scalar::UInt32: return load<uint32_t, kSwap>(p);
+            case Scalar::Float32: return load<float, kSwap>(p);
+            case Scalar::Float64: return load<double, kSwap>(p);
+        }
+        return 0;
+    }
+
+    int64_t integer(Scalar s) {
+        assert(is_integer(s));
+        return int64_t(number(s));   // exact: every integer type fits a double
+    }
+
+    // An upper bound on the scalars left, for reserving.
+    size_t max_items() const { return bytes_.size() - pos_; }
+
+    // Checks that a list of `count` items of type `s` fits in what remains.
+    void check_list(int64_t count, Scalar s) {
+        if (count < 0 || uint64_t(count) > (bytes_.size() - pos_) / scalar_size(s))
+            fail(options_, fmt::format("list of {} items in {} {} runs past the end of the file", count, at.element, at.record),
+                 fmt::format("byte {}", pos_));
+    }
+
+    void skip(const Property& p) {
+        if (!p.list) {
+            need(scalar_size(p.type));
+            pos_ += scalar_size(p.type);
+            return;
+        }
+        int64_t n = integer(p.count_type);
+        check_list(n, p.type);
+        pos_ += size_t(n) * scalar_size(p.type);
+    }
+
+    // Skips `count` records of `e`; records without lists are skipped at once.
+    void skip_records(const Element& e) {
+        at.element = e.name.c_str();
+        if (!e.has_lists()) {
+            uint64_t size = e.min_record_size();
+            if (size && e.count > (bytes_.size() - pos_) / size) truncated();
+            pos_ += e.count * size;
+            return;
+        }
+        for (at.record = 0; at.record < e.count; ++at.record)
+            for (const Property& p : e.properties) skip(p);
+    }
+
+private:
+    void need(size_t n) {
+        if (bytes_.size() - pos_ < n) truncated();
+    }
+    [[noreturn]] void truncated() {
+        fail(options_, fmt::format("truncated PLY body in {} {}", at.element, at.record), fmt::format("byte {}", pos_));
+    }
+
+    std::string_view bytes_;
+    size_t pos_;
+    const MeshReadOptions& options_;
+};
+
+class AsciiSource {
+public:
+    AsciiSource(std::string_view bytes, size_t offset, size_t line, const MeshReadOptions& options)
+        : bytes_(bytes), pos_(offset), line_(line), options_(options) {}
+
+    Location at;
+
+    double number(Scalar s) {
+        if (is_integer(s)) return double(integer(s));
+        std::string_view t = token();
+        double value;
+        auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+        if (ec != std::errc() || end != t.data() + t.size()) error(fmt::format("expected a number, found '{}'", t));
+        return value;
+    }
+
+    int64_t integer(Scalar s) {
+        std::string_view t = token();
+        int64_t value;
+        auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+        if (ec != std::errc() || end != t.data() + t.size()) error(fmt::format("expected an integer, found '{}'", t));
+        auto [lo, hi] = integer_range(s);
+        if (value < lo || value > hi) error(fmt::format("value {} out of range for its type", value));
+        return value;
+    }
+
+    size_t max_items() const { return (bytes_.size() - pos_ + 1) / 2; }
+
+    // Each item needs at least a digit and a separator.
+    void check_list(int64_t count, Scalar) {
+        if (count < 0 || uint64_t(count) > (bytes_.size() - pos_ + 1) / 2)
+            error(fmt::format("list of {} items runs past the end of the file", count));
+    }
+
+    void skip(const Property& p) {
+        if (!p.list) {
+            token();
+            return;
+        }
+        int64_t n = integer(p.count_type);
+        check_list(n, p.type);
+        for (int64_t i = 0; i < n; ++i) token();
+    }
+
+    void skip_records(const Element& e) {
+        at.element = e.name.c_str();
+        if (e.properties.empty()) return;   // records of nothing: no tokens
+        for (at.record = 0; at.record < e.count; ++at.record)
+            for (const Property& p : e.properties) skip(p);
+    }
+
+private:
+    std::string_view token() {
+        while (pos_ < bytes_.size() && is_space(bytes_[pos_])) line_ += bytes_[pos_++] == '\n';
+        if (pos_ == bytes_.size()) error("truncated PLY body");
+        size_t start = pos_;
+        while (pos_ < bytes_.size() && !is_space(bytes_[pos_])) ++pos_;
+        return bytes_.substr(start, pos_ - start);
+    }
+    static bool is_space(char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; }
+
+    [[noreturn]] void error(const std::string& what) {
+        fail(options_, fmt::format("{} in {} {}", what, at.element, at.record), fmt::format("line {}", line_));
+    }
+
+    std::string_view bytes_;
+    size_t pos_;
+    size_t line_;
+    const MeshReadOptions& options_;
+};
+
+// ---------------------------------------------------------------------------
+// Element readers.
+
+// One warning per dropped element or property name.
+class DropWarnings {
+public:
+    explicit DropWarnings(Diagnostics& diag) : diag_(diag) {}
+    void element(const Element& e) {
+        if (seen_.insert(e.name).second) diag_.warn(fmt::format("ply: element '{}' dropped", e.name));
+    }
+    void property(const Element& e, const Property& p) {
+        if (seen_.insert(e.name + "." + p.name).second)
+            diag_.warn(fmt::format("ply: {} property '{}' dropped", e.name, p.name));
+    }
+
+private:
+    Diagnostics& diag_;
+    std::set<std::string> seen_;
+};
+
+enum VertexRole : uint8_t { X, Y, Z, NX, NY, NZ, U, V, Unused };
+
+// Which vertex property feeds which role; normals and UVs only as complete sets.
+struct VertexLayout {
+    std::vector<VertexRole> roles;     // per property
+    bool has_position = false, has_normal = false, has_uv = false;
+};
+
+VertexLayout vertex_layout(const Element& e, DropWarnings& drops) {
+    VertexLayout layout;
+    layout.roles.assign(e.properties.size(), Unused);
+    auto find = [&](std::string_view name) {
+        for (size_t i = 0; i < e.properties.size(); ++i)
+            if (!e.properties[i].list && e.properties[i].name == name) return i;
+        return e.properties.size();
+    };
+    auto assign = [&](std::initializer_list<std::string_view> names, VertexRole first) {
+        std::vector<size_t> found;
+        for (std::string_view n : names) found.push_back(find(n));
+        if (std::find(found.begin(), found.end(), e.properties.size()) != found.end()) return false;
+        for (size_t k = 0; k < found.size(); ++k) layout.roles[found[k]] = VertexRole(first + k);
+        return true;
+    };
+    layout.has_position = assign({"x", "y", "z"}, X);
+    layout.has_normal = assign({"nx", "ny", "nz"}, NX);
+    layout.has_uv = assign({"u", "v"}, U) || assign({"s", "t"}, U) || assign({"texture_u", "texture_v"}, U) ||
+                    assign({"texture_s", "texture_t"}, U);
+    for (size_t i = 0; i < layout.roles.size(); ++i)
+        if (layout.roles[i] == Unused) drops.property(e, e.properties[i]);
+    return layout;
+}
+
+// What the elements give; assembled into a Mesh at the end.
+struct PlyData {
+    Mesh mesh;
+    std::vector<double> vertex_uv, vertex_normal;
+    bool has_vertex_uv = false, has_vertex_normal = false, has_face_texcoord = false;
+    uint64_t vertex_count = 0;         // declared by the header; faces may come first
+    size_t short_faces = 0;
+};
+
+template <class Source>
+void read_vertices(const Element& e, Source& src, PlyData& data, DropWarnings& drops, const MeshReadOptions& options) {
+    VertexLayout layout = vertex_layout(e, drops);
+    if (!layout.has_position) fail(options, "vertex element has no x, y and z properties", fmt::format("line {}", e.line));
+    data.has_vertex_normal = layout.has_normal;
+    data.has_vertex_uv = layout.has_uv;
+    data.mesh.positions.reserve(e.count);
+    if (layout.has_normal) data.vertex_normal.reserve(3 * e.count);
+    if (layout.has_uv) data.vertex_uv.reserve(2 * e.count);
+    src.at.element = "vertex";
+    double value[Unused + 1] = {};
+    for (src.at.record = 0; src.at.record < e.count; ++src.at.record) {
+        for (size_t i = 0; i < layout.roles.size(); ++i) {
+            if (e.properties[i].list) src.skip(e.properties[i]);
+            else value[layout.roles[i]] = src.number(e.properties[i].type);
+        }
+        // Roles that are absent stay 0, so one check covers all.
+        if (!std::all_of(value, value + Unused, [](double x) { return std::isfinite(x); }))
+            fail(options, fmt::format("non-finite value in vertex {}", src.at.record),
+                 fmt::format("vertex {}", src.at.record));
+        data.mesh.positions.push_back({value[X], value[Y], value[Z]});
+        if (layout.has_normal) data.vertex_normal.insert(data.vertex_normal.end(), {value[NX], value[NY], value[NZ]});
+        if (layout.has_uv) data.vertex_uv.insert(data.vertex_uv.end(), {value[U], value[V]});
+    }
+}
+
+enum class FaceRole : uint8_t { Unused, Indices, TexCoord };
+
+std::vector<FaceRole> face_roles(const Element& e, DropWarnings& drops, const MeshReadOptions& options) {
+    std::vector<FaceRole> roles(e.properties.size(), FaceRole::Unused);
+    bool have_indices = false, have_texcoord = false;
+    for (size_t i = 0; i < roles.size(); ++i) {
+        const Property& p = e.properties[i];
+        if (p.list && !have_indices && (p.name == "vertex_indices" || p.name == "vertex_index")) {
+            if (!is_integer(p.type))
+                fail(options, fmt::format("face property '{}' must be a list of integers", p.name),
+                     fmt::format("line {}", e.line));
+            roles[i] = FaceRole::Indices;
+            have_indices = true;
+        } else if (p.list && !have_texcoord && p.name == "texcoord") {
+            roles[i] = FaceRole::TexCoord;
+            have_texcoord = true;
+        } else {
+            drops.property(e, p);
+        }
+    }
+    if (!have_indices) fail(options, "face element has no vertex_indices list", fmt::format("line {}", e.line));
+    return roles;
+}
+
+template <class Source>
+void read_face_indices(const Property& p, Source& src, PlyData& data, const MeshReadOptions& options) {
+    Mesh& mesh = data.mesh;
+    int64_t n = src.integer(p.count_type);
+    src.check_list(n, p.type);
+    if (mesh.face_vertices.size() + uint64_t(n) > UINT32_MAX)
+        fail(options, "more than 2^32 face corners", fmt::format("face {}", src.at.record));
+    for (int64_t k = 0; k < n; ++k) {
+        int64_t index = src.integer(p.type);
+        if (index < 0 || uint64_t(index) >= data.vertex_count)
+            fail(options, fmt::format("vertex index {} out of range ({} vertices)", index, data.vertex_count),
+                 fmt::format("face {}", src.at.record));
+        mesh.face_vertices.push_back(uint32_t(index));
+    }
+}
+
+template <class Source>
+void read_texcoords(const Property& p, Source& src, std::vector<double>& out, const MeshReadOptions& options) {
+    int64_t n = src.integer(p.count_type);
+    src.check_list(n, p.type);
+    for (int64_t k = 0; k < n; ++k) {
+        double t = src.number(p.type);
+        if (!std::isfinite(t))
+            fail(options, fmt::format("non-finite texcoord in face {}", src.at.record), fmt::format("face {}", src.at.record));
+        out.push_back(t);
+    }
+}
+
+template <class Source>
+void read_faces(const Element& e, Source& src, PlyData& data, DropWarnings& drops, const MeshReadOptions& options) {
+    std::vector<FaceRole> roles = face_roles(e, drops, options);
+    data.has_face_texcoord = std::count(roles.begin(), roles.end(), FaceRole::TexCoord) > 0;
+    Mesh& mesh = data.mesh;
+    mesh.face_offsets.reserve(e.count + 1);
+    mesh.face_vertices.reserve(std::min<uint64_t>(3 * e.count, src.max_items()));   // triangles, if the bytes allow
+    std::vector<double> texcoord;
+    src.at.element = "face";
+    for (src.at.record = 0; src.at.record < e.count; ++src.at.record) {
+        texcoord.clear();
+        size_t begin = mesh.face_vertices.size();
+        for (size_t i = 0; i < roles.size(); ++i) {
+            if (roles[i] == FaceRole::Indices) read_face_indices(e.properties[i], src, data, options);
+            else if (roles[i] == FaceRole::TexCoord) read_texcoords(e.properties[i], src, texcoord, options);
+            else src.skip(e.properties[i]);
+        }
+        size_t corners = mesh.face_vertices.size() - begin;
+        if (corners < 3) {
+            mesh.face_vertices.resize(begin);
+            ++data.short_faces;
+            continue;
+        }
+        if (data.has_face_texcoord && texcoord.size() != 2 * corners)
+            fail(options, fmt::format("texcoord list of {} values for a face of {} corners", texcoord.size(), corners),
+                 fmt::format("face {}", src.at.record));
+        mesh.face_offsets.push_back(uint32_t(mesh.face_vertices.size()));
+        mesh.uv.values.insert(mesh.uv.values.end(), texcoord.begin(), texcoord.end());
+    }
+}
+
+// Turns per-vertex values and per-face texcoords into the mesh's channels.
+Mesh assemble(PlyData&& data, Diagnostics& diag) {
+    Mesh& mesh = data.mesh;
+    if (data.short_faces) diag.warn(fmt::format("ply: {} faces with fewer than 3 corners skipped", data.short_faces));
+    if (data.has_face_texcoord) {
+        mesh.uv.indices.resize(mesh.corner_count());
+        for (size_t c = 0; c < mesh.uv.indices.size(); ++c) mesh.uv.indices[c] = uint32_t(c);
+        if (data.has_vertex_uv) diag.warn("ply: vertex UVs dropped in favour of the faces' texcoord lists");
+    } else if (data.has_vertex_uv) {
+        mesh.uv.values = std::move(data.vertex_uv);
+        mesh.uv.indices = mesh.face_vertices;
+    }
+    if (data.has_vertex_normal) {
+        mesh.normal.values = std::move(data.vertex_normal);
+        mesh.normal.indices = mesh.face_vertices;
+    }
+    return std::move(mesh);
+}
+
+template <class Source>
+Mesh read_body(const Header& header, Source& src, const MeshReadOptions& options, Diagnostics& diag) {
+    PlyData data;
+    DropWarnings drops(diag);
+    for (const Element& e : header.elements)
+        if (e.name == "vertex") data.vertex_count = e.count;
+    if (data.vertex_count > UINT32_MAX) fail(options, fmt::format("{} vertices are more than meshtex holds", data.vertex_count));
+    for (const Element& e : header.elements) {
+        if (e.name == "vertex") read_vertices(e, src, data, drops, options);
+        else if (e.name == "face") read_faces(e, src, data, drops, options);
+        else {
+            drops.element(e);
+            src.skip_records(e);
+        }
+    }
+    return assemble(std::move(data), diag);
+}
+
+// ---------------------------------------------------------------------------
+// Writer.
+
+constexpr uint32_t kNone = UINT32_MAX;
+
+bool same_value(const Channel& channel, uint32_t a, uint32_t b) {
+    return a == b || std::memcmp(channel.value(a), channel.value(b), channel.dimension * sizeof(double)) == 0;
+}
+
+// What the file holds: the mesh's vertices followed by copies split off at
+// normal seams, one output vertex per corner, and per output vertex at most
+// one normal and one UV. Without splits the mesh's own arrays are used, so
+// the common case copies nothing.
+struct Layout {
+    size_t mesh_vertices = 0;
+    std::vector<uint32_t> copies;              // output vertex mesh_vertices + i copies position copies[i]
+    std::vector<uint32_t> split_corners;       // corner -> output vertex, only after splitting
+    const uint32_t* corner_vertex = nullptr;   // split_corners or the mesh's face_vertices
+    size_t corner_count = 0;
+    std::vector<uint32_t> vertex_normal;       // output vertex -> normal value, kNone: unreferenced; empty: no normals
+    std::vector<uint32_t> vertex_uv;           // likewise for UVs; empty with face_texcoords
+    bool face_texcoords = false;               // UVs per corner in a face list (seams)
+    bool wide_counts = false;                  // a list longer than 255: int list counts
+
+    size_t vertex_count() const { return mesh_vertices + copies.size(); }
+    uint32_t position(size_t v) const { return v < mesh_vertices ? uint32_t(v) : copies[v - mesh_vertices]; }
+};
+
+// The channel's value of each output vertex, or nullopt when two corners of
+// one vertex carry different values (a seam).
+std::optional<std::vector<uint32_t>> per_vertex_values(const Channel& channel, const Layout& layout) {
+    std::vector<uint32_t> value(layout.vertex_count(), kNone);
+    for (size_t c = 0; c < layout.corner_count; ++c) {
+        uint32_t& v = value[layout.corner_vertex[c]];
+        if (v == kNone) v = channel.indices[c];
+        else if (!same_value(channel, v, channel.indices[c])) return std::nullopt;
+    }
+    return value;
+}
+
+// Gives each distinct normal of a vertex its own copy of the vertex, so that
+// normal seams survive a format with one normal per vertex. The first copy
+// keeps the vertex's index; further copies are appended, chained by `next`.
+size_t split_at_normal_seams(const Mesh& mesh, Layout& layout) {
+    const Channel& normal = mesh.normal;
+    layout.split_corners = mesh.face_vertices;
+    layout.corner_vertex = layout.split_corners.data();
+    std::vector<uint32_t> next(layout.mesh_vertices, kNone);
+    layout.vertex_normal.assign(layout.mesh_vertices, kNone);
+    for (size_t c = 0; c < layout.corner_count; ++c) {
+        uint32_t n = normal.indices[c], w = layout.split_corners[c];
+        if (layout.vertex_normal[w] == kNone) layout.vertex_normal[w] = n;
+        while (!same_value(normal, layout.vertex_normal[w], n)) {
+            if (next[w] == kNone) {
+                next[w] = uint32_t(layout.vertex_count());
+                layout.copies.push_back(layout.position(w));
+                layout.vertex_normal.push_back(n);
+                next.push_back(kNone);
+            }
+            w = next[w];
+        }
+        layout.split_corners[c] = w;
+    }
+    return size_t(std::count_if(next.begin(), next.begin() + layout.mesh_vertices, [](uint32_t n) { return n != kNone; }));
+}
+
+Layout plan_layout(const Mesh& mesh, Diagnostics& diag) {
+    Layout layout;
+    layout.mesh_vertices = mesh.vertex_count();
+    layout.corner_vertex = mesh.face_vertices.data();
+    layout.corner_count = mesh.corner_count();
+    if (mesh.normal.present()) {
+        if (auto values = per_vertex_values(mesh.normal, layout)) {
+            layout.vertex_normal = std::move(*values);
+        } else {
+            size_t split = split_at_normal_seams(mesh, layout);
+            diag.warn(fmt::format("ply stores one normal per vertex: {} vertices split at normal seams ({} written)",
+                                  split, layout.vertex_count()));
+        }
+    }
+    if (mesh.uv.present()) {
+        if (auto values = per_vertex_values(mesh.uv, layout)) layout.vertex_uv = std::move(*values);
+        else layout.face_texcoords = true;
+    }
+    // uchar list counts hold 255: the corners, or twice the corners for texcoords.
+    uint32_t widest = layout.face_texcoords ? 127 : 255;
+    for (size_t f = 0; f < mesh.face_count(); ++f) layout.wide_counts |= mesh.face_size(f) > widest;
+    if (layout.vertex_count() > size_t(INT32_MAX))
+        throw Error(ExitStatus::Unsupported, "", "ply: more than 2^31 vertices do not fit 'int' vertex indices");
+    return layout;
+}
+
+std::string write_header(const Mesh& mesh, const Layout& layout, const MeshWriteOptions& options) {
+    std::string h = fmt::format("ply\nformat {} 1.0\ncomment generated by {}\n",
+                                options.ascii ? "ascii" : "binary_little_endian", options.generator);
+    h += fmt::format("element vertex {}\nproperty double x\nproperty double y\nproperty double z\n",
+                     layout.vertex_count());
+    if (!layout.vertex_normal.empty()) h += "property double nx\nproperty double ny\nproperty double nz\n";
+    if (!layout.vertex_uv.empty()) h += "property double u\nproperty double v\n";
+    const char* count = layout.wide_counts ? "int" : "uchar";
+    h += fmt::format("element face {}\nproperty list {} int vertex_indices\n", mesh.face_count(), count);
+    // double, not MeshLab's float: exact round trips matter more to us than
+    // readers that only accept float (our reader takes any numeric type).
+    if (layout.face_texcoords) h += fmt::format("property list {} double texcoord\n", count);
+    h += "end_header\n";
+    return h;
+}
+
+// The value of channel `index` (or zeros for kNone), component k.
+double component(const Channel& channel, uint32_t index, int k) {
+    return index == kNone ? 0.0 : channel.value(index)[k];
+}
+
+template <class Emit>
+void emit_vertex(const Mesh& mesh, const Layout& layout, size_t v, Emit&& emit) {
+    const Vec3& p = mesh.positions[layout.position(v)];
+    emit(p.x), emit(p.y), emit(p.z);
+    if (!layout.vertex_normal.empty())
+        for (int k = 0; k < 3; ++k) emit(component(mesh.normal, layout.vertex_normal[v], k));
+    if (!layout.vertex_uv.empty())
+        for (int k = 0; k < 2; ++k) emit(component(mesh.uv, layout.vertex_uv[v], k));
+}
+
+class BinaryWriter {
+public:
+    explicit BinaryWriter(char* p) : p_(p) {}
+    template <class T>
+    void put(T value) {
+        if constexpr (std::endian::native == std::endian::big && sizeof(T) > 1) {
+            auto bits = swap_bytes(std::bit_cast<std::conditional_t<sizeof(T) == 4, uint32_t, uint64_t>>(value));
+            std::memcpy(p_, &bits, sizeof bits);
+        } else {
+            std::memcpy(p_, &value, sizeof value);
+        }
+        p_ += sizeof(T);
+    }
+    void count(uint32_t n, bool wide) { wide ? put(int32_t(n)) : put(uint8_t(n)); }
+    char* end() const { return p_; }
+
+private:
+    char* p_;
+};
+
+std::string write_binary(const Mesh& mesh, const Layout& layout, std::string out) {
+    size_t doubles_per_vertex = 3 + (layout.vertex_normal.empty() ? 0 : 3) + (layout.vertex_uv.empty() ? 0 : 2);
+    size_t count_size = layout.wide_counts ? 4 : 1;
+    size_t lists = layout.face_texcoords ? 2 : 1;
+    size_t header_size = out.size();
+    size_t body = layout.vertex_count() * doubles_per_vertex * 8 + mesh.face_count() * count_size * lists +
+                  mesh.corner_count() * (4 + (layout.face_texcoords ? 16 : 0));
+    out.resize(header_size + body);
+    BinaryWriter w(out.data() + header_size);
+    for (size_t v = 0; v < layout.vertex_count(); ++v)
+        emit_vertex(mesh, layout, v, [&](double x) { w.put(x); });
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        uint32_t b = mesh.face_begin(f), n = mesh.face_size(f);
+        w.count(n, layout.wide_counts);
+        for (uint32_t c = b; c < b + n; ++c) w.put(int32_t(layout.corner_vertex[c]));
+        if (!layout.face_texcoords) continue;
+        w.count(2 * n, layout.wide_counts);
+        for (uint32_t c = b; c < b + n; ++c) w.put(mesh.uv.value(mesh.uv.indices[c])[0]), w.put(mesh.uv.value(mesh.uv.indices[c])[1]);
+    }
+    assert(w.end() == out.data() + out.size());
+    return out;
+}
+
+template <class T>
+void append_number(std::string& out, T value) {
+    char buffer[32];
+    auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    out.append(buffer, result.ptr);
+}
+
+std::string write_ascii(const Mesh& mesh, const Layout& layout, std::string out) {
+    out.reserve(out.size() + layout.vertex_count() * 64 + mesh.corner_count() * (layout.face_texcoords ? 48 : 8));
+    for (size_t v = 0; v < layout.vertex_count(); ++v) {
+        const char* separator = "";
+        emit_vertex(mesh, layout, v, [&](double x) { out += separator, append_number(out, x), separator = " "; });
+        out += '\n';
+    }
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        uint32_t b = mesh.face_begin(f), n = mesh.face_size(f);
+        append_number(out, n);
+        for (uint32_t c = b; c < b + n; ++c) out += ' ', append_number(out, layout.corner_vertex[c]);
+        if (layout.face_texcoords) {
+            out += ' ', append_number(out, 2 * n);
+            for (uint32_t c = b; c < b + n; ++c)
+                for (int k = 0; k < 2; ++k) out += ' ', append_number(out, mesh.uv.value(mesh.uv.indices[c])[k]);
+        }
+        out += '\n';
+    }
+    return out;
+}
+
+}  // namespace
+
+Mesh read_ply(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
+    Header header = HeaderParser(bytes, options).parse();
+    check_counts(header, bytes.size() - header.body_offset, options);
+    switch (header.encoding) {
+        case Encoding::Ascii: {
+            AsciiSource src(bytes, header.body_offset, header.body_line, options);
+            return read_body(header, src, options, diag);
+        }
+        case Encoding::BinaryLittleEndian: {
+            BinarySource<std::endian::native != std::endian::little> src(bytes, header.body_offset, options);
+            return read_body(header, src, options, diag);
+        }
+        case Encoding::BinaryBigEndian: {
+            BinarySource<std::endian::native != std::endian::big> src(bytes, header.body_offset, options);
+            return read_body(header, src, options, diag);
+        }
+    }
+    return {};
+}
+
+std::string write_ply(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+    Layout layout = plan_layout(mesh, diag);
+    std::string header = write_header(mesh, layout, options);
+    return options.ascii ? write_ascii(mesh, layout, std::move(header)) : write_binary(mesh, layout, std::move(header));
 }
 
 }  // namespace meshtex::io
