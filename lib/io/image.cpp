@@ -1,13 +1,208 @@
-// Image reading and writing through OpenImageIO (placeholder until implemented).
+// Image reading and writing through OpenImageIO 2.4, entirely in memory:
+// IOMemReader / IOVecOutput proxies, so pipes and atomic writes work and
+// OpenImageIO never touches the file system. Pixels are data: read as float
+// without colour conversion or alpha premultiplication, written with our
+// own clamping and rounding.
 #include <meshtex/io.h>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cctype>
+#include <cmath>
+#include <limits>
 
 namespace meshtex {
 
-Image read_image(std::string_view, const std::string& name) {
-    throw Error(ExitStatus::Unsupported, name, "image reading is not implemented yet");
+namespace {
+
+// 2^31 floats (8 GiB): far beyond any texture, short of exhausting memory.
+constexpr uint64_t kMaxImageValues = uint64_t(1) << 31;
+
+// OpenImageIO's messages may span lines; Error wants one.
+std::string one_line(std::string text) {
+    std::replace(text.begin(), text.end(), '\n', ' ');
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text.empty() ? "unknown OpenImageIO error" : text;
 }
-std::string write_image(const Image&, const std::string& name, const ImageWriteOptions&) {
-    throw Error(ExitStatus::Unsupported, name, "image writing is not implemented yet");
+
+[[noreturn]] void invalid(const std::string& name, const std::string& what) {
+    throw Error(ExitStatus::InvalidInput, name, one_line(what));
+}
+
+[[noreturn]] void unsupported(const std::string& name, const std::string& what) {
+    throw Error(ExitStatus::Unsupported, name, one_line(what));
+}
+
+std::string extension(const std::string& name) {
+    size_t slash = name.find_last_of('/');
+    size_t dot = name.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return {};
+    std::string ext = name.substr(dot + 1);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+void check_readable(const OIIO::ImageSpec& spec, const std::string& name) {
+    if (spec.deep) unsupported(name, "deep images are not supported");
+    if (spec.depth > 1) unsupported(name, fmt::format("volume images ({} slices) are not supported", spec.depth));
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        invalid(name, fmt::format("image is {} x {} with {} channels", spec.width, spec.height, spec.nchannels));
+    if (uint64_t(spec.width) * uint64_t(spec.height) * uint64_t(spec.nchannels) > kMaxImageValues)
+        invalid(name, fmt::format("image of {} x {} x {} channels is too large", spec.width, spec.height,
+                                  spec.nchannels));
+}
+
+OIIO::TypeDesc type_desc(PixelType type) {
+    switch (type) {
+        case PixelType::UInt8: return OIIO::TypeDesc::UINT8;
+        case PixelType::UInt16: return OIIO::TypeDesc::UINT16;
+        case PixelType::Half: return OIIO::TypeDesc::HALF;
+        case PixelType::Float: return OIIO::TypeDesc::FLOAT;
+    }
+    return OIIO::TypeDesc::FLOAT;
+}
+
+// Clamps to [0, 1] (NaN to 0) and rounds to nearest, ties away from zero,
+// so the result does not depend on OpenImageIO's conversion.
+template <class T>
+std::vector<T> quantize(const std::vector<float>& pixels) {
+    constexpr double scale = double(std::numeric_limits<T>::max());
+    std::vector<T> out(pixels.size());
+    for (size_t i = 0; i < pixels.size(); ++i) {
+        float v = std::isnan(pixels[i]) ? 0.0f : std::clamp(pixels[i], 0.0f, 1.0f);
+        out[i] = T(std::floor(double(v) * scale + 0.5));
+    }
+    return out;
+}
+
+// The spec every write starts from: nothing time- or host-dependent, so
+// the same image gives the same bytes.
+OIIO::ImageSpec output_spec(const Image& image, const ImageWriteOptions& options) {
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, type_desc(options.type));
+    // Alpha, if any, is data: never divide colour by it.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    // The OpenEXR writer stamps the current time when DateTime is absent.
+    spec.attribute("DateTime", "");
+    if (!options.color_space.empty()) spec.attribute("oiio:ColorSpace", options.color_space);
+    return spec;
+}
+
+bool write_pixels(OIIO::ImageOutput& out, const Image& image, PixelType type) {
+    switch (type) {
+        case PixelType::UInt8: return out.write_image(OIIO::TypeDesc::UINT8, quantize<uint8_t>(image.pixels).data());
+        case PixelType::UInt16:
+            return out.write_image(OIIO::TypeDesc::UINT16, quantize<uint16_t>(image.pixels).data());
+        case PixelType::Half:
+        case PixelType::Float: return out.write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+    }
+    return false;
+}
+
+const char* type_name(PixelType type) {
+    switch (type) {
+        case PixelType::UInt8: return "8-bit";
+        case PixelType::UInt16: return "16-bit";
+        case PixelType::Half: return "half float";
+        case PixelType::Float: return "float";
+    }
+    return "?";
+}
+
+// The configuration every reader gets: our proxy, and alpha left as stored
+// (PNG and TIFF readers premultiply colour by it otherwise).
+OIIO::ImageSpec input_config(OIIO::Filesystem::IOProxy& proxy, void*& proxy_pointer) {
+    OIIO::ImageSpec config;
+    proxy_pointer = &proxy;
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy_pointer);
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    return config;
+}
+
+// Opens with the reader the name's extension suggests, else with the first
+// reader taking a proxy that accepts the bytes: OpenImageIO's own fallback
+// looks for a file of that name, which a proxy does not have.
+std::unique_ptr<OIIO::ImageInput> open_input(OIIO::Filesystem::IOMemReader& proxy, const std::string& name) {
+    void* proxy_pointer = nullptr;
+    const OIIO::ImageSpec config = input_config(proxy, proxy_pointer);
+    std::string hinted_error;
+    if (!extension(name).empty()) {
+        if (auto in = OIIO::ImageInput::open(name, &config)) return in;
+        hinted_error = OIIO::geterror();
+    }
+    std::string formats = OIIO::get_string_attribute("input_format_list");
+    for (std::string_view rest = formats; !rest.empty();) {
+        size_t comma = rest.find(',');
+        std::string format(rest.substr(0, comma));
+        rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 1);
+        auto in = OIIO::ImageInput::create(format);
+        if (!in || !in->supports("ioproxy")) continue;
+        proxy.seek(0);
+        OIIO::ImageSpec spec;
+        if (in->open(name, spec, config)) return in;
+    }
+    OIIO::geterror();   // drop the candidates' complaints
+    invalid(name, hinted_error.empty() ? "not an image format OpenImageIO reads" : hinted_error);
+}
+
+// Integer data becomes k / (2^bits - 1), correctly rounded, so integer
+// values written by write_image come back bit for bit; anything else is
+// converted by OpenImageIO.
+template <class T>
+void read_integers(OIIO::ImageInput& in, Image& image, const std::string& name) {
+    std::vector<T> raw(image.pixels.size());
+    if (!in.read_image(0, 0, 0, image.channels, OIIO::TypeDesc(OIIO::BaseTypeFromC<T>::value), raw.data()))
+        invalid(name, in.geterror());
+    constexpr double scale = double(std::numeric_limits<T>::max());
+    for (size_t i = 0; i < raw.size(); ++i) image.pixels[i] = float(double(raw[i]) / scale);
+}
+
+void read_pixels(OIIO::ImageInput& in, Image& image, const std::string& name) {
+    const OIIO::ImageSpec& spec = in.spec();
+    const bool uniform = spec.channelformats.empty();
+    if (uniform && spec.format == OIIO::TypeDesc::UINT8)
+        read_integers<uint8_t>(in, image, name);
+    else if (uniform && spec.format == OIIO::TypeDesc::UINT16)
+        read_integers<uint16_t>(in, image, name);
+    else if (!in.read_image(0, 0, 0, image.channels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
+        invalid(name, in.geterror());
+    // Some readers (TIFF) report a short strip but still return true.
+    if (std::string error = in.geterror(); !error.empty()) invalid(name, error);
+}
+
+}  // namespace
+
+Image read_image(std::string_view bytes, const std::string& name) {
+    if (bytes.empty()) invalid(name, "file is empty");
+    OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
+    auto in = open_input(proxy, name);
+    const OIIO::ImageSpec& spec = in->spec();
+    check_readable(spec, name);
+    Image image(spec.width, spec.height, spec.nchannels);
+    read_pixels(*in, image, name);
+    return image;
+}
+
+std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {
+    assert(image.pixels.size() == size_t(image.width) * image.height * image.channels);
+    if (extension(name).empty()) unsupported(name, "no extension to choose the image format by");
+    OIIO::Filesystem::IOVecOutput proxy;
+    auto out = OIIO::ImageOutput::create(name, &proxy);
+    if (!out) unsupported(name, OIIO::geterror());
+    if (!out->supports("ioproxy")) unsupported(name, fmt::format("{} cannot be written to memory", out->format_name()));
+    const OIIO::ImageSpec spec = output_spec(image, options);
+    if (!out->open(name, spec)) unsupported(name, out->geterror());
+    // Writers quietly substitute a type they can store (PNG: 8 or 16 bits).
+    if (out->spec().format != spec.format)
+        unsupported(name, fmt::format("{} cannot hold {} pixels", out->format_name(), type_name(options.type)));
+    if (!write_pixels(*out, image, options.type) || !out->close())
+        throw Error(ExitStatus::OutputFailed, name, one_line(out->geterror()));
+    const auto& buffer = proxy.buffer();
+    return std::string(buffer.begin(), buffer.end());
 }
 
 }  // namespace meshtex
