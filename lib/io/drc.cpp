@@ -1,14 +1,163 @@
-// drc reader and writer (placeholder until implemented).
-#include "formats.h"
+// Draco (.drc) reader and writer through draco::Decoder and draco::Encoder.
+//
+// Writing, every distinct (position, uv, normal, tangent) corner tuple is a
+// Draco point whose attributes map explicitly to our value arrays, so seams
+// are native and positions stay shared (Draco builds its connectivity from
+// the position values). Reading, Draco's points are welded back by
+// bit-identical position, since Draco duplicates points at seams.
+#include "draco_mesh.h"
+
+#include <draco/compression/decode.h>
+#include <draco/compression/encode.h>
+#include <fmt/format.h>
+
+#include <cmath>
 
 namespace meshtex::io {
 
-Mesh read_drc(std::string_view, const MeshReadOptions& options, Diagnostics&) {
-    throw Error(ExitStatus::Unsupported, options.name, "drc reading is not implemented yet");
+using draco::GeometryAttribute;
+
+// Finds the GENERIC attribute tagged as tangents (see kDracoTangentName);
+// untagged generic data is not ours to interpret.
+static int find_tangent_attribute(const draco::Mesh& mesh) {
+    for (int id = 0; id < mesh.num_attributes(); ++id) {
+        if (mesh.attribute(id)->attribute_type() != GeometryAttribute::GENERIC) continue;
+        const draco::AttributeMetadata* metadata = mesh.GetAttributeMetadataByAttributeId(id);
+        std::string name;
+        if (metadata && metadata->GetEntryString("name", &name) && name == kDracoTangentName) return id;
+    }
+    return -1;
 }
 
-std::string write_drc(const Mesh&, const MeshWriteOptions&, Diagnostics&) {
-    throw Error(ExitStatus::Unsupported, "", "drc writing is not implemented yet");
+static void warn_unread_attributes(const draco::Mesh& mesh, const DracoAttributes& read, Diagnostics& diag) {
+    for (int id = 0; id < mesh.num_attributes(); ++id) {
+        const draco::PointAttribute* attribute = mesh.attribute(id);
+        if (attribute == read.position || attribute == read.uv || attribute == read.normal || attribute == read.tangent)
+            continue;
+        diag.warn(fmt::format("Draco attribute {} ({}) is not read: dropped", id,
+                              GeometryAttribute::TypeToString(attribute->attribute_type())));
+    }
+}
+
+Mesh read_drc(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
+    draco::DecoderBuffer buffer;
+    buffer.Init(bytes.data(), bytes.size());
+    draco::Decoder decoder;
+    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+    if (!decoded.ok()) fail(options, "Draco: " + decoded.status().error_msg_string());
+    const draco::Mesh& draco_mesh = *decoded.value();
+    const int tangent = find_tangent_attribute(draco_mesh);
+    DracoAttributes attributes{draco_mesh.GetNamedAttribute(GeometryAttribute::POSITION),
+                               draco_mesh.GetNamedAttribute(GeometryAttribute::TEX_COORD),
+                               draco_mesh.GetNamedAttribute(GeometryAttribute::NORMAL),
+                               tangent >= 0 ? draco_mesh.attribute(tangent) : nullptr};
+    warn_unread_attributes(draco_mesh, attributes, diag);
+    Mesh mesh = weld_vertices(vertex_arrays_from_draco(draco_mesh, attributes, options, ""));
+    diag.note("Draco stores positions as float32");
+    return mesh;
+}
+
+static void check_options(const DracoOptions& options) {
+    const std::pair<int, const char*> bits[] = {{options.position_bits, "position"},
+                                                {options.uv_bits, "uv"},
+                                                {options.normal_bits, "normal"},
+                                                {options.tangent_bits, "tangent"}};
+    for (auto [value, name] : bits)
+        if (value < 0 || value > 30)  // Draco's limit (AttributeQuantizationTransform)
+            throw Error(ExitStatus::Usage, "",
+                        fmt::format("Draco {} quantization bits must be 0 (lossless) to 30, got {}", name, value));
+    if (options.compression_level < 0 || options.compression_level > 10)
+        throw Error(ExitStatus::Usage, "",
+                    fmt::format("Draco compression level must be 0 to 10, got {}", options.compression_level));
+}
+
+static float to_float32(double value, const char* name, size_t index) {
+    float f = float(value);
+    if (!std::isfinite(f))
+        throw Error(ExitStatus::Unsupported, "",
+                    fmt::format("Draco stores float32: {} value {} ({}) is out of range", name, index, value));
+    return f;
+}
+
+// Adds a float32 attribute of `count` values, value i read by get(i, out),
+// and maps every point to the value its tuple names in `slot`.
+template <class Get>
+static int add_attribute(draco::Mesh& draco_mesh, GeometryAttribute::Type type, int dim, size_t count,
+                         const CornerPoints& points, int slot, Get get) {
+    GeometryAttribute layout;
+    layout.Init(type, nullptr, uint8_t(dim), draco::DT_FLOAT32, false, int64_t(sizeof(float)) * dim, 0);
+    const int id = draco_mesh.AddAttribute(layout, false, uint32_t(count));
+    draco::PointAttribute* attribute = draco_mesh.attribute(id);
+    float value[4];
+    for (size_t i = 0; i < count; ++i) {
+        get(i, value);
+        attribute->SetAttributeValue(draco::AttributeValueIndex(uint32_t(i)), value);
+    }
+    for (size_t p = 0; p < points.tuples.size(); ++p)
+        attribute->SetPointMapEntry(draco::PointIndex(uint32_t(p)), draco::AttributeValueIndex(points.tuples[p][slot]));
+    return id;
+}
+
+static void add_channel(draco::Mesh& draco_mesh, const Channel& channel, GeometryAttribute::Type type,
+                        const CornerPoints& points, int slot, const char* name) {
+    add_attribute(draco_mesh, type, channel.dimension, channel.value_count(), points, slot, [&](size_t i, float* out) {
+        for (int k = 0; k < channel.dimension; ++k) out[k] = to_float32(channel.value(i)[k], name, i);
+    });
+}
+
+static std::unique_ptr<draco::Mesh> to_draco_mesh(const Mesh& mesh) {
+    const CornerPoints points = find_corner_points(mesh);
+    auto draco_mesh = std::make_unique<draco::Mesh>();
+    draco_mesh->set_num_points(uint32_t(points.tuples.size()));
+    add_attribute(*draco_mesh, GeometryAttribute::POSITION, 3, mesh.vertex_count(), points, 0,
+                  [&](size_t i, float* out) {
+                      const Vec3& p = mesh.positions[i];
+                      out[0] = to_float32(p.x, "position", i);
+                      out[1] = to_float32(p.y, "position", i);
+                      out[2] = to_float32(p.z, "position", i);
+                  });
+    if (mesh.uv.present()) add_channel(*draco_mesh, mesh.uv, GeometryAttribute::TEX_COORD, points, 1, "uv");
+    if (mesh.normal.present()) add_channel(*draco_mesh, mesh.normal, GeometryAttribute::NORMAL, points, 2, "normal");
+    if (mesh.tangent.present()) {
+        add_channel(*draco_mesh, mesh.tangent, GeometryAttribute::GENERIC, points, 3, "tangent");
+        auto metadata = std::make_unique<draco::AttributeMetadata>();
+        metadata->AddEntryString("name", kDracoTangentName);
+        draco_mesh->AddAttributeMetadata(draco_mesh->num_attributes() - 1, std::move(metadata));
+    }
+    draco_mesh->SetNumFaces(mesh.face_count());
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        const uint32_t* c = points.point_of_corner.data() + mesh.face_begin(f);
+        draco_mesh->SetFace(draco::FaceIndex(uint32_t(f)),
+                            {draco::PointIndex(c[0]), draco::PointIndex(c[1]), draco::PointIndex(c[2])});
+    }
+    return draco_mesh;
+}
+
+std::string write_drc(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+    const DracoOptions& draco_options = options.draco;
+    check_options(draco_options);
+    if (size_t isolated = count_isolated_vertices(mesh))
+        diag.warn(fmt::format("drc keeps only vertices of faces: {} isolated vertices dropped", isolated));
+    std::unique_ptr<draco::Mesh> draco_mesh = to_draco_mesh(mesh);
+
+    draco::Encoder encoder;
+    // As draco_encoder's -cl: encoding and decoding speed 10 - level.
+    const int speed = 10 - draco_options.compression_level;
+    encoder.SetSpeedOptions(speed, speed);
+    const std::pair<GeometryAttribute::Type, int> bits[] = {{GeometryAttribute::POSITION, draco_options.position_bits},
+                                                            {GeometryAttribute::TEX_COORD, draco_options.uv_bits},
+                                                            {GeometryAttribute::NORMAL, draco_options.normal_bits},
+                                                            {GeometryAttribute::GENERIC, draco_options.tangent_bits}};
+    for (auto [type, value] : bits)
+        if (value > 0) encoder.SetAttributeQuantization(type, value);
+    // Edgebreaker reorders faces and corners; only sequential encoding keeps them.
+    if (draco_options.preserve_order) encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);
+
+    draco::EncoderBuffer buffer;
+    draco::Status status = encoder.EncodeMeshToBuffer(*draco_mesh, &buffer);
+    if (!status.ok()) throw Error(ExitStatus::OutputFailed, "", "Draco encoder: " + status.error_msg_string());
+    diag.note("Draco stores positions as float32");
+    return std::string(buffer.data(), buffer.size());
 }
 
 }  // namespace meshtex::io

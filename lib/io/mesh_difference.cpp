@@ -1,6 +1,224 @@
-// compare_meshes (placeholder until implemented).
+// compare_meshes: the largest position, UV and normal differences between a
+// reference mesh and another version of it, e.g. after Draco quantization.
+//
+// Same topology (identical face offsets and face_vertices): corner by
+// corner, the Euclidean distance between the two positions, UVs and normals
+// each corner refers to; topology_matches = true.
+//
+// Otherwise (Draco reorders faces and points): the referenced positions of
+// each mesh are matched to the nearest referenced position of the other
+// (k-d tree: O(n log n)), and max_position_error is the larger of the two
+// one-sided maxima, the Hausdorff distance between the vertex sets. Each
+// corner of `other` then compares its UV (normal) with those of every
+// reference corner at its matched position and takes the smallest
+// difference, so seams, where a position has several UVs, are not errors.
+// Nearest matching cannot see an error larger than half the distance between
+// neighbouring vertices (the point then matches a neighbour): the result is
+// a lower bound there, exact for errors below it. topology_matches = false.
+//
+// A channel present in only one mesh gives an infinite error for it; absent
+// from both, 0.
 #include <meshtex/io.h>
 
+#include <array>
+#include <cstring>
+#include <numeric>
+#include <unordered_map>
+
 namespace meshtex {
-MeshDifference compare_meshes(const Mesh&, const Mesh&) { return {}; }
+
+namespace {
+
+double coordinate(Vec3 p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.z; }
+double distance2(Vec3 a, Vec3 b) { return dot(a - b, a - b); }
+
+// A balanced k-d tree stored implicitly: the node of range [lo, hi) of
+// `order_` is its middle element, split on the axis of the range's largest
+// extent.
+class PointTree {
+public:
+    explicit PointTree(const std::vector<Vec3>& points) : points_(points), order_(points.size()), axis_(points.size()) {
+        std::iota(order_.begin(), order_.end(), 0u);
+        build(0, order_.size());
+    }
+
+    // Index of the point nearest `q` (the lowest index among equals); the
+    // tree must not be empty.
+    uint32_t nearest(Vec3 q) const {
+        uint32_t best = order_[0];
+        double best_d2 = distance2(q, points_[best]);
+        search(0, order_.size(), q, best, best_d2);
+        return best;
+    }
+
+private:
+    void build(size_t lo, size_t hi) {
+        if (hi - lo < 2) return;
+        Box3 box;
+        for (size_t i = lo; i < hi; ++i) {
+            const Vec3& p = points_[order_[i]];
+            box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y), std::min(box.min.z, p.z)};
+            box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y), std::max(box.max.z, p.z)};
+        }
+        const Vec3 size = box.size();
+        const int axis = size.x >= size.y && size.x >= size.z ? 0 : size.y >= size.z ? 1 : 2;
+        const size_t mid = lo + (hi - lo) / 2;
+        std::nth_element(order_.begin() + lo, order_.begin() + mid, order_.begin() + hi, [&](uint32_t a, uint32_t b) {
+            double ca = coordinate(points_[a], axis), cb = coordinate(points_[b], axis);
+            return ca < cb || (ca == cb && a < b);
+        });
+        axis_[mid] = uint8_t(axis);
+        build(lo, mid);
+        build(mid + 1, hi);
+    }
+
+    void search(size_t lo, size_t hi, Vec3 q, uint32_t& best, double& best_d2) const {
+        if (lo >= hi) return;
+        const size_t mid = lo + (hi - lo) / 2;
+        const uint32_t index = order_[mid];
+        const double d2 = distance2(q, points_[index]);
+        if (d2 < best_d2 || (d2 == best_d2 && index < best)) best = index, best_d2 = d2;
+        if (hi - lo == 1) return;
+        const double diff = coordinate(q, axis_[mid]) - coordinate(points_[index], axis_[mid]);
+        const bool left_first = diff < 0;
+        search(left_first ? lo : mid + 1, left_first ? mid : hi, q, best, best_d2);
+        if (diff * diff <= best_d2) search(left_first ? mid + 1 : lo, left_first ? hi : mid, q, best, best_d2);
+    }
+
+    const std::vector<Vec3>& points_;
+    std::vector<uint32_t> order_;
+    std::vector<uint8_t> axis_;
+};
+
+// The distinct (bit-identical) referenced positions of a mesh and, for each,
+// the corners at it (CSR).
+struct PositionCorners {
+    std::vector<Vec3> positions;
+    std::vector<uint32_t> unique_of_vertex;  // kNone for unreferenced vertices
+    std::vector<uint32_t> begin;             // positions.size() + 1
+    std::vector<uint32_t> corners;
+};
+
+constexpr uint32_t kNone = UINT32_MAX;
+
+struct BitsHash {
+    size_t operator()(const std::array<uint64_t, 3>& key) const {
+        uint64_t h = 0;
+        for (uint64_t w : key) h = ((h ^ w) * 0xBF58476D1CE4E5B9ull) ^ (h >> 29);
+        return size_t(h);
+    }
+};
+
+PositionCorners group_corners(const Mesh& mesh) {
+    PositionCorners g;
+    g.unique_of_vertex.assign(mesh.vertex_count(), kNone);
+    std::unordered_map<std::array<uint64_t, 3>, uint32_t, BitsHash> unique_of_bits;
+    std::vector<uint32_t> counts;
+    for (uint32_t v : mesh.face_vertices) {
+        uint32_t& u = g.unique_of_vertex[v];
+        if (u == kNone) {
+            std::array<uint64_t, 3> bits;
+            std::memcpy(bits.data(), &mesh.positions[v], sizeof bits);
+            auto [it, added] = unique_of_bits.try_emplace(bits, uint32_t(g.positions.size()));
+            if (added) {
+                g.positions.push_back(mesh.positions[v]);
+                counts.push_back(0);
+            }
+            u = it->second;
+        }
+        ++counts[u];
+    }
+    g.begin.assign(g.positions.size() + 1, 0);
+    for (size_t u = 0; u < counts.size(); ++u) g.begin[u + 1] = g.begin[u] + counts[u];
+    g.corners.resize(mesh.corner_count());
+    std::vector<uint32_t> fill(g.begin.begin(), g.begin.end() - 1);
+    for (size_t c = 0; c < mesh.corner_count(); ++c)
+        g.corners[fill[g.unique_of_vertex[mesh.face_vertices[c]]]++] = uint32_t(c);
+    return g;
+}
+
+// For each point of `queries`, the index of its nearest point in `targets`.
+std::vector<uint32_t> match_nearest(const std::vector<Vec3>& queries, const std::vector<Vec3>& targets) {
+    std::vector<uint32_t> match(queries.size());
+    if (targets.empty()) return match;
+    PointTree tree(targets);
+    parallel_for(queries.size(), 4096, [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) match[i] = tree.nearest(queries[i]);
+    });
+    return match;
+}
+
+double channel_distance(const Channel& a, size_t corner_a, const Channel& b, size_t corner_b) {
+    const double* va = a.value(a.indices[corner_a]);
+    const double* vb = b.value(b.indices[corner_b]);
+    double sum = 0;
+    for (int k = 0; k < std::min(a.dimension, b.dimension); ++k) sum += (va[k] - vb[k]) * (va[k] - vb[k]);
+    return std::sqrt(sum);
+}
+
+bool same_topology(const Mesh& a, const Mesh& b) {
+    return a.face_offsets == b.face_offsets && a.face_vertices == b.face_vertices;
+}
+
+MeshDifference compare_corners(const Mesh& reference, const Mesh& other) {
+    MeshDifference d;
+    d.topology_matches = true;
+    const bool uv = reference.uv.present() && other.uv.present();
+    const bool normal = reference.normal.present() && other.normal.present();
+    for (size_t c = 0; c < reference.corner_count(); ++c) {
+        const uint32_t v = reference.face_vertices[c];
+        d.max_position_error = std::max(d.max_position_error, length(reference.positions[v] - other.positions[v]));
+        if (uv) d.max_uv_error = std::max(d.max_uv_error, channel_distance(reference.uv, c, other.uv, c));
+        if (normal)
+            d.max_normal_error = std::max(d.max_normal_error, channel_distance(reference.normal, c, other.normal, c));
+    }
+    return d;
+}
+
+// The largest, over corners of `other`, of the smallest difference between
+// its `channel` value and those of the reference corners at its match.
+double matched_channel_error(const PositionCorners& ref_groups, const Channel& ref_channel, const Mesh& other,
+                             const PositionCorners& other_groups, const Channel& other_channel,
+                             const std::vector<uint32_t>& match) {
+    double worst = 0;
+    for (size_t c = 0; c < other.corner_count(); ++c) {
+        const uint32_t u = match[other_groups.unique_of_vertex[other.face_vertices[c]]];
+        double best = HUGE_VAL;
+        for (uint32_t k = ref_groups.begin[u]; k < ref_groups.begin[u + 1]; ++k)
+            best = std::min(best, channel_distance(ref_channel, ref_groups.corners[k], other_channel, c));
+        worst = std::max(worst, best);
+    }
+    return worst;
+}
+
+MeshDifference compare_matched(const Mesh& reference, const Mesh& other) {
+    MeshDifference d;
+    const PositionCorners ref = group_corners(reference), oth = group_corners(other);
+    if (ref.positions.empty() || oth.positions.empty()) {
+        d.max_position_error = ref.positions.size() == oth.positions.size() ? 0 : HUGE_VAL;
+        return d;
+    }
+    const std::vector<uint32_t> to_ref = match_nearest(oth.positions, ref.positions);
+    const std::vector<uint32_t> to_other = match_nearest(ref.positions, oth.positions);
+    for (size_t i = 0; i < to_ref.size(); ++i)
+        d.max_position_error = std::max(d.max_position_error, length(oth.positions[i] - ref.positions[to_ref[i]]));
+    for (size_t i = 0; i < to_other.size(); ++i)
+        d.max_position_error = std::max(d.max_position_error, length(ref.positions[i] - oth.positions[to_other[i]]));
+    if (reference.uv.present() && other.uv.present())
+        d.max_uv_error = matched_channel_error(ref, reference.uv, other, oth, other.uv, to_ref);
+    if (reference.normal.present() && other.normal.present())
+        d.max_normal_error = matched_channel_error(ref, reference.normal, other, oth, other.normal, to_ref);
+    return d;
+}
+
+}  // namespace
+
+MeshDifference compare_meshes(const Mesh& reference, const Mesh& other) {
+    MeshDifference d =
+        same_topology(reference, other) ? compare_corners(reference, other) : compare_matched(reference, other);
+    if (reference.uv.present() != other.uv.present()) d.max_uv_error = HUGE_VAL;
+    if (reference.normal.present() != other.normal.present()) d.max_normal_error = HUGE_VAL;
+    return d;
+}
+
 }  // namespace meshtex

@@ -10,7 +10,7 @@ for program in meshtex-info meshtex-convert; do
   grep -q "^$program [0-9.]* (OpenMesh 9.0, Draco 1.5.5, OpenImageIO " out.txt || fail "version line: $(cat out.txt)"
   expect_status 2 "$program unknown flag" -- $program --no-such-flag
   expect_one_error_line $program
-  expect_status 3 "$program missing input" -- $program does-not-exist.obj -o x.ply
+  expect_status 3 "$program missing input" -- $program does-not-exist.obj
   expect_one_error_line $program
   grep -q "does-not-exist.obj: cannot open" err.txt || fail "error names the file: $(cat err.txt)"
 done
@@ -24,10 +24,10 @@ expect_status 2 "unknown output extension" -- meshtex-convert "$SAMPLES/cube.obj
 printf 'this is not a mesh\x01\x02' > junk.bin
 expect_status 5 "unrecognised input format" -- meshtex-info junk.bin
 expect_one_error_line meshtex-info
-expect_status 4 "output in a missing directory" -- meshtex-convert "$SAMPLES/cube.obj" -o no/such/dir/out.ply
+expect_status 4 "output in a missing directory" -- meshtex-convert -q "$SAMPLES/cube.obj" -o no/such/dir/out.obj
 expect_one_error_line meshtex-convert
 mkdir adir
-expect_status 4 "output is a directory" -- meshtex-convert "$SAMPLES/cube.obj" -o adir
+expect_status 4 "output is a directory" -- meshtex-convert "$SAMPLES/cube.obj" -o adir --output-format obj
 expect_status 3 "input is a directory" -- meshtex-info adir
 
 # -q silences warnings; without it the OFF writer warns about dropped UVs.

@@ -1,8 +1,9 @@
 # Conversions between every pair of formats keep what both can hold: the
 # face and vertex counts always, UVs where both hold UVs, creases where both
-# hold creases. (Value-by-value round trips are in the io unit tests.)
+# hold creases, and PLY splits vertices at normal seams. (Value-by-value round trips are in the io unit tests.)
 source "$(dirname "$0")/lib/common.bash"
 holds_uv() { case $1 in obj|ply|om|drc|gltf|glb) return 0;; *) return 1;; esac; }
+holds_normals() { holds_uv "$1"; }
 holds_polygons() { case $1 in obj|ply|off|om) return 0;; *) return 1;; esac; }
 formats="obj ply off stl om drc gltf glb"
 meshtex-info --json "$SAMPLES/cube.obj" > ref.json
@@ -11,8 +12,11 @@ for a in $formats; do
     meshtex-convert -q --draco-position-bits 0 --draco-uv-bits 0 "$SAMPLES/cube.obj" -o x.$a &&
       meshtex-convert -q --draco-position-bits 0 --draco-uv-bits 0 x.$a -o y.$b &&
       meshtex-info --json y.$b > y.json || { fail "$a -> $b: conversion failed"; continue; }
+    # PLY holds one normal per vertex: the cube's hard edges split its vertices.
+    want=8
+    holds_normals $a && { [ $a = ply ] || [ $b = ply ]; } && want=24
     v=$(json_get y.json 'd["counts"]["vertices"]')
-    [ "$v" = 8 ] || fail "$a -> $b: $v vertices, want 8"
+    [ "$v" = $want ] || fail "$a -> $b: $v vertices, want $want"
     if holds_polygons $a && holds_polygons $b; then want=6; else want=12; fi
     f=$(json_get y.json 'd["counts"]["faces"]')
     [ "$f" = $want ] || fail "$a -> $b: $f faces, want $want"

@@ -1,0 +1,173 @@
+// Vertex arrays: splitting a mesh at its seams into per-vertex attributes
+// (glTF, Draco points), welding them back, and reading decoded Draco meshes.
+#include "draco_mesh.h"
+
+#include <fmt/format.h>
+
+#include <cstring>
+#include <unordered_map>
+
+namespace meshtex::io {
+
+namespace {
+
+constexpr uint32_t kNone = UINT32_MAX;
+
+// Mixes the words of a small key (splitmix64's finaliser per word).
+template <class Word, size_t N>
+struct KeyHash {
+    size_t operator()(const std::array<Word, N>& key) const {
+        uint64_t h = 0;
+        for (Word w : key) {
+            h = (h ^ uint64_t(w)) * 0xBF58476D1CE4E5B9ull;
+            h ^= h >> 31;
+        }
+        return size_t(h);
+    }
+};
+
+}  // namespace
+
+CornerPoints find_corner_points(const Mesh& mesh) {
+    using Tuple = std::array<uint32_t, 4>;
+    auto index = [](const Channel& channel, size_t c) { return channel.present() ? channel.indices[c] : 0u; };
+    CornerPoints result;
+    result.point_of_corner.resize(mesh.corner_count());
+    std::unordered_map<Tuple, uint32_t, KeyHash<uint32_t, 4>> point_of_tuple;
+    point_of_tuple.reserve(mesh.corner_count());
+    for (size_t c = 0; c < mesh.corner_count(); ++c) {
+        Tuple tuple{mesh.face_vertices[c], index(mesh.uv, c), index(mesh.normal, c), index(mesh.tangent, c)};
+        auto [it, added] = point_of_tuple.try_emplace(tuple, uint32_t(result.tuples.size()));
+        if (added) result.tuples.push_back(tuple);
+        result.point_of_corner[c] = it->second;
+    }
+    return result;
+}
+
+// Appends the `slot` value of every point's tuple from `channel`.
+static void gather_channel(const Channel& channel, const CornerPoints& points, int slot, std::vector<double>& out) {
+    if (!channel.present()) return;
+    out.reserve(points.tuples.size() * channel.dimension);
+    for (const auto& tuple : points.tuples) {
+        const double* v = channel.value(tuple[slot]);
+        out.insert(out.end(), v, v + channel.dimension);
+    }
+}
+
+VertexArrays split_vertices(const Mesh& mesh) {
+    CornerPoints points = find_corner_points(mesh);
+    VertexArrays out;
+    out.positions.reserve(points.tuples.size() * 3);
+    for (const auto& tuple : points.tuples) {
+        const Vec3& p = mesh.positions[tuple[0]];
+        out.positions.insert(out.positions.end(), {p.x, p.y, p.z});
+    }
+    gather_channel(mesh.uv, points, 1, out.uvs);
+    gather_channel(mesh.normal, points, 2, out.normals);
+    gather_channel(mesh.tangent, points, 3, out.tangents);
+    out.triangles = std::move(points.point_of_corner);
+    return out;
+}
+
+size_t count_isolated_vertices(const Mesh& mesh) {
+    std::vector<bool> used(mesh.vertex_count(), false);
+    for (uint32_t v : mesh.face_vertices) used[v] = true;
+    return size_t(std::count(used.begin(), used.end(), false));
+}
+
+// Numbers the bit-identical values of a per-vertex array in order of first
+// use by the corners; fills `values` and one index per corner.
+static void weld_channel(const std::vector<double>& per_vertex, int dim, const std::vector<uint32_t>& corners,
+                         std::vector<double>& values, std::vector<uint32_t>& indices) {
+    using Key = std::array<uint64_t, 4>;
+    std::unordered_map<Key, uint32_t, KeyHash<uint64_t, 4>> value_of_key;
+    std::vector<uint32_t> value_of_vertex(per_vertex.size() / dim, kNone);
+    indices.resize(corners.size());
+    for (size_t c = 0; c < corners.size(); ++c) {
+        uint32_t& value = value_of_vertex[corners[c]];
+        if (value == kNone) {
+            Key key{};
+            const double* v = per_vertex.data() + size_t(corners[c]) * dim;
+            std::memcpy(key.data(), v, sizeof(double) * dim);
+            auto [it, added] = value_of_key.try_emplace(key, uint32_t(values.size() / dim));
+            if (added) values.insert(values.end(), v, v + dim);
+            value = it->second;
+        }
+        indices[c] = value;
+    }
+}
+
+Mesh weld_vertices(const VertexArrays& arrays) {
+    Mesh mesh;
+    std::vector<double> positions;
+    weld_channel(arrays.positions, 3, arrays.triangles, positions, mesh.face_vertices);
+    mesh.positions.resize(positions.size() / 3);
+    for (size_t i = 0; i < mesh.positions.size(); ++i)
+        mesh.positions[i] = {positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]};
+    size_t faces = arrays.triangles.size() / 3;
+    mesh.face_offsets.resize(faces + 1);
+    for (size_t f = 0; f <= faces; ++f) mesh.face_offsets[f] = uint32_t(3 * f);
+    if (!arrays.uvs.empty()) weld_channel(arrays.uvs, 2, arrays.triangles, mesh.uv.values, mesh.uv.indices);
+    if (!arrays.normals.empty())
+        weld_channel(arrays.normals, 3, arrays.triangles, mesh.normal.values, mesh.normal.indices);
+    if (!arrays.tangents.empty())
+        weld_channel(arrays.tangents, 4, arrays.triangles, mesh.tangent.values, mesh.tangent.indices);
+    return mesh;
+}
+
+// Reads `dim` components of `attribute` for every point of `mesh` into
+// `out`, after checking the attribute's storage and mapping cover them.
+static void read_draco_attribute(const draco::Mesh& mesh, const draco::PointAttribute* attribute, int dim,
+                                 const char* name, std::vector<double>& out, const MeshReadOptions& options,
+                                 const std::string& where) {
+    if (!attribute) return;
+    const size_t points = mesh.num_points();
+    if (attribute->num_components() < dim)
+        fail(options,
+             fmt::format("Draco {} attribute has {} components, {} expected", name, int(attribute->num_components()),
+                         dim),
+             where);
+    const int64_t element = int64_t(draco::DataTypeLength(attribute->data_type())) * attribute->num_components();
+    const draco::DataBuffer* buffer = attribute->buffer();
+    if (!buffer || element <= 0 || attribute->byte_stride() < element || attribute->byte_offset() < 0 ||
+        attribute->byte_offset() + attribute->byte_stride() * int64_t(attribute->size()) > int64_t(buffer->data_size()))
+        fail(options, fmt::format("Draco {} attribute storage is inconsistent", name), where);
+    if (!attribute->is_mapping_identity() && attribute->indices_map_size() < points)
+        fail(options,
+             fmt::format("Draco {} attribute maps {} of {} points", name, attribute->indices_map_size(), points),
+             where);
+    out.resize(points * dim);
+    for (size_t p = 0; p < points; ++p) {
+        draco::AttributeValueIndex value = attribute->mapped_index(draco::PointIndex(uint32_t(p)));
+        if (value.value() >= attribute->size())
+            fail(options,
+                 fmt::format("Draco {} value index {} out of range ({} values) at point {}", name, value.value(),
+                             attribute->size(), p),
+                 where);
+        if (!attribute->ConvertValue<double>(value, int8_t(dim), out.data() + p * dim))
+            fail(options, fmt::format("Draco {} value {} cannot be converted", name, value.value()), where);
+    }
+}
+
+VertexArrays vertex_arrays_from_draco(const draco::Mesh& mesh, const DracoAttributes& attributes,
+                                      const MeshReadOptions& options, const std::string& where) {
+    if (!attributes.position) fail(options, "Draco mesh has no POSITION attribute", where);
+    VertexArrays out;
+    read_draco_attribute(mesh, attributes.position, 3, "POSITION", out.positions, options, where);
+    read_draco_attribute(mesh, attributes.uv, 2, "TEX_COORD", out.uvs, options, where);
+    read_draco_attribute(mesh, attributes.normal, 3, "NORMAL", out.normals, options, where);
+    read_draco_attribute(mesh, attributes.tangent, 4, kDracoTangentName, out.tangents, options, where);
+    const uint32_t points = mesh.num_points();
+    out.triangles.resize(size_t(mesh.num_faces()) * 3);
+    for (uint32_t f = 0; f < mesh.num_faces(); ++f) {
+        const draco::Mesh::Face& face = mesh.face(draco::FaceIndex(f));
+        for (int k = 0; k < 3; ++k) {
+            if (face[k].value() >= points)
+                fail(options, fmt::format("Draco face {} refers to point {} of {}", f, face[k].value(), points), where);
+            out.triangles[size_t(f) * 3 + k] = face[k].value();
+        }
+    }
+    return out;
+}
+
+}  // namespace meshtex::io

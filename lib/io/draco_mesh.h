@@ -1,0 +1,73 @@
+// Internal to the io module: the vertex-array form of a triangle mesh that
+// Draco and glTF share (every vertex carries one value of each attribute, so
+// a seam is a pair of vertices at one position), and its conversions to and
+// from meshtex::Mesh and draco::Mesh. Used by drc.cpp and the glTF reader
+// and writer.
+#pragma once
+
+#include "formats.h"
+
+#include <draco/mesh/mesh.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace meshtex::io {
+
+// A triangle mesh with per-vertex attributes. A channel is either empty or
+// holds one value per vertex.
+struct VertexArrays {
+    std::vector<double> positions;    // 3 per vertex
+    std::vector<double> uvs;          // 2 per vertex, or empty
+    std::vector<double> normals;      // 3 per vertex, or empty
+    std::vector<double> tangents;     // 4 per vertex, or empty
+    std::vector<uint32_t> triangles;  // 3 vertex indices per triangle
+
+    size_t vertex_count() const { return positions.size() / 3; }
+};
+
+// The distinct (position, uv, normal, tangent) index tuples of a mesh's
+// corners, numbered in order of first use: what glTF calls vertices and
+// Draco points. A channel the mesh lacks has index 0 in every tuple.
+struct CornerPoints {
+    std::vector<uint32_t> point_of_corner;        // one per corner
+    std::vector<std::array<uint32_t, 4>> tuples;  // one per point
+};
+CornerPoints find_corner_points(const Mesh& mesh);
+
+// De-indexes a triangle mesh into vertex arrays, one vertex per corner point
+// (see find_corner_points). Isolated positions are not carried. O(corners).
+VertexArrays split_vertices(const Mesh& mesh);
+
+// Positions no face refers to: what split_vertices (and Draco) cannot carry.
+size_t count_isolated_vertices(const Mesh& mesh);
+
+// Rebuilds an indexed mesh: vertices with bit-identical positions become one
+// position, and each channel's bit-identical values one value, all numbered
+// in order of first use by the corners, so seams stay seams. Triangle
+// indices must be in range. O(corners) expected (hashing).
+Mesh weld_vertices(const VertexArrays& arrays);
+
+// The attributes of a decoded Draco mesh that carry our channels; any but
+// position may be null.
+struct DracoAttributes {
+    const draco::PointAttribute* position = nullptr;
+    const draco::PointAttribute* uv = nullptr;
+    const draco::PointAttribute* normal = nullptr;
+    const draco::PointAttribute* tangent = nullptr;
+};
+
+// The points and faces of a decoded Draco mesh as vertex arrays, values
+// converted to double as stored (no UV convention applied). Every point and
+// value index Draco gives is checked, since a corrupt file can produce any:
+// failures are Error(InvalidInput) located at `where`.
+VertexArrays vertex_arrays_from_draco(const draco::Mesh& mesh, const DracoAttributes& attributes,
+                                      const MeshReadOptions& options, const std::string& where);
+
+// Draco has no tangent semantic (TANGENT exists only in transcoder builds and
+// older decoders do not know it): tangents travel as a 4-component GENERIC
+// attribute whose metadata entry "name" holds this value.
+inline constexpr const char* kDracoTangentName = "TANGENT";
+
+}  // namespace meshtex::io
