@@ -20,6 +20,10 @@ if(MESHTEX_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra)
+# Link only the shared libraries a program really uses: OpenImageIO alone
+# pulls in some 250 libraries, and loading them costs a mesh-only program
+# most of its start-up time (Debian's linker does not default to this).
+add_link_options(-Wl,--as-needed)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(MeshtexDependencies)

@@ -8,6 +8,13 @@ foreach(module IN LISTS MESHTEX_MODULES)
   list(APPEND _sources ${_module_sources})
 endforeach()
 
+# Image I/O gets an archive of its own: OpenImageIO pulls in some 250 shared
+# libraries, and its headers compile fmt in header-only mode, so any
+# program's fmt call would otherwise drag image.cpp (and all of them) in.
+# Programs that read or write images link meshtex_image too.
+set(_image_sources ${CMAKE_CURRENT_SOURCE_DIR}/io/image.cpp)
+list(REMOVE_ITEM _sources ${_image_sources})
+
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/meshtex/version.h @ONLY)
 
 add_library(meshtex STATIC ${_sources})
@@ -16,7 +23,10 @@ target_include_directories(meshtex PUBLIC
 target_link_libraries(meshtex
   PUBLIC fmt::fmt Threads::Threads
   PRIVATE TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json
-          OpenMeshCore OpenImageIO::OpenImageIO draco::draco)
+          OpenMeshCore draco::draco)
+
+add_library(meshtex_image STATIC ${_image_sources})
+target_link_libraries(meshtex_image PUBLIC meshtex PRIVATE OpenImageIO::OpenImageIO)
 # Third-party headers stay inside the modules (see DESIGN.md); the adapter
 # headers in include/meshtex/adapters/ are the exception and link on demand.
 target_compile_definitions(meshtex PRIVATE _USE_MATH_DEFINES)

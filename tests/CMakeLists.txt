@@ -21,7 +21,7 @@ foreach(module core io cli)
     PROPERTIES TIMEOUT 120)
 endforeach()
 if(TARGET meshtex-test-io)
-  target_link_libraries(meshtex-test-io PRIVATE OpenMeshCore draco::draco)
+  target_link_libraries(meshtex-test-io PRIVATE meshtex_image OpenMeshCore draco::draco)
 endif()
 
 # End-to-end tests: each tests/e2e/*.sh runs the real programs on real files

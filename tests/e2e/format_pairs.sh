@@ -12,9 +12,12 @@ for a in $formats; do
     meshtex-convert -q --draco-position-bits 0 --draco-uv-bits 0 "$SAMPLES/cube.obj" -o x.$a &&
       meshtex-convert -q --draco-position-bits 0 --draco-uv-bits 0 x.$a -o y.$b &&
       meshtex-info --json y.$b > y.json || { fail "$a -> $b: conversion failed"; continue; }
-    # PLY holds one normal per vertex: the cube's hard edges split its vertices.
+    # PLY holds one normal per vertex: the cube's hard edges split its
+    # vertices, which stay split unless the last reader welds positions
+    # (STL, DRC and glTF do).
     want=8
-    holds_normals $a && { [ $a = ply ] || [ $b = ply ]; } && want=24
+    if holds_normals $a && [ $b = ply ]; then want=24; fi
+    if [ $a = ply ] && holds_polygons $b; then want=24; fi
     v=$(json_get y.json 'd["counts"]["vertices"]')
     [ "$v" = $want ] || fail "$a -> $b: $v vertices, want $want"
     if holds_polygons $a && holds_polygons $b; then want=6; else want=12; fi
