@@ -162,11 +162,18 @@ Mesh read_mesh(std::string_view bytes, MeshFormat format, const MeshReadOptions&
     return mesh;
 }
 
+// Whether `mesh` holds anything `format` cannot, so write_mesh must adapt a copy.
+static bool needs_fitting(const Mesh& mesh, const FormatCapabilities& caps) {
+    return (mesh.uv.present() && !caps.uv) || (mesh.normal.present() && !caps.normals) ||
+           (mesh.tangent.present() && !caps.tangents) ||
+           (!caps.creases && (!mesh.creases.empty() || !mesh.corners.empty())) ||
+           (!caps.polygons && !mesh.is_triangle_mesh());
+}
+
 // Drops what `format` cannot hold, warning once per kind of loss.
-static Mesh fit_to_format(const Mesh& input, MeshFormat format, Diagnostics& diag) {
+static void fit_to_format(Mesh& mesh, MeshFormat format, Diagnostics& diag) {
     const FormatCapabilities caps = entry(format).caps;
     const char* name = entry(format).name;
-    Mesh mesh = input;
     auto drop = [&](Channel& channel, bool kept, const char* what) {
         if (channel.present() && !kept) {
             channel = Channel{channel.dimension, {}, {}};
@@ -186,11 +193,10 @@ static Mesh fit_to_format(const Mesh& input, MeshFormat format, Diagnostics& dia
         if (size_t split = triangulate(mesh))
             diag.warn(fmt::format("{} holds triangles only: {} polygons triangulated", name, split));
     }
-    return mesh;
 }
 
-std::string write_mesh(const Mesh& input, MeshFormat format, const MeshWriteOptions& options, Diagnostics& diag) {
-    Mesh mesh = fit_to_format(input, format, diag);
+static std::string write_fitted(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
+                                Diagnostics& diag) {
     switch (format) {
         case MeshFormat::Obj: return io::write_obj(mesh, options, diag);
         case MeshFormat::Ply: return io::write_ply(mesh, options, diag);
@@ -202,6 +208,15 @@ std::string write_mesh(const Mesh& input, MeshFormat format, const MeshWriteOpti
         case MeshFormat::Glb: return io::write_glb(mesh, options, diag);
     }
     throw Error(ExitStatus::Internal, "", "unknown mesh format");
+}
+
+std::string write_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options, Diagnostics& diag) {
+    // Copy only when the format forces a change: meshes of millions of faces
+    // usually need none.
+    if (!needs_fitting(mesh, entry(format).caps)) return write_fitted(mesh, format, options, diag);
+    Mesh fitted = mesh;
+    fit_to_format(fitted, format, diag);
+    return write_fitted(fitted, format, options, diag);
 }
 
 }  // namespace meshtex
