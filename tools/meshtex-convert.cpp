@@ -42,23 +42,27 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"auto", "always", "never"}));
 
     return program.run(argc, argv, [&] {
+        MeshFormat format = program.output_format_for(output);
+        bool measuring = measure == "always" || (measure == "auto" && is_lossy(format));
+        cli::Progress progress(program, "converting", measuring ? 3 : 2);
         Mesh mesh;
         {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
         }
-        MeshFormat format = program.output_format_for(output);
+        progress.advance();
         std::string_view bytes;
         {
             cli::Stage stage(program, "write");
             bytes = program.write_mesh(output, mesh, options);
         }
+        progress.advance();
         auto& report = program.report();
         report.set("/counts/vertices", mesh.vertex_count());
         report.set("/counts/faces", mesh.face_count());
         report.set("/counts/corners", mesh.corner_count());
         report.set("/bytes/output", bytes.size());
-        if (measure == "always" || (measure == "auto" && is_lossy(format))) {
+        if (measuring) {
             cli::Stage stage(program, "measure");
             Diagnostics ignored;
             Mesh reread = read_mesh(bytes, format, {output, {}}, ignored);
@@ -69,6 +73,7 @@ int main(int argc, char** argv) {
             report.set("/error/order_preserved", diff.topology_matches);
             program.note(output, fmt::format("largest change: position {:.3g}, uv {:.3g}, normal {:.3g}",
                                              diff.max_position_error, diff.max_uv_error, diff.max_normal_error));
+            progress.advance();
         }
         return 0;
     });
