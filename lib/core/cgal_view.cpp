@@ -1,6 +1,8 @@
 // meshtex::Mesh <-> CGAL Surface_mesh, keeping face-varying data on halfedges.
 #include <meshtex/adapters/cgal.h>
 
+#include "unique_values.h"
+
 #include <fmt/format.h>
 
 #include <array>
@@ -64,18 +66,6 @@ CgalMesh to_cgal(const Mesh& mesh, Diagnostics& diag) {
     return sm;
 }
 
-// Identical values (bit for bit, so -0 and 0 stay apart) share one index,
-// in order of first use.
-template <size_t N>
-static void add_value(Channel& channel, std::map<std::array<uint64_t, N>, uint32_t>& index,
-                      const std::array<double, N>& value) {
-    std::array<uint64_t, N> key;
-    for (size_t i = 0; i < N; ++i) key[i] = std::bit_cast<uint64_t>(value[i]);
-    auto [it, inserted] = index.try_emplace(key, uint32_t(index.size()));
-    if (inserted) channel.values.insert(channel.values.end(), value.begin(), value.end());
-    channel.indices.push_back(it->second);
-}
-
 Mesh from_cgal(const CgalMesh& sm) {
     Mesh mesh;
     std::vector<uint32_t> renumber(sm.num_vertices(), 0);
@@ -86,13 +76,13 @@ Mesh from_cgal(const CgalMesh& sm) {
     }
     auto [uv, has_uv] = sm.property_map<Halfedge_index, Point_2>(kCgalUvMap);
     auto [normal, has_normal] = sm.property_map<Halfedge_index, Vector_3>(kCgalNormalMap);
-    std::map<std::array<uint64_t, 2>, uint32_t> uv_index;
-    std::map<std::array<uint64_t, 3>, uint32_t> normal_index;
+    ValueIndex<2> uv_index;
+    ValueIndex<3> normal_index;
     for (Face_index f : sm.faces()) {
         for (Halfedge_index h : sm.halfedges_around_face(sm.halfedge(f))) {
             mesh.face_vertices.push_back(renumber[sm.target(h)]);
-            if (has_uv) add_value<2>(mesh.uv, uv_index, {uv[h].x(), uv[h].y()});
-            if (has_normal) add_value<3>(mesh.normal, normal_index, {normal[h].x(), normal[h].y(), normal[h].z()});
+            if (has_uv) append_corner_value<2>(mesh.uv, uv_index, {uv[h].x(), uv[h].y()});
+            if (has_normal) append_corner_value<3>(mesh.normal, normal_index, {normal[h].x(), normal[h].y(), normal[h].z()});
         }
         mesh.face_offsets.push_back(uint32_t(mesh.face_vertices.size()));
     }

@@ -1,6 +1,8 @@
 // meshtex::Mesh <-> OpenMesh PolyMesh, keeping face-varying data on halfedges.
 #include <meshtex/adapters/openmesh.h>
 
+#include "unique_values.h"
+
 #include <fmt/format.h>
 
 #include <OpenMesh/Core/System/omstream.hh>
@@ -117,18 +119,6 @@ PolyMesh to_openmesh(const Mesh& mesh, Diagnostics& diag) {
     return pm;
 }
 
-// Identical values (bit for bit, so -0 and 0 stay apart) share one index,
-// in order of first use.
-template <size_t N>
-static void add_value(Channel& channel, std::map<std::array<uint64_t, N>, uint32_t>& index,
-                      const std::array<double, N>& value) {
-    std::array<uint64_t, N> key;
-    for (size_t i = 0; i < N; ++i) key[i] = std::bit_cast<uint64_t>(value[i]);
-    auto [it, inserted] = index.try_emplace(key, uint32_t(index.size()));
-    if (inserted) channel.values.insert(channel.values.end(), value.begin(), value.end());
-    channel.indices.push_back(it->second);
-}
-
 static std::array<double, 2> uv_of(const PolyMesh& pm, HalfedgeHandle h) {
     const auto& t = pm.has_halfedge_texcoords2D() ? pm.texcoord2D(h) : pm.texcoord2D(pm.to_vertex_handle(h));
     return {t[0], t[1]};
@@ -163,16 +153,16 @@ Mesh from_openmesh(const PolyMesh& pm) {
     }
     const bool has_uv = pm.has_halfedge_texcoords2D() || pm.has_vertex_texcoords2D();
     const bool has_normal = pm.has_halfedge_normals() || pm.has_vertex_normals();
-    std::map<std::array<uint64_t, 2>, uint32_t> uv_index;
-    std::map<std::array<uint64_t, 3>, uint32_t> normal_index;
+    ValueIndex<2> uv_index;
+    ValueIndex<3> normal_index;
     mesh.face_offsets.reserve(pm.n_faces() + 1);
     mesh.face_vertices.reserve(pm.n_halfedges());
     for (auto f : pm.faces()) {
         HalfedgeHandle start = pm.halfedge_handle(f), h = start;
         do {
             mesh.face_vertices.push_back(uint32_t(pm.to_vertex_handle(h).idx()));
-            if (has_uv) add_value(mesh.uv, uv_index, uv_of(pm, h));
-            if (has_normal) add_value(mesh.normal, normal_index, normal_of(pm, h));
+            if (has_uv) append_corner_value(mesh.uv, uv_index, uv_of(pm, h));
+            if (has_normal) append_corner_value(mesh.normal, normal_index, normal_of(pm, h));
             h = pm.next_halfedge_handle(h);
         } while (h != start);
         mesh.face_offsets.push_back(uint32_t(mesh.face_vertices.size()));
