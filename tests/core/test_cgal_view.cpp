@@ -2,6 +2,8 @@
 // rejects are left out, counted, and the source face map says which is which.
 #include <meshtex/adapters/cgal.h>
 
+#include "fixtures/meshes.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,35 +11,10 @@
 namespace meshtex {
 namespace {
 
-// A unit cube of 6 quads with 13 distinct UVs (seams where two faces give a
-// vertex different UVs) and one normal per face.
-Mesh seamed_cube() {
-    Mesh m;
-    m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-    const uint32_t faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-    const uint32_t uvs[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {3, 8, 5, 4}, {8, 9, 6, 5}, {9, 10, 7, 6}, {11, 12, 4, 7}};
-    for (int u = 0; u < 13; ++u) m.uv.values.insert(m.uv.values.end(), {u * 0.0625, 1 - u * 0.03125});
-    const double normals[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
-    for (int f = 0; f < 6; ++f) {
-        m.add_face({faces[f][0], faces[f][1], faces[f][2], faces[f][3]});
-        m.normal.values.insert(m.normal.values.end(), normals[f], normals[f] + 3);
-        for (int k = 0; k < 4; ++k) {
-            m.uv.indices.push_back(uvs[f][k]);
-            m.normal.indices.push_back(uint32_t(f));
-        }
-    }
-    return m;
-}
-
-std::vector<double> corner_values(const Mesh& m, const Channel& ch) {
-    std::vector<double> out;
-    for (size_t c = 0; c < m.corner_count(); ++c)
-        out.insert(out.end(), ch.value(ch.indices[c]), ch.value(ch.indices[c]) + ch.dimension);
-    return out;
-}
+using testing::seamed_quad_cube;
 
 TEST(CgalView, CubeWithSeamsRoundTripsCornerByCorner) {
-    Mesh cube = seamed_cube();
+    Mesh cube = seamed_quad_cube();
     Diagnostics diag;
     CgalMesh sm = to_cgal(cube, diag);
     EXPECT_TRUE(diag.warnings.empty());
@@ -46,12 +23,8 @@ TEST(CgalView, CubeWithSeamsRoundTripsCornerByCorner) {
     EXPECT_TRUE(CGAL::is_closed(sm));
     Mesh back = from_cgal(sm);
     EXPECT_EQ(find_mesh_defect(back), "");
-    EXPECT_EQ(back.positions, cube.positions);
-    EXPECT_EQ(back.face_offsets, cube.face_offsets);
-    EXPECT_EQ(back.face_vertices, cube.face_vertices);
-    EXPECT_EQ(corner_values(back, back.uv), corner_values(cube, cube.uv));
+    testing::expect_same_seams(cube, back);
     EXPECT_EQ(back.uv.value_count(), 13u);
-    EXPECT_EQ(corner_values(back, back.normal), corner_values(cube, cube.normal));
     EXPECT_EQ(back.normal.value_count(), 6u);
 }
 
@@ -95,7 +68,7 @@ TEST(CgalView, NonManifoldFacesAreLeftOutAndCounted) {
 }
 
 TEST(CgalView, RemovedElementsAreSkippedAndRenumbered) {
-    Mesh m = seamed_cube();
+    Mesh m = seamed_quad_cube();
     Diagnostics diag;
     CgalMesh sm = to_cgal(m, diag);
     sm.remove_vertex(sm.add_vertex({9, 9, 9}));

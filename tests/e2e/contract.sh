@@ -10,7 +10,8 @@ for program in meshtex-info meshtex-convert; do
   grep -q "^$program [0-9.]* (OpenMesh 9.0, Draco 1.5.5, OpenImageIO " out.txt || fail "version line: $(cat out.txt)"
   expect_status 2 "$program unknown flag" -- $program --no-such-flag
   expect_one_error_line $program
-  expect_status 3 "$program missing input" -- $program does-not-exist.obj
+  output=(); [ $program = meshtex-convert ] && output=(-o x.ply)
+  expect_status 3 "$program missing input" -- $program does-not-exist.obj "${output[@]}"
   expect_one_error_line $program
   grep -q "does-not-exist.obj: cannot open" err.txt || fail "error names the file: $(cat err.txt)"
 done

@@ -1,122 +1,32 @@
 // Draco (.drc) reading and writing through the public read_mesh / write_mesh.
 #include <meshtex/io.h>
 
+#include "fixtures/meshes.h"
+
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
 #include <draco/point_cloud/point_cloud.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 #include <set>
 #include <tuple>
 
 namespace meshtex {
 namespace {
 
-// Renumbers positions and channel values in order of first use by the
-// corners, the order a reader that welds by first use produces.
-void renumber_first_use(Mesh& mesh) {
-    auto renumber_channel = [](std::vector<uint32_t>& indices, auto&& move_value) {
-        std::map<uint32_t, uint32_t> new_of_old;
-        for (uint32_t& i : indices) {
-            auto [it, added] = new_of_old.try_emplace(i, uint32_t(new_of_old.size()));
-            if (added) move_value(i);
-            i = it->second;
-        }
-    };
-    std::vector<Vec3> positions;
-    renumber_channel(mesh.face_vertices, [&](uint32_t old) { positions.push_back(mesh.positions[old]); });
-    mesh.positions = positions;
-    for (Channel* channel : {&mesh.uv, &mesh.normal, &mesh.tangent}) {
-        std::vector<double> values;
-        renumber_channel(channel->indices, [&](uint32_t old) {
-            values.insert(values.end(), channel->value(old), channel->value(old) + channel->dimension);
-        });
-        if (channel->present()) channel->values = values;
-    }
-}
-
-void add_triangle(Mesh& mesh, std::array<uint32_t, 3> v, std::array<uint32_t, 3> uv, uint32_t face) {
-    mesh.add_face({v[0], v[1], v[2]});
-    for (int k = 0; k < 3; ++k) {
-        mesh.uv.indices.push_back(uv[k]);
-        mesh.normal.indices.push_back(face);
-        mesh.tangent.indices.push_back(face);
-    }
-}
-
-// A cube of 8 positions unwrapped as a cross of 14 UVs (a seam where the
-// side strip closes and around both caps), one normal and tangent per side:
-// seams in every channel. Coordinates are not float-exact (0.1 steps).
-Mesh seam_cube() {
-    Mesh mesh;
-    for (int z = 0; z < 2; ++z)
-        for (int y = 0; y < 2; ++y)
-            for (int x = 0; x < 2; ++x) mesh.positions.push_back({0.1 * x - 0.3, 0.7 * y, 0.3 * z + 0.1});
-    auto P = [](int x, int y, int z) { return uint32_t(x + 2 * y + 4 * z); };
-    for (int row = 1; row <= 2; ++row)
-        for (int k = 0; k < 5; ++k) mesh.uv.values.insert(mesh.uv.values.end(), {k / 4.0, row / 4.0});
-    mesh.uv.values.insert(mesh.uv.values.end(), {0, 0.75, 0.25, 0.75, 0, 0, 0.25, 0});  // 10..13
-    const int around[5][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}, {0, 1}};                  // (x, z) around the sides
-    auto quad = [&](std::array<uint32_t, 4> v, std::array<uint32_t, 4> uv, uint32_t face) {
-        add_triangle(mesh, {v[0], v[1], v[2]}, {uv[0], uv[1], uv[2]}, face);
-        add_triangle(mesh, {v[0], v[2], v[3]}, {uv[0], uv[2], uv[3]}, face);
-    };
-    for (uint32_t k = 0; k < 4; ++k) {
-        auto [x0, z0] = around[k];
-        auto [x1, z1] = around[k + 1];
-        quad({P(x0, 0, z0), P(x1, 0, z1), P(x1, 1, z1), P(x0, 1, z0)}, {k, k + 1, 6 + k, 5 + k}, k);
-    }
-    quad({P(0, 1, 1), P(1, 1, 1), P(1, 1, 0), P(0, 1, 0)}, {5, 6, 11, 10}, 4);
-    quad({P(0, 0, 0), P(1, 0, 0), P(1, 0, 1), P(0, 0, 1)}, {12, 13, 1, 0}, 5);
-    const double normals[6][3] = {{0, 0, 1}, {1, 0, 0}, {0, 0, -1}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
-    for (int f = 0; f < 6; ++f) {
-        mesh.normal.values.insert(mesh.normal.values.end(), normals[f], normals[f] + 3);
-        const double t[3] = {normals[f][1], normals[f][2], normals[f][0]};
-        mesh.tangent.values.insert(mesh.tangent.values.end(), {t[0], t[1], t[2], f % 2 ? -1.0 : 1.0});
-    }
-    renumber_first_use(mesh);
-    return mesh;
-}
+using testing::rounded_to_float;
+using testing::seamed_triangle_cube;
 
 // An (n+1)^2 grid patch of a unit sphere with UVs and normals.
 Mesh sphere_patch(int n) {
-    Mesh mesh;
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) {
-            double theta = 0.3 + 2.5 * j / n, phi = 3.0 * i / n;
-            Vec3 p{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
-            mesh.positions.push_back(p);
-            mesh.uv.values.insert(mesh.uv.values.end(), {double(i) / n, double(j) / n});
-            mesh.normal.values.insert(mesh.normal.values.end(), {p.x, p.y, p.z});
-        }
-    auto id = [n](int i, int j) { return uint32_t(j * (n + 1) + i); };
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i)
-            for (auto tri : {std::array{id(i, j), id(i + 1, j), id(i + 1, j + 1)},
-                             std::array{id(i, j), id(i + 1, j + 1), id(i, j + 1)}}) {
-                mesh.add_face({tri[0], tri[1], tri[2]});
-                for (uint32_t v : tri) {
-                    mesh.uv.indices.push_back(v);
-                    mesh.normal.indices.push_back(v);
-                }
-            }
-    renumber_first_use(mesh);
-    return mesh;
-}
-
-// Through a volatile: GCC 12.2's SLP vectorizer at -O2 folds
-// double(float(x)) away when it pairs the x and y of a Vec3.
-double to_float(double v) {
-    volatile float f = float(v);
-    return f;
-}
-
-Mesh rounded_to_float(Mesh mesh) {
-    for (Vec3& p : mesh.positions) p = {to_float(p.x), to_float(p.y), to_float(p.z)};
-    for (Channel* channel : {&mesh.uv, &mesh.normal, &mesh.tangent})
-        for (double& v : channel->values) v = to_float(v);
+    Mesh mesh = testing::uv_grid(n, [n](int i, int j) {
+        double theta = 0.3 + 2.5 * j / n, phi = 3.0 * i / n;
+        return Vec3{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+    });
+    mesh.normal.values = testing::flat(mesh.positions);
+    mesh.normal.indices = mesh.face_vertices;
+    testing::renumber_first_use(mesh);
     return mesh;
 }
 
@@ -133,7 +43,7 @@ std::string write_drc(const Mesh& mesh, const MeshWriteOptions& options) {
 
 Mesh read_drc(const std::string& bytes, Diagnostics* diag_out = nullptr) {
     Diagnostics diag;
-    Mesh mesh = read_mesh(bytes, MeshFormat::Drc, {"test.drc", {}}, diag);
+    Mesh mesh = testing::read_bytes(bytes, MeshFormat::Drc, diag);
     if (diag_out) *diag_out = diag;
     return mesh;
 }
@@ -150,17 +60,10 @@ std::set<std::tuple<double, double, double, double, double>> corner_uvs(const Me
     return out;
 }
 
-ExitStatus status_of_read(const std::string& bytes) {
-    try {
-        read_drc(bytes);
-        return ExitStatus::Success;
-    } catch (const Error& e) {
-        return e.status();
-    }
-}
+ExitStatus status_of_read(const std::string& bytes) { return testing::read_status(bytes, MeshFormat::Drc); }
 
 TEST(DrcTest, LosslessRoundTripIsExactToFloat) {
-    const Mesh cube = seam_cube();
+    const Mesh cube = seamed_triangle_cube();
     const Mesh back = read_drc(write_drc(cube, lossless()));
     EXPECT_EQ(back.vertex_count(), 8u);
     EXPECT_EQ(back.face_count(), 12u);
@@ -174,7 +77,7 @@ TEST(DrcTest, LosslessRoundTripIsExactToFloat) {
 }
 
 TEST(DrcTest, SeamCubeKeepsItsPerCornerUvs) {
-    const Mesh cube = seam_cube();
+    const Mesh cube = seamed_triangle_cube();
     const Mesh back = read_drc(write_drc(cube, lossless()));
     EXPECT_EQ(corner_uvs(back), corner_uvs(rounded_to_float(cube)));
     EXPECT_EQ(corner_uvs(back).size(), 14u);  // each UV lies at one position
@@ -209,7 +112,7 @@ TEST(DrcTest, PreserveOrderKeepsFacesAndCorners) {
 }
 
 TEST(DrcTest, TangentsRoundTripAsTaggedGenericAttribute) {
-    const Mesh cube = seam_cube();
+    const Mesh cube = seamed_triangle_cube();
     const std::string bytes = write_drc(cube, lossless(true));
     const Mesh back = read_drc(bytes);
     ASSERT_TRUE(back.tangent.present());
@@ -234,7 +137,7 @@ TEST(DrcTest, TangentsRoundTripAsTaggedGenericAttribute) {
 TEST(DrcTest, QuantizedTangentsStayClose) {
     MeshWriteOptions options;
     options.draco.tangent_bits = 8;
-    const Mesh cube = seam_cube();
+    const Mesh cube = seamed_triangle_cube();
     const Mesh back = read_drc(write_drc(cube, options));
     ASSERT_TRUE(back.tangent.present());
     // Match corners by (position, normal), unique on this cube.
@@ -279,7 +182,7 @@ TEST(DrcTest, UntaggedGenericAttributeIsNotReadAsTangents) {
 
 TEST(DrcTest, ReadAndWriteNoteFloat32Positions) {
     Diagnostics write_diag, read_diag;
-    const std::string bytes = write_mesh(seam_cube(), MeshFormat::Drc, {}, write_diag);
+    const std::string bytes = write_mesh(seamed_triangle_cube(), MeshFormat::Drc, {}, write_diag);
     read_drc(bytes, &read_diag);
     ASSERT_EQ(read_diag.notes.size(), 1u);
     EXPECT_NE(read_diag.notes[0].find("float32"), std::string::npos);
@@ -306,7 +209,7 @@ TEST(DrcTest, CompressionLevelChangesTheEncoding) {
 }
 
 TEST(DrcTest, IsolatedVerticesAreDroppedWithAWarning) {
-    Mesh cube = seam_cube();
+    Mesh cube = seamed_triangle_cube();
     cube.positions.push_back({5, 5, 5});
     Diagnostics diag;
     const Mesh back = read_drc(write_mesh(cube, MeshFormat::Drc, lossless(), diag));
@@ -333,7 +236,7 @@ TEST(DrcTest, InvalidOptionsAreUsageErrors) {
         MeshWriteOptions options;
         set(options.draco);
         try {
-            write_drc(seam_cube(), options);
+            write_drc(seamed_triangle_cube(), options);
             ADD_FAILURE() << "accepted invalid Draco options";
         } catch (const Error& e) {
             EXPECT_EQ(e.status(), ExitStatus::Usage);
@@ -342,7 +245,7 @@ TEST(DrcTest, InvalidOptionsAreUsageErrors) {
 }
 
 TEST(DrcTest, ValuesBeyondFloatRangeAreUnsupported) {
-    Mesh cube = seam_cube();
+    Mesh cube = seamed_triangle_cube();
     cube.positions[0].x = 1e300;
     try {
         write_drc(cube, lossless());

@@ -1,6 +1,8 @@
 // glTF 2.0 (.gltf and .glb) reading and writing through read_mesh / write_mesh.
 #include <meshtex/io.h>
 
+#include "fixtures/meshes.h"
+
 #include <draco/compression/encode.h>
 #include <draco/mesh/mesh.h>
 #include <gtest/gtest.h>
@@ -10,7 +12,6 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <map>
 
 namespace meshtex {
 namespace {
@@ -20,69 +21,8 @@ using json = nlohmann::json;
 // ---------------------------------------------------------------------------
 // Fixtures
 
-double to_float(double v) {
-    volatile float f = float(v);  // GCC 12.2's SLP vectorizer folds double(float(x)) of Vec3 pairs
-    return f;
-}
-
-Mesh rounded_to_float(Mesh mesh) {
-    for (Vec3& p : mesh.positions) p = {to_float(p.x), to_float(p.y), to_float(p.z)};
-    for (Channel* channel : {&mesh.uv, &mesh.normal, &mesh.tangent})
-        for (double& v : channel->values) v = to_float(v);
-    return mesh;
-}
-
-// A cube of 8 positions (in first-use order) unwrapped as a cross of 14 UVs,
-// one normal and tangent per side: seams in every channel. UVs are
-// multiples of 1/4, so the v flip is exact.
-Mesh seam_cube() {
-    Mesh mesh;
-    auto P = [](int x, int y, int z) { return uint32_t(x + 2 * y + 4 * z); };
-    std::vector<Vec3> corners;
-    for (int z = 0; z < 2; ++z)
-        for (int y = 0; y < 2; ++y)
-            for (int x = 0; x < 2; ++x) corners.push_back({0.1 * x - 0.3, 0.7 * y, 0.3 * z + 0.1});
-    std::vector<double> uvs;
-    for (int row = 1; row <= 2; ++row)
-        for (int k = 0; k < 5; ++k) uvs.insert(uvs.end(), {k / 4.0, row / 4.0});
-    uvs.insert(uvs.end(), {0, 0.75, 0.25, 0.75, 0, 0, 0.25, 0});
-    const int around[5][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}, {0, 1}};
-    std::vector<std::array<uint32_t, 4>> quads, quad_uvs;
-    for (uint32_t k = 0; k < 4; ++k) {
-        auto [x0, z0] = around[k];
-        auto [x1, z1] = around[k + 1];
-        quads.push_back({P(x0, 0, z0), P(x1, 0, z1), P(x1, 1, z1), P(x0, 1, z0)});
-        quad_uvs.push_back({k, k + 1, 6 + k, 5 + k});
-    }
-    quads.push_back({P(0, 1, 1), P(1, 1, 1), P(1, 1, 0), P(0, 1, 0)});
-    quad_uvs.push_back({5, 6, 11, 10});
-    quads.push_back({P(0, 0, 0), P(1, 0, 0), P(1, 0, 1), P(0, 0, 1)});
-    quad_uvs.push_back({12, 13, 1, 0});
-    const double normals[6][3] = {{0, 0, 1}, {1, 0, 0}, {0, 0, -1}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
-    // Renumber positions and UVs in first-use order, as the reader does.
-    std::map<uint32_t, uint32_t> position_id, uv_id;
-    for (uint32_t f = 0; f < 6; ++f) {
-        for (auto tri : {std::array{0, 1, 2}, std::array{0, 2, 3}}) {
-            std::vector<uint32_t> face;
-            for (int k : tri) {
-                auto [p, new_p] = position_id.try_emplace(quads[f][k], uint32_t(position_id.size()));
-                if (new_p) mesh.positions.push_back(corners[quads[f][k]]);
-                auto [u, new_u] = uv_id.try_emplace(quad_uvs[f][k], uint32_t(uv_id.size()));
-                if (new_u)
-                    mesh.uv.values.insert(mesh.uv.values.end(), {uvs[2 * quad_uvs[f][k]], uvs[2 * quad_uvs[f][k] + 1]});
-                face.push_back(p->second);
-                mesh.uv.indices.push_back(u->second);
-                mesh.normal.indices.push_back(f);
-                mesh.tangent.indices.push_back(f);
-            }
-            mesh.add_face({face[0], face[1], face[2]});
-        }
-        mesh.normal.values.insert(mesh.normal.values.end(), normals[f], normals[f] + 3);
-        mesh.tangent.values.insert(mesh.tangent.values.end(),
-                                   {normals[f][1], normals[f][2], normals[f][0], f % 2 ? -1.0 : 1.0});
-    }
-    return mesh;
-}
+using testing::rounded_to_float;
+using testing::seamed_triangle_cube;
 
 std::string write(const Mesh& mesh, MeshFormat format, Diagnostics* diag_out = nullptr) {
     Diagnostics diag;
@@ -98,14 +38,9 @@ Mesh read(const std::string& bytes, Diagnostics* diag_out = nullptr, MeshReadOpt
     return mesh;
 }
 
-// The error read() throws, or a default Error(Success) if it reads.
+// The error read() throws, or Error(Success) if it reads.
 Error read_error(const std::string& bytes, MeshReadOptions options = {"test.gltf", {}}) {
-    try {
-        read(bytes, nullptr, options);
-    } catch (const Error& e) {
-        return e;
-    }
-    return Error(ExitStatus::Success, "", "read");
+    return testing::read_error(bytes, MeshFormat::Gltf, options);
 }
 
 std::string base64(const std::string& bytes) {
@@ -183,39 +118,28 @@ std::pair<json, std::string> split_glb(const std::string& glb) {
 // ---------------------------------------------------------------------------
 // Round trips
 
-void expect_same_mesh(const Mesh& expected, const Mesh& back) {
-    EXPECT_EQ(back.positions, expected.positions);
-    EXPECT_EQ(back.face_offsets, expected.face_offsets);
-    EXPECT_EQ(back.face_vertices, expected.face_vertices);
-    for (auto [a, b] :
-         {std::pair{&expected.uv, &back.uv}, {&expected.normal, &back.normal}, {&expected.tangent, &back.tangent}}) {
-        EXPECT_EQ(b->values, a->values);
-        EXPECT_EQ(b->indices, a->indices);
-    }
-}
-
 TEST(GltfTest, GltfRoundTripKeepsEveryValueAndSeam) {
-    const Mesh cube = seam_cube();
+    const Mesh cube = seamed_triangle_cube();
     const Mesh back = read(write(cube, MeshFormat::Gltf));
     EXPECT_EQ(back.vertex_count(), 8u);
     EXPECT_EQ(back.uv.value_count(), 14u);
     EXPECT_EQ(back.normal.value_count(), 6u);
     EXPECT_EQ(back.tangent.value_count(), 6u);
-    expect_same_mesh(rounded_to_float(cube), back);
+    testing::expect_same_arrays(rounded_to_float(cube), back);
     EXPECT_TRUE(compare_meshes(cube, back).topology_matches);
 }
 
 TEST(GltfTest, GlbRoundTripKeepsEveryValueAndSeam) {
-    const Mesh cube = seam_cube();
+    const Mesh cube = seamed_triangle_cube();
     const std::string glb = write(cube, MeshFormat::Glb);
     Diagnostics diag;
     const Mesh back = read_mesh(glb, MeshFormat::Glb, {"test.glb", {}}, diag);
-    expect_same_mesh(rounded_to_float(cube), back);
+    testing::expect_same_arrays(rounded_to_float(cube), back);
     EXPECT_TRUE(diag.warnings.empty());
 }
 
 TEST(GltfTest, WriterSplitsSeamsIntoGltfVertices) {
-    const auto [doc, bin] = split_glb(write(seam_cube(), MeshFormat::Glb));
+    const auto [doc, bin] = split_glb(write(seamed_triangle_cube(), MeshFormat::Glb));
     const json& attributes = doc["meshes"][0]["primitives"][0]["attributes"];
     // 24 distinct (position, uv, normal, tangent) corners: 4 per side.
     EXPECT_EQ(doc["accessors"][attributes["POSITION"].get<int>()]["count"], 24);
@@ -364,7 +288,7 @@ TEST(GltfTest, PrimitivesMissingAChannelDropItWithAWarning) {
 // Draco-compressed primitives (KHR_draco_mesh_compression)
 
 TEST(GltfTest, ReadsDracoCompressedPrimitive) {
-    const Mesh cube = seam_cube();
+    const Mesh cube = seamed_triangle_cube();
     // glTF semantics inside the Draco data: v pointing down.
     draco::Mesh dm;
     std::vector<uint32_t> point_corner;
@@ -428,7 +352,7 @@ TEST(GltfTest, ReadsDracoCompressedPrimitive) {
 // The writer's output
 
 TEST(GltfTest, OutputIsDeterministicAndValid) {
-    const Mesh cube = seam_cube();
+    const Mesh cube = seamed_triangle_cube();
     MeshWriteOptions options;
     options.generator = "meshtex test";
     Diagnostics diag;
@@ -483,7 +407,7 @@ TEST(GltfTest, NonUnitNormalsAreNormalisedWithAWarning) {
 }
 
 TEST(GltfTest, IsolatedVerticesAreDroppedWithAWarning) {
-    Mesh cube = seam_cube();
+    Mesh cube = seamed_triangle_cube();
     cube.positions.push_back({5, 5, 5});
     Diagnostics diag;
     EXPECT_EQ(read(write(cube, MeshFormat::Gltf, &diag)).vertex_count(), 8u);
@@ -644,8 +568,8 @@ bool acceptable(const Error& e) {
 }
 
 TEST(GltfTest, TruncationsAndGarbageFailCleanly) {
-    const std::string inputs[] = {Doc().gltf(), Doc().glb(), write(seam_cube(), MeshFormat::Glb),
-                                  write(seam_cube(), MeshFormat::Gltf)};
+    const std::string inputs[] = {Doc().gltf(), Doc().glb(), write(seamed_triangle_cube(), MeshFormat::Glb),
+                                  write(seamed_triangle_cube(), MeshFormat::Gltf)};
     for (const std::string& bytes : inputs)
         for (size_t n = 0; n < bytes.size(); n += 1 + n / 64) {
             const Error e = read_error(bytes.substr(0, n));
@@ -660,7 +584,7 @@ TEST(GltfTest, TruncationsAndGarbageFailCleanly) {
 }
 
 TEST(GltfTest, CorruptedBytesNeverCrash) {
-    const std::string glb = write(seam_cube(), MeshFormat::Glb);
+    const std::string glb = write(seamed_triangle_cube(), MeshFormat::Glb);
     uint32_t seed = 99;
     for (int i = 0; i < 3000; ++i) {
         seed = seed * 1664525u + 1013904223u;

@@ -2,6 +2,8 @@
 // position matching when faces and vertices were reordered.
 #include <meshtex/io.h>
 
+#include "fixtures/meshes.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -13,24 +15,9 @@ namespace {
 // An n x n grid of unit squares over [0, 1]^2, two triangles each, with
 // per-vertex UVs equal to (x, y) and normals +z.
 Mesh grid(int n) {
-    Mesh mesh;
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) {
-            mesh.positions.push_back({double(i) / n, double(j) / n, 0});
-            mesh.uv.values.insert(mesh.uv.values.end(), {double(i) / n, double(j) / n});
-        }
+    Mesh mesh = testing::uv_grid(n, [n](int i, int j) { return Vec3{double(i) / n, double(j) / n, 0}; });
     mesh.normal.values = {0, 0, 1};
-    auto id = [n](int i, int j) { return uint32_t(j * (n + 1) + i); };
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i)
-            for (auto tri : {std::array{id(i, j), id(i + 1, j), id(i + 1, j + 1)},
-                             std::array{id(i, j), id(i + 1, j + 1), id(i, j + 1)}}) {
-                mesh.add_face({tri[0], tri[1], tri[2]});
-                for (uint32_t v : tri) {
-                    mesh.uv.indices.push_back(v);
-                    mesh.normal.indices.push_back(0);
-                }
-            }
+    mesh.normal.indices.assign(mesh.corner_count(), 0);
     return mesh;
 }
 

@@ -1,11 +1,13 @@
 // OBJ reader and writer, through the public read_mesh / write_mesh.
 #include <meshtex/io.h>
 
+#include "fixtures/meshes.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -15,16 +17,10 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-Mesh read_obj(std::string_view text, Diagnostics& diag) {
-    MeshReadOptions options;
-    options.name = "test.obj";
-    return read_mesh(text, MeshFormat::Obj, options, diag);
-}
+using testing::flat;
 
-Mesh read_obj(std::string_view text) {
-    Diagnostics diag;
-    return read_obj(text, diag);
-}
+Mesh read_obj(std::string_view text, Diagnostics& diag) { return testing::read_bytes(text, MeshFormat::Obj, diag); }
+Mesh read_obj(std::string_view text) { return testing::read_bytes(text, MeshFormat::Obj); }
 
 std::string write_obj(const Mesh& mesh) {
     Diagnostics diag;
@@ -34,29 +30,10 @@ std::string write_obj(const Mesh& mesh) {
 }
 
 // The error read_obj throws for `text`, as "status|what|where".
-std::string obj_error(std::string_view text) {
-    try {
-        read_obj(text);
-    } catch (const Error& e) {
-        return std::to_string(int(e.status())) + "|" + e.what() + "|" + e.where();
-    }
-    return "no error";
-}
-
-std::vector<double> flat(const std::vector<Vec3>& points) {
-    std::vector<double> out;
-    for (const Vec3& p : points) out.insert(out.end(), {p.x, p.y, p.z});
-    return out;
-}
+std::string obj_error(std::string_view text) { return testing::read_error_text(text, MeshFormat::Obj); }
 
 void expect_same_mesh(const Mesh& a, const Mesh& b) {
-    EXPECT_EQ(flat(a.positions), flat(b.positions));
-    EXPECT_EQ(a.face_offsets, b.face_offsets);
-    EXPECT_EQ(a.face_vertices, b.face_vertices);
-    for (auto [ca, cb] : {std::pair{&a.uv, &b.uv}, {&a.normal, &b.normal}, {&a.tangent, &b.tangent}}) {
-        EXPECT_EQ(ca->values, cb->values);
-        EXPECT_EQ(ca->indices, cb->indices);
-    }
+    testing::expect_same_arrays(b, a);
     ASSERT_EQ(a.creases.size(), b.creases.size());
     for (size_t i = 0; i < a.creases.size(); ++i) {
         EXPECT_EQ(a.creases[i].v0, b.creases[i].v0);
@@ -339,13 +316,8 @@ const char* const kRich =
     "t crease 2/1/0 0 1 3\nt corner 1/1/0 2 10\nt interpolateboundary 1/0/0 2\n";
 
 void expect_valid_or_invalid_input(std::string_view bytes) {
-    try {
-        Diagnostics diag;
-        Mesh mesh = read_obj(bytes, diag);
-        EXPECT_EQ(find_mesh_defect(mesh), "");
-        EXPECT_GT(mesh.face_count(), 0u);
-    } catch (const Error& e) {
-        EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << e.what();
+    if (std::optional<Mesh> mesh = testing::read_valid_or_rejected(bytes, MeshFormat::Obj)) {
+        EXPECT_GT(mesh->face_count(), 0u);
     }
 }
 
@@ -387,11 +359,6 @@ StatementCounts count_statements(const std::string& text) {
     return counts;
 }
 
-std::string slurp(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-}
-
 void check_shared_folder(const char* folder) {
     const std::filesystem::path dir = std::filesystem::path(MESHTEX_SHARED_DATA) / folder;
     if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " does not exist";
@@ -400,7 +367,7 @@ void check_shared_folder(const char* folder) {
         if (entry.path().extension() != ".obj") continue;
         SCOPED_TRACE(entry.path().string());
         ++files;
-        std::string text = slurp(entry.path());
+        std::string text = testing::slurp(entry.path());
         Mesh mesh = read_obj(text);
         StatementCounts counts = count_statements(text);
         EXPECT_EQ(mesh.vertex_count(), counts.v);

@@ -1,12 +1,14 @@
 // OFF reader and writer, through the public read_mesh / write_mesh.
 #include <meshtex/io.h>
 
+#include "fixtures/meshes.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -15,37 +17,14 @@ namespace {
 
 using ::testing::ElementsAre;
 
-Mesh read_off(std::string_view text, Diagnostics& diag) {
-    MeshReadOptions options;
-    options.name = "test.off";
-    return read_mesh(text, MeshFormat::Off, options, diag);
-}
+using testing::flat;
 
-Mesh read_off(std::string_view text) {
-    Diagnostics diag;
-    return read_off(text, diag);
-}
-
-std::string write_off(const Mesh& mesh) {
-    Diagnostics diag;
-    return write_mesh(mesh, MeshFormat::Off, MeshWriteOptions{}, diag);
-}
+Mesh read_off(std::string_view text, Diagnostics& diag) { return testing::read_bytes(text, MeshFormat::Off, diag); }
+Mesh read_off(std::string_view text) { return testing::read_bytes(text, MeshFormat::Off); }
+std::string write_off(const Mesh& mesh) { return testing::write_bytes(mesh, MeshFormat::Off); }
 
 // The error read_off throws for `text`, as "status|what|where".
-std::string off_error(std::string_view text) {
-    try {
-        read_off(text);
-    } catch (const Error& e) {
-        return std::to_string(int(e.status())) + "|" + e.what() + "|" + e.where();
-    }
-    return "no error";
-}
-
-std::vector<double> flat(const std::vector<Vec3>& points) {
-    std::vector<double> out;
-    for (const Vec3& p : points) out.insert(out.end(), {p.x, p.y, p.z});
-    return out;
-}
+std::string off_error(std::string_view text) { return testing::read_error_text(text, MeshFormat::Off); }
 
 void expect_round_trip(const Mesh& mesh) {
     std::string text = write_off(mesh);
@@ -176,13 +155,8 @@ TEST(OffWriter, RoundTripsDoublesExactlyAndPolygons) {
 }
 
 void expect_valid_or_invalid_input(std::string_view bytes) {
-    try {
-        Diagnostics diag;
-        Mesh mesh = read_off(bytes, diag);
-        EXPECT_EQ(find_mesh_defect(mesh), "");
-        EXPECT_GT(mesh.face_count(), 0u);
-    } catch (const Error& e) {
-        EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << e.what();
+    if (std::optional<Mesh> mesh = testing::read_valid_or_rejected(bytes, MeshFormat::Off)) {
+        EXPECT_GT(mesh->face_count(), 0u);
     }
 }
 
@@ -201,11 +175,6 @@ TEST(OffReader, SurvivesTruncationAtEveryByteAndGarbage) {
     }
 }
 
-std::string slurp(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-}
-
 TEST(OffReader, ReadsEverySharedOffFile) {
     const std::filesystem::path dir = std::filesystem::path(MESHTEX_SHARED_DATA) / "degenerate";
     if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " does not exist";
@@ -214,7 +183,7 @@ TEST(OffReader, ReadsEverySharedOffFile) {
         if (entry.path().extension() != ".off") continue;
         SCOPED_TRACE(entry.path().string());
         ++files;
-        std::string text = slurp(entry.path());
+        std::string text = testing::slurp(entry.path());
         // Independent count: the first line of numbers after the keyword.
         std::istringstream lines(text);
         std::string line;

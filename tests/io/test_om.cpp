@@ -3,11 +3,12 @@
 #include <meshtex/adapters/openmesh.h>
 #include <meshtex/io.h>
 
+#include "fixtures/meshes.h"
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -17,24 +18,16 @@
 namespace meshtex {
 namespace {
 
-// A unit cube of 6 quads with 13 distinct UVs (seams where two faces give a
-// vertex different UVs), one normal per face, two creases and a corner.
+using testing::corner_values;
+using testing::sorted_creases;
+
+// The shared seamed cube with UVs and one position that need every bit of a
+// double, two creases and a corner.
 Mesh seamed_cube() {
-    Mesh m;
-    m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-    const uint32_t faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-    const uint32_t uvs[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {3, 8, 5, 4}, {8, 9, 6, 5}, {9, 10, 7, 6}, {11, 12, 4, 7}};
+    Mesh m = testing::seamed_quad_cube();
+    m.uv.values.clear();
     for (int u = 0; u < 13; ++u) m.uv.values.insert(m.uv.values.end(), {u * 0.0625 + 1e-17, 1 - u / 3.0});
-    const double normals[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
-    for (int f = 0; f < 6; ++f) {
-        m.add_face({faces[f][0], faces[f][1], faces[f][2], faces[f][3]});
-        m.normal.values.insert(m.normal.values.end(), normals[f], normals[f] + 3);
-        for (int k = 0; k < 4; ++k) {
-            m.uv.indices.push_back(uvs[f][k]);
-            m.normal.indices.push_back(uint32_t(f));
-        }
-    }
-    m.positions[6] = {1.0000000000000002, 0.1 + 0.2, 1e-300};   // needs every bit of a double
+    m.positions[6] = {1.0000000000000002, 0.1 + 0.2, 1e-300};
     m.creases = {{0, 1, 2.5}, {7, 6, 10}};
     m.corners = {{4, 3}};
     return m;
@@ -52,42 +45,10 @@ Mesh mixed_polygons() {
     return m;
 }
 
-std::vector<double> corner_values(const Mesh& m, const Channel& ch) {
-    std::vector<double> out;
-    for (size_t c = 0; c < m.corner_count(); ++c)
-        out.insert(out.end(), ch.value(ch.indices[c]), ch.value(ch.indices[c]) + ch.dimension);
-    return out;
-}
-
-std::vector<std::tuple<uint32_t, uint32_t, double>> sorted_creases(const Mesh& m) {
-    std::vector<std::tuple<uint32_t, uint32_t, double>> out;
-    for (const auto& c : m.creases) out.emplace_back(std::min(c.v0, c.v1), std::max(c.v0, c.v1), c.sharpness);
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
-std::string write_om(const Mesh& m) {
-    Diagnostics diag;
-    return write_mesh(m, MeshFormat::Om, {}, diag);
-}
-
-Mesh read_om(const std::string& bytes, Diagnostics& diag) {
-    return read_mesh(bytes, MeshFormat::Om, {"test.om", {}}, diag);
-}
-
-Mesh read_om(const std::string& bytes) {
-    Diagnostics diag;
-    return read_om(bytes, diag);
-}
-
-ExitStatus read_status(const std::string& bytes) {
-    try {
-        read_om(bytes);
-    } catch (const Error& e) {
-        return e.status();
-    }
-    return ExitStatus::Success;
-}
+std::string write_om(const Mesh& m) { return testing::write_bytes(m, MeshFormat::Om); }
+Mesh read_om(const std::string& bytes, Diagnostics& diag) { return testing::read_bytes(bytes, MeshFormat::Om, diag); }
+Mesh read_om(const std::string& bytes) { return testing::read_bytes(bytes, MeshFormat::Om); }
+ExitStatus read_status(const std::string& bytes) { return testing::read_status(bytes, MeshFormat::Om); }
 
 void put_u32(std::string& bytes, size_t at, uint32_t v) { std::memcpy(bytes.data() + at, &v, 4); }
 
@@ -96,12 +57,8 @@ TEST(OmFormat, CubeRoundTripsSeamsNormalsAndCreasesValueByValue) {
     Diagnostics diag;
     Mesh back = read_om(write_om(cube), diag);
     EXPECT_TRUE(diag.warnings.empty()) << diag.warnings[0];
-    EXPECT_EQ(back.positions, cube.positions);
-    EXPECT_EQ(back.face_offsets, cube.face_offsets);
-    EXPECT_EQ(back.face_vertices, cube.face_vertices);
-    EXPECT_EQ(corner_values(back, back.uv), corner_values(cube, cube.uv));
+    testing::expect_same_seams(cube, back);
     EXPECT_EQ(back.uv.value_count(), 13u);
-    EXPECT_EQ(corner_values(back, back.normal), corner_values(cube, cube.normal));
     EXPECT_EQ(sorted_creases(back), sorted_creases(cube));
     ASSERT_EQ(back.corners.size(), 1u);
     EXPECT_EQ(back.corners[0].vertex, 4u);

@@ -2,6 +2,8 @@
 // value, hand-built files in every encoding and type, and malformed input.
 #include <meshtex/io.h>
 
+#include "fixtures/meshes.h"
+
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -19,13 +21,8 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using namespace std::literals;
 
-Mesh read_ply(std::string_view bytes, Diagnostics& diag) {
-    return read_mesh(bytes, MeshFormat::Ply, {"test.ply", {}}, diag);
-}
-Mesh read_ply(std::string_view bytes) {
-    Diagnostics diag;
-    return read_ply(bytes, diag);
-}
+Mesh read_ply(std::string_view bytes, Diagnostics& diag) { return testing::read_bytes(bytes, MeshFormat::Ply, diag); }
+Mesh read_ply(std::string_view bytes) { return testing::read_bytes(bytes, MeshFormat::Ply); }
 std::string write_ply(const Mesh& mesh, bool ascii, Diagnostics& diag) {
     MeshWriteOptions options;
     options.ascii = ascii;
@@ -38,13 +35,9 @@ std::string write_ply(const Mesh& mesh, bool ascii) {
 
 // The Error a read throws (fails the test if it does not throw).
 Error read_error(std::string_view bytes) {
-    try {
-        read_ply(bytes);
-    } catch (const Error& e) {
-        return e;
-    }
-    ADD_FAILURE() << "no error for:\n" << bytes.substr(0, 200);
-    return Error(ExitStatus::Success, "", "");
+    Error e = testing::read_error(bytes, MeshFormat::Ply);
+    if (e.status() == ExitStatus::Success) ADD_FAILURE() << "no error for:\n" << bytes.substr(0, 200);
+    return e;
 }
 
 // A unit cube with awkward coordinates (not exact in float) and six quads.
@@ -439,11 +432,7 @@ const std::string kAsciiHeader =
 
 void expect_error(std::string_view bytes, const std::string& what, const std::string& where = {},
                   ExitStatus status = ExitStatus::InvalidInput) {
-    Error e = read_error(bytes);
-    EXPECT_EQ(e.status(), status) << e.what();
-    EXPECT_THAT(e.what(), HasSubstr(what));
-    EXPECT_EQ(e.where(), where) << e.what();
-    EXPECT_EQ(e.file(), "test.ply");
+    testing::expect_read_error(bytes, MeshFormat::Ply, what, where, status);
 }
 
 TEST(PlyErrors, Header) {
@@ -554,15 +543,7 @@ std::vector<std::string> corpus() {
 // Reads `bytes`; returns false when it threw (with InvalidInput or, if
 // allowed, Unsupported), true when it gave a valid mesh.
 bool read_survives(std::string_view bytes, bool allow_unsupported = false) {
-    try {
-        Mesh mesh = read_ply(bytes);
-        EXPECT_EQ(find_mesh_defect(mesh), "");
-        return true;
-    } catch (const Error& e) {
-        bool ok = e.status() == ExitStatus::InvalidInput || (allow_unsupported && e.status() == ExitStatus::Unsupported);
-        EXPECT_TRUE(ok) << e.what();
-        return false;
-    }
+    return testing::read_valid_or_rejected(bytes, MeshFormat::Ply, allow_unsupported).has_value();
 }
 
 TEST(PlyBadInput, EveryTruncationFailsCleanly) {

@@ -2,6 +2,8 @@
 // trips, welding, facet normals, exact binary layout and malformed input.
 #include <meshtex/io.h>
 
+#include "fixtures/meshes.h"
+
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,14 +17,10 @@ namespace {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using testing::rounded_to_float;
 
-Mesh read_stl(std::string_view bytes, Diagnostics& diag) {
-    return read_mesh(bytes, MeshFormat::Stl, {"test.stl", {}}, diag);
-}
-Mesh read_stl(std::string_view bytes) {
-    Diagnostics diag;
-    return read_stl(bytes, diag);
-}
+Mesh read_stl(std::string_view bytes, Diagnostics& diag) { return testing::read_bytes(bytes, MeshFormat::Stl, diag); }
+Mesh read_stl(std::string_view bytes) { return testing::read_bytes(bytes, MeshFormat::Stl); }
 std::string write_stl(const Mesh& mesh, bool ascii, Diagnostics& diag) {
     MeshWriteOptions options;
     options.ascii = ascii;
@@ -34,15 +32,7 @@ std::string write_stl(const Mesh& mesh, bool ascii) {
 }
 
 void expect_error(std::string_view bytes, const std::string& what, const std::string& where = {}) {
-    try {
-        read_stl(bytes);
-        ADD_FAILURE() << "no error, expected " << what;
-    } catch (const Error& e) {
-        EXPECT_EQ(e.status(), ExitStatus::InvalidInput);
-        EXPECT_THAT(e.what(), HasSubstr(what));
-        EXPECT_EQ(e.where(), where) << e.what();
-        EXPECT_EQ(e.file(), "test.stl");
-    }
+    testing::expect_read_error(bytes, MeshFormat::Stl, what, where);
 }
 
 // A cube of quads with coordinates that are not exact in float.
@@ -56,14 +46,6 @@ Mesh cube() {
     return mesh;
 }
 
-// volatile: GCC 12.2 at -O2 drops the rounding of double(float(x)) when its
-// SLP vectorizer pairs two such conversions in a struct (seen in objdump).
-double as_float(double x) {
-    volatile float f = float(x);
-    return f;
-}
-Vec3 as_float(Vec3 p) { return {as_float(p.x), as_float(p.y), as_float(p.z)}; }
-
 // The triangulated cube, corner by corner, at float precision. Binary STL
 // holds floats, so they come back exactly; ASCII holds the shortest text of
 // the float, which reads back as a double that rounds to the same float.
@@ -72,10 +54,10 @@ void expect_float_cube(const Mesh& back, bool binary) {
     triangulate(expected);
     ASSERT_EQ(back.face_offsets, expected.face_offsets);
     EXPECT_EQ(back.vertex_count(), 8u);   // welded
-    for (size_t c = 0; c < expected.corner_count(); ++c)
-    {
-        Vec3 p = back.positions[back.face_vertices[c]], q = as_float(expected.positions[expected.face_vertices[c]]);
-        EXPECT_EQ(binary ? p : as_float(p), q) << c;
+    for (size_t c = 0; c < expected.corner_count(); ++c) {
+        Vec3 p = back.positions[back.face_vertices[c]];
+        Vec3 q = rounded_to_float(expected.positions[expected.face_vertices[c]]);
+        EXPECT_EQ(binary ? p : rounded_to_float(p), q) << c;
     }
 }
 
@@ -236,14 +218,7 @@ TEST(StlErrors, Ascii) {
 // ---------------------------------------------------------------------------
 
 bool read_survives(std::string_view bytes) {
-    try {
-        Mesh mesh = read_stl(bytes);
-        EXPECT_EQ(find_mesh_defect(mesh), "");
-        return true;
-    } catch (const Error& e) {
-        EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << e.what();
-        return false;
-    }
+    return testing::read_valid_or_rejected(bytes, MeshFormat::Stl).has_value();
 }
 
 TEST(StlBadInput, EveryTruncationFailsCleanly) {
