@@ -1,46 +1,27 @@
 // Vertex arrays: splitting a mesh at its seams into per-vertex attributes
 // (glTF, Draco points), welding them back, and reading decoded Draco meshes.
 #include "draco_mesh.h"
+#include "flat_index.h"
 
 #include <fmt/format.h>
 
 #include <cstring>
-#include <unordered_map>
 
 namespace meshtex::io {
 
-namespace {
-
-constexpr uint32_t kNone = UINT32_MAX;
-
-// Mixes the words of a small key (splitmix64's finaliser per word).
-template <class Word, size_t N>
-struct KeyHash {
-    size_t operator()(const std::array<Word, N>& key) const {
-        uint64_t h = 0;
-        for (Word w : key) {
-            h = (h ^ uint64_t(w)) * 0xBF58476D1CE4E5B9ull;
-            h ^= h >> 31;
-        }
-        return size_t(h);
-    }
-};
-
-}  // namespace
+static constexpr uint32_t kNone = UINT32_MAX;
 
 CornerPoints find_corner_points(const Mesh& mesh) {
     using Tuple = std::array<uint32_t, 4>;
     auto index = [](const Channel& channel, size_t c) { return channel.present() ? channel.indices[c] : 0u; };
     CornerPoints result;
     result.point_of_corner.resize(mesh.corner_count());
-    std::unordered_map<Tuple, uint32_t, KeyHash<uint32_t, 4>> point_of_tuple;
-    point_of_tuple.reserve(mesh.corner_count());
+    FlatIndex<uint32_t, 4> point_of_tuple(mesh.vertex_count() + mesh.vertex_count() / 4);
     for (size_t c = 0; c < mesh.corner_count(); ++c) {
         Tuple tuple{mesh.face_vertices[c], index(mesh.uv, c), index(mesh.normal, c), index(mesh.tangent, c)};
-        auto [it, added] = point_of_tuple.try_emplace(tuple, uint32_t(result.tuples.size()));
-        if (added) result.tuples.push_back(tuple);
-        result.point_of_corner[c] = it->second;
+        result.point_of_corner[c] = point_of_tuple.insert(tuple).first;
     }
+    result.tuples = point_of_tuple.keys();
     return result;
 }
 
@@ -80,7 +61,7 @@ size_t count_isolated_vertices(const Mesh& mesh) {
 static void weld_channel(const std::vector<double>& per_vertex, int dim, const std::vector<uint32_t>& corners,
                          std::vector<double>& values, std::vector<uint32_t>& indices) {
     using Key = std::array<uint64_t, 4>;
-    std::unordered_map<Key, uint32_t, KeyHash<uint64_t, 4>> value_of_key;
+    FlatIndex<uint64_t, 4> value_of_key(per_vertex.size() / dim);
     std::vector<uint32_t> value_of_vertex(per_vertex.size() / dim, kNone);
     indices.resize(corners.size());
     for (size_t c = 0; c < corners.size(); ++c) {
@@ -89,9 +70,9 @@ static void weld_channel(const std::vector<double>& per_vertex, int dim, const s
             Key key{};
             const double* v = per_vertex.data() + size_t(corners[c]) * dim;
             std::memcpy(key.data(), v, sizeof(double) * dim);
-            auto [it, added] = value_of_key.try_emplace(key, uint32_t(values.size() / dim));
+            auto [index, added] = value_of_key.insert(key);
             if (added) values.insert(values.end(), v, v + dim);
-            value = it->second;
+            value = index;
         }
         indices[c] = value;
     }

@@ -37,7 +37,7 @@ median_run() {
 }
 
 echo "Input: ${triangles} triangles with UVs; OBJ $(($(stat -c %s "$work/grid.obj") / 1000000)) MB," \
-     "PLY $(($(stat -c %s "$work/grid.ply") / 1000000)) MB, DRC $(($(stat -c %s "$work/grid.drc") / 1000000)) MB; median of $runs runs"
+     "PLY $(($(stat -c %s "$work/grid.ply") / 1000000)) MB, DRC $(($(stat -c %s "$work/grid.drc") / 1000)) kB; median of $runs runs"
 echo
 echo "| conversion | seconds | input MB/s | Mtri/s | peak MiB |"
 echo "|---|---|---|---|---|"
