@@ -16,6 +16,7 @@ static bool is_lossy(MeshFormat format) {
 }
 
 int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
     cli::Program program("meshtex-convert",
                          "Convert a mesh between OBJ, PLY, OFF, STL, OM, DRC (Draco), glTF and GLB.");
     CLI::App& app = program.app();

@@ -90,6 +90,7 @@ static std::string statistics_text(const std::string& path, const MeshStatistics
 }
 
 int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
     cli::Program program("meshtex-info", "Print what a mesh holds: counts, bounds, attributes, topology and UV statistics.");
     std::string input = "-";
     bool json = false;

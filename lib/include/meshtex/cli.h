@@ -171,6 +171,13 @@ private:
     JsonObject report_;
 };
 
+// Re-executes the program once with glibc's huge-page tunable set (when the
+// kernel runs transparent huge pages in madvise mode), so the large arrays
+// of mesh programs cost far fewer page faults. Call first thing in main();
+// returns at once when there is nothing to do. Set GLIBC_TUNABLES to any
+// value naming glibc.malloc.hugetlb to opt out (e.g. glibc.malloc.hugetlb=0).
+void enable_huge_pages(char** argv);
+
 // "meshtex-info 0.1.0 (OpenMesh 9.0, Draco 1.5.5, ...)": the versions of the
 // libraries this build links.
 std::string version_string(const std::string& program);
