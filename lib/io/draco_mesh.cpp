@@ -16,12 +16,25 @@ CornerPoints find_corner_points(const Mesh& mesh) {
     auto index = [](const Channel& channel, size_t c) { return channel.present() ? channel.indices[c] : 0u; };
     CornerPoints result;
     result.point_of_corner.resize(mesh.corner_count());
-    FlatIndex<uint32_t, 4> point_of_tuple(mesh.vertex_count() + mesh.vertex_count() / 4);
+    result.tuples.reserve(mesh.vertex_count() + mesh.vertex_count() / 4);
+    // The points of each vertex are chained: most vertices have one (no
+    // seam), so a corner finds its point in a comparison or two, without
+    // hashing, and points are numbered in order of first use.
+    std::vector<uint32_t> first_point(mesh.vertex_count(), kNone), next_point;
+    next_point.reserve(result.tuples.capacity());
     for (size_t c = 0; c < mesh.corner_count(); ++c) {
-        Tuple tuple{mesh.face_vertices[c], index(mesh.uv, c), index(mesh.normal, c), index(mesh.tangent, c)};
-        result.point_of_corner[c] = point_of_tuple.insert(tuple).first;
+        uint32_t v = mesh.face_vertices[c];
+        Tuple tuple{v, index(mesh.uv, c), index(mesh.normal, c), index(mesh.tangent, c)};
+        uint32_t p = first_point[v];
+        while (p != kNone && result.tuples[p] != tuple) p = next_point[p];
+        if (p == kNone) {
+            p = uint32_t(result.tuples.size());
+            result.tuples.push_back(tuple);
+            next_point.push_back(first_point[v]);
+            first_point[v] = p;
+        }
+        result.point_of_corner[c] = p;
     }
-    result.tuples = point_of_tuple.keys();
     return result;
 }
 
