@@ -71,6 +71,8 @@ static void rename_into_place(const std::string& temp, const std::string& path) 
 
 void Program::write_file(const std::string& path, std::string bytes) {
     if (path == "-") {
+        if (report_path_ == "-")
+            throw Error(ExitStatus::Usage, "", "--report - and the output both go to standard output");
         for (const auto& staged : outputs_)
             if (staged.path == "-")
                 throw Error(ExitStatus::Usage, "", "more than one output goes to standard output");

@@ -21,6 +21,10 @@ expect_status 2 "unknown --output-format" -- meshtex-convert "$SAMPLES/cube.obj"
 expect_one_error_line meshtex-convert
 expect_status 2 "standard output without a format" -- meshtex-convert "$SAMPLES/cube.obj"
 expect_one_error_line meshtex-convert
+expect_status 2 "report and payload both on standard output" -- meshtex-info "$SAMPLES/cube.obj" --report -
+expect_one_error_line meshtex-info
+expect_status 0 "report on standard output" -- meshtex-convert "$SAMPLES/cube.obj" -o cube.ply --report -
+python3 -m json.tool out.txt >/dev/null && pass "report on stdout is JSON" || fail "report on stdout: $(head -c 200 out.txt)"
 expect_status 2 "unknown output extension" -- meshtex-convert "$SAMPLES/cube.obj" -o out.xyz
 printf 'this is not a mesh\x01\x02' > junk.bin
 expect_status 5 "unrecognised input format" -- meshtex-info junk.bin
