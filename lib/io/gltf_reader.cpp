@@ -11,6 +11,7 @@
 // positions and keeps the other channels per corner, so seams stay seams.
 // glTF's v axis points down (spec 3.7.2.1), ours up: v is flipped.
 #include "draco_mesh.h"
+#include "gltf_format.h"
 
 #include <draco/compression/decode.h>
 #include <fmt/format.h>
@@ -30,9 +31,7 @@ namespace {
 
 using json = nlohmann::json;
 
-constexpr uint32_t kGlbMagic = 0x46546C67;           // "glTF"
-constexpr uint32_t kChunkJson = 0x4E4F534A;          // "JSON"
-constexpr uint32_t kChunkBin = 0x004E4942;           // "BIN\0"
+using namespace gltf;
 constexpr uint64_t kMaxInteger = uint64_t(1) << 53;  // exact in a JSON number
 // Instancing multiplies a mesh: the instances after a mesh's first may add
 // at most this many vertices plus corners per input byte (a float VEC3 is 12
@@ -332,12 +331,12 @@ static BufferView buffer_view(Document& doc, uint64_t index, const std::string& 
 
 static int component_size(uint64_t component_type) {
     switch (component_type) {
-        case 5120:
-        case 5121: return 1;  // (unsigned) byte
-        case 5122:
-        case 5123: return 2;  // (unsigned) short
-        case 5125:
-        case 5126: return 4;  // unsigned int, float
+        case kByte:
+        case kUnsignedByte: return 1;  // (unsigned) byte
+        case kShort:
+        case kUnsignedShort: return 2;  // (unsigned) short
+        case kUnsignedInt:
+        case kFloat: return 4;  // unsigned int, float
         default: return 0;
     }
 }
@@ -398,11 +397,11 @@ static double component_value(const char* p, int component_type, bool normalized
     };
     // Normalized integers per spec 3.11 (signed: max(c / MAX, -1)).
     switch (component_type) {
-        case 5120: return normalized ? std::max(load(int8_t()) / 127.0, -1.0) : load(int8_t());
-        case 5121: return normalized ? load(uint8_t()) / 255.0 : load(uint8_t());
-        case 5122: return normalized ? std::max(load(int16_t()) / 32767.0, -1.0) : load(int16_t());
-        case 5123: return normalized ? load(uint16_t()) / 65535.0 : load(uint16_t());
-        case 5125: return load(uint32_t());
+        case kByte: return normalized ? std::max(load(int8_t()) / 127.0, -1.0) : load(int8_t());
+        case kUnsignedByte: return normalized ? load(uint8_t()) / 255.0 : load(uint8_t());
+        case kShort: return normalized ? std::max(load(int16_t()) / 32767.0, -1.0) : load(int16_t());
+        case kUnsignedShort: return normalized ? load(uint16_t()) / 65535.0 : load(uint16_t());
+        case kUnsignedInt: return load(uint32_t());
         default: return load(float());
     }
 }

@@ -4,6 +4,7 @@
 // normal, tangent) corner tuple becomes one glTF vertex, numbered in order
 // of first use (split_vertices), so the output is deterministic.
 #include "draco_mesh.h"
+#include "gltf_format.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -17,11 +18,7 @@ namespace {
 
 using ordered_json = nlohmann::ordered_json;
 
-constexpr uint32_t kGlbMagic = 0x46546C67;   // "glTF"
-constexpr uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
-constexpr uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
-constexpr int kFloat = 5126, kUnsignedShort = 5123, kUnsignedInt = 5125;
-constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+using namespace gltf;
 
 // The document being built and its one binary buffer.
 struct Gltf {
