@@ -21,7 +21,7 @@ Program::Program(std::string name, std::string summary)
     app.add_flag_function("-q,--quiet", [this](int64_t) { verbosity_ = Verbosity::Quiet; },
                           "Print errors only");
     app.add_flag_function("-v,--verbose", [this](int64_t n) { verbosity_ = n > 1 ? Verbosity::Debug : Verbosity::Verbose; },
-                          "Print information too (-vv: debug)");
+                          "Print notes too (-vv: also each stage's wall and CPU time)");
     app.add_flag("--progress", progress_, "Show a progress bar even when standard error is not a terminal");
     app.add_option("--threads", threads_, "Worker threads (0: all cores); results do not depend on it")
         ->check(CLI::NonNegativeNumber);

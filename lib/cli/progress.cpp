@@ -62,8 +62,12 @@ Stage::Stage(Program& program, std::string name)
 
 Stage::~Stage() {
     double wall = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+    double cpu = process_cpu_seconds() - cpu_start_;
     program_.report().set("/stages/" + name_ + "/wall_seconds", wall);
-    program_.report().set("/stages/" + name_ + "/cpu_seconds", process_cpu_seconds() - cpu_start_);
+    program_.report().set("/stages/" + name_ + "/cpu_seconds", cpu);
+    if (program_.verbosity() >= Verbosity::Debug)
+        std::fprintf(stderr, "%s: debug: stage %s: %.3f s wall, %.3f s cpu\n", program_.name().c_str(), name_.c_str(),
+                     wall, cpu);
 }
 
 }  // namespace meshtex::cli

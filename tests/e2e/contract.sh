@@ -38,6 +38,8 @@ expect_status 3 "input is a directory" -- meshtex-info adir
 # -q silences warnings; without it the OFF writer warns about dropped UVs.
 expect_status 0 "warning printed" -- meshtex-convert "$SAMPLES/cube.obj" -o cube.off
 grep -q "^meshtex-convert: warning: cube.off: off cannot hold UVs: dropped$" err.txt || fail "warning line: $(cat err.txt)"
+expect_status 0 "-vv prints stage times" -- meshtex-info -vv "$SAMPLES/cube.obj"
+grep -q "^meshtex-info: debug: stage read: [0-9.]* s wall, [0-9.]* s cpu$" err.txt && pass "stage times" || fail "-vv: $(cat err.txt)"
 expect_status 0 "-q silences warnings" -- meshtex-convert -q "$SAMPLES/cube.obj" -o cube2.off
 [ -s err.txt ] && fail "-q printed: $(cat err.txt)"
 finish
