@@ -34,8 +34,12 @@ Program::~Program() { discard_outputs(); }
 
 CLI::App& Program::app() { return *app_; }
 
+// The names --input-format / --output-format take, from the io module's table.
 static std::string format_names() {
-    return "obj, ply, off, stl, om, drc, gltf, glb";
+    std::string names;
+    for (int f = int(MeshFormat::Obj); f <= int(MeshFormat::Glb); ++f)
+        names += std::string(names.empty() ? "" : ", ") + mesh_format_name(MeshFormat(f));
+    return names;
 }
 
 static std::optional<MeshFormat> parse_format(const std::string& name) {
