@@ -6,7 +6,9 @@ OUT ?= ../build/samples
 MESHES := $(OUT)/cube.ply $(OUT)/cube.off $(OUT)/cube.stl $(OUT)/cube.om \
           $(OUT)/cube.drc $(OUT)/cube.glb $(OUT)/cube.gltf $(OUT)/cube-from-glb.obj
 
-all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES)
+UV := $(OUT)/vase.obj $(OUT)/vase.info.txt $(OUT)/vase-cylinder.obj $(OUT)/cube-sphere.glb $(OUT)/cube-box.obj
+
+all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV)
 	@echo "sample outputs are in $(abspath $(OUT))"
 
 $(OUT):
@@ -23,6 +25,23 @@ $(OUT)/cube.%: cube.obj | $(OUT)
 
 $(OUT)/cube-from-glb.obj: $(OUT)/cube.glb
 	$(BIN)/meshtex-convert $< -o $@
+
+# UV assignment: a vase revolved from its profile to within 1e-3 of the
+# smooth curve's surface, then re-mapped by projection; the cube re-mapped.
+$(OUT)/vase.obj: vase.profile | $(OUT)
+	$(BIN)/meshtex-revolve -q $< --smooth catmull-rom --tolerance 1e-3 -o $@ --report $@.report.json --depfile $@.d
+
+$(OUT)/vase.info.txt: $(OUT)/vase.obj
+	$(BIN)/meshtex-info $< > $@
+
+$(OUT)/vase-cylinder.obj: $(OUT)/vase.obj
+	$(BIN)/meshtex-uv -q --map cylinder --replace $< -o $@ --report $@.report.json --depfile $@.d
+
+$(OUT)/cube-sphere.glb: cube.obj | $(OUT)
+	$(BIN)/meshtex-uv -q --map sphere --replace $< -o $@ --report $@.report.json --depfile $@.d
+
+$(OUT)/cube-box.obj: cube.obj | $(OUT)
+	$(BIN)/meshtex-uv -q --map box --replace $< -o $@ --report $@.report.json --depfile $@.d
 
 -include $(wildcard $(OUT)/*.d)
 

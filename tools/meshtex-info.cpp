@@ -1,15 +1,22 @@
-// meshtex-info: what a mesh holds: counts, bounds, attributes, topology and
-// UV statistics, as text or JSON.
+// meshtex-info: what a mesh holds: counts, bounds, attributes, topology,
+// UV statistics and distortion metrics, as text or JSON.
+#include "distortion_report.h"
+
 #include <meshtex/cli.h>
 #include <meshtex/core.h>
+#include <meshtex/uv.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <optional>
+
 using namespace meshtex;
 
-static cli::JsonObject statistics_json(const std::string& path, const MeshStatistics& s, bool has_uv,
-                                       bool has_normal, bool has_tangent) {
+static cli::JsonObject statistics_json(const std::string& path, const MeshStatistics& s,
+                                       const std::optional<uv::DistortionMetrics>& distortion, bool has_normal,
+                                       bool has_tangent) {
+    const bool has_uv = distortion.has_value();
     cli::JsonObject j;
     j.set("/file", path);
     j.set("/counts/vertices", s.vertices);
@@ -47,11 +54,29 @@ static cli::JsonObject statistics_json(const std::string& path, const MeshStatis
         j.set("/uv/area", s.uv_area);
         j.set("/uv/flipped_faces", s.flipped_uv_faces);
         j.set("/uv/zero_area_faces", s.zero_area_uv_faces);
+        add_distortion(j, "/uv/distortion", *distortion);
     }
     return j;
 }
 
-static std::string statistics_text(const std::string& path, const MeshStatistics& s, const Mesh& mesh) {
+static void distortion_text(const uv::DistortionMetrics& m, std::string& t) {
+    auto line = [&](const char* key, const std::string& value) { t += fmt::format("{:<24}{}\n", key, value); };
+    line("uv triangles", fmt::format("{} ({} zero UV area, {} zero surface area)", m.triangles, m.degenerate_uv,
+                                     m.degenerate_3d));
+    line("stretch L2 / Linf", fmt::format("{:.6g} / {:.6g}", m.l2_stretch, m.linf_stretch));
+    line("angle / area distortion", fmt::format("{:.6g} / {:.6g}", m.angle_distortion, m.area_distortion));
+    line("uv charts", fmt::format("{}", m.charts));
+    line("uv flipped / spanning", fmt::format("{} / {} faces", m.flipped, m.spanning));
+    line("uv overlap", m.overlap_resolution
+                           ? fmt::format("{} texels at {}x{} ({:.6g} of those covered)", m.overlap_texels,
+                                         m.overlap_resolution, m.overlap_resolution, m.overlap_fraction)
+                           : std::string("not measured"));
+    line("texel density", fmt::format("{:.6g} .. {:.6g} per unit, spread {:.6g}", m.density_min, m.density_max,
+                                      m.density_spread));
+}
+
+static std::string statistics_text(const std::string& path, const MeshStatistics& s, const Mesh& mesh,
+                                   const std::optional<uv::DistortionMetrics>& distortion) {
     std::string attributes;
     for (auto [present, name] : {std::pair{mesh.uv.present(), "uv"}, {mesh.normal.present(), "normal"},
                                  {mesh.tangent.present(), "tangent"},
@@ -85,6 +110,7 @@ static std::string statistics_text(const std::string& path, const MeshStatistics
         line("uv range", fmt::format("[{:.9g}, {:.9g}] x [{:.9g}, {:.9g}]", s.uv_min.x, s.uv_max.x, s.uv_min.y, s.uv_max.y));
         line("uv area", fmt::format("{:.9g}", s.uv_area));
         line("uv faces", fmt::format("{} flipped, {} zero-area", s.flipped_uv_faces, s.zero_area_uv_faces));
+        distortion_text(*distortion, t);
     }
     return t;
 }
@@ -94,8 +120,13 @@ int main(int argc, char** argv) {
     cli::Program program("meshtex-info", "Print what a mesh holds: counts, bounds, attributes, topology and UV statistics.");
     std::string input = "-";
     bool json = false;
+    uv::DistortionOptions distortion_options;
     program.app().add_option("MESH", input, "Mesh file (- for standard input)");
     program.app().add_flag("--json", json, "Print JSON instead of text");
+    program.app()
+        .add_option("--overlap-resolution", distortion_options.overlap_resolution,
+                    "Texels per side of the UV overlap test (0 skips it)")
+        ->check(CLI::Range(0, 16384));
     program.add_mesh_format_flags(true, false);
     return program.run(argc, argv, [&] {
         Mesh mesh;
@@ -108,10 +139,15 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "analyse");
             stats = compute_statistics(mesh);
         }
+        std::optional<uv::DistortionMetrics> distortion;
+        if (mesh.uv.present()) {
+            cli::Stage stage(program, "distortion");
+            distortion = uv::measure_distortion(mesh, distortion_options);
+        }
         cli::JsonObject summary =
-            statistics_json(input, stats, mesh.uv.present(), mesh.normal.present(), mesh.tangent.present());
+            statistics_json(input, stats, distortion, mesh.normal.present(), mesh.tangent.present());
         program.report().append("/meshes", summary);
-        program.write_file("-", json ? summary.dump() : statistics_text(input, stats, mesh));
+        program.write_file("-", json ? summary.dump() : statistics_text(input, stats, mesh, distortion));
         return 0;
     });
 }

@@ -94,6 +94,14 @@ struct MeshDifference {
 MeshDifference compare_meshes(const Mesh& reference, const Mesh& other);
 
 // ---------------------------------------------------------------------------
+// Profiles (meshtex-revolve): one "radius height" pair per line, separated by
+// whitespace and/or one comma; '#' starts a comment; blank lines are skipped.
+// Throws Error(InvalidInput, name, what, "line N") for anything else,
+// including non-finite numbers. Range checks (negative radius, too few
+// points) are the caller's.
+std::vector<Vec2> read_profile(std::string_view text, const std::string& name);
+
+// ---------------------------------------------------------------------------
 // Images, through OpenImageIO. Pixels are read as float without any colour
 // conversion (height and normal maps are data).
 

@@ -1,0 +1,154 @@
+// meshtex uv: giving a mesh (u, v) coordinates. Surfaces of revolution from
+// a profile curve, projections (sphere, cylinder, planar, box) with their
+// seams and poles, and the distortion metrics that tell how good any UV
+// layout is. Exact where the mathematics is exact, graceful where it is
+// singular (reference: shared/reference/uv.md).
+#pragma once
+
+#include <meshtex/core.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace meshtex::uv {
+
+// ---------------------------------------------------------------------------
+// Frames. Every cylindrical quantity (revolution, sphere and cylinder
+// projections) is measured in one right-handed frame: `axis` is the pole or
+// revolution axis, `seam` the direction where u = 0, and
+// `side` = cross(axis, seam), so the angle theta about the axis runs from seam
+// toward side and a point at angle theta and radius r is
+// r*cos(theta)*seam + r*sin(theta)*side. With u increasing in theta and v
+// along the axis, faces wound counter-clockwise in UV face outward.
+
+struct Frame {
+    Vec3 axis{0, 1, 0};
+    Vec3 seam{1, 0, 0};
+    Vec3 side{0, 0, -1};
+};
+
+// The frame about `axis` (normalised; must be non-zero). Without `seam`, the
+// world axis least aligned with `axis` (the first of x, y, z on a tie) made
+// perpendicular to it; so y gives seam x, z gives seam x, x gives seam y.
+// A given `seam` is made perpendicular to the axis. Throws Error(Usage) for
+// a zero axis or a seam parallel to it.
+Frame make_frame(Vec3 axis, std::optional<Vec3> seam = std::nullopt);
+
+// ---------------------------------------------------------------------------
+// Surfaces of revolution (meshtex-revolve).
+
+enum class VMode { ArcLength, Index };
+enum class ProfileSmoothing { None, CatmullRom, BSpline };
+
+struct RevolveOptions {
+    Vec3 axis{0, 1, 0};
+    int segments = 32;                 // N, at least 3 for a full turn (ignored when tolerance > 0)
+    double sweep_degrees = 360;        // (0, 360]; 360 welds the seam, less leaves the mesh open
+    VMode v_mode = VMode::ArcLength;
+    bool triangulate = false;          // triangles instead of quads
+    double crease_angle_degrees = 30;  // profile turns sharper than this split the normals
+    bool creases = false;              // also emit infinitely sharp OpenSubdiv creases on those rings
+    // > 0: pick N (and the sampling of a smooth profile) as the smallest
+    // that keeps the mesh within this distance of the true surface.
+    double tolerance = 0;
+    ProfileSmoothing smoothing = ProfileSmoothing::None;
+    int samples_per_span = 8;          // smooth profile without tolerance: points per control span
+};
+
+struct RevolveResult {
+    Mesh mesh;
+    int segments = 0;                  // N used
+    size_t profile_points = 0;         // rings after merging and sampling
+    size_t merged_points = 0;          // repeated input points merged
+    size_t poles = 0;                  // profile points on the axis
+    size_t sharp_rings = 0;            // rings with split normals
+    // Largest distance from the output faces to the true surface of
+    // revolution (of the polyline, or of the smooth curve with smoothing),
+    // measured at sample points on the faces, not estimated.
+    double max_distance = 0;
+};
+
+// Revolves `profile` (radius, height) pairs about options.axis. Throws
+// Error(InvalidInput, profile_name, ...) for fewer than 2 distinct points,
+// total length 0, a negative radius or a non-finite value (also when a
+// smooth curve dips below the axis), and Error(Usage) for bad options.
+// Repeated points are merged with a warning in `diag`.
+// The profile comes from read_profile (io.h).
+RevolveResult revolve(const std::vector<Vec2>& profile, const RevolveOptions& options,
+                      const std::string& profile_name, Diagnostics& diag);
+
+// Throws Error(Usage) for options revolve() would reject; lets a program
+// check its flags before reading any input.
+void check_revolve_options(const RevolveOptions& options);
+
+// ---------------------------------------------------------------------------
+// Projections (meshtex-uv).
+
+enum class Projection { Sphere, Cylinder, Planar, Box };
+
+struct ProjectionOptions {
+    Projection map = Projection::Sphere;
+    std::optional<Vec3> center;        // default: bounding-box centre
+    // Sphere: pole axis (default y). Cylinder: axis (default: principal axis
+    // of the vertices). Planar: the projection direction (default: the
+    // bounding box's thinnest axis). Box: unused.
+    std::optional<Vec3> axis;
+    std::optional<Vec3> seam;          // direction of u = 0 (sphere, cylinder); planar: the u direction
+    std::optional<Vec2> height_range;  // cylinder: axis coordinates mapped to v = 0 and 1
+    bool planar_caps = false;          // cylinder: faces facing along the axis get planar caps
+    double cap_angle_degrees = 45;     // a face is a cap within this angle of the axis
+    bool replace = false;              // overwrite existing UVs (otherwise Error(Usage))
+};
+
+struct ProjectionResult {
+    Frame frame;                       // the frame used (sphere, cylinder)
+    Vec3 center;
+    size_t seam_faces = 0;             // faces unwrapped across u = 0/1
+    size_t pole_corners = 0;           // corners on the axis given their face's u
+    size_t pierced_faces = 0;          // faces the axis passes through, split at the pierce point
+    size_t cap_faces = 0;              // cylinder faces given planar caps
+};
+
+// Replaces mesh.uv with the projection. All arithmetic is in double relative
+// to the centre. Keeps every other attribute; may add vertices (and their
+// faces) where the axis pierces a face. Throws Error(Usage) when the mesh
+// already has UVs and !options.replace, Error(InvalidInput, name) for a mesh
+// the projection cannot map (no faces, non-finite positions, zero extent).
+ProjectionResult project(Mesh& mesh, const ProjectionOptions& options, const std::string& name);
+
+// ---------------------------------------------------------------------------
+// Distortion metrics (meshtex-info, every UV program's --report). Faces are
+// measured as fan triangles. Following Sander et al. 2001: Gamma >= gamma
+// are the singular values of the Jacobian of the map UV -> 3D per triangle.
+
+struct DistortionOptions {
+    int overlap_resolution = 1024;     // raster test grid over one UV tile; 0 skips it
+};
+
+struct DistortionMetrics {
+    size_t triangles = 0;              // fan triangles measured
+    size_t degenerate_uv = 0;          // zero UV area: left out of stretch figures
+    size_t degenerate_3d = 0;          // zero surface area: left out too
+    // sqrt(sum(0.5*(Gamma^2+gamma^2)*A3d) / sum(A3d)) * sqrt(sum(Auv)/sum(A3d)):
+    // 1 is isometric up to a global scale.
+    double l2_stretch = 0;
+    double linf_stretch = 0;           // max Gamma, same normalisation
+    double angle_distortion = 0;       // area-weighted mean Gamma/gamma (1 is conformal)
+    double area_distortion = 0;        // area-weighted mean max(s, 1/s), s = normalised area ratio
+    size_t charts = 0;                 // UV-connected components
+    size_t flipped = 0;                // orientation against its chart's net orientation
+    size_t spanning = 0;               // faces wider than half the texture in u or v
+    size_t overlap_texels = 0;         // texel centres strictly inside >= 2 triangles (repeat-wrapped)
+    double overlap_fraction = 0;       // overlap_texels / covered texels
+    int overlap_resolution = 0;
+    // Texel density per face, sqrt(Auv / A3d) in UV units per world unit
+    // (multiply by a resolution for texels); spread = p95 / p5, area-weighted.
+    double density_min = 0, density_max = 0, density_spread = 0;
+};
+
+// Throws Error(Usage) when the mesh has no UVs or overlap_resolution is
+// outside [0, 16384].
+DistortionMetrics measure_distortion(const Mesh& mesh, const DistortionOptions& options = {});
+
+}  // namespace meshtex::uv

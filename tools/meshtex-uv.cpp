@@ -1,0 +1,127 @@
+// meshtex-uv: gives a mesh UVs by a sphere, cylinder, planar or box
+// projection, with seams unwrapped per face and poles resolved
+// (uv::project), and reports the projection and its distortion.
+#include "distortion_report.h"
+
+#include <meshtex/cli.h>
+#include <meshtex/uv.h>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <charconv>
+#include <map>
+
+using namespace meshtex;
+
+// "X,Y,Z" (or "LO,HI" for count 2): exactly `count` finite numbers.
+static std::vector<double> parse_numbers(const std::string& flag, const std::string& text, size_t count) {
+    std::vector<double> values;
+    const char *p = text.data(), *end = text.data() + text.size();
+    for (;;) {
+        double value = 0;
+        auto [next, ec] = std::from_chars(p, end, value);
+        if (ec != std::errc() || !std::isfinite(value)) break;
+        values.push_back(value);
+        if (next == end && values.size() == count) return values;
+        if (next == end || *next != ',') break;
+        p = next + 1;
+    }
+    throw Error(ExitStatus::Usage, "", fmt::format("{} wants {} comma-separated numbers, not '{}'", flag, count, text));
+}
+
+static std::optional<Vec3> parse_vector(const std::string& flag, const std::string& text, bool named_axes) {
+    if (text.empty()) return std::nullopt;
+    if (named_axes) {
+        static const std::map<std::string, Vec3> axes{{"x", {1, 0, 0}}, {"y", {0, 1, 0}}, {"z", {0, 0, 1}}};
+        if (auto it = axes.find(text); it != axes.end()) return it->second;
+    }
+    std::vector<double> v = parse_numbers(flag, text, 3);
+    return Vec3{v[0], v[1], v[2]};
+}
+
+static const char* projection_name(uv::Projection map) {
+    switch (map) {
+    case uv::Projection::Sphere: return "sphere";
+    case uv::Projection::Cylinder: return "cylinder";
+    case uv::Projection::Planar: return "planar";
+    case uv::Projection::Box: return "box";
+    }
+    return "";
+}
+
+static std::vector<double> components(Vec3 v) { return {v.x, v.y, v.z}; }
+
+int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
+    cli::Program program("meshtex-uv", "Give a mesh UVs by a sphere, cylinder, planar or box projection.");
+    std::string input = "-", output = "-", map_name, center, axis, seam, height_range, caps = "none";
+    uv::ProjectionOptions options;
+    const std::map<std::string, uv::Projection> maps{{"sphere", uv::Projection::Sphere},
+                                                     {"cylinder", uv::Projection::Cylinder},
+                                                     {"planar", uv::Projection::Planar},
+                                                     {"box", uv::Projection::Box}};
+    CLI::App& app = program.app();
+    app.add_option("MESH", input, "Input mesh (- for standard input)");
+    app.add_option("-o,--output", output, "Output mesh (- for standard output)");
+    app.add_option("--map", map_name, "Projection: sphere, cylinder, planar or box")
+        ->required()
+        ->check(CLI::IsMember({"sphere", "cylinder", "planar", "box"}));
+    app.add_option("--center", center, "Projection centre X,Y,Z (default: bounding-box centre)");
+    app.add_option("--axis", axis,
+                   "Axis X,Y,Z or x|y|z: sphere pole axis (default y), cylinder axis (default: principal axis), "
+                   "planar direction (default: thinnest bounding-box axis)");
+    app.add_option("--seam", seam, "Direction X,Y,Z of u = 0 (sphere, cylinder) or of u (planar)");
+    app.add_option("--height-range", height_range, "Cylinder: axis coordinates LO,HI of v = 0 and v = 1");
+    app.add_option("--caps", caps, "Cylinder: none, or planar caps for faces facing along the axis")
+        ->check(CLI::IsMember({"none", "planar"}))
+        ->capture_default_str();
+    app.add_option("--cap-angle", options.cap_angle_degrees, "Cylinder caps: largest angle in degrees to the axis")
+        ->check(CLI::Range(0.0, 89.999))
+        ->capture_default_str();
+    app.add_flag("--replace", options.replace, "Overwrite UVs the mesh already has");
+    program.add_mesh_format_flags(true, true);
+    return program.run(argc, argv, [&] {
+        options.map = maps.at(map_name);
+        options.center = parse_vector("--center", center, false);
+        options.axis = parse_vector("--axis", axis, true);
+        options.seam = parse_vector("--seam", seam, false);
+        if (!height_range.empty()) {
+            std::vector<double> range = parse_numbers("--height-range", height_range, 2);
+            options.height_range = Vec2{range[0], range[1]};
+        }
+        options.planar_caps = caps == "planar";
+        Mesh mesh;
+        {
+            cli::Stage stage(program, "read");
+            mesh = program.read_mesh(input);
+        }
+        uv::ProjectionResult result;
+        {
+            cli::Stage stage(program, "project");
+            result = uv::project(mesh, options, input);
+        }
+        cli::JsonObject& report = program.report();
+        report.set("/projection/map", projection_name(options.map));
+        report.set("/projection/center", components(result.center));
+        if (options.map != uv::Projection::Box) {
+            report.set("/projection/axis", components(result.frame.axis));
+            report.set("/projection/seam", components(result.frame.seam));
+        }
+        report.set("/projection/seam_faces", result.seam_faces);
+        report.set("/projection/pole_corners", result.pole_corners);
+        report.set("/projection/pierced_faces", result.pierced_faces);
+        report.set("/projection/cap_faces", result.cap_faces);
+        report.set("/counts/vertices", mesh.vertex_count());
+        report.set("/counts/faces", mesh.face_count());
+        {
+            cli::Stage stage(program, "measure");
+            add_distortion(report, "/uv", uv::measure_distortion(mesh));
+        }
+        {
+            cli::Stage stage(program, "write");
+            program.write_mesh(output, mesh, {});
+        }
+        return 0;
+    });
+}
