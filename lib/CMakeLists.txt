@@ -1,6 +1,6 @@
 # libmeshtex: one static library, one source directory per module.
 # Modules are listed in dependency order (DESIGN.md's module table).
-set(MESHTEX_MODULES core io uv cli)
+set(MESHTEX_MODULES core io uv subdiv cli)
 
 set(_sources)
 foreach(module IN LISTS MESHTEX_MODULES)
@@ -23,7 +23,7 @@ target_include_directories(meshtex PUBLIC
 target_link_libraries(meshtex
   PUBLIC fmt::fmt Threads::Threads
   PRIVATE TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json
-          OpenMeshCore draco::draco)
+          OpenMeshCore draco::draco OpenSubdiv::osdCPU)
 
 add_library(meshtex_image STATIC ${_image_sources})
 target_link_libraries(meshtex_image PUBLIC meshtex PRIVATE OpenImageIO::OpenImageIO)

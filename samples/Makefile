@@ -7,8 +7,9 @@ MESHES := $(OUT)/cube.ply $(OUT)/cube.off $(OUT)/cube.stl $(OUT)/cube.om \
           $(OUT)/cube.drc $(OUT)/cube.glb $(OUT)/cube.gltf $(OUT)/cube-from-glb.obj
 
 UV := $(OUT)/vase.obj $(OUT)/vase.info.txt $(OUT)/vase-cylinder.obj $(OUT)/cube-sphere.glb $(OUT)/cube-box.obj
+SUBDIV := $(OUT)/cube-smooth.obj $(OUT)/cube-limit.glb
 
-all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV)
+all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV)
 	@echo "sample outputs are in $(abspath $(OUT))"
 
 $(OUT):
@@ -42,6 +43,14 @@ $(OUT)/cube-sphere.glb: cube.obj | $(OUT)
 
 $(OUT)/cube-box.obj: cube.obj | $(OUT)
 	$(BIN)/meshtex-uv -q --map box --replace $< -o $@ --report $@.report.json --depfile $@.d
+
+# Subdivision: two Catmull-Clark levels keeping the UV seams and the sample's
+# semi-sharp crease ring, and one level pushed onto the limit surface.
+$(OUT)/cube-smooth.obj: cube.obj | $(OUT)
+	$(BIN)/meshtex-subdivide -q --levels 2 $< -o $@ --report $@.report.json --depfile $@.d
+
+$(OUT)/cube-limit.glb: cube.obj | $(OUT)
+	$(BIN)/meshtex-subdivide -q --levels 1 --limit --limit-normals $< -o $@ --report $@.report.json --depfile $@.d
 
 -include $(wildcard $(OUT)/*.d)
 

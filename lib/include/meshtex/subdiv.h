@@ -1,0 +1,59 @@
+// meshtex subdiv: subdivision surfaces through OpenSubdiv (Far), with every
+// scheme option set explicitly, because OpenSubdiv's own defaults (no
+// boundary interpolation, UVs interpolated linearly everywhere) are not what
+// users expect (reference: shared/reference/subdiv.md).
+#pragma once
+
+#include <meshtex/core.h>
+
+#include <string>
+
+namespace meshtex::subdiv {
+
+enum class Scheme { CatmullClark, Loop, Bilinear };
+
+// How the vertex boundary is interpolated (Sdc::Options::VtxBoundaryInterpolation).
+enum class Boundary { None, Edge, EdgeAndCorner };
+
+// How face-varying data (UVs, normals) is interpolated, from smooth
+// everywhere (Smooth, OpenSubdiv's FVAR_LINEAR_NONE) to linear everywhere
+// (All). The names follow OpenSubdiv's FVarLinearInterpolation.
+enum class UvInterpolation { Smooth, CornersOnly, CornersPlus1, CornersPlus2, Boundaries, All };
+
+// Catmull-Clark's rule for triangles: the scheme's own, or the smoother
+// weights of Sdc::Options::TRI_SUB_SMOOTH.
+enum class TriangleRule { CatmullClark, Smooth };
+
+struct SubdivideOptions {
+    Scheme scheme = Scheme::CatmullClark;
+    int levels = 1;                               // uniform refinement levels, 0..10
+    bool limit = false;                           // move the output vertices onto the limit surface
+    bool limit_normals = false;                   // with limit: write the limit surface's normals
+    Boundary boundary = Boundary::EdgeAndCorner;
+    // Keeps UV seams and chart corners where users expect them (Maya's and
+    // RenderMan's "edge and corner"; Blender's "Keep Corners, Junctions").
+    UvInterpolation uv_interpolation = UvInterpolation::CornersPlus1;
+    TriangleRule triangle_rule = TriangleRule::CatmullClark;
+    // > 0: edges whose dihedral angle exceeds this many degrees become
+    // infinitely sharp creases (in addition to the mesh's own creases).
+    double crease_angle_degrees = 0;
+};
+
+struct SubdivideResult {
+    Mesh mesh;
+    int levels = 0;                    // uniform levels in the output
+    int limit_levels = 0;              // levels refined to evaluate the limit (>= levels)
+    size_t angle_creases = 0;          // edges made sharp by crease_angle_degrees
+    double max_sharpness = 0;          // largest finite semi-sharp crease or corner value
+};
+
+// Refines `mesh` uniformly. UVs and normals are carried as face-varying data,
+// so seams stay seams; tangents are dropped (they no longer fit the surface;
+// a warning in diag). Creases and corners of the refined mesh are kept with
+// their decayed sharpness, so the output can be refined again.
+// Throws Error(InvalidInput, name, ...) for a mesh OpenSubdiv rejects or a
+// non-triangle face under Loop (naming the face), Error(Usage) for bad options.
+SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, const std::string& name,
+                          Diagnostics& diag);
+
+}  // namespace meshtex::subdiv

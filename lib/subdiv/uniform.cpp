@@ -1,0 +1,224 @@
+// Uniform refinement through OpenSubdiv's Far: positions and face-varying
+// channels interpolated in double, and the exact limit of the output
+// vertices (subdiv.md, "Exact oracle": Limit() applies the last level's
+// vertex rule, so refine past every semi-sharp crease first).
+#include "topology.h"
+
+#include <opensubdiv/far/primvarRefiner.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace meshtex::subdiv {
+
+namespace {
+
+using Far::Index;
+using Refiner = Far::TopologyRefiner;
+using PrimvarRefiner = Far::PrimvarRefinerReal<double>;
+
+// A primvar of N doubles, in the shape PrimvarRefiner interpolates.
+template <int N>
+struct Value {
+    double v[N];
+    void Clear() { std::fill(v, v + N, 0.0); }
+    void AddWithWeight(const Value& src, double weight) {
+        for (int i = 0; i < N; ++i) v[i] += weight * src.v[i];
+    }
+};
+
+// Values of every level, level 0 first, each refined from the one before.
+template <int N>
+std::vector<std::vector<Value<N>>> refine_values(const Refiner& refiner, int levels, std::vector<Value<N>> base,
+                                                 int fvar_channel) {
+    PrimvarRefiner primvars(refiner);
+    std::vector<std::vector<Value<N>>> all;
+    all.push_back(std::move(base));
+    for (int level = 1; level <= levels; ++level) {
+        const Far::TopologyLevel& child = refiner.GetLevel(level);
+        size_t count = fvar_channel < 0 ? child.GetNumVertices() : child.GetNumFVarValues(fvar_channel);
+        std::vector<Value<N>> next(count);
+        const Value<N>* src = all.back().data();
+        Value<N>* dst = next.data();   // Far takes the destination by reference
+        if (fvar_channel < 0)
+            primvars.Interpolate(level, src, dst);
+        else
+            primvars.InterpolateFaceVarying(level, src, dst, fvar_channel);
+        all.push_back(std::move(next));
+    }
+    return all;
+}
+
+template <int N>
+std::vector<Value<N>> channel_values(const Channel& channel) {
+    std::vector<Value<N>> values(channel.value_count());
+    for (size_t i = 0; i < values.size(); ++i) std::copy_n(channel.value(i), N, values[i].v);
+    return values;
+}
+
+std::vector<Value<3>> position_values(const std::vector<Vec3>& positions) {
+    std::vector<Value<3>> values(positions.size());
+    for (size_t i = 0; i < positions.size(); ++i) values[i] = {{positions[i].x, positions[i].y, positions[i].z}};
+    return values;
+}
+
+// The level-`to` vertex each level-`from` vertex becomes (a vertex's child
+// vertex keeps its parametric location, so its limit is the parent's).
+std::vector<Index> descendants(const Refiner& refiner, int from, int to) {
+    std::vector<Index> vertex(refiner.GetLevel(from).GetNumVertices());
+    for (size_t v = 0; v < vertex.size(); ++v) vertex[v] = Index(v);
+    for (int level = from; level < to; ++level)
+        for (Index& v : vertex) v = refiner.GetLevel(level).GetVertexChildVertex(v);
+    return vertex;
+}
+
+Vec3 unit(Vec3 v) {
+    double n = length(v);
+    return n > 0 ? v * (1.0 / n) : v;
+}
+
+void copy_faces(const Far::TopologyLevel& level, Mesh& out) {
+    out.face_offsets.assign(1, 0);
+    out.face_offsets.reserve(size_t(level.GetNumFaces()) + 1);
+    out.face_vertices.reserve(size_t(level.GetNumFaceVertices()));
+    for (Index f = 0; f < level.GetNumFaces(); ++f) {
+        for (Index v : level.GetFaceVertices(f)) out.face_vertices.push_back(uint32_t(v));
+        out.face_offsets.push_back(uint32_t(out.face_vertices.size()));
+    }
+}
+
+template <int N>
+void copy_channel(const Far::TopologyLevel& level, int fvar_channel, const std::vector<Value<N>>& values,
+                  Channel& out) {
+    out.values.resize(values.size() * N);
+    for (size_t i = 0; i < values.size(); ++i) std::copy_n(values[i].v, N, out.values.data() + i * N);
+    out.indices.clear();
+    out.indices.reserve(size_t(level.GetNumFaceVertices()));
+    for (Index f = 0; f < level.GetNumFaces(); ++f)
+        for (Index value : level.GetFaceFVarValues(f, fvar_channel)) out.indices.push_back(uint32_t(value));
+}
+
+// Sharpness that survives refinement, so the output can be refined again
+// with the same look. Boundary and non-manifold edges are left out: their
+// sharpness is what OpenSubdiv infers from the boundary options, not the
+// user's. Corners are kept for the vertices that descend from the user's.
+void copy_sharpness(const Refiner& refiner, int levels, const Mesh& base, Mesh& out) {
+    const Far::TopologyLevel& level = refiner.GetLevel(levels);
+    for (Index e = 0; e < level.GetNumEdges(); ++e) {
+        float sharpness = level.GetEdgeSharpness(e);
+        if (sharpness > 0 && level.GetEdgeFaces(e).size() == 2) {
+            Far::ConstIndexArray ends = level.GetEdgeVertices(e);
+            out.creases.push_back({uint32_t(ends[0]), uint32_t(ends[1]), double(sharpness)});
+        }
+    }
+    std::vector<Index> child = descendants(refiner, 0, levels);
+    for (const VertexCorner& corner : base.corners) {
+        float sharpness = level.GetVertexSharpness(child[corner.vertex]);
+        if (sharpness > 0) out.corners.push_back({uint32_t(child[corner.vertex]), double(sharpness)});
+    }
+}
+
+// Limit evaluation refines uniformly to the level where every semi-sharp
+// crease has decayed; past a budget that is too slow to be what the user
+// wanted, so say so instead of running for minutes.
+void check_limit_budget(const Mesh& mesh, const SubdivideResult& result, const std::string& name) {
+    constexpr double max_faces = 16e6;
+    double faces = double(mesh.face_count()) * std::pow(4.0, result.limit_levels);
+    if (result.limit_levels > result.levels && faces > max_faces)
+        throw Error(ExitStatus::Unsupported, name,
+                    fmt::format("--limit needs {} levels to get past crease sharpness {:g}, about {:.3g} faces; "
+                                "lower the sharpness or drop --limit",
+                                result.limit_levels, result.max_sharpness, faces));
+}
+
+// OpenSubdiv 3.5's Limit() sizes its mask buffers by the largest vertex
+// valence in edges, so a vertex with more faces than edges (a non-manifold
+// edge shared by more than two faces) overruns them. Refuse such meshes.
+void check_limit_masks_fit(const Far::TopologyLevel& level, const std::string& name) {
+    for (Index v = 0; v < level.GetNumVertices(); ++v)
+        if (level.GetVertexFaces(v).size() > level.GetVertexEdges(v).size())
+            throw Error(ExitStatus::Unsupported, name,
+                        "--limit is not supported on edges shared by more than two faces "
+                        "(OpenSubdiv 3.5's limit masks overflow there); subdivide without --limit");
+}
+
+}  // namespace
+
+SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, const std::string& name,
+                          Diagnostics& diag) {
+    if (options.levels < 0 || options.levels > 10)
+        throw Error(ExitStatus::Usage, "", fmt::format("--levels must be 0 to 10, not {}", options.levels));
+    if (options.limit_normals && !options.limit)
+        throw Error(ExitStatus::Usage, "", "limit normals need --limit");
+
+    if (mesh.face_count() == 0) throw Error(ExitStatus::InvalidInput, name, "the mesh has no faces to subdivide");
+
+    SubdivideResult result;
+    Topology topology = describe_topology(mesh, options, name, result.angle_creases);
+    std::unique_ptr<Refiner> refiner = create_refiner(topology, options, name);
+
+    result.levels = options.levels;
+    result.max_sharpness = topology.max_finite_sharpness;
+    // A vertex's limit is exact only once its neighbourhood has refined past
+    // every semi-sharp crease (the sharpness decays by one per level).
+    result.limit_levels = options.limit
+        ? std::min(10, std::max(options.levels, int(std::ceil(topology.max_finite_sharpness))))
+        : options.levels;
+    check_limit_budget(mesh, result, name);
+    Refiner::UniformOptions uniform(result.limit_levels);
+    uniform.fullTopologyInLastLevel = true;
+    refiner->RefineUniform(uniform);
+
+    auto positions = refine_values<3>(*refiner, result.limit_levels, position_values(mesh.positions), -1);
+    const Far::TopologyLevel& out_level = refiner->GetLevel(result.levels);
+
+    Mesh& out = result.mesh;
+    copy_faces(out_level, out);
+    out.positions.resize(size_t(out_level.GetNumVertices()));
+    if (options.limit) {
+        check_limit_masks_fit(refiner->GetLevel(result.limit_levels), name);
+        const std::vector<Value<3>>& last = positions.back();
+        std::vector<Value<3>> limit(last.size()), du(last.size()), dv(last.size());
+        Value<3>* p = limit.data();
+        Value<3>* pu = du.data();
+        Value<3>* pv = dv.data();
+        PrimvarRefiner(*refiner).Limit(last.data(), p, pu, pv);
+        std::vector<Index> child = descendants(*refiner, result.levels, result.limit_levels);
+        for (size_t v = 0; v < out.positions.size(); ++v) {
+            const double* p = limit[child[v]].v;
+            out.positions[v] = {p[0], p[1], p[2]};
+        }
+        if (options.limit_normals) {
+            out.normal.values.resize(out.positions.size() * 3);
+            for (size_t v = 0; v < out.positions.size(); ++v) {
+                const double *a = du[child[v]].v, *b = dv[child[v]].v;
+                Vec3 n = unit(cross({a[0], a[1], a[2]}, {b[0], b[1], b[2]}));
+                std::copy_n(&n.x, 3, out.normal.values.data() + v * 3);
+            }
+            out.normal.indices.assign(out.face_vertices.begin(), out.face_vertices.end());
+        }
+    } else {
+        const std::vector<Value<3>>& level = positions[size_t(result.levels)];
+        for (size_t v = 0; v < out.positions.size(); ++v) out.positions[v] = {level[v].v[0], level[v].v[1], level[v].v[2]};
+    }
+
+    if (topology.uv_channel >= 0) {
+        auto uv = refine_values<2>(*refiner, result.levels, channel_values<2>(mesh.uv), topology.uv_channel);
+        copy_channel(out_level, topology.uv_channel, uv.back(), out.uv);
+    }
+    if (topology.normal_channel >= 0 && !options.limit_normals) {
+        auto normals = refine_values<3>(*refiner, result.levels, channel_values<3>(mesh.normal), topology.normal_channel);
+        for (Value<3>& n : normals.back()) {
+            Vec3 u = unit({n.v[0], n.v[1], n.v[2]});
+            n = {{u.x, u.y, u.z}};
+        }
+        copy_channel(out_level, topology.normal_channel, normals.back(), out.normal);
+    }
+    if (mesh.tangent.present())
+        diag.warn("tangents were dropped: they do not fit the subdivided surface (recompute them)");
+    copy_sharpness(*refiner, result.levels, mesh, out);
+    return result;
+}
+
+}  // namespace meshtex::subdiv

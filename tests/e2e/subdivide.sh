@@ -1,0 +1,31 @@
+# meshtex-subdivide end to end: files and pipes, the report's figures,
+# one-line errors with the documented statuses, byte-identical reruns.
+source "$(dirname "$0")/lib/common.bash"
+cp "$SAMPLES/cube.obj" .
+
+expect_status 0 "level 2 with a report" -- meshtex-subdivide --levels 2 cube.obj -o cube2.obj --report r.json
+[ "$(json_get r.json 'd["counts"]["faces"]')" = 96 ] && pass "96 faces" || fail "faces: $(json_get r.json 'd["counts"]')"
+[ "$(json_get r.json 'd["subdivide"]["max_sharpness"]')" = 2.5 ] && pass "sample crease sharpness" || fail "sharpness"
+meshtex-info --json cube2.obj > info.json
+[ "$(json_get info.json 'd["attributes"]["uv"]')" = True ] && pass "UVs kept" || fail "UVs lost"
+[ "$(json_get info.json 'd["topology"]["boundary_edges"]')" = 0 ] && pass "still closed" || fail "opened up"
+
+expect_status 0 "limit refines past the 2.5 crease" -- meshtex-subdivide --limit --levels 1 cube.obj -o lim.obj --report l.json
+[ "$(json_get l.json 'd["subdivide"]["limit_levels"]')" = 3 ] && pass "limit at level 3" || fail "limit level"
+
+cat cube.obj | meshtex-subdivide --output-format ply > piped.ply && [ -s piped.ply ] && pass "pipe" || fail "pipe"
+
+meshtex-subdivide --levels 2 --threads 1 cube.obj -o a.obj && meshtex-subdivide --levels 2 --threads 2 cube.obj -o b.obj
+cmp -s a.obj b.obj && pass "identical for 1 and 2 threads" || fail "thread count changed the output"
+
+expect_status 3 "loop on quads" -- meshtex-subdivide --scheme loop cube.obj -o x.obj
+expect_one_error_line meshtex-subdivide
+grep -q "face 0" err.txt && pass "names the face" || fail "no face in: $(cat err.txt)"
+[ ! -e x.obj ] && pass "no partial output" || fail "x.obj written"
+expect_status 2 "levels out of range" -- meshtex-subdivide --levels 11 cube.obj -o x.obj
+expect_status 2 "unknown scheme" -- meshtex-subdivide --scheme doo-sabin cube.obj -o x.obj
+expect_status 2 "limit normals without limit" -- meshtex-subdivide --limit-normals cube.obj -o x.obj
+printf 'v 0 0 0\nf 1 2 3\n' > bad.obj
+expect_status 3 "index out of range" -- meshtex-subdivide bad.obj -o x.obj
+expect_one_error_line meshtex-subdivide
+finish

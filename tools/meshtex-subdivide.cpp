@@ -1,0 +1,99 @@
+// meshtex-subdivide: subdivision surfaces through OpenSubdiv, with every
+// scheme option set explicitly and UVs carried as face-varying data.
+#include <meshtex/cli.h>
+#include <meshtex/subdiv.h>
+
+#include <CLI/CLI.hpp>
+
+#include <map>
+
+using namespace meshtex;
+
+template <class T>
+static std::vector<std::string> names(const std::map<std::string, T>& table) {
+    std::vector<std::string> keys;
+    for (const auto& entry : table) keys.push_back(entry.first);
+    return keys;
+}
+
+int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
+    cli::Program program("meshtex-subdivide",
+                         "Subdivide a mesh (Catmull-Clark, Loop or bilinear) through OpenSubdiv, keeping UV seams.");
+    CLI::App& app = program.app();
+    std::string input = "-", output = "-";
+    subdiv::SubdivideOptions options;
+    const std::map<std::string, subdiv::Scheme> schemes{
+        {"catmull-clark", subdiv::Scheme::CatmullClark}, {"loop", subdiv::Scheme::Loop},
+        {"bilinear", subdiv::Scheme::Bilinear}};
+    const std::map<std::string, subdiv::Boundary> boundaries{
+        {"none", subdiv::Boundary::None}, {"edge", subdiv::Boundary::Edge},
+        {"edge-and-corner", subdiv::Boundary::EdgeAndCorner}};
+    const std::map<std::string, subdiv::UvInterpolation> uv_modes{
+        {"none", subdiv::UvInterpolation::Smooth},
+        {"corners-only", subdiv::UvInterpolation::CornersOnly},
+        {"corners-plus1", subdiv::UvInterpolation::CornersPlus1},
+        {"corners-plus2", subdiv::UvInterpolation::CornersPlus2},
+        {"boundaries", subdiv::UvInterpolation::Boundaries},
+        {"all", subdiv::UvInterpolation::All}};
+    const std::map<std::string, subdiv::TriangleRule> triangle_rules{
+        {"catmull-clark", subdiv::TriangleRule::CatmullClark}, {"smooth", subdiv::TriangleRule::Smooth}};
+
+    app.add_option("INPUT", input, "Input mesh (- for standard input)");
+    app.add_option("-o,--output", output, "Output mesh (- for standard output)");
+    program.add_mesh_format_flags(true, true);
+    std::string scheme = "catmull-clark", boundary = "edge-and-corner", uv_interp = "corners-plus1",
+                triangle_rule = "catmull-clark";
+    app.add_option("--scheme", scheme, "Subdivision scheme: catmull-clark, loop (triangles only), bilinear")
+        ->check(CLI::IsMember(names(schemes)))
+        ->capture_default_str();
+    app.add_option("--levels", options.levels, "Uniform refinement levels")->check(CLI::Range(0, 10))->capture_default_str();
+    app.add_flag("--limit", options.limit, "Move the output vertices onto the limit surface");
+    app.add_flag("--limit-normals", options.limit_normals, "With --limit: write the limit surface's normals");
+    app.add_option("--boundary", boundary, "Boundary interpolation: none, edge, edge-and-corner")
+        ->check(CLI::IsMember(names(boundaries)))
+        ->capture_default_str();
+    app.add_option("--uv-interp", uv_interp,
+                   "UV interpolation, smooth to linear: none, corners-only, corners-plus1, corners-plus2, boundaries, all")
+        ->check(CLI::IsMember(names(uv_modes)))
+        ->capture_default_str();
+    app.add_option("--triangle-rule", triangle_rule, "Catmull-Clark weights on triangles: catmull-clark, smooth")
+        ->check(CLI::IsMember(names(triangle_rules)))
+        ->capture_default_str();
+    app.add_option("--crease-angle", options.crease_angle_degrees,
+                   "Make edges sharper than this dihedral angle (degrees) infinitely sharp creases (0: off)")
+        ->check(CLI::Range(0.0, 180.0))
+        ->capture_default_str();
+
+    return program.run(argc, argv, [&] {
+        options.scheme = schemes.at(scheme);
+        options.boundary = boundaries.at(boundary);
+        options.uv_interpolation = uv_modes.at(uv_interp);
+        options.triangle_rule = triangle_rules.at(triangle_rule);
+        Mesh mesh;
+        {
+            cli::Stage stage(program, "read");
+            mesh = program.read_mesh(input);
+        }
+        subdiv::SubdivideResult result;
+        {
+            cli::Stage stage(program, "subdivide");
+            Diagnostics diag;
+            result = subdiv::subdivide(mesh, options, input, diag);
+            program.print(diag, input);
+        }
+        {
+            cli::Stage stage(program, "write");
+            program.write_mesh(output, result.mesh, {});
+        }
+        auto& report = program.report();
+        report.set("/subdivide/levels", result.levels);
+        report.set("/subdivide/limit_levels", result.limit_levels);
+        report.set("/subdivide/angle_creases", result.angle_creases);
+        report.set("/subdivide/max_sharpness", result.max_sharpness);
+        report.set("/counts/input_faces", mesh.face_count());
+        report.set("/counts/vertices", result.mesh.vertex_count());
+        report.set("/counts/faces", result.mesh.face_count());
+        return 0;
+    });
+}
