@@ -87,7 +87,10 @@ int main(int argc, char** argv) {
         report.set("/revolve/tolerance", options.tolerance);
         report.set("/counts/vertices", result.mesh.vertex_count());
         report.set("/counts/faces", result.mesh.face_count());
-        add_distortion(report, "/uv", uv::measure_distortion(result.mesh));
+        {
+            cli::Stage stage(program, "measure");
+            add_distortion(report, "/uv", uv::measure_distortion(result.mesh));
+        }
         return 0;
     });
 }
