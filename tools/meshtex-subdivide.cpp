@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
         options.boundary = boundaries.at(boundary);
         options.uv_interpolation = uv_modes.at(uv_interp);
         options.triangle_rule = triangle_rules.at(triangle_rule);
+        subdiv::check_subdivide_options(options);   // a bad flag exits 2 whatever the input holds
+        program.output_format_for(output);
         Mesh mesh;
         {
             cli::Stage stage(program, "read");

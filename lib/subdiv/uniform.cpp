@@ -145,12 +145,18 @@ void check_limit_masks_fit(const Far::TopologyLevel& level, const std::string& n
 
 }  // namespace
 
-SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, const std::string& name,
-                          Diagnostics& diag) {
+void check_subdivide_options(const SubdivideOptions& options) {
     if (options.levels < 0 || options.levels > 10)
         throw Error(ExitStatus::Usage, "", fmt::format("--levels must be 0 to 10, not {}", options.levels));
     if (options.limit_normals && !options.limit)
         throw Error(ExitStatus::Usage, "", "limit normals need --limit");
+    if (!(options.crease_angle_degrees >= 0 && options.crease_angle_degrees <= 180))
+        throw Error(ExitStatus::Usage, "", "the crease angle must be 0 to 180 degrees");
+}
+
+SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, const std::string& name,
+                          Diagnostics& diag) {
+    check_subdivide_options(options);
 
     if (mesh.face_count() == 0) throw Error(ExitStatus::InvalidInput, name, "the mesh has no faces to subdivide");
 

@@ -28,4 +28,5 @@ expect_status 2 "limit normals without limit" -- meshtex-subdivide --limit-norma
 printf 'v 0 0 0\nf 1 2 3\n' > bad.obj
 expect_status 3 "index out of range" -- meshtex-subdivide bad.obj -o x.obj
 expect_one_error_line meshtex-subdivide
+expect_status 2 "a bad flag wins over a bad input" -- meshtex-subdivide --limit-normals bad.obj -o x.obj
 finish

@@ -47,6 +47,10 @@ struct SubdivideResult {
     double max_sharpness = 0;          // largest finite semi-sharp crease or corner value
 };
 
+// Throws Error(Usage) for options subdivide() would reject; lets a program
+// check its flags before reading any input.
+void check_subdivide_options(const SubdivideOptions& options);
+
 // Refines `mesh` uniformly. UVs and normals are carried as face-varying data,
 // so seams stay seams; tangents are dropped (they no longer fit the surface;
 // a warning in diag). Creases and corners of the refined mesh are kept with
