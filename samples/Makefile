@@ -7,7 +7,7 @@ MESHES := $(OUT)/cube.ply $(OUT)/cube.off $(OUT)/cube.stl $(OUT)/cube.om \
           $(OUT)/cube.drc $(OUT)/cube.glb $(OUT)/cube.gltf $(OUT)/cube-from-glb.obj
 
 UV := $(OUT)/vase.obj $(OUT)/vase.info.txt $(OUT)/vase-cylinder.obj $(OUT)/cube-sphere.glb $(OUT)/cube-box.obj
-SUBDIV := $(OUT)/cube-smooth.obj $(OUT)/cube-limit.glb
+SUBDIV := $(OUT)/cube-smooth.obj $(OUT)/cube-limit.glb $(OUT)/cube-bumpy.obj
 
 all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV)
 	@echo "sample outputs are in $(abspath $(OUT))"
@@ -51,6 +51,11 @@ $(OUT)/cube-smooth.obj: cube.obj | $(OUT)
 
 $(OUT)/cube-limit.glb: cube.obj | $(OUT)
 	$(BIN)/meshtex-subdivide -q --levels 1 --limit --limit-normals $< -o $@ --report $@.report.json --depfile $@.d
+
+# Displacement: the cube subdivided three levels and displaced by a 16-bit
+# height map around its midlevel, welded across the UV seams.
+$(OUT)/cube-bumpy.obj: cube.obj bumps.png | $(OUT)
+	$(BIN)/meshtex-displace -q $< --height bumps.png --levels 3 --scale 0.05 --midlevel 0.5 -o $@ --report $@.report.json --depfile $@.d
 
 -include $(wildcard $(OUT)/*.d)
 

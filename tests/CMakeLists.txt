@@ -6,7 +6,7 @@ include(GoogleTest)
 set(MESHTEX_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data")
 
 # One GoogleTest binary per module: tests/<module>/*.cpp -> meshtex-test-<module>.
-foreach(module core io uv subdiv cli)
+foreach(module core io uv texture subdiv displace cli)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT _tests)
     continue()
@@ -22,6 +22,9 @@ foreach(module core io uv subdiv cli)
 endforeach()
 if(TARGET meshtex-test-io)
   target_link_libraries(meshtex-test-io PRIVATE meshtex_image OpenMeshCore draco::draco)
+endif()
+if(TARGET meshtex-test-displace)
+  target_link_libraries(meshtex-test-displace PRIVATE meshtex_image)
 endif()
 
 # End-to-end tests: each tests/e2e/*.sh runs the real programs on real files

@@ -176,12 +176,13 @@ void read_pixels(OIIO::ImageInput& in, Image& image, const std::string& name) {
 
 }  // namespace
 
-Image read_image(std::string_view bytes, const std::string& name) {
+Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
     if (bytes.empty()) invalid(name, "file is empty");
     OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
     auto in = open_input(proxy, name);
     const OIIO::ImageSpec& spec = in->spec();
     check_readable(spec, name);
+    if (source) *source = {int(spec.format.size() * 8), spec.format.is_floating_point()};
     Image image(spec.width, spec.height, spec.nchannels);
     read_pixels(*in, image, name);
     return image;

@@ -105,9 +105,17 @@ std::vector<Vec2> read_profile(std::string_view text, const std::string& name);
 // Images, through OpenImageIO. Pixels are read as float without any colour
 // conversion (height and normal maps are data).
 
+// What the file stored, before the conversion to float.
+struct ImageSourceFormat {
+    int bits = 0;              // per channel: 8, 16, 32 ...
+    bool floating = false;     // half or float samples
+};
+
 // Reads an image held in memory. `name` carries the extension hint and is used
-// in errors. Throws Error(InvalidInput) for unreadable data.
-Image read_image(std::string_view bytes, const std::string& name);
+// in errors. `source`, when given, receives the stored sample format (so a
+// program can warn that an 8-bit height map bands). Throws
+// Error(InvalidInput) for unreadable data.
+Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source = nullptr);
 
 enum class PixelType { UInt8, UInt16, Half, Float };
 

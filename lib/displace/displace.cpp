@@ -1,0 +1,166 @@
+// Height-map displacement along vertex normals (subdiv.md, section 6:
+// P += amplitude * N in object space, "centred" by a midlevel), welded at UV
+// seams by averaging the heights a seam vertex's UVs sample.
+#include <meshtex/displace.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshtex::displace {
+
+static Vec3 normalized(Vec3 v) {
+    double l = length(v);
+    return l > 0 ? v * (1 / l) : Vec3{};
+}
+
+// Twice the vector area of face f (Newell's method about its first corner),
+// so a polygon's vertices get their share of its area whatever its shape.
+static Vec3 face_area_vector(const Mesh& mesh, const std::vector<Vec3>& positions, size_t f) {
+    uint32_t begin = mesh.face_begin(f), size = mesh.face_size(f);
+    Vec3 origin = positions[mesh.face_vertices[begin]], sum;
+    for (uint32_t k = 1; k + 1 < size; ++k)
+        sum = sum + cross(positions[mesh.face_vertices[begin + k]] - origin,
+                          positions[mesh.face_vertices[begin + k + 1]] - origin);
+    return sum;
+}
+
+// Unit area-weighted vertex normals; zero for a vertex without face area.
+static std::vector<Vec3> smooth_normals(const Mesh& mesh, const std::vector<Vec3>& positions) {
+    std::vector<Vec3> normals(positions.size());
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        Vec3 area = face_area_vector(mesh, positions, f);
+        for (uint32_t c = mesh.face_begin(f); c < mesh.face_offsets[f + 1]; ++c)
+            normals[mesh.face_vertices[c]] = normals[mesh.face_vertices[c]] + area;
+    }
+    for (Vec3& n : normals) n = normalized(n);
+    return normals;
+}
+
+// Calls visit(vertex, value index) once for each distinct value (compared by
+// content, so duplicated values count once) that a vertex's corners use.
+template <class Visit>
+static void for_each_distinct_value(const Mesh& mesh, const Channel& channel, Visit visit) {
+    using Ref = std::pair<uint32_t, uint32_t>;
+    std::vector<Ref> refs(mesh.corner_count());
+    for (size_t c = 0; c < refs.size(); ++c) refs[c] = {mesh.face_vertices[c], channel.indices[c]};
+    int d = channel.dimension;
+    auto less = [&](const Ref& a, const Ref& b) {
+        if (a.first != b.first) return a.first < b.first;
+        return std::lexicographical_compare(channel.value(a.second), channel.value(a.second) + d,
+                                            channel.value(b.second), channel.value(b.second) + d);
+    };
+    auto same = [&](const Ref& a, const Ref& b) {
+        return a.first == b.first && std::equal(channel.value(a.second), channel.value(a.second) + d,
+                                                channel.value(b.second));
+    };
+    std::sort(refs.begin(), refs.end(), less);
+    refs.erase(std::unique(refs.begin(), refs.end(), same), refs.end());
+    for (const Ref& r : refs) visit(r.first, r.second);
+}
+
+// The normalised mean of each vertex's distinct (normalised) normal values.
+static std::vector<Vec3> mesh_normals(const Mesh& mesh) {
+    std::vector<Vec3> sums(mesh.vertex_count());
+    for_each_distinct_value(mesh, mesh.normal, [&](uint32_t v, uint32_t i) {
+        const double* n = mesh.normal.value(i);
+        sums[v] = sums[v] + normalized({n[0], n[1], n[2]});
+    });
+    for (Vec3& n : sums) n = normalized(n);
+    return sums;
+}
+
+// Checks every texel of the height channel is finite; returns max |h - midlevel|.
+static double height_range(const Image& image, const DisplaceOptions& options, const std::string& image_name) {
+    double worst = 0;
+    for (int j = 0; j < image.height; ++j)
+        for (int i = 0; i < image.width; ++i) {
+            float h = image.at(i, j, options.channel);
+            if (!std::isfinite(h))
+                throw Error(ExitStatus::InvalidInput, image_name,
+                            fmt::format("height is {} (channel {})", h, options.channel),
+                            fmt::format("texel ({}, {})", i, j));
+            worst = std::max(worst, std::abs(double(h) - options.midlevel));
+        }
+    return worst;
+}
+
+static void check_inputs(const Mesh& mesh, const Image& height, const DisplaceOptions& options,
+                         const std::string& mesh_name, const std::string& image_name) {
+    if (!std::isfinite(options.scale) || !std::isfinite(options.midlevel))
+        throw Error(ExitStatus::Usage, "", "scale and midlevel must be finite");
+    if (options.levels < 0 || options.levels > 10)
+        throw Error(ExitStatus::Usage, "", fmt::format("levels must be 0 to 10, not {}", options.levels));
+    if (height.empty())
+        throw Error(ExitStatus::InvalidInput, image_name,
+                    fmt::format("height map is empty ({} x {} with {} channels)", height.width, height.height,
+                                height.channels));
+    if (options.channel < 0 || options.channel >= height.channels)
+        throw Error(ExitStatus::Usage, image_name,
+                    fmt::format("no channel {}: the height map has {} channel{}", options.channel, height.channels,
+                                height.channels == 1 ? "" : "s"));
+    if (!mesh.uv.present())
+        throw Error(ExitStatus::InvalidInput, mesh_name,
+                    "mesh has no UV coordinates to sample the height map at (assign them with meshtex-uv)");
+    if (options.normals == NormalSource::Mesh && !mesh.normal.present())
+        throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no normals to displace along (use --normals smooth)");
+}
+
+// Replaces the normal channel with one smooth normal per vertex.
+static void set_vertex_normals(Mesh& mesh) {
+    std::vector<Vec3> normals = smooth_normals(mesh, mesh.positions);
+    mesh.normal.values.clear();
+    for (Vec3 n : normals) mesh.normal.values.insert(mesh.normal.values.end(), {n.x, n.y, n.z});
+    mesh.normal.indices = mesh.face_vertices;
+}
+
+DisplaceResult displace(const Mesh& input, const Image& height, const DisplaceOptions& options,
+                        const std::string& mesh_name, const std::string& image_name, Diagnostics& diag) {
+    check_inputs(input, height, options, mesh_name, image_name);
+    DisplaceResult result;
+    result.displacement_bound = std::abs(options.scale) * height_range(height, options, image_name);
+    if (options.levels > 0) {
+        subdiv::SubdivideOptions refine = options.subdivision;
+        refine.levels = options.levels;
+        refine.limit = refine.limit_normals = false;
+        result.mesh = subdiv::subdivide(input, refine, mesh_name, diag).mesh;
+    } else {
+        result.mesh = input;
+    }
+    Mesh& mesh = result.mesh;
+
+    std::vector<double> height_sum(mesh.vertex_count(), 0.0);
+    std::vector<uint32_t> uv_count(mesh.vertex_count(), 0);
+    for_each_distinct_value(mesh, mesh.uv, [&](uint32_t v, uint32_t i) {
+        const double* uv = mesh.uv.value(i);
+        height_sum[v] += texture::sample(height, {uv[0], uv[1]}, options.channel, options.sampler);
+        ++uv_count[v];
+    });
+    std::vector<Vec3> directions =
+        options.normals == NormalSource::Mesh ? mesh_normals(mesh) : smooth_normals(mesh, mesh.positions);
+
+    for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+        if (uv_count[v] > 1) ++result.seam_vertices;
+        if (uv_count[v] == 0 || directions[v] == Vec3{}) {
+            ++result.unmoved_vertices;
+            continue;
+        }
+        double amount = options.scale * (height_sum[v] / uv_count[v] - options.midlevel);
+        Vec3 moved = mesh.positions[v] + directions[v] * amount;
+        if (!std::isfinite(moved.x) || !std::isfinite(moved.y) || !std::isfinite(moved.z))
+            throw Error(ExitStatus::Usage, "",
+                        fmt::format("scale {} moves vertex {} beyond the range of double", options.scale, v));
+        mesh.positions[v] = moved;
+        result.max_displacement = std::max(result.max_displacement, std::abs(amount));
+    }
+    set_vertex_normals(mesh);
+    if (mesh.tangent.present()) {
+        mesh.tangent.values.clear();
+        mesh.tangent.indices.clear();
+        diag.warn("tangents dropped: they no longer fit the displaced surface");
+    }
+    return result;
+}
+
+}  // namespace meshtex::displace
