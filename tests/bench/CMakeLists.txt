@@ -2,3 +2,10 @@
 # with peer programs by tests/bench/*.sh, never in timed tests.
 add_executable(meshtex-bench-grid generate_grid.cpp)
 target_link_libraries(meshtex-bench-grid PRIVATE meshtex)
+
+# CGAL and OpenMesh subdividers beside meshtex's (tests/bench/subdivide.sh).
+# CGAL stays in this one file, with the rounding mode its interval
+# arithmetic requires.
+add_executable(meshtex-bench-subdivide-peers subdivide_peers.cpp)
+target_link_libraries(meshtex-bench-subdivide-peers PRIVATE meshtex CGAL::CGAL OpenMeshCore)
+target_compile_options(meshtex-bench-subdivide-peers PRIVATE -frounding-math)

@@ -1,0 +1,153 @@
+#!/usr/bin/env bash
+# meshtex-subdivide beside CGAL's Subdivision_method_3, OpenMesh's uniform
+# subdividers and (when `blender` is on PATH) Blender's Subdivision Surface
+# modifier, on the bunny (closed), the teapot (open: 8 boundary loops) and
+# catmark_cube_creases1 (semi-sharp creases, which only meshtex and Blender's
+# OSD read -- but Blender's OBJ importer drops them).
+# Per mesh and level: faces, seconds, time ratio and distance between the
+# results, then the distance of uniform level L to the limit surface
+# (meshtex-subdivide --levels L against --levels L --limit, same vertex
+# order, max vertex distance / bbox diagonal).
+# Times: meshtex-subdivide is the whole program run (read, subdivide, write
+# OBJ), median of RUNS; meshtex / CGAL / OpenMesh "in process" are the
+# subdivision call alone inside meshtex-bench-subdivide-peers (median of 3);
+# Blender is one run, its modifier apply and its whole
+# import-subdivide-export run timed separately. Ratios compare like with
+# like: in-process and Blender apply against the meshtex library call, whole
+# runs against the whole meshtex-subdivide run. Every tool uses the
+# EDGE_ONLY boundary rule (meshtex --boundary edge, Blender's default
+# boundary_smooth ALL); OpenMesh's Catmull-Clark boundary rule differs
+# (subdiv.md section 7). Blender evaluates the limit surface
+# (use_limit_surface, quality 3), so compare it with the "to limit" column.
+# Prints Markdown to standard output; takes about 5 minutes on 2 cores.
+# Usage: tests/bench/subdivide.sh [BUILD_DIR] [RUNS]
+set -euo pipefail
+build=${1:-build}
+runs=${2:-3}
+bin=$(cd "$build/bin" && pwd)
+source_dir=$(cd "$(dirname "$0")/../.." && pwd)
+data=${MESHTEX_SHARED_DATA:-$source_dir/../shared/data}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+blender=$(command -v blender || true)
+
+python3 - "$bin" "$data" "$work" "$runs" "$blender" <<'PYTHON'
+import json, statistics, subprocess, sys, time
+
+bin, data, work, runs, blender = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5]
+
+# (label, path, scheme, levels)
+cases = [
+    ("bunny", f"{data}/meshes/bunny.obj", "catmull-clark", [1, 2, 3]),
+    ("bunny", f"{data}/meshes/bunny.obj", "loop", [1, 2, 3]),
+    ("teapot", f"{data}/meshes/teapot.obj", "catmull-clark", [1, 2, 3, 4]),
+    ("cube_creases1", f"{data}/osd-shapes/catmark_cube_creases1.obj", "catmull-clark", [1, 2, 3, 4]),
+]
+
+# Blender: import, Subdivision Surface (levels N, defaults otherwise), apply,
+# export. Prints "apply S" (the modifier apply alone).
+BLENDER_SCRIPT = """
+import sys, time, bpy
+source, target, levels = sys.argv[sys.argv.index('--') + 1:]
+bpy.ops.object.select_all(action='SELECT')
+bpy.ops.object.delete()
+bpy.ops.wm.obj_import(filepath=source, forward_axis='Y', up_axis='Z')
+obj = bpy.context.selected_objects[0]
+bpy.context.view_layer.objects.active = obj
+mod = obj.modifiers.new('subsurf', 'SUBSURF')
+mod.levels = mod.render_levels = int(levels)
+mod.boundary_smooth = 'ALL'
+start = time.perf_counter()
+bpy.ops.object.modifier_apply(modifier=mod.name)
+print('apply %.6f' % (time.perf_counter() - start))
+bpy.ops.wm.obj_export(filepath=target, forward_axis='Y', up_axis='Z', export_uv=False, export_normals=False,
+                      export_materials=False)
+"""
+
+def run(command):
+    start = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True)
+    wall = time.perf_counter() - start
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(command)}: {done.stderr.strip()}")
+    return done.stdout, wall
+
+def subdivide(path, scheme, level, output, extra=()):
+    report = f"{work}/report.json"
+    _, wall = run([f"{bin}/meshtex-subdivide", "-q", path, "-o", output, "--scheme", scheme, "--levels",
+                   str(level), "--boundary", "edge", "--report", report, *extra])
+    with open(report) as f:
+        return json.load(f)["counts"]["faces"], wall
+
+def vertices(path):
+    with open(path) as f:
+        return [tuple(map(float, line.split()[1:4])) for line in f if line.startswith("v ")]
+
+def limit_distance(uniform, limit):
+    a, b = vertices(uniform), vertices(limit)
+    assert len(a) == len(b)
+    lo = [min(p[i] for p in a) for i in range(3)]
+    hi = [max(p[i] for p in a) for i in range(3)]
+    diagonal = sum((h - l) ** 2 for h, l in zip(hi, lo)) ** 0.5
+    worst = max(sum((x - y) ** 2 for x, y in zip(p, q)) for p, q in zip(a, b)) ** 0.5
+    return worst / diagonal
+
+def ratio(seconds, reference):
+    return f"{seconds / reference:.2f}" if reference > 0 else "-"
+
+if blender:
+    version = subprocess.run([blender, "--version"], capture_output=True, text=True).stdout.split("\n")[0]
+    print(f"{version}: Subdivision Surface modifier, quality 3, limit surface on; one run per level.\n")
+else:
+    print("blender not on PATH: Blender rows skipped.\n")
+
+limit_rows = []
+for label, path, scheme, levels in cases:
+    print(f"### {label}, {scheme}\n")
+    print("| tool | levels | faces | seconds | ratio | distance | to limit |")
+    print("|---|---|---|---|---|---|---|")
+    for level in levels:
+        uniform, limit = f"{work}/uniform.obj", f"{work}/limit.obj"
+        walls = []
+        for _ in range(runs):
+            faces, wall = subdivide(path, scheme, level, uniform)
+            walls.append(wall)
+        whole = statistics.median(walls)
+        subdivide(path, scheme, level, limit, ["--limit"])
+        limit_rows.append((label, scheme, level, faces, limit_distance(uniform, limit)))
+
+        others, blender_times = [], None
+        if blender and scheme == "catmull-clark":
+            exported = f"{work}/blender.obj"
+            out, blender_whole = run([blender, "-b", "--factory-startup", "--python-expr", BLENDER_SCRIPT, "--",
+                                      path, exported, str(level)])
+            apply = float(next(l.split()[1] for l in out.splitlines() if l.startswith("apply ")))
+            blender_times = (apply, blender_whole)
+            others.append(f"Blender={exported}")
+        out, _ = run([f"{bin}/meshtex-bench-subdivide-peers", path, str(level), scheme, f"{work}/peers", *others])
+        rows = [line.split("\t") for line in out.splitlines()]
+        library = float(rows[0][1])
+        print(f"| meshtex-subdivide (whole run) | {level} | {faces} | {whole:.3f} | 1.00 | reference | |")
+        for tool, seconds, _, tool_faces, distance, to_limit in rows:
+            if tool == "Blender":
+                apply, blender_whole = blender_times
+                print(f"| Blender apply | {level} | {tool_faces} | {apply:.3f} | {ratio(apply, library)} | "
+                      f"{distance} | {to_limit} |")
+                print(f"| Blender (whole run) | {level} | {tool_faces} | {blender_whole:.3f} | "
+                      f"{ratio(blender_whole, whole)} | | |")
+            else:
+                print(f"| {tool} in process | {level} | {tool_faces} | {float(seconds):.3f} | "
+                      f"{ratio(float(seconds), library)} | {distance} | {to_limit} |")
+        sys.stdout.flush()
+    print()
+
+print("### Distance of uniform refinement to the limit surface\n")
+print("max vertex distance between --levels L and --levels L --limit / bbox diagonal\n")
+print("| mesh | scheme | levels | faces | distance | ratio to previous level |")
+print("|---|---|---|---|---|---|")
+previous = None
+for label, scheme, level, faces, distance in limit_rows:
+    shrink = f"{previous / distance:.2f}" if previous and level > 1 and distance > 0 else ""
+    print(f"| {label} | {scheme} | {level} | {faces} | {distance:.3g} | {shrink} |")
+    previous = distance
+PYTHON
