@@ -66,8 +66,9 @@ expect_status 3 "mesh normals absent" -- meshtex-displace --normals mesh square.
 expect_one_error_line meshtex-displace
 head -c 60 ramp.png > corrupt.png
 expect_status 3 "corrupt PNG" -- meshtex-displace square.obj --height corrupt.png -o x.obj
-# libpng prints its own "libpng error" lines first; ours is the last.
-tail -n 1 err.txt | grep -q "^meshtex-displace: error: corrupt.png: " && pass "last line is ours" || fail "corrupt PNG: $(cat err.txt)"
+# libpng prints its own "libpng error" lines first; ours is the last (a
+# sanitizer build appends its suppression summary, which starts with dashes).
+sed '/^-----/,$d' err.txt | tail -n 1 | grep -q "^meshtex-displace: error: corrupt.png: " && pass "last line is ours" || fail "corrupt PNG: $(cat err.txt)"
 expect_status 3 "missing image" -- meshtex-displace square.obj --height no-such.png -o x.obj
 expect_one_error_line meshtex-displace
 [ ! -e x.obj ] && pass "no partial output" || fail "x.obj written"
