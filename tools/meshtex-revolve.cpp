@@ -4,41 +4,30 @@
 #include <meshtex/io.h>
 #include <meshtex/uv.h>
 
+#include "choice_flag.h"
 #include "distortion_report.h"
 
 #include <CLI/CLI.hpp>
 
-#include <map>
-
 using namespace meshtex;
-
-static Vec3 axis_vector(const std::string& name) {
-    if (name == "x") return {1, 0, 0};
-    if (name == "z") return {0, 0, 1};
-    return {0, 1, 0};
-}
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
     cli::Program program("meshtex-revolve",
                          "Revolve a (radius, height) profile into a mesh with UVs, normals and welded seams.");
     CLI::App& app = program.app();
-    std::string input = "-", output = "-", axis = "y", v_mode = "arc-length", smooth = "none";
+    std::string input = "-", output = "-";
     uv::RevolveOptions options;
-    const std::map<std::string, uv::VMode> v_modes{{"arc-length", uv::VMode::ArcLength}, {"index", uv::VMode::Index}};
-    const std::map<std::string, uv::ProfileSmoothing> smoothings{{"none", uv::ProfileSmoothing::None},
-                                                                 {"catmull-rom", uv::ProfileSmoothing::CatmullRom},
-                                                                 {"bspline", uv::ProfileSmoothing::BSpline}};
     app.add_option("PROFILE", input, "Profile: one 'radius height' pair per line (- for standard input)");
     app.add_option("-o,--output", output, "Output mesh (- for standard output)");
-    app.add_option("--axis", axis, "Axis of revolution")->check(CLI::IsMember({"x", "y", "z"}))->capture_default_str();
+    add_choice(app, "--axis", options.axis, {{"x", Vec3{1, 0, 0}}, {"y", Vec3{0, 1, 0}}, {"z", Vec3{0, 0, 1}}},
+               "Axis of revolution");
     app.add_option("--segments", options.segments, "Segments N around the axis (ignored with --tolerance)")
         ->capture_default_str();
     app.add_option("--sweep", options.sweep_degrees, "Sweep angle in degrees, (0, 360]; 360 welds the seam")
         ->capture_default_str();
-    app.add_option("--v-mode", v_mode, "v along the profile: by arc length or by point index")
-        ->check(CLI::IsMember({"arc-length", "index"}))
-        ->capture_default_str();
+    add_choice(app, "--v-mode", options.v_mode, {{"arc-length", uv::VMode::ArcLength}, {"index", uv::VMode::Index}},
+               "v along the profile: by arc length or by point index");
     app.add_flag("--triangulate", options.triangulate, "Triangles instead of quads");
     app.add_option("--crease-angle", options.crease_angle_degrees,
                    "Profile turns sharper than this (degrees) split the normals")
@@ -47,18 +36,16 @@ int main(int argc, char** argv) {
     app.add_option("--tolerance", options.tolerance,
                    "Largest distance to the true surface; picks the segments and the profile sampling")
         ->capture_default_str();
-    app.add_option("--smooth", smooth, "Smooth curve through (catmull-rom) or controlled by (bspline) the points")
-        ->check(CLI::IsMember({"none", "catmull-rom", "bspline"}))
-        ->capture_default_str();
+    add_choice(app, "--smooth", options.smoothing,
+               {{"none", uv::ProfileSmoothing::None}, {"catmull-rom", uv::ProfileSmoothing::CatmullRom},
+                {"bspline", uv::ProfileSmoothing::BSpline}},
+               "Smooth curve through (catmull-rom) or controlled by (bspline) the points");
     app.add_option("--samples-per-span", options.samples_per_span,
                    "Samples per span of a smooth profile (ignored with --tolerance)")
         ->capture_default_str();
     program.add_mesh_format_flags(false, true);
 
     return program.run(argc, argv, [&] {
-        options.axis = axis_vector(axis);
-        options.v_mode = v_modes.at(v_mode);
-        options.smoothing = smoothings.at(smooth);
         program.output_format_for(output);   // a usage error before any work
         uv::check_revolve_options(options);   // so a bad flag exits 2 whatever the profile holds
         std::vector<Vec2> profile;

@@ -1,20 +1,13 @@
 // meshtex-subdivide: subdivision surfaces through OpenSubdiv, with every
 // scheme option set explicitly and UVs carried as face-varying data.
+#include "choice_flag.h"
+
 #include <meshtex/cli.h>
 #include <meshtex/subdiv.h>
 
 #include <CLI/CLI.hpp>
 
-#include <map>
-
 using namespace meshtex;
-
-template <class T>
-static std::vector<std::string> names(const std::map<std::string, T>& table) {
-    std::vector<std::string> keys;
-    for (const auto& entry : table) keys.push_back(entry.first);
-    return keys;
-}
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
@@ -23,53 +16,37 @@ int main(int argc, char** argv) {
     CLI::App& app = program.app();
     std::string input = "-", output = "-";
     subdiv::SubdivideOptions options;
-    const std::map<std::string, subdiv::Scheme> schemes{
-        {"catmull-clark", subdiv::Scheme::CatmullClark}, {"loop", subdiv::Scheme::Loop},
-        {"bilinear", subdiv::Scheme::Bilinear}};
-    const std::map<std::string, subdiv::Boundary> boundaries{
-        {"none", subdiv::Boundary::None}, {"edge", subdiv::Boundary::Edge},
-        {"edge-and-corner", subdiv::Boundary::EdgeAndCorner}};
-    const std::map<std::string, subdiv::UvInterpolation> uv_modes{
-        {"none", subdiv::UvInterpolation::Smooth},
-        {"corners-only", subdiv::UvInterpolation::CornersOnly},
-        {"corners-plus1", subdiv::UvInterpolation::CornersPlus1},
-        {"corners-plus2", subdiv::UvInterpolation::CornersPlus2},
-        {"boundaries", subdiv::UvInterpolation::Boundaries},
-        {"all", subdiv::UvInterpolation::All}};
-    const std::map<std::string, subdiv::TriangleRule> triangle_rules{
-        {"catmull-clark", subdiv::TriangleRule::CatmullClark}, {"smooth", subdiv::TriangleRule::Smooth}};
-
     app.add_option("INPUT", input, "Input mesh (- for standard input)");
     app.add_option("-o,--output", output, "Output mesh (- for standard output)");
     program.add_mesh_format_flags(true, true);
-    std::string scheme = "catmull-clark", boundary = "edge-and-corner", uv_interp = "corners-plus1",
-                triangle_rule = "catmull-clark";
-    app.add_option("--scheme", scheme, "Subdivision scheme: catmull-clark, loop (triangles only), bilinear")
-        ->check(CLI::IsMember(names(schemes)))
-        ->capture_default_str();
+    add_choice(app, "--scheme", options.scheme,
+               {{"catmull-clark", subdiv::Scheme::CatmullClark}, {"loop", subdiv::Scheme::Loop},
+                {"bilinear", subdiv::Scheme::Bilinear}},
+               "Subdivision scheme: catmull-clark, loop (triangles only), bilinear");
     app.add_option("--levels", options.levels, "Uniform refinement levels")->check(CLI::Range(0, 10))->capture_default_str();
     app.add_flag("--limit", options.limit, "Move the output vertices onto the limit surface");
     app.add_flag("--limit-normals", options.limit_normals, "With --limit: write the limit surface's normals");
-    app.add_option("--boundary", boundary, "Boundary interpolation: none, edge, edge-and-corner")
-        ->check(CLI::IsMember(names(boundaries)))
-        ->capture_default_str();
-    app.add_option("--uv-interp", uv_interp,
-                   "UV interpolation, smooth to linear: none, corners-only, corners-plus1, corners-plus2, boundaries, all")
-        ->check(CLI::IsMember(names(uv_modes)))
-        ->capture_default_str();
-    app.add_option("--triangle-rule", triangle_rule, "Catmull-Clark weights on triangles: catmull-clark, smooth")
-        ->check(CLI::IsMember(names(triangle_rules)))
-        ->capture_default_str();
+    add_choice(app, "--boundary", options.boundary,
+               {{"none", subdiv::Boundary::None}, {"edge", subdiv::Boundary::Edge},
+                {"edge-and-corner", subdiv::Boundary::EdgeAndCorner}},
+               "Boundary interpolation: none, edge, edge-and-corner");
+    add_choice(app, "--uv-interp", options.uv_interpolation,
+               {{"none", subdiv::UvInterpolation::Smooth},
+                {"corners-only", subdiv::UvInterpolation::CornersOnly},
+                {"corners-plus1", subdiv::UvInterpolation::CornersPlus1},
+                {"corners-plus2", subdiv::UvInterpolation::CornersPlus2},
+                {"boundaries", subdiv::UvInterpolation::Boundaries},
+                {"all", subdiv::UvInterpolation::All}},
+               "UV interpolation, smooth to linear: none, corners-only, corners-plus1, corners-plus2, boundaries, all");
+    add_choice(app, "--triangle-rule", options.triangle_rule,
+               {{"catmull-clark", subdiv::TriangleRule::CatmullClark}, {"smooth", subdiv::TriangleRule::Smooth}},
+               "Catmull-Clark weights on triangles: catmull-clark, smooth");
     app.add_option("--crease-angle", options.crease_angle_degrees,
                    "Make edges sharper than this dihedral angle (degrees) infinitely sharp creases (0: off)")
         ->check(CLI::Range(0.0, 180.0))
         ->capture_default_str();
 
     return program.run(argc, argv, [&] {
-        options.scheme = schemes.at(scheme);
-        options.boundary = boundaries.at(boundary);
-        options.uv_interpolation = uv_modes.at(uv_interp);
-        options.triangle_rule = triangle_rules.at(triangle_rule);
         subdiv::check_subdivide_options(options);   // a bad flag exits 2 whatever the input holds
         program.output_format_for(output);
         Mesh mesh;

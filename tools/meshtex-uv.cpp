@@ -1,6 +1,7 @@
 // meshtex-uv: gives a mesh UVs by a sphere, cylinder, planar or box
 // projection, with seams unwrapped per face and poles resolved
 // (uv::project), and reports the projection and its distortion.
+#include "choice_flag.h"
 #include "distortion_report.h"
 
 #include <meshtex/cli.h>
@@ -55,34 +56,31 @@ static std::vector<double> components(Vec3 v) { return {v.x, v.y, v.z}; }
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
     cli::Program program("meshtex-uv", "Give a mesh UVs by a sphere, cylinder, planar or box projection.");
-    std::string input = "-", output = "-", map_name, center, axis, seam, height_range, caps = "none";
+    std::string input = "-", output = "-", center, axis, seam, height_range;
     uv::ProjectionOptions options;
-    const std::map<std::string, uv::Projection> maps{{"sphere", uv::Projection::Sphere},
-                                                     {"cylinder", uv::Projection::Cylinder},
-                                                     {"planar", uv::Projection::Planar},
-                                                     {"box", uv::Projection::Box}};
     CLI::App& app = program.app();
     app.add_option("MESH", input, "Input mesh (- for standard input)");
     app.add_option("-o,--output", output, "Output mesh (- for standard output)");
-    app.add_option("--map", map_name, "Projection: sphere, cylinder, planar or box")
+    add_choice(app, "--map", options.map,
+               {{"sphere", uv::Projection::Sphere}, {"cylinder", uv::Projection::Cylinder},
+                {"planar", uv::Projection::Planar}, {"box", uv::Projection::Box}},
+               "Projection: sphere, cylinder, planar or box")
         ->required()
-        ->check(CLI::IsMember({"sphere", "cylinder", "planar", "box"}));
+        ->default_str("");
     app.add_option("--center", center, "Projection centre X,Y,Z (default: bounding-box centre)");
     app.add_option("--axis", axis,
                    "Axis X,Y,Z or x|y|z: sphere pole axis (default y), cylinder axis (default: principal axis), "
                    "planar direction (default: thinnest bounding-box axis)");
     app.add_option("--seam", seam, "Direction X,Y,Z of u = 0 (sphere, cylinder) or of u (planar)");
     app.add_option("--height-range", height_range, "Cylinder: axis coordinates LO,HI of v = 0 and v = 1");
-    app.add_option("--caps", caps, "Cylinder: none, or planar caps for faces facing along the axis")
-        ->check(CLI::IsMember({"none", "planar"}))
-        ->capture_default_str();
+    add_choice(app, "--caps", options.planar_caps, {{"none", false}, {"planar", true}},
+               "Cylinder: none, or planar caps for faces facing along the axis");
     app.add_option("--cap-angle", options.cap_angle_degrees, "Cylinder caps: largest angle in degrees to the axis")
         ->check(CLI::Range(0.0, 89.999))
         ->capture_default_str();
     app.add_flag("--replace", options.replace, "Overwrite UVs the mesh already has");
     program.add_mesh_format_flags(true, true);
     return program.run(argc, argv, [&] {
-        options.map = maps.at(map_name);
         options.center = parse_vector("--center", center, false);
         options.axis = parse_vector("--axis", axis, true);
         options.seam = parse_vector("--seam", seam, false);
@@ -90,7 +88,6 @@ int main(int argc, char** argv) {
             std::vector<double> range = parse_numbers("--height-range", height_range, 2);
             options.height_range = Vec2{range[0], range[1]};
         }
-        options.planar_caps = caps == "planar";
         Mesh mesh;
         {
             cli::Stage stage(program, "read");
