@@ -24,8 +24,17 @@ int main(int argc, char** argv) {
                 {"bilinear", subdiv::Scheme::Bilinear}},
                "Subdivision scheme: catmull-clark, loop (triangles only), bilinear");
     app.add_option("--levels", options.levels, "Uniform refinement levels")->check(CLI::Range(0, 10))->capture_default_str();
+    CLI::Option* levels = app.get_option("--levels");
+    app.add_option("--tolerance", options.tolerance,
+                   "Tessellate the limit surface adaptively, each face only as finely as it needs to lie within "
+                   "this distance of the limit (instead of --levels)")
+        ->check(CLI::PositiveNumber)
+        ->excludes(levels);
+    app.add_flag("--tolerance-relative", options.tolerance_relative,
+                 "Read --tolerance as a fraction of the bounding-box diagonal");
     app.add_flag("--limit", options.limit, "Move the output vertices onto the limit surface");
-    app.add_flag("--limit-normals", options.limit_normals, "With --limit: write the limit surface's normals");
+    app.add_flag("--limit-normals", options.limit_normals,
+                 "With --limit or --tolerance: write the limit surface's normals");
     add_choice(app, "--boundary", options.boundary,
                {{"none", subdiv::Boundary::None}, {"edge", subdiv::Boundary::Edge},
                 {"edge-and-corner", subdiv::Boundary::EdgeAndCorner}},
@@ -47,6 +56,8 @@ int main(int argc, char** argv) {
         ->capture_default_str();
 
     return program.run(argc, argv, [&] {
+        if (options.tolerance_relative && options.tolerance == 0)
+            throw Error(ExitStatus::Usage, "", "--tolerance-relative needs --tolerance");
         subdiv::check_subdivide_options(options);   // a bad flag exits 2 whatever the input holds
         program.output_format_for(output);
         Mesh mesh;
@@ -66,6 +77,15 @@ int main(int argc, char** argv) {
             program.write_mesh(output, result.mesh, {});
         }
         auto& report = program.report();
+        if (options.tolerance > 0) {
+            report.set("/subdivide/tolerance", result.tolerance);
+            report.set("/subdivide/max_distance", result.max_distance);
+            report.set("/subdivide/tolerance_met", result.tolerance_met);
+            report.set("/subdivide/max_rate", result.max_rate);
+            report.set("/subdivide/faces_without_limit", result.faces_without_limit);
+            report.set("/subdivide/uniform_levels", result.uniform_levels);
+            report.set("/subdivide/uniform_faces", result.uniform_faces);
+        }
         report.set("/subdivide/levels", result.levels);
         report.set("/subdivide/limit_levels", result.limit_levels);
         report.set("/subdivide/angle_creases", result.angle_creases);

@@ -45,4 +45,10 @@ Topology describe_topology(const Mesh& mesh, const SubdivideOptions& options, co
 std::unique_ptr<Far::TopologyRefiner> create_refiner(const Topology& topology, const SubdivideOptions& options,
                                                      const std::string& name);
 
+bool has_non_quads(const Mesh& mesh);
+
+// subdivide() with options.tolerance > 0 (tolerance.cpp).
+SubdivideResult subdivide_to_tolerance(const Mesh& mesh, const SubdivideOptions& options, const std::string& name,
+                                       Diagnostics& diag);
+
 }  // namespace meshtex::subdiv

@@ -145,11 +145,21 @@ void check_limit_masks_fit(const Far::TopologyLevel& level, const std::string& n
 
 }  // namespace
 
+bool has_non_quads(const Mesh& mesh) {
+    for (size_t f = 0; f < mesh.face_count(); ++f)
+        if (mesh.face_size(f) != 4) return true;
+    return false;
+}
+
 void check_subdivide_options(const SubdivideOptions& options) {
     if (options.levels < 0 || options.levels > 10)
         throw Error(ExitStatus::Usage, "", fmt::format("--levels must be 0 to 10, not {}", options.levels));
-    if (options.limit_normals && !options.limit)
-        throw Error(ExitStatus::Usage, "", "limit normals need --limit");
+    if (options.limit_normals && !options.limit && options.tolerance == 0)
+        throw Error(ExitStatus::Usage, "", "limit normals need --limit or --tolerance");
+    if (!(options.tolerance >= 0 && options.tolerance < HUGE_VAL))
+        throw Error(ExitStatus::Usage, "", "the tolerance must be a finite positive number");
+    if (options.tolerance > 0 && options.limit)
+        throw Error(ExitStatus::Usage, "", "--tolerance output already lies on the limit surface; drop --limit");
     if (!(options.crease_angle_degrees >= 0 && options.crease_angle_degrees <= 180))
         throw Error(ExitStatus::Usage, "", "the crease angle must be 0 to 180 degrees");
 }
@@ -159,6 +169,7 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
     check_subdivide_options(options);
 
     if (mesh.face_count() == 0) throw Error(ExitStatus::InvalidInput, name, "the mesh has no faces to subdivide");
+    if (options.tolerance > 0) return subdivide_to_tolerance(mesh, options, name, diag);
 
     SubdivideResult result;
     Topology topology = describe_topology(mesh, options, name, result.angle_creases);
@@ -167,9 +178,12 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
     result.levels = options.levels;
     result.max_sharpness = topology.max_finite_sharpness;
     // A vertex's limit is exact only once its neighbourhood has refined past
-    // every semi-sharp crease (the sharpness decays by one per level).
+    // every semi-sharp crease (the sharpness decays by one per level), and
+    // Catmull-Clark's limit masks hold only around quads, so a mesh with
+    // other faces needs one level first.
+    int mask_level = options.scheme == Scheme::CatmullClark && has_non_quads(mesh) ? 1 : 0;
     result.limit_levels = options.limit
-        ? std::min(10, std::max(options.levels, int(std::ceil(topology.max_finite_sharpness))))
+        ? std::min(10, std::max({options.levels, mask_level, int(std::ceil(topology.max_finite_sharpness))}))
         : options.levels;
     check_limit_budget(mesh, result, name);
     Refiner::UniformOptions uniform(result.limit_levels);

@@ -194,6 +194,18 @@ TEST(SubdivideUniform, LimitRefinesPastSemiSharpCreases) {
     EXPECT_EQ(result.mesh.face_count(), 24u);
 }
 
+// Catmull-Clark's limit masks hold only around quads: the limit of a
+// triangle mesh's vertices must not depend on how many levels come first.
+TEST(SubdivideUniform, LimitOfTrianglesUnderCatmullClarkRefinesOnceFirst) {
+    subdiv::SubdivideOptions none = with_levels(0), one = with_levels(1);
+    none.limit = one.limit = true;
+    subdiv::SubdivideResult direct = refine(octahedron(), none);
+    Mesh refined = refine(octahedron(), one).mesh;
+    EXPECT_EQ(direct.limit_levels, 1);
+    for (size_t v = 0; v < 6; ++v)   // vertex children come first in Far's order
+        EXPECT_NEAR(length(direct.mesh.positions[v] - refined.positions[v]), 0, 1e-14);
+}
+
 TEST(SubdivideUniform, LimitNormalsOfAPlaneAreItsNormal) {
     Mesh plane = height_grid(4, [](int, int) { return 0.0; });
     subdiv::SubdivideOptions options = with_levels(2);

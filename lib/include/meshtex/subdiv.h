@@ -37,6 +37,12 @@ struct SubdivideOptions {
     // > 0: edges whose dihedral angle exceeds this many degrees become
     // infinitely sharp creases (in addition to the mesh's own creases).
     double crease_angle_degrees = 0;
+    // > 0: instead of uniform levels, tessellate the limit surface, each face
+    // only as finely as it needs for every output facet to lie within this
+    // distance of the limit (see subdivide()). Object units, or with
+    // tolerance_relative a fraction of the bounding-box diagonal.
+    double tolerance = 0;
+    bool tolerance_relative = false;
 };
 
 struct SubdivideResult {
@@ -45,16 +51,41 @@ struct SubdivideResult {
     int limit_levels = 0;              // levels refined to evaluate the limit (>= levels)
     size_t angle_creases = 0;          // edges made sharp by crease_angle_degrees
     double max_sharpness = 0;          // largest finite semi-sharp crease or corner value
+
+    // With a tolerance:
+    double tolerance = 0;              // the absolute tolerance applied
+    double max_distance = 0;           // measured: the largest facet error of the output
+    bool tolerance_met = true;         // false: some face stayed above it at the finest rate
+    int max_rate = 0;                  // most segments any base edge was cut into
+    size_t faces_without_limit = 0;    // left out: holes, boundary faces under Boundary::None
+    // The coarsest uniform level whose limit tessellation could meet the
+    // tolerance (at the level below, some face measurably fails) and its faces.
+    int uniform_levels = 0;
+    size_t uniform_faces = 0;
 };
 
 // Throws Error(Usage) for options subdivide() would reject; lets a program
 // check its flags before reading any input.
 void check_subdivide_options(const SubdivideOptions& options);
 
-// Refines `mesh` uniformly. UVs and normals are carried as face-varying data,
+// Refines `mesh` uniformly, or with a tolerance adaptively.
+//
+// Uniform: UVs and normals are carried as face-varying data,
 // so seams stay seams; tangents are dropped (they no longer fit the surface;
 // a warning in diag). Creases and corners of the refined mesh are kept with
 // their decayed sharpness, so the output can be refined again.
+// With a tolerance: the output is a tessellation of the limit surface
+// (OpenSubdiv's Bfr), its vertices on the limit. Each base face (each
+// quadrant of a non-quad face under Catmull-Clark and bilinear, which are
+// refined once first) gets the fewest segments per edge at which every
+// facet's linear interpolation lies within the tolerance of the limit at the
+// facet's edge midpoints and centre; each edge takes the larger rate of its
+// two faces so the output is watertight. The measured maximum is reported,
+// not estimated. UVs are evaluated on their own limit (split where the base
+// UVs are); limit normals are written when the input had normals or
+// limit_normals is set; creases are not carried (the output is not a control
+// mesh). Cost: about 10 limit evaluations per output facet.
+//
 // Throws Error(InvalidInput, name, ...) for a mesh OpenSubdiv rejects or a
 // non-triangle face under Loop (naming the face), Error(Usage) for bad options.
 SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, const std::string& name,

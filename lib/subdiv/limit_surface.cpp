@@ -1,0 +1,85 @@
+// The limit surface through Bfr::RefinerSurfaceFactory, without its cache:
+// OpenSubdiv 3.5.0 can share a cached irregular patch wrongly between faces
+// with valence-2 interior vertices (upstream PR #1353), and an uncached
+// factory is safe to use from several threads at once.
+#include "limit_surface.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshtex::subdiv {
+
+namespace {
+
+using PointDescriptor = Bfr::Surface<double>::PointDescriptor;
+
+Vec3 to_vec(const double* p) { return {p[0], p[1], p[2]}; }
+
+Vec3 unit_or_zero(Vec3 v) {
+    double l = length(v);
+    return l > 0 ? v * (1 / l) : Vec3{};
+}
+
+}  // namespace
+
+LimitSurface::LimitSurface(const Mesh& mesh, const SubdivideOptions& options, const std::string& name)
+    : topology_(describe_topology(mesh, options, name, angle_creases_)),
+      refiner_(create_refiner(topology_, options, name)) {
+    int crease_level = std::min(max_level, int(std::ceil(topology_.max_finite_sharpness)));
+    for (int level = 1; level <= max_level; ++level) {
+        Bfr::SurfaceFactory::Options factory_options;
+        factory_options.EnableCaching(false);
+        factory_options.SetApproxLevelSmooth(level);
+        factory_options.SetApproxLevelSharp(std::max(level, crease_level));
+        factory_options.SetDefaultFVarID(std::max(topology_.uv_channel, 0));
+        factories_.push_back(std::make_unique<Bfr::RefinerSurfaceFactory<>>(*refiner_, factory_options));
+    }
+    positions_.reserve(mesh.positions.size() * 3);
+    for (Vec3 p : mesh.positions) positions_.insert(positions_.end(), {p.x, p.y, p.z});
+    if (has_uv()) uvs_ = mesh.uv.values;
+}
+
+bool LimitSurface::prepare(Far::Index face, int rate, Face& out) const {
+    // Samples lie at least 1/(2 rate) from a corner; keep the approximated
+    // region, 2^-level wide, inside a quarter of that.
+    int level = 3;
+    while ((1 << (level - 3)) < rate && level < max_level) ++level;
+    if (out.face_ == face && out.level_ >= level) return true;
+    out.face_ = -1;
+    const Bfr::RefinerSurfaceFactory<>& factory = *factories_[size_t(level - 1)];
+    if (!factory.InitVertexSurface(face, &out.vertex_)) return false;
+    PointDescriptor xyz(3);
+    out.vertex_points_.resize(size_t(out.vertex_.GetNumPatchPoints()) * 3);
+    out.vertex_.PreparePatchPoints(positions_.data(), xyz, out.vertex_points_.data(), xyz);
+    out.has_uv_ = has_uv() && factory.InitFaceVaryingSurface(face, &out.uv_);
+    if (out.has_uv_) {
+        PointDescriptor st(2);
+        out.uv_points_.resize(size_t(out.uv_.GetNumPatchPoints()) * 2);
+        out.uv_.PreparePatchPoints(uvs_.data(), st, out.uv_points_.data(), st);
+    }
+    out.face_ = face;
+    out.level_ = level;
+    return true;
+}
+
+LimitPoint LimitSurface::Face::evaluate(const double st[2]) const {
+    PointDescriptor xyz(3);
+    double p[3], du[3], dv[3];
+    vertex_.Evaluate(st, vertex_points_.data(), xyz, p, du, dv);
+    LimitPoint point;
+    point.position = to_vec(p);
+    point.normal = unit_or_zero(cross(to_vec(du), to_vec(dv)));
+    if (point.normal == Vec3{}) {
+        // A degenerate tangent plane (a collapsed corner): take the normal a
+        // hair inside the face, where the derivatives are independent.
+        double centre[2], nudged[2];
+        parameterization().GetCenterCoord(centre);
+        for (int i = 0; i < 2; ++i) nudged[i] = st[i] + 1e-7 * (centre[i] - st[i]);
+        vertex_.Evaluate(nudged, vertex_points_.data(), xyz, p, du, dv);
+        point.normal = unit_or_zero(cross(to_vec(du), to_vec(dv)));
+    }
+    if (has_uv_) uv_.Evaluate(st, uv_points_.data(), PointDescriptor(2), point.uv);
+    return point;
+}
+
+}  // namespace meshtex::subdiv
