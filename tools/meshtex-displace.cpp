@@ -35,15 +35,29 @@ int main(int argc, char** argv) {
     add_choice(app, "--normals", options.normals,
                {{"smooth", displace::NormalSource::Smooth}, {"mesh", displace::NormalSource::Mesh}},
                "Direction: smooth (area-weighted vertex normals) or mesh (its own normals)");
-    app.add_option("--levels", options.levels, "Uniform subdivision levels before displacing")
-        ->check(CLI::Range(0, 10))
-        ->capture_default_str();
+    CLI::Option* levels = app.add_option("--levels", options.levels, "Uniform subdivision levels before displacing")
+                              ->check(CLI::Range(0, 10))
+                              ->capture_default_str();
+    app.add_option("--tolerance", options.tolerance,
+                   "Refine the limit surface adaptively until the displaced surface is within this distance of the "
+                   "exact one (instead of --levels)")
+        ->check(CLI::PositiveNumber)
+        ->excludes(levels);
+    app.add_flag("--tolerance-relative", options.tolerance_relative,
+                 "Read --tolerance as a fraction of the bounding-box diagonal");
     add_choice(app, "--scheme", options.subdivision.scheme,
                {{"catmull-clark", subdiv::Scheme::CatmullClark}, {"loop", subdiv::Scheme::Loop},
                 {"bilinear", subdiv::Scheme::Bilinear}},
-               "Subdivision scheme with --levels: catmull-clark, loop, bilinear");
+               "Subdivision scheme with --levels or --tolerance: catmull-clark, loop, bilinear");
 
     return program.run(argc, argv, [&] {
+        if (options.tolerance_relative && options.tolerance == 0)
+            throw Error(ExitStatus::Usage, "", "--tolerance-relative needs --tolerance");
+        if (options.tolerance > 0 && options.sampler.filter == texture::Filter::Nearest)
+            throw Error(ExitStatus::Usage, "", "--tolerance needs --filter bilinear or bicubic: nearest steps at texel edges");
+        if (options.tolerance > 0 && options.normals == displace::NormalSource::Mesh)
+            throw Error(ExitStatus::Usage, "", "--tolerance displaces along the limit surface's normals; drop --normals mesh");
+        program.output_format_for(output);
         Mesh mesh;
         Image height;
         {
@@ -72,6 +86,14 @@ int main(int argc, char** argv) {
         report.set("/displace/seam_vertices", result.seam_vertices);
         report.set("/displace/unmoved_vertices", result.unmoved_vertices);
         report.set("/displace/levels", options.levels);
+        if (options.tolerance > 0) {
+            report.set("/displace/tolerance", result.tolerance);
+            report.set("/displace/max_error", result.max_error);
+            report.set("/displace/tolerance_met", result.tolerance_met);
+            report.set("/displace/max_rate", result.max_rate);
+            report.set("/displace/uniform_levels", result.uniform_levels);
+            report.set("/displace/uniform_faces", result.uniform_faces);
+        }
         report.set("/image/width", height.width);
         report.set("/image/height", height.height);
         report.set("/image/channels", height.channels);

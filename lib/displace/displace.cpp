@@ -3,6 +3,8 @@
 // seams by averaging the heights a seam vertex's UVs sample.
 #include <meshtex/displace.h>
 
+#include "height_variation.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -96,6 +98,16 @@ static void check_inputs(const Mesh& mesh, const Image& height, const DisplaceOp
         throw Error(ExitStatus::InvalidInput, image_name,
                     fmt::format("height map is empty ({} x {} with {} channels)", height.width, height.height,
                                 height.channels));
+    if (!(options.tolerance >= 0 && options.tolerance < HUGE_VAL))
+        throw Error(ExitStatus::Usage, "", "the tolerance must be a finite positive number");
+    if (options.tolerance > 0 && options.levels > 0)
+        throw Error(ExitStatus::Usage, "", "a tolerance chooses the refinement itself; drop the levels");
+    if (options.tolerance > 0 && options.sampler.filter == texture::Filter::Nearest)
+        throw Error(ExitStatus::Usage, "",
+                    "the nearest filter makes the surface step at texel edges, which no tolerance can follow; "
+                    "use bilinear or bicubic");
+    if (options.tolerance > 0 && options.normals == NormalSource::Mesh)
+        throw Error(ExitStatus::Usage, "", "a tolerance displaces along the limit surface's normals; drop --normals mesh");
     if (options.channel < 0 || options.channel >= height.channels)
         throw Error(ExitStatus::Usage, image_name,
                     fmt::format("no channel {}: the height map has {} channel{}", options.channel, height.channels,
@@ -115,12 +127,65 @@ static void set_vertex_normals(Mesh& mesh) {
     mesh.normal.indices = mesh.face_vertices;
 }
 
+// The limit surface tessellated finely enough for the displaced surface's
+// estimated error (see displace.h) to meet the tolerance; fills the result's
+// tolerance figures.
+static Mesh tessellate_for_tolerance(const Mesh& input, const Image& height, const DisplaceOptions& options,
+                                     const std::string& mesh_name, DisplaceResult& result) {
+    result.tolerance = options.tolerance;
+    if (options.tolerance_relative) result.tolerance *= length(bounding_box(input.positions).size());
+    if (!(result.tolerance > 0))
+        throw Error(ExitStatus::InvalidInput, mesh_name, "a relative tolerance needs a mesh of non-zero extent");
+    HeightVariation variation(height, options.channel, options.sampler);
+    const double scale = std::abs(options.scale);
+    const double smoothness = options.sampler.filter == texture::Filter::Bicubic ? 2 : 1;
+    auto estimate = [&](const subdiv::FacetSamples& s) {
+        double u0 = HUGE_VAL, u1 = -HUGE_VAL, v0 = HUGE_VAL, v1 = -HUGE_VAL, diameter = 0;
+        for (int i = 0; i < s.corner_count; ++i) {
+            const double* a = s.corners[i]->uv;
+            u0 = std::min(u0, a[0]), u1 = std::max(u1, a[0]), v0 = std::min(v0, a[1]), v1 = std::max(v1, a[1]);
+            for (int j = 0; j < i; ++j) {
+                const double* b = s.corners[j]->uv;
+                diameter = std::max(diameter, std::hypot((a[0] - b[0]) * variation.width(),
+                                                         (a[1] - b[1]) * variation.height()));
+            }
+        }
+        HeightVariation::Bounds bounds = variation.over(u0, u1, v0, v1);
+        double reach = scale * std::max(std::abs(bounds.high - options.midlevel), std::abs(bounds.low - options.midlevel));
+        // Linear interpolation over a simplex errs by at most half the second
+        // derivative's norm times the squared radius of its smallest
+        // enclosing ball: (L/2)^2 for a quad's triangles (L its longer
+        // diagonal), L^2/3 for any triangle. The bilinear reconstruction's
+        // kinks at texel centres add at most 1/8 texel of slope jump per
+        // direction over that (exact for the worst placement in 1D); below
+        // one texel a facet holds at most one kink per direction, L/4 each.
+        double radius2 = s.corner_count == 4 ? diameter * diameter / 4 : diameter * diameter / 3;
+        double reach_of_kinks = diameter < 1 ? diameter / 2 : radius2 / 2 + 0.25;
+        double interpolation = scale * smoothness * bounds.curvature * reach_of_kinks;
+        return s.position_error + reach * s.normal_error + interpolation;
+    };
+    subdiv::TessellationResult tessellation =
+        subdiv::tessellate_to_tolerance(input, options.subdivision, result.tolerance, estimate, true, mesh_name);
+    result.max_error = tessellation.max_error;
+    result.tolerance_met = tessellation.met;
+    result.max_rate = tessellation.max_rate;
+    result.uniform_levels = tessellation.uniform_levels;
+    result.uniform_faces = tessellation.uniform_faces;
+    return std::move(tessellation.mesh);
+}
+
 DisplaceResult displace(const Mesh& input, const Image& height, const DisplaceOptions& options,
                         const std::string& mesh_name, const std::string& image_name, Diagnostics& diag) {
     check_inputs(input, height, options, mesh_name, image_name);
     DisplaceResult result;
     result.displacement_bound = std::abs(options.scale) * height_range(height, options, image_name);
-    if (options.levels > 0) {
+    if (options.tolerance > 0) {
+        result.mesh = tessellate_for_tolerance(input, height, options, mesh_name, result);
+        if (!result.tolerance_met)
+            diag.warn(fmt::format("the tolerance {:g} was not met everywhere: the estimate stays at {:.3g} "
+                                  "(at most 128 segments per base edge; refine the mesh first for a finer result)",
+                                  result.tolerance, result.max_error));
+    } else if (options.levels > 0) {
         subdiv::SubdivideOptions refine = options.subdivision;
         refine.levels = options.levels;
         refine.limit = refine.limit_normals = false;
@@ -137,8 +202,10 @@ DisplaceResult displace(const Mesh& input, const Image& height, const DisplaceOp
         height_sum[v] += texture::sample(height, {uv[0], uv[1]}, options.channel, options.sampler);
         ++uv_count[v];
     });
-    std::vector<Vec3> directions =
-        options.normals == NormalSource::Mesh ? mesh_normals(mesh) : smooth_normals(mesh, mesh.positions);
+    // A tessellation's normals are the limit surface's, the tolerance's N.
+    std::vector<Vec3> directions = options.normals == NormalSource::Mesh || options.tolerance > 0
+                                       ? mesh_normals(mesh)
+                                       : smooth_normals(mesh, mesh.positions);
 
     for (size_t v = 0; v < mesh.vertex_count(); ++v) {
         if (uv_count[v] > 1) ++result.seam_vertices;

@@ -315,8 +315,8 @@ std::vector<int> edge_rates(const Far::TopologyLevel& base, const std::vector<Fa
 
 }  // namespace
 
-AdaptiveResult tessellate_to_tolerance(const LimitSurface& surface, const AdaptiveOptions& options,
-                                       const FacetError& measure) {
+TessellationResult tessellate_surface(const LimitSurface& surface, const AdaptiveOptions& options,
+                                      const FacetError& measure) {
     const Far::TopologyLevel& base = surface.base();
     const size_t face_count = size_t(base.GetNumFaces());
     std::vector<FaceNeed> needs(face_count);
@@ -344,7 +344,7 @@ AdaptiveResult tessellate_to_tolerance(const LimitSurface& surface, const Adapti
                 patches[f] = tessellate(face, std::move(face_rates), measure);
                 if (need.met && patches[f].error > options.tolerance && need.rate < options.max_rate) {
                     int finest = *std::max_element(patches[f].rates.begin(), patches[f].rates.end() - 1);
-                    need.rate = std::min(options.max_rate, std::max(need.rate + 1, finest));
+                    need.rate = std::min(options.max_rate, std::max(need.rate + 1, (need.rate + finest) / 2));
                     redo[f] = 1;
                 }
             }
@@ -352,7 +352,7 @@ AdaptiveResult tessellate_to_tolerance(const LimitSurface& surface, const Adapti
         if (std::find(redo.begin(), redo.end(), 1) == redo.end()) break;
     }
 
-    AdaptiveResult result;
+    TessellationResult result;
     Assembler assembler(surface, options, result.mesh);
     int uniform_level = 0;
     for (size_t f = 0; f < face_count; ++f) {
@@ -364,7 +364,7 @@ AdaptiveResult tessellate_to_tolerance(const LimitSurface& surface, const Adapti
         assembler.add(Index(f), patches[f]);
         result.max_error = std::max(result.max_error, patches[f].error);
         result.met &= need.met;
-        result.max_rate_used = std::max(result.max_rate_used, need.rate);
+        result.max_rate = std::max(result.max_rate, need.rate);
         uniform_level = std::max(uniform_level, need.dyadic_level);
     }
     result.met &= result.max_error <= options.tolerance;

@@ -15,12 +15,6 @@ namespace meshtex::subdiv {
 
 namespace Bfr = OpenSubdiv::Bfr;
 
-struct LimitPoint {
-    Vec3 position;
-    Vec3 normal;      // unit; zero where the surface has no tangent plane
-    double uv[2] = {0, 0};
-};
-
 // Bfr's limit surface is exact wherever its patches are regular and
 // approximated by Gregory patches in a region of parametric size 2^-level
 // around each extraordinary vertex (subdiv.md, section 4), and near a

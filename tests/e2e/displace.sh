@@ -49,6 +49,22 @@ expect_one_error_line meshtex-displace
 grep -q "face 0" err.txt && pass "names the face" || fail "no face in: $(cat err.txt)"
 expect_status 0 "mesh normals" -- meshtex-displace --normals mesh cube.obj --height half.pfm -o n.obj
 
+expect_status 0 "tolerance" -- meshtex-displace --tolerance 0.003 cube.obj --height ramp.pfm --scale 0.1 -o t.obj --report t.json
+python3 - t.json <<'PY' && pass "tolerance met, estimated, fewer faces than uniform" || fail "tolerance report: $(cat t.json)"
+import json, sys
+d = json.load(open(sys.argv[1]))
+s, c = d["displace"], d["counts"]
+assert s["tolerance_met"] and 0 < s["max_error"] <= s["tolerance"] == 0.003, s
+assert c["faces"] <= s["uniform_faces"], (c, s)
+PY
+meshtex-info --json t.obj > tinfo.json
+[ "$(json_get tinfo.json 'd["topology"]["boundary_edges"]')" = 0 ] && pass "tolerance output closed" || fail "a crack opened"
+expect_status 2 "tolerance with nearest" -- meshtex-displace --tolerance 0.01 --filter nearest cube.obj --height ramp.pfm -o x.obj
+expect_one_error_line meshtex-displace
+expect_status 2 "tolerance with levels" -- meshtex-displace --tolerance 0.01 --levels 1 cube.obj --height ramp.pfm -o x.obj
+expect_status 2 "tolerance with mesh normals" -- meshtex-displace --tolerance 0.01 --normals mesh cube.obj --height ramp.pfm -o x.obj
+expect_status 2 "relative without a tolerance" -- meshtex-displace --tolerance-relative cube.obj --height ramp.pfm -o x.obj
+
 expect_status 0 "depfile" -- meshtex-displace square.obj --height ramp.png -o d.obj --depfile d.d
 [ "$(cat d.d)" = "d.obj: square.obj ramp.png" ] && pass "depfile names the mesh and the image" || fail "depfile: $(cat d.d)"
 cat square.obj | meshtex-displace --height ramp.png --output-format ply > piped.ply && [ -s piped.ply ] && pass "pipe" || fail "pipe"

@@ -13,6 +13,23 @@ meshtex-info --json cube2.obj > info.json
 expect_status 0 "limit refines past the 2.5 crease" -- meshtex-subdivide --limit --levels 1 cube.obj -o lim.obj --report l.json
 [ "$(json_get l.json 'd["subdivide"]["limit_levels"]')" = 3 ] && pass "limit at level 3" || fail "limit level"
 
+expect_status 0 "tolerance with a report" -- meshtex-subdivide --tolerance 0.002 --tolerance-relative cube.obj -o tol.obj --report t.json
+python3 - t.json <<'PY' && pass "tolerance met, measured, fewer faces than uniform" || fail "tolerance report: $(cat t.json)"
+import json, sys
+d = json.load(open(sys.argv[1]))
+s, c = d["subdivide"], d["counts"]
+assert s["tolerance_met"] and 0 < s["max_distance"] <= s["tolerance"], s
+assert c["faces"] < s["uniform_faces"], (c, s)
+PY
+meshtex-info --json tol.obj > tinfo.json
+[ "$(json_get tinfo.json 'd["topology"]["boundary_edges"]')" = 0 ] && pass "tolerance output closed" || fail "tolerance output opened"
+meshtex-subdivide --tolerance 0.01 --threads 1 cube.obj -o t1.obj && meshtex-subdivide --tolerance 0.01 --threads 2 cube.obj -o t2.obj
+cmp -s t1.obj t2.obj && pass "tolerance output identical for 1 and 2 threads" || fail "thread count changed the tolerance output"
+expect_status 2 "tolerance with levels" -- meshtex-subdivide --tolerance 0.01 --levels 2 cube.obj -o x.obj
+expect_status 2 "tolerance with limit" -- meshtex-subdivide --tolerance 0.01 --limit cube.obj -o x.obj
+expect_status 2 "relative without a tolerance" -- meshtex-subdivide --tolerance-relative cube.obj -o x.obj
+expect_status 2 "negative tolerance" -- meshtex-subdivide --tolerance -1 cube.obj -o x.obj
+
 cat cube.obj | meshtex-subdivide --output-format ply > piped.ply && [ -s piped.ply ] && pass "pipe" || fail "pipe"
 
 meshtex-subdivide --levels 2 --threads 1 cube.obj -o a.obj && meshtex-subdivide --levels 2 --threads 2 cube.obj -o b.obj

@@ -6,6 +6,7 @@
 
 #include <meshtex/core.h>
 
+#include <functional>
 #include <string>
 
 namespace meshtex::subdiv {
@@ -90,5 +91,50 @@ void check_subdivide_options(const SubdivideOptions& options);
 // non-triangle face under Loop (naming the face), Error(Usage) for bad options.
 SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, const std::string& name,
                           Diagnostics& diag);
+
+// ---------------------------------------------------------------------------
+// Adaptive tessellation of the limit surface, the mechanism under
+// subdivide()'s tolerance, open to other error measures (displace's).
+
+// A point of the limit surface.
+struct LimitPoint {
+    Vec3 position;
+    Vec3 normal;      // unit; zero where the surface has no tangent plane
+    double uv[2] = {0, 0};
+};
+
+// What an error measure sees of one output facet: its corners on the limit
+// surface, and how far its linear interpolation strays from the limit at its
+// edge midpoints and centre (for a quad, against the midpoints of both
+// diagonals, so the bound holds however a renderer splits it).
+struct FacetSamples {
+    const LimitPoint* corners[4] = {};
+    int corner_count = 0;
+    double position_error = 0;   // max |interpolated position - limit position|
+    double normal_error = 0;     // max |interpolated unit normal - limit unit normal|
+};
+
+// The error of one facet; the facet is fine when it is at most the tolerance.
+using FacetError = std::function<double(const FacetSamples&)>;
+
+struct TessellationResult {
+    Mesh mesh;                     // positions on the limit, UVs if the input had them, normals if asked
+    double max_error = 0;          // largest facet error of the output
+    bool met = true;               // false: some face stayed above the tolerance at the finest rate
+    int max_rate = 0;              // most segments any base edge was cut into (at most 128)
+    size_t faces_without_limit = 0;   // base faces left out: holes, boundary faces under Boundary::None
+    size_t angle_creases = 0;      // edges made sharp by options.crease_angle_degrees
+    // The coarsest uniform level whose limit tessellation could meet the
+    // tolerance (at the level below, some face measurably fails) and its faces.
+    int uniform_levels = 0;
+    size_t uniform_faces = 0;
+};
+
+// Tessellates the limit surface of `mesh` under `options` (levels, limit and
+// tolerance ignored) so that every facet's `error` is at most `tolerance`,
+// as subdivide() describes for its tolerance. `normals`: write the limit
+// normals. Throws as subdivide().
+TessellationResult tessellate_to_tolerance(const Mesh& mesh, const SubdivideOptions& options, double tolerance,
+                                           const FacetError& error, bool normals, const std::string& name);
 
 }  // namespace meshtex::subdiv
