@@ -28,26 +28,29 @@ struct Value {
     }
 };
 
-// Values of every level, level 0 first, each refined from the one before.
+// The values at level `keep` and at level `levels` (>= keep), each level
+// refined from the one before; only two levels are alive at a time.
 template <int N>
-std::vector<std::vector<Value<N>>> refine_values(const Refiner& refiner, int levels, std::vector<Value<N>> base,
-                                                 int fvar_channel) {
+std::pair<std::vector<Value<N>>, std::vector<Value<N>>> refine_values(const Refiner& refiner, int keep, int levels,
+                                                                      std::vector<Value<N>> base, int fvar_channel) {
     PrimvarRefiner primvars(refiner);
-    std::vector<std::vector<Value<N>>> all;
-    all.push_back(std::move(base));
+    std::vector<Value<N>> kept, current = std::move(base);
+    if (keep == 0) kept = current;
     for (int level = 1; level <= levels; ++level) {
         const Far::TopologyLevel& child = refiner.GetLevel(level);
         size_t count = fvar_channel < 0 ? child.GetNumVertices() : child.GetNumFVarValues(fvar_channel);
         std::vector<Value<N>> next(count);
-        const Value<N>* src = all.back().data();
+        const Value<N>* src = current.data();
         Value<N>* dst = next.data();   // Far takes the destination by reference
         if (fvar_channel < 0)
             primvars.Interpolate(level, src, dst);
         else
             primvars.InterpolateFaceVarying(level, src, dst, fvar_channel);
-        all.push_back(std::move(next));
+        current = std::move(next);
+        if (level == keep && level < levels) kept = current;
     }
-    return all;
+    if (keep == levels) kept = current;
+    return {std::move(kept), std::move(current)};
 }
 
 template <int N>
@@ -187,10 +190,13 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
         : options.levels;
     check_limit_budget(mesh, result, name);
     Refiner::UniformOptions uniform(result.limit_levels);
-    uniform.fullTopologyInLastLevel = true;
+    // Edges of the last level are needed for Limit() and to copy creases.
+    uniform.fullTopologyInLastLevel = options.limit || !mesh.creases.empty() || !mesh.corners.empty() ||
+                                      result.angle_creases > 0;
     refiner->RefineUniform(uniform);
 
-    auto positions = refine_values<3>(*refiner, result.limit_levels, position_values(mesh.positions), -1);
+    auto [positions, limit_positions] =
+        refine_values<3>(*refiner, result.levels, result.limit_levels, position_values(mesh.positions), -1);
     const Far::TopologyLevel& out_level = refiner->GetLevel(result.levels);
 
     Mesh& out = result.mesh;
@@ -198,7 +204,7 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
     out.positions.resize(size_t(out_level.GetNumVertices()));
     if (options.limit) {
         check_limit_masks_fit(refiner->GetLevel(result.limit_levels), name);
-        const std::vector<Value<3>>& last = positions.back();
+        const std::vector<Value<3>>& last = limit_positions;
         std::vector<Value<3>> limit(last.size()), du(last.size()), dv(last.size());
         Value<3>* p = limit.data();
         Value<3>* pu = du.data();
@@ -219,25 +225,28 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
             out.normal.indices.assign(out.face_vertices.begin(), out.face_vertices.end());
         }
     } else {
-        const std::vector<Value<3>>& level = positions[size_t(result.levels)];
+        const std::vector<Value<3>>& level = positions;
         for (size_t v = 0; v < out.positions.size(); ++v) out.positions[v] = {level[v].v[0], level[v].v[1], level[v].v[2]};
     }
 
     if (topology.uv_channel >= 0) {
-        auto uv = refine_values<2>(*refiner, result.levels, channel_values<2>(mesh.uv), topology.uv_channel);
-        copy_channel(out_level, topology.uv_channel, uv.back(), out.uv);
+        auto uv = refine_values<2>(*refiner, result.levels, result.levels, channel_values<2>(mesh.uv),
+                                   topology.uv_channel).second;
+        copy_channel(out_level, topology.uv_channel, uv, out.uv);
     }
     if (topology.normal_channel >= 0 && !options.limit_normals) {
-        auto normals = refine_values<3>(*refiner, result.levels, channel_values<3>(mesh.normal), topology.normal_channel);
-        for (Value<3>& n : normals.back()) {
+        auto normals = refine_values<3>(*refiner, result.levels, result.levels, channel_values<3>(mesh.normal),
+                                        topology.normal_channel).second;
+        for (Value<3>& n : normals) {
             Vec3 u = unit({n.v[0], n.v[1], n.v[2]});
             n = {{u.x, u.y, u.z}};
         }
-        copy_channel(out_level, topology.normal_channel, normals.back(), out.normal);
+        copy_channel(out_level, topology.normal_channel, normals, out.normal);
     }
     if (mesh.tangent.present())
         diag.warn("tangents were dropped: they do not fit the subdivided surface (recompute them)");
-    copy_sharpness(*refiner, result.levels, mesh, out);
+    if (!mesh.creases.empty() || !mesh.corners.empty() || result.angle_creases > 0)
+        copy_sharpness(*refiner, result.levels, mesh, out);
     return result;
 }
 

@@ -9,3 +9,7 @@ target_link_libraries(meshtex-bench-grid PRIVATE meshtex)
 add_executable(meshtex-bench-subdivide-peers subdivide_peers.cpp)
 target_link_libraries(meshtex-bench-subdivide-peers PRIVATE meshtex CGAL::CGAL OpenMeshCore)
 target_compile_options(meshtex-bench-subdivide-peers PRIVATE -frounding-math)
+
+# The distance of uniform levels to the limit surface (tests/bench/subdivide.sh).
+add_executable(meshtex-bench-limit-distance limit_distance.cpp)
+target_link_libraries(meshtex-bench-limit-distance PRIVATE meshtex)

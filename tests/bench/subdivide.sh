@@ -5,9 +5,13 @@
 # catmark_cube_creases1 (semi-sharp creases, which only meshtex and Blender's
 # OSD read -- but Blender's OBJ importer drops them).
 # Per mesh and level: faces, seconds, time ratio and distance between the
-# results, then the distance of uniform level L to the limit surface
-# (meshtex-subdivide --levels L against --levels L --limit, same vertex
-# order, max vertex distance / bbox diagonal).
+# results. Then speed against error: for each uniform level and each
+# --tolerance of a sweep, faces, seconds and the distance to the limit
+# surface / bbox diagonal, measured the same way for both (each facet
+# against Far's exact limit at its edge midpoints and centre:
+# meshtex-bench-limit-distance for the uniform levels, the report's
+# measured max_distance for --tolerance), with the faces of the uniform
+# level the tolerance would need.
 # Times: meshtex-subdivide is the whole program run (read, subdivide, write
 # OBJ), median of RUNS; meshtex / CGAL / OpenMesh "in process" are the
 # subdivision call alone inside meshtex-bench-subdivide-peers (median of 3);
@@ -19,7 +23,7 @@
 # boundary_smooth ALL); OpenMesh's Catmull-Clark boundary rule differs
 # (subdiv.md section 7). Blender evaluates the limit surface
 # (use_limit_surface, quality 3), so compare it with the "to limit" column.
-# Prints Markdown to standard output; takes about 5 minutes on 2 cores.
+# Prints Markdown to standard output; takes about 10 minutes on 2 cores.
 # Usage: tests/bench/subdivide.sh [BUILD_DIR] [RUNS]
 set -euo pipefail
 build=${1:-build}
@@ -79,19 +83,6 @@ def subdivide(path, scheme, level, output, extra=()):
     with open(report) as f:
         return json.load(f)["counts"]["faces"], wall
 
-def vertices(path):
-    with open(path) as f:
-        return [tuple(map(float, line.split()[1:4])) for line in f if line.startswith("v ")]
-
-def limit_distance(uniform, limit):
-    a, b = vertices(uniform), vertices(limit)
-    assert len(a) == len(b)
-    lo = [min(p[i] for p in a) for i in range(3)]
-    hi = [max(p[i] for p in a) for i in range(3)]
-    diagonal = sum((h - l) ** 2 for h, l in zip(hi, lo)) ** 0.5
-    worst = max(sum((x - y) ** 2 for x, y in zip(p, q)) for p, q in zip(a, b)) ** 0.5
-    return worst / diagonal
-
 def ratio(seconds, reference):
     return f"{seconds / reference:.2f}" if reference > 0 else "-"
 
@@ -100,6 +91,25 @@ if blender:
     print(f"{version}: Subdivision Surface modifier, quality 3, limit surface on; one run per level.\n")
 else:
     print("blender not on PATH: Blender rows skipped.\n")
+
+TOLERANCES = [3e-3, 1e-3, 3e-4]
+
+def uniform_distance(path, scheme, level, limit):
+    out, _ = run([f"{bin}/meshtex-bench-limit-distance", path, scheme, str(level), *(["limit"] if limit else [])])
+    return float(out.split()[1])
+
+def tolerance_run(path, scheme, tolerance):
+    report = f"{work}/tolerance.json"
+    walls = []
+    for _ in range(runs):
+        _, wall = run([f"{bin}/meshtex-subdivide", "-q", path, "-o", f"{work}/tolerance.obj", "--scheme", scheme,
+                       "--boundary", "edge", "--tolerance", str(tolerance), "--tolerance-relative",
+                       "--report", report])
+        walls.append(wall)
+    with open(report) as f:
+        d = json.load(f)
+    s = d["subdivide"]
+    return d["counts"]["faces"], statistics.median(walls), s["max_distance"] / s["tolerance"] * tolerance, s
 
 limit_rows = []
 for label, path, scheme, levels in cases:
@@ -113,8 +123,11 @@ for label, path, scheme, levels in cases:
             faces, wall = subdivide(path, scheme, level, uniform)
             walls.append(wall)
         whole = statistics.median(walls)
-        subdivide(path, scheme, level, limit, ["--limit"])
-        limit_rows.append((label, scheme, level, faces, limit_distance(uniform, limit)))
+        limit_walls = []
+        for _ in range(runs):
+            _, wall = subdivide(path, scheme, level, limit, ["--limit"])
+            limit_walls.append(wall)
+        limit_rows.append((label, path, scheme, level, faces, whole, statistics.median(limit_walls)))
 
         others, blender_times = [], None
         if blender and scheme == "catmull-clark":
@@ -141,13 +154,25 @@ for label, path, scheme, levels in cases:
         sys.stdout.flush()
     print()
 
-print("### Distance of uniform refinement to the limit surface\n")
-print("max vertex distance between --levels L and --levels L --limit / bbox diagonal\n")
-print("| mesh | scheme | levels | faces | distance | ratio to previous level |")
-print("|---|---|---|---|---|---|")
-previous = None
-for label, scheme, level, faces, distance in limit_rows:
-    shrink = f"{previous / distance:.2f}" if previous and level > 1 and distance > 0 else ""
-    print(f"| {label} | {scheme} | {level} | {faces} | {distance:.3g} | {shrink} |")
-    previous = distance
+print("### Speed against error: uniform levels and --tolerance\n")
+print("distance to the limit surface / bbox diagonal, each facet against Far's exact limit at its edge")
+print("midpoints and centre; seconds are whole meshtex-subdivide runs (median)\n")
+print("| mesh | scheme | run | faces | seconds | distance | uniform level needed | its faces | faces saved |")
+print("|---|---|---|---|---|---|---|---|---|")
+shapes = []
+for label, path, scheme, level, faces, whole, limit_whole in limit_rows:
+    if (label, path, scheme) not in shapes:
+        shapes.append((label, path, scheme))
+    print(f"| {label} | {scheme} | --levels {level} | {faces} | {whole:.3f} | "
+          f"{uniform_distance(path, scheme, level, False):.3g} | | | |")
+    print(f"| {label} | {scheme} | --levels {level} --limit | {faces} | {limit_whole:.3f} | "
+          f"{uniform_distance(path, scheme, level, True):.3g} | | | |")
+    sys.stdout.flush()
+for label, path, scheme in shapes:
+    for tolerance in TOLERANCES:
+        faces, wall, distance, s = tolerance_run(path, scheme, tolerance)
+        met = "" if s["tolerance_met"] else " (not met)"
+        print(f"| {label} | {scheme} | --tolerance {tolerance:g} | {faces} | {wall:.3f} | {distance:.3g}{met} | "
+              f"{s['uniform_levels']} | {s['uniform_faces']} | {s['uniform_faces'] / faces:.1f}x |")
+        sys.stdout.flush()
 PYTHON
