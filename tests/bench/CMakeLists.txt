@@ -13,3 +13,7 @@ target_compile_options(meshtex-bench-subdivide-peers PRIVATE -frounding-math)
 # The distance of uniform levels to the limit surface (tests/bench/subdivide.sh).
 add_executable(meshtex-bench-limit-distance limit_distance.cpp)
 target_link_libraries(meshtex-bench-limit-distance PRIVATE meshtex)
+
+# The analytic plane of tests/bench/displace.sh.
+add_executable(meshtex-bench-displace-plane displace_plane.cpp)
+target_link_libraries(meshtex-bench-displace-plane PRIVATE meshtex meshtex_image)
