@@ -1,7 +1,9 @@
-// The limit surface through Bfr::RefinerSurfaceFactory, without its cache:
-// OpenSubdiv 3.5.0 can share a cached irregular patch wrongly between faces
-// with valence-2 interior vertices (upstream PR #1353), and an uncached
-// factory is safe to use from several threads at once.
+// The limit surface through Bfr::RefinerSurfaceFactory. Its cache shares one
+// irregular patch between faces of the same neighbourhood topology, which is
+// most of the work on a mesh of triangles (every face next to an
+// extraordinary vertex); it is left off for meshes with a valence-2 interior
+// vertex, where OpenSubdiv 3.5.0 can share a cached patch wrongly (upstream
+// PR #1353).
 #include "limit_surface.h"
 
 #include <algorithm>
@@ -10,6 +12,12 @@
 namespace meshtex::subdiv {
 
 namespace {
+
+bool has_interior_valence_two(const Far::TopologyLevel& level) {
+    for (Far::Index v = 0; v < level.GetNumVertices(); ++v)
+        if (level.GetVertexFaces(v).size() == 2 && !level.IsVertexBoundary(v)) return true;
+    return false;
+}
 
 using PointDescriptor = Bfr::Surface<double>::PointDescriptor;
 
@@ -26,13 +34,14 @@ LimitSurface::LimitSurface(const Mesh& mesh, const SubdivideOptions& options, co
     : topology_(describe_topology(mesh, options, name, angle_creases_)),
       refiner_(create_refiner(topology_, options, name)) {
     int crease_level = std::min(max_level, int(std::ceil(topology_.max_finite_sharpness)));
+    bool cache = !has_interior_valence_two(refiner_->GetLevel(0));
     for (int level = 1; level <= max_level; ++level) {
         Bfr::SurfaceFactory::Options factory_options;
-        factory_options.EnableCaching(false);
+        factory_options.EnableCaching(cache);
         factory_options.SetApproxLevelSmooth(level);
         factory_options.SetApproxLevelSharp(std::max(level, crease_level));
         factory_options.SetDefaultFVarID(std::max(topology_.uv_channel, 0));
-        factories_.push_back(std::make_unique<Bfr::RefinerSurfaceFactory<>>(*refiner_, factory_options));
+        factories_.push_back(std::make_unique<SurfaceFactory>(*refiner_, factory_options));
     }
     positions_.reserve(mesh.positions.size() * 3);
     for (Vec3 p : mesh.positions) positions_.insert(positions_.end(), {p.x, p.y, p.z});
@@ -46,7 +55,7 @@ bool LimitSurface::prepare(Far::Index face, int rate, Face& out) const {
     while ((1 << (level - 3)) < rate && level < max_level) ++level;
     if (out.face_ == face && out.level_ >= level) return true;
     out.face_ = -1;
-    const Bfr::RefinerSurfaceFactory<>& factory = *factories_[size_t(level - 1)];
+    const SurfaceFactory& factory = *factories_[size_t(level - 1)];
     if (!factory.InitVertexSurface(face, &out.vertex_)) return false;
     PointDescriptor xyz(3);
     out.vertex_points_.resize(size_t(out.vertex_.GetNumPatchPoints()) * 3);

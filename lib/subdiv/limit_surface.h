@@ -7,13 +7,21 @@
 
 #include <opensubdiv/bfr/refinerSurfaceFactory.h>
 #include <opensubdiv/bfr/surface.h>
+#include <opensubdiv/bfr/surfaceFactoryCache.h>
 
 #include <memory>
+#include <mutex>
+#include <shared_mutex>
 #include <vector>
 
 namespace meshtex::subdiv {
 
 namespace Bfr = OpenSubdiv::Bfr;
+
+// Bfr's cache of irregular patches, safe to share between threads.
+using ThreadSafeCache = Bfr::SurfaceFactoryCacheThreaded<std::shared_mutex, std::shared_lock<std::shared_mutex>,
+                                                         std::unique_lock<std::shared_mutex>>;
+using SurfaceFactory = Bfr::RefinerSurfaceFactory<ThreadSafeCache>;
 
 // Bfr's limit surface is exact wherever its patches are regular and
 // approximated by Gregory patches in a region of parametric size 2^-level
@@ -64,7 +72,7 @@ private:
     size_t angle_creases_ = 0;
     std::unique_ptr<Far::TopologyRefiner> refiner_;
     // factories_[level - 1] approximates irregular regions at that level.
-    std::vector<std::unique_ptr<Bfr::RefinerSurfaceFactory<>>> factories_;
+    std::vector<std::unique_ptr<SurfaceFactory>> factories_;
     std::vector<double> positions_, uvs_;
 };
 

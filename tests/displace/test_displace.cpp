@@ -227,6 +227,38 @@ TEST(Displace, RevolvedSphereSeamOpensNoCrack) {
     }
 }
 
+// A unit sphere revolved from its meridian has u = theta / 2 pi and v the
+// polar angle over pi, and radial analytic normals: along them each vertex
+// must land at radius 1 + scale * f(u, v), within the bilinear bound.
+TEST(Displace, SphereMatchesAnalyticRadialDisplacement) {
+    std::vector<Vec2> profile;
+    const int rings = 24;
+    for (int j = 0; j <= rings; ++j) profile.push_back({std::sin(kPi * j / rings), -std::cos(kPi * j / rings)});
+    Diagnostics diag;
+    uv::RevolveOptions revolve;
+    revolve.segments = 48;
+    Mesh sphere = uv::revolve(profile, revolve, "sphere.profile", diag).mesh;
+    SineField f;
+    f.amplitude = 0.2;
+    const int texels = 128;
+    Image image = field_image(texels, texels, f);
+    DisplaceOptions options;
+    options.scale = 0.5;
+    options.normals = displace::NormalSource::Mesh;
+    DisplaceResult result = run(sphere, image, options);
+    double h = 1.0 / texels;
+    double bound = options.scale * (2 * h * h / 8 * f.max_second_derivative() + 1e-7 * f.amplitude) + 1e-12;
+    double worst = 0;
+    for (size_t c = 0; c < result.mesh.corner_count(); ++c) {
+        const double* uv = sphere.uv.value(sphere.uv.indices[c]);
+        if (uv[1] <= 0 || uv[1] >= 1) continue;   // poles: their corners' u differ, the vertex moves by the mean
+        Vec3 p = result.mesh.positions[result.mesh.face_vertices[c]];
+        worst = std::max(worst, std::abs(length(p) - (1 + options.scale * f(uv[0], uv[1]))));
+    }
+    EXPECT_LE(worst, bound);
+    EXPECT_GT(worst, bound / 100);
+}
+
 TEST(Displace, MeshNormalsUseTheNormalisedMeanOfTheirValues) {
     Mesh strip = seamed_strip();
     // Left square's corners say +x, the right square's +y (unnormalised).

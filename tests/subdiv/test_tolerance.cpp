@@ -305,6 +305,66 @@ TEST(SubdivideToTolerance, Errors) {
     EXPECT_GT(tight.max_distance, 1e-9);
 }
 
+// The hard cases: each tessellates within the tolerance or fails
+// with an Error, never a crash or a NaN.
+TEST(SubdivideToTolerance, HardCasesTessellateOrFailCleanly) {
+    Diagnostics diag;
+    subdiv::SubdivideOptions options;
+    options.tolerance = 0.01;
+    Mesh empty;
+    EXPECT_THROW(subdiv::subdivide(empty, options, "empty", diag), Error);
+
+    auto expect_within = [&](const Mesh& mesh, const char* what) {
+        subdiv::SubdivideResult result = subdiv::subdivide(mesh, options, what, diag);
+        EXPECT_EQ(find_mesh_defect(result.mesh), "") << what;
+        EXPECT_LE(result.max_distance, options.tolerance) << what;
+        bool finite = true;
+        for (Vec3 p : result.mesh.positions) finite &= std::isfinite(p.x + p.y + p.z);
+        EXPECT_TRUE(finite) << what;
+        return result;
+    };
+    Mesh isolated = seamed_quad_cube();
+    isolated.positions.push_back({5, 5, 5});   // used by no face
+    EXPECT_EQ(expect_within(isolated, "isolated vertex").mesh.vertex_count(),
+              expect_within(seamed_quad_cube(), "cube").mesh.vertex_count());
+
+    Mesh flat = height_grid(2, [](int, int) { return 0.0; });
+    flat.positions[4] = flat.positions[1];   // four faces collapse towards a zero-area one
+    expect_within(flat, "zero-area faces");
+
+    Mesh repeated = height_grid(2, [](int i, int j) { return 0.1 * i * j; });
+    repeated.face_vertices[1] = repeated.face_vertices[0];   // face 0 names vertex 0 twice
+    expect_within(repeated, "repeated vertex");
+
+    for (double sharpness : {0.0, 10.0, 1e30}) {
+        Mesh cube = seamed_quad_cube();   // the unit cube [0, 1]^3
+        for (auto [a, b] : {std::pair{0u, 1u}, {1u, 2u}, {2u, 3u}, {3u, 0u}, {4u, 5u}, {5u, 6u}, {6u, 7u}, {7u, 4u},
+                            {0u, 4u}, {1u, 5u}, {2u, 6u}, {3u, 7u}})
+            cube.creases.push_back({a, b, sharpness});
+        subdiv::SubdivideResult result = expect_within(cube, "creased");
+        double off_the_cube = 0;   // infinitely sharp edges keep the cube; sharpness 0 rounds it
+        for (Vec3 p : result.mesh.positions)
+            off_the_cube = std::max(off_the_cube, std::min({p.x, p.y, p.z, 1 - p.x, 1 - p.y, 1 - p.z}));
+        if (sharpness >= 10)
+            EXPECT_LT(off_the_cube, 1e-12) << sharpness;
+        else
+            EXPECT_GT(off_the_cube, 0.05);
+    }
+
+    // Tiny and huge scales: a relative tolerance gives the same tessellation.
+    options.tolerance = 1e-3;
+    options.tolerance_relative = true;
+    Mesh unit = subdiv::subdivide(seamed_quad_cube(), options, "unit", diag).mesh;
+    for (double scale : {1e-6, 1e6}) {
+        Mesh cube = seamed_quad_cube();
+        for (Vec3& p : cube.positions) p = p * scale;
+        Mesh scaled = subdiv::subdivide(cube, options, "scaled", diag).mesh;
+        ASSERT_EQ(scaled.face_vertices, unit.face_vertices) << scale;
+        for (size_t v = 0; v < unit.vertex_count(); ++v)
+            EXPECT_NEAR(length(scaled.positions[v] * (1 / scale) - unit.positions[v]), 0, 1e-12) << scale;
+    }
+}
+
 struct ShapeTally {
     size_t tried = 0, met = 0, fewer = 0;
 };
