@@ -1,0 +1,124 @@
+// Height map to tangent-space normal map, row by row: the derivative along
+// the columns (smoothed across rows for Sobel and Scharr) and along the rows
+// (smoothed across columns), then normalised and encoded in one pass.
+#include "stencil.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshtex::normalmap {
+
+namespace {
+
+// out[x] += scale * (stencil applied along the row at x), for every x.
+void add_along_row(const float* row, const AxisStencil& s, float scale, int width, float* out) {
+    const Taps& in = s.interior;
+    for (int x = s.margin; x < width - s.margin; ++x) {
+        float sum = 0;
+        for (int k = 0; k < in.count; ++k) sum += in.weight[k] * row[x + in.index[k]];
+        out[x] += scale * sum;
+    }
+    auto gather = [&](int x) {
+        const Taps& t = s.at[size_t(x)];
+        float sum = 0;
+        for (int k = 0; k < t.count; ++k) sum += t.weight[k] * row[t.index[k]];
+        out[x] += scale * sum;
+    };
+    for (int x = 0; x < std::min(s.margin, width); ++x) gather(x);
+    for (int x = std::max(width - s.margin, s.margin); x < width; ++x) gather(x);
+}
+
+struct Kernel {
+    AxisStencil dx, dy;             // derivatives along columns (x) and rows (y)
+    AxisStencil smooth_x, smooth_y; // smoothing across them
+};
+
+// The height channel as one contiguous plane (the image's own pixels when it
+// has a single channel).
+std::vector<float> height_plane(const Image& image, int channel, const std::string& name) {
+    std::vector<float> plane(size_t(image.width) * size_t(image.height));
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            float h = image.at(x, y, channel);
+            if (!std::isfinite(h))
+                throw Error(ExitStatus::InvalidInput, name, fmt::format("height is {} (channel {})", h, channel),
+                            fmt::format("texel ({}, {})", x, y));
+            plane[size_t(y) * size_t(image.width) + size_t(x)] = h;
+        }
+    return plane;
+}
+
+}  // namespace
+
+void check_image_options(const ImageOptions& o) {
+    if (o.bits != 8 && o.bits != 16 && o.bits != 32)
+        throw Error(ExitStatus::Usage, "", fmt::format("bits must be 8, 16 or 32, not {}", o.bits));
+    for (double v : {o.height_range, o.texel_width, o.texel_height, o.strength})
+        if (!std::isfinite(v)) throw Error(ExitStatus::Usage, "", "height range, texel size and strength must be finite");
+    if (!(o.texel_width > 0 && o.texel_height > 0))
+        throw Error(ExitStatus::Usage, "", "the texel size must be positive");
+    if (o.channel < 0) throw Error(ExitStatus::Usage, "", "the channel must not be negative");
+}
+
+Image normal_map_from_height(const Image& height, const ImageOptions& options, const std::string& name) {
+    check_image_options(options);
+    if (height.empty())
+        throw Error(ExitStatus::InvalidInput, name,
+                    fmt::format("height map is empty ({} x {} with {} channels)", height.width, height.height,
+                                height.channels));
+    if (options.channel >= height.channels)
+        throw Error(ExitStatus::Usage, name,
+                    fmt::format("no channel {}: the height map has {} channel{}", options.channel, height.channels,
+                                height.channels == 1 ? "" : "s"));
+    const int width = height.width, rows = height.height;
+    const std::vector<float> h = height_plane(height, options.channel, name);
+    const Kernel kernel{derivative_stencil(options.filter, options.wrap, width),
+                        derivative_stencil(options.filter, options.wrap, rows),
+                        smoothing_stencil(options.filter, options.wrap, width),
+                        smoothing_stencil(options.filter, options.wrap, rows)};
+    const float kx = float(options.strength * options.height_range / options.texel_width);
+    // Rows run down; OpenGL's +y is up, so its y slope is minus the row slope.
+    const float ky = float(options.strength * options.height_range / options.texel_height) *
+                     (options.y == YAxis::Up ? 1.0f : -1.0f);
+    const float levels = options.bits == 8 ? 255.0f : options.bits == 16 ? 65535.0f : 0.0f;
+
+    Image out(width, rows, 3);
+    parallel_for(size_t(rows), 16, [&](size_t begin, size_t end) {
+        std::vector<float> gx(static_cast<size_t>(width)), gy(static_cast<size_t>(width));
+        for (size_t y = begin; y < end; ++y) {
+            std::fill(gx.begin(), gx.end(), 0.0f);
+            std::fill(gy.begin(), gy.end(), 0.0f);
+            const Taps& across = kernel.smooth_y.at[y];
+            for (int k = 0; k < across.count; ++k)
+                add_along_row(&h[size_t(across.index[k]) * size_t(width)], kernel.dx, across.weight[k], width, gx.data());
+            const Taps& down = kernel.dy.at[y];
+            for (int k = 0; k < down.count; ++k) {
+                const float* row = &h[size_t(down.index[k]) * size_t(width)];
+                if (kernel.smooth_x.interior.count == 1) {
+                    for (int x = 0; x < width; ++x) gy[size_t(x)] += down.weight[k] * row[x];
+                } else {
+                    add_along_row(row, kernel.smooth_x, down.weight[k], width, gy.data());
+                }
+            }
+            float* pixel = &out.pixels[y * size_t(width) * 3];
+            for (int x = 0; x < width; ++x, pixel += 3) {
+                float nx = -kx * gx[size_t(x)], ny = ky * gy[size_t(x)];
+                float inverse = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
+                float e[3] = {nx * inverse * 0.5f + 0.5f, ny * inverse * 0.5f + 0.5f, inverse * 0.5f + 0.5f};
+                for (int c = 0; c < 3; ++c)
+                    pixel[c] = levels > 0 ? std::floor(e[c] * levels + 0.5f) / levels : e[c];
+            }
+        }
+    });
+    return out;
+}
+
+Vec3 decode_normal(const Image& map, int x, int y) {
+    Vec3 n{map.at(x, y, 0) * 2.0 - 1, map.at(x, y, 1) * 2.0 - 1, map.at(x, y, 2) * 2.0 - 1};
+    double l = length(n);
+    return l > 0 ? n * (1 / l) : n;
+}
+
+}  // namespace meshtex::normalmap
