@@ -7,9 +7,11 @@ MESHES := $(OUT)/cube.ply $(OUT)/cube.off $(OUT)/cube.stl $(OUT)/cube.om \
           $(OUT)/cube.drc $(OUT)/cube.glb $(OUT)/cube.gltf $(OUT)/cube-from-glb.obj
 
 UV := $(OUT)/vase.obj $(OUT)/vase.info.txt $(OUT)/vase-cylinder.obj $(OUT)/cube-sphere.glb $(OUT)/cube-box.obj
-SUBDIV := $(OUT)/cube-smooth.obj $(OUT)/cube-limit.glb $(OUT)/cube-bumpy.obj
+SUBDIV := $(OUT)/cube-smooth.obj $(OUT)/cube-limit.glb $(OUT)/cube-bumpy.obj $(OUT)/cube-fine.obj \
+          $(OUT)/cube-bumpy-fine.obj
+MAPS := $(OUT)/bumps-normal.png
 
-all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV)
+all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV) $(MAPS)
 	@echo "sample outputs are in $(abspath $(OUT))"
 
 $(OUT):
@@ -56,6 +58,19 @@ $(OUT)/cube-limit.glb: cube.obj | $(OUT)
 # height map around its midlevel, welded across the UV seams.
 $(OUT)/cube-bumpy.obj: cube.obj bumps.png | $(OUT)
 	$(BIN)/meshtex-displace -q $< --height bumps.png --levels 3 --scale 0.05 --midlevel 0.5 -o $@ --report $@.report.json --depfile $@.d
+
+# The same, refined only where needed: the limit surface to 0.1 % of the
+# diagonal, and the displaced surface to 0.002 units.
+$(OUT)/cube-fine.obj: cube.obj | $(OUT)
+	$(BIN)/meshtex-subdivide -q --tolerance 0.001 --tolerance-relative $< -o $@ --report $@.report.json --depfile $@.d
+
+$(OUT)/cube-bumpy-fine.obj: cube.obj bumps.png | $(OUT)
+	$(BIN)/meshtex-displace -q $< --height bumps.png --tolerance 0.002 --scale 0.05 --midlevel 0.5 -o $@ --report $@.report.json --depfile $@.d
+
+# The height map as a tangent-space normal map: the texture spans one unit
+# and its full range is 0.05 units high, as displaced above.
+$(OUT)/bumps-normal.png: bumps.png | $(OUT)
+	$(BIN)/meshtex-normalmap -q $< --height-range 0.05 --size 1 -o $@ --report $@.report.json --depfile $@.d
 
 -include $(wildcard $(OUT)/*.d)
 

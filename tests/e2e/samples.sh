@@ -4,7 +4,8 @@ command -v make >/dev/null || { echo "make not installed: skipped"; exit 77; }
 make -s -C "$SAMPLES" BIN="$MESHTEX_BIN" OUT="$SCRATCH/out" > make.txt 2>&1 || fail "sample pipeline: $(tail -5 make.txt)"
 grep -q "sample outputs are in $SCRATCH/out" make.txt && pass "pipeline ran" || fail "no output line: $(cat make.txt)"
 for f in cube.ply cube.off cube.stl cube.om cube.drc cube.glb cube.gltf cube-from-glb.obj cube.info.json \
-         vase.obj vase.info.txt vase-cylinder.obj cube-sphere.glb cube-box.obj cube-smooth.obj cube-limit.glb cube-bumpy.obj; do
+         vase.obj vase.info.txt vase-cylinder.obj cube-sphere.glb cube-box.obj cube-smooth.obj cube-limit.glb cube-bumpy.obj \
+         cube-fine.obj cube-bumpy-fine.obj bumps-normal.png; do
   [ -s "out/$f" ] && pass "$f" || fail "missing $f"
 done
 # A second make does nothing: the depfiles and timestamps are right.

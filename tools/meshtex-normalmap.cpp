@@ -1,0 +1,125 @@
+// meshtex-normalmap: a tangent-space normal map from a height map, in
+// physical units (image-only mode).
+#include "choice_flag.h"
+
+#include <meshtex/cli.h>
+#include <meshtex/normalmap.h>
+
+#include <CLI/CLI.hpp>
+
+#include <fmt/format.h>
+
+using namespace meshtex;
+
+namespace {
+
+// "png", "exr" or "tif" from a file name (lower case), or "" if none.
+std::string image_extension(const std::string& path) {
+    size_t dot = path.rfind('.');
+    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
+    std::string ext = path.substr(dot + 1);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == "tiff" ? "tif" : ext;
+}
+
+// The pixel type for `bits` in `format`, or Error(Usage) naming what fits.
+PixelType pixel_type(const std::string& format, int bits) {
+    if (format == "png" && (bits == 8 || bits == 16)) return bits == 8 ? PixelType::UInt8 : PixelType::UInt16;
+    if (format == "tif" && bits != 32) return bits == 8 ? PixelType::UInt8 : PixelType::UInt16;
+    if (format == "tif") return PixelType::Float;
+    if (format == "exr" && bits != 8) return bits == 16 ? PixelType::Half : PixelType::Float;
+    if (format != "png" && format != "exr" && format != "tif")
+        throw Error(ExitStatus::Usage, "",
+                    fmt::format("cannot write a normal map as '{}': use png, exr or tif (or --image-format)", format));
+    throw Error(ExitStatus::Usage, "",
+                fmt::format("--bits {} does not fit {}: png takes 8 or 16, exr 16 (half) or 32, tif 8, 16 or 32", bits,
+                            format));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    cli::Program program("meshtex-normalmap",
+                         "Bake a height map into a tangent-space normal map, with slopes in world units.");
+    CLI::App& app = program.app();
+    std::string input = "-", output = "-", image_format;
+    normalmap::ImageOptions options;
+    std::vector<double> size, texel_size;
+    int bits = 0;
+    bool y_down = false;
+    app.add_option("HEIGHT", input, "Height map, data in [0, 1] (- for standard input)");
+    app.add_option("-o,--output", output, "Normal map (- for standard output, with --image-format)");
+    app.add_option("--image-format", image_format, "Output format when it cannot come from the name: png, exr, tif");
+    app.add_option("--channel", options.channel, "Image channel holding the height (0 = first)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--height-range", options.height_range, "World units a height of 1 stands for")
+        ->capture_default_str();
+    CLI::Option* size_flag = app.add_option("--size", size, "World size W[,H] the whole texture covers")
+                                 ->delimiter(',')
+                                 ->expected(1, 2);
+    app.add_option("--texel-size", texel_size, "World size S[,T] of one texel (default 1)")
+        ->delimiter(',')
+        ->expected(1, 2)
+        ->excludes(size_flag);
+    app.add_option("--strength", options.strength, "Plain multiplier on the slopes")->capture_default_str();
+    add_choice(app, "--filter", options.filter,
+               {{"forward", normalmap::Filter::Forward}, {"central", normalmap::Filter::Central},
+                {"central4", normalmap::Filter::Central4}, {"sobel", normalmap::Filter::Sobel},
+                {"scharr", normalmap::Filter::Scharr}},
+               "Derivative: central4 (fourth order, most accurate), central, scharr, sobel, forward");
+    add_choice(app, "--wrap", options.wrap, {{"repeat", normalmap::Wrap::Repeat}, {"clamp", normalmap::Wrap::Clamp}},
+               "Edges: repeat (tiling map) or clamp (one-sided stencils)");
+    app.add_flag("--y-down", y_down, "DirectX orientation: green points down (OpenGL's up is the default)");
+    app.add_option("--bits", bits, "Output depth: 8 or 16 (png, tif), 16 = half or 32 = float (exr, tif)")
+        ->check(CLI::IsMember({8, 16, 32}))
+        ->default_str("8; exr: 16");
+
+    return program.run(argc, argv, [&] {
+        std::string format = image_format.empty() ? image_extension(output) : image_format;
+        if (format == "tiff") format = "tif";
+        if (format.empty())
+            throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
+        if (bits == 0) bits = format == "exr" ? 16 : 8;
+        ImageWriteOptions write;
+        write.type = pixel_type(format, bits);
+        write.color_space = "Raw";   // a normal map is data
+        // Half is rounded by the writer; integer depths are rounded here.
+        options.bits = write.type == PixelType::Half ? 32 : bits;
+        options.y = y_down ? normalmap::YAxis::Down : normalmap::YAxis::Up;
+        normalmap::check_image_options(options);
+
+        Image height;
+        ImageSourceFormat stored;
+        {
+            cli::Stage stage(program, "read");
+            height = read_image(program.read_file(input), input, &stored);
+            if (stored.bits <= 8 && !stored.floating)
+                program.warning(input, "an 8-bit height map terraces the normals; use 16 bits or float");
+        }
+        if (!size.empty()) {
+            options.texel_width = size[0] / height.width;
+            options.texel_height = (size.size() > 1 ? size[1] : size[0]) / height.height;
+        } else if (!texel_size.empty()) {
+            options.texel_width = texel_size[0];
+            options.texel_height = texel_size.size() > 1 ? texel_size[1] : texel_size[0];
+        }
+        Image map;
+        {
+            cli::Stage stage(program, "bake");
+            map = normalmap::normal_map_from_height(height, options, input);
+        }
+        {
+            cli::Stage stage(program, "write");
+            program.write_file(output, write_image(map, "normals." + format, write));
+        }
+        auto& report = program.report();
+        report.set("/normalmap/width", map.width);
+        report.set("/normalmap/height", map.height);
+        report.set("/normalmap/bits", bits);
+        report.set("/normalmap/texel_width", options.texel_width);
+        report.set("/normalmap/texel_height", options.texel_height);
+        report.set("/normalmap/y", y_down ? "down" : "up");
+        return 0;
+    });
+}
