@@ -35,3 +35,7 @@ target_compile_definitions(meshtex PRIVATE _USE_MATH_DEFINES)
 # rounding mode flag CGAL's interval arithmetic requires.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/cgal_view.cpp
   PROPERTIES COMPILE_OPTIONS "-frounding-math")
+
+# The normal-map loops call sqrt on values >= 1: without errno they vectorise.
+file(GLOB _normalmap_sources ${CMAKE_CURRENT_SOURCE_DIR}/normalmap/*.cpp)
+set_source_files_properties(${_normalmap_sources} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

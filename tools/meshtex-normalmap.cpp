@@ -39,6 +39,7 @@ PixelType pixel_type(const std::string& format, int bits) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
     cli::Program program("meshtex-normalmap",
                          "Bake a height map into a tangent-space normal map, with slopes in world units.");
     CLI::App& app = program.app();

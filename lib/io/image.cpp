@@ -69,8 +69,8 @@ OIIO::TypeDesc type_desc(PixelType type) {
 
 // Clamps to [0, 1] (NaN to 0) and rounds to nearest, ties away from zero,
 // so the result does not depend on OpenImageIO's conversion.
-template <class T>
-std::vector<T> quantize(const std::vector<float>& pixels) {
+template <class T, class Pixels>
+std::vector<T> quantize(const Pixels& pixels) {
     constexpr double scale = double(std::numeric_limits<T>::max());
     std::vector<T> out(pixels.size());
     for (size_t i = 0; i < pixels.size(); ++i) {

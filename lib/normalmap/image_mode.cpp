@@ -12,13 +12,14 @@ namespace meshtex::normalmap {
 
 namespace {
 
-// out[x] += scale * (stencil applied along the row at x), for every x.
+// out[x] += scale * (stencil applied along the row at x), for every x. The
+// interior runs one tap at a time over the row, a loop compilers vectorise.
 void add_along_row(const float* row, const AxisStencil& s, float scale, int width, float* out) {
     const Taps& in = s.interior;
-    for (int x = s.margin; x < width - s.margin; ++x) {
-        float sum = 0;
-        for (int k = 0; k < in.count; ++k) sum += in.weight[k] * row[x + in.index[k]];
-        out[x] += scale * sum;
+    for (int k = 0; k < in.count; ++k) {
+        const float w = scale * in.weight[k];
+        const float* src = row + in.index[k];
+        for (int x = s.margin; x < width - s.margin; ++x) out[x] += w * src[x];
     }
     auto gather = [&](int x) {
         const Taps& t = s.at[size_t(x)];
@@ -35,19 +36,35 @@ struct Kernel {
     AxisStencil smooth_x, smooth_y; // smoothing across them
 };
 
-// The height channel as one contiguous plane (the image's own pixels when it
-// has a single channel).
-std::vector<float> height_plane(const Image& image, int channel, const std::string& name) {
-    std::vector<float> plane(size_t(image.width) * size_t(image.height));
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x) {
-            float h = image.at(x, y, channel);
-            if (!std::isfinite(h))
-                throw Error(ExitStatus::InvalidInput, name, fmt::format("height is {} (channel {})", h, channel),
-                            fmt::format("texel ({}, {})", x, y));
-            plane[size_t(y) * size_t(image.width) + size_t(x)] = h;
+// Throws for the first non-finite height of the channel, in row order.
+void check_heights(const Image& image, int channel, const std::string& name) {
+    std::vector<char> bad(size_t(image.height), 0);
+    parallel_for(size_t(image.height), 64, [&](size_t begin, size_t end) {
+        for (size_t y = begin; y < end; ++y) {
+            const float* p = &image.pixels[y * size_t(image.width) * size_t(image.channels) + size_t(channel)];
+            bool finite = true;
+            for (int x = 0; x < image.width; ++x) finite &= std::isfinite(p[size_t(x) * size_t(image.channels)]);
+            bad[y] = !finite;
         }
-    return plane;
+    });
+    auto row = std::find(bad.begin(), bad.end(), 1);
+    if (row == bad.end()) return;
+    int y = int(row - bad.begin());
+    for (int x = 0; x < image.width; ++x) {
+        float h = image.at(x, y, channel);
+        if (!std::isfinite(h))
+            throw Error(ExitStatus::InvalidInput, name, fmt::format("height is {} (channel {})", h, channel),
+                        fmt::format("texel ({}, {})", x, y));
+    }
+}
+
+// The height channel as one contiguous plane: the image's own pixels when
+// it has a single channel, else a copy into `storage`.
+const float* height_plane(const Image& image, int channel, std::vector<float>& storage) {
+    if (image.channels == 1) return image.pixels.data();
+    storage.resize(size_t(image.width) * size_t(image.height));
+    for (size_t t = 0; t < storage.size(); ++t) storage[t] = image.pixels[t * size_t(image.channels) + size_t(channel)];
+    return storage.data();
 }
 
 }  // namespace
@@ -73,7 +90,9 @@ Image normal_map_from_height(const Image& height, const ImageOptions& options, c
                     fmt::format("no channel {}: the height map has {} channel{}", options.channel, height.channels,
                                 height.channels == 1 ? "" : "s"));
     const int width = height.width, rows = height.height;
-    const std::vector<float> h = height_plane(height, options.channel, name);
+    check_heights(height, options.channel, name);
+    std::vector<float> storage;
+    const float* h = height_plane(height, options.channel, storage);
     const Kernel kernel{derivative_stencil(options.filter, options.wrap, width),
                         derivative_stencil(options.filter, options.wrap, rows),
                         smoothing_stencil(options.filter, options.wrap, width),
@@ -84,31 +103,42 @@ Image normal_map_from_height(const Image& height, const ImageOptions& options, c
                      (options.y == YAxis::Up ? 1.0f : -1.0f);
     const float levels = options.bits == 8 ? 255.0f : options.bits == 16 ? 65535.0f : 0.0f;
 
-    Image out(width, rows, 3);
+    Image out(width, rows, 3, Image::Unfilled{});
     parallel_for(size_t(rows), 16, [&](size_t begin, size_t end) {
-        std::vector<float> gx(static_cast<size_t>(width)), gy(static_cast<size_t>(width));
+        std::vector<float> gx(static_cast<size_t>(width)), gy(static_cast<size_t>(width)), gz(static_cast<size_t>(width));
         for (size_t y = begin; y < end; ++y) {
             std::fill(gx.begin(), gx.end(), 0.0f);
             std::fill(gy.begin(), gy.end(), 0.0f);
             const Taps& across = kernel.smooth_y.at[y];
             for (int k = 0; k < across.count; ++k)
-                add_along_row(&h[size_t(across.index[k]) * size_t(width)], kernel.dx, across.weight[k], width, gx.data());
+                add_along_row(h + size_t(across.index[k]) * size_t(width), kernel.dx, across.weight[k], width, gx.data());
             const Taps& down = kernel.dy.at[y];
             for (int k = 0; k < down.count; ++k) {
-                const float* row = &h[size_t(down.index[k]) * size_t(width)];
+                const float* row = h + size_t(down.index[k]) * size_t(width);
                 if (kernel.smooth_x.interior.count == 1) {
                     for (int x = 0; x < width; ++x) gy[size_t(x)] += down.weight[k] * row[x];
                 } else {
                     add_along_row(row, kernel.smooth_x, down.weight[k], width, gy.data());
                 }
             }
-            float* pixel = &out.pixels[y * size_t(width) * 3];
-            for (int x = 0; x < width; ++x, pixel += 3) {
+            // Planar first, so each loop vectorises; then interleaved.
+            for (int x = 0; x < width; ++x) {
                 float nx = -kx * gx[size_t(x)], ny = ky * gy[size_t(x)];
                 float inverse = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
-                float e[3] = {nx * inverse * 0.5f + 0.5f, ny * inverse * 0.5f + 0.5f, inverse * 0.5f + 0.5f};
-                for (int c = 0; c < 3; ++c)
-                    pixel[c] = levels > 0 ? std::floor(e[c] * levels + 0.5f) / levels : e[c];
+                gx[size_t(x)] = nx * inverse * 0.5f + 0.5f;
+                gy[size_t(x)] = ny * inverse * 0.5f + 0.5f;
+                gz[size_t(x)] = inverse * 0.5f + 0.5f;
+            }
+            if (levels > 0)
+                for (std::vector<float>* channel : {&gx, &gy, &gz})
+                    // Encoded values are positive, so truncating e * levels +
+                    // 0.5 rounds to the nearest level (and vectorises, unlike floor).
+                    for (float& e : *channel) e = float(int(e * levels + 0.5f)) / levels;
+            float* pixel = &out.pixels[y * size_t(width) * 3];
+            for (int x = 0; x < width; ++x) {
+                pixel[3 * x] = gx[size_t(x)];
+                pixel[3 * x + 1] = gy[size_t(x)];
+                pixel[3 * x + 2] = gz[size_t(x)];
             }
         }
     });

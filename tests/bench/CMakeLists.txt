@@ -17,3 +17,15 @@ target_link_libraries(meshtex-bench-limit-distance PRIVATE meshtex)
 # The analytic plane of tests/bench/displace.sh.
 add_executable(meshtex-bench-displace-plane displace_plane.cpp)
 target_link_libraries(meshtex-bench-displace-plane PRIVATE meshtex meshtex_image)
+
+# meshtex-normalmap against analytic normals and beside NVTT 2.0
+# (tests/bench/normalmap.sh); NVTT is optional, bench-only.
+add_executable(meshtex-bench-normalmap normalmap_peers.cpp)
+target_link_libraries(meshtex-bench-normalmap PRIVATE meshtex)
+find_library(NVTT_LIBRARY nvtt)
+find_path(NVTT_INCLUDE_DIR nvtt/nvtt.h)
+if(NVTT_LIBRARY AND NVTT_INCLUDE_DIR)
+  target_compile_definitions(meshtex-bench-normalmap PRIVATE MESHTEX_HAVE_NVTT)
+  target_include_directories(meshtex-bench-normalmap PRIVATE ${NVTT_INCLUDE_DIR})
+  target_link_libraries(meshtex-bench-normalmap PRIVATE ${NVTT_LIBRARY})
+endif()

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -151,12 +152,38 @@ MeshStatistics compute_statistics(const Mesh& mesh);
 // count, rows from the top, channels interleaved. No colour space is implied;
 // the io module never converts.
 
+// An allocator that leaves elements default-initialised (for float: not
+// written), so an image about to be filled by parallel loops is not first
+// zeroed by one thread; its pages are touched where they are written.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = UninitializedAllocator<U>;
+    };
+    UninitializedAllocator() = default;
+    template <class U>
+    UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+    template <class U>
+    void construct(U* p) noexcept {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+
 struct Image {
     int width = 0, height = 0, channels = 0;
-    std::vector<float> pixels;   // width * height * channels
+    std::vector<float, UninitializedAllocator<float>> pixels;   // width * height * channels
+
+    // Tag for an image whose every pixel the caller writes.
+    struct Unfilled {};
 
     Image() = default;
     Image(int w, int h, int c) : width(w), height(h), channels(c), pixels(size_t(w) * h * c, 0.0f) {}
+    Image(int w, int h, int c, Unfilled) : width(w), height(h), channels(c) { pixels.resize(size_t(w) * h * c); }
     float& at(int x, int y, int c) { return pixels[(size_t(y) * width + x) * channels + c]; }
     float at(int x, int y, int c) const { return pixels[(size_t(y) * width + x) * channels + c]; }
     bool empty() const { return pixels.empty(); }
