@@ -16,6 +16,7 @@ foreach(module core io uv texture raster subdiv displace normalmap cli)
   target_link_libraries(meshtex-test-${module} PRIVATE meshtex GTest::gtest_main GTest::gmock)
   target_compile_definitions(meshtex-test-${module} PRIVATE
     MESHTEX_SHARED_DATA="${MESHTEX_SHARED_DATA}"
+    MESHTEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     MESHTEX_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   gtest_discover_tests(meshtex-test-${module} DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 120)

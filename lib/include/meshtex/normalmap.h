@@ -64,6 +64,18 @@ void check_image_options(const ImageOptions& options);
 // bad options.
 Image normal_map_from_height(const Image& height, const ImageOptions& options, const std::string& name);
 
+// MikkTSpace tangent frames (Mikkelsen 2008), the convention bakers and
+// engines share: per face corner, a unit tangent (xyz) and a handedness
+// sign w, +1 where the triangle keeps its UV orientation and -1 where the
+// UVs are mirrored; the bitangent is w * cross(n, t). Corners with equal
+// position, normal and UV are one vertex; triangles around it connected by
+// shared edges with the same orientation share one angle-weighted tangent.
+// UVs here are v up (OBJ); for glTF's top-left UVs negate w. Returns a
+// channel of dimension 4 with one index per corner (equal frames share a
+// value). Errors: Error(InvalidInput, name) for a mesh that is not all
+// triangles, or lacks UVs or normals. Cost: O(corners log corners).
+Channel mikktspace_tangents(const Mesh& mesh, const std::string& name);
+
 // The unit normal a texel of an encoded map stands for (its inverse up to
 // quantisation); for tests and tools that compare maps.
 Vec3 decode_normal(const Image& map, int x, int y);
