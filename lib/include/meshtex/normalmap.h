@@ -64,6 +64,52 @@ void check_image_options(const ImageOptions& options);
 // bad options.
 Image normal_map_from_height(const Image& height, const ImageOptions& options, const std::string& name);
 
+// ---------------------------------------------------------------------------
+// Mesh mode: the height map laid over a mesh's UV layout.
+
+enum class Space { Tangent, Object };
+
+// How the baker rebuilds the bitangent, as the renderer that will read the
+// map does: per pixel, w * cross(n, t) from the interpolated n and t
+// (Unreal, Blender, Unity HDRP), or interpolated from the vertices'
+// (xNormal's default, Unity's built-in pipeline).
+enum class Bitangent { PerPixel, PerVertex };
+
+struct MeshOptions {
+    // Filter, y axis, channel, height_range, strength and bits as in image
+    // mode; the texel size comes from the mesh, and stencils never leave a
+    // UV island (they fall back to lower-order or one-sided ones at its edge).
+    ImageOptions image;
+    Space space = Space::Tangent;
+    Bitangent bitangent = Bitangent::PerPixel;
+    int padding = 16;   // texels of gutter filled around every island
+};
+
+struct MeshBakeResult {
+    Image map;                       // the encoded normal map, the height map's size
+    Channel tangents{4, {}, {}};     // the MikkTSpace frames baked against, per corner of the triangulated mesh
+    size_t covered_texels = 0;       // texels inside the layout, before padding
+    size_t overlapping_texels = 0;   // centres inside more than one triangle (overlapping UVs)
+    size_t degenerate_uv_triangles = 0;   // no UV or surface area: their texels keep the unperturbed normal
+};
+
+void check_mesh_options(const MeshOptions& options);
+
+// For each texel of the layout (raster::rasterize, conservative), the
+// surface gradient of the height through its triangle's UV Jacobian:
+// grad h = D strength (h_u grad u + h_v grad v) with grad u = (Pv x N) /
+// (N . (Pu x Pv)), grad v = (N x Pu) / (N . (Pu x Pv)), and N' =
+// normalize(N - grad h) from the interpolated normal N; so stretched,
+// sheared and mirrored UVs give the true surface normal. In tangent space,
+// N' is written in the MikkTSpace frame of the (fan-)triangulated mesh with
+// the exact inverse of normalize(t.x T + t.y B + t.z N) on the unnormalised
+// interpolated T, B and N. Then `padding` rings of gutter; the rest is the
+// flat normal. A mesh without normals gets smooth area-weighted ones.
+// Errors: as the image mode, and Error(InvalidInput, mesh_name) for a mesh
+// without UVs or faces.
+MeshBakeResult normal_map_from_height(const Image& height, const Mesh& mesh, const MeshOptions& options,
+                                      const std::string& image_name, const std::string& mesh_name);
+
 // MikkTSpace tangent frames (Mikkelsen 2008), the convention bakers and
 // engines share: per face corner, a unit tangent (xyz) and a handedness
 // sign w, +1 where the triangle keeps its UV orientation and -1 where the
