@@ -1,5 +1,6 @@
-// meshtex-normalmap: a tangent-space normal map from a height map, in
-// physical units (image-only mode).
+// meshtex-normalmap: a normal map from a height map, in physical units:
+// image-only, or over a mesh's UV layout in its MikkTSpace frames or object
+// space.
 #include "choice_flag.h"
 
 #include <meshtex/cli.h>
@@ -43,8 +44,9 @@ int main(int argc, char** argv) {
     cli::Program program("meshtex-normalmap",
                          "Bake a height map into a tangent-space normal map, with slopes in world units.");
     CLI::App& app = program.app();
-    std::string input = "-", output = "-", image_format;
+    std::string input = "-", output = "-", image_format, mesh_path, tangents_path;
     normalmap::ImageOptions options;
+    normalmap::MeshOptions mesh_options;
     std::vector<double> size, texel_size;
     int bits = 0;
     bool y_down = false;
@@ -59,10 +61,10 @@ int main(int argc, char** argv) {
     CLI::Option* size_flag = app.add_option("--size", size, "World size W[,H] the whole texture covers")
                                  ->delimiter(',')
                                  ->expected(1, 2);
-    app.add_option("--texel-size", texel_size, "World size S[,T] of one texel (default 1)")
-        ->delimiter(',')
-        ->expected(1, 2)
-        ->excludes(size_flag);
+    CLI::Option* texel_flag = app.add_option("--texel-size", texel_size, "World size S[,T] of one texel (default 1)")
+                                  ->delimiter(',')
+                                  ->expected(1, 2)
+                                  ->excludes(size_flag);
     app.add_option("--strength", options.strength, "Plain multiplier on the slopes")->capture_default_str();
     add_choice(app, "--filter", options.filter,
                {{"forward", normalmap::Filter::Forward}, {"central", normalmap::Filter::Central},
@@ -72,6 +74,24 @@ int main(int argc, char** argv) {
     add_choice(app, "--wrap", options.wrap, {{"repeat", normalmap::Wrap::Repeat}, {"clamp", normalmap::Wrap::Clamp}},
                "Edges: repeat (tiling map) or clamp (one-sided stencils)");
     app.add_flag("--y-down", y_down, "DirectX orientation: green points down (OpenGL's up is the default)");
+    CLI::Option* mesh_flag =
+        app.add_option("--mesh", mesh_path, "Bake over this mesh's UV layout (its tangent frames or object space)")
+            ->excludes(size_flag)
+            ->excludes(texel_flag);
+    add_choice(app, "--space", mesh_options.space,
+               {{"tangent", normalmap::Space::Tangent}, {"object", normalmap::Space::Object}},
+               "With --mesh: tangent (MikkTSpace frames) or object space")
+        ->needs(mesh_flag);
+    add_choice(app, "--bitangent", mesh_options.bitangent,
+               {{"per-pixel", normalmap::Bitangent::PerPixel}, {"per-vertex", normalmap::Bitangent::PerVertex}},
+               "With --mesh: rebuild the bitangent per pixel (Unreal, Blender) or per vertex (xNormal)")
+        ->needs(mesh_flag);
+    app.add_option("--padding", mesh_options.padding, "With --mesh: gutter texels filled around every UV island")
+        ->capture_default_str()
+        ->needs(mesh_flag);
+    app.add_option("--write-tangents", tangents_path,
+                   "With --mesh: write the triangulated mesh with the tangent frames baked against (glTF TANGENT)")
+        ->needs(mesh_flag);
     app.add_option("--bits", bits, "Output depth: 8 or 16 (png, tif), 16 = half or 32 = float (exr, tif)")
         ->check(CLI::IsMember({8, 16, 32}))
         ->default_str("8; exr: 16");
@@ -89,11 +109,18 @@ int main(int argc, char** argv) {
         options.bits = write.type == PixelType::Half ? 32 : bits;
         options.y = y_down ? normalmap::YAxis::Down : normalmap::YAxis::Up;
         normalmap::check_image_options(options);
+        mesh_options.image = options;
+        normalmap::check_mesh_options(mesh_options);
+        if (!tangents_path.empty()) program.output_format_for(tangents_path);
+        if (!tangents_path.empty() && mesh_options.space == normalmap::Space::Object)
+            throw Error(ExitStatus::Usage, "", "--write-tangents needs --space tangent: object space uses no tangents");
 
         Image height;
+        Mesh mesh;
         ImageSourceFormat stored;
         {
             cli::Stage stage(program, "read");
+            if (!mesh_path.empty()) mesh = program.read_mesh(mesh_path);
             height = read_image(program.read_file(input), input, &stored);
             if (stored.bits <= 8 && !stored.floating)
                 program.warning(input, "an 8-bit height map terraces the normals; use 16 bits or float");
@@ -106,21 +133,44 @@ int main(int argc, char** argv) {
             options.texel_height = texel_size.size() > 1 ? texel_size[1] : texel_size[0];
         }
         Image map;
+        normalmap::MeshBakeResult baked;
         {
             cli::Stage stage(program, "bake");
-            map = normalmap::normal_map_from_height(height, options, input);
+            if (mesh_path.empty()) {
+                map = normalmap::normal_map_from_height(height, options, input);
+            } else {
+                baked = normalmap::normal_map_from_height(height, mesh, mesh_options, input, mesh_path);
+                map = std::move(baked.map);
+                if (baked.overlapping_texels > 0)
+                    program.warning(mesh_path, fmt::format("{} texels lie under overlapping UV triangles; the first "
+                                                           "triangle wins",
+                                                           baked.overlapping_texels));
+                if (baked.degenerate_uv_triangles > 0)
+                    program.warning(mesh_path, fmt::format("{} triangles have no UV area; their texels keep the "
+                                                           "unperturbed normal",
+                                                           baked.degenerate_uv_triangles));
+            }
         }
         {
             cli::Stage stage(program, "write");
             program.write_file(output, write_image(map, "normals." + format, write));
+            if (!tangents_path.empty()) program.write_mesh(tangents_path, baked.mesh, {});
         }
         auto& report = program.report();
+        if (!mesh_path.empty()) {
+            report.set("/normalmap/space", mesh_options.space == normalmap::Space::Tangent ? "tangent" : "object");
+            report.set("/normalmap/covered_texels", baked.covered_texels);
+            report.set("/normalmap/overlapping_texels", baked.overlapping_texels);
+            report.set("/normalmap/degenerate_uv_triangles", baked.degenerate_uv_triangles);
+        }
         report.set("/normalmap/width", map.width);
         report.set("/normalmap/height", map.height);
         report.set("/normalmap/bits", bits);
-        report.set("/normalmap/texel_width", options.texel_width);
-        report.set("/normalmap/texel_height", options.texel_height);
         report.set("/normalmap/y", y_down ? "down" : "up");
+        if (mesh_path.empty()) {
+            report.set("/normalmap/texel_width", options.texel_width);
+            report.set("/normalmap/texel_height", options.texel_height);
+        }
         return 0;
     });
 }

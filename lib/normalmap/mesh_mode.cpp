@@ -87,7 +87,7 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
     HeightField field = height_field(height, options.image, image_name);
 
     MeshBakeResult result;
-    if (options.space == Space::Tangent) result.tangents = mikktspace_tangents(mesh, mesh_name);
+    if (options.space == Space::Tangent) mesh.tangent = mikktspace_tangents(mesh, mesh_name);
     const int w = height.width, h = height.height;
     std::vector<raster::TexelTriangle> triangles(mesh.face_count());
     for (size_t f = 0; f < mesh.face_count(); ++f)
@@ -129,7 +129,7 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
                 }
                 Vec3 out = perturbed;
                 if (options.space == Space::Tangent) {
-                    const Channel& t = result.tangents;
+                    const Channel& t = mesh.tangent;
                     Vec3 tangent, bitangent;
                     double sign = 0;
                     for (int i = 0; i < 3; ++i) {
@@ -163,6 +163,7 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
         Vec3 n = filled[t] ? unit_or({p[0], p[1], p[2]}, flat) : flat;
         encode_normal(n, options.image.bits, &result.map.pixels[3 * t]);
     }
+    result.mesh = std::move(mesh);
     return result;
 }
 

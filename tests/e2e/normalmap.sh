@@ -51,6 +51,27 @@ cmp -s a.png b.png && pass "identical for 1 and 2 threads" || fail "thread count
 expect_status 0 "depfile" -- meshtex-normalmap waves.pfm -o d.png --depfile d.d
 [ "$(cat d.d)" = "d.png: waves.pfm" ] && pass "depfile names the height map" || fail "depfile: $(cat d.d)"
 
+# Mesh mode on the sample cube (UVs with seams): a map, the tangents it was
+# baked in, and the documented refusals.
+cp "$SAMPLES/cube.obj" "$SAMPLES/bumps.png" .
+expect_status 0 "mesh mode" -- meshtex-normalmap bumps.png --mesh cube.obj --height-range 0.05 -o cube-n.png --write-tangents cube-t.glb --report m.json
+[ "$(json_get m.json 'd["normalmap"]["space"]')" = tangent ] && pass "tangent space by default" || fail "report: $(cat m.json)"
+[ "$(json_get m.json 'd["normalmap"]["covered_texels"]')" -gt 1000 ] && pass "layout covered" || fail "covered: $(cat m.json)"
+meshtex-info --json cube-t.glb > t.json
+[ "$(json_get t.json 'd["attributes"]["tangent"]')" = True ] && pass "tangents written" || fail "no tangents: $(cat t.json)"
+expect_status 0 "object space" -- meshtex-normalmap bumps.png --mesh cube.obj --space object -o cube-o.png
+cmp -s cube-n.png cube-o.png && fail "object space equals tangent space" || pass "object space differs"
+meshtex-normalmap --threads 1 bumps.png --mesh cube.obj -o m1.png && meshtex-normalmap --threads 2 bumps.png --mesh cube.obj -o m2.png
+cmp -s m1.png m2.png && pass "mesh mode identical for 1 and 2 threads" || fail "thread count changed the mesh-mode output"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > nouv.obj
+expect_status 3 "mesh without UVs" -- meshtex-normalmap bumps.png --mesh nouv.obj -o x.png
+expect_one_error_line meshtex-normalmap
+grep -q "nouv.obj" err.txt && pass "names the mesh" || fail "no mesh name in: $(cat err.txt)"
+expect_status 2 "space without a mesh" -- meshtex-normalmap bumps.png --space object -o x.png
+expect_status 2 "tangents in object space" -- meshtex-normalmap bumps.png --mesh cube.obj --space object --write-tangents t.glb -o x.png
+expect_status 2 "texel size with a mesh" -- meshtex-normalmap bumps.png --mesh cube.obj --texel-size 2 -o x.png
+expect_status 2 "negative padding" -- meshtex-normalmap bumps.png --mesh cube.obj --padding -1 -o x.png
+
 expect_status 3 "NaN height" -- meshtex-normalmap nan.pfm -o x.png
 expect_one_error_line meshtex-normalmap
 grep -q "nan.pfm.*texel (2, 1)" err.txt && pass "names the image and texel" || fail "no texel in: $(cat err.txt)"

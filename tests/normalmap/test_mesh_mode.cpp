@@ -121,7 +121,7 @@ TEST(NormalMapMesh, TangentSpaceDecodesThroughTheMikkTSpaceFrame) {
         normalmap::MeshBakeResult r = normalmap::normal_map_from_height(
             height_image(layout), mesh, options_for(normalmap::Space::Tangent), "h.exr", "quad.obj");
         // A planar quad with affine UVs has one frame everywhere.
-        const double* t = r.tangents.value(r.tangents.indices[0]);
+        const double* t = r.mesh.tangent.value(r.mesh.tangent.indices[0]);
         Vec3 tangent{t[0], t[1], t[2]}, normal{0, 0, 1};
         Vec3 bitangent = cross(normal, tangent) * t[3];
         EXPECT_EQ(t[3] < 0, std::string(layout.name) == "mirrored") << layout.name;

@@ -87,7 +87,10 @@ struct MeshOptions {
 
 struct MeshBakeResult {
     Image map;                       // the encoded normal map, the height map's size
-    Channel tangents{4, {}, {}};     // the MikkTSpace frames baked against, per corner of the triangulated mesh
+    // The triangulated mesh baked against, with the normals used and, in
+    // tangent space, the MikkTSpace frames (Mesh::tangent), so a viewer can
+    // read the map in exactly its frame.
+    Mesh mesh;
     size_t covered_texels = 0;       // texels inside the layout, before padding
     size_t overlapping_texels = 0;   // centres inside more than one triangle (overlapping UVs)
     size_t degenerate_uv_triangles = 0;   // no UV or surface area: their texels keep the unperturbed normal
@@ -116,7 +119,9 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& mesh, con
 // UVs are mirrored; the bitangent is w * cross(n, t). Corners with equal
 // position, normal and UV are one vertex; triangles around it connected by
 // shared edges with the same orientation share one angle-weighted tangent.
-// UVs here are v up (OBJ); for glTF's top-left UVs negate w. Returns a
+// UVs are v up, the convention the glTF reader and writer convert to, so
+// the frames go into a glTF TANGENT attribute as they are (computing on raw
+// top-left glTF UVs would flip w, glTF-Sample-Models#174). Returns a
 // channel of dimension 4 with one index per corner (equal frames share a
 // value). Errors: Error(InvalidInput, name) for a mesh that is not all
 // triangles, or lacks UVs or normals. Cost: O(corners log corners).
