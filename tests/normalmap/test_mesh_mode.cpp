@@ -183,3 +183,31 @@ TEST(NormalMapMesh, DegenerateUvsAndBadInput) {
                                           "h.exr", "m.obj");
     EXPECT_LE(worst_error(kLayouts[0], smooth.map, [](Vec3 n) { return n; }), 0.1);
 }
+
+// Two islands side by side in UV with different constant heights: the step
+// between them is not a slope of either, so every texel stays flat.
+TEST(NormalMapMesh, StencilsDoNotReadAcrossIslands) {
+    Mesh mesh;
+    for (double x0 : {0.0, 2.0}) {
+        uint32_t base = uint32_t(mesh.positions.size());
+        mesh.positions.insert(mesh.positions.end(), {{x0, 0, 0}, {x0 + 1, 0, 0}, {x0 + 1, 1, 0}, {x0, 1, 0}});
+        double u0 = x0 == 0 ? 0 : 0.5;
+        mesh.uv.values.insert(mesh.uv.values.end(), {u0, 0, u0 + 0.5, 0, u0 + 0.5, 1, u0, 1});
+        mesh.add_face({base, base + 1, base + 2});
+        mesh.add_face({base, base + 2, base + 3});
+    }
+    mesh.uv.indices = mesh.face_vertices;
+    Image step(64, 64, 1);
+    for (int j = 0; j < 64; ++j)
+        for (int i = 0; i < 64; ++i) step.at(i, j, 0) = i < 32 ? 0.2f : 0.8f;
+    for (normalmap::Filter filter : {normalmap::Filter::Central4, normalmap::Filter::Central, normalmap::Filter::Sobel,
+                                     normalmap::Filter::Scharr, normalmap::Filter::Forward}) {
+        normalmap::MeshOptions options = options_for(normalmap::Space::Object);
+        options.image.filter = filter;
+        options.padding = 0;
+        normalmap::MeshBakeResult r = normalmap::normal_map_from_height(step, mesh, options, "step.exr", "two.obj");
+        EXPECT_EQ(r.covered_texels, 64u * 64u);
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 64; ++i) ASSERT_EQ(r.map.at(i, j, 2), 1.0f) << int(filter) << " " << i << "," << j;
+    }
+}
