@@ -63,13 +63,15 @@ Errors bake_errors(const Field& field, int w, double low, double range, ImageOpt
     return e;
 }
 
-// h = A sin(k (cos t X + sin t Y)) with maximum slope A k = 1.
-Field plane_wave(double wavelength, double degrees) {
+// h = A sin(k (cos t X + sin t Y) + phase) with maximum slope A k = 1. The
+// phase keeps texel centres off the wave's zeros, which at a wavelength of 6
+// texels would sample only the six phases a multiple of 60 degrees.
+Field plane_wave(double wavelength, double degrees, double phase = 0.5) {
     double k = 2 * kPi / wavelength, amplitude = 1 / k;
     double cx = std::cos(degrees * kPi / 180), cy = std::sin(degrees * kPi / 180);
-    return {[=](double x, double y) { return amplitude * std::sin(k * (cx * x + cy * y)); },
+    return {[=](double x, double y) { return amplitude * std::sin(k * (cx * x + cy * y) + phase); },
             [=](double x, double y) {
-                double slope = std::cos(k * (cx * x + cy * y));   // A k = 1
+                double slope = std::cos(k * (cx * x + cy * y) + phase);   // A k = 1
                 Vec3 n{-slope * cx, -slope * cy, 1};
                 return n * (1 / length(n));
             }};
@@ -109,9 +111,10 @@ TEST(NormalMapImage, PlaneWavesWithinTheMeasuredErrors) {
                 worst.max = std::max(worst.max, e.max);
             }
             SCOPED_TRACE(::testing::Message() << "filter " << int(row.filter) << ", wavelength " << wavelengths[w]);
-            // The reference's figures are one measurement's; allow a fifth more.
-            EXPECT_LE(worst.mean, row.mean[w] * 1.2 + 0.006);
-            EXPECT_LE(worst.max, row.max[w] * 1.2 + 0.006);
+            // The reference's figures, rounded to 0.01 degree and measured
+            // on its own grid: allow the rounding and 2 %.
+            EXPECT_LE(worst.mean, row.mean[w] * 1.02 + 0.005);
+            EXPECT_LE(worst.max, row.max[w] * 1.02 + 0.005);
             EXPECT_GT(worst.max, row.max[w] * 0.5 - 0.006);   // the figures are the filter's own, not looser
         }
 }

@@ -116,10 +116,13 @@ TEST(NormalMapMesh, ObjectSpaceIsTheExactSurfaceNormalForEveryLayout) {
 }
 
 TEST(NormalMapMesh, TangentSpaceDecodesThroughTheMikkTSpaceFrame) {
+    for (normalmap::Bitangent mode : {normalmap::Bitangent::PerPixel, normalmap::Bitangent::PerVertex})
     for (const Layout& layout : kLayouts) {
         Mesh mesh = quad(layout);
-        normalmap::MeshBakeResult r = normalmap::normal_map_from_height(
-            height_image(layout), mesh, options_for(normalmap::Space::Tangent), "h.exr", "quad.obj");
+        normalmap::MeshOptions options = options_for(normalmap::Space::Tangent);
+        options.bitangent = mode;
+        normalmap::MeshBakeResult r =
+            normalmap::normal_map_from_height(height_image(layout), mesh, options, "h.exr", "quad.obj");
         // A planar quad with affine UVs has one frame everywhere.
         const double* t = r.mesh.tangent.value(r.mesh.tangent.indices[0]);
         Vec3 tangent{t[0], t[1], t[2]}, normal{0, 0, 1};
