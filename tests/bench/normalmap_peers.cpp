@@ -164,23 +164,25 @@ int main(int argc, char** argv) {
     if (sizes.empty()) sizes = {1024, 4096, 8192};
     const Wave waves[] = {{6}, {16}, {64}};
 
-    std::printf("### Speed: megatexels per second (8-bit output, wavelength 16, median of 3)\n\n");
-    std::printf("| filter | size | 1 thread | 2 threads |\n|---|---|---|---|\n");
+    std::printf("### Speed: megatexels per second (wavelength 16, 16-bit heights, median of 3)\n\n");
+    std::printf("| filter | output bits | size | 1 thread | 2 threads |\n|---|---|---|---|---|\n");
     for (normalmap::Filter filter : kFilters)
-        for (int size : sizes) {
-            Image height = wave_image(waves[1], size, 1, 16);
-            normalmap::ImageOptions options;
-            options.filter = filter;
-            double rate[2];
-            for (int threads : {1, 2}) {
-                set_thread_count(threads);
-                double s = median_seconds([&] { normalmap::normal_map_from_height(height, options, "h"); }, 3);
-                rate[threads - 1] = double(size) * size / s / 1e6;
+        for (int bits : {8, 16, 32})
+            for (int size : sizes) {
+                Image height = wave_image(waves[1], size, 1, 16);
+                normalmap::ImageOptions options;
+                options.filter = filter;
+                options.bits = bits;
+                double rate[2];
+                for (int threads : {1, 2}) {
+                    set_thread_count(threads);
+                    double s = median_seconds([&] { normalmap::normal_map_from_height(height, options, "h"); }, 3);
+                    rate[threads - 1] = double(size) * size / s / 1e6;
+                }
+                set_thread_count(0);
+                std::printf("| %s | %d | %d | %.0f | %.0f |\n", filter_name(filter), bits, size, rate[0], rate[1]);
+                std::fflush(stdout);
             }
-            set_thread_count(0);
-            std::printf("| %s | %d | %.0f | %.0f |\n", filter_name(filter), size, rate[0], rate[1]);
-            std::fflush(stdout);
-        }
 
     const int size = 1024;
     std::printf("\n### Error against the analytic normals (degrees, mean / max; %d^2, 16-bit heights)\n\n", size);
