@@ -1,6 +1,6 @@
 # libmeshtex: one static library, one source directory per module.
 # Modules are listed in dependency order (DESIGN.md's module table).
-set(MESHTEX_MODULES core io uv texture raster subdiv displace normalmap cli)
+set(MESHTEX_MODULES core io uv texture raster subdiv displace normalmap check cli)
 
 set(_sources)
 foreach(module IN LISTS MESHTEX_MODULES)
@@ -31,9 +31,11 @@ target_link_libraries(meshtex_image PUBLIC meshtex PRIVATE OpenImageIO::OpenImag
 # headers in include/meshtex/adapters/ are the exception and link on demand.
 target_compile_definitions(meshtex PRIVATE _USE_MATH_DEFINES)
 
-# CGAL is header-only and heavy: only the CGAL adapter compiles it, with the
-# rounding mode flag CGAL's interval arithmetic requires.
+# CGAL is header-only and heavy: only the CGAL adapter and the surface
+# distances compile it, with the rounding mode flag CGAL's interval
+# arithmetic requires.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/cgal_view.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/check/mesh_distance.cpp
   PROPERTIES COMPILE_OPTIONS "-frounding-math")
 
 # The normal-map loops call sqrt on values >= 1: without errno they vectorise.

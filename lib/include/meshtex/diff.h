@@ -1,0 +1,51 @@
+// meshtex diff (module check): how far an asset is from a reference, for
+// golden tests and CI. Images: per-texel differences and their statistics,
+// in the manner of OpenImageIO's idiff. Meshes: the symmetric Hausdorff
+// distance between the surfaces, bounded to a stated error, and the
+// attribute differences when the two share their topology.
+#pragma once
+
+#include <meshtex/core.h>
+#include <meshtex/io.h>
+
+#include <string>
+
+namespace meshtex::diff {
+
+struct ImageDifference {
+    double mean = 0;            // mean |a - b| over all texels and channels
+    double rms = 0;
+    double psnr = HUGE_VAL;     // 10 log10(1 / rms^2), peak 1; infinite when identical
+    double max = 0;             // largest |a - b|
+    int max_x = 0, max_y = 0, max_channel = 0;   // where (the first in row order)
+    size_t over_threshold = 0;  // texels with some channel differing by more than the threshold
+    double percent_over = 0;    // of all texels
+};
+
+// Error(InvalidInput, name_b) when the sizes or channel counts differ, or a
+// texel is not a finite number in either image. Cost O(texels).
+ImageDifference compare_images(const Image& a, const Image& b, double threshold, const std::string& name_a,
+                               const std::string& name_b);
+
+// |a - b| * scale per channel, clamped to [0, 1]: a picture of where the
+// images differ.
+Image difference_image(const Image& a, const Image& b, double scale);
+
+struct MeshDistance {
+    double hausdorff = 0;       // max of the two one-sided distances
+    double a_to_b = 0, b_to_a = 0;
+    double error_bound = 0;     // each one-sided distance is within this of the exact one
+    double mean = 0;            // mean distance of both meshes' vertices to the other surface
+    double diagonal = 0;        // of the reference's bounding box
+    MeshDifference attributes;  // positions, UVs and normals at matching corners (topology_matches)
+    size_t vertices_a = 0, vertices_b = 0, faces_a = 0, faces_b = 0;
+};
+
+// Surfaces are triangulated first; faces CGAL's Surface_mesh cannot hold
+// (non-manifold) are left out with a warning in diag. error_bound: absolute,
+// > 0 (CGAL's bounded-error Hausdorff distance, Polygon Mesh Processing).
+// Error(InvalidInput, name) for a mesh without faces.
+MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, const std::string& name_a,
+                              const std::string& name_b, Diagnostics& diag);
+
+}  // namespace meshtex::diff

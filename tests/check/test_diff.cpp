@@ -1,0 +1,84 @@
+// meshtex-diff's measures against known answers: identical inputs give 0,
+// one texel changed by k gives max k at that texel, a mesh moved by d gives
+// the Hausdorff distance d.
+#include <meshtex/diff.h>
+
+#include "fixtures/meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace meshtex;
+
+TEST(ImageDifference, IdenticalAndOneTexelChanged) {
+    Image a(7, 5, 3);
+    for (size_t i = 0; i < a.pixels.size(); ++i) a.pixels[i] = float(i % 11) / 11;
+    diff::ImageDifference same = diff::compare_images(a, a, 1e-6, "a.png", "b.png");
+    EXPECT_EQ(same.max, 0);
+    EXPECT_EQ(same.over_threshold, 0u);
+    EXPECT_TRUE(std::isinf(same.psnr));
+    Image b = a;
+    b.at(4, 2, 1) += 0.25f;
+    diff::ImageDifference d = diff::compare_images(a, b, 1e-6, "a.png", "b.png");
+    EXPECT_NEAR(d.max, 0.25, 1e-7);
+    EXPECT_EQ(d.max_x, 4);
+    EXPECT_EQ(d.max_y, 2);
+    EXPECT_EQ(d.max_channel, 1);
+    EXPECT_EQ(d.over_threshold, 1u);
+    EXPECT_NEAR(d.percent_over, 100.0 / 35, 1e-12);
+    EXPECT_NEAR(d.mean, 0.25 / 105, 1e-9);
+    EXPECT_NEAR(d.rms, 0.25 / std::sqrt(105.0), 1e-9);
+    EXPECT_NEAR(d.psnr, 10 * std::log10(105 / 0.0625), 1e-6);
+    Image picture = diff::difference_image(a, b, 2);
+    EXPECT_FLOAT_EQ(picture.at(4, 2, 1), 0.5f);
+    EXPECT_EQ(picture.at(0, 0, 0), 0.0f);
+}
+
+TEST(ImageDifference, SizesMustMatchAndTexelsBeFinite) {
+    Image a(4, 4, 1), b(4, 3, 1);
+    try {
+        diff::compare_images(a, b, 0, "a.png", "b.png");
+        ADD_FAILURE() << "different sizes compared";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.status(), ExitStatus::InvalidInput);
+        EXPECT_EQ(e.file(), "b.png");
+    }
+    Image c = a;
+    c.at(1, 2, 0) = NAN;
+    EXPECT_THROW(diff::compare_images(a, c, 0, "a.png", "c.png"), Error);
+}
+
+TEST(MeshDistance, IdenticalAndMovedMeshes) {
+    Mesh cube = meshtex::testing::seamed_quad_cube();
+    Diagnostics diag;
+    diff::MeshDistance same = diff::compare_surfaces(cube, cube, 1e-9, "a.obj", "a.obj", diag);
+    EXPECT_EQ(same.hausdorff, 0);
+    EXPECT_EQ(same.mean, 0);
+    EXPECT_TRUE(same.attributes.topology_matches);
+    for (double d : {1e-3, 0.25}) {
+        Mesh moved = cube;
+        for (Vec3& p : moved.positions) p.x += d;
+        diff::MeshDistance r = diff::compare_surfaces(cube, moved, 1e-12, "a.obj", "b.obj", diag);
+        EXPECT_NEAR(r.hausdorff, d, 1e-9 * d) << d;
+        EXPECT_NEAR(r.a_to_b, d, 1e-9 * d) << d;
+        EXPECT_NEAR(r.b_to_a, d, 1e-9 * d) << d;
+        EXPECT_GT(r.mean, 0);
+        EXPECT_LE(r.mean, d + 1e-12);
+        EXPECT_NEAR(r.attributes.max_position_error, d, 1e-12);
+    }
+    // One-sided: a cube against itself with a far-away extra triangle.
+    Mesh extra = cube;
+    uint32_t base = uint32_t(extra.positions.size());
+    extra.positions.insert(extra.positions.end(), {{5, 0, 0}, {6, 0, 0}, {5, 1, 0}});
+    extra.face_vertices.insert(extra.face_vertices.end(), {base, base + 1, base + 2});
+    extra.face_offsets.push_back(uint32_t(extra.face_vertices.size()));
+    extra.uv = {2, {}, {}};
+    extra.normal = {3, {}, {}};
+    diff::MeshDistance one = diff::compare_surfaces(cube, extra, 1e-9, "a.obj", "b.obj", diag);
+    EXPECT_NEAR(one.a_to_b, 0, 1e-9);
+    EXPECT_GT(one.b_to_a, 4);
+    EXPECT_EQ(one.hausdorff, one.b_to_a);
+    Mesh empty;
+    EXPECT_THROW(diff::compare_surfaces(cube, empty, 1e-9, "a.obj", "e.obj", diag), Error);
+}

@@ -1,0 +1,131 @@
+// meshtex-diff: an asset against a reference, with tolerances: images by
+// per-texel differences (idiff's thresholds), meshes by the symmetric
+// Hausdorff distance between their surfaces. Exit 1 when over tolerance.
+#include <meshtex/cli.h>
+#include <meshtex/diff.h>
+
+#include <CLI/CLI.hpp>
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+using namespace meshtex;
+
+namespace {
+
+bool is_image(const std::string& path) {
+    size_t dot = path.rfind('.');
+    if (dot == std::string::npos) return false;
+    std::string ext = path.substr(dot + 1);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* image : {"png", "exr", "tif", "tiff", "jpg", "jpeg", "hdr", "pfm", "tga", "bmp", "ppm", "pgm"})
+        if (ext == image) return true;
+    return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
+    cli::Program program("meshtex-diff", "Compare a mesh or an image against a reference, with tolerances.");
+    CLI::App& app = program.app();
+    std::string a, b, difference_path;
+    double max_distance = 0, hausdorff_error = 1e-9, fail = 1e-6, warn = -1, fail_percent = 0, scale = 1;
+    bool relative = false;
+    app.add_option("REFERENCE", a, "The reference mesh or image")->required();
+    app.add_option("OTHER", b, "The mesh or image to compare with it")->required();
+    app.add_option("--max-distance", max_distance, "Meshes: the largest Hausdorff distance that passes")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_flag("--relative", relative,
+                 "Meshes: read --max-distance and --hausdorff-error as fractions of the reference's bounding-box diagonal");
+    app.add_option("--hausdorff-error", hausdorff_error, "Meshes: the error bound of the Hausdorff distance")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--fail", fail, "Images: a texel fails when a channel differs by more than this")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--fail-percent", fail_percent, "Images: the run fails when more than this percentage of texels fail")
+        ->check(CLI::Range(0.0, 100.0))
+        ->capture_default_str();
+    app.add_option("--warn", warn, "Images: warn when a channel differs by more than this (default: --fail)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("-o,--output", difference_path, "Images: write |reference - other| * --diff-scale here");
+    app.add_option("--diff-scale", scale, "Images: amplification of the difference image")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+
+    return program.run(argc, argv, [&]() -> int {
+        if (is_image(a) != is_image(b))
+            throw Error(ExitStatus::Usage, "", fmt::format("cannot compare an image with a mesh: {} and {}", a, b));
+        auto& report = program.report();
+        bool passed = true;
+        if (is_image(a)) {
+            Image ia, ib;
+            {
+                cli::Stage stage(program, "read");
+                ia = read_image(program.read_file(a), a);
+                ib = read_image(program.read_file(b), b);
+            }
+            diff::ImageDifference d = diff::compare_images(ia, ib, fail, a, b);
+            passed = fail_percent > 0 ? d.percent_over <= fail_percent : d.over_threshold == 0;
+            double warn_level = warn < 0 ? fail : warn;
+            if (passed && d.max > warn_level)
+                program.warning(b, fmt::format("differs by up to {:g} (over --warn {:g})", d.max, warn_level));
+            std::printf("%s: mean %.6g, rms %.6g, psnr %.4g dB, max %.6g at texel (%d, %d) channel %d, %zu texels "
+                        "(%.4g%%) over %g: %s\n",
+                        b.c_str(), d.mean, d.rms, d.psnr, d.max, d.max_x, d.max_y, d.max_channel, d.over_threshold,
+                        d.percent_over, fail, passed ? "PASS" : "FAIL");
+            report.set("/diff/kind", "image");
+            report.set("/diff/mean", d.mean);
+            report.set("/diff/rms", d.rms);
+            report.set("/diff/psnr", std::isfinite(d.psnr) ? d.psnr : 1e300);
+            report.set("/diff/max", d.max);
+            report.set("/diff/max_texel", std::vector<double>{double(d.max_x), double(d.max_y), double(d.max_channel)});
+            report.set("/diff/over_threshold", d.over_threshold);
+            report.set("/diff/percent_over", d.percent_over);
+            if (!difference_path.empty()) {
+                cli::Stage stage(program, "write");
+                ImageWriteOptions options;
+                options.color_space = "Raw";
+                program.write_file(difference_path, write_image(diff::difference_image(ia, ib, scale),
+                                                                difference_path, options));
+            }
+        } else {
+            Mesh ma, mb;
+            {
+                cli::Stage stage(program, "read");
+                ma = program.read_mesh(a);
+                mb = program.read_mesh(b);
+            }
+            double unit = relative ? length(bounding_box(ma.positions).size()) : 1;
+            Diagnostics diag;
+            diff::MeshDistance d = diff::compare_surfaces(ma, mb, hausdorff_error * unit, a, b, diag);
+            program.print(diag, b);
+            double allowed = max_distance * unit;
+            passed = d.hausdorff <= allowed + d.error_bound;
+            std::printf("%s: hausdorff %.9g (reference to other %.9g, other to reference %.9g, within %.3g), mean "
+                        "%.9g, diagonal %.9g, allowed %.9g: %s\n",
+                        b.c_str(), d.hausdorff, d.a_to_b, d.b_to_a, d.error_bound, d.mean, d.diagonal, allowed,
+                        passed ? "PASS" : "FAIL");
+            report.set("/diff/kind", "mesh");
+            report.set("/diff/hausdorff", d.hausdorff);
+            report.set("/diff/reference_to_other", d.a_to_b);
+            report.set("/diff/other_to_reference", d.b_to_a);
+            report.set("/diff/error_bound", d.error_bound);
+            report.set("/diff/mean", d.mean);
+            report.set("/diff/diagonal", d.diagonal);
+            report.set("/diff/topology_matches", d.attributes.topology_matches);
+            if (d.attributes.topology_matches) {
+                report.set("/diff/max_position_difference", d.attributes.max_position_error);
+                report.set("/diff/max_uv_difference", d.attributes.max_uv_error);
+                report.set("/diff/max_normal_difference", d.attributes.max_normal_error);
+            }
+            report.set("/counts/vertices", std::vector<double>{double(d.vertices_a), double(d.vertices_b)});
+            report.set("/counts/faces", std::vector<double>{double(d.faces_a), double(d.faces_b)});
+        }
+        report.set("/diff/passed", passed);
+        return passed ? 0 : 1;
+    });
+}
