@@ -8,6 +8,15 @@ for f in cube.ply cube.off cube.stl cube.om cube.drc cube.glb cube.gltf cube-fro
          cube-fine.obj cube-bumpy-fine.obj bumps-normal.png; do
   [ -s "out/$f" ] && pass "$f" || fail "missing $f"
 done
+# The CI recipe: outputs against the committed references, with tolerances.
+make -s -C "$SAMPLES" BIN="$MESHTEX_BIN" OUT="$SCRATCH/out" check > check.txt 2>&1 && pass "make check" ||
+  fail "make check: $(tail -5 check.txt)"
+grep -c "PASS" check.txt | grep -qx 2 && pass "both references compared" || fail "check output: $(cat check.txt)"
+# A regression fails the recipe: a reference that differs by a texel.
+cp -r "$SAMPLES" samples-copy
+oiiotool samples-copy/golden/bumps-normal.png --addc 0.02 -o samples-copy/golden/bumps-normal.png 2>/dev/null
+make -s -C samples-copy BIN="$MESHTEX_BIN" OUT="$SCRATCH/out" check > bad.txt 2>&1 && fail "a changed reference passed" ||
+  pass "a changed reference fails make check"
 # A second make does nothing: the depfiles and timestamps are right.
 make -C "$SAMPLES" BIN="$MESHTEX_BIN" OUT="$SCRATCH/out" 2>&1 | grep -q "meshtex-" && fail "second make rebuilt" || pass "second make is a no-op"
 finish
