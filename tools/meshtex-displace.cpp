@@ -51,12 +51,7 @@ int main(int argc, char** argv) {
                "Subdivision scheme with --levels or --tolerance: catmull-clark, loop, bilinear");
 
     return program.run(argc, argv, [&] {
-        if (options.tolerance_relative && options.tolerance == 0)
-            throw Error(ExitStatus::Usage, "", "--tolerance-relative needs --tolerance");
-        if (options.tolerance > 0 && options.sampler.filter == texture::Filter::Nearest)
-            throw Error(ExitStatus::Usage, "", "--tolerance needs --filter bilinear or bicubic: nearest steps at texel edges");
-        if (options.tolerance > 0 && options.normals == displace::NormalSource::Mesh)
-            throw Error(ExitStatus::Usage, "", "--tolerance displaces along the limit surface's normals; drop --normals mesh");
+        displace::check_displace_options(options);   // a bad flag exits 2 whatever the input holds
         program.output_format_for(output);
         Mesh mesh;
         Image height;

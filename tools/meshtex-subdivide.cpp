@@ -56,8 +56,6 @@ int main(int argc, char** argv) {
         ->capture_default_str();
 
     return program.run(argc, argv, [&] {
-        if (options.tolerance_relative && options.tolerance == 0)
-            throw Error(ExitStatus::Usage, "", "--tolerance-relative needs --tolerance");
         subdiv::check_subdivide_options(options);   // a bad flag exits 2 whatever the input holds
         program.output_format_for(output);
         Mesh mesh;

@@ -88,6 +88,32 @@ size_t triangulate(Mesh& mesh) {
     return split;
 }
 
+std::vector<Vec3> smooth_vertex_normals(const Mesh& mesh, const std::vector<Vec3>& positions) {
+    std::vector<Vec3> normals(positions.size());
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        uint32_t begin = mesh.face_begin(f), size = mesh.face_size(f);
+        Vec3 origin = positions[mesh.face_vertices[begin]], area;
+        for (uint32_t k = 1; k + 1 < size; ++k)
+            area = area + cross(positions[mesh.face_vertices[begin + k]] - origin,
+                                positions[mesh.face_vertices[begin + k + 1]] - origin);
+        for (uint32_t c = begin; c < mesh.face_offsets[f + 1]; ++c)
+            normals[mesh.face_vertices[c]] = normals[mesh.face_vertices[c]] + area;
+    }
+    for (Vec3& n : normals) {
+        double l = length(n);
+        n = l > 0 ? n * (1 / l) : Vec3{};
+    }
+    return normals;
+}
+
+void set_smooth_normals(Mesh& mesh) {
+    std::vector<Vec3> normals = smooth_vertex_normals(mesh, mesh.positions);
+    mesh.normal.values.clear();
+    mesh.normal.values.reserve(normals.size() * 3);
+    for (Vec3 n : normals) mesh.normal.values.insert(mesh.normal.values.end(), {n.x, n.y, n.z});
+    mesh.normal.indices = mesh.face_vertices;
+}
+
 Box3 bounding_box(const std::vector<Vec3>& points) {
     Box3 box;
     for (const Vec3& p : points) {

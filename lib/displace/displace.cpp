@@ -17,29 +17,6 @@ static Vec3 normalized(Vec3 v) {
     return l > 0 ? v * (1 / l) : Vec3{};
 }
 
-// Twice the vector area of face f (Newell's method about its first corner),
-// so a polygon's vertices get their share of its area whatever its shape.
-static Vec3 face_area_vector(const Mesh& mesh, const std::vector<Vec3>& positions, size_t f) {
-    uint32_t begin = mesh.face_begin(f), size = mesh.face_size(f);
-    Vec3 origin = positions[mesh.face_vertices[begin]], sum;
-    for (uint32_t k = 1; k + 1 < size; ++k)
-        sum = sum + cross(positions[mesh.face_vertices[begin + k]] - origin,
-                          positions[mesh.face_vertices[begin + k + 1]] - origin);
-    return sum;
-}
-
-// Unit area-weighted vertex normals; zero for a vertex without face area.
-static std::vector<Vec3> smooth_normals(const Mesh& mesh, const std::vector<Vec3>& positions) {
-    std::vector<Vec3> normals(positions.size());
-    for (size_t f = 0; f < mesh.face_count(); ++f) {
-        Vec3 area = face_area_vector(mesh, positions, f);
-        for (uint32_t c = mesh.face_begin(f); c < mesh.face_offsets[f + 1]; ++c)
-            normals[mesh.face_vertices[c]] = normals[mesh.face_vertices[c]] + area;
-    }
-    for (Vec3& n : normals) n = normalized(n);
-    return normals;
-}
-
 // Calls visit(vertex, value index) once for each distinct value (compared by
 // content, so duplicated values count once) that a vertex's corners use.
 template <class Visit>
@@ -88,18 +65,15 @@ static double height_range(const Image& image, const DisplaceOptions& options, c
     return worst;
 }
 
-static void check_inputs(const Mesh& mesh, const Image& height, const DisplaceOptions& options,
-                         const std::string& mesh_name, const std::string& image_name) {
+void check_displace_options(const DisplaceOptions& options) {
     if (!std::isfinite(options.scale) || !std::isfinite(options.midlevel))
         throw Error(ExitStatus::Usage, "", "scale and midlevel must be finite");
     if (options.levels < 0 || options.levels > 10)
         throw Error(ExitStatus::Usage, "", fmt::format("levels must be 0 to 10, not {}", options.levels));
-    if (height.empty())
-        throw Error(ExitStatus::InvalidInput, image_name,
-                    fmt::format("height map is empty ({} x {} with {} channels)", height.width, height.height,
-                                height.channels));
     if (!(options.tolerance >= 0 && options.tolerance < HUGE_VAL))
         throw Error(ExitStatus::Usage, "", "the tolerance must be a finite positive number");
+    if (options.tolerance_relative && options.tolerance == 0)
+        throw Error(ExitStatus::Usage, "", "--tolerance-relative needs --tolerance");
     if (options.tolerance > 0 && options.levels > 0)
         throw Error(ExitStatus::Usage, "", "a tolerance chooses the refinement itself; drop the levels");
     if (options.tolerance > 0 && options.sampler.filter == texture::Filter::Nearest)
@@ -108,6 +82,15 @@ static void check_inputs(const Mesh& mesh, const Image& height, const DisplaceOp
                     "use bilinear or bicubic");
     if (options.tolerance > 0 && options.normals == NormalSource::Mesh)
         throw Error(ExitStatus::Usage, "", "a tolerance displaces along the limit surface's normals; drop --normals mesh");
+}
+
+static void check_inputs(const Mesh& mesh, const Image& height, const DisplaceOptions& options,
+                         const std::string& mesh_name, const std::string& image_name) {
+    check_displace_options(options);
+    if (height.empty())
+        throw Error(ExitStatus::InvalidInput, image_name,
+                    fmt::format("height map is empty ({} x {} with {} channels)", height.width, height.height,
+                                height.channels));
     if (options.channel < 0 || options.channel >= height.channels)
         throw Error(ExitStatus::Usage, image_name,
                     fmt::format("no channel {}: the height map has {} channel{}", options.channel, height.channels,
@@ -117,14 +100,6 @@ static void check_inputs(const Mesh& mesh, const Image& height, const DisplaceOp
                     "mesh has no UV coordinates to sample the height map at (assign them with meshtex-uv)");
     if (options.normals == NormalSource::Mesh && !mesh.normal.present())
         throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no normals to displace along (use --normals smooth)");
-}
-
-// Replaces the normal channel with one smooth normal per vertex.
-static void set_vertex_normals(Mesh& mesh) {
-    std::vector<Vec3> normals = smooth_normals(mesh, mesh.positions);
-    mesh.normal.values.clear();
-    for (Vec3 n : normals) mesh.normal.values.insert(mesh.normal.values.end(), {n.x, n.y, n.z});
-    mesh.normal.indices = mesh.face_vertices;
 }
 
 // The limit surface tessellated finely enough for the displaced surface's
@@ -205,7 +180,7 @@ DisplaceResult displace(const Mesh& input, const Image& height, const DisplaceOp
     // A tessellation's normals are the limit surface's, the tolerance's N.
     std::vector<Vec3> directions = options.normals == NormalSource::Mesh || options.tolerance > 0
                                        ? mesh_normals(mesh)
-                                       : smooth_normals(mesh, mesh.positions);
+                                       : smooth_vertex_normals(mesh, mesh.positions);
 
     for (size_t v = 0; v < mesh.vertex_count(); ++v) {
         if (uv_count[v] > 1) ++result.seam_vertices;
@@ -221,7 +196,7 @@ DisplaceResult displace(const Mesh& input, const Image& height, const DisplaceOp
         mesh.positions[v] = moved;
         result.max_displacement = std::max(result.max_displacement, std::abs(amount));
     }
-    set_vertex_normals(mesh);
+    set_smooth_normals(mesh);
     if (mesh.tangent.present()) {
         mesh.tangent.values.clear();
         mesh.tangent.indices.clear();

@@ -1,6 +1,8 @@
 // Height map to tangent-space normal map, row by row: the derivative along
 // the columns (smoothed across rows for Sobel and Scharr) and along the rows
 // (smoothed across columns), then normalised and encoded in one pass.
+#include "encode.h"
+#include "height_plane.h"
 #include "stencil.h"
 
 #include <fmt/format.h>
@@ -36,37 +38,6 @@ struct Kernel {
     AxisStencil smooth_x, smooth_y; // smoothing across them
 };
 
-// Throws for the first non-finite height of the channel, in row order.
-void check_heights(const Image& image, int channel, const std::string& name) {
-    std::vector<char> bad(size_t(image.height), 0);
-    parallel_for(size_t(image.height), 64, [&](size_t begin, size_t end) {
-        for (size_t y = begin; y < end; ++y) {
-            const float* p = &image.pixels[y * size_t(image.width) * size_t(image.channels) + size_t(channel)];
-            bool finite = true;
-            for (int x = 0; x < image.width; ++x) finite &= std::isfinite(p[size_t(x) * size_t(image.channels)]);
-            bad[y] = !finite;
-        }
-    });
-    auto row = std::find(bad.begin(), bad.end(), 1);
-    if (row == bad.end()) return;
-    int y = int(row - bad.begin());
-    for (int x = 0; x < image.width; ++x) {
-        float h = image.at(x, y, channel);
-        if (!std::isfinite(h))
-            throw Error(ExitStatus::InvalidInput, name, fmt::format("height is {} (channel {})", h, channel),
-                        fmt::format("texel ({}, {})", x, y));
-    }
-}
-
-// The height channel as one contiguous plane: the image's own pixels when
-// it has a single channel, else a copy into `storage`.
-const float* height_plane(const Image& image, int channel, std::vector<float>& storage) {
-    if (image.channels == 1) return image.pixels.data();
-    storage.resize(size_t(image.width) * size_t(image.height));
-    for (size_t t = 0; t < storage.size(); ++t) storage[t] = image.pixels[t * size_t(image.channels) + size_t(channel)];
-    return storage.data();
-}
-
 }  // namespace
 
 void check_image_options(const ImageOptions& o) {
@@ -81,18 +52,8 @@ void check_image_options(const ImageOptions& o) {
 
 Image normal_map_from_height(const Image& height, const ImageOptions& options, const std::string& name) {
     check_image_options(options);
-    if (height.empty())
-        throw Error(ExitStatus::InvalidInput, name,
-                    fmt::format("height map is empty ({} x {} with {} channels)", height.width, height.height,
-                                height.channels));
-    if (options.channel >= height.channels)
-        throw Error(ExitStatus::Usage, name,
-                    fmt::format("no channel {}: the height map has {} channel{}", options.channel, height.channels,
-                                height.channels == 1 ? "" : "s"));
-    const int width = height.width, rows = height.height;
-    check_heights(height, options.channel, name);
-    std::vector<float> storage;
-    const float* h = height_plane(height, options.channel, storage);
+    const HeightPlane plane(height, options.channel, name);
+    const int width = plane.width(), rows = plane.height();
     const Kernel kernel{derivative_stencil(options.filter, options.wrap, width),
                         derivative_stencil(options.filter, options.wrap, rows),
                         smoothing_stencil(options.filter, options.wrap, width),
@@ -101,7 +62,7 @@ Image normal_map_from_height(const Image& height, const ImageOptions& options, c
     // Rows run down; OpenGL's +y is up, so its y slope is minus the row slope.
     const float ky = float(options.strength * options.height_range / options.texel_height) *
                      (options.y == YAxis::Up ? 1.0f : -1.0f);
-    const float levels = options.bits == 8 ? 255.0f : options.bits == 16 ? 65535.0f : 0.0f;
+    const float levels = quantisation_levels(options.bits);
 
     Image out(width, rows, 3, Image::Unfilled{});
     parallel_for(size_t(rows), 16, [&](size_t begin, size_t end) {
@@ -111,10 +72,10 @@ Image normal_map_from_height(const Image& height, const ImageOptions& options, c
             std::fill(gy.begin(), gy.end(), 0.0f);
             const Taps& across = kernel.smooth_y.at[y];
             for (int k = 0; k < across.count; ++k)
-                add_along_row(h + size_t(across.index[k]) * size_t(width), kernel.dx, across.weight[k], width, gx.data());
+                add_along_row(plane.row(across.index[k]), kernel.dx, across.weight[k], width, gx.data());
             const Taps& down = kernel.dy.at[y];
             for (int k = 0; k < down.count; ++k) {
-                const float* row = h + size_t(down.index[k]) * size_t(width);
+                const float* row = plane.row(down.index[k]);
                 if (kernel.smooth_x.interior.count == 1) {
                     for (int x = 0; x < width; ++x) gy[size_t(x)] += down.weight[k] * row[x];
                 } else {
@@ -131,9 +92,7 @@ Image normal_map_from_height(const Image& height, const ImageOptions& options, c
             }
             if (levels > 0)
                 for (std::vector<float>* channel : {&gx, &gy, &gz})
-                    // Encoded values are positive, so truncating e * levels +
-                    // 0.5 rounds to the nearest level (and vectorises, unlike floor).
-                    for (float& e : *channel) e = float(int(e * levels + 0.5f)) / levels;
+                    for (float& e : *channel) e = quantise(e, levels);
             float* pixel = &out.pixels[y * size_t(width) * 3];
             for (int x = 0; x < width; ++x) {
                 pixel[3 * x] = gx[size_t(x)];

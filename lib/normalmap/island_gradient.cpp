@@ -4,35 +4,11 @@
 // their weights renormalised.
 #include "island_gradient.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <map>
 #include <numeric>
 
 namespace meshtex::normalmap {
-
-HeightField height_field(const Image& image, const ImageOptions& options, const std::string& name) {
-    if (image.empty())
-        throw Error(ExitStatus::InvalidInput, name,
-                    fmt::format("height map is empty ({} x {} with {} channels)", image.width, image.height,
-                                image.channels));
-    if (options.channel >= image.channels)
-        throw Error(ExitStatus::Usage, name,
-                    fmt::format("no channel {}: the height map has {} channel{}", options.channel, image.channels,
-                                image.channels == 1 ? "" : "s"));
-    HeightField field{image.width, image.height, {}};
-    field.h.resize(size_t(image.width) * size_t(image.height));
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x) {
-            float h = image.at(x, y, options.channel);
-            if (!std::isfinite(h))
-                throw Error(ExitStatus::InvalidInput, name, fmt::format("height is {} (channel {})", h, options.channel),
-                            fmt::format("texel ({}, {})", x, y));
-            field.h[size_t(y) * size_t(image.width) + size_t(x)] = h;
-        }
-    return field;
-}
 
 namespace {
 
@@ -43,7 +19,7 @@ uint32_t find(std::vector<uint32_t>& parent, uint32_t i) {
 
 }  // namespace
 
-IslandGradient::IslandGradient(const HeightField& field, const raster::TexelCoverage& coverage, const Mesh& m,
+IslandGradient::IslandGradient(const HeightPlane& field, const raster::TexelCoverage& coverage, const Mesh& m,
                                const ImageOptions& options)
     : field_(field), coverage_(coverage), filter_(options.filter) {
     const uint32_t n = uint32_t(m.face_count());

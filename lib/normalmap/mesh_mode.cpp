@@ -23,22 +23,6 @@ Vec3 unit_or(Vec3 v, Vec3 fallback) {
     return l > 0 && std::isfinite(l) ? v * (1 / l) : fallback;
 }
 
-// Area-weighted smooth normals, one per vertex (for meshes without normals).
-void add_smooth_normals(Mesh& mesh) {
-    std::vector<Vec3> sum(mesh.vertex_count());
-    for (size_t f = 0; f < mesh.face_count(); ++f) {
-        const uint32_t* v = &mesh.face_vertices[mesh.face_begin(f)];
-        Vec3 n = cross(mesh.positions[v[1]] - mesh.positions[v[0]], mesh.positions[v[2]] - mesh.positions[v[0]]);
-        for (int i = 0; i < 3; ++i) sum[v[i]] = sum[v[i]] + n;
-    }
-    mesh.normal.values.clear();
-    for (Vec3 n : sum) {
-        Vec3 u = unit_or(n, {0, 0, 1});
-        mesh.normal.values.insert(mesh.normal.values.end(), {u.x, u.y, u.z});
-    }
-    mesh.normal.indices = mesh.face_vertices;
-}
-
 Vec3 corner_normal(const Mesh& m, size_t c) {
     const double* n = m.normal.value(m.normal.indices[c]);
     return {n[0], n[1], n[2]};
@@ -83,8 +67,8 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
     if (input.face_count() == 0) throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no faces");
     Mesh mesh = input;
     triangulate(mesh);
-    if (!mesh.normal.present()) add_smooth_normals(mesh);
-    HeightField field = height_field(height, options.image, image_name);
+    if (!mesh.normal.present()) set_smooth_normals(mesh);
+    const HeightPlane field(height, options.image.channel, image_name);
 
     MeshBakeResult result;
     if (options.space == Space::Tangent) mesh.tangent = mikktspace_tangents(mesh, mesh_name);
@@ -137,11 +121,12 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
                         Vec3 ti{v[0], v[1], v[2]};
                         tangent = tangent + ti * b[i];
                         sign += v[3] * b[i];
-                        bitangent = bitangent + cross(corner_normal(mesh, c + size_t(i)), ti) * (v[3] * b[i]);
+                        if (options.bitangent == Bitangent::PerVertex)
+                            bitangent = bitangent + cross(corner_normal(mesh, c + size_t(i)), ti) * (v[3] * b[i]);
                     }
-                    sign = sign < 0 ? -1 : 1;
                     // The renderer's frame, unnormalised as it interpolates it.
-                    if (options.bitangent == Bitangent::PerPixel) bitangent = cross(interpolated, tangent) * sign;
+                    if (options.bitangent == Bitangent::PerPixel)
+                        bitangent = cross(interpolated, tangent) * (sign < 0 ? -1.0 : 1.0);
                     Vec3 r0 = cross(bitangent, interpolated), r1 = cross(interpolated, tangent),
                          r2 = cross(tangent, bitangent);
                     double det = dot(tangent, r0);

@@ -19,6 +19,7 @@ TessellationResult tessellate_to_tolerance(const Mesh& mesh, const SubdivideOpti
     surface_options.levels = 0;
     surface_options.limit = surface_options.limit_normals = false;
     surface_options.tolerance = 0;
+    surface_options.tolerance_relative = false;
     Mesh refined;
     const Mesh* base = &mesh;
     size_t angle_creases = 0;

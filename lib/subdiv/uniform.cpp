@@ -161,6 +161,8 @@ void check_subdivide_options(const SubdivideOptions& options) {
         throw Error(ExitStatus::Usage, "", "limit normals need --limit or --tolerance");
     if (!(options.tolerance >= 0 && options.tolerance < HUGE_VAL))
         throw Error(ExitStatus::Usage, "", "the tolerance must be a finite positive number");
+    if (options.tolerance_relative && options.tolerance == 0)
+        throw Error(ExitStatus::Usage, "", "--tolerance-relative needs --tolerance");
     if (options.tolerance > 0 && options.limit)
         throw Error(ExitStatus::Usage, "", "--tolerance output already lies on the limit surface; drop --limit");
     if (!(options.crease_angle_degrees >= 0 && options.crease_angle_degrees <= 180))

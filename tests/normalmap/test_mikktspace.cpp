@@ -23,23 +23,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// Area-weighted smooth normals, one per vertex, for meshes without any.
-void add_smooth_normals(Mesh& mesh) {
-    std::vector<Vec3> sum(mesh.vertex_count());
-    for (size_t f = 0; f < mesh.face_count(); ++f) {
-        const uint32_t* v = &mesh.face_vertices[mesh.face_begin(f)];
-        Vec3 n = cross(mesh.positions[v[1]] - mesh.positions[v[0]], mesh.positions[v[2]] - mesh.positions[v[0]]);
-        for (int i = 0; i < 3; ++i) sum[v[i]] = sum[v[i]] + n;
-    }
-    mesh.normal.values.clear();
-    for (Vec3 n : sum) {
-        double l = length(n);
-        Vec3 u = l > 0 ? n * (1 / l) : Vec3{0, 0, 1};
-        mesh.normal.values.insert(mesh.normal.values.end(), {u.x, u.y, u.z});
-    }
-    mesh.normal.indices = mesh.face_vertices;
-}
-
 // The mesh with every value rounded to float, as the oracle sees it.
 Mesh as_floats(Mesh mesh) {
     auto f = [](double v) { return double(float(v)); };
@@ -110,7 +93,7 @@ Mesh load(const std::filesystem::path& path) {
     Diagnostics diag;
     Mesh mesh = read_mesh(bytes, MeshFormat::Obj, {path.string(), {}}, diag);
     triangulate(mesh);
-    if (!mesh.normal.present()) add_smooth_normals(mesh);
+    if (!mesh.normal.present()) set_smooth_normals(mesh);
     return mesh;
 }
 

@@ -24,6 +24,8 @@
 namespace meshtex {
 namespace {
 
+using testing::height_grid;
+using testing::octahedron;
 using testing::seamed_quad_cube;
 
 Mesh refine(const Mesh& mesh, subdiv::SubdivideOptions options) {
@@ -42,26 +44,7 @@ subdiv::SubdivideResult to_tolerance(const Mesh& mesh, double tolerance,
 
 double diagonal(const Mesh& mesh) { return length(bounding_box(mesh.positions).size()); }
 
-// An n x n grid of quads over [0, n]^2 with height z = f(x, y).
-template <class Height>
-Mesh height_grid(int n, Height height) {
-    Mesh mesh;
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) mesh.positions.push_back({double(i), double(j), height(i, j)});
-    auto id = [n](int i, int j) { return uint32_t(j * (n + 1) + i); };
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) mesh.add_face({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
-    return mesh;
-}
 
-Mesh octahedron() {
-    Mesh mesh;
-    mesh.positions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    for (auto f : {std::array<uint32_t, 3>{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5},
-                   {3, 1, 5}, {0, 3, 5}})
-        mesh.add_face({f[0], f[1], f[2]});
-    return mesh;
-}
 
 Mesh creased_cube() {
     Mesh cube = seamed_quad_cube();

@@ -107,6 +107,14 @@ std::string find_mesh_defect(const Mesh& mesh);
 // Cost O(corners). Returns how many faces were split.
 size_t triangulate(Mesh& mesh);
 
+// Unit area-weighted vertex normals: each face adds its vector area
+// (Newell's method, so non-planar polygons count fairly) to its vertices.
+// Zero for a vertex without face area. Cost O(corners).
+std::vector<Vec3> smooth_vertex_normals(const Mesh& mesh, const std::vector<Vec3>& positions);
+
+// Replaces the normal channel with smooth_vertex_normals, one per vertex.
+void set_smooth_normals(Mesh& mesh);
+
 // Axis-aligned bounding box of the positions (empty mesh: min > max).
 struct Box3 {
     Vec3 min{HUGE_VAL, HUGE_VAL, HUGE_VAL};

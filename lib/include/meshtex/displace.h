@@ -57,6 +57,10 @@ struct DisplaceResult {
     size_t uniform_faces = 0;
 };
 
+// Throws Error(Usage) for options displace() would reject whatever its
+// input; lets a program check its flags before reading anything.
+void check_displace_options(const DisplaceOptions& options);
+
 // Displaces every vertex v of `mesh` (after subdividing it options.levels
 // times) to p + n * scale * (h - midlevel), n the unit direction of
 // options.normals and h the height sampled with options.sampler at v's UV.
