@@ -23,7 +23,7 @@ target_include_directories(meshtex PUBLIC
 target_link_libraries(meshtex
   PUBLIC fmt::fmt Threads::Threads
   PRIVATE TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json
-          OpenMeshCore draco::draco OpenSubdiv::osdCPU)
+          OpenMeshCore draco::draco OpenSubdiv::osdCPU tomlplusplus::tomlplusplus)
 
 add_library(meshtex_image STATIC ${_image_sources})
 target_link_libraries(meshtex_image PUBLIC meshtex PRIVATE OpenImageIO::OpenImageIO)

@@ -72,10 +72,14 @@ $(OUT)/cube-bumpy-fine.obj: cube.obj bumps.png | $(OUT)
 $(OUT)/bumps-normal.png: bumps.png | $(OUT)
 	$(BIN)/meshtex-normalmap -q $< --height-range 0.05 --size 1 -o $@ --report $@.report.json --depfile $@.d
 
-# The CI recipe: the outputs against references committed in golden/, with
-# tolerances rather than bytes, so a change of the last bits passes and a
-# real regression fails (meshtex-diff exits 1).
+# The CI recipe: the outputs validated by meshtex-check (closed meshes,
+# unit normals, a normal map with no texel off unit length; a JUnit report
+# for the CI system to show; exit 1 on errors), then compared with references
+# committed in golden/, with tolerances rather than bytes, so a change of the
+# last bits passes and a real regression fails (meshtex-diff exits 1).
 check: all
+	$(BIN)/meshtex-check -q --closed --format junit -o $(OUT)/check.xml \
+	  $(OUT)/cube-smooth.obj $(OUT)/cube-bumpy.obj $(OUT)/cube-fine.obj $(OUT)/bumps-normal.png
 	$(BIN)/meshtex-diff -q golden/bumps-normal.png $(OUT)/bumps-normal.png --fail 0.004
 	$(BIN)/meshtex-diff -q golden/cube-smooth.obj $(OUT)/cube-smooth.obj --max-distance 1e-9 --relative
 

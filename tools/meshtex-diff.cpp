@@ -12,19 +12,6 @@
 
 using namespace meshtex;
 
-namespace {
-
-bool is_image(const std::string& path) {
-    size_t dot = path.rfind('.');
-    if (dot == std::string::npos) return false;
-    std::string ext = path.substr(dot + 1);
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    for (const char* image : {"png", "exr", "tif", "tiff", "jpg", "jpeg", "hdr", "pfm", "tga", "bmp", "ppm", "pgm"})
-        if (ext == image) return true;
-    return false;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
@@ -57,11 +44,11 @@ int main(int argc, char** argv) {
         ->capture_default_str();
 
     return program.run(argc, argv, [&]() -> int {
-        if (is_image(a) != is_image(b))
+        if (is_image_path(a) != is_image_path(b))
             throw Error(ExitStatus::Usage, "", fmt::format("cannot compare an image with a mesh: {} and {}", a, b));
         auto& report = program.report();
         bool passed = true;
-        if (is_image(a)) {
+        if (is_image_path(a)) {
             Image ia, ib;
             {
                 cli::Stage stage(program, "read");

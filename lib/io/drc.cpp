@@ -34,7 +34,7 @@ static void warn_unread_attributes(const draco::Mesh& mesh, const DracoAttribute
         const draco::PointAttribute* attribute = mesh.attribute(id);
         if (attribute == read.position || attribute == read.uv || attribute == read.normal || attribute == read.tangent)
             continue;
-        diag.warn(fmt::format("Draco attribute {} ({}) is not read: dropped", id,
+        diag.warn_unmodelled(fmt::format("Draco attribute {} ({}) is not read: dropped", id,
                               GeometryAttribute::TypeToString(attribute->attribute_type())));
     }
 }

@@ -727,12 +727,12 @@ static std::vector<VertexArrays> read_instances(Document& doc, Diagnostics& diag
             unsupported(doc.options, "the merged mesh exceeds 2^32 vertices or corners", where);
     }
     if (parts.size() > 1)
-        diag.warn(fmt::format("{} primitives merged into one mesh; materials are not kept", parts.size()));
+        diag.warn_unmodelled(fmt::format("{} primitives merged into one mesh; materials are not kept", parts.size()));
     if (transformed) diag.warn("node transforms applied to positions, normals and tangents");
     if (!unread.empty()) {
         std::string names;
         for (const std::string& name : unread) names += (names.empty() ? "" : ", ") + name;
-        diag.warn("glTF attributes not read: " + names);
+        diag.warn_unmodelled("glTF attributes not read: " + names);
     }
     return parts;
 }

@@ -387,10 +387,10 @@ private:
 
     void report_skipped() {
         for (const auto& [keyword, count] : skipped_statements_)
-            diag_.warn(fmt::format("skipped {} '{}' statement{}", count, keyword, count == 1 ? "" : "s"));
+            diag_.warn_unmodelled(fmt::format("skipped {} '{}' statement{}", count, keyword, count == 1 ? "" : "s"));
         for (const auto& [tag, count] : skipped_tags_)
-            diag_.warn(fmt::format("skipped {} 't {}' tag{}", count, tag, count == 1 ? "" : "s"));
-        if (coloured_vertices_) diag_.warn(fmt::format("vertex colours dropped ({} vertices)", coloured_vertices_));
+            diag_.warn_unmodelled(fmt::format("skipped {} 't {}' tag{}", count, tag, count == 1 ? "" : "s"));
+        if (coloured_vertices_) diag_.warn_unmodelled(fmt::format("vertex colours dropped ({} vertices)", coloured_vertices_));
         if (short_faces_) diag_.warn(fmt::format("skipped {} faces with fewer than 3 vertices", short_faces_));
     }
 

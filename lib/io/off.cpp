@@ -152,8 +152,8 @@ private:
 
     void report_dropped() {
         if (vertices_with_extras_)
-            diag_.warn(fmt::format("dropped per-vertex {} ({} vertices)", describe(extras_), vertices_with_extras_));
-        if (coloured_faces_) diag_.warn(fmt::format("dropped colours of {} faces", coloured_faces_));
+            diag_.warn_unmodelled(fmt::format("dropped per-vertex {} ({} vertices)", describe(extras_), vertices_with_extras_));
+        if (coloured_faces_) diag_.warn_unmodelled(fmt::format("dropped colours of {} faces", coloured_faces_));
         if (short_faces_) diag_.warn(fmt::format("skipped {} faces with fewer than 3 vertices", short_faces_));
     }
 

@@ -413,11 +413,11 @@ class DropWarnings {
 public:
     explicit DropWarnings(Diagnostics& diag) : diag_(diag) {}
     void element(const Element& e) {
-        if (seen_.insert(e.name).second) diag_.warn(fmt::format("ply: element '{}' dropped", e.name));
+        if (seen_.insert(e.name).second) diag_.warn_unmodelled(fmt::format("ply: element '{}' dropped", e.name));
     }
     void property(const Element& e, const Property& p) {
         if (seen_.insert(e.name + "." + p.name).second)
-            diag_.warn(fmt::format("ply: {} property '{}' dropped", e.name, p.name));
+            diag_.warn_unmodelled(fmt::format("ply: {} property '{}' dropped", e.name, p.name));
     }
 
 private:

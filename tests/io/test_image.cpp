@@ -197,3 +197,42 @@ TEST(ImageIo, UnsupportedCombinationsAreUnsupported) {
 
 }  // namespace
 }  // namespace meshtex
+
+namespace meshtex {
+
+// OpenImageIO calls every PNG without colour chunks sRGB; what the file
+// itself declares is read from its chunks (meshtex-check's IMAGE_DATA_SRGB).
+TEST(ImageIo, SrgbTagComesFromThePngsOwnChunks) {
+    Image image(4, 4, 3);
+    ImageWriteOptions tagged, raw, untagged;
+    tagged.color_space = "sRGB";
+    raw.color_space = "Raw";
+    ImageSourceFormat source;
+    read_image(write_image(image, "a.png", tagged), "a.png", &source);
+    EXPECT_TRUE(source.srgb_tagged);
+    read_image(write_image(image, "a.png", raw), "a.png", &source);
+    EXPECT_FALSE(source.srgb_tagged);
+    read_image(write_image(image, "a.png", untagged), "a.png", &source);
+    EXPECT_FALSE(source.srgb_tagged) << source.color_space;
+    // A gAMA chunk of 1/2.2 declares the sRGB-like curve; IDAT ends the scan.
+    std::string png = write_image(image, "a.png", untagged);
+    const std::string type_and_data("gAMA\0\0\xb1\x8f", 8);   // 45455 = 100000 / 2.2
+    uint32_t crc = 0xffffffffu;   // the PNG chunk CRC (ISO 3309), bit by bit
+    for (char c : type_and_data) {
+        crc ^= uint8_t(c);
+        for (int k = 0; k < 8; ++k) crc = crc & 1 ? 0xedb88320u ^ (crc >> 1) : crc >> 1;
+    }
+    crc ^= 0xffffffffu;
+    std::string chunk = std::string("\0\0\0\4", 4) + type_and_data;
+    for (int shift = 24; shift >= 0; shift -= 8) chunk += char(crc >> shift & 0xff);
+    ImageSourceFormat g;
+    read_image(png.substr(0, 33) + chunk + png.substr(33), "g.png", &g);   // after the 8 + 25 bytes of IHDR
+    EXPECT_TRUE(g.srgb_tagged);
+    Image exr(2, 2, 1);
+    ImageWriteOptions linear;
+    linear.type = PixelType::Half;
+    read_image(write_image(exr, "a.exr", linear), "a.exr", &source);
+    EXPECT_FALSE(source.srgb_tagged);
+}
+
+}  // namespace meshtex

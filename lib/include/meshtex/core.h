@@ -232,7 +232,15 @@ private:
 struct Diagnostics {
     std::vector<std::string> warnings;
     std::vector<std::string> notes;    // shown with -v
+    // Indices of the warnings that only drop data meshtex does not model
+    // (groups, materials, colours, unknown attributes), as opposed to
+    // changes to the geometry, topology or attributes it does model.
+    std::vector<size_t> unmodelled;
     void warn(std::string message) { warnings.push_back(std::move(message)); }
+    void warn_unmodelled(std::string message) {
+        unmodelled.push_back(warnings.size());
+        warnings.push_back(std::move(message));
+    }
     void note(std::string message) { notes.push_back(std::move(message)); }
 };
 

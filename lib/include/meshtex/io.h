@@ -109,7 +109,16 @@ std::vector<Vec2> read_profile(std::string_view text, const std::string& name);
 struct ImageSourceFormat {
     int bits = 0;              // per channel: 8, 16, 32 ...
     bool floating = false;     // half or float samples
+    // OpenImageIO's oiio:ColorSpace (for a PNG "sRGB" even when untagged).
+    std::string color_space;
+    // The file declares sRGB-encoded samples: for a PNG an sRGB, iCCP or
+    // non-linear gAMA chunk; for other formats oiio:ColorSpace is "sRGB".
+    bool srgb_tagged = false;
 };
+
+// Whether a path names an image by its extension (png, exr, tif, tiff, jpg,
+// jpeg, hdr, pfm, tga, bmp, ppm, pgm; case-insensitive), as opposed to a mesh.
+bool is_image_path(std::string_view path);
 
 // Reads an image held in memory. `name` carries the extension hint and is used
 // in errors. `source`, when given, receives the stored sample format (so a

@@ -1,0 +1,71 @@
+// Checking one mesh: reading it (read errors and import changes become
+// findings), then the rule passes in the order of the rule table.
+#include "mesh_rules.h"
+
+#include <meshtex/io.h>
+
+#include <algorithm>
+
+namespace meshtex::check {
+
+static std::string with_where(const Error& error) {
+    return error.where().empty() ? std::string(error.what()) : fmt::format("{} ({})", error.what(), error.where());
+}
+
+FileReport unreadable_file(const std::string& name, const Error& error, Subject subject, const Settings& settings) {
+    FileReport report;
+    report.file = name;
+    report.unreadable_status = int(error.status()) ? int(error.status()) : int(ExitStatus::InvalidInput);
+    FindingSink sink(report, settings);
+    // The data model holds finite numbers only, so every reader refuses a
+    // non-finite value with a message saying so; that refusal is this rule
+    // (tests/check pin it for each format).
+    const bool non_finite = subject == Subject::Mesh && std::string_view(error.what()).starts_with("non-finite");
+    const char* code = subject == Subject::Image ? "IMAGE_UNREADABLE" : non_finite ? "MESH_NON_FINITE" : "MESH_UNREADABLE";
+    sink.add_message(sink.rule(code), with_where(error), "");
+    return report;
+}
+
+FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::string& name, const Settings& settings) {
+    FileReport report;
+    report.file = name;
+    report.kind = "mesh";
+    report.info = {{"vertices", double(mesh.vertex_count())}, {"faces", double(mesh.face_count())},
+                   {"corners", double(mesh.corner_count())}};
+    FindingSink sink(report, settings);
+    const int changed = sink.rule("MESH_IMPORT_CHANGED"), unmodelled = sink.rule("MESH_IMPORT_UNMODELLED");
+    for (size_t i = 0; i < import.warnings.size(); ++i) {
+        const bool data_only = std::find(import.unmodelled.begin(), import.unmodelled.end(), i) != import.unmodelled.end();
+        sink.add_message(data_only ? unmodelled : changed, import.warnings[i], "");
+    }
+    if (mesh.face_count() == 0) {
+        sink.add(sink.rule("MESH_EMPTY"), Pointer{});
+        sink.finish();
+        return report;
+    }
+    const MeshContext context(mesh, settings);
+    check_topology(context, sink);
+    check_uvs(context, sink);
+    check_vectors(context, sink);
+    sink.finish();
+    return report;
+}
+
+FileReport check_mesh_file(std::string_view bytes, const std::string& name, const Settings& settings,
+                           const std::function<std::string(const std::string&)>& load_resource) {
+    Mesh mesh;
+    Diagnostics import;
+    try {
+        MeshReadOptions options;
+        options.name = name;
+        options.load_resource = load_resource;
+        mesh = read_mesh(bytes, detect_mesh_format(bytes, name, std::nullopt), options, import);
+    } catch (const Error& error) {
+        FileReport report = unreadable_file(name, error, Subject::Mesh, settings);
+        report.kind = "mesh";
+        return report;
+    }
+    return check_mesh(mesh, import, name, settings);
+}
+
+}  // namespace meshtex::check

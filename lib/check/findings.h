@@ -1,0 +1,70 @@
+// Collecting the findings of one file: rules resolved once to table
+// indices, counts kept for every finding, messages formatted only for the
+// findings that will be listed (a mesh of a million degenerate faces must
+// not format a million strings). Internal to the check module.
+#pragma once
+
+#include <meshtex/check.h>
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <string>
+
+namespace meshtex::check {
+
+// A JSON pointer into the data model (check.h), formatted when listed.
+struct Pointer {
+    enum Kind : uint8_t { File, Vertex, Face, Corner, Edge, Uv, Normal, Tangent, Texel } kind = File;
+    uint32_t a = 0, b = 0;
+    static Pointer vertex(uint32_t v) { return {Vertex, v, 0}; }
+    static Pointer face(uint32_t f) { return {Face, f, 0}; }
+    static Pointer corner(uint32_t f, uint32_t k) { return {Corner, f, k}; }
+    static Pointer edge(uint32_t f, uint32_t k) { return {Edge, f, k}; }
+    static Pointer uv(uint32_t i) { return {Uv, i, 0}; }
+    static Pointer normal(uint32_t i) { return {Normal, i, 0}; }
+    static Pointer tangent(uint32_t i) { return {Tangent, i, 0}; }
+    static Pointer texel(int x, int y) { return {Texel, uint32_t(x), uint32_t(y)}; }
+};
+std::string to_string(Pointer pointer);
+
+class FindingSink {
+public:
+    FindingSink(FileReport& report, const Settings& settings);
+
+    // The table index of `code` (which must exist), for add().
+    int rule(const char* code) const;
+    // Whether the rule is reported at all: not ignored, and kept by `only`.
+    bool enabled(int rule) const { return enabled_[rule]; }
+
+    // One finding of `rule` at `pointer`, with the named fields of the rule's
+    // message template (fmt::arg("face", f), ...).
+    template <class... Args>
+    void add(int rule, Pointer pointer, const Args&... args) {
+        if (!enabled_[rule]) return;
+        ++report_.counts[int(severity_[rule])];
+        if (listing_full()) {
+            report_.truncated = true;
+            return;
+        }
+        report_.findings.push_back({rules()[rule].code, severity_[rule],
+                                    fmt::format(fmt::runtime(rules()[rule].message), args...),
+                                    to_string(pointer)});
+    }
+    // A finding whose message is given whole (reader errors and warnings).
+    void add_message(int rule, std::string message, std::string pointer);
+
+    // Sorts the listed findings by rule, keeping each rule's element order.
+    void finish();
+
+private:
+    bool listing_full() const {
+        return settings_.max_issues && report_.findings.size() >= settings_.max_issues;
+    }
+    FileReport& report_;
+    const Settings& settings_;
+    std::vector<uint8_t> enabled_;
+    std::vector<Severity> severity_;
+};
+
+}  // namespace meshtex::check

@@ -1,0 +1,197 @@
+// The MESH_* rules on a mesh that was read: degenerate and duplicate faces,
+// edges and vertices that are not manifold, orientation, boundaries,
+// isolated vertices and tiny components. One edge map serves every edge
+// rule; everything else is a pass over faces or vertices.
+#include "mesh_rules.h"
+
+#include "../core/edge_map.h"
+#include "disjoint_sets.h"
+
+#include <algorithm>
+
+namespace meshtex::check {
+
+namespace {
+
+constexpr uint32_t kNone = UINT32_MAX;
+
+// Newell's vector area of a face (twice its area, for a planar polygon),
+// relative to its first corner so that faces far from the origin keep
+// their digits.
+Vec3 face_area_vector(const Mesh& mesh, size_t f) {
+    Vec3 n{};
+    const uint32_t begin = mesh.face_begin(f), size = mesh.face_size(f);
+    const Vec3 origin = mesh.positions[mesh.face_vertices[begin]];
+    for (uint32_t k = 1; k + 1 < size; ++k) {
+        const Vec3 a = mesh.positions[mesh.face_vertices[begin + k]] - origin;
+        const Vec3 b = mesh.positions[mesh.face_vertices[begin + k + 1]] - origin;
+        n = n + cross(a, b);
+    }
+    return n;
+}
+
+void degenerate_faces(const MeshContext& m, FindingSink& sink) {
+    const int rule = sink.rule("MESH_DEGENERATE_FACE");
+    for (uint32_t f = 0; f < m.mesh.face_count(); ++f)
+        if (m.face_area[f] <= m.degenerate_area) sink.add(rule, Pointer::face(f), fmt::arg("face", f));
+}
+
+// Faces over the same vertex set: sorted by a hash of their sorted
+// vertices, then compared exactly within runs of equal hashes.
+void duplicate_faces(const Mesh& mesh, FindingSink& sink) {
+    const int rule = sink.rule("MESH_DUPLICATE_FACE");
+    if (!sink.enabled(rule)) return;
+    auto sorted_vertices = [&](uint32_t f, std::vector<uint32_t>& out) {
+        out.assign(mesh.face_vertices.begin() + mesh.face_begin(f),
+                   mesh.face_vertices.begin() + mesh.face_offsets[f + 1]);
+        std::sort(out.begin(), out.end());
+    };
+    std::vector<std::pair<uint64_t, uint32_t>> keyed(mesh.face_count());
+    std::vector<uint32_t> vs, ws;
+    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+        sorted_vertices(f, vs);
+        uint64_t h = 1469598103934665603ull;   // FNV-1a over the sorted indices
+        for (uint32_t v : vs) h = (h ^ v) * 1099511628211ull;
+        keyed[f] = {h, f};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::pair<uint32_t, uint32_t>> duplicates;   // (face, first face like it)
+    for (size_t i = 0; i < keyed.size();) {
+        size_t j = i + 1;
+        while (j < keyed.size() && keyed[j].first == keyed[i].first) ++j;
+        for (size_t a = i + 1; a < j; ++a) {
+            sorted_vertices(keyed[a].second, vs);
+            for (size_t b = i; b < a; ++b) {
+                sorted_vertices(keyed[b].second, ws);
+                if (vs == ws) {
+                    duplicates.push_back({keyed[a].second, keyed[b].second});
+                    break;
+                }
+            }
+        }
+        i = j;
+    }
+    std::sort(duplicates.begin(), duplicates.end());
+    for (auto [face, first] : duplicates) sink.add(rule, Pointer::face(face), fmt::arg("face", face), fmt::arg("first", first));
+}
+
+// The vertex a side starts at.
+uint32_t side_start(const Mesh& mesh, EdgeSide side) { return mesh.face_vertices[side.corner]; }
+uint32_t side_index(const Mesh& mesh, EdgeSide side) { return side.corner - mesh.face_begin(side.face); }
+
+// Joins the corners at each end of a manifold edge across it: the corner of
+// one side and the corner of the other at the same vertex.
+void join_fans(const Mesh& mesh, EdgeSide a, EdgeSide b, DisjointSets& fans) {
+    const uint32_t a0 = a.corner, a1 = side_end_corner(mesh, a);
+    const uint32_t b0 = b.corner, b1 = side_end_corner(mesh, b);
+    if (mesh.face_vertices[a0] == mesh.face_vertices[b1]) fans.join(a0, b1), fans.join(a1, b0);
+    else fans.join(a0, b0), fans.join(a1, b1);
+}
+
+void edge_rules(const MeshContext& m, FindingSink& sink) {
+    const Mesh& mesh = m.mesh;
+    const int non_manifold = sink.rule("MESH_NON_MANIFOLD_EDGE"), orientation = sink.rule("MESH_INCONSISTENT_ORIENTATION");
+    const int boundary = sink.rule("MESH_BOUNDARY_EDGE"), bow_tie = sink.rule("MESH_NON_MANIFOLD_VERTEX");
+    const EdgeMap map = build_edge_map(mesh);
+    DisjointSets fans(mesh.corner_count());
+    for (size_t e = 0; e < map.edge_count(); ++e) {
+        const EdgeSide* sides = map.sides.data() + map.side_offsets[e];
+        const Edge edge = map.edges[e];
+        const uint32_t uses = map.use_count(e);
+        const auto where = [&](EdgeSide s) { return Pointer::edge(s.face, side_index(mesh, s)); };
+        if (uses == 1 && m.settings.thresholds.closed) {
+            sink.add(boundary, where(sides[0]), fmt::arg("v0", edge.v0), fmt::arg("v1", edge.v1));
+        } else if (uses == 2) {
+            join_fans(mesh, sides[0], sides[1], fans);
+            if (side_start(mesh, sides[0]) == side_start(mesh, sides[1]))
+                sink.add(orientation, where(sides[1]), fmt::arg("first", sides[0].face),
+                         fmt::arg("face", sides[1].face), fmt::arg("v0", edge.v0), fmt::arg("v1", edge.v1));
+        } else if (uses > 2) {
+            sink.add(non_manifold, where(sides[0]), fmt::arg("v0", edge.v0), fmt::arg("v1", edge.v1),
+                     fmt::arg("faces", uses));
+        }
+    }
+    if (!sink.enabled(bow_tie)) return;
+    // A vertex is a bow tie when its corners fall into more than one fan.
+    std::vector<uint32_t> first_fan(mesh.vertex_count(), kNone);
+    std::vector<std::pair<uint32_t, uint32_t>> extra;   // (vertex, fan) beyond the first
+    for (uint32_t c = 0; c < mesh.corner_count(); ++c) {
+        const uint32_t v = mesh.face_vertices[c], fan = fans.find(c);
+        if (first_fan[v] == kNone) first_fan[v] = fan;
+        else if (first_fan[v] != fan) extra.push_back({v, fan});
+    }
+    std::sort(extra.begin(), extra.end());
+    extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
+    for (size_t i = 0; i < extra.size();) {
+        size_t j = i;
+        while (j < extra.size() && extra[j].first == extra[i].first) ++j;
+        sink.add(bow_tie, Pointer::vertex(extra[i].first), fmt::arg("vertex", extra[i].first),
+                 fmt::arg("fans", j - i + 1));
+        i = j;
+    }
+}
+
+void isolated_vertices(const Mesh& mesh, FindingSink& sink) {
+    const int rule = sink.rule("MESH_ISOLATED_VERTEX");
+    std::vector<uint8_t> used(mesh.vertex_count(), 0);
+    for (uint32_t v : mesh.face_vertices) used[v] = 1;
+    for (uint32_t v = 0; v < mesh.vertex_count(); ++v)
+        if (!used[v]) sink.add(rule, Pointer::vertex(v), fmt::arg("vertex", v));
+}
+
+// Components joined through shared vertices; each one's area against the
+// whole surface.
+void tiny_components(const MeshContext& m, FindingSink& sink) {
+    const Mesh& mesh = m.mesh;
+    const int rule = sink.rule("MESH_TINY_COMPONENT");
+    if (!sink.enabled(rule) || !(m.total_area > 0)) return;
+    DisjointSets sets(mesh.vertex_count());
+    for (uint32_t f = 0; f < mesh.face_count(); ++f)
+        for (uint32_t c = mesh.face_begin(f) + 1; c < mesh.face_offsets[f + 1]; ++c)
+            sets.join(mesh.face_vertices[mesh.face_begin(f)], mesh.face_vertices[c]);
+    struct Component {
+        double area = 0;
+        uint32_t faces = 0, first_face = kNone;
+    };
+    std::vector<uint32_t> index(mesh.vertex_count(), kNone);
+    std::vector<Component> components;
+    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+        const uint32_t root = sets.find(mesh.face_vertices[mesh.face_begin(f)]);
+        if (index[root] == kNone) index[root] = uint32_t(components.size()), components.push_back({0, 0, f});
+        Component& c = components[index[root]];
+        c.area += m.face_area[f], ++c.faces;
+    }
+    if (components.size() < 2) return;
+    for (const Component& c : components) {
+        const double fraction = c.area / m.total_area;
+        if (fraction < m.settings.thresholds.tiny_component)
+            sink.add(rule, Pointer::face(c.first_face), fmt::arg("faces", c.faces), fmt::arg("face", c.first_face),
+                     fmt::arg("fraction", fraction));
+    }
+}
+
+}  // namespace
+
+MeshContext::MeshContext(const Mesh& mesh_, const Settings& settings_) : mesh(mesh_), settings(settings_) {
+    face_area.resize(mesh.face_count());
+    face_normal.resize(mesh.face_count());
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        const Vec3 n = face_area_vector(mesh, f);
+        const double twice = length(n);
+        face_area[f] = 0.5 * twice;
+        face_normal[f] = twice > 0 ? n * (1 / twice) : Vec3{};
+        total_area += face_area[f];
+    }
+    const double diagonal = length(bounding_box(mesh.positions).size());
+    degenerate_area = 1e-12 * diagonal * diagonal;
+}
+
+void check_topology(const MeshContext& m, FindingSink& sink) {
+    degenerate_faces(m, sink);
+    duplicate_faces(m.mesh, sink);
+    edge_rules(m, sink);
+    isolated_vertices(m.mesh, sink);
+    tiny_components(m, sink);
+}
+
+}  // namespace meshtex::check

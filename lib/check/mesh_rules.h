@@ -1,0 +1,28 @@
+// The rule passes over a mesh, each adding its findings to a sink, and the
+// per-face figures they share. Internal to the check module.
+#pragma once
+
+#include "findings.h"
+
+namespace meshtex::check {
+
+struct MeshContext {
+    MeshContext(const Mesh& mesh, const Settings& settings);
+    const Mesh& mesh;
+    const Settings& settings;
+    std::vector<double> face_area;     // surface area per face
+    std::vector<Vec3> face_normal;     // unit geometric normal, zero for a degenerate face
+    double total_area = 0;
+    double degenerate_area = 0;        // at or below: zero area (1e-12 of the squared diagonal)
+};
+
+// MESH_DEGENERATE_FACE ... MESH_TINY_COMPONENT (mesh_rules.cpp).
+void check_topology(const MeshContext& mesh, FindingSink& sink);
+// UV_* (uv_rules.cpp).
+void check_uvs(const MeshContext& mesh, FindingSink& sink);
+// UV_OVERLAP (uv_overlap.cpp).
+void check_uv_overlap(const MeshContext& mesh, FindingSink& sink);
+// NORMAL_* and TANGENT_* (vector_rules.cpp).
+void check_vectors(const MeshContext& mesh, FindingSink& sink);
+
+}  // namespace meshtex::check

@@ -1,0 +1,173 @@
+// The UV_* rules other than the overlap raster test: range, zero-area and
+// mirrored faces, seams that were never split, stretch and texel density.
+// Faces are measured as fans of triangles from their first corner.
+#include "mesh_rules.h"
+
+#include "../uv/charts.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshtex::check {
+
+namespace {
+
+Vec2 uv_at(const Mesh& mesh, uint32_t corner) {
+    const double* uv = mesh.uv.value(mesh.uv.indices[corner]);
+    return {uv[0], uv[1]};
+}
+
+// Signed UV area of a face (counter-clockwise positive), relative to its
+// first corner.
+double signed_uv_area(const Mesh& mesh, uint32_t f) {
+    const uint32_t begin = mesh.face_begin(f), size = mesh.face_size(f);
+    const Vec2 o = uv_at(mesh, begin);
+    double twice = 0;
+    for (uint32_t k = 1; k + 1 < size; ++k) twice += cross2(uv_at(mesh, begin + k) - o, uv_at(mesh, begin + k + 1) - o);
+    return 0.5 * twice;
+}
+
+// The mean square of Sander et al.'s L2 stretch over the fan triangles of a
+// face, weighted by surface area, of the map from UV to the surface; and the
+// weight. For a triangle with UVs (s, t) the Jacobian columns are
+//   Ss = (q1 (t2 - t3) + q2 (t3 - t1) + q3 (t1 - t2)) / 2A
+//   St = (q1 (s3 - s2) + q2 (s1 - s3) + q3 (s2 - s1)) / 2A
+// and L2^2 = (Ss.Ss + St.St) / 2 (Sander, Snyder, Gortler, Hoppe 2001).
+std::pair<double, double> face_stretch(const Mesh& mesh, uint32_t f) {
+    const uint32_t begin = mesh.face_begin(f), size = mesh.face_size(f);
+    double sum = 0, weight = 0;
+    for (uint32_t k = 1; k + 1 < size; ++k) {
+        const uint32_t c[3] = {begin, begin + k, begin + k + 1};
+        Vec3 q[3];
+        Vec2 p[3];
+        for (int i = 0; i < 3; ++i) q[i] = mesh.positions[mesh.face_vertices[c[i]]] - mesh.positions[mesh.face_vertices[begin]], p[i] = uv_at(mesh, c[i]);
+        const double twice_uv = cross2(p[1] - p[0], p[2] - p[0]);
+        const double area = 0.5 * length(cross(q[1] - q[0], q[2] - q[0]));
+        if (twice_uv == 0 || area == 0) continue;
+        const Vec3 ss = (q[0] * (p[1].y - p[2].y) + q[1] * (p[2].y - p[0].y) + q[2] * (p[0].y - p[1].y)) * (1 / twice_uv);
+        const Vec3 st = (q[0] * (p[2].x - p[1].x) + q[1] * (p[0].x - p[2].x) + q[2] * (p[1].x - p[0].x)) * (1 / twice_uv);
+        sum += 0.5 * (dot(ss, ss) + dot(st, st)) * area;
+        weight += area;
+    }
+    return {sum, weight};
+}
+
+// The area-weighted median of values (value, weight), or 0 if no weight.
+double weighted_median(std::vector<std::pair<double, double>> values) {
+    std::sort(values.begin(), values.end());
+    double total = 0;
+    for (auto& v : values) total += v.second;
+    double running = 0;
+    for (auto& v : values)
+        if ((running += v.second) >= 0.5 * total) return v.first;
+    return 0;
+}
+
+void out_of_range(const Mesh& mesh, FindingSink& sink, const Thresholds& t) {
+    const int rule = sink.rule("UV_OUT_OF_RANGE");
+    if (t.allow_tiling) return;
+    for (uint32_t i = 0; i < mesh.uv.value_count(); ++i) {
+        const double u = mesh.uv.values[2 * i], v = mesh.uv.values[2 * i + 1];
+        if (u < 0 || u > 1 || v < 0 || v > 1)
+            sink.add(rule, Pointer::uv(i), fmt::arg("index", i), fmt::arg("u", u), fmt::arg("v", v));
+    }
+}
+
+void face_rules(const MeshContext& m, FindingSink& sink) {
+    const Mesh& mesh = m.mesh;
+    const int zero = sink.rule("UV_ZERO_AREA_FACE"), flipped = sink.rule("UV_FLIPPED_FACE");
+    const int spans = sink.rule("UV_SPANS_HALF_TEXTURE");
+    std::vector<double> area(mesh.face_count());
+    Vec2 lo{HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL};
+    for (size_t i = 0; i < mesh.uv.value_count(); ++i) {
+        lo = {std::min(lo.x, mesh.uv.values[2 * i]), std::min(lo.y, mesh.uv.values[2 * i + 1])};
+        hi = {std::max(hi.x, mesh.uv.values[2 * i]), std::max(hi.y, mesh.uv.values[2 * i + 1])};
+    }
+    const Vec2 extent = hi - lo;
+    const double zero_area = 1e-12 * std::max(1.0, extent.x * extent.x + extent.y * extent.y);
+    for (uint32_t f = 0; f < mesh.face_count(); ++f) area[f] = signed_uv_area(mesh, f);
+
+    const uv::Charts charts = uv::find_charts(mesh);
+    std::vector<double> chart_area(charts.count, 0);
+    for (uint32_t f = 0; f < mesh.face_count(); ++f) chart_area[charts.chart_of_face[f]] += area[f];
+
+    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+        const bool degenerate = m.face_area[f] <= m.degenerate_area;
+        if (std::abs(area[f]) <= zero_area) {
+            if (!degenerate) sink.add(zero, Pointer::face(f), fmt::arg("face", f));
+        } else {
+            const uint32_t chart = charts.chart_of_face[f];
+            if (area[f] * chart_area[chart] < 0)
+                sink.add(flipped, Pointer::face(f), fmt::arg("face", f), fmt::arg("chart", chart));
+        }
+        Vec2 flo{HUGE_VAL, HUGE_VAL}, fhi{-HUGE_VAL, -HUGE_VAL};
+        for (uint32_t c = mesh.face_begin(f); c < mesh.face_offsets[f + 1]; ++c) {
+            const Vec2 p = uv_at(mesh, c);
+            flo = {std::min(flo.x, p.x), std::min(flo.y, p.y)}, fhi = {std::max(fhi.x, p.x), std::max(fhi.y, p.y)};
+        }
+        const Vec2 span = fhi - flo;
+        if (span.x > 0.5 || span.y > 0.5) {
+            const bool u = span.x >= span.y;
+            sink.add(spans, Pointer::face(f), fmt::arg("face", f), fmt::arg("extent", u ? span.x : span.y),
+                     fmt::arg("axis", u ? "u" : "v"));
+        }
+    }
+}
+
+// Stretch and density per face; both are relative figures of the map from
+// UV to the surface, so faces with no UV or no surface area are skipped
+// (other rules report them).
+void stretch_and_density(const MeshContext& m, FindingSink& sink) {
+    const Mesh& mesh = m.mesh;
+    const Thresholds& t = m.settings.thresholds;
+    const int stretch = sink.rule("UV_STRETCH"), range = sink.rule("UV_TEXEL_DENSITY_RANGE");
+    const int variation = sink.rule("UV_TEXEL_DENSITY_VARIATION");
+    std::vector<double> density(mesh.face_count(), 0);   // texels per unit length
+    std::vector<std::pair<double, double>> weighted;
+    double uv_total = 0, surface_total = 0;
+    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+        const double uv_area = std::abs(signed_uv_area(mesh, f));
+        if (uv_area > 0 && m.face_area[f] > m.degenerate_area) {
+            density[f] = std::sqrt(uv_area / m.face_area[f]) * t.resolution;
+            weighted.push_back({density[f], m.face_area[f]});
+            uv_total += uv_area, surface_total += m.face_area[f];
+        }
+    }
+    if (weighted.empty()) return;
+    // Scaled so the mesh's mean density reads 1 (Sander's normalisation).
+    const double scale = std::sqrt(uv_total / surface_total);
+    const double median = weighted_median(std::move(weighted));
+    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+        if (density[f] == 0) continue;
+        if (sink.enabled(stretch)) {
+            auto [sum, weight] = face_stretch(mesh, f);
+            const double l2 = weight > 0 ? std::sqrt(sum / weight) * scale : 0;
+            if (l2 > t.max_stretch)
+                sink.add(stretch, Pointer::face(f), fmt::arg("face", f), fmt::arg("stretch", l2),
+                         fmt::arg("limit", t.max_stretch));
+        }
+        if (t.density_max > 0 && (density[f] < t.density_min || density[f] > t.density_max))
+            sink.add(range, Pointer::face(f), fmt::arg("face", f), fmt::arg("density", density[f]),
+                     fmt::arg("resolution", t.resolution), fmt::arg("min", t.density_min),
+                     fmt::arg("max", t.density_max));
+        const double ratio = std::max(density[f] / median, median / density[f]);
+        if (ratio > t.max_density_ratio)
+            sink.add(variation, Pointer::face(f), fmt::arg("face", f), fmt::arg("ratio", density[f] / median),
+                     fmt::arg("limit", t.max_density_ratio));
+    }
+}
+
+}  // namespace
+
+void check_uvs(const MeshContext& m, FindingSink& sink) {
+    if (!m.mesh.uv.present()) {
+        sink.add(sink.rule("UV_MISSING"), Pointer{});
+        return;
+    }
+    out_of_range(m.mesh, sink, m.settings.thresholds);
+    face_rules(m, sink);
+    check_uv_overlap(m, sink);
+    stretch_and_density(m, sink);
+}
+
+}  // namespace meshtex::check

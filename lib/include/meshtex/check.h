@@ -1,0 +1,158 @@
+// meshtex check: validation of meshes and images for CI. Every problem the
+// checker can find is a rule with a stable UPPER_SNAKE code, a default
+// severity and a message template (rules()); a run applies Settings (rules
+// ignored, kept, re-graded; thresholds; a cap on reported findings) to one
+// asset and returns a FileReport, which the report writers turn into text,
+// a glTF-Validator-shaped JSON document or JUnit XML.
+//
+// Pointers name the element a finding is about, as JSON pointers into the
+// data model of core.h: /vertices/V, /faces/F, /faces/F/corners/K (the K-th
+// corner of face F), /faces/F/edges/K (the side from corner K to the next),
+// /uv/I, /normals/I, /tangents/I, /texels/X/Y (X from the left, Y from the
+// top); "" for the whole file.
+#pragma once
+
+#include <meshtex/core.h>
+#include <meshtex/io.h>
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace meshtex::check {
+
+// The glTF-Validator's severities, numbered as it numbers them.
+enum class Severity : int { Error = 0, Warning = 1, Info = 2, Hint = 3 };
+const char* severity_name(Severity severity);   // "error", "warning", "info", "hint"
+std::optional<Severity> severity_from_name(std::string_view name);
+
+enum class Subject { Mesh, Uv, Normal, Tangent, Image };
+
+struct Rule {
+    const char* code;          // MESH_NON_MANIFOLD_EDGE
+    Severity severity;         // the default
+    Subject subject;
+    // fmt-style named fields, e.g. "edge ({v0}, {v1}) is shared by {faces} faces".
+    const char* message;
+    // When the rule runs, and what it means, for --list-rules and the man page.
+    const char* description;
+};
+
+// Every rule, in a fixed documented order. Codes never change meaning.
+const std::vector<Rule>& rules();
+// The rule with `code`, or nullptr.
+const Rule* find_rule(std::string_view code);
+
+// What an image holds, which decides the image rules that apply.
+enum class ImageRole {
+    Auto,     // from the file name: *normal*, *nrm*, *_n.* normal; *height*, *bump*, *disp* height;
+              // *albedo*, *color*, *colour*, *diffuse*, *basecolor* colour; anything else: unknown
+    Color,
+    Height,
+    Normal,
+    Data,     // other data (roughness, masks): linear, never sRGB
+    Unknown,  // only the rules every image has
+};
+const char* image_role_name(ImageRole role);
+std::optional<ImageRole> image_role_from_name(std::string_view name);
+// The role Auto stands for, from the file name.
+ImageRole image_role_for(const std::string& path);
+
+struct Thresholds {
+    bool closed = false;              // MESH_BOUNDARY_EDGE: the mesh should be closed
+    double tiny_component = 1e-3;     // MESH_TINY_COMPONENT: a component under this fraction of the surface area
+    bool allow_tiling = false;        // UV_OUT_OF_RANGE off: UVs outside [0, 1] are meant to repeat
+    int resolution = 1024;            // texture size for UV_OVERLAP's raster test and texel densities
+    double max_stretch = 4;           // UV_STRETCH: per-face L2 stretch, 1 = the mesh's mean
+    double density_min = 0, density_max = 0;   // UV_TEXEL_DENSITY_RANGE in texels per unit (0, 0: off)
+    double max_density_ratio = 8;     // UV_TEXEL_DENSITY_VARIATION: factor from the area-weighted median
+    double vector_tolerance = 1e-3;   // NORMAL_NOT_UNIT, TANGENT_NOT_UNIT: | |n| - 1 |
+    double orthogonality = 1e-2;      // TANGENT_NOT_ORTHOGONAL: |cos| of the tangent-normal angle
+    int max_image_size = 8192;        // IMAGE_TOO_LARGE: largest width or height
+    double normal_map_tolerance = 0.1;   // IMAGE_NORMAL_NOT_UNIT: | |n| - 1 | of a decoded texel
+    int padding = 2;                  // IMAGE_UNPADDED: gutter texels around each chart that must be filled
+};
+
+struct Settings {
+    std::set<std::string> ignore;                 // rules never reported
+    std::set<std::string> only;                   // if not empty: the only rules reported
+    std::map<std::string, Severity> overrides;    // severities other than the default
+    size_t max_issues = 1000;                     // findings listed per file (0: all); counts stay complete
+    Severity fail_on = Severity::Error;           // findings this severe or more fail the run
+    ImageRole image_role = ImageRole::Auto;
+    Thresholds thresholds;
+};
+
+// Reads a config file into `settings` (keys it does not name keep their
+// values): TOML when the name ends in .toml, JSON otherwise. Keys: ignore,
+// only (arrays of codes), override (code = severity), max-issues, fail-on,
+// image-role, and a thresholds table (meshtex-check(1), CONFIG). Throws
+// Error(Usage, name) naming the key for unknown keys, unknown codes, wrong
+// types and bad values; Error(InvalidInput, name) for a file that does not
+// parse, with its line and column (TOML) or byte (JSON).
+void read_config(std::string_view text, const std::string& name, Settings& settings);
+
+// Throws Error(Usage) for unknown codes and out-of-range thresholds.
+void validate_settings(const Settings& settings);
+
+struct Finding {
+    std::string code;
+    Severity severity;
+    std::string message;
+    std::string pointer;
+};
+
+struct FileReport {
+    std::string file;
+    std::string kind;                   // "mesh", "image" or "" (unreadable, unknown)
+    std::vector<Finding> findings;      // in rule order, then element order; at most max_issues
+    size_t counts[4] = {0, 0, 0, 0};    // every finding by severity, listed or not
+    bool truncated = false;             // findings were left out of the list
+    // Nonzero when the file could not be checked: its ExitStatus (3 unreadable, 5 unsupported).
+    int unreadable_status = 0;
+    // A few figures for the report: vertices, faces, width, height, ...
+    std::vector<std::pair<std::string, double>> info;
+
+    size_t count(Severity s) const { return counts[int(s)]; }
+    bool fails(Severity fail_on) const;   // a finding at fail_on or more severe
+};
+
+// Checks a mesh file's bytes: read errors become MESH_UNREADABLE (or
+// MESH_NON_FINITE for non-finite values, which no reader admits), faces the
+// reader changed MESH_IMPORT_CHANGED, then every mesh, UV, normal and
+// tangent rule. Cost O(corners log corners) plus the overlap raster test,
+// O(resolution^2 + covered texels). Single-threaded (files run in parallel).
+// `load_resource` loads files the mesh refers to (glTF buffers), as in
+// MeshReadOptions.
+FileReport check_mesh_file(std::string_view bytes, const std::string& name, const Settings& settings,
+                           const std::function<std::string(const std::string&)>& load_resource = {});
+// The rules on a mesh already read (import warnings in `import`).
+FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::string& name,
+                      const Settings& settings);
+
+// Checks an image already decoded by read_image, with `source` its stored
+// format and colour space. `layout`, when given, is the mesh whose UV layout
+// the image is mapped by (IMAGE_UNPADDED). Cost O(texels).
+FileReport check_image(const Image& image, const ImageSourceFormat& source, const std::string& name,
+                       const Settings& settings, const Mesh* layout = nullptr);
+
+// A file that could not be read at all (missing, unreadable, not an image).
+FileReport unreadable_file(const std::string& name, const Error& error, Subject subject,
+                           const Settings& settings);
+
+// Report writers. Text: grouped by file, one line per finding. JSON: the
+// glTF-Validator's issue object per file (schemas/check-report.schema.json).
+// JUnit: one testsuite per file, one testcase per rule that ran.
+std::string text_report(const std::vector<FileReport>& files, const Settings& settings);
+std::string json_report(const std::vector<FileReport>& files, const Settings& settings, const std::string& tool);
+std::string junit_report(const std::vector<FileReport>& files, const Settings& settings);
+
+// The codes of the rules that apply to a file of `kind` ("mesh", "image")
+// under `settings` (ignore/only applied; conditional rules only when enabled).
+std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings);
+
+}  // namespace meshtex::check

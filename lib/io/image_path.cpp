@@ -1,0 +1,19 @@
+// Telling image paths from mesh paths by extension (io.h), without
+// OpenImageIO, so mesh-only programs need not link it.
+#include <meshtex/io.h>
+
+#include <cctype>
+
+namespace meshtex {
+
+bool is_image_path(std::string_view path) {
+    const size_t dot = path.rfind('.');
+    if (dot == std::string_view::npos || path.find('/', dot) != std::string_view::npos) return false;
+    std::string ext(path.substr(dot + 1));
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* image : {"png", "exr", "tif", "tiff", "jpg", "jpeg", "hdr", "pfm", "tga", "bmp", "ppm", "pgm"})
+        if (ext == image) return true;
+    return false;
+}
+
+}  // namespace meshtex
