@@ -8,11 +8,13 @@ foreach(module IN LISTS MESHTEX_MODULES)
   list(APPEND _sources ${_module_sources})
 endforeach()
 
-# Image I/O gets an archive of its own: OpenImageIO pulls in some 250 shared
-# libraries, and its headers compile fmt in header-only mode, so any
-# program's fmt call would otherwise drag image.cpp (and all of them) in.
-# Programs that read or write images link meshtex_image too.
-set(_image_sources ${CMAKE_CURRENT_SOURCE_DIR}/io/image.cpp)
+# Image I/O: OpenImageIO pulls in some 260 shared libraries whose eager
+# relocation costs about half a second per process, so it lives in a module
+# of its own, meshtex-image-codec.so beside the programs, which the small
+# meshtex_image archive (read_image, write_image) loads on first use. A
+# program that never touches an image never pays for it; programs that read
+# or write images link meshtex_image.
+set(_image_sources ${CMAKE_CURRENT_SOURCE_DIR}/io/image.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/image_loader.cpp)
 list(REMOVE_ITEM _sources ${_image_sources})
 
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/meshtex/version.h @ONLY)
@@ -25,8 +27,15 @@ target_link_libraries(meshtex
   PRIVATE TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json
           OpenMeshCore draco::draco OpenSubdiv::osdCPU tomlplusplus::tomlplusplus)
 
-add_library(meshtex_image STATIC ${_image_sources})
-target_link_libraries(meshtex_image PUBLIC meshtex PRIVATE OpenImageIO::OpenImageIO)
+add_library(meshtex-image-codec MODULE io/image.cpp)
+set_target_properties(meshtex-image-codec PROPERTIES PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_include_directories(meshtex-image-codec PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(meshtex-image-codec PRIVATE OpenImageIO::OpenImageIO fmt::fmt)
+
+add_library(meshtex_image STATIC io/image_loader.cpp)
+target_link_libraries(meshtex_image PUBLIC meshtex)
+add_dependencies(meshtex_image meshtex-image-codec)
 # Third-party headers stay inside the modules (see DESIGN.md); the adapter
 # headers in include/meshtex/adapters/ are the exception and link on demand.
 target_compile_definitions(meshtex PRIVATE _USE_MATH_DEFINES)

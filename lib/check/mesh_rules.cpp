@@ -92,7 +92,7 @@ void edge_rules(const MeshContext& m, FindingSink& sink) {
     const Mesh& mesh = m.mesh;
     const int non_manifold = sink.rule("MESH_NON_MANIFOLD_EDGE"), orientation = sink.rule("MESH_INCONSISTENT_ORIENTATION");
     const int boundary = sink.rule("MESH_BOUNDARY_EDGE"), bow_tie = sink.rule("MESH_NON_MANIFOLD_VERTEX");
-    const EdgeMap map = build_edge_map(mesh);
+    const EdgeMap& map = m.edges;
     DisjointSets fans(mesh.corner_count());
     for (size_t e = 0; e < map.edge_count(); ++e) {
         const EdgeSide* sides = map.sides.data() + map.side_offsets[e];
@@ -170,6 +170,19 @@ void tiny_components(const MeshContext& m, FindingSink& sink) {
     }
 }
 
+// Signed UV area of a face, relative to its first corner.
+double signed_uv_area(const Mesh& mesh, uint32_t f) {
+    auto uv_at = [&](uint32_t c) {
+        const double* uv = mesh.uv.value(mesh.uv.indices[c]);
+        return Vec2{uv[0], uv[1]};
+    };
+    const uint32_t begin = mesh.face_begin(f), size = mesh.face_size(f);
+    const Vec2 o = uv_at(begin);
+    double twice = 0;
+    for (uint32_t k = 1; k + 1 < size; ++k) twice += cross2(uv_at(begin + k) - o, uv_at(begin + k + 1) - o);
+    return 0.5 * twice;
+}
+
 }  // namespace
 
 MeshContext::MeshContext(const Mesh& mesh_, const Settings& settings_) : mesh(mesh_), settings(settings_) {
@@ -184,6 +197,16 @@ MeshContext::MeshContext(const Mesh& mesh_, const Settings& settings_) : mesh(me
     }
     const double diagonal = length(bounding_box(mesh.positions).size());
     degenerate_area = 1e-12 * diagonal * diagonal;
+    edges = build_edge_map(mesh);
+    if (mesh.uv.present()) {
+        uv_area.resize(mesh.face_count());
+        for (uint32_t f = 0; f < mesh.face_count(); ++f) uv_area[f] = signed_uv_area(mesh, f);
+    }
+}
+
+const uv::Charts& MeshContext::charts() const {
+    if (!charts_) charts_ = uv::find_charts(mesh, edges);
+    return *charts_;
 }
 
 void check_topology(const MeshContext& m, FindingSink& sink) {

@@ -4,6 +4,11 @@
 
 #include "findings.h"
 
+#include "../core/edge_map.h"
+#include "../uv/charts.h"
+
+#include <optional>
+
 namespace meshtex::check {
 
 struct MeshContext {
@@ -14,6 +19,14 @@ struct MeshContext {
     std::vector<Vec3> face_normal;     // unit geometric normal, zero for a degenerate face
     double total_area = 0;
     double degenerate_area = 0;        // at or below: zero area (1e-12 of the squared diagonal)
+    EdgeMap edges;                     // built once for every edge rule and the UV charts
+    std::vector<double> uv_area;       // signed UV area per face (counter-clockwise positive), if UVs
+
+    // The UV charts, found on first use from the edge map.
+    const uv::Charts& charts() const;
+
+private:
+    mutable std::optional<uv::Charts> charts_;
 };
 
 // MESH_DEGENERATE_FACE ... MESH_TINY_COMPONENT (mesh_rules.cpp).

@@ -3,8 +3,6 @@
 // Faces are measured as fans of triangles from their first corner.
 #include "mesh_rules.h"
 
-#include "../uv/charts.h"
-
 #include <algorithm>
 #include <cmath>
 
@@ -15,16 +13,6 @@ namespace {
 Vec2 uv_at(const Mesh& mesh, uint32_t corner) {
     const double* uv = mesh.uv.value(mesh.uv.indices[corner]);
     return {uv[0], uv[1]};
-}
-
-// Signed UV area of a face (counter-clockwise positive), relative to its
-// first corner.
-double signed_uv_area(const Mesh& mesh, uint32_t f) {
-    const uint32_t begin = mesh.face_begin(f), size = mesh.face_size(f);
-    const Vec2 o = uv_at(mesh, begin);
-    double twice = 0;
-    for (uint32_t k = 1; k + 1 < size; ++k) twice += cross2(uv_at(mesh, begin + k) - o, uv_at(mesh, begin + k + 1) - o);
-    return 0.5 * twice;
 }
 
 // The mean square of Sander et al.'s L2 stretch over the fan triangles of a
@@ -77,7 +65,7 @@ void face_rules(const MeshContext& m, FindingSink& sink) {
     const Mesh& mesh = m.mesh;
     const int zero = sink.rule("UV_ZERO_AREA_FACE"), flipped = sink.rule("UV_FLIPPED_FACE");
     const int spans = sink.rule("UV_SPANS_HALF_TEXTURE");
-    std::vector<double> area(mesh.face_count());
+    const std::vector<double>& area = m.uv_area;
     Vec2 lo{HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL};
     for (size_t i = 0; i < mesh.uv.value_count(); ++i) {
         lo = {std::min(lo.x, mesh.uv.values[2 * i]), std::min(lo.y, mesh.uv.values[2 * i + 1])};
@@ -85,9 +73,7 @@ void face_rules(const MeshContext& m, FindingSink& sink) {
     }
     const Vec2 extent = hi - lo;
     const double zero_area = 1e-12 * std::max(1.0, extent.x * extent.x + extent.y * extent.y);
-    for (uint32_t f = 0; f < mesh.face_count(); ++f) area[f] = signed_uv_area(mesh, f);
-
-    const uv::Charts charts = uv::find_charts(mesh);
+    const uv::Charts& charts = m.charts();
     std::vector<double> chart_area(charts.count, 0);
     for (uint32_t f = 0; f < mesh.face_count(); ++f) chart_area[charts.chart_of_face[f]] += area[f];
 
@@ -126,7 +112,7 @@ void stretch_and_density(const MeshContext& m, FindingSink& sink) {
     std::vector<std::pair<double, double>> weighted;
     double uv_total = 0, surface_total = 0;
     for (uint32_t f = 0; f < mesh.face_count(); ++f) {
-        const double uv_area = std::abs(signed_uv_area(mesh, f));
+        const double uv_area = std::abs(m.uv_area[f]);
         if (uv_area > 0 && m.face_area[f] > m.degenerate_area) {
             density[f] = std::sqrt(uv_area / m.face_area[f]) * t.resolution;
             weighted.push_back({density[f], m.face_area[f]});

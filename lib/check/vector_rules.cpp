@@ -3,8 +3,6 @@
 // normal, and one handedness per UV chart.
 #include "mesh_rules.h"
 
-#include "../uv/charts.h"
-
 #include <cmath>
 
 namespace meshtex::check {
@@ -68,7 +66,7 @@ void tangent_handedness(const MeshContext& m, FindingSink& sink) {
     const Mesh& mesh = m.mesh;
     const int rule = sink.rule("TANGENT_HANDEDNESS_MIXED");
     if (!sink.enabled(rule)) return;
-    const uv::Charts charts = uv::find_charts(mesh);
+    const uv::Charts& charts = m.charts();
     std::vector<long long> votes(charts.count, 0);
     auto sign = [&](uint32_t f) { return mesh.tangent.value(mesh.tangent.indices[mesh.face_begin(f)])[3] < 0 ? -1 : 1; };
     for (uint32_t f = 0; f < mesh.face_count(); ++f) votes[charts.chart_of_face[f]] += sign(f);

@@ -5,6 +5,8 @@
 // own clamping and rounding.
 #include <meshtex/io.h>
 
+#include "image_codec.h"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/strutil.h>
@@ -199,9 +201,7 @@ bool png_declares_srgb(std::string_view bytes) {
     return false;
 }
 
-}  // namespace
-
-Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
+Image decode_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
     if (bytes.empty()) invalid(name, "file is empty");
     OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
     auto in = open_input(proxy, name);
@@ -220,7 +220,7 @@ Image read_image(std::string_view bytes, const std::string& name, ImageSourceFor
     return image;
 }
 
-std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {
+std::string encode_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {
     assert(image.pixels.size() == size_t(image.width) * image.height * image.channels);
     if (extension(name).empty()) unsupported(name, "no extension to choose the image format by");
     OIIO::Filesystem::IOVecOutput proxy;
@@ -238,4 +238,12 @@ std::string write_image(const Image& image, const std::string& name, const Image
     return std::string(buffer.begin(), buffer.end());
 }
 
+const io::ImageCodec kCodec = {io::kImageCodecVersion, decode_image, encode_image};
+
+}  // namespace
+
 }  // namespace meshtex
+
+extern "C" __attribute__((visibility("default"))) const meshtex::io::ImageCodec* meshtex_image_codec() {
+    return &meshtex::kCodec;
+}

@@ -34,8 +34,9 @@ static uint64_t uv_key(const Mesh& mesh, const Edge& edge, EdgeSide side) {
     return uint64_t(mesh.uv.indices[start]) << 32 | mesh.uv.indices[end];
 }
 
-Charts find_charts(const Mesh& mesh) {
-    const EdgeMap map = build_edge_map(mesh);
+Charts find_charts(const Mesh& mesh) { return find_charts(mesh, build_edge_map(mesh)); }
+
+Charts find_charts(const Mesh& mesh, const EdgeMap& map) {
     FaceSets sets(mesh.face_count());
     std::vector<std::pair<uint64_t, uint32_t>> keyed;   // (key, face) of a non-manifold edge
     for (size_t e = 0; e < map.edge_count(); ++e) {

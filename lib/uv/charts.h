@@ -4,6 +4,8 @@
 
 #include <meshtex/core.h>
 
+#include "../core/edge_map.h"
+
 #include <vector>
 
 namespace meshtex::uv {
@@ -20,5 +22,7 @@ struct Charts {
 // pass find_mesh_defect() and have UVs. Cost: one edge map (build_edge_map)
 // plus near-linear union-find; independent of the thread count.
 Charts find_charts(const Mesh& mesh);
+// The same from an edge map the caller already built (build_edge_map).
+Charts find_charts(const Mesh& mesh, const EdgeMap& map);
 
 }  // namespace meshtex::uv

@@ -63,8 +63,10 @@ void scan_triangle(const Point p[3], Grid& grid) {
         return edges[0](x, y) > 0 && edges[1](x, y) > 0 && edges[2](x, y) > 0;
     };
     const int64_t i_first = int64_t(std::ceil(xmin)), i_last = int64_t(std::floor(xmax));
+    const int64_t j_first = int64_t(std::ceil(ymin)), j_last = int64_t(std::floor(ymax));
+    if (i_first > i_last || j_first > j_last) return;   // no centre in the box: most triangles of a dense mesh
     const int64_t rows = int64_t(r);
-    for (int64_t j = int64_t(std::ceil(ymin)); j <= int64_t(std::floor(ymax)); ++j) {
+    for (int64_t j = j_first; j <= j_last; ++j) {
         uint32_t row = uint32_t(((j % rows) + rows) % rows);
         if (grid.row_full(row)) continue;
         const double y = double(j);

@@ -1,0 +1,65 @@
+// read_image and write_image (io.h) through the image codec module
+// (image_codec.h), loaded once, on first use, from beside the executable:
+// MESHTEX_IMAGE_CODEC names another file for an installed layout.
+#include "image_codec.h"
+
+#include <fmt/format.h>
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <mutex>
+
+namespace meshtex {
+
+namespace {
+
+std::string executable_directory() {
+    char path[4096];
+    const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
+    if (n <= 0) return ".";
+    std::string p(path, size_t(n));
+    return p.substr(0, p.rfind('/'));
+}
+
+const io::ImageCodec* load_codec(std::string& error) {
+    std::vector<std::string> candidates;
+    if (const char* path = std::getenv("MESHTEX_IMAGE_CODEC")) candidates.push_back(path);
+    const std::string dir = executable_directory();
+    candidates.push_back(dir + "/meshtex-image-codec.so");
+    candidates.push_back(dir + "/../lib/meshtex/meshtex-image-codec.so");
+    for (const std::string& path : candidates) {
+        void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!module) {
+            if (error.empty()) error = dlerror();
+            continue;
+        }
+        auto entry = reinterpret_cast<const io::ImageCodec* (*)()>(dlsym(module, "meshtex_image_codec"));
+        const io::ImageCodec* codec = entry ? entry() : nullptr;
+        if (codec && codec->version == io::kImageCodecVersion) return codec;
+        error = fmt::format("{} is not this version's image codec", path);
+    }
+    return nullptr;
+}
+
+const io::ImageCodec& codec(const std::string& name) {
+    static std::once_flag once;
+    static const io::ImageCodec* loaded = nullptr;
+    static std::string error;
+    std::call_once(once, [] { loaded = load_codec(error); });
+    if (!loaded) throw Error(ExitStatus::Unsupported, name, fmt::format("image support is not available: {}", error));
+    return *loaded;
+}
+
+}  // namespace
+
+Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
+    return codec(name).read(bytes, name, source);
+}
+
+std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {
+    return codec(name).write(image, name, options);
+}
+
+}  // namespace meshtex
