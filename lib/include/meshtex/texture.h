@@ -94,9 +94,13 @@ int mip_level_count(int width, int height);
 // (a polyphase box) of the level above: output texel k of an axis of n -> m
 // texels covers input texels [k n / m, (k + 1) n / m), each input texel
 // weighted by its overlap. For even n that is the 2 x 2 box; for odd
-// n = 2m + 1 it is the 3-tap filter (m - k, m, k + 1) / n, which keeps every
-// output centre on its box's centre (no half-texel drift) and the mean of
-// every level equal to the mean of level 0. The box never reaches outside
+// n = 2m + 1 it is the 3-tap filter (m - k, m, k + 1) / n. Either way the
+// mean of every level equals the mean of level 0, and no level drifts by
+// half a texel as a plain 2-tap box over odd sizes does: the 3-tap weights'
+// centroid lies within (m - 1) / (2m (2m + 1)) <= 1/20 of an input texel of
+// the output centre (on it for even sizes and the middle texel), so a
+// linear ramp comes through shifted by at most that. We prefer this sharp
+// box, as GPUs generate mips, to a wider filter. The box never reaches outside
 // the image, so the pyramid is the same under every wrap mode: wrapping is
 // the sampler's (SampleOptions), applied at every level. Arithmetic in
 // double, stored as float. Deterministic and independent of the thread
