@@ -121,8 +121,10 @@ LodSelection select_lod(const MipMap& map, Vec2 duv_dx, Vec2 duv_dy, const Sampl
         lod.lambda = std::log2(rho_max) + o.lod_bias;
     }
     if (o.filter == MipFilter::Nearest || o.filter == MipFilter::Bilinear) return lod;   // level 0
+    // Written so that a NaN lambda (from NaN derivatives, which only the
+    // asserts rule out) lands on level 0 instead of indexing out of range.
     float level = std::clamp(lod.lambda, o.min_lod, o.max_lod);
-    lod.level = std::clamp(level, 0.0f, float(map.level_count() - 1));
+    lod.level = level > 0 ? std::min(level, float(map.level_count() - 1)) : 0;
     lod.level0 = int(lod.level);
     lod.level1 = std::min(lod.level0 + 1, map.level_count() - 1);
     lod.blend = lod.level1 == lod.level0 ? 0 : lod.level - float(lod.level0);

@@ -122,8 +122,11 @@ TEST(TextureLod, AnisotropicProbeCountAndLambdaFollowVulkan) {
         int probes;
         double lambda;   // log2(rho_max / eta) with rho_min = 2 texels
     };
-    for (Case c : {Case{1, 1, 1}, Case{2, 2, 1}, Case{4, 4, 1}, Case{16, 16, 1}, Case{32, 16, 2}, Case{2.5, 3, 1}})
-        for (double theta : {0.0, 0.25, 1.3, std::numbers::pi / 2}) {
+    // Rotated by 0.002 rad, the 3:1 footprint's eta rounds to 3.0000005 in
+    // float: a plain ceil would take a fourth probe.
+    for (Case c : {Case{1, 1, 1}, Case{2, 2, 1}, Case{3, 3, 1}, Case{4, 4, 1}, Case{16, 16, 1}, Case{32, 16, 2},
+                   Case{2.5, 3, 1}})
+        for (double theta : {0.0, 0.002, 0.25, 1.3, std::numbers::pi / 2}) {
             // Major along x, then along y.
             auto [dx, dy] = rotated_footprint(2 * c.aspect, 2, theta, 1024, 1024);
             for (bool swap : {false, true}) {
