@@ -8,6 +8,8 @@
 #include <meshtex/core.h>
 
 #include <cstdint>
+#include <limits>
+#include <span>
 #include <vector>
 
 namespace meshtex::raster {
@@ -66,5 +68,249 @@ TexelCoverage rasterize(const std::vector<TexelTriangle>& triangles, int width, 
 // near an island's edge read island values, not the background.
 // `filled` (row-major, one per texel) is updated. Deterministic.
 void dilate(Image& image, std::vector<uint8_t>& filled, int texels);
+
+// ===========================================================================
+// Screen-space rasterizer: the core of the preview renderer (raster.md,
+// sections 1 and 3). Triangles arrive in homogeneous clip space; the near
+// plane (w >= near_w) is clipped before the divide, x and y go through a
+// guard band of 2^20 px, vertices snap to 1/256 px, edge functions are exact
+// 64-bit integers with the top-left rule, so triangles sharing an edge cover
+// each pixel centre exactly once. Attributes are interpolated perspective-
+// correctly with analytic screen-space derivatives. The screen is cut into
+// 64 x 64 tiles, each drawn by one thread in submission order, so the result
+// does not depend on the thread count.
+//
+// Conventions: normalised device coordinates x/w, y/w in [-1, 1] with y up
+// (GL); the framebuffer has y down, pixel (x, y) covering [x, x+1) x [y, y+1)
+// with its centre at (x + 0.5, y + 0.5); depth is z/w with no far or depth
+// clipping (the caller's projection chooses the range). Front faces wind
+// counter-clockwise in NDC (GL's default glFrontFace), which is clockwise on
+// the y-down screen.
+
+// A vertex position in homogeneous clip space.
+struct ClipPosition {
+    double x = 0, y = 0, z = 0, w = 1;
+};
+
+enum class DepthTest : uint8_t {
+    Less,   // shade only where z/w < the stored depth, then store it (GL_LESS)
+    Off,    // shade every covered pixel; the depth buffer is neither read nor written
+};
+
+struct DrawOptions {
+    DepthTest depth_test = DepthTest::Less;
+    bool cull_back_faces = false;   // drop triangles clockwise in NDC (on their snapped area)
+    double near_w = 1e-5;           // the near plane: only points with w >= near_w are drawn
+};
+
+// Colour and depth of one frame. Colour is an Image (any channel count, rows
+// from the top) that the shader writes; depth holds z/w per pixel.
+struct Framebuffer {
+    Image colour;
+    std::vector<float> depth;
+
+    Framebuffer() = default;
+    // Colour cleared to 0, depth to `clear_depth`.
+    Framebuffer(int width, int height, int channels, float clear_depth = std::numeric_limits<float>::infinity())
+        : colour(width, height, channels), depth(size_t(width) * size_t(height), clear_depth) {}
+    int width() const { return colour.width; }
+    int height() const { return colour.height; }
+};
+
+// What a shader receives for one covered pixel that passed the depth test.
+// b1, b2 are the perspective-correct weights of the submitted triangle's
+// corners 1 and 2 at the pixel centre (corner 0 has 1 - b1 - b2), also for
+// pieces of a clipped triangle; their derivatives are per pixel, exact for the
+// plane, computed as du/dx = (dU/dx - u dQ/dx) / Q with U = u/w and Q = 1/w
+// affine in screen space (raster.md, "Interpolation and derivatives").
+struct Fragment {
+    int x = 0, y = 0;
+    uint32_t triangle = 0;       // index of the submitted triangle
+    bool front_facing = true;    // counter-clockwise in NDC
+    float depth = 0;             // z/w
+    double b1 = 0, b2 = 0;
+    double db1_dx = 0, db1_dy = 0, db2_dx = 0, db2_dy = 0;
+};
+
+// A per-corner attribute at the fragment, and its derivatives along the
+// screen's x and y (per pixel, y down), for the level-of-detail of texture
+// lookups. T is any type with +, - and * double (double, Vec2, Vec3).
+template <class T>
+T interpolate(const Fragment& f, const T& a0, const T& a1, const T& a2) {
+    return a0 + (a1 - a0) * f.b1 + (a2 - a0) * f.b2;
+}
+template <class T>
+T interpolate_dx(const Fragment& f, const T& a0, const T& a1, const T& a2) {
+    return (a1 - a0) * f.db1_dx + (a2 - a0) * f.db2_dx;
+}
+template <class T>
+T interpolate_dy(const Fragment& f, const T& a0, const T& a1, const T& a2) {
+    return (a1 - a0) * f.db1_dy + (a2 - a0) * f.db2_dy;
+}
+
+struct DrawStats {
+    size_t triangles = 0;            // submitted
+    size_t rejected = 0;             // wholly outside one frustum plane, or not finite
+    size_t clipped = 0;              // crossed the near plane or the guard band
+    size_t culled_degenerate = 0;    // triangles, or clipped pieces, of zero area once snapped
+    size_t culled_back = 0;          // back faces dropped (triangles or clipped pieces)
+    size_t fragments = 0;            // pixels shaded
+};
+
+namespace detail {
+struct Binning;
+template <class Shader>
+size_t draw_tile(const Binning& binning, size_t tile, Framebuffer& target, DepthTest test, Shader& shader);
+Binning bin_triangles(int width, int height, std::span<const ClipPosition> positions,
+                      std::span<const uint32_t> indices, const DrawOptions& options);
+}  // namespace detail
+
+// Draws indexed triangles (three indices each, into `positions`) into
+// `target`, whose size is the viewport. For every pixel centre a triangle
+// covers (top-left rule) and that passes the depth test, calls
+// shader(const Fragment&, float* colour), colour pointing at the pixel's
+// channels in target.colour (read-write, so it can blend or count). Pixels are
+// visited tile by tile, in submission order within a pixel; calls run on
+// several threads at once (meshtex::parallel_for), so a shader may write only
+// to data of its own pixel. Output is identical for any thread count.
+// Preconditions: indices.size() % 3 == 0, every index < positions.size(),
+// target sizes consistent, width and height at most 32768. Non-finite
+// positions reject their triangle. Cost: O(vertices + triangles + pixels
+// touched by triangle bounding boxes); memory 48 bytes per vertex, about 8 per
+// triangle and tile it touches. Can be called again to draw more into the
+// same framebuffer.
+template <class Shader>
+DrawStats draw(Framebuffer& target, std::span<const ClipPosition> positions, std::span<const uint32_t> indices,
+               const DrawOptions& options, Shader&& shader);
+
+// Supersampling: draw into a framebuffer `factor` times wider and taller
+// (same clip-space positions; --aa 4 is factor 2, 2 x 2 samples per pixel),
+// then average each factor x factor block of samples into one pixel, in a
+// fixed order, so the result is deterministic. Preconditions: factor >= 1,
+// image dimensions divisible by factor. Cost: O(samples), parallel over rows.
+Image downsample_box(const Image& image, int factor);
+
+// ---------------------------------------------------------------------------
+// Implementation details the draw template needs; not part of the API.
+namespace detail {
+
+inline constexpr int kTileBits = 6;   // 64 x 64 tiles (llvmpipe TILE_ORDER 6)
+inline constexpr int kTileSize = 1 << kTileBits;
+
+// A vertex after the viewport transform.
+struct ScreenVertex {
+    int32_t sx = 0, sy = 0;   // snapped to 1/256 px: coverage comes from these
+    double x = 0, y = 0;      // exact position in pixels: interpolation comes from these
+    double q = 0, z = 0;      // 1/w and z/w
+};
+
+// A piece of a triangle that crossed the near plane or the guard band, with
+// the weights of the submitted triangle's corners 1 and 2 at each vertex.
+struct ClippedTriangle {
+    ScreenVertex v[3];
+    double b1[3], b2[3];
+    uint32_t triangle;
+};
+
+inline constexpr uint32_t kClippedEntry = 0x80000000u;   // bin entry names a ClippedTriangle
+
+struct Binning {
+    int width = 0, height = 0, tiles_x = 0, tiles_y = 0;
+    std::vector<ScreenVertex> vertices;          // one per position
+    const uint32_t* indices = nullptr;
+    std::vector<ClippedTriangle> clipped;
+    std::vector<uint32_t> bin_begin;             // tiles + 1 offsets into entries
+    std::vector<uint32_t> entries;               // triangle index, or kClippedEntry | clipped index
+    DrawStats stats;
+    size_t tile_count() const { return size_t(tiles_x) * size_t(tiles_y); }
+};
+
+// An affine function of the pixel: value at the first pixel's centre, steps.
+struct Plane {
+    double at = 0, dx = 0, dy = 0;
+};
+
+// One triangle set up for one rectangle of pixels [x0, x1] x [y0, y1].
+struct TriangleSetup {
+    int x0, y0, x1, y1;
+    int64_t edge[3], step_x[3], step_y[3];   // biased edge functions at (x0, y0) and their steps
+    Plane q, b1, b2, z;                      // 1/w, b1/w, b2/w, z/w
+    uint32_t triangle;
+    bool front_facing;
+    bool inside;                             // every pixel of the rectangle is covered
+};
+
+// Sets up bin entry `entry` for the pixels of `tile`; false when it covers no
+// pixel centre there.
+bool setup_triangle(const Binning& binning, uint32_t entry, size_t tile, TriangleSetup& setup);
+
+template <class Shader>
+size_t draw_triangle(const TriangleSetup& s, Framebuffer& target, DepthTest test, Shader& shader) {
+    const int width = target.width(), channels = target.colour.channels;
+    size_t shaded = 0;
+    int64_t row[3] = {s.edge[0], s.edge[1], s.edge[2]};
+    for (int y = s.y0; y <= s.y1; ++y) {
+        const double ry = y - s.y0;
+        const double q_row = s.q.at + s.q.dy * ry, b1_row = s.b1.at + s.b1.dy * ry, b2_row = s.b2.at + s.b2.dy * ry,
+                     z_row = s.z.at + s.z.dy * ry;
+        int64_t e0 = row[0], e1 = row[1], e2 = row[2];
+        const size_t row_start = size_t(y) * size_t(width);
+        for (int x = s.x0; x <= s.x1; ++x, e0 += s.step_x[0], e1 += s.step_x[1], e2 += s.step_x[2]) {
+            if (!s.inside && (e0 | e1 | e2) < 0) continue;
+            const double rx = x - s.x0;
+            const float depth = float(z_row + s.z.dx * rx);
+            const size_t index = row_start + size_t(x);
+            if (test == DepthTest::Less) {
+                if (!(depth < target.depth[index])) continue;
+                target.depth[index] = depth;
+            }
+            // Perspective-correct weights once per pixel (raster.md).
+            const double q = q_row + s.q.dx * rx, inv_q = 1 / q;
+            Fragment f;
+            f.x = x;
+            f.y = y;
+            f.triangle = s.triangle;
+            f.front_facing = s.front_facing;
+            f.depth = depth;
+            f.b1 = (b1_row + s.b1.dx * rx) * inv_q;
+            f.b2 = (b2_row + s.b2.dx * rx) * inv_q;
+            f.db1_dx = (s.b1.dx - f.b1 * s.q.dx) * inv_q;
+            f.db1_dy = (s.b1.dy - f.b1 * s.q.dy) * inv_q;
+            f.db2_dx = (s.b2.dx - f.b2 * s.q.dx) * inv_q;
+            f.db2_dy = (s.b2.dy - f.b2 * s.q.dy) * inv_q;
+            shader(static_cast<const Fragment&>(f), &target.colour.pixels[index * size_t(channels)]);
+            ++shaded;
+        }
+        for (int k = 0; k < 3; ++k) row[k] += s.step_y[k];
+    }
+    return shaded;
+}
+
+template <class Shader>
+size_t draw_tile(const Binning& binning, size_t tile, Framebuffer& target, DepthTest test, Shader& shader) {
+    size_t shaded = 0;
+    TriangleSetup setup;
+    for (uint32_t i = binning.bin_begin[tile]; i < binning.bin_begin[tile + 1]; ++i)
+        if (setup_triangle(binning, binning.entries[i], tile, setup))
+            shaded += draw_triangle(setup, target, test, shader);
+    return shaded;
+}
+
+}  // namespace detail
+
+template <class Shader>
+DrawStats draw(Framebuffer& target, std::span<const ClipPosition> positions, std::span<const uint32_t> indices,
+               const DrawOptions& options, Shader&& shader) {
+    detail::Binning binning = detail::bin_triangles(target.width(), target.height(), positions, indices, options);
+    // Per-tile counts summed in tile order keep the statistics deterministic.
+    std::vector<size_t> shaded(binning.tile_count(), 0);
+    parallel_for(binning.tile_count(), 1, [&](size_t begin, size_t end) {
+        for (size_t t = begin; t < end; ++t)
+            shaded[t] = detail::draw_tile(binning, t, target, options.depth_test, shader);
+    });
+    DrawStats stats = binning.stats;
+    for (size_t n : shaded) stats.fragments += n;
+    return stats;
+}
 
 }  // namespace meshtex::raster
