@@ -21,18 +21,16 @@ struct ClipPlane {
     double distance(const ClipPosition& p) const { return a * p.x + b * p.y + c * p.w + d; }
 };
 
-ClipVertex lerp(const ClipVertex& from, const ClipVertex& to, double t) {
+ClipPosition lerp(const ClipPosition& from, const ClipPosition& to, double t) {
     auto mix = [t](double u, double v) { return u + (v - u) * t; };
-    return {{mix(from.p.x, to.p.x), mix(from.p.y, to.p.y), mix(from.p.z, to.p.z), mix(from.p.w, to.p.w)},
-            mix(from.b1, to.b1),
-            mix(from.b2, to.b2)};
+    return {mix(from.x, to.x), mix(from.y, to.y), mix(from.z, to.z), mix(from.w, to.w)};
 }
 
-int clip_polygon(const ClipVertex* in, int n, const ClipPlane& plane, ClipVertex* out) {
+int clip_polygon(const ClipPosition* in, int n, const ClipPlane& plane, ClipPosition* out) {
     int m = 0;
     for (int i = 0; i < n; ++i) {
-        const ClipVertex &a = in[i], &b = in[(i + 1) % n];
-        double da = plane.distance(a.p), db = plane.distance(b.p);
+        const ClipPosition &a = in[i], &b = in[(i + 1) % n];
+        double da = plane.distance(a), db = plane.distance(b);
         bool a_in = da >= 0, b_in = db >= 0;
         if (a_in) out[m++] = a;
         if (a_in == b_in) continue;
@@ -45,7 +43,7 @@ int clip_polygon(const ClipVertex* in, int n, const ClipPlane& plane, ClipVertex
 
 }  // namespace
 
-int clip_triangle(const ClipVertex (&triangle)[3], const Viewport& viewport, ClipVertex (&out)[kMaxClipVertices]) {
+int clip_triangle(const ClipPosition (&triangle)[3], const Viewport& viewport, ClipPosition (&out)[kMaxClipVertices]) {
     const ClipPlane planes[] = {
         {0, 0, 1, -viewport.near_w},            // w >= near_w
         {1, 0, viewport.guard_x, 0},            // x >= -g w
@@ -53,9 +51,9 @@ int clip_triangle(const ClipVertex (&triangle)[3], const Viewport& viewport, Cli
         {0, 1, viewport.guard_y, 0},            // y >= -g w
         {0, -1, viewport.guard_y, 0},           // y <= g w
     };
-    ClipVertex buffer[kMaxClipVertices];
-    ClipVertex* src = out;
-    ClipVertex* dst = buffer;
+    ClipPosition buffer[kMaxClipVertices];
+    ClipPosition* src = out;
+    ClipPosition* dst = buffer;
     int n = 3;
     for (int i = 0; i < 3; ++i) out[i] = triangle[i];
     for (const ClipPlane& plane : planes) {

@@ -6,13 +6,6 @@
 
 namespace meshtex::raster::detail {
 
-// A clip-space vertex carrying the weights of the submitted triangle's
-// corners 1 and 2, so the pieces interpolate the original attributes.
-struct ClipVertex {
-    ClipPosition p;
-    double b1 = 0, b2 = 0;
-};
-
 // Near plane + 4 guard-band planes. A convex polygon gains at most one vertex
 // per plane, but rounding can classify nearly collinear vertices in any
 // pattern: n vertices with k inside give k + transitions <= 1.5 n, so the
@@ -22,6 +15,6 @@ inline constexpr int kMaxClipVertices = 19;
 // Clips the triangle against w >= near_w and then the guard band (left,
 // right, bottom, top), always in that order; writes the convex polygon left
 // (0 or 3 or more vertices, same winding) to `out` and returns its size.
-int clip_triangle(const ClipVertex (&triangle)[3], const Viewport& viewport, ClipVertex (&out)[kMaxClipVertices]);
+int clip_triangle(const ClipPosition (&triangle)[3], const Viewport& viewport, ClipPosition (&out)[kMaxClipVertices]);
 
 }  // namespace meshtex::raster::detail

@@ -73,27 +73,20 @@ void add_to_tiles(const PixelRect& r, uint32_t entry, const Binning& binning, Ch
 }
 
 // Near plane or guard band crossed: clip in homogeneous space, then draw the
-// polygon as a fan of pieces that keep the triangle's index.
+// polygon as a fan of pieces that keep the triangle's index (and so its
+// interpolation planes, triangle_setup.cpp).
 void clip_and_bin(uint32_t t, const Context& ctx, ChunkBins& out) {
     ++out.stats.clipped;
     const uint32_t* index = ctx.binning.indices + size_t(t) * 3;
-    ClipVertex triangle[3];
-    for (int k = 0; k < 3; ++k) triangle[k] = {ctx.positions[index[k]], double(k == 1), double(k == 2)};
-    ClipVertex polygon[kMaxClipVertices];
+    const ClipPosition triangle[3] = {ctx.positions[index[0]], ctx.positions[index[1]], ctx.positions[index[2]]};
+    ClipPosition polygon[kMaxClipVertices];
     int n = clip_triangle(triangle, ctx.viewport, polygon);
     ScreenVertex projected[kMaxClipVertices];
-    for (int i = 0; i < n; ++i) projected[i] = project(polygon[i].p, ctx.viewport);
+    for (int i = 0; i < n; ++i) projected[i] = project(polygon[i], ctx.viewport);
     for (int i = 1; i + 1 < n; ++i) {
         PixelRect rect;
         if (!cull_and_bound(projected[0], projected[i], projected[i + 1], ctx, out.stats, rect)) continue;
-        ClippedTriangle piece;
-        const int corner[3] = {0, i, i + 1};
-        for (int k = 0; k < 3; ++k) {
-            piece.v[k] = projected[corner[k]];
-            piece.b1[k] = polygon[corner[k]].b1;
-            piece.b2[k] = polygon[corner[k]].b2;
-        }
-        piece.triangle = t;
+        const ClippedTriangle piece{{projected[0], projected[i], projected[i + 1]}, t};
         add_to_tiles(rect, kClippedEntry | uint32_t(out.clipped.size()), ctx.binning, out);
         out.clipped.push_back(piece);
     }
@@ -163,6 +156,7 @@ Binning bin_triangles(int width, int height, std::span<const ClipPosition> posit
     binning.height = height;
     binning.tiles_x = (width + kTileSize - 1) >> kTileBits;
     binning.tiles_y = (height + kTileSize - 1) >> kTileBits;
+    binning.positions = positions.data();
     binning.indices = indices.data();
     binning.stats.triangles = indices.size() / 3;
     if (binning.tile_count() == 0) {

@@ -1,36 +1,38 @@
-// Triangle setup for one tile (raster.md, "Edge functions and the top-left
-// rule"; Pineda 1988; D3D11 functional spec, 3.4.2 "Rasterization Rules").
-// Coverage comes from the snapped integer vertices alone, so it is exact and
-// the same for every triangle sharing an edge; interpolation comes from the
-// exact vertex positions, so attributes do not carry the 1/512 px snapping
-// error, which grazing planes magnify into whole texels.
+// Triangle setup for one tile.
+// Coverage (raster.md, "Edge functions and the top-left rule"; Pineda 1988;
+// D3D11 functional spec 3.4.2, "Rasterization Rules") comes from the snapped
+// integer vertices alone, so it is exact and the same for every triangle
+// sharing an edge.
+// Interpolation comes from the submitted triangle's clip-space corners, in 2D
+// homogeneous coordinates (Olano and Greer 1997, "Triangle scan conversion
+// using 2D homogeneous coordinates"): with columns c_i = (x_i, y_i, w_i), a
+// point of the triangle seen at NDC n = (nx, ny) is w (nx, ny, 1) = M b, so
+// b_i / w = (M^-1 (nx, ny, 1))_i is affine in the pixel, and 1/w is their
+// sum. These planes do not depend on clipping or snapping: pieces of a
+// clipped triangle interpolate exactly like the whole would, and grazing
+// planes do not magnify the 1/512 px snapping error into texels.
 #include "viewport.h"
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace meshtex::raster::detail {
 
 namespace {
 
-struct Corners {
-    const ScreenVertex* v[3];
-    double b1[3], b2[3];
+struct Source {
+    ScreenVertex v[3];
     uint32_t triangle;
 };
 
-Corners corners_of(const Binning& binning, uint32_t entry) {
-    Corners c;
+Source source_of(const Binning& binning, uint32_t entry) {
     if (entry & kClippedEntry) {
         const ClippedTriangle& t = binning.clipped[entry & ~kClippedEntry];
-        for (int k = 0; k < 3; ++k) c.v[k] = &t.v[k], c.b1[k] = t.b1[k], c.b2[k] = t.b2[k];
-        c.triangle = t.triangle;
-    } else {
-        const uint32_t* index = binning.indices + size_t(entry) * 3;
-        for (int k = 0; k < 3; ++k) c.v[k] = &binning.vertices[index[k]], c.b1[k] = k == 1, c.b2[k] = k == 2;
-        c.triangle = entry;
+        return {{t.v[0], t.v[1], t.v[2]}, t.triangle};
     }
-    return c;
+    const uint32_t* index = binning.indices + size_t(entry) * 3;
+    return {{binning.vertices[index[0]], binning.vertices[index[1]], binning.vertices[index[2]]}, entry};
 }
 
 // y down, triangle wound so that E_01(p2) > 0: an edge is top-left when it
@@ -41,84 +43,83 @@ int64_t fill_rule_bias(const ScreenVertex& i, const ScreenVertex& j) {
     return dy < 0 || (dy == 0 && dx > 0) ? 0 : -1;
 }
 
-// Pixel geometry of the plane fit: origin, edge vectors and 1/det.
-struct PlaneFrame {
-    double x0, y0, d1x, d1y, d2x, d2y, inv_det, cx, cy;
-};
-
-Plane fit(const PlaneFrame& g, double f0, double f1, double f2) {
-    Plane p;
-    p.dx = ((f1 - f0) * g.d2y - (f2 - f0) * g.d1y) * g.inv_det;
-    p.dy = ((f2 - f0) * g.d1x - (f1 - f0) * g.d2x) * g.inv_det;
-    p.at = f0 + p.dx * g.cx + p.dy * g.cy;
-    return p;
+// The pixels of `tile` inside the triangle's bounding box (pixel x has its
+// centre at 256 x + 128 in fixed point); false if there are none.
+bool pixel_rect(const Binning& binning, const ScreenVertex (&v)[3], size_t tile, TriangleSetup& s) {
+    const int tx = int(tile % size_t(binning.tiles_x)), ty = int(tile / size_t(binning.tiles_x));
+    const int64_t lo_x = std::min({v[0].sx, v[1].sx, v[2].sx}), hi_x = std::max({v[0].sx, v[1].sx, v[2].sx});
+    const int64_t lo_y = std::min({v[0].sy, v[1].sy, v[2].sy}), hi_y = std::max({v[0].sy, v[1].sy, v[2].sy});
+    const int64_t half = kSubPixel / 2;
+    s.x0 = int(std::max<int64_t>((lo_x + half - 1) >> kSubPixelBits, tx * kTileSize));
+    s.y0 = int(std::max<int64_t>((lo_y + half - 1) >> kSubPixelBits, ty * kTileSize));
+    s.x1 = int(std::min<int64_t>((hi_x - half) >> kSubPixelBits, std::min(binning.width, (tx + 1) * kTileSize) - 1));
+    s.y1 = int(std::min<int64_t>((hi_y - half) >> kSubPixelBits, std::min(binning.height, (ty + 1) * kTileSize) - 1));
+    return s.x0 <= s.x1 && s.y0 <= s.y1;
 }
 
-// Exact positions unless snapping changed the triangle a lot (slivers lose
-// or flip their area): then the snapped one, whose weights at the centres it
-// covers never extrapolate far.
-PlaneFrame plane_frame(const ScreenVertex* const (&v)[3], int64_t snapped_det, int x0, int y0) {
-    auto frame = [&](double ax, double ay, double bx, double by, double cx, double cy) {
-        return PlaneFrame{ax, ay, bx - ax, by - ay, cx - ax, cy - ay, 0, x0 + 0.5 - ax, y0 + 0.5 - ay};
-    };
-    PlaneFrame g = frame(v[0]->x, v[0]->y, v[1]->x, v[1]->y, v[2]->x, v[2]->y);
-    double det = g.d1x * g.d2y - g.d1y * g.d2x;
-    double snapped = double(snapped_det) / double(kSubPixel * kSubPixel);
-    if (!(det / snapped >= 0.5)) {
-        constexpr double s = 1.0 / kSubPixel;
-        g = frame(v[0]->sx * s, v[0]->sy * s, v[1]->sx * s, v[1]->sy * s, v[2]->sx * s, v[2]->sy * s);
-        det = snapped;
+// Edge k is opposite vertex k: E_ij(p) = (xj - xi)(py - yi) - (yj - yi)(px - xi)
+// at the centre of pixel (x0, y0), biased by the fill rule. Every product
+// fits int64 (viewport.h). False if the rectangle is wholly outside an edge;
+// `inside` tells whether it is wholly inside all three.
+bool edge_functions(const ScreenVertex (&v)[3], TriangleSetup& s) {
+    const int64_t px = int64_t(s.x0) * kSubPixel + kSubPixel / 2, py = int64_t(s.y0) * kSubPixel + kSubPixel / 2;
+    const int64_t w = s.x1 - s.x0, h = s.y1 - s.y0;
+    s.inside = true;
+    for (int k = 0; k < 3; ++k) {
+        const ScreenVertex &i = v[(k + 1) % 3], &j = v[(k + 2) % 3];
+        const int64_t dx = int64_t(j.sx) - i.sx, dy = int64_t(j.sy) - i.sy;
+        s.step_x[k] = -dy * kSubPixel;
+        s.step_y[k] = dx * kSubPixel;
+        s.edge[k] = dx * (py - i.sy) - dy * (px - i.sx) + fill_rule_bias(i, j);
+        // An affine function's extremes over a rectangle are at its corners.
+        const int64_t span_x = s.step_x[k] * w, span_y = s.step_y[k] * h;
+        if (s.edge[k] + std::max<int64_t>(span_x, 0) + std::max<int64_t>(span_y, 0) < 0) return false;
+        s.inside = s.inside && s.edge[k] + std::min<int64_t>(span_x, 0) + std::min<int64_t>(span_y, 0) >= 0;
     }
-    g.inv_det = 1 / det;
-    return g;
+    return true;
+}
+
+// Planes of b1/w, b2/w, 1/w and z/w over the pixels from the rows of M^-1
+// (cofactors: row i = c_j x c_k / det).
+void interpolation_planes(const Binning& binning, uint32_t triangle, TriangleSetup& s) {
+    const uint32_t* index = binning.indices + size_t(triangle) * 3;
+    const ClipPosition* p[3] = {&binning.positions[index[0]], &binning.positions[index[1]], &binning.positions[index[2]]};
+    Vec3 c[3], r[3];
+    for (int i = 0; i < 3; ++i) c[i] = {p[i]->x, p[i]->y, p[i]->w};
+    for (int i = 0; i < 3; ++i) r[i] = cross(c[(i + 1) % 3], c[(i + 2) % 3]);
+    const double inv_det = 1 / dot(c[0], r[0]);
+    if (!std::isfinite(inv_det)) {
+        // The triangle's plane holds the eye: it projects to a line, and only
+        // snapping gave it pixels. Flat weights keep them finite.
+        s.q = {1, 0, 0}, s.b1 = {1.0 / 3, 0, 0}, s.b2 = {1.0 / 3, 0, 0}, s.z = {0, 0, 0};
+        return;
+    }
+    // NDC of pixel (x, y)'s centre: nx = (2 x + 1) / W - 1, ny = 1 - (2 y + 1) / H.
+    const double sx = 2.0 / binning.width, sy = -2.0 / binning.height;
+    const double nx0 = (s.x0 + 0.5) * sx - 1, ny0 = 1 + (s.y0 + 0.5) * sy;
+    auto plane = [&](double f0, double f1, double f2) {
+        Vec3 l = (r[0] * f0 + r[1] * f1 + r[2] * f2) * inv_det;   // f / w = l . (nx, ny, 1)
+        return Plane{l.x * nx0 + l.y * ny0 + l.z, l.x * sx, l.y * sy};
+    };
+    s.q = plane(1, 1, 1);
+    s.b1 = plane(0, 1, 0);
+    s.b2 = plane(0, 0, 1);
+    s.z = plane(p[0]->z, p[1]->z, p[2]->z);
 }
 
 }  // namespace
 
 bool setup_triangle(const Binning& binning, uint32_t entry, size_t tile, TriangleSetup& s) {
-    Corners c = corners_of(binning, entry);
-    const ScreenVertex *a = c.v[0], *b = c.v[1], *d = c.v[2];
-    int64_t det = (int64_t(b->sx) - a->sx) * (int64_t(d->sy) - a->sy) - (int64_t(b->sy) - a->sy) * (int64_t(d->sx) - a->sx);
+    Source src = source_of(binning, entry);
+    ScreenVertex(&v)[3] = src.v;
+    const int64_t det = (int64_t(v[1].sx) - v[0].sx) * (int64_t(v[2].sy) - v[0].sy) -
+                        (int64_t(v[1].sy) - v[0].sy) * (int64_t(v[2].sx) - v[0].sx);
     assert(det != 0);   // binning culls zero area
     s.front_facing = det > 0;
-    if (det < 0) std::swap(b, d);   // so that E_01(p2) > 0
-
-    // The triangle's pixel centres within the tile.
-    int tx = int(tile % size_t(binning.tiles_x)), ty = int(tile / size_t(binning.tiles_x));
-    int64_t lo_x = std::min({a->sx, b->sx, d->sx}), hi_x = std::max({a->sx, b->sx, d->sx});
-    int64_t lo_y = std::min({a->sy, b->sy, d->sy}), hi_y = std::max({a->sy, b->sy, d->sy});
-    s.x0 = int(std::max<int64_t>((lo_x + kSubPixel / 2 - 1) >> kSubPixelBits, tx * kTileSize));
-    s.y0 = int(std::max<int64_t>((lo_y + kSubPixel / 2 - 1) >> kSubPixelBits, ty * kTileSize));
-    s.x1 = int(std::min<int64_t>((hi_x - kSubPixel / 2) >> kSubPixelBits, std::min(binning.width, (tx + 1) * kTileSize) - 1));
-    s.y1 = int(std::min<int64_t>((hi_y - kSubPixel / 2) >> kSubPixelBits, std::min(binning.height, (ty + 1) * kTileSize) - 1));
-    if (s.x0 > s.x1 || s.y0 > s.y1) return false;
-
-    // Edge k is opposite vertex k: E_ij(p) = (xj - xi)(py - yi) - (yj - yi)(px - xi).
-    const ScreenVertex* ordered[3] = {a, b, d};
-    const int64_t px = int64_t(s.x0) * kSubPixel + kSubPixel / 2, py = int64_t(s.y0) * kSubPixel + kSubPixel / 2;
-    const int64_t w = s.x1 - s.x0, h = s.y1 - s.y0;
-    s.inside = true;
-    for (int k = 0; k < 3; ++k) {
-        const ScreenVertex &i = *ordered[(k + 1) % 3], &j = *ordered[(k + 2) % 3];
-        int64_t dx = int64_t(j.sx) - i.sx, dy = int64_t(j.sy) - i.sy;
-        s.step_x[k] = -dy * kSubPixel;
-        s.step_y[k] = dx * kSubPixel;
-        s.edge[k] = dx * (py - i.sy) - dy * (px - i.sx) + fill_rule_bias(i, j);
-        // The affine edge function's extremes over the rectangle are at corners.
-        int64_t span_x = s.step_x[k] * w, span_y = s.step_y[k] * h;
-        int64_t most = s.edge[k] + std::max<int64_t>(span_x, 0) + std::max<int64_t>(span_y, 0);
-        int64_t least = s.edge[k] + std::min<int64_t>(span_x, 0) + std::min<int64_t>(span_y, 0);
-        if (most < 0) return false;
-        s.inside = s.inside && least >= 0;
-    }
-
-    PlaneFrame g = plane_frame(c.v, det, s.x0, s.y0);
-    const ScreenVertex* const* v = c.v;
-    s.q = fit(g, v[0]->q, v[1]->q, v[2]->q);
-    s.b1 = fit(g, c.b1[0] * v[0]->q, c.b1[1] * v[1]->q, c.b1[2] * v[2]->q);
-    s.b2 = fit(g, c.b2[0] * v[0]->q, c.b2[1] * v[1]->q, c.b2[2] * v[2]->q);
-    s.z = fit(g, v[0]->z, v[1]->z, v[2]->z);
-    s.triangle = c.triangle;
+    if (det < 0) std::swap(v[1], v[2]);   // so that E_01(p2) > 0
+    if (!pixel_rect(binning, v, tile, s) || !edge_functions(v, s)) return false;
+    interpolation_planes(binning, src.triangle, s);
+    s.triangle = src.triangle;
     return true;
 }
 

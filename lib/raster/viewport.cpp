@@ -25,14 +25,9 @@ uint16_t outcode(const ClipPosition& p, const Viewport& viewport) {
 }
 
 ScreenVertex project(const ClipPosition& p, const Viewport& viewport) {
-    ScreenVertex v;
-    v.q = 1 / p.w;
-    v.x = (p.x * v.q + 1) * (0.5 * viewport.width);
-    v.y = (1 - p.y * v.q) * (0.5 * viewport.height);
-    v.z = p.z * v.q;
-    v.sx = int32_t(std::llround(v.x * kSubPixel));
-    v.sy = int32_t(std::llround(v.y * kSubPixel));
-    return v;
+    double q = 1 / p.w;
+    double x = (p.x * q + 1) * (0.5 * viewport.width), y = (1 - p.y * q) * (0.5 * viewport.height);
+    return {int32_t(std::llround(x * kSubPixel)), int32_t(std::llround(y * kSubPixel))};
 }
 
 }  // namespace meshtex::raster::detail

@@ -44,10 +44,10 @@ struct Viewport {
 
 uint16_t outcode(const ClipPosition& p, const Viewport& viewport);
 
-// The one viewport transform every path uses, so a vertex shared by a clipped
-// and an unclipped triangle lands on the same snapped point (crack-free
-// clipping needs in-frustum vertices bit-exact). Precondition: w >= near_w
-// and the point inside the guard band.
+// The one viewport transform and snapping every path uses, so a vertex
+// shared by a clipped and an unclipped triangle lands on the same snapped
+// point (crack-free clipping needs in-frustum vertices bit-exact).
+// Precondition: w >= near_w and the point inside the guard band.
 ScreenVertex project(const ClipPosition& p, const Viewport& viewport);
 
 }  // namespace meshtex::raster::detail

@@ -33,6 +33,22 @@ inline ClipPosition at_screen(double x, double y, int width, int height, double 
     return {nx * w, ny * w, z * w, w};
 }
 
+// GL's perspective projection of an eye-space point (camera at the origin
+// looking down -z, y up): f = 1 / tan(fovy / 2), w = -z.
+struct Camera {
+    double f = 1.7, aspect = 1, near = 0.1, far = 100;
+    ClipPosition clip(meshtex::Vec3 p) const {
+        double a = (far + near) / (near - far), b = 2 * far * near / (near - far);
+        return {f / aspect * p.x, f * p.y, a * p.z + b, -p.z};
+    }
+    // The eye-space direction through NDC point (nx, ny), at z = -1.
+    meshtex::Vec3 ray(double nx, double ny) const { return {nx * aspect / f, ny / f, -1}; }
+};
+
+// NDC of pixel (x, y)'s centre.
+inline double ndc_x(double x, int width) { return 2 * (x + 0.5) / width - 1; }
+inline double ndc_y(double y, int height) { return 1 - 2 * (y + 0.5) / height; }
+
 struct Triangles {
     std::vector<ClipPosition> positions;
     std::vector<uint32_t> indices;

@@ -176,7 +176,7 @@ Binning bin_triangles(int width, int height, std::span<const ClipPosition> posit
 // Preconditions: indices.size() % 3 == 0, every index < positions.size(),
 // target sizes consistent, width and height at most 32768. Non-finite
 // positions reject their triangle. Cost: O(vertices + triangles + pixels
-// touched by triangle bounding boxes); memory 48 bytes per vertex, about 8 per
+// touched by triangle bounding boxes); memory 10 bytes per vertex, about 8 per
 // triangle and tile it touches. Can be called again to draw more into the
 // same framebuffer.
 template <class Shader>
@@ -197,18 +197,16 @@ namespace detail {
 inline constexpr int kTileBits = 6;   // 64 x 64 tiles (llvmpipe TILE_ORDER 6)
 inline constexpr int kTileSize = 1 << kTileBits;
 
-// A vertex after the viewport transform.
+// A vertex after the viewport transform, snapped to 1/256 px: coverage
+// comes from these alone.
 struct ScreenVertex {
-    int32_t sx = 0, sy = 0;   // snapped to 1/256 px: coverage comes from these
-    double x = 0, y = 0;      // exact position in pixels: interpolation comes from these
-    double q = 0, z = 0;      // 1/w and z/w
+    int32_t sx = 0, sy = 0;
 };
 
-// A piece of a triangle that crossed the near plane or the guard band, with
-// the weights of the submitted triangle's corners 1 and 2 at each vertex.
+// A piece of a triangle that crossed the near plane or the guard band. It
+// interpolates with the planes of the submitted triangle.
 struct ClippedTriangle {
     ScreenVertex v[3];
-    double b1[3], b2[3];
     uint32_t triangle;
 };
 
@@ -216,7 +214,8 @@ inline constexpr uint32_t kClippedEntry = 0x80000000u;   // bin entry names a Cl
 
 struct Binning {
     int width = 0, height = 0, tiles_x = 0, tiles_y = 0;
-    std::vector<ScreenVertex> vertices;          // one per position
+    std::vector<ScreenVertex> vertices;          // one per position (inside the guard band)
+    const ClipPosition* positions = nullptr;
     const uint32_t* indices = nullptr;
     std::vector<ClippedTriangle> clipped;
     std::vector<uint32_t> bin_begin;             // tiles + 1 offsets into entries
