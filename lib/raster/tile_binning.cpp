@@ -49,7 +49,7 @@ bool cull_and_bound(const ScreenVertex& a, const ScreenVertex& b, const ScreenVe
         ++stats.culled_degenerate;
         return false;
     }
-    if (det < 0 && ctx.options.cull_back_faces) {
+    if (det > 0 && ctx.options.cull_back_faces) {   // clockwise in NDC (y up)
         ++stats.culled_back;
         return false;
     }

@@ -115,7 +115,7 @@ bool setup_triangle(const Binning& binning, uint32_t entry, size_t tile, Triangl
     const int64_t det = (int64_t(v[1].sx) - v[0].sx) * (int64_t(v[2].sy) - v[0].sy) -
                         (int64_t(v[1].sy) - v[0].sy) * (int64_t(v[2].sx) - v[0].sx);
     assert(det != 0);   // binning culls zero area
-    s.front_facing = det > 0;
+    s.front_facing = det < 0;   // counter-clockwise in NDC: y up flips the sign
     if (det < 0) std::swap(v[1], v[2]);   // so that E_01(p2) > 0
     if (!pixel_rect(binning, v, tile, s) || !edge_functions(v, s)) return false;
     interpolation_planes(binning, src.triangle, s);

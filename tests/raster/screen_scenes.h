@@ -56,8 +56,8 @@ struct Triangles {
     size_t count() const { return indices.size() / 3; }
 };
 
-// Signed area of triangle t on the y-down screen, from the clip positions
-// (> 0: clockwise on screen, counter-clockwise in NDC, a front face).
+// Signed area of triangle t in y-down pixel coordinates, from the clip
+// positions (< 0: counter-clockwise in NDC, a front face).
 inline double screen_area(const Triangles& m, size_t t, int width, int height) {
     auto screen = [&](uint32_t i) {
         const ClipPosition& p = m.positions[i];

@@ -1,7 +1,7 @@
 // Perspective-correct interpolation: a checkerboard floor and wall stretching
 // to grazing angles (and behind the camera, so the near plane cuts them) give
 // at every pixel the UV of the analytic ray-plane intersection within 1e-3
-// texel of a 1024-texel texture (in practice 1e-9), analytic derivatives equal to finite
+// texel of a 1024-texel texture (in practice 1e-12), analytic derivatives equal to finite
 // differences of that UV, and depth z/w; the depth test keeps the nearest.
 #include "screen_scenes.h"
 

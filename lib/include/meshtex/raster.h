@@ -84,8 +84,8 @@ void dilate(Image& image, std::vector<uint8_t>& filled, int texels);
 // (GL); the framebuffer has y down, pixel (x, y) covering [x, x+1) x [y, y+1)
 // with its centre at (x + 0.5, y + 0.5); depth is z/w with no far or depth
 // clipping (the caller's projection chooses the range). Front faces wind
-// counter-clockwise in NDC (GL's default glFrontFace), which is clockwise on
-// the y-down screen.
+// counter-clockwise in NDC as seen on screen (GL's default glFrontFace); in
+// the y-down pixel coordinates their signed area is negative.
 
 // A vertex position in homogeneous clip space.
 struct ClipPosition {
