@@ -97,14 +97,13 @@ void interpolation_planes(const Binning& binning, uint32_t triangle, TriangleSet
     // NDC of pixel (x, y)'s centre: nx = (2 x + 1) / W - 1, ny = 1 - (2 y + 1) / H.
     const double sx = 2.0 / binning.width, sy = -2.0 / binning.height;
     const double nx0 = (s.x0 + 0.5) * sx - 1, ny0 = 1 + (s.y0 + 0.5) * sy;
-    auto plane = [&](double f0, double f1, double f2) {
-        Vec3 l = (r[0] * f0 + r[1] * f1 + r[2] * f2) * inv_det;   // f / w = l . (nx, ny, 1)
-        return Plane{l.x * nx0 + l.y * ny0 + l.z, l.x * sx, l.y * sy};
-    };
-    s.q = plane(1, 1, 1);
-    s.b1 = plane(0, 1, 0);
-    s.b2 = plane(0, 0, 1);
-    s.z = plane(p[0]->z, p[1]->z, p[2]->z);
+    // f/w = l . (nx, ny, 1) with l = sum f_i r_i / det; spelled out per plane,
+    // as the compiler may not drop the products by 0 and 1 (IEEE rules).
+    auto plane = [&](Vec3 l) { return Plane{l.x * nx0 + l.y * ny0 + l.z, l.x * sx, l.y * sy}; };
+    s.q = plane((r[0] + r[1] + r[2]) * inv_det);
+    s.b1 = plane(r[1] * inv_det);
+    s.b2 = plane(r[2] * inv_det);
+    s.z = plane((r[0] * p[0]->z + r[1] * p[1]->z + r[2] * p[2]->z) * inv_det);
 }
 
 }  // namespace
