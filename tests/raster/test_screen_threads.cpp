@@ -60,7 +60,7 @@ Frame render(const Triangles& m, int threads, raster::DepthTest test) {
 
 TEST(ScreenThreads, OneAndTwoThreadsGiveIdenticalBuffers) {
     for (raster::DepthTest test : {raster::DepthTest::Less, raster::DepthTest::Off}) {
-        Triangles m = random_scene(5, 4000);
+        Triangles m = random_scene(5, 10000);   // three chunks of the binning
         Frame one = render(m, 1, test), two = render(m, 2, test);
         ASSERT_EQ(one.fb.colour.pixels.size(), two.fb.colour.pixels.size());
         EXPECT_EQ(0, std::memcmp(one.fb.colour.pixels.data(), two.fb.colour.pixels.data(),
@@ -73,24 +73,35 @@ TEST(ScreenThreads, OneAndTwoThreadsGiveIdenticalBuffers) {
     }
 }
 
+// 12000 triangles (three chunks of the binning, every tile): squares with
+// corners on pixel corners, so the pixels each covers are known exactly and
+// painting them in order gives the reference.
 TEST(ScreenThreads, TheLastSubmittedTriangleIsDrawnLast) {
-    Triangles m = random_scene(9, 300);
-    // Reference: each triangle alone, the largest index covering a pixel wins.
+    Random random(9);
+    Triangles m;
     std::vector<int> last(size_t(kWidth * kHeight), -1);
-    for (size_t t = 0; t < m.count(); ++t) {
-        Triangles one;
-        one.positions = m.positions;
-        one.indices.assign(m.indices.begin() + long(3 * t), m.indices.begin() + long(3 * t + 3));
-        std::vector<int> counts = coverage_counts(one, kWidth, kHeight);
-        for (size_t i = 0; i < counts.size(); ++i)
-            if (counts[i]) last[i] = int(t);
+    for (uint32_t square = 0; square < 6000; ++square) {
+        int size = 1 + int(random.below(random.below(4) ? 12 : 150));
+        int x0 = int(random.below(kWidth + 20)) - 10, y0 = int(random.below(kHeight + 20)) - 10;
+        int x1 = x0 + size, y1 = y0 + size;
+        double w = random.uniform(0.5, 2);
+        uint32_t base = uint32_t(m.positions.size());
+        for (auto [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}})
+            m.positions.push_back(at_screen(x, y, kWidth, kHeight, w, random.uniform()));
+        m.add(base, base + 1, base + 2);
+        m.add(base, base + 3, base + 2);
+        for (int y = std::max(y0, 0); y < std::min(y1, kHeight); ++y)
+            for (int x = std::max(x0, 0); x < std::min(x1, kWidth); ++x) last[size_t(y * kWidth + x)] = int(square);
     }
-    Frame f = render(m, 2, raster::DepthTest::Off);
-    size_t covered = 0;
-    for (size_t i = 0; i < last.size(); ++i) {
-        if (last[i] < 0) continue;
-        ++covered;
-        ASSERT_EQ(f.fb.colour.pixels[4 * i + 2], float(last[i])) << "pixel " << i;
+    for (int threads : {1, 2}) {
+        set_thread_count(threads);
+        raster::Framebuffer fb(kWidth, kHeight, 1);
+        raster::DrawOptions options;
+        options.depth_test = raster::DepthTest::Off;
+        raster::draw(fb, m.positions, m.indices, options,
+                     [](const raster::Fragment& f, float* c) { c[0] = float(f.triangle / 2 + 1); });
+        set_thread_count(0);
+        for (size_t i = 0; i < last.size(); ++i)
+            ASSERT_EQ(fb.colour.pixels[i], float(last[i] + 1)) << "pixel " << i << ", " << threads << " threads";
     }
-    EXPECT_GT(covered, size_t(kWidth * kHeight / 2));
 }
