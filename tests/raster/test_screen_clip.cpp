@@ -4,6 +4,8 @@
 // once; clipped meshes have no cracks; outcodes reject what is outside.
 #include "screen_scenes.h"
 
+#include "../../lib/raster/homogeneous_clip.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -222,4 +224,37 @@ TEST(ScreenClip, OutcodesRejectAndGuardBandAvoidsClipping) {
     for (int y = 0; y < kHeight; ++y)
         for (int x = 0; x < kWidth; ++x)
             ASSERT_EQ(counts[size_t(y * kWidth + x)], x >= kWidth / 4 && y < kHeight * 3 / 4 ? 1 : 0) << x << "," << y;
+}
+
+// The clipper's crack-freedom, bit for bit: an edge clipped as AB in one
+// triangle and as BA in its neighbour yields identical new vertices, across
+// the near plane and the guard band (Giesen, pipeline part 5). Snapping hides
+// last-bit differences almost always, so this checks the clipper directly.
+TEST(ScreenClip, SharedEdgesClipToIdenticalBits) {
+    Random random(77);
+    const raster::detail::Viewport viewport(kWidth, kHeight, 1e-3);
+    auto random_point = [&](double w_lo, double w_hi) {
+        double w = random.uniform(w_lo, w_hi), reach = random.below(2) ? 3 : 3e5;   // reach: past the guard band
+        return ClipPosition{random.uniform(-reach, reach) * w, random.uniform(-reach, reach) * w, random.uniform(), w};
+    };
+    size_t shared_vertices = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        ClipPosition a = random_point(-2, 0.5), b = random_point(0.01, 3), c = random_point(-1, 3), d = random_point(-1, 3);
+        const ClipPosition first[3] = {a, b, c}, second[3] = {b, a, d};
+        ClipPosition p[raster::detail::kMaxClipVertices], q[raster::detail::kMaxClipVertices];
+        int n = raster::detail::clip_triangle(first, viewport, p), m = raster::detail::clip_triangle(second, viewport, q);
+        for (int i = 0; i < n; ++i) {
+            // New vertices on segment AB: A + t (B - A) with 0 < t < 1.
+            double t = (p[i].w - a.w) / (b.w - a.w);
+            if (!(t > 1e-12 && t < 1 - 1e-12)) continue;
+            auto off = [&](double pa, double pb, double v) { return std::abs(pa + t * (pb - pa) - v) > 1e-9 * (std::abs(pa) + std::abs(pb)); };
+            if (off(a.x, b.x, p[i].x) || off(a.y, b.y, p[i].y) || off(a.z, b.z, p[i].z)) continue;
+            bool found = false;
+            for (int j = 0; j < m; ++j)
+                found = found || (q[j].x == p[i].x && q[j].y == p[i].y && q[j].z == p[i].z && q[j].w == p[i].w);
+            EXPECT_TRUE(found) << "trial " << trial << " vertex " << i;
+            ++shared_vertices;
+        }
+    }
+    EXPECT_GT(shared_vertices, 1000u);
 }

@@ -163,3 +163,19 @@ TEST(ScreenFillRule, RectangleOnCentresCoversHalfOpenRange) {
         for (int x = 0; x < 16; ++x)
             EXPECT_EQ(at(counts, x, y), x >= 2 && x < 6 && y >= 2 && y < 5 ? 1 : 0) << x << "," << y;
 }
+
+// 8 sub-pixel bits: an edge 1/256 px to either side of a row or column of
+// centres decides them by position, not by the tie rule.
+TEST(ScreenFillRule, EdgesResolveOneTwoHundredFiftySixthOfAPixel) {
+    for (int k = -3; k <= 3; ++k) {
+        double d = k / 256.0;
+        // Right edge x = 4.5 + d: column 4 is inside only when the edge passes it.
+        auto right = cover({{0.5, 1.5}, {4.5 + d, 1.5}, {4.5 + d, 14.5}});
+        auto bottom = cover({{1.5, 0.5}, {14.5, 4.5 + d}, {1.5, 4.5 + d}});
+        EXPECT_EQ(at(right, 4, 12), k > 0 ? 1 : 0) << k;
+        EXPECT_EQ(at(bottom, 2, 4), k > 0 ? 1 : 0) << k;
+        // Left edge x = 4.5 + d: column 4 inside unless the edge is past it.
+        auto left = cover({{4.5 + d, 1.5}, {12.5, 1.5}, {4.5 + d, 14.5}});
+        EXPECT_EQ(at(left, 4, 12), k <= 0 ? 1 : 0) << k;
+    }
+}
