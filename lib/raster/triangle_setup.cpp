@@ -81,8 +81,10 @@ bool edge_functions(const ScreenVertex (&v)[3], TriangleSetup& s) {
 
 // Planes of b1/w, b2/w, 1/w and z/w over the pixels from the rows of M^-1
 // (cofactors: row i = c_j x c_k / det).
-void interpolation_planes(const Binning& binning, uint32_t triangle, TriangleSetup& s) {
-    const uint32_t* index = binning.indices + size_t(triangle) * 3;
+}  // namespace
+
+void setup_planes(const Binning& binning, TriangleSetup& s) {
+    const uint32_t* index = binning.indices + size_t(s.triangle) * 3;
     const ClipPosition* p[3] = {&binning.positions[index[0]], &binning.positions[index[1]], &binning.positions[index[2]]};
     Vec3 c[3], r[3];
     for (int i = 0; i < 3; ++i) c[i] = {p[i]->x, p[i]->y, p[i]->w};
@@ -106,8 +108,6 @@ void interpolation_planes(const Binning& binning, uint32_t triangle, TriangleSet
     s.z = plane((r[0] * p[0]->z + r[1] * p[1]->z + r[2] * p[2]->z) * inv_det);
 }
 
-}  // namespace
-
 bool setup_triangle(const Binning& binning, uint32_t entry, size_t tile, TriangleSetup& s) {
     Source src = source_of(binning, entry);
     ScreenVertex(&v)[3] = src.v;
@@ -116,10 +116,8 @@ bool setup_triangle(const Binning& binning, uint32_t entry, size_t tile, Triangl
     assert(det != 0);   // binning culls zero area
     s.front_facing = det < 0;   // counter-clockwise in NDC: y up flips the sign
     if (det < 0) std::swap(v[1], v[2]);   // so that E_01(p2) > 0
-    if (!pixel_rect(binning, v, tile, s) || !edge_functions(v, s)) return false;
-    interpolation_planes(binning, src.triangle, s);
     s.triangle = src.triangle;
-    return true;
+    return pixel_rect(binning, v, tile, s) && edge_functions(v, s);
 }
 
 }  // namespace meshtex::raster::detail

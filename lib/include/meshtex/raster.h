@@ -176,7 +176,7 @@ Binning bin_triangles(int width, int height, std::span<const ClipPosition> posit
 // Preconditions: indices.size() % 3 == 0, every index < positions.size(),
 // target sizes consistent, width and height at most 32768. Non-finite
 // positions reject their triangle. Cost: O(vertices + triangles + pixels
-// touched by triangle bounding boxes); memory 10 bytes per vertex, about 8 per
+// touched by triangle bounding boxes); memory 10 bytes per vertex, about 12 per
 // triangle and tile it touches. Can be called again to draw more into the
 // same framebuffer.
 template <class Shader>
@@ -239,40 +239,44 @@ struct TriangleSetup {
     bool inside;                             // every pixel of the rectangle is covered
 };
 
-// Sets up bin entry `entry` for the pixels of `tile`; false when it covers no
-// pixel centre there.
+// Sets up the coverage of bin entry `entry` over the pixels of `tile`; false
+// when it surely covers no pixel centre there.
 bool setup_triangle(const Binning& binning, uint32_t entry, size_t tile, TriangleSetup& setup);
 
+// Adds the interpolation planes, once the triangle covers a pixel: many small
+// triangles cover none, and the planes are most of the setup cost.
+void setup_planes(const Binning& binning, TriangleSetup& setup);
+
 template <class Shader>
-size_t draw_triangle(const TriangleSetup& s, Framebuffer& target, DepthTest test, Shader& shader) {
+size_t draw_triangle(const Binning& binning, TriangleSetup& s, Framebuffer& target, DepthTest test, Shader& shader) {
     const int width = target.width(), channels = target.colour.channels;
     size_t shaded = 0;
+    bool planes = false;
     int64_t row[3] = {s.edge[0], s.edge[1], s.edge[2]};
     for (int y = s.y0; y <= s.y1; ++y) {
         const double ry = y - s.y0;
-        const double q_row = s.q.at + s.q.dy * ry, b1_row = s.b1.at + s.b1.dy * ry, b2_row = s.b2.at + s.b2.dy * ry,
-                     z_row = s.z.at + s.z.dy * ry;
         int64_t e0 = row[0], e1 = row[1], e2 = row[2];
         const size_t row_start = size_t(y) * size_t(width);
         for (int x = s.x0; x <= s.x1; ++x, e0 += s.step_x[0], e1 += s.step_x[1], e2 += s.step_x[2]) {
             if (!s.inside && (e0 | e1 | e2) < 0) continue;
+            if (!planes) setup_planes(binning, s), planes = true;
             const double rx = x - s.x0;
-            const float depth = float(z_row + s.z.dx * rx);
+            const float depth = float(s.z.at + s.z.dy * ry + s.z.dx * rx);
             const size_t index = row_start + size_t(x);
             if (test == DepthTest::Less) {
                 if (!(depth < target.depth[index])) continue;
                 target.depth[index] = depth;
             }
             // Perspective-correct weights once per pixel (raster.md).
-            const double q = q_row + s.q.dx * rx, inv_q = 1 / q;
+            const double q = s.q.at + s.q.dy * ry + s.q.dx * rx, inv_q = 1 / q;
             Fragment f;
             f.x = x;
             f.y = y;
             f.triangle = s.triangle;
             f.front_facing = s.front_facing;
             f.depth = depth;
-            f.b1 = (b1_row + s.b1.dx * rx) * inv_q;
-            f.b2 = (b2_row + s.b2.dx * rx) * inv_q;
+            f.b1 = (s.b1.at + s.b1.dy * ry + s.b1.dx * rx) * inv_q;
+            f.b2 = (s.b2.at + s.b2.dy * ry + s.b2.dx * rx) * inv_q;
             f.db1_dx = (s.b1.dx - f.b1 * s.q.dx) * inv_q;
             f.db1_dy = (s.b1.dy - f.b1 * s.q.dy) * inv_q;
             f.db2_dx = (s.b2.dx - f.b2 * s.q.dx) * inv_q;
@@ -291,7 +295,7 @@ size_t draw_tile(const Binning& binning, size_t tile, Framebuffer& target, Depth
     TriangleSetup setup;
     for (uint32_t i = binning.bin_begin[tile]; i < binning.bin_begin[tile + 1]; ++i)
         if (setup_triangle(binning, binning.entries[i], tile, setup))
-            shaded += draw_triangle(setup, target, test, shader);
+            shaded += draw_triangle(binning, setup, target, test, shader);
     return shaded;
 }
 
