@@ -100,7 +100,7 @@ enum class DepthTest : uint8_t {
 struct DrawOptions {
     DepthTest depth_test = DepthTest::Less;
     bool cull_back_faces = false;   // drop triangles clockwise in NDC (on their snapped area)
-    double near_w = 1e-5;           // the near plane: only points with w >= near_w are drawn
+    double near_w = 1e-5;           // the near plane (> 0): only points with w >= near_w are drawn
 };
 
 // Colour and depth of one frame. Colour is an Image (any channel count, rows
