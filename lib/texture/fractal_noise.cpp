@@ -64,19 +64,31 @@ double turbulence(Vec3 p, const FractalOptions& options, double footprint) {
     return fractal_sum(p, options, footprint, kPerlinMeanAbs, [](double n) { return std::abs(n); });
 }
 
-double fractal_width(const FractalOptions& o, double footprint) {
+// The slope part of the kept octaves and the spread of the dropped ones,
+// taken as independent (root sum of squares). A uniform spread of width W
+// has standard deviation W / sqrt(12).
+static double fractal_width(const FractalOptions& o, double footprint, double octave_std) {
     assert(valid(o));
     if (!(footprint > 0)) return 0;
-    double sum = 0, amplitude = 1, frequency = 1;
+    double slopes = 0, spread = 0, amplitude = 1, frequency = 1;
     for (int i = 0; i < o.octaves; ++i) {
         double w = octave_weight(frequency, footprint);
-        if (w <= 0) break;
-        double slope = amplitude * frequency * w;
-        sum += slope * slope;
+        double slope = amplitude * frequency * w, dropped = amplitude * (1 - w);
+        slopes += slope * slope;
+        spread += dropped * dropped;
         amplitude *= o.gain;
         frequency *= o.lacunarity;
     }
-    return kPerlinRmsGradient * footprint * std::sqrt(sum);
+    double a = kPerlinRmsGradient * footprint, b = std::sqrt(12.0) * octave_std;
+    return std::sqrt(a * a * slopes + b * b * spread);
+}
+
+double fbm_width(const FractalOptions& options, double footprint) {
+    return fractal_width(options, footprint, kPerlinStd);
+}
+
+double turbulence_width(const FractalOptions& options, double footprint) {
+    return fractal_width(options, footprint, kPerlinStdAbs);
 }
 
 }  // namespace meshtex::texture

@@ -162,7 +162,7 @@ void run(const SolidExpression::Instruction* code, size_t n, Vec3 p, double foot
             FractalOptions f = in.op == Noise ? FractalOptions{1, 2, 0.5} : fractal_params(in);
             double w = kWidth ? top->w : 0;
             top->v[0] = in.op == Turbulence ? turbulence(as_vec(*top), f, w) : fbm(as_vec(*top), f, w);
-            if constexpr (kWidth) top->w = fractal_width(f, w);
+            if constexpr (kWidth) top->w = in.op == Turbulence ? turbulence_width(f, w) : fbm_width(f, w);
             break;
         }
         case Marble:

@@ -31,7 +31,8 @@ double filtered_frac(double a, double width) {
     // F(t) = floor(t) / 2 + frac(t)^2 / 2 then stays small and the difference
     // loses only eps / width.
     double b = a - std::floor(a);
-    if (!(width > 1e-12)) return b;
+    // Within one tooth the sawtooth is linear: its mean is the centre value.
+    if (!(width > 1e-12) || (b - 0.5 * width >= 0 && b + 0.5 * width < 1)) return b;
     auto F = [](double t) {
         double f = std::floor(t), r = t - f;
         return 0.5 * f + 0.5 * r * r;

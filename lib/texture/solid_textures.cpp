@@ -13,7 +13,7 @@ double marble(Vec3 p, const MarbleOptions& o, double footprint) {
     double t = turbulence(p * o.scale, fractal, footprint * o.scale);
     double s = o.frequency * p.x + o.distortion * t;
     if (!(footprint > 0)) return stripes(s);
-    double width = o.frequency * footprint + o.distortion * fractal_width(fractal, footprint * o.scale);
+    double width = o.frequency * footprint + o.distortion * turbulence_width(fractal, footprint * o.scale);
     return stripes(s, width);
 }
 
@@ -23,7 +23,7 @@ double wood(Vec3 p, const WoodOptions& o, double footprint) {
     double s = o.frequency * r + o.distortion * fbm(p * o.scale, fractal, footprint * o.scale);
     if (!(footprint > 0)) return filtered_frac(s, 0);
     // The radius changes by at most the footprint.
-    double width = o.frequency * footprint + o.distortion * fractal_width(fractal, footprint * o.scale);
+    double width = o.frequency * footprint + o.distortion * fbm_width(fractal, footprint * o.scale);
     return filtered_frac(s, width);
 }
 
@@ -38,7 +38,8 @@ double granite(Vec3 p, const GraniteOptions& o, double footprint) {
 // odd ones), so the mean is (G(t + w/2) - G(t - w/2)) / w.
 static double filtered_square(double t, double w) {
     double b = t - 2 * std::floor(0.5 * t);   // phase in [0, 2)
-    if (!(w > 1e-12)) return b < 1 ? 1.0 : -1.0;
+    // A box inside one cell sees a constant: keep the value exact.
+    if (!(w > 1e-12) || std::floor(b - 0.5 * w) == std::floor(b + 0.5 * w)) return std::floor(b) == 0 ? 1.0 : -1.0;
     auto G = [](double s) {
         double c = s - 2 * std::floor(0.5 * s);
         return c < 1 ? c : 2 - c;

@@ -130,6 +130,8 @@ TEST(PerlinNoise, RangeAndMomentsMatchThePublishedFigures) {
     EXPECT_NEAR(std::sqrt(n.variance), 0.2705, 0.002);
     EXPECT_NEAR(a.mean, 0.2204, 0.002);
     EXPECT_NEAR(a.mean, kPerlinMeanAbs, 0.002);
+    EXPECT_NEAR(std::sqrt(n.variance), kPerlinStd, 0.002);
+    EXPECT_NEAR(std::sqrt(a.variance), kPerlinStdAbs, 0.002);
 }
 
 TEST(PerlinNoise, RmsGradientConstantMatchesFiniteDifferences) {
@@ -262,10 +264,20 @@ TEST(FrequencyClamping, VarianceDropsAsPredictedAndTurbulenceKeepsItsMean) {
     EXPECT_LT(turb_clamped.variance, 0.7 * turb_full.variance);
 }
 
-TEST(FrequencyClamping, FractalWidthIsTheRmsSlopeOfTheSurvivingOctaves) {
-    EXPECT_EQ(fractal_width({}, 0), 0.0);
-    EXPECT_DOUBLE_EQ(fractal_width({1, 2, 0.5}, 0.01), kPerlinRmsGradient * 0.01);
-    // footprint 3/32, gain 0.5: slopes 1, 1, 0.5 (weight 0.5), then nothing.
-    EXPECT_DOUBLE_EQ(fractal_width({6, 2, 0.5}, 3.0 / 32), kPerlinRmsGradient * (3.0 / 32) * std::sqrt(2.25));
-    EXPECT_EQ(fractal_width({6, 2, 0.5}, 0.5), 0.0);
+TEST(FrequencyClamping, WidthIsTheSlopeOfKeptOctavesPlusTheSpreadOfDroppedOnes) {
+    const double g = kPerlinRmsGradient;
+    EXPECT_EQ(fbm_width({}, 0), 0.0);
+    EXPECT_EQ(turbulence_width({}, 0), 0.0);
+    EXPECT_DOUBLE_EQ(fbm_width({1, 2, 0.5}, 0.01), g * 0.01);
+    // footprint 3/32, gain 0.5: slopes 1, 1, 0.5 (weight 0.5), then none;
+    // dropped amplitudes 0.125 (half of octave 2), 0.125, 0.0625, 0.03125.
+    const double w = 3.0 / 32, slopes = 2.25;
+    const double dropped = 0.125 * 0.125 + 0.125 * 0.125 + 0.0625 * 0.0625 + 0.03125 * 0.03125;
+    EXPECT_DOUBLE_EQ(fbm_width({6, 2, 0.5}, w), std::sqrt(g * g * w * w * slopes + 12 * kPerlinStd * kPerlinStd * dropped));
+    EXPECT_DOUBLE_EQ(turbulence_width({6, 2, 0.5}, w),
+                     std::sqrt(g * g * w * w * slopes + 12 * kPerlinStdAbs * kPerlinStdAbs * dropped));
+    // Everything dropped: only the spread is left, and it no longer depends on the footprint.
+    double all = std::sqrt(12 * (1 + 0.25 + 0.0625)) * kPerlinStd;
+    EXPECT_DOUBLE_EQ(fbm_width({3, 2, 0.5}, 0.5), all);
+    EXPECT_DOUBLE_EQ(fbm_width({3, 2, 0.5}, 50), all);
 }

@@ -357,7 +357,7 @@ private:
 //   - periodic profiles (stripes, sin, ring sawtooth, checker) are box
 //     filtered analytically over the width of their argument.
 // The width of an argument such as x + K turbulence(p) follows from the
-// footprint by the rules of "widths" below (fractal_width), so built-ins and
+// footprint by the rules of "widths" below (fbm_width), so built-ins and
 // expressions filter alike. All of it is deterministic and thread-safe,
 // without allocation per evaluation.
 
@@ -378,6 +378,9 @@ inline double perlin_noise(Vec3 p) { return perlin_noise(p.x, p.y, p.z); }
 // (E|n| 0.2204, std 0.2705 over 16.7 M samples).
 // E|n|, the mean that frequency clamping puts in place of a |noise| octave.
 inline constexpr double kPerlinMeanAbs = 0.2205;
+// The standard deviations of n and of |n| (sqrt(E n^2 - E|n|^2)).
+inline constexpr double kPerlinStd = 0.2705;
+inline constexpr double kPerlinStdAbs = 0.1567;
 // The root mean square of |grad n| over the same points (central differences,
 // h = 1e-6, every 8th point): the typical slope, used to turn a footprint into
 // the width of a noise value.
@@ -422,14 +425,21 @@ double turbulence(Vec3 p, const FractalOptions& options = {}, double footprint =
 
 // Widths. A value v computed from the point carries a width: the typical
 // amount v changes across the footprint. The point p has width `footprint`;
-// a fractal sum of a point of width w has the width
-//   kPerlinRmsGradient * w * sqrt(sum_i (gain^i l^i w_i)^2)
-// (the RMS slope of the octaves that survive, taken as uncorrelated), the
-// same for fbm and turbulence; a single noise is fractal_width({1}, w). The
+// an fbm of a point of width w (octave weights w_i, amplitudes a_i = gain^i,
+// frequencies f_i = l^i) has the width
+//   sqrt((kPerlinRmsGradient w)^2 sum_i (a_i f_i w_i)^2
+//        + 12 kPerlinStd^2 sum_i (a_i (1 - w_i))^2),
+// the RMS slope of the octaves that are kept plus the spread of those that
+// were replaced by their mean (a spread of standard deviation s is as wide
+// as a box of width sqrt(12) s), taken as uncorrelated. So a stripe
+// profile of an argument distorted by clamped noise still blurs by what the
+// clamping removed. turbulence_width is the same with kPerlinStdAbs; a
+// single noise is fbm_width({1}, w). Both are 0 for footprint 0. The
 // expression language adds |a| w_b + |b| w_a for products, w_a + w_b for
 // sums and so on (see SolidExpression). Cost: one loop over the octaves,
 // no noise.
-double fractal_width(const FractalOptions& options, double footprint);
+double fbm_width(const FractalOptions& options, double footprint);
+double turbulence_width(const FractalOptions& options, double footprint);
 
 // sin(a) averaged over a box of width `width` in a: sin(a) sinc(width / 2),
 // where sinc(t) = sin(t) / t, taken as 0 beyond its first zero (width >= 2 pi,
@@ -450,7 +460,7 @@ double stripes(double s, double width = 0);
 
 // Marble: stripes(frequency x + distortion turbulence(p scale, octaves)),
 // with the turbulence clamped at footprint * scale and the stripes filtered
-// over the width frequency footprint + distortion fractal_width(...). Cost:
+// over the width frequency footprint + distortion turbulence_width(...). Cost:
 // one turbulence and a sin. The expression
 //   stripes(x + 4*turbulence(p*2, 6))
 // is the default marble, bit for bit.
@@ -465,7 +475,7 @@ double marble(Vec3 p, const MarbleOptions& options = {}, double footprint = 0);
 // Wood: rings around the z axis, filtered_frac(frequency sqrt(x^2 + y^2) +
 // distortion fbm(p scale, octaves)) in [0, 1): with no distortion the ring
 // edges (the jumps from 1 to 0) lie at radius k / frequency. The argument's
-// width is frequency footprint + distortion fractal_width(...). Cost: one
+// width is frequency footprint + distortion fbm_width(...). Cost: one
 // fbm and a sqrt.
 struct WoodOptions {
     double frequency = 8;      // rings per unit of radius
@@ -538,7 +548,8 @@ double checker(Vec3 p, const CheckerOptions& options = {}, double footprint = 0)
 // of a vector and b^2 the smallest squared component of a vector divisor;
 // constants have width 0. noise(v) is fbm(v, 1): one octave, faded to 0
 // as its argument's width passes 1/4. noise, fbm and turbulence clamp
-// their octaves at their argument's width and give fractal_width();
+// their octaves at their argument's width and give fbm_width() or
+// turbulence_width();
 // stripes, sin, cos and frac are box filtered over their argument's width;
 // the built-ins get their argument's width as their footprint, and their
 // results have width 0 (they are filtered already). With footprint 0 no
