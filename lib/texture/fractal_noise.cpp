@@ -80,7 +80,9 @@ static double fractal_width(const FractalOptions& o, double footprint, double oc
         frequency *= o.lacunarity;
     }
     double a = kPerlinRmsGradient * footprint, b = std::sqrt(12.0) * octave_std;
-    return std::sqrt(a * a * slopes + b * b * spread);
+    // An infinite footprint keeps no octave: avoid inf * 0.
+    double kept = slopes > 0 ? a * a * slopes : 0.0;
+    return std::sqrt(kept + b * b * spread);
 }
 
 double fbm_width(const FractalOptions& options, double footprint) {

@@ -4,7 +4,6 @@
 // order of every floating-point operation.
 #include <meshtex/texture.h>
 
-#include <cassert>
 #include <cmath>
 #include <cstdint>
 
@@ -70,7 +69,10 @@ inline int floor_int(double v) {
 }  // namespace
 
 double perlin_noise(double x, double y, double z) {
-    assert(std::abs(x) < 2147483647.0 && std::abs(y) < 2147483647.0 && std::abs(z) < 2147483647.0);
+    // Expressions can produce any value (p / 0, sqrt(-1)); converting those to
+    // int would be undefined, so they give NaN.
+    constexpr double limit = 2147483647.0;
+    if (!(std::abs(x) < limit && std::abs(y) < limit && std::abs(z) < limit)) return NAN;
     int fx = floor_int(x), fy = floor_int(y), fz = floor_int(z);
     int X = fx & 255, Y = fy & 255, Z = fz & 255;
     // v - floor(v) is exact in double, so these equal the reference's x -= Math.floor(x).

@@ -147,6 +147,17 @@ TEST(PerlinNoise, RmsGradientConstantMatchesFiniteDifferences) {
     EXPECT_NEAR(std::sqrt(sum / double(points.size())), kPerlinRmsGradient, 0.02);
 }
 
+TEST(PerlinNoise, NonFiniteOrHugeCoordinatesGiveNaN) {
+    EXPECT_TRUE(std::isnan(perlin_noise(NAN, 0, 0)));
+    EXPECT_TRUE(std::isnan(perlin_noise(0, INFINITY, 0)));
+    EXPECT_TRUE(std::isnan(perlin_noise(0, 0, -3e9)));
+    EXPECT_TRUE(std::isnan(fbm({0.5, HUGE_VAL, 0.5})));
+    EXPECT_FALSE(std::isnan(perlin_noise(2e9 + 0.5, -2e9 + 0.25, 0.5)));
+    // An infinite footprint drops every octave without 0 * inf.
+    EXPECT_EQ(fbm({0.3, 0.4, 0.5}, {}, INFINITY), 0.0);
+    EXPECT_DOUBLE_EQ(turbulence_width({3, 2, 0.5}, INFINITY), std::sqrt(12 * 1.3125) * kPerlinStdAbs);
+}
+
 TEST(PerlinNoise, IsDeterministicAndPeriodic256) {
     // Coordinates with few fraction bits, so that adding 256 keeps them exact.
     for (Vec3 p : random_points(2000, -300, 300, 6)) {

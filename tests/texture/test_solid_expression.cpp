@@ -196,6 +196,16 @@ TEST(SolidExpression, ErrorsNameTheColumn) {
     for (auto [text, message] : cases) EXPECT_EQ(error_of(text), message) << text;
 }
 
+TEST(SolidExpression, DivisionByZeroGivesInfinityOrNaNNotACrash) {
+    EXPECT_TRUE(std::isinf(eval("1 / x", {0, 1, 2})));
+    EXPECT_TRUE(std::isnan(eval("noise(p / x)", {0, 1, 2})));
+    EXPECT_TRUE(std::isnan(eval("fbm(p / x, 4)", {0, 1, 2})));
+    // With a footprint the argument's width is infinite too: every octave is
+    // dropped, and what is left is the mean.
+    EXPECT_EQ(eval("fbm(p / x, 4)", {0, 1, 2}, 0.01), 0.0);
+    EXPECT_TRUE(std::isnan(eval("stripes(sqrt(x))", {-1, 1, 2}, 0.01)));
+}
+
 TEST(SolidExpression, DeepNestingIsAnErrorNotACrash) {
     std::string deep(500, '(');
     deep += "x";

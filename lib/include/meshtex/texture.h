@@ -366,8 +366,9 @@ private:
 // Period 256 in each axis, exactly 0 at every integer lattice point, mean 0,
 // range about [-1.03, 1.03] (not [-1, 1]), band limited to about one cycle
 // per lattice unit. Gradients come from a 16-entry table equal to the
-// reference's grad(). Preconditions (asserted): |x|, |y|, |z| < 2^31. Cost:
-// 8 gradient dot products, some 15-20 ns; no tables built at run time.
+// reference's grad(). Coordinates must be finite and below 2^31 in
+// magnitude; beyond (and for NaN) the result is NaN. Cost: 8 gradient dot
+// products, some 15-20 ns; no tables built at run time.
 double perlin_noise(double x, double y, double z);
 inline double perlin_noise(Vec3 p) { return perlin_noise(p.x, p.y, p.z); }
 
