@@ -372,11 +372,13 @@ private:
 double perlin_noise(double x, double y, double z);
 inline double perlin_noise(Vec3 p) { return perlin_noise(p.x, p.y, p.z); }
 
-// Statistics of perlin_noise measured over 2^25 uniformly random points of
-// its 256^3 period (one run, std::mt19937_64 seed 12345; the standard error
-// of each figure is below 1e-4): mean 0.00005, standard deviation 0.2705,
-// min -0.9987, max 1.0037. They agree with solid.md's published figures
-// (E|n| 0.2204, std 0.2705 over 16.7 M samples).
+// Statistics of perlin_noise, measured once with a throwaway program over
+// 2^25 uniformly random points of its 256^3 period (std::mt19937_64 seed
+// 12345; standard error below 1e-4 for each figure): mean 0.000045,
+// standard deviation 0.270468, E|n| 0.220475, min -0.99869, max 1.00372,
+// RMS |grad n| 1.22454. They agree with solid.md's published figures (E|n|
+// 0.2204, std 0.2705 over 16.7 M samples); the tests re-measure them over
+// 200 000 other points.
 // E|n|, the mean that frequency clamping puts in place of a |noise| octave.
 inline constexpr double kPerlinMeanAbs = 0.2205;
 // The standard deviations of n and of |n| (sqrt(E n^2 - E|n|^2)).
@@ -413,7 +415,8 @@ double octave_weight(double frequency, double footprint);
 // with n = perlin_noise, l the lacunarity and o_i = octave_offset(i), so
 // footprint 0 gives the plain sum. Not normalised: the range grows with
 // the octaves (about +-1.03 / (1 - gain)). Preconditions (asserted):
-// options valid, footprint >= 0 (NaN counts as 0). Cost: one noise per octave
+// 0 <= octaves <= 30, lacunarity >= 1 and finite, gain finite; footprint
+// >= 0 (NaN counts as 0). Cost: one noise per octave
 // whose weight is not 0, so a large footprint makes it cheaper.
 double fbm(Vec3 p, const FractalOptions& options = {}, double footprint = 0);
 
