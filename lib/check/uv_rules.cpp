@@ -40,15 +40,24 @@ std::pair<double, double> face_stretch(const Mesh& mesh, uint32_t f) {
     return {sum, weight};
 }
 
-// The area-weighted median of values (value, weight), or 0 if no weight.
+// The area-weighted median of (value, weight) pairs: the smallest value at
+// which the running weight of the sorted values reaches half the total, or
+// 0 with no weight. A weighted quickselect (expected O(n)) rather than a sort.
 double weighted_median(std::vector<std::pair<double, double>> values) {
-    std::sort(values.begin(), values.end());
-    double total = 0;
-    for (auto& v : values) total += v.second;
-    double running = 0;
-    for (auto& v : values)
-        if ((running += v.second) >= 0.5 * total) return v.first;
-    return 0;
+    double target = 0;
+    for (const auto& v : values) target += v.second;
+    target *= 0.5;
+    auto lo = values.begin(), hi = values.end();
+    if (lo == hi) return 0;
+    while (hi - lo > 1) {
+        const auto mid = lo + (hi - lo) / 2;
+        std::nth_element(lo, mid, hi);
+        double left = 0;
+        for (auto it = lo; it != mid; ++it) left += it->second;
+        if (left >= target) hi = mid;
+        else target -= left, lo = mid;
+    }
+    return lo->first;
 }
 
 void out_of_range(const Mesh& mesh, FindingSink& sink, const Thresholds& t) {

@@ -24,25 +24,27 @@ median() { sort -g | sed -n "$(( (runs + 1) / 2 ))p"; }
 # check_row LABEL ARGS...: median stage and process seconds of meshtex-check.
 check_row() {
   local label=$1; shift
-  local stage=() total=()
+  local stage=() cpu=() total=()
   for _ in $(seq "$runs"); do
     local start end
     start=$(date +%s.%N)
     "$bin/meshtex-check" -q "$@" --report "$work/r.json" -o "$work/out.txt" || [ $? -eq 1 ]
     end=$(date +%s.%N)
     stage+=("$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['stages']['check']['wall_seconds'])" "$work/r.json")")
+    cpu+=("$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['stages']['check']['cpu_seconds'])" "$work/r.json")")
     total+=("$(echo "$end - $start" | bc -l)")
   done
-  local s t
+  local s c t
   s=$(printf '%s\n' "${stage[@]}" | median)
+  c=$(printf '%s\n' "${cpu[@]}" | median)
   t=$(printf '%s\n' "${total[@]}" | median)
-  printf '| %s | %.3f | %.3f | %.2f |\n' "$label" "$s" "$t" "$(echo "$triangles / 1000000 / $s" | bc -l)"
+  printf '| %s | %.3f | %.3f | %.3f | %.2f |\n' "$label" "$s" "$c" "$t" "$(echo "$triangles / 1000000 / $s" | bc -l)"
 }
 
 echo "Input: $triangles triangles with UVs and normals (PLY $(($(stat -c %s "$work/grid.ply") / 1000000)) MB); median of $runs runs"
 echo
-echo "| run | check stage s | whole process s | Mtri/s (stage) |"
-echo "|---|---|---|---|"
+echo "| run | check stage s | stage CPU s | whole process s | Mtri/s (stage) |"
+echo "|---|---|---|---|---|"
 check_row "meshtex-check, 1 thread" --threads 1 "$work/grid.ply"
 check_row "meshtex-check, all threads" "$work/grid.ply"
 check_row "meshtex-check, 1 thread, GLB" --threads 1 "$work/grid.glb"
@@ -52,7 +54,7 @@ for _ in $(seq "$runs"); do
   start=$(date +%s.%N); "$bin/meshtex-check" --version >/dev/null; end=$(date +%s.%N)
   startups+=("$(echo "$end - $start" | bc -l)")
 done
-printf '| meshtex-check --version (start-up: loading OpenImageIO and its libraries) | | %.3f | |\n' \
+printf '| meshtex-check --version (start-up only) | | %.3f | | |\n' \
   "$(printf '%s\n' "${startups[@]}" | median)"
 
 # The glTF-Validator on the same GLB, where Node.js and the registry are there.
@@ -75,7 +77,7 @@ JS
   done
   s=$(printf '%s\n' "${times[@]}" | median)
   t=$(printf '%s\n' "${totals[@]}" | median)
-  printf '| glTF-Validator 2.0.0-dev.3.10 (Node.js), GLB | %.3f | %.3f | %.2f |\n' "$s" "$t" \
+  printf '| glTF-Validator 2.0.0-dev.3.10 (Node.js), GLB | %.3f | | %.3f | %.2f |\n' "$s" "$t" \
     "$(echo "$triangles / 1000000 / $s" | bc -l)"
 else
   echo "(glTF-Validator not run: npm could not install gltf-validator)"
