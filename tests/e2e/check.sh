@@ -85,6 +85,14 @@ python3 -c "import json,sys; print(' '.join(f['uri'] for f in json.load(open('on
 expect_status 0 "two threads" -- meshtex-check -r assets --format json -o two.json --threads 2
 cmp -s one.json two.json && pass "identical for 1 and 2 threads" || fail "reports differ by thread count"
 
+# Without the image codec module beside it, a program still checks meshes
+# and fails on images with exit 5 and one line; MESHTEX_IMAGE_CODEC finds it.
+mkdir -p alone && cp "$MESHTEX_BIN/meshtex-check" alone/
+expect_status 0 "meshes need no image codec" -- alone/meshtex-check cube.obj
+expect_status 5 "images do" -- alone/meshtex-check bumps.png
+grep -q "IMAGE_UNREADABLE.*image support is not available" out.txt && pass "says why" || fail "text: $(cat out.txt)"
+expect_status 0 "MESHTEX_IMAGE_CODEC" -- env MESHTEX_IMAGE_CODEC="$MESHTEX_BIN/meshtex-image-codec.so" alone/meshtex-check bumps.png
+
 # --list-rules names every code the man page documents, and the reverse.
 expect_status 0 "list rules" -- meshtex-check --list-rules
 grep -E '^[A-Z]' out.txt | awk '{print $1}' | sort > listed.txt
