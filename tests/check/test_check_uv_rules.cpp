@@ -179,6 +179,16 @@ TEST(CheckVectors, NormalLengthAndDirection) {
             if (against.normal.indices[against.face_begin(f) + k] == 0) expected.push_back(fmt::format("/faces/{}/corners/{}", f, k));
     ASSERT_EQ(expected.size(), 6u);   // the two triangles of side 0
     EXPECT_EQ(pointers(run(against), "NORMAL_AGAINST_FACE"), expected);
+    // Just past perpendicular (cos = -0.1) is against the face too; just
+    // before it (cos = +0.1) is not.
+    for (double c : {-0.1, 0.1}) {
+        Mesh tilted = framed_cube();
+        const Vec3 n{tilted.normal.values[0], tilted.normal.values[1], tilted.normal.values[2]};
+        const Vec3 t{tilted.tangent.values[0], tilted.tangent.values[1], tilted.tangent.values[2]};   // unit, orthogonal
+        const Vec3 m = n * c + t * std::sqrt(1 - c * c);
+        tilted.normal.values[0] = m.x, tilted.normal.values[1] = m.y, tilted.normal.values[2] = m.z;
+        EXPECT_EQ(pointers(run(tilted), "NORMAL_AGAINST_FACE"), c < 0 ? expected : Pointers{}) << c;
+    }
 }
 
 TEST(CheckVectors, TangentLengthSignOrthogonalityAndHandedness) {
