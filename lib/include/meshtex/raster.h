@@ -6,10 +6,13 @@
 #pragma once
 
 #include <meshtex/core.h>
+#include <meshtex/texture.h>
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace meshtex::raster {
@@ -315,5 +318,128 @@ DrawStats draw(Framebuffer& target, std::span<const ClipPosition> positions, std
     for (size_t n : shaded) stats.fragments += n;
     return stats;
 }
+
+}  // namespace meshtex::raster
+
+// ===========================================================================
+// Preview renderer (lib/raster/camera.cpp, lib/raster/preview_render.cpp):
+// a mesh drawn with the screen-space rasterizer above, Blinn-Phong shaded in
+// linear light, for meshtex-render. Deterministic: the image does not depend
+// on the thread count.
+
+namespace meshtex::raster {
+
+// A perspective camera in world coordinates (y up, as OBJ and glTF have it).
+// The basis is right-handed and orthonormal: `right` and `up` span the image
+// plane (x to the right, y up on screen), `back` points from the scene to the
+// eye (the eye looks along -back), as GL's eye space has x, y and z.
+struct Camera {
+    Vec3 eye{0, 0, 1};
+    Vec3 right{1, 0, 0}, up{0, 1, 0}, back{0, 0, 1};
+    double fov_y = 40;          // vertical field of view, degrees, in (0, 180)
+    double aspect = 1;          // width / height of the image
+    double near = 0.01, far = 100;   // eye-space distances, 0 < near < far
+
+    // GL's perspective projection (gluPerspective) of a world point: w is the
+    // distance in front of the eye along -back, x/w and y/w are in [-1, 1]
+    // inside the field of view, z/w is -1 at `near` and 1 at `far`.
+    ClipPosition clip(Vec3 world) const;
+};
+
+// Where the camera looks from, relative to the scene.
+struct Framing {
+    // The eye's direction from the box centre: azimuth about +y, 0 on +z and
+    // 90 on +x; elevation above the xz plane, in [-90, 90] (degrees).
+    double azimuth = 30, elevation = 20;
+    double fov_y = 40;          // degrees, in (0, 180)
+    // A multiple of the fitting distance (> 0): 1 frames the bounding sphere
+    // tightly, larger moves the eye away.
+    double distance = 1;
+};
+
+// The camera that looks at the centre of `box` from the direction `framing`
+// names, at the distance where the box's bounding sphere (centre and half
+// diagonal) just fits the narrower of the vertical and horizontal fields of
+// view of a width x height image: d = r / sin(half angle), times
+// framing.distance. `right` stays horizontal (at elevation +-90 too, where
+// it follows the azimuth). near is 0.9 times the distance to the sphere, or
+// d / 1000 once the eye is inside it; far is twice the distance past it.
+// A box of zero size is framed as a sphere of radius 1e-3 (of 1 if its
+// coordinates are 0). Preconditions (asserted): box not empty, finite;
+// width, height > 0; framing in range (check_render_options says so for
+// users). Cost: O(1).
+Camera frame_camera(const Box3& box, const Framing& framing, int width, int height);
+
+enum class PreviewView : uint8_t {
+    Shaded,      // Blinn-Phong with the albedo (texture or constant)
+    UvChecker,   // Blinn-Phong with a checkerboard through the UVs as the albedo
+    Normals,     // unlit false colour: the PNG holds n * 0.5 + 0.5 (world space)
+};
+
+struct RenderOptions {
+    int width = 512, height = 512;   // output pixels, 1 .. 16384 each
+    // The camera; absent: frame_camera(bounds of the mesh, framing, width, height).
+    std::optional<Camera> camera;
+    Framing framing;
+    Vec3 background{0.2140, 0.2140, 0.2140};   // linear RGB (sRGB 128 grey)
+
+    PreviewView view = PreviewView::Shaded;
+    // Albedo in linear light: a mip pyramid (built with srgb = true from an
+    // sRGB colour image; channels past the third ignored, one or two channels
+    // grey) sampled through the mesh's UVs with `sampler`, or, when null,
+    // the constant base_colour.
+    const texture::MipMap* albedo = nullptr;
+    texture::SampleOptions sampler;
+    Vec3 base_colour{0.8, 0.8, 0.8};
+    int checker_squares = 8;         // UvChecker: squares per unit of u and of v (> 0)
+
+    // One directional light, given in the camera's basis (x right, y up,
+    // z towards the viewer): by default from the upper left, behind the eye.
+    Vec3 light{-1, 1, 1};
+    double ambient = 0.15, diffuse = 0.85;   // multiples of the albedo
+    double specular = 0.2, shininess = 32;   // white highlight, normalised Blinn-Phong
+
+    bool wireframe = false;          // overlay the polygons' edges (1 px lines)
+    int samples = 1;                 // per pixel: 1, 4 (2 x 2) or 16 (4 x 4), box filtered
+    bool cull_back_faces = false;    // else back faces are shaded with the normal flipped
+};
+
+// Throws Error(Usage) naming the first option out of range: size, framing
+// (elevation in [-90, 90], fov in (0, 180), distance > 0, all finite),
+// samples not 1, 4 or 16, checker squares < 1, a non-finite or zero light,
+// negative or non-finite shading terms. Programs call it before reading
+// any input.
+void check_render_options(const RenderOptions& options);
+
+struct RenderResult {
+    Image image;            // width x height x 3, linear RGB (may exceed 1 at highlights)
+    Camera camera;          // the camera used
+    size_t triangles = 0;   // after triangulating polygons
+    DrawStats stats;        // of the rasterizer; fragments counts samples
+};
+
+// Renders `mesh` (polygons are triangulated as fans). Normals: the mesh's
+// own normal channel, else smooth area-weighted vertex normals
+// (smooth_vertex_normals), interpolated perspective-correctly and normalised
+// per pixel. Shading in linear light (Giesen 2009 normalisation of
+// Blinn-Phong):
+//   c = albedo (ambient + diffuse max(0, N.L)) + specular (s + 8) / (8 pi) (N.H)^s [N.L > 0]
+// with N facing the viewer (flipped on back faces), L the light and
+// H = normalize(L + V). The albedo texture is filtered with the analytic UV
+// derivatives of each fragment, so trilinear and anisotropic filtering pick
+// the right levels. The wireframe darkens pixels within a pixel of an edge
+// of an input polygon (not of the triangulation's diagonals), from the
+// distance b_i / |grad b_i| to each edge, a tent of unit area across the edge.
+// With samples 4 or 16 the frame is drawn at 2 or 4 times the size and box
+// filtered (downsample_box) in linear light. Preconditions: options valid
+// (check_render_options). Throws Error(InvalidInput, mesh_name) when the mesh
+// has no faces, or has no UVs and the albedo is a texture or the view is
+// UvChecker. Cost: O(corners + samples), parallel over tiles.
+RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::string& mesh_name = "");
+
+// Encodes linear RGB to sRGB (IEC 61966-2-1, texture::linear_to_srgb) for an
+// 8-bit file: every channel clamped to [0, 1] and encoded. Deterministic,
+// parallel over rows.
+Image encode_srgb(const Image& linear);
 
 }  // namespace meshtex::raster

@@ -1,0 +1,37 @@
+// Meshes for the preview renderer tests, built in code.
+#pragma once
+
+#include <meshtex/raster.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace render_test {
+
+// A quad in the plane z = 0 over [x0, x1] x [y0, y1], counter-clockwise seen
+// from +z, UVs (0, 0) at (x0, y0) to (1, 1) at (x1, y1), one normal (0, 0, 1).
+inline meshtex::Mesh quad(double x0, double y0, double x1, double y1) {
+    meshtex::Mesh m;
+    m.positions = {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}};
+    m.add_face({0, 1, 2, 3});
+    m.uv.values = {0, 0, 1, 0, 1, 1, 0, 1};
+    m.uv.indices = {0, 1, 2, 3};
+    m.normal.values = {0, 0, 1};
+    m.normal.indices = {0, 0, 0, 0};
+    return m;
+}
+
+// A camera on the +z axis at distance `d` from the origin looking at it with
+// a vertical field of view of 90 degrees: the square [-d, d]^2 of the plane
+// z = 0 fills a square image exactly.
+inline meshtex::raster::Camera front_camera(double d, double aspect = 1) {
+    meshtex::raster::Camera c;
+    c.eye = {0, 0, d};
+    c.fov_y = 90;
+    c.aspect = aspect;
+    c.near = d / 10;
+    c.far = 10 * d;
+    return c;
+}
+
+}  // namespace render_test
