@@ -10,8 +10,9 @@ UV := $(OUT)/vase.obj $(OUT)/vase.info.txt $(OUT)/vase-cylinder.obj $(OUT)/cube-
 SUBDIV := $(OUT)/cube-smooth.obj $(OUT)/cube-limit.glb $(OUT)/cube-bumpy.obj $(OUT)/cube-fine.obj \
           $(OUT)/cube-bumpy-fine.obj
 MAPS := $(OUT)/bumps-normal.png
+RENDERS := $(OUT)/cube-render.png
 
-all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV) $(MAPS)
+all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV) $(MAPS) $(RENDERS)
 	@echo "sample outputs are in $(abspath $(OUT))"
 
 $(OUT):
@@ -72,6 +73,11 @@ $(OUT)/cube-bumpy-fine.obj: cube.obj bumps.png | $(OUT)
 $(OUT)/bumps-normal.png: bumps.png | $(OUT)
 	$(BIN)/meshtex-normalmap -q $< --height-range 0.05 --size 1 -o $@ --report $@.report.json --depfile $@.d
 
+# A preview: the cube with the height map as its albedo, framed
+# automatically, trilinear filtering, 2 x 2 supersampling.
+$(OUT)/cube-render.png: cube.obj bumps.png | $(OUT)
+	$(BIN)/meshtex-render -q $< --albedo bumps.png --size 256x256 --aa 4 -o $@ --report $@.report.json --depfile $@.d
+
 # The CI recipe: the outputs validated by meshtex-check (closed meshes,
 # unit normals, a normal map with no texel off unit length; a JUnit report
 # for the CI system to show; exit 1 on errors), then compared with references
@@ -81,6 +87,7 @@ check: all
 	$(BIN)/meshtex-check -q --closed --format junit -o $(OUT)/check.xml \
 	  $(OUT)/cube-smooth.obj $(OUT)/cube-bumpy.obj $(OUT)/cube-fine.obj $(OUT)/bumps-normal.png
 	$(BIN)/meshtex-diff -q golden/bumps-normal.png $(OUT)/bumps-normal.png --fail 0.004
+	$(BIN)/meshtex-diff -q golden/cube-render.png $(OUT)/cube-render.png --fail 0.02 --fail-percent 0.5
 	$(BIN)/meshtex-diff -q golden/cube-smooth.obj $(OUT)/cube-smooth.obj --max-distance 1e-9 --relative
 
 -include $(wildcard $(OUT)/*.d)

@@ -1,0 +1,74 @@
+# meshtex-render end to end: the sample cube textured and in every debug
+# view, formats, determinism across thread counts, the report and depfile,
+# a golden image compared with a tolerance, one-line errors with the
+# documented statuses.
+source "$(dirname "$0")/lib/common.bash"
+cp "$SAMPLES/cube.obj" "$SAMPLES/bumps.png" .
+stats() { oiiotool "$1" --printstats 2>/dev/null | grep "Stats $2:" | sed 's/.*: //; s/ (of.*//'; }
+pixel() { oiiotool "$1" --cut "1x1+$2+$3" -d uint8 -o px.png 2>/dev/null && stats px.png Min; }  # pixel FILE X Y: "R G B"
+
+expect_status 0 "textured cube" -- meshtex-render cube.obj --albedo bumps.png --size 256x256 --aa 4 -o cube.png --report r.json --depfile r.d
+oiiotool --info cube.png | grep -q "256 x  256, 3 channel, uint8 png" && pass "256x256 RGB 8-bit PNG" || fail "$(oiiotool --info cube.png)"
+[ "$(json_get r.json 'd["render"]["triangles"]')" = 12 ] && pass "12 triangles" || fail "report: $(cat r.json)"
+[ "$(json_get r.json 'd["render"]["fragments"]')" -gt 5000 ] && pass "fragments counted" || fail "report: $(cat r.json)"
+json_get r.json '"render" in d["stages"] and "mipmap" in d["stages"]' | grep -q True && pass "stages timed" || fail "stages: $(cat r.json)"
+[ "$(cat r.d)" = "cube.png: cube.obj bumps.png" ] && pass "depfile names mesh and texture" || fail "depfile: $(cat r.d)"
+# The corners are background: neutral grey 128 by default, or as asked.
+[ "$(pixel cube.png 0 0)" = "128 128 128" ] &&
+  pass "grey background" || fail "corner: $(pixel cube.png 0 0)"
+expect_status 0 "background colour" -- meshtex-render cube.obj --size 64x48 --background 10,200,30 -o bg.png
+[ "$(pixel bg.png 0 0)" = "10 200 30" ] &&
+  pass "background 10,200,30" || fail "corner: $(pixel bg.png 0 0)"
+
+# The golden image: a tolerance, so the last bit may change and a real
+# change fails.
+meshtex-diff -q "$SAMPLES/golden/cube-render.png" cube.png --fail 0.02 --fail-percent 0.5 && pass "matches the golden image" ||
+  fail "differs from samples/golden/cube-render.png"
+expect_status 0 "another view" -- meshtex-render cube.obj --albedo bumps.png --size 256x256 --aa 4 --view 120,40 -o turned.png
+meshtex-diff -q "$SAMPLES/golden/cube-render.png" turned.png --fail 0.02 --fail-percent 0.5 >/dev/null 2>&1 &&
+  fail "a different view matched the golden image" || pass "a different view fails the comparison"
+
+for sampler in nearest bilinear trilinear anisotropic; do
+  expect_status 0 "sampler $sampler" -- meshtex-render cube.obj --albedo bumps.png --size 128x128 --sampler $sampler --wrap mirror -o s-$sampler.png
+done
+cmp -s s-nearest.png s-trilinear.png && fail "nearest equals trilinear" || pass "samplers differ"
+expect_status 0 "uv checker" -- meshtex-render cube.obj --uv-checker 8 --size 128x128 -o checker.png
+expect_status 0 "normals" -- meshtex-render cube.obj --normals --size 128x128 --view 0,0 -o normals.png
+# Looking straight at the +z face: its normal (0, 0, 1) is (128, 128, 255).
+[ "$(pixel normals.png 64 64)" = "128 128 255" ] &&
+  pass "+z normal is (128, 128, 255)" || fail "centre: $(pixel normals.png 64 64)"
+expect_status 0 "wireframe" -- meshtex-render cube.obj --wireframe --size 128x128 -o wire.png
+expect_status 0 "plain" -- meshtex-render cube.obj --size 128x128 -o plain.png
+[ "$(stats wire.png Min | cut -d' ' -f1)" -lt "$(stats plain.png Min | cut -d' ' -f1)" ] && pass "wireframe draws dark lines" ||
+  fail "wire min $(stats wire.png Min), plain $(stats plain.png Min)"
+expect_status 0 "supersampled" -- meshtex-render cube.obj --aa 4 --size 128x128 -o aa.png
+cmp -s aa.png plain.png && fail "--aa 4 changed nothing" || pass "--aa 4 smooths the edges"
+expect_status 0 "EXR in linear light" -- meshtex-render cube.obj --size 32x32 -o lin.exr
+oiiotool --info lin.exr | grep -q "half" && pass "half EXR" || fail "$(oiiotool --info lin.exr)"
+cat cube.obj | meshtex-render --size 64x64 --image-format png > piped.png && cmp -s piped.png <(meshtex-render cube.obj --size 64x64 -o - --image-format png) &&
+  pass "pipes" || fail "pipes"
+
+for view in "--albedo bumps.png --sampler anisotropic" "--uv-checker 4 --wireframe --aa 4"; do
+  meshtex-render --threads 1 cube.obj $view --size 200x150 -o t1.png && meshtex-render --threads 2 cube.obj $view --size 200x150 -o t2.png
+  cmp -s t1.png t2.png && pass "identical for 1 and 2 threads ($view)" || fail "thread count changed the output ($view)"
+done
+
+# Bad flags: exit 2 with one error line, before any input is read (the mesh
+# here does not exist).
+for flags in "--size 0x10" "--size 12" "--size 10x10x" "--view 10" "--view 0,91" "--fov 0" "--fov 180" "--distance 0" \
+             "--background 1,2" "--background 0,0,256" "--sampler cubic" "--wrap border" "--uv-checker 0" "--aa 2" \
+             "--normals --uv-checker 4" "--albedo bumps.png --normals" "--no-such-flag"; do
+  expect_status 2 "bad flags: $flags" -- meshtex-render no-such.obj $flags -o x.png
+  expect_one_error_line meshtex-render
+done
+expect_status 2 "no output format" -- meshtex-render cube.obj
+expect_status 3 "missing mesh" -- meshtex-render no-such.obj -o x.png
+expect_one_error_line meshtex-render
+expect_status 3 "missing texture" -- meshtex-render cube.obj --albedo no-such.png -o x.png
+expect_one_error_line meshtex-render
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > nouv.obj
+expect_status 3 "texture on a mesh without UVs" -- meshtex-render nouv.obj --albedo bumps.png -o x.png
+grep -q "nouv.obj" err.txt && pass "names the mesh" || fail "no mesh name in: $(cat err.txt)"
+expect_status 0 "no UVs needed without a texture" -- meshtex-render nouv.obj --size 32x32 -o nouv.png
+[ ! -e x.png ] && pass "no partial output" || fail "x.png written"
+finish

@@ -1,0 +1,149 @@
+// meshtex-render: a preview image of a mesh, framed automatically, shaded
+// with its albedo texture, or one of the debug views.
+#include "choice_flag.h"
+
+#include <meshtex/cli.h>
+#include <meshtex/raster.h>
+#include <meshtex/texture.h>
+
+#include <CLI/CLI.hpp>
+
+#include <fmt/format.h>
+
+#include <charconv>
+
+using namespace meshtex;
+
+namespace {
+
+// "png", "exr" ... from a file name (lower case), or "" if none.
+std::string image_extension(const std::string& path) {
+    size_t dot = path.rfind('.');
+    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
+    std::string ext = path.substr(dot + 1);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == "tiff" ? "tif" : ext;
+}
+
+// "WxH" to width and height, or Error(Usage).
+void parse_size(const std::string& text, int& width, int& height) {
+    const size_t x = text.find_first_of("xX");
+    auto number = [&](std::string_view s, int& out) {
+        auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+        return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+    };
+    if (x == std::string::npos || !number(std::string_view(text).substr(0, x), width) ||
+        !number(std::string_view(text).substr(x + 1), height))
+        throw Error(ExitStatus::Usage, "", fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 512x512", text));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
+    cli::Program program("meshtex-render", "Render a preview image of a mesh, textured or as a debug view.");
+    CLI::App& app = program.app();
+    std::string input = "-", output = "-", image_format, albedo_path, size = "512x512";
+    raster::RenderOptions options;
+    std::vector<double> view{options.framing.azimuth, options.framing.elevation};
+    std::vector<int> background{128, 128, 128};
+    int checker = 0;
+    bool normals = false;
+    texture::Wrap wrap = texture::Wrap::Repeat;
+    app.add_option("MESH", input, "Mesh to render (- for standard input)");
+    app.add_option("-o,--output", output, "Image (- for standard output, with --image-format)");
+    app.add_option("--image-format", image_format, "Output format when it cannot come from the name: png, exr, tif ...");
+    app.add_option("--view", view, "Camera direction AZIMUTH,ELEVATION in degrees (azimuth 0 on +z, 90 on +x)")
+        ->delimiter(',')
+        ->expected(2)
+        ->default_str("30,20");
+    app.add_option("--fov", options.framing.fov_y, "Vertical field of view, degrees")->capture_default_str();
+    app.add_option("--distance", options.framing.distance, "Camera distance, a multiple of the fitting distance")
+        ->capture_default_str();
+    app.add_option("--size", size, "Image size WxH in pixels")->capture_default_str();
+    app.add_option("--background", background, "Background colour R,G,B (sRGB, 0-255)")
+        ->delimiter(',')
+        ->expected(3)
+        ->check(CLI::Range(0, 255))
+        ->default_str("128,128,128");
+    CLI::Option* albedo_flag = app.add_option("--albedo", albedo_path, "Albedo texture (sRGB colour) through the UVs");
+    add_choice(app, "--sampler", options.sampler.filter,
+               {{"nearest", texture::MipFilter::Nearest}, {"bilinear", texture::MipFilter::Bilinear},
+                {"trilinear", texture::MipFilter::Trilinear}, {"anisotropic", texture::MipFilter::Anisotropic}},
+               "Albedo filter: nearest, bilinear (level 0), trilinear (mipmapped) or anisotropic (16 probes)");
+    add_choice(app, "--wrap", wrap,
+               {{"repeat", texture::Wrap::Repeat}, {"clamp", texture::Wrap::Clamp}, {"mirror", texture::Wrap::Mirror}},
+               "Albedo outside [0, 1]: repeat, clamp or mirror");
+    CLI::Option* checker_flag =
+        app.add_option("--uv-checker", checker, "Debug view: a checkerboard of N squares per UV unit, shaded")
+            ->excludes(albedo_flag);
+    app.add_flag("--normals", normals, "Debug view: shading normals as colours, n * 0.5 + 0.5, unlit")
+        ->excludes(albedo_flag)
+        ->excludes(checker_flag);
+    app.add_flag("--wireframe", options.wireframe, "Overlay the polygons' edges as 1 px lines");
+    app.add_option("--aa", options.samples, "Samples per pixel: 1, 4 (2 x 2) or 16 (4 x 4), averaged in linear light")
+        ->capture_default_str();
+
+    return program.run(argc, argv, [&] {
+        // Every flag is checked before any input is read.
+        parse_size(size, options.width, options.height);
+        options.framing.azimuth = view[0];
+        options.framing.elevation = view[1];
+        options.background = {texture::srgb_to_linear(background[0] / 255.0f),
+                              texture::srgb_to_linear(background[1] / 255.0f),
+                              texture::srgb_to_linear(background[2] / 255.0f)};
+        options.sampler.wrap_u = options.sampler.wrap_v = wrap;
+        if (checker_flag->count() > 0) {
+            options.view = raster::PreviewView::UvChecker;
+            options.checker_squares = checker;
+        }
+        if (normals) options.view = raster::PreviewView::Normals;
+        raster::check_render_options(options);
+        const std::string format = image_extension(image_format.empty() ? output : "x." + image_format);
+        if (format.empty())
+            throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
+        ImageWriteOptions write;
+        const bool linear_output = format == "exr" || format == "hdr" || format == "pfm";
+        write.type = format == "exr" ? PixelType::Half : linear_output ? PixelType::Float : PixelType::UInt8;
+        write.color_space = linear_output ? "linear" : "sRGB";
+
+        Mesh mesh;
+        texture::MipMap albedo;
+        {
+            cli::Stage stage(program, "read");
+            mesh = program.read_mesh(input);
+            if (!albedo_path.empty()) {
+                Image image = read_image(program.read_file(albedo_path), albedo_path);
+                if (image.empty()) throw Error(ExitStatus::InvalidInput, albedo_path, "the albedo image is empty");
+                if (image.channels > 4)
+                    throw Error(ExitStatus::Unsupported, albedo_path,
+                                fmt::format("{} channels: an albedo has 1 to 4", image.channels));
+                cli::Stage mip(program, "mipmap");
+                albedo = texture::build_mipmap(image, {.srgb = true});
+                options.albedo = &albedo;
+            }
+        }
+        raster::RenderResult result;
+        {
+            cli::Stage stage(program, "render");
+            result = raster::render(mesh, options, input);
+        }
+        {
+            cli::Stage stage(program, "write");
+            const Image& image = linear_output ? result.image : raster::encode_srgb(result.image);
+            program.write_file(output, write_image(image, "render." + format, write));
+        }
+        auto& report = program.report();
+        report.set("/render/width", options.width);
+        report.set("/render/height", options.height);
+        report.set("/render/samples", options.samples);
+        report.set("/render/triangles", result.triangles);
+        report.set("/render/fragments", result.stats.fragments);
+        report.set("/render/clipped", result.stats.clipped);
+        report.set("/render/culled_degenerate", result.stats.culled_degenerate);
+        report.set("/render/camera/eye", std::vector<double>{result.camera.eye.x, result.camera.eye.y,
+                                                             result.camera.eye.z});
+        report.set("/render/camera/near", result.camera.near);
+        return 0;
+    });
+}
