@@ -10,7 +10,9 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <charconv>
+#include <memory>
 
 using namespace meshtex;
 
@@ -37,13 +39,31 @@ void parse_size(const std::string& text, int& width, int& height) {
         throw Error(ExitStatus::Usage, "", fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 512x512", text));
 }
 
+// The environment named by `path`, or the procedural sky for "". 8-bit
+// images are sRGB colour; float images linear.
+std::unique_ptr<texture::Environment> read_environment(cli::Program& program, const std::string& path) {
+    if (path.empty()) return std::make_unique<texture::SkyEnvironment>();
+    ImageSourceFormat stored;
+    Image image = read_image(program.read_file(path), path, &stored);
+    texture::MipOptions mip{.srgb = !stored.floating};
+    if (image.width == 2 * image.height) return std::make_unique<texture::EquirectEnvironment>(texture::build_mipmap(image, mip));
+    if (4 * image.height == 3 * image.width || 3 * image.height == 4 * image.width) {
+        const std::array<Image, 6> faces = texture::split_cube_cross(image);
+        return std::make_unique<texture::CubeEnvironment>(texture::build_cube_map(faces, mip));
+    }
+    throw Error(ExitStatus::InvalidInput, path,
+                fmt::format("{}x{}: an environment is a 2:1 latitude-longitude map or a 4:3 or 3:4 cube cross",
+                            image.width, image.height));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
     cli::Program program("meshtex-render", "Render a preview image of a mesh, textured or as a debug view.");
     CLI::App& app = program.app();
-    std::string input = "-", output = "-", image_format, albedo_path, size = "512x512";
+    std::string input = "-", output = "-", image_format, albedo_path, normal_map_path, bump_path, environment_path;
+    std::string size = "512x512";
     raster::RenderOptions options;
     std::vector<double> view{options.framing.azimuth, options.framing.elevation};
     std::vector<int> background{128, 128, 128};
@@ -80,6 +100,21 @@ int main(int argc, char** argv) {
     app.add_flag("--normals", normals, "Debug view: shading normals as colours, n * 0.5 + 0.5, unlit")
         ->excludes(albedo_flag)
         ->excludes(checker_flag);
+    CLI::Option* normal_flag =
+        app.add_option("--normal-map", normal_map_path, "Tangent-space normal map (data) through the UVs");
+    app.add_flag("--y-down", options.normal_map_y_down, "Normal map in DirectX orientation: green points down")
+        ->needs(normal_flag);
+    CLI::Option* bump_flag = app.add_option("--bump", bump_path, "Bump map: height in [0, 1] (data) through the UVs")
+                                 ->excludes(normal_flag);
+    app.add_option("--bump-scale", options.bump_scale, "World units a bump height of 1 stands for")
+        ->capture_default_str()
+        ->needs(bump_flag);
+    CLI::Option* reflect_flag =
+        app.add_option("--reflect", options.reflectance,
+                       "Reflect the environment with Fresnel reflectance F0 at normal incidence, 0-1 (1: a mirror)");
+    app.add_option("--environment", environment_path,
+                   "Environment for --reflect: latitude-longitude (2:1) or cube cross (4:3, 3:4) image; default a sky")
+        ->needs(reflect_flag);
     app.add_flag("--wireframe", options.wireframe, "Overlay the polygons' edges as 1 px lines");
     app.add_option("--aa", options.samples, "Samples per pixel: 1, 4 (2 x 2) or 16 (4 x 4), averaged in linear light")
         ->capture_default_str();
@@ -108,7 +143,8 @@ int main(int argc, char** argv) {
         write.color_space = linear_output ? "linear" : "sRGB";
 
         Mesh mesh;
-        texture::MipMap albedo;
+        texture::MipMap albedo, normal_map, bump;
+        std::unique_ptr<texture::Environment> environment;
         {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
@@ -122,6 +158,24 @@ int main(int argc, char** argv) {
                 albedo = texture::build_mipmap(image, {.srgb = true});
                 options.albedo = &albedo;
             }
+            if (!normal_map_path.empty()) {
+                Image image = read_image(program.read_file(normal_map_path), normal_map_path);
+                if (image.channels < 3 || image.channels > 4)
+                    throw Error(ExitStatus::InvalidInput, normal_map_path,
+                                fmt::format("{} channels: a normal map has 3 (or 4)", image.channels));
+                cli::Stage mip(program, "mipmap");
+                normal_map = texture::build_mipmap(image);
+                options.normal_map = &normal_map;
+            }
+            if (!bump_path.empty()) {
+                Image image = read_image(program.read_file(bump_path), bump_path);
+                if (image.empty()) throw Error(ExitStatus::InvalidInput, bump_path, "the bump map is empty");
+                cli::Stage mip(program, "mipmap");
+                bump = texture::build_mipmap(image);
+                options.bump = &bump;
+            }
+            if (reflect_flag->count() > 0) environment = read_environment(program, environment_path);
+            options.environment = environment.get();
         }
         raster::RenderResult result;
         {

@@ -4,6 +4,7 @@
 # documented statuses.
 source "$(dirname "$0")/lib/common.bash"
 cp "$SAMPLES/cube.obj" "$SAMPLES/bumps.png" .
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > nouv.obj
 stats() { oiiotool "$1" --printstats 2>/dev/null | grep "Stats $2:" | sed 's/.*: //; s/ (of.*//'; }
 pixel() { oiiotool "$1" --cut "1x1+$2+$3" -d uint8 -o px.png 2>/dev/null && stats px.png Min; }  # pixel FILE X Y: "R G B"
 
@@ -48,6 +49,32 @@ oiiotool --info lin.exr | grep -q "half" && pass "half EXR" || fail "$(oiiotool 
 cat cube.obj | meshtex-render --size 64x64 --image-format png > piped.png && cmp -s piped.png <(meshtex-render cube.obj --size 64x64 -o - --image-format png) &&
   pass "pipes" || fail "pipes"
 
+# Bump versus normal map: the normals rendered from --bump h.png and from
+# meshtex-normalmap's bake of the same h.png (in the tangent frames it wrote)
+# agree closely.
+meshtex-normalmap bumps.png --mesh cube.obj --height-range 0.5 -o cube-n.png --write-tangents cube-t.glb -q
+expect_status 0 "normal map" -- meshtex-render cube-t.glb --normal-map cube-n.png --normals --size 128x128 -o nm.png
+expect_status 0 "bump map" -- meshtex-render cube-t.glb --bump bumps.png --bump-scale 0.5 --normals --size 128x128 -o bump.png
+expect_status 0 "flat" -- meshtex-render cube-t.glb --normals --size 128x128 -o flat.png
+psnr() { meshtex-diff "$1" "$2" 2>/dev/null | sed -n 's/.*psnr \([0-9.]*\) dB.*/\1/p'; }
+python3 -c "import sys; sys.exit(not float(sys.argv[1]) > 38)" "$(psnr nm.png bump.png)" && pass "bump and normal map agree: $(psnr nm.png bump.png) dB" ||
+  fail "bump vs normal map: $(psnr nm.png bump.png) dB"
+python3 -c "import sys; sys.exit(not float(sys.argv[1]) < 32)" "$(psnr flat.png bump.png)" && pass "the bumps show: $(psnr flat.png bump.png) dB from flat" ||
+  fail "bump barely differs from flat: $(psnr flat.png bump.png) dB"
+expect_status 0 "normal map, DirectX" -- meshtex-render cube-t.glb --normal-map cube-n.png --y-down --normals --size 128x128 -o nm-dx.png
+cmp -s nm.png nm-dx.png && fail "--y-down changed nothing" || pass "--y-down flips green"
+expect_status 0 "sky reflection" -- meshtex-render cube.obj --reflect 0.5 --size 64x64 -o sky.png
+oiiotool --pattern fill:top=0.1,0.2,0.9:bottom=0.9,0.5,0.1 128x64 3 -d uint8 -o env.png
+oiiotool --pattern constant:color=0.2,0.8,0.2 64x48 3 -d uint8 -o cross.png
+expect_status 0 "latitude-longitude environment" -- meshtex-render cube.obj --reflect 1 --environment env.png --size 64x64 -o env-r.png --depfile env.d
+grep -q "env.png" env.d && pass "depfile names the environment" || fail "depfile: $(cat env.d)"
+expect_status 0 "cube cross environment" -- meshtex-render cube.obj --reflect 1 --environment cross.png --size 64x64 --view 0,0 -o cross-r.png
+[ "$(pixel cross-r.png 32 32)" = "51 204 51" ] && pass "a mirror shows the constant cross" || fail "mirror centre: $(pixel cross-r.png 32 32)"
+oiiotool --pattern constant:color=0.5 50x30 3 -d uint8 -o odd.png
+expect_status 3 "environment of another shape" -- meshtex-render cube.obj --reflect 1 --environment odd.png -o x.png
+expect_one_error_line meshtex-render
+expect_status 3 "bump map on a mesh without UVs" -- meshtex-render nouv.obj --bump bumps.png -o x.png
+
 for view in "--albedo bumps.png --sampler anisotropic" "--uv-checker 4 --wireframe --aa 4"; do
   meshtex-render --threads 1 cube.obj $view --size 200x150 -o t1.png && meshtex-render --threads 2 cube.obj $view --size 200x150 -o t2.png
   cmp -s t1.png t2.png && pass "identical for 1 and 2 threads ($view)" || fail "thread count changed the output ($view)"
@@ -57,7 +84,9 @@ done
 # here does not exist).
 for flags in "--size 0x10" "--size 12" "--size 10x10x" "--view 10" "--view 0,91" "--fov 0" "--fov 180" "--distance 0" \
              "--background 1,2" "--background 0,0,256" "--sampler cubic" "--wrap border" "--uv-checker 0" "--aa 2" \
-             "--normals --uv-checker 4" "--albedo bumps.png --normals" "--no-such-flag"; do
+             "--normals --uv-checker 4" "--albedo bumps.png --normals" "--no-such-flag" \
+             "--bump bumps.png --normal-map bumps.png" "--y-down" "--bump-scale 2" "--environment env.png" \
+             "--reflect 1.5" "--reflect -1"; do
   expect_status 2 "bad flags: $flags" -- meshtex-render no-such.obj $flags -o x.png
   expect_one_error_line meshtex-render
 done
@@ -66,7 +95,6 @@ expect_status 3 "missing mesh" -- meshtex-render no-such.obj -o x.png
 expect_one_error_line meshtex-render
 expect_status 3 "missing texture" -- meshtex-render cube.obj --albedo no-such.png -o x.png
 expect_one_error_line meshtex-render
-printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > nouv.obj
 expect_status 3 "texture on a mesh without UVs" -- meshtex-render nouv.obj --albedo bumps.png -o x.png
 grep -q "nouv.obj" err.txt && pass "names the mesh" || fail "no mesh name in: $(cat err.txt)"
 expect_status 0 "no UVs needed without a texture" -- meshtex-render nouv.obj --size 32x32 -o nouv.png

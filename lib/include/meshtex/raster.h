@@ -399,6 +399,29 @@ struct RenderOptions {
     double ambient = 0.15, diffuse = 0.85;   // multiples of the albedo
     double specular = 0.2, shininess = 32;   // white highlight, normalised Blinn-Phong
 
+    // Tangent-space normal map (data, not colour: build_mipmap with
+    // srgb = false), sampled like the albedo; texel t * 2 - 1 in the frame
+    // (T, B, N): the mesh's tangents when it has them (MikkTSpace: B = w
+    // cross(N, T) on the interpolated, unnormalised vectors, n =
+    // normalize(t_x T + t_y B + t_z N)), else per-pixel frames from the UV
+    // derivatives (T = dP/du made orthogonal to N, B = cross(N, T) signed
+    // by the UV winding). Green up (OpenGL) unless normal_map_y_down.
+    const texture::MipMap* normal_map = nullptr;
+    bool normal_map_y_down = false;
+    // Bump map (Blinn 1978): channel 0 is a height h in [0, 1], the surface
+    // displaced by bump_scale * h (world units) along N, whose normal is
+    // N' = N + h_u (N x P_v) - h_v (N x P_u) for unit N and dP/du, dP/dv of
+    // the triangle (signed so N' stays on N's side). h_u, h_v are central
+    // differences of one texel at the mip level the footprint selects.
+    const texture::MipMap* bump = nullptr;
+    double bump_scale = 0.02;
+    // Environment reflection: when `environment` is set, the shaded colour
+    // c becomes (1 - F) c + F E(R) with R the view direction reflected
+    // about N, E the environment's radiance (world space, y up) and F
+    // Schlick's Fresnel F0 + (1 - F0) (1 - N.V)^5 with F0 = reflectance.
+    const texture::Environment* environment = nullptr;
+    double reflectance = 0.04;
+
     bool wireframe = false;          // overlay the polygons' edges (1 px lines)
     int samples = 1;                 // per pixel: 1, 4 (2 x 2) or 16 (4 x 4), box filtered
     bool cull_back_faces = false;    // else back faces are shaded with the normal flipped
@@ -407,8 +430,9 @@ struct RenderOptions {
 // Throws Error(Usage) naming the first option out of range: size, framing
 // (elevation in [-90, 90], fov in (0, 180), distance > 0, all finite),
 // samples not 1, 4 or 16, checker squares < 1, a non-finite or zero light,
-// negative or non-finite shading terms. Programs call it before reading
-// any input.
+// negative or non-finite shading terms or bump scale, a reflectance
+// outside [0, 1], a normal map together with a bump map. Programs call it
+// before reading any input.
 void check_render_options(const RenderOptions& options);
 
 struct RenderResult {
@@ -433,8 +457,8 @@ struct RenderResult {
 // With samples 4 or 16 the frame is drawn at 2 or 4 times the size and box
 // filtered (downsample_box) in linear light. Preconditions: options valid
 // (check_render_options). Throws Error(InvalidInput, mesh_name) when the mesh
-// has no faces, or has no UVs and the albedo is a texture or the view is
-// UvChecker. Cost: O(corners + samples), parallel over tiles.
+// has no faces, or has no UVs and a texture (albedo, normal or bump map)
+// is given or the view is UvChecker. Cost: O(corners + samples), parallel over tiles.
 RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::string& mesh_name = "");
 
 // Encodes linear RGB to sRGB (IEC 61966-2-1, texture::linear_to_srgb) for an
