@@ -267,6 +267,10 @@ void check_render_options(const RenderOptions& o) {
         fail(fmt::format("distance {}: must be a positive multiple of the fitting distance", f.distance));
     if (o.samples != 1 && o.samples != 4 && o.samples != 16)
         fail(fmt::format("aa {}: samples per pixel must be 1, 4 or 16", o.samples));
+    const int factor = supersampling_factor(o.samples);
+    if (std::max(o.width, o.height) * factor > 32768)
+        fail(fmt::format("size {}x{} with {} samples: the supersampled frame exceeds 32768 pixels", o.width, o.height,
+                         o.samples));
     if (o.checker_squares < 1) fail(fmt::format("uv-checker {}: needs at least 1 square per unit", o.checker_squares));
     if (!std::isfinite(length(o.light)) || !(length(o.light) > 0)) fail("the light direction must be finite, not zero");
     for (double term : {o.ambient, o.diffuse, o.specular, o.shininess})

@@ -86,7 +86,7 @@ for flags in "--size 0x10" "--size 12" "--size 10x10x" "--view 10" "--view 0,91"
              "--background 1,2" "--background 0,0,256" "--sampler cubic" "--wrap border" "--uv-checker 0" "--aa 2" \
              "--normals --uv-checker 4" "--albedo bumps.png --normals" "--no-such-flag" \
              "--bump bumps.png --normal-map bumps.png" "--y-down" "--bump-scale 2" "--environment env.png" \
-             "--reflect 1.5" "--reflect -1"; do
+             "--reflect 1.5" "--reflect -1" "--size 16384x100 --aa 16"; do
   expect_status 2 "bad flags: $flags" -- meshtex-render no-such.obj $flags -o x.png
   expect_one_error_line meshtex-render
 done

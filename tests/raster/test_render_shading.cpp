@@ -252,6 +252,8 @@ TEST(RenderShading, OptionsOutOfRangeAreUsageErrors) {
     EXPECT_EQ(status([](raster::RenderOptions& o) { o.framing.fov_y = 180; }), ExitStatus::Usage);
     EXPECT_EQ(status([](raster::RenderOptions& o) { o.framing.distance = 0; }), ExitStatus::Usage);
     EXPECT_EQ(status([](raster::RenderOptions& o) { o.samples = 2; }), ExitStatus::Usage);
+    EXPECT_EQ(status([](raster::RenderOptions& o) { o.width = 16384, o.samples = 4; }), ExitStatus::Success);
+    EXPECT_EQ(status([](raster::RenderOptions& o) { o.width = 16384, o.samples = 16; }), ExitStatus::Usage);
     EXPECT_EQ(status([](raster::RenderOptions& o) { o.checker_squares = 0; }), ExitStatus::Usage);
 }
 

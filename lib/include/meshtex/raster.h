@@ -381,7 +381,7 @@ struct RenderOptions {
     // The camera; absent: frame_camera(bounds of the mesh, framing, width, height).
     std::optional<Camera> camera;
     Framing framing;
-    Vec3 background{0.2140, 0.2140, 0.2140};   // linear RGB (sRGB 128 grey)
+    Vec3 background{0.21586, 0.21586, 0.21586};   // linear RGB (sRGB 128 / 255 grey)
 
     PreviewView view = PreviewView::Shaded;
     // Albedo in linear light: a mip pyramid (built with srgb = true from an
@@ -429,7 +429,8 @@ struct RenderOptions {
 
 // Throws Error(Usage) naming the first option out of range: size, framing
 // (elevation in [-90, 90], fov in (0, 180), distance > 0, all finite),
-// samples not 1, 4 or 16, checker squares < 1, a non-finite or zero light,
+// samples not 1, 4 or 16, a supersampled frame over 32768 pixels wide or
+// high (draw's limit), checker squares < 1, a non-finite or zero light,
 // negative or non-finite shading terms or bump scale, a reflectance
 // outside [0, 1], a normal map together with a bump map. Programs call it
 // before reading any input.
@@ -448,8 +449,9 @@ struct RenderResult {
 // per pixel. Shading in linear light (Giesen 2009 normalisation of
 // Blinn-Phong):
 //   c = albedo (ambient + diffuse max(0, N.L)) + specular (s + 8) / (8 pi) (N.H)^s [N.L > 0]
-// with N facing the viewer (flipped on back faces), L the light and
-// H = normalize(L + V). The albedo texture is filtered with the analytic UV
+// with N facing the viewer (flipped on back faces, after any normal or
+// bump map), L the light and H = normalize(L + V), then the environment
+// reflection if asked. The albedo texture is filtered with the analytic UV
 // derivatives of each fragment, so trilinear and anisotropic filtering pick
 // the right levels. The wireframe darkens pixels within a pixel of an edge
 // of an input polygon (not of the triangulation's diagonals), from the
@@ -458,7 +460,9 @@ struct RenderResult {
 // filtered (downsample_box) in linear light. Preconditions: options valid
 // (check_render_options). Throws Error(InvalidInput, mesh_name) when the mesh
 // has no faces, or has no UVs and a texture (albedo, normal or bump map)
-// is given or the view is UvChecker. Cost: O(corners + samples), parallel over tiles.
+// is given or the view is UvChecker. Cost: O(corners + samples); the
+// triangles are drawn in parallel over tiles, the per-corner set-up in
+// parallel chunks. A triangle mesh is not copied; polygons are.
 RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::string& mesh_name = "");
 
 // Encodes linear RGB to sRGB (IEC 61966-2-1, texture::linear_to_srgb) for an
