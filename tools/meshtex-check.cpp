@@ -190,6 +190,13 @@ int main(int argc, char** argv) {
         std::optional<Mesh> layout;
         if (!layout_path.empty()) layout = program.read_mesh(layout_path);
         const std::vector<std::string> files = expand_inputs(inputs, recursive);
+        if (std::any_of(files.begin(), files.end(), [](const std::string& f) { return is_image_path(f); })) {
+            try {
+                load_image_support();   // on this thread, before the parallel loop
+            } catch (const Error&) {
+                // Each image then reports IMAGE_UNREADABLE with the reason.
+            }
+        }
         std::vector<check::FileReport> reports(files.size());
         std::mutex reading;   // Program records every input for --report and --depfile
         auto read = [&](const std::string& path) {

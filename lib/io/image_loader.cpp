@@ -54,6 +54,8 @@ const io::ImageCodec& codec(const std::string& name) {
 
 }  // namespace
 
+void load_image_support() { codec(""); }
+
 Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
     return codec(name).read(bytes, name, source);
 }

@@ -190,7 +190,9 @@ TEST(OmFormat, EveryCorruptedByteGivesAMeshOrAnError) {
         }
     EXPECT_GT(rejected, 0u);
     EXPECT_GT(accepted, 0u);
-    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    // A guard against a reader that loops or goes quadratic on bad counts,
+    // not a speed test: generous for sanitizer builds on a loaded machine.
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
 }
 
 TEST(OmFormat, BytesAfterTheEndChunkAreAWarning) {

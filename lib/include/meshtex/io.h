@@ -120,6 +120,13 @@ struct ImageSourceFormat {
 // jpeg, hdr, pfm, tga, bmp, ppm, pgm; case-insensitive), as opposed to a mesh.
 bool is_image_path(std::string_view path);
 
+// Loads image support (OpenImageIO, from the codec module beside the
+// program) now rather than at the first read_image or write_image. Programs
+// that read images from parallel loops call it first, on the main thread, so
+// the libraries' initialisers do not run on a worker. Throws
+// Error(Unsupported) when the module cannot be loaded.
+void load_image_support();
+
 // Reads an image held in memory. `name` carries the extension hint and is used
 // in errors. `source`, when given, receives the stored sample format (so a
 // program can warn that an 8-bit height map bands). Throws
