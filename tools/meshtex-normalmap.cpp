@@ -14,15 +14,6 @@ using namespace meshtex;
 
 namespace {
 
-// "png", "exr" or "tif" from a file name (lower case), or "" if none.
-std::string image_extension(const std::string& path) {
-    size_t dot = path.rfind('.');
-    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
-    std::string ext = path.substr(dot + 1);
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == "tiff" ? "tif" : ext;
-}
-
 // The pixel type for `bits` in `format`, or Error(Usage) naming what fits.
 PixelType pixel_type(const std::string& format, int bits) {
     if (format == "png" && (bits == 8 || bits == 16)) return bits == 8 ? PixelType::UInt8 : PixelType::UInt16;

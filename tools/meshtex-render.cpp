@@ -18,15 +18,6 @@ using namespace meshtex;
 
 namespace {
 
-// "png", "exr" ... from a file name (lower case), or "" if none.
-std::string image_extension(const std::string& path) {
-    size_t dot = path.rfind('.');
-    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "";
-    std::string ext = path.substr(dot + 1);
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == "tiff" ? "tif" : ext;
-}
-
 // "WxH" to width and height, or Error(Usage).
 void parse_size(const std::string& text, int& width, int& height) {
     const size_t x = text.find_first_of("xX");

@@ -6,12 +6,17 @@
 
 namespace meshtex {
 
-bool is_image_path(std::string_view path) {
+std::string image_extension(std::string_view path) {
     const size_t dot = path.rfind('.');
-    if (dot == std::string_view::npos || path.find('/', dot) != std::string_view::npos) return false;
+    if (dot == std::string_view::npos || path.find('/', dot) != std::string_view::npos) return "";
     std::string ext(path.substr(dot + 1));
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    for (const char* image : {"png", "exr", "tif", "tiff", "jpg", "jpeg", "hdr", "pfm", "tga", "bmp", "ppm", "pgm"})
+    return ext == "tiff" ? "tif" : ext;
+}
+
+bool is_image_path(std::string_view path) {
+    const std::string ext = image_extension(path);
+    for (const char* image : {"png", "exr", "tif", "jpg", "jpeg", "hdr", "pfm", "tga", "bmp", "ppm", "pgm"})
         if (ext == image) return true;
     return false;
 }

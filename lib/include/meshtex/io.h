@@ -119,6 +119,9 @@ struct ImageSourceFormat {
 // Whether a path names an image by its extension (png, exr, tif, tiff, jpg,
 // jpeg, hdr, pfm, tga, bmp, ppm, pgm; case-insensitive), as opposed to a mesh.
 bool is_image_path(std::string_view path);
+// The lower-case extension of a path's file name without the dot ("tiff"
+// given as "tif"), or "" when it has none.
+std::string image_extension(std::string_view path);
 
 // Loads image support (OpenImageIO, from the codec module beside the
 // program) now rather than at the first read_image or write_image. Programs
