@@ -47,6 +47,46 @@ std::unique_ptr<texture::Environment> read_environment(cli::Program& program, co
                             image.width, image.height));
 }
 
+// "R,G,B" (sRGB 0-255) to linear RGB, or "environment"; else Error(Usage).
+void parse_background(const std::string& text, raster::RenderOptions& options) {
+    if (text == "environment") {
+        options.environment_background = true;
+        return;
+    }
+    int rgb[3];
+    std::string_view rest = text;
+    for (int k = 0; k < 3; ++k) {
+        const size_t comma = k < 2 ? rest.find(',') : rest.size();
+        const std::string_view part = rest.substr(0, comma);
+        auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), rgb[k]);
+        if (comma == std::string_view::npos || part.empty() || ec != std::errc() || end != part.data() + part.size() ||
+            rgb[k] < 0 || rgb[k] > 255)
+            throw Error(ExitStatus::Usage, "",
+                        fmt::format("--background '{}': expected R,G,B of 0 to 255, or environment", text));
+        rest = k < 2 ? rest.substr(comma + 1) : std::string_view{};
+    }
+    options.background = {texture::srgb_to_linear(rgb[0] / 255.0f), texture::srgb_to_linear(rgb[1] / 255.0f),
+                          texture::srgb_to_linear(rgb[2] / 255.0f)};
+}
+
+// An sRGB colour map of 1 to 4 channels (albedo, specular), mipmapped in linear light.
+texture::MipMap read_colour_map(cli::Program& program, const std::string& path, const char* what) {
+    Image image = read_image(program.read_file(path), path);
+    if (image.empty()) throw Error(ExitStatus::InvalidInput, path, fmt::format("the {} image is empty", what));
+    if (image.channels > 4)
+        throw Error(ExitStatus::Unsupported, path, fmt::format("{} channels: the {} needs 1 to 4", image.channels, what));
+    cli::Stage mip(program, "mipmap");
+    return texture::build_mipmap(image, {.srgb = true});
+}
+
+// A data map (bump, shininess): no colour decoding.
+texture::MipMap read_data_map(cli::Program& program, const std::string& path, const char* what) {
+    Image image = read_image(program.read_file(path), path);
+    if (image.empty()) throw Error(ExitStatus::InvalidInput, path, fmt::format("the {} is empty", what));
+    cli::Stage mip(program, "mipmap");
+    return texture::build_mipmap(image);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -54,10 +94,11 @@ int main(int argc, char** argv) {
     cli::Program program("meshtex-render", "Render a preview image of a mesh, textured or as a debug view.");
     CLI::App& app = program.app();
     std::string input = "-", output = "-", image_format, albedo_path, normal_map_path, bump_path, environment_path;
-    std::string size = "512x512";
+    std::string specular_path, shininess_path;
+    std::string size = "512x512", background = "128,128,128";
+    raster::ContactSheetOptions sheet;
     raster::RenderOptions options;
     std::vector<double> view{options.framing.azimuth, options.framing.elevation};
-    std::vector<int> background{128, 128, 128};
     int checker = 0;
     bool normals = false;
     texture::Wrap wrap = texture::Wrap::Repeat;
@@ -72,11 +113,9 @@ int main(int argc, char** argv) {
     app.add_option("--distance", options.framing.distance, "Camera distance, a multiple of the fitting distance")
         ->capture_default_str();
     app.add_option("--size", size, "Image size WxH in pixels")->capture_default_str();
-    app.add_option("--background", background, "Background colour R,G,B (sRGB, 0-255)")
-        ->delimiter(',')
-        ->expected(3)
-        ->check(CLI::Range(0, 255))
-        ->default_str("128,128,128");
+    app.add_option("--background", background,
+                   "Background colour R,G,B (sRGB, 0-255), or environment: the environment seen through each pixel")
+        ->capture_default_str();
     CLI::Option* albedo_flag = app.add_option("--albedo", albedo_path, "Albedo texture (sRGB colour) through the UVs");
     add_choice(app, "--sampler", options.sampler.filter,
                {{"nearest", texture::MipFilter::Nearest}, {"bilinear", texture::MipFilter::Bilinear},
@@ -100,13 +139,34 @@ int main(int argc, char** argv) {
     app.add_option("--bump-scale", options.bump_scale, "World units a bump height of 1 stands for")
         ->capture_default_str()
         ->needs(bump_flag);
+    CLI::Option* specular_flag =
+        app.add_option("--specular", specular_path, "Specular colour map (sRGB colour) through the UVs");
+    CLI::Option* shininess_flag = app.add_option(
+        "--shininess", shininess_path, "Shininess map (data): channel 0 t in [0, 1] is the exponent 2 * 512^t");
+    CLI::Option* shadows_flag = app.add_flag("--shadows", options.shadows, "Shadows of the light from a shadow map");
+    app.add_option("--shadow-size", options.shadow_size, "Shadow map texels per side, 16-8192")
+        ->capture_default_str()
+        ->needs(shadows_flag);
     CLI::Option* reflect_flag =
         app.add_option("--reflect", options.reflectance,
                        "Reflect the environment with Fresnel reflectance F0 at normal incidence, 0-1 (1: a mirror)");
-    app.add_option("--environment", environment_path,
-                   "Environment for --reflect: latitude-longitude (2:1) or cube cross (4:3, 3:4) image; default a sky")
-        ->needs(reflect_flag);
+    CLI::Option* refract_flag =
+        app.add_option("--refract", options.ior,
+                       "Clear dielectric of this index of refraction, 0.1-10: Fresnel blend of reflected and refracted "
+                       "environment")
+            ->excludes(reflect_flag);
+    CLI::Option* environment_flag = app.add_option(
+        "--environment", environment_path,
+        "Environment for --reflect, --refract, --background environment: latitude-longitude (2:1) or cube cross "
+        "(4:3, 3:4) image; default a sky");
     app.add_flag("--wireframe", options.wireframe, "Overlay the polygons' edges as 1 px lines");
+    app.add_flag("--show-seams", options.show_seams, "Overlay the UV seams as magenta 1 px lines");
+    CLI::Option* views_flag =
+        app.add_option("--views", sheet.views, "A contact sheet of N views, azimuths 360/N apart, 1-64")
+            ->default_str("1");
+    app.add_option("--gutter", sheet.gutter, "Pixels between the contact sheet's cells, 0-256")
+        ->capture_default_str()
+        ->needs(views_flag);
     app.add_option("--aa", options.samples, "Samples per pixel: 1, 4 (2 x 2) or 16 (4 x 4), averaged in linear light")
         ->capture_default_str();
 
@@ -115,16 +175,26 @@ int main(int argc, char** argv) {
         parse_size(size, options.width, options.height);
         options.framing.azimuth = view[0];
         options.framing.elevation = view[1];
-        options.background = {texture::srgb_to_linear(background[0] / 255.0f),
-                              texture::srgb_to_linear(background[1] / 255.0f),
-                              texture::srgb_to_linear(background[2] / 255.0f)};
+        parse_background(background, options);
+        options.environment_surface = reflect_flag->count() > 0   ? raster::EnvironmentSurface::Reflect
+                                      : refract_flag->count() > 0 ? raster::EnvironmentSurface::Refract
+                                                                  : raster::EnvironmentSurface::None;
+        const bool uses_environment =
+            options.environment_surface != raster::EnvironmentSurface::None || options.environment_background;
+        if (environment_flag->count() > 0 && !uses_environment)
+            throw Error(ExitStatus::Usage, "",
+                        "--environment needs --reflect, --refract or --background environment to use it");
         options.sampler.wrap_u = options.sampler.wrap_v = wrap;
         if (checker_flag->count() > 0) {
             options.view = raster::PreviewView::UvChecker;
             options.checker_squares = checker;
         }
         if (normals) options.view = raster::PreviewView::Normals;
-        raster::check_render_options(options);
+        const bool contact_sheet = views_flag->count() > 0;
+        if (contact_sheet)
+            raster::check_contact_sheet(options, sheet);
+        else
+            raster::check_render_options(options);
         const std::string format = image_extension(image_format.empty() ? output : "x." + image_format);
         if (format.empty())
             throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
@@ -134,20 +204,22 @@ int main(int argc, char** argv) {
         write.color_space = linear_output ? "linear" : "sRGB";
 
         Mesh mesh;
-        texture::MipMap albedo, normal_map, bump;
+        texture::MipMap albedo, normal_map, bump, specular, shininess;
         std::unique_ptr<texture::Environment> environment;
         {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
             if (!albedo_path.empty()) {
-                Image image = read_image(program.read_file(albedo_path), albedo_path);
-                if (image.empty()) throw Error(ExitStatus::InvalidInput, albedo_path, "the albedo image is empty");
-                if (image.channels > 4)
-                    throw Error(ExitStatus::Unsupported, albedo_path,
-                                fmt::format("{} channels: an albedo has 1 to 4", image.channels));
-                cli::Stage mip(program, "mipmap");
-                albedo = texture::build_mipmap(image, {.srgb = true});
+                albedo = read_colour_map(program, albedo_path, "albedo");
                 options.albedo = &albedo;
+            }
+            if (!specular_path.empty()) {
+                specular = read_colour_map(program, specular_path, "specular map");
+                options.specular_map = &specular;
+            }
+            if (!shininess_path.empty()) {
+                shininess = read_data_map(program, shininess_path, "shininess map");
+                options.shininess_map = &shininess;
             }
             if (!normal_map_path.empty()) {
                 Image image = read_image(program.read_file(normal_map_path), normal_map_path);
@@ -159,19 +231,17 @@ int main(int argc, char** argv) {
                 options.normal_map = &normal_map;
             }
             if (!bump_path.empty()) {
-                Image image = read_image(program.read_file(bump_path), bump_path);
-                if (image.empty()) throw Error(ExitStatus::InvalidInput, bump_path, "the bump map is empty");
-                cli::Stage mip(program, "mipmap");
-                bump = texture::build_mipmap(image);
+                bump = read_data_map(program, bump_path, "bump map");
                 options.bump = &bump;
             }
-            if (reflect_flag->count() > 0) environment = read_environment(program, environment_path);
+            if (uses_environment) environment = read_environment(program, environment_path);
             options.environment = environment.get();
         }
         raster::RenderResult result;
         {
             cli::Stage stage(program, "render");
-            result = raster::render(mesh, options, input);
+            result = contact_sheet ? raster::render_contact_sheet(mesh, options, sheet, input)
+                                   : raster::render(mesh, options, input);
         }
         {
             cli::Stage stage(program, "write");
@@ -179,8 +249,9 @@ int main(int argc, char** argv) {
             program.write_file(output, write_image(image, "render." + format, write));
         }
         auto& report = program.report();
-        report.set("/render/width", options.width);
-        report.set("/render/height", options.height);
+        report.set("/render/width", result.image.width);
+        report.set("/render/height", result.image.height);
+        report.set("/render/views", contact_sheet ? sheet.views : 1);
         report.set("/render/samples", options.samples);
         report.set("/render/triangles", result.triangles);
         report.set("/render/fragments", result.stats.fragments);

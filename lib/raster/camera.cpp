@@ -17,6 +17,11 @@ ClipPosition Camera::clip(Vec3 world) const {
     return {f / aspect * x, f * y, a * z + b, -z};
 }
 
+Vec3 Camera::ray(double x, double y, int width, int height) const {
+    const double t = std::tan(fov_y * std::numbers::pi / 360);
+    return back * -1 + right * ((2 * x / width - 1) * t * aspect) + up * ((1 - 2 * y / height) * t);
+}
+
 Camera frame_camera(const Box3& box, const Framing& framing, int width, int height) {
     assert(!box.empty() && width > 0 && height > 0);
     assert(framing.fov_y > 0 && framing.fov_y < 180 && framing.distance > 0);

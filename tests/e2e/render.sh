@@ -75,7 +75,37 @@ expect_status 3 "environment of another shape" -- meshtex-render cube.obj --refl
 expect_one_error_line meshtex-render
 expect_status 3 "bump map on a mesh without UVs" -- meshtex-render nouv.obj --bump bumps.png -o x.png
 
-for view in "--albedo bumps.png --sampler anisotropic" "--uv-checker 4 --wireframe --aa 4"; do
+# Specular and shininess maps, shadows, refraction, the environment as
+# background, seams and contact sheets.
+oiiotool --pattern constant:color=0 16x16 3 -d uint8 -o black.png
+expect_status 0 "black specular map" -- meshtex-render cube.obj --specular black.png --size 128x128 -o spec-black.png --depfile spec.d
+grep -q "black.png" spec.d && pass "depfile names the specular map" || fail "depfile: $(cat spec.d)"
+cmp -s spec-black.png plain.png && fail "a black specular map left the highlight" || pass "a black specular map removes the highlight"
+expect_status 0 "shininess map" -- meshtex-render cube.obj --shininess bumps.png --size 128x128 -o shiny.png
+cmp -s shiny.png plain.png && fail "--shininess changed nothing" || pass "--shininess changes the highlight"
+expect_status 0 "shadows" -- meshtex-render cube.obj --shadows --shadow-size 512 --size 128x128 -o shadows.png
+expect_status 0 "refraction" -- meshtex-render cube.obj --refract 1.5 --environment env.png --size 64x64 -o glass.png
+expect_status 0 "environment background" -- meshtex-render cube.obj --background environment --environment cross.png --size 64x64 -o envbg.png
+[ "$(pixel envbg.png 0 0)" = "51 204 51" ] && pass "the background shows the constant environment" || fail "corner: $(pixel envbg.png 0 0)"
+expect_status 0 "sky background and refraction" -- meshtex-render cube.obj --refract 1 --background environment --size 64x64 -o sky-bg.png
+expect_status 0 "seams" -- meshtex-render cube.obj --show-seams --size 128x128 -o seams.png
+[ "$(stats seams.png Max | cut -d' ' -f1)" -gt "$(stats seams.png Max | cut -d' ' -f2)" ] && pass "seams in magenta" ||
+  fail "seams max $(stats seams.png Max)"
+expect_status 0 "contact sheet" -- meshtex-render cube.obj --views 4 --gutter 2 --size 64x48 -o sheet.png --report sheet.json
+oiiotool --info sheet.png | grep -q "130 x   98" && pass "2 x 2 cells of 64x48, 2 px apart" || fail "$(oiiotool --info sheet.png)"
+[ "$(json_get sheet.json 'd["render"]["views"]')" = 4 ] && pass "views reported" || fail "report: $(cat sheet.json)"
+expect_status 0 "the sheet's second view alone" -- meshtex-render cube.obj --view 120,20 --size 64x48 -o view120.png
+oiiotool sheet.png --cut 64x48+66+0 -o cell1.png
+oiiotool cell1.png view120.png --diff >/dev/null 2>&1 && pass "cell 1 equals --view 120,20" || fail "cell 1 differs from --view 120,20"
+expect_status 3 "missing environment" -- meshtex-render cube.obj --refract 1.5 --environment no-such.exr -o x.png
+expect_one_error_line meshtex-render
+expect_status 3 "missing specular map" -- meshtex-render cube.obj --specular no-such.png -o x.png
+expect_one_error_line meshtex-render
+expect_status 3 "seams on a mesh without UVs" -- meshtex-render nouv.obj --show-seams -o x.png
+expect_one_error_line meshtex-render
+
+for view in "--albedo bumps.png --sampler anisotropic" "--uv-checker 4 --wireframe --aa 4" \
+            "--shadows --specular bumps.png --show-seams --aa 4" "--refract 1.3 --background environment"; do
   meshtex-render --threads 1 cube.obj $view --size 200x150 -o t1.png && meshtex-render --threads 2 cube.obj $view --size 200x150 -o t2.png
   cmp -s t1.png t2.png && pass "identical for 1 and 2 threads ($view)" || fail "thread count changed the output ($view)"
 done
@@ -86,7 +116,10 @@ for flags in "--size 0x10" "--size 12" "--size 10x10x" "--view 10" "--view 0,91"
              "--background 1,2" "--background 0,0,256" "--sampler cubic" "--wrap border" "--uv-checker 0" "--aa 2" \
              "--normals --uv-checker 4" "--albedo bumps.png --normals" "--no-such-flag" \
              "--bump bumps.png --normal-map bumps.png" "--y-down" "--bump-scale 2" "--environment env.png" \
-             "--reflect 1.5" "--reflect -1" "--size 16384x100 --aa 16"; do
+             "--reflect 1.5" "--reflect -1" "--size 16384x100 --aa 16" "--refract 0" "--refract 11" \
+             "--reflect 0.5 --refract 1.5" "--shadows --shadow-size 8" "--shadow-size 512" "--views 0" "--views 65" \
+             "--gutter 3" "--views 4 --gutter -1" "--background environment,1" "--background 1,2,3,4" \
+             "--views 64 --size 8192x8192"; do
   expect_status 2 "bad flags: $flags" -- meshtex-render no-such.obj $flags -o x.png
   expect_one_error_line meshtex-render
 done

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <meshtex/raster.h>
+#include <meshtex/texture.h>
 
 #include <cmath>
 #include <numbers>
@@ -32,6 +33,27 @@ inline meshtex::raster::Camera front_camera(double d, double aspect = 1) {
     c.near = d / 10;
     c.far = 10 * d;
     return c;
+}
+
+// Radiance that names the direction: (x + 1, y + 1, z + 1) of the unit
+// vector, the same for any footprint.
+struct DirectionEnvironment final : meshtex::texture::Environment {
+    meshtex::Vec3 radiance(meshtex::Vec3 d) const override {
+        d = d * (1 / length(d));
+        return {d.x + 1, d.y + 1, d.z + 1};
+    }
+    meshtex::Vec3 radiance(meshtex::Vec3 d, meshtex::Vec3, meshtex::Vec3) const override { return radiance(d); }
+};
+
+// The point of the plane z = 0 that pixel (x, y) of a width x height image
+// from front_camera(d, width / height) sees at its centre.
+inline meshtex::Vec3 plane_point(int x, int y, int width, int height, double d) {
+    const double half_x = d * width / height;
+    return {(x + 0.5) / width * 2 * half_x - half_x, d - (y + 0.5) / height * 2 * d, 0};
+}
+
+inline meshtex::Vec3 pixel(const meshtex::Image& image, int x, int y) {
+    return {image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)};
 }
 
 }  // namespace render_test

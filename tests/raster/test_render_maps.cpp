@@ -93,15 +93,6 @@ TEST(RenderMaps, BumpMapOfARampTiltsTheNormalByItsSlope) {
     expect_near(shown_normal(raster::render(mirrored, o), 16, 16), {-want.x, 0, want.z}, 2e-5);
 }
 
-// Radiance that names the direction: (x + 1, y + 1, z + 1) of the unit vector.
-struct DirectionEnvironment final : texture::Environment {
-    Vec3 radiance(Vec3 d) const override {
-        d = d * (1 / length(d));
-        return {d.x + 1, d.y + 1, d.z + 1};
-    }
-    Vec3 radiance(Vec3 d, Vec3, Vec3) const override { return radiance(d); }
-};
-
 TEST(RenderMaps, MirrorReflectsTheEnvironmentAboutTheNormal) {
     const DirectionEnvironment environment;
     raster::RenderOptions o;

@@ -16,8 +16,6 @@ using namespace render_test;
 
 namespace {
 
-Vec3 pixel(const Image& image, int x, int y) { return {image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)}; }
-
 // A plane facing the camera, lit at 36.87 degrees from its normal (N.L = 0.8).
 raster::RenderOptions plane_options() {
     raster::RenderOptions o;

@@ -123,3 +123,22 @@ TEST(TextureSky, SunDiscHasItsRadiusAndASoftEdge) {
     Vec3 wide = sky.radiance(at_angle(1.1 * o.sun_radius), {0.2, 0, 0}, {0, 0, 0});
     EXPECT_GT((wide - no_sun.radiance(at_angle(1.1 * o.sun_radius))).y, 1);
 }
+
+TEST(TextureEquirect, WideFootprintsReturnTheMeanOfTheirRegion) {
+    // Black for u < 0.5, white beyond: a point one texel into the white
+    // half reads white through a narrow footprint, a blend through one 16
+    // texels wide, and the map's mean through one wider than the map.
+    Image image(64, 32, 1);
+    for (int j = 0; j < 32; ++j)
+        for (int i = 0; i < 64; ++i) image.at(i, j, 0) = i < 32 ? 0.0f : 1.0f;
+    texture::EquirectEnvironment env(texture::build_mipmap(image));   // trilinear
+    const double phi = (33.5 / 64 - 0.5) * 2 * std::numbers::pi;      // u = 33.5 / 64: texel 33's centre
+    const Vec3 r{-std::sin(phi), 0, std::cos(phi)}, along_u{-std::cos(phi), 0, -std::sin(phi)};
+    EXPECT_EQ(env.radiance(r, along_u * 1e-6, {}).x, 1);
+    const double quarter_turn = std::numbers::pi / 2;   // du = 0.25: 16 texels
+    const double blend = env.radiance(r, along_u * quarter_turn, {}).x;
+    EXPECT_GT(blend, 0.3);
+    EXPECT_LT(blend, 0.8);
+    EXPECT_NEAR(env.radiance(r, along_u * (4 * std::numbers::pi), {}).x, 0.5, 1e-6);
+    EXPECT_NEAR(env.radiance(r, {}, along_u * (4 * std::numbers::pi)).x, 0.5, 1e-6);
+}

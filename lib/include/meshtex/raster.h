@@ -344,6 +344,12 @@ struct Camera {
     // distance in front of the eye along -back, x/w and y/w are in [-1, 1]
     // inside the field of view, z/w is -1 at `near` and 1 at `far`.
     ClipPosition clip(Vec3 world) const;
+    // The direction (not unit length) from the eye through the point (x, y)
+    // of a width x height image in pixel units (y down, pixel centres at
+    // + 0.5): -back + right (2x / width - 1) tan(fov_y / 2) aspect
+    // + up (1 - 2y / height) tan(fov_y / 2). Linear in x and y, so its
+    // change across a pixel is ray(x + 1, y) - ray(x, y). Cost: O(1).
+    Vec3 ray(double x, double y, int width, int height) const;
 };
 
 // Where the camera looks from, relative to the scene.
@@ -374,6 +380,45 @@ enum class PreviewView : uint8_t {
     Shaded,      // Blinn-Phong with the albedo (texture or constant)
     UvChecker,   // Blinn-Phong with a checkerboard through the UVs as the albedo
     Normals,     // unlit false colour: the PNG holds n * 0.5 + 0.5 (world space)
+};
+
+// Shading models of the preview (lib/raster/shading_models.cpp).
+
+// The exponent a shininess map's value t stands for: 2 (kMaxShininess / 2)^t,
+// t clamped to [0, 1]. Cost: one pow.
+inline constexpr double kMaxShininess = 1024;
+double map_shininess(double t);
+
+// The unpolarised Fresnel reflectance of a dielectric interface from outside
+// (index 1) into index `ior` > 0, for a ray at cos_incidence = N.V in
+// [0, 1] (clamped): F = (r_s^2 + r_p^2) / 2 with
+// r_s = (cos_i - n cos_t) / (cos_i + n cos_t), r_p = (n cos_i - cos_t) /
+// (n cos_i + cos_t) and Snell's sin_t = sin_i / n (Born and Wolf, 1.5.2).
+// At normal incidence ((n - 1) / (n + 1))^2; 0 for n = 1; 1 under total
+// internal reflection (n < 1 and sin_i > n). Cost: a square root.
+double dielectric_fresnel(double cos_incidence, double ior);
+
+// The refracted direction of the unit incident direction `incident` (pointing
+// at the surface) at a surface of unit normal `normal` facing against it
+// (dot(incident, normal) <= 0), from index 1 into `ior` > 0 (Snell's law,
+// T = eta I + (eta cos_i - cos_t) N, eta = 1 / ior), unit length; nullopt
+// under total internal reflection. Cost: a square root.
+std::optional<Vec3> refract_direction(Vec3 incident, Vec3 normal, double ior);
+
+// What the environment does on the surface (RenderOptions::environment_surface).
+enum class EnvironmentSurface : uint8_t {
+    None,      // the environment only as the background (if asked)
+    // c becomes (1 - F) c + F E(R) with R the view direction reflected
+    // about N and Schlick's F = F0 + (1 - F0) (1 - N.V)^5, F0 = reflectance.
+    Reflect,
+    // A clear dielectric of index `ior` (outside 1), refracted once: the
+    // view ray I = -V bends into T by Snell's law at the surface and E(T)
+    // is looked up as though the far side were at infinity (no second
+    // interface). c = F E(R) + (1 - F) E(T), replacing the lit colour,
+    // with F the exact unpolarised dielectric Fresnel (dielectric_fresnel);
+    // under total internal reflection (ior < 1 beyond the critical angle)
+    // F = 1 and c = E(R). ior = 1 looks straight through: T = I, F = 0.
+    Refract,
 };
 
 struct RenderOptions {
@@ -415,14 +460,52 @@ struct RenderOptions {
     // differences of one texel at the mip level the footprint selects.
     const texture::MipMap* bump = nullptr;
     double bump_scale = 0.02;
-    // Environment reflection: when `environment` is set, the shaded colour
-    // c becomes (1 - F) c + F E(R) with R the view direction reflected
-    // about N, E the environment's radiance (world space, y up) and F
-    // Schlick's Fresnel F0 + (1 - F0) (1 - N.V)^5 with F0 = reflectance.
+    // Specular colour map (sRGB colour: build_mipmap with srgb = true; one
+    // or two channels are grey), sampled like the albedo: the highlight's
+    // colour becomes specular times the texel instead of white specular.
+    const texture::MipMap* specular_map = nullptr;
+    // Shininess map (data: srgb = false): channel 0, t clamped to [0, 1],
+    // replaces `shininess` by map_shininess(t) = 2 (kMaxShininess / 2)^t,
+    // from 2 at t = 0 to kMaxShininess at t = 1. Geometric, because the
+    // highlight's width goes as 1 / sqrt(s): equal steps of t give equal
+    // ratios of width. The Giesen normalisation follows the exponent.
+    const texture::MipMap* shininess_map = nullptr;
+
+    // Shadows of the directional light (shadow_map.cpp): a depth map of
+    // shadow_size^2 texels drawn with draw() and DepthTest::Less, every face
+    // (back faces too), orthographic along the light over the mesh's bounding
+    // sphere (box centre, half diagonal). A fragment at light depth z is lit
+    // by a texel of depth z_t when z - bias <= z_t, with the slope-scaled
+    // bias (1 + 3 tan(theta)) texels, theta the angle between the
+    // interpolated normal and the light (tan clamped to 10). The fraction
+    // lit is a 3 x 3 texel box percentage-closer filter, bilinear over the
+    // 4 x 4 texels around the point (weights (1 - a, 1, 1, a) / 3 per axis):
+    // smooth, deterministic. It scales the diffuse and specular terms; the
+    // ambient and the environment terms stay.
+    bool shadows = false;
+    int shadow_size = 2048;          // texels per side, 16 .. 8192
+
+    // The environment (world space, y up): radiance E(direction) from a
+    // cube, latitude-longitude or sky environment. Every lookup is filtered
+    // over the pixel's footprint: the change of the looked-up direction
+    // across one sample, by central differences over half a sample either
+    // side of the interpolated position and normal (the normal's own
+    // analytic screen derivatives; a normal or bump map's detail does not
+    // widen it). Null: no environment term and no environment background.
     const texture::Environment* environment = nullptr;
-    double reflectance = 0.04;
+    EnvironmentSurface environment_surface = EnvironmentSurface::Reflect;
+    double reflectance = 0.04;       // Reflect: F0, in [0, 1]
+    double ior = 1.5;                // Refract: index of refraction, in [0.1, 10]
+    // Empty pixels show E(camera.ray through the sample's centre), filtered
+    // over the sample, instead of `background`.
+    bool environment_background = false;
 
     bool wireframe = false;          // overlay the polygons' edges (1 px lines)
+    // Overlay the UV seams in magenta, as the wireframe draws its lines:
+    // polygon edges of one face (UV boundaries), of more than two faces, or
+    // whose two faces give either end different UV indices (edges matched
+    // by position indices). Drawn over the wireframe. Needs UVs.
+    bool show_seams = false;
     int samples = 1;                 // per pixel: 1, 4 (2 x 2) or 16 (4 x 4), box filtered
     bool cull_back_faces = false;    // else back faces are shaded with the normal flipped
 };
@@ -432,7 +515,8 @@ struct RenderOptions {
 // samples not 1, 4 or 16, a supersampled frame over 32768 pixels wide or
 // high (draw's limit), checker squares < 1, a non-finite or zero light,
 // negative or non-finite shading terms or bump scale, a reflectance
-// outside [0, 1], a normal map together with a bump map. Programs call it
+// outside [0, 1], an ior outside [0.1, 10], a shadow size outside
+// [16, 8192], a normal map together with a bump map. Programs call it
 // before reading any input.
 void check_render_options(const RenderOptions& options);
 
@@ -448,22 +532,49 @@ struct RenderResult {
 // (smooth_vertex_normals), interpolated perspective-correctly and normalised
 // per pixel. Shading in linear light (Giesen 2009 normalisation of
 // Blinn-Phong):
-//   c = albedo (ambient + diffuse max(0, N.L)) + specular (s + 8) / (8 pi) (N.H)^s [N.L > 0]
+//   c = albedo (ambient + S diffuse max(0, N.L)) + S k_s (s + 8) / (8 pi) (N.H)^s [N.L > 0]
 // with N facing the viewer (flipped on back faces, after any normal or
-// bump map), L the light and H = normalize(L + V), then the environment
-// reflection if asked. The albedo texture is filtered with the analytic UV
+// bump map), L the light, H = normalize(L + V), k_s the specular term
+// (times the specular map's colour), s the shininess (or the shininess
+// map's), S the fraction lit (1 without shadows), then the environment
+// term if asked (EnvironmentSurface). The albedo texture is filtered with the analytic UV
 // derivatives of each fragment, so trilinear and anisotropic filtering pick
 // the right levels. The wireframe darkens pixels within a pixel of an edge
 // of an input polygon (not of the triangulation's diagonals), from the
-// distance b_i / |grad b_i| to each edge, a tent of unit area across the edge.
+// distance b_i / |grad b_i| to each edge, a tent of unit area across the
+// edge; the seams are drawn the same way in magenta over it.
 // With samples 4 or 16 the frame is drawn at 2 or 4 times the size and box
 // filtered (downsample_box) in linear light. Preconditions: options valid
 // (check_render_options). Throws Error(InvalidInput, mesh_name) when the mesh
-// has no faces, or has no UVs and a texture (albedo, normal or bump map)
-// is given or the view is UvChecker. Cost: O(corners + samples); the
+// has no faces, or has no UVs and a texture (albedo, normal, bump,
+// specular or shininess map) is given, the view is UvChecker or seams are
+// shown. Cost: O(corners + samples); the
 // triangles are drawn in parallel over tiles, the per-corner set-up in
 // parallel chunks. A triangle mesh is not copied; polygons are.
 RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::string& mesh_name = "");
+
+// A contact sheet: `views` renders of one mesh side by side, view k from
+// azimuth options.framing.azimuth + k * 360 / views at the framing's
+// elevation, each cell options.width x options.height and rendered exactly
+// as render() renders that single view (so cell k equals it pixel for
+// pixel), in a grid of columns = ceil(sqrt(views)) and rows =
+// ceil(views / columns), row-major from the top left, cells `gutter` pixels
+// apart. Gutters and unused cells hold options.background.
+struct ContactSheetOptions {
+    int views = 4;     // 1 .. 64
+    int gutter = 4;    // pixels between cells, 0 .. 256
+};
+
+// Throws Error(Usage) when views or gutter are out of range or the sheet
+// would exceed 32768 pixels in either direction; then as check_render_options.
+void check_contact_sheet(const RenderOptions& options, const ContactSheetOptions& sheet);
+
+// Renders the sheet. The result's image is the whole sheet; camera is view
+// 0's; triangles as render(); stats summed over the views. Preconditions:
+// check_contact_sheet passes, options.camera absent (every view is framed).
+// Errors as render(). Cost: views times render() of one cell, plus a copy.
+RenderResult render_contact_sheet(const Mesh& mesh, const RenderOptions& options, const ContactSheetOptions& sheet,
+                                  const std::string& mesh_name = "");
 
 // Encodes linear RGB to sRGB (IEC 61966-2-1, texture::linear_to_srgb) for an
 // 8-bit file: every channel clamped to [0, 1] and encoded. Deterministic,

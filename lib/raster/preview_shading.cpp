@@ -1,0 +1,210 @@
+// The preview renderer's fragment shader: normals (interpolated, normal or
+// bump mapped), the albedo, Blinn-Phong with shadows, the environment term,
+// and the wireframe and seam overlays.
+#include "preview_shading.h"
+
+#include "environment_shading.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace meshtex::raster::detail {
+
+namespace {
+
+Vec3 normalized(Vec3 v) {
+    const double l = length(v);
+    return l > 0 ? v * (1 / l) : v;
+}
+
+// The mean of the square wave +1 on [2k, 2k + 1), -1 on [2k + 1, 2k + 2) over
+// [x - w/2, x + w/2], from its integral, the triangle wave.
+double filtered_square(double x, double w) {
+    if (!(w > 1e-6)) return std::fmod(std::floor(x), 2.0) == 0 ? 1 : -1;
+    auto integral = [](double t) {
+        t -= 2 * std::floor(t / 2);
+        return t < 1 ? t : 2 - t;
+    };
+    return (integral(x + w / 2) - integral(x - w / 2)) / w;
+}
+
+Vec3 rgb(const float* texel, int channels) {
+    if (channels < 3) return {texel[0], texel[0], texel[0]};
+    return {texel[0], texel[1], texel[2]};
+}
+
+constexpr double kWireInk = 0.005;
+const Vec3 kSeamInk{1, 0, 1};   // magenta: no shading of a grey or textured preview produces it
+
+}  // namespace
+
+void Shading::operator()(const Fragment& f, float* out) const {
+    const size_t c = size_t(f.triangle) * 3;
+    const Vec3 p = interpolate(f, scene.position[c], scene.position[c + 1], scene.position[c + 2]);
+    Vec3 m = interpolate(f, scene.normal[c], scene.normal[c + 1], scene.normal[c + 2]);
+    Vec3 dm_dx = interpolate_dx(f, scene.normal[c], scene.normal[c + 1], scene.normal[c + 2]);
+    Vec3 dm_dy = interpolate_dy(f, scene.normal[c], scene.normal[c + 1], scene.normal[c + 2]);
+    if (!(length(m) > 1e-12)) {
+        m = cross(scene.position[c + 1] - scene.position[c], scene.position[c + 2] - scene.position[c]);
+        dm_dx = dm_dy = {};
+    }
+    const Vec3 geometric = normalized(m);
+    Vec3 n = geometric;
+    if (options.normal_map) n = normal_mapped(f, c, n);
+    if (options.bump) n = bumped(f, c, n);
+    const double facing = f.front_facing ? 1 : -1;
+    n = n * facing;
+    Vec3 colour;
+    if (options.view == PreviewView::Normals) {
+        colour = {texture::srgb_to_linear(float(n.x * 0.5 + 0.5)), texture::srgb_to_linear(float(n.y * 0.5 + 0.5)),
+                  texture::srgb_to_linear(float(n.z * 0.5 + 0.5))};
+    } else {
+        colour = lit(f, c, p, n, geometric, albedo(f, c));
+        if (options.environment && options.environment_surface != EnvironmentSurface::None) {
+            // The unit normal's derivative: that of m without its part along m.
+            const double inv = facing / length(m);
+            auto unit_derivative = [&](Vec3 dm) { return (dm - geometric * dot(geometric, dm)) * inv; };
+            const SurfacePoint s{p,
+                                 interpolate_dx(f, scene.position[c], scene.position[c + 1], scene.position[c + 2]),
+                                 interpolate_dy(f, scene.position[c], scene.position[c + 1], scene.position[c + 2]),
+                                 n,
+                                 unit_derivative(dm_dx),
+                                 unit_derivative(dm_dy)};
+            colour = environment_term(options, s, eye, colour);
+        }
+    }
+    if (options.wireframe) colour = edge_lines(f, scene.polygon_edges[f.triangle], colour, {kWireInk, kWireInk, kWireInk});
+    if (options.show_seams) colour = edge_lines(f, scene.seam_edges[f.triangle], colour, kSeamInk);
+    out[0] = float(colour.x), out[1] = float(colour.y), out[2] = float(colour.z);
+}
+
+// All channels of `map` at the fragment's UV, filtered over its footprint.
+void Shading::sample_map(const texture::MipMap& map, const Fragment& f, size_t c, float* texel) const {
+    const Vec2 uv = interpolate(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+    const Vec2 dx = interpolate_dx(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+    const Vec2 dy = interpolate_dy(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+    texture::sample(map, uv, dx, dy, options.sampler, texel);
+}
+
+Vec3 Shading::albedo(const Fragment& f, size_t c) const {
+    if (options.view == PreviewView::UvChecker) {
+        const Vec2 uv = interpolate(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+        const Vec2 dx = interpolate_dx(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+        const Vec2 dy = interpolate_dy(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+        const double k = options.checker_squares;
+        const double su = filtered_square(uv.x * k, (std::abs(dx.x) + std::abs(dy.x)) * k);
+        const double sv = filtered_square(uv.y * k, (std::abs(dx.y) + std::abs(dy.y)) * k);
+        const double t = 0.5 + 0.5 * su * sv;
+        const double v = 0.08 + (0.8 - 0.08) * t;
+        return {v, v, v};
+    }
+    if (options.albedo) {
+        float texel[16];
+        sample_map(*options.albedo, f, c, texel);
+        return rgb(texel, options.albedo->channels());
+    }
+    return options.base_colour;
+}
+
+// dP/du and dP/dv of triangle c (constant over it), or false when its UVs
+// have no area.
+bool Shading::surface_derivatives(size_t c, Vec3& pu, Vec3& pv) const {
+    const Vec3 e1 = scene.position[c + 1] - scene.position[c], e2 = scene.position[c + 2] - scene.position[c];
+    const Vec2 t1 = scene.uv[c + 1] - scene.uv[c], t2 = scene.uv[c + 2] - scene.uv[c];
+    const double det = cross2(t1, t2);
+    if (!(std::abs(det) > 1e-300)) return false;
+    pu = (e1 * t2.y - e2 * t1.y) * (1 / det);
+    pv = (e2 * t1.x - e1 * t2.x) * (1 / det);
+    return true;
+}
+
+Vec3 Shading::normal_mapped(const Fragment& f, size_t c, Vec3 n) const {
+    Vec3 t, b, frame_n = n;
+    if (!scene.tangent.empty()) {
+        // MikkTSpace's pixel shader: unnormalised interpolated vectors.
+        frame_n = interpolate(f, scene.normal[c], scene.normal[c + 1], scene.normal[c + 2]);
+        t = interpolate(f, scene.tangent[c], scene.tangent[c + 1], scene.tangent[c + 2]);
+        b = cross(frame_n, t) * scene.tangent_sign[c];
+    } else {
+        Vec3 pu, pv;
+        if (!surface_derivatives(c, pu, pv)) return n;
+        t = normalized(pu - n * dot(n, pu));
+        b = cross(n, t) * (dot(cross(pu, pv), n) < 0 ? -1 : 1);
+    }
+    float texel[16];
+    sample_map(*options.normal_map, f, c, texel);
+    const double tx = texel[0] * 2.0 - 1, ty = (texel[1] * 2.0 - 1) * (options.normal_map_y_down ? -1 : 1),
+                 tz = texel[2] * 2.0 - 1;
+    const Vec3 mapped = normalized(t * tx + b * ty + frame_n * tz);
+    return length(mapped) > 0 ? mapped : n;
+}
+
+Vec3 Shading::bumped(const Fragment& f, size_t c, Vec3 n) const {
+    Vec3 pu, pv;
+    if (!surface_derivatives(c, pu, pv)) return n;
+    const texture::MipMap& map = *options.bump;
+    const Vec2 uv = interpolate(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+    const texture::LodSelection lod =
+        texture::select_lod(map, interpolate_dx(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]),
+                            interpolate_dy(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]), options.sampler);
+    const int level = options.sampler.filter == texture::MipFilter::Trilinear ||
+                              options.sampler.filter == texture::MipFilter::Anisotropic
+                          ? lod.level0
+                          : 0;
+    const Image& image = map.levels[size_t(level)];
+    const double du = 1.0 / image.width, dv = 1.0 / image.height;
+    float h0[16], h1[16];
+    auto height = [&](Vec2 at, float* out) {
+        texture::sample_level(map, level, at, options.sampler.wrap_u, options.sampler.wrap_v, out);
+        return double(out[0]);
+    };
+    const double hu = options.bump_scale * (height(uv + Vec2{du, 0}, h0) - height(uv - Vec2{du, 0}, h1)) / (2 * du);
+    const double hv = options.bump_scale * (height(uv + Vec2{0, dv}, h0) - height(uv - Vec2{0, dv}, h1)) / (2 * dv);
+    // Blinn 1978 with N = P_u x P_v; sigma keeps N' on the side of n for mirrored UVs.
+    const double sigma = dot(cross(pu, pv), n) < 0 ? -1 : 1;
+    const Vec3 perturbed = n * length(cross(pu, pv)) + (cross(n, pv) * hu - cross(n, pu) * hv) * sigma;
+    return length(perturbed) > 0 ? normalized(perturbed) : n;
+}
+
+Vec3 Shading::lit(const Fragment& f, size_t c, Vec3 p, Vec3 n, Vec3 geometric_n, Vec3 albedo) const {
+    const Vec3 v = normalized(eye - p);
+    const double nl = dot(n, light);
+    double k = options.ambient;
+    Vec3 highlight{};
+    if (nl > 0) {
+        const double visible = shadow ? shadow->lit(p, geometric_n) : 1;
+        k += options.diffuse * nl * visible;
+        if (options.specular > 0 && visible > 0) {
+            float texel[16];
+            double exponent = options.shininess;
+            if (options.shininess_map) sample_map(*options.shininess_map, f, c, texel), exponent = map_shininess(texel[0]);
+            Vec3 colour{1, 1, 1};
+            if (options.specular_map) sample_map(*options.specular_map, f, c, texel), colour = rgb(texel, options.specular_map->channels());
+            const double nh = std::max(0.0, dot(n, normalized(light + v)));
+            const double norm = (exponent + 8) / (8 * std::numbers::pi);   // Giesen 2009
+            highlight = colour * (options.specular * norm * std::pow(nh, exponent) * visible);
+        }
+    }
+    return albedo * k + highlight;
+}
+
+// A tent of unit area across each edge in `edges`: full weight on the edge,
+// none a pixel away. b_k / |grad b_k| is the distance to the edge where
+// b_k = 0, in samples (exact for screen-linear weights, first-order under
+// perspective, which is what matters near the edge).
+Vec3 Shading::edge_lines(const Fragment& f, EdgeBits edges, Vec3 colour, Vec3 ink) const {
+    const double b[3] = {1 - f.b1 - f.b2, f.b1, f.b2};
+    const double gx[3] = {-f.db1_dx - f.db2_dx, f.db1_dx, f.db2_dx};
+    const double gy[3] = {-f.db1_dy - f.db2_dy, f.db1_dy, f.db2_dy};
+    double alpha = 0;
+    for (int k = 0; k < 3; ++k) {
+        if (!(edges & (1 << k))) continue;
+        const double g = std::hypot(gx[k], gy[k]);
+        if (!(g > 0)) continue;
+        const double d = std::max(0.0, b[k]) / g * sample_scale;
+        alpha = std::max(alpha, 1 - d);
+    }
+    return colour * (1 - alpha) + ink * alpha;
+}
+
+}  // namespace meshtex::raster::detail
