@@ -47,7 +47,9 @@ Vec3 filtered_lookup(const texture::Environment& environment, const SurfacePoint
 Vec3 environment_term(const RenderOptions& options, const SurfacePoint& s, Vec3 eye, Vec3 lit) {
     const texture::Environment& environment = *options.environment;
     const double nv = std::max(0.0, dot(s.n, normalized(eye - s.p)));
-    auto reflected = [&] { return filtered_lookup(environment, s, [&](Vec3 p, Vec3 n) { return reflection(eye, p, n); }); };
+    auto reflected = [&] {
+        return filtered_lookup(environment, s, [&](Vec3 p, Vec3 n) { return reflection(eye, p, n); });
+    };
     switch (options.environment_surface) {
     case EnvironmentSurface::None:
         return lit;

@@ -50,7 +50,8 @@ void check_render_options(const RenderOptions& o) {
     if (!std::isfinite(o.bump_scale)) fail("the bump scale must be finite");
     if (!(o.reflectance >= 0 && o.reflectance <= 1))
         fail(fmt::format("reflectance {}: must lie in [0, 1]", o.reflectance));
-    if (!(o.ior >= 0.1 && o.ior <= 10)) fail(fmt::format("refract {}: the index of refraction must lie in [0.1, 10]", o.ior));
+    if (!(o.ior >= 0.1 && o.ior <= 10))
+        fail(fmt::format("refract {}: the index of refraction must lie in [0.1, 10]", o.ior));
     if (o.shadow_size < 16 || o.shadow_size > 8192)
         fail(fmt::format("shadow size {}: must be 16 to 8192 texels", o.shadow_size));
     if (o.normal_map && o.bump) fail("a normal map and a bump map cannot be combined: give one");

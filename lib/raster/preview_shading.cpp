@@ -33,7 +33,7 @@ Vec3 rgb(const float* texel, int channels) {
     return {texel[0], texel[1], texel[2]};
 }
 
-constexpr double kWireInk = 0.005;
+const Vec3 kWireInk{0.005, 0.005, 0.005};
 const Vec3 kSeamInk{1, 0, 1};   // magenta: no shading of a grey or textured preview produces it
 
 }  // namespace
@@ -73,7 +73,7 @@ void Shading::operator()(const Fragment& f, float* out) const {
             colour = environment_term(options, s, eye, colour);
         }
     }
-    if (options.wireframe) colour = edge_lines(f, scene.polygon_edges[f.triangle], colour, {kWireInk, kWireInk, kWireInk});
+    if (options.wireframe) colour = edge_lines(f, scene.polygon_edges[f.triangle], colour, kWireInk);
     if (options.show_seams) colour = edge_lines(f, scene.seam_edges[f.triangle], colour, kSeamInk);
     out[0] = float(colour.x), out[1] = float(colour.y), out[2] = float(colour.z);
 }
@@ -177,9 +177,15 @@ Vec3 Shading::lit(const Fragment& f, size_t c, Vec3 p, Vec3 n, Vec3 geometric_n,
         if (options.specular > 0 && visible > 0) {
             float texel[16];
             double exponent = options.shininess;
-            if (options.shininess_map) sample_map(*options.shininess_map, f, c, texel), exponent = map_shininess(texel[0]);
+            if (options.shininess_map) {
+                sample_map(*options.shininess_map, f, c, texel);
+                exponent = map_shininess(texel[0]);
+            }
             Vec3 colour{1, 1, 1};
-            if (options.specular_map) sample_map(*options.specular_map, f, c, texel), colour = rgb(texel, options.specular_map->channels());
+            if (options.specular_map) {
+                sample_map(*options.specular_map, f, c, texel);
+                colour = rgb(texel, options.specular_map->channels());
+            }
             const double nh = std::max(0.0, dot(n, normalized(light + v)));
             const double norm = (exponent + 8) / (8 * std::numbers::pi);   // Giesen 2009
             highlight = colour * (options.specular * norm * std::pow(nh, exponent) * visible);
