@@ -78,11 +78,14 @@ expect_status 3 "bump map on a mesh without UVs" -- meshtex-render nouv.obj --bu
 # Specular and shininess maps, shadows, refraction, the environment as
 # background, seams and contact sheets.
 oiiotool --pattern constant:color=0 16x16 3 -d uint8 -o black.png
-expect_status 0 "black specular map" -- meshtex-render cube.obj --specular black.png --size 128x128 -o spec-black.png --depfile spec.d
-grep -q "black.png" spec.d && pass "depfile names the specular map" || fail "depfile: $(cat spec.d)"
-cmp -s spec-black.png plain.png && fail "a black specular map left the highlight" || pass "a black specular map removes the highlight"
-expect_status 0 "shininess map" -- meshtex-render cube.obj --shininess bumps.png --size 128x128 -o shiny.png
-cmp -s shiny.png plain.png && fail "--shininess changed nothing" || pass "--shininess changes the highlight"
+# A black shininess map is exponent 2: a broad highlight over every lit face.
+expect_status 0 "shininess map" -- meshtex-render cube.obj --shininess black.png --size 128x128 -o broad.png
+cmp -s broad.png plain.png && fail "--shininess changed nothing" || pass "--shininess changes the highlight"
+expect_status 0 "black specular map" -- meshtex-render cube.obj --shininess black.png --specular black.png --size 128x128 -o spec-black.png --depfile spec.d
+grep -q "cube.obj black.png" spec.d && pass "depfile names the maps" || fail "depfile: $(cat spec.d)"
+cmp -s spec-black.png broad.png && fail "a black specular map left the highlight" || pass "a black specular map removes the highlight"
+[ "$(stats spec-black.png Max | cut -d' ' -f1)" -lt "$(stats broad.png Max | cut -d' ' -f1)" ] && pass "and darkens it" ||
+  fail "max $(stats spec-black.png Max) vs $(stats broad.png Max)"
 expect_status 0 "shadows" -- meshtex-render cube.obj --shadows --shadow-size 512 --size 128x128 -o shadows.png
 expect_status 0 "refraction" -- meshtex-render cube.obj --refract 1.5 --environment env.png --size 64x64 -o glass.png
 expect_status 0 "environment background" -- meshtex-render cube.obj --background environment --environment cross.png --size 64x64 -o envbg.png
