@@ -137,10 +137,14 @@ TEST(RenderSeams, BoundaryEdgesAreSeamsAndSharedUvsAreNot) {
     EXPECT_LT(magenta(shared.image, 32, 32), 1e-6);
     EXPECT_GT(magenta(shared.image, 32, 16), 0.4);   // the top edge y = 1, half a pixel above row 16's centre
     EXPECT_GT(magenta(shared.image, 0, 32), 0.4);        // the left edge x = -2 at column 0
-    m.uv.indices = {0, 1, 2, 3, 6, 4, 5, 7};
-    const raster::RenderResult split = raster::render(m, o);
-    EXPECT_GT(magenta(split.image, 32, 32), 0.4);
-    EXPECT_GT(magenta(split.image, 31, 32), 0.4);
+    // Split at either end alone, or at both: a seam.
+    for (std::vector<uint32_t> indices : {std::vector<uint32_t>{0, 1, 2, 3, 6, 4, 5, 2}, {0, 1, 2, 3, 1, 4, 5, 7},
+                                          {0, 1, 2, 3, 6, 4, 5, 7}}) {
+        m.uv.indices = indices;
+        const raster::RenderResult split = raster::render(m, o);
+        EXPECT_GT(magenta(split.image, 32, 32), 0.4) << indices[4] << indices[7];
+        EXPECT_GT(magenta(split.image, 31, 32), 0.4) << indices[4] << indices[7];
+    }
     o.show_seams = false;
     EXPECT_LT(magenta(raster::render(m, o).image, 32, 32), 1e-6);
 }
