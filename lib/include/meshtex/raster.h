@@ -481,7 +481,8 @@ struct RenderOptions {
     // lit is a 3 x 3 texel box percentage-closer filter, bilinear over the
     // 4 x 4 texels around the point (weights (1 - a, 1, 1, a) / 3 per axis):
     // smooth, deterministic. It scales the diffuse and specular terms; the
-    // ambient and the environment terms stay.
+    // ambient and the environment terms stay. Cost: one depth-only draw of
+    // the mesh, 8 bytes per texel (32 MiB at 2048), 16 reads per fragment.
     bool shadows = false;
     int shadow_size = 2048;          // texels per side, 16 .. 8192
 
