@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace meshtex::uv {
@@ -150,5 +151,62 @@ struct DistortionMetrics {
 // Throws Error(Usage) when the mesh has no UVs or overlap_resolution is
 // outside [0, 16384].
 DistortionMetrics measure_distortion(const Mesh& mesh, const DistortionOptions& options = {});
+
+// ---------------------------------------------------------------------------
+// Atlas (meshtex-atlas): charts, flattening and packing for a mesh without
+// usable UVs. The mesh is first centred and scaled to unit diagonal in
+// double, so the charts do not depend on its size or position.
+//
+// Segmentation grows charts greedily from the largest unassigned face over
+// consistently oriented manifold edges while the face normal stays within
+// `cone_degrees` of the chart's mean normal, accepting a face only when the
+// chart stays a topological disk (so closed and annular charts never form).
+// Each chart is flattened by CGAL's LSCM with two far-apart border vertices
+// pinned, and checked (finite, no flipped or degenerate triangle, boundary
+// not self-intersecting, vertex angle sums at most 2 pi); a chart that fails
+// or whose L2 stretch exceeds `max_stretch` is split in two and retried,
+// down to single faces, which are laid out isometrically. Faces of zero area
+// (or naming a vertex twice) get charts of their own with a small valid UV
+// triangle. Charts are rotated to their minimal-area bounding rectangle and
+// packed (skyline, both orientations tried) at one texel density into a
+// `resolution` square with `padding` texels around every chart.
+
+struct AtlasOptions {
+    int resolution = 1024;             // atlas side in texels, [16, 16384]
+    int padding = 4;                   // free texels around each chart (charts 2 * padding apart)
+    double texel_density = 0;          // texels per world unit; 0: the largest that fits
+    double max_stretch = 1.25;         // per-chart L2 stretch bound, >= 1
+    double cone_degrees = 60;          // normal cone half-angle of a chart, (0, 90]
+    bool replace = false;              // overwrite existing UVs (otherwise Error(Usage))
+};
+
+struct AtlasResult {
+    size_t charts = 0;
+    size_t failed_flattenings = 0;     // charts CGAL's result was rejected for, then split
+    size_t stretch_splits = 0;         // charts split for exceeding max_stretch
+    size_t degenerate_faces = 0;       // zero-area faces given charts of their own
+    double texel_density = 0;          // texels per world unit used
+    size_t covered_texels = 0;         // texel centres strictly inside a UV triangle
+    double utilisation = 0;            // covered_texels / resolution^2
+    double l2_stretch = 0, linf_stretch = 0;   // Sander et al., as measure_distortion
+    // Validation of the written layout: all three must be 0 for a usable atlas.
+    size_t flipped = 0;                // faces against their chart's orientation
+    size_t overlapping_texels = 0;     // raster test at `resolution`
+    size_t bad_angle_vertices = 0;     // chart-boundary vertices with UV angle sum over 2 pi
+    std::vector<std::pair<std::string, double>> stage_seconds;   // wall time: segment, flatten, pack, validate
+    bool valid() const { return flipped == 0 && overlapping_texels == 0 && bad_angle_vertices == 0; }
+};
+
+// Replaces mesh.uv with a packed atlas: one UV value per (chart, vertex),
+// face-varying. Every other attribute is kept. Throws Error(Usage) when the
+// mesh has UVs and !options.replace, or for options out of range (also a
+// texel_density whose charts do not fit the square);
+// Error(InvalidInput, name) for a mesh that has no faces, a non-finite
+// position or no face of non-zero area. A layout that fails validation is
+// still written into `mesh`; the caller checks result.valid(). The result
+// does not depend on the thread count. Cost: near-linear in the faces for
+// segmentation; LSCM solves one sparse system per chart (and per retry);
+// packing O(charts * resolution) per trial scale, about 30 trials.
+AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::string& name);
 
 }  // namespace meshtex::uv

@@ -1,0 +1,179 @@
+// make_atlas (uv.h, "Atlas"): segment, flatten with retries, pack, write the
+// face-varying UVs and validate the result as written.
+#include <meshtex/uv.h>
+
+#include "atlas_internal.h"
+#include "overlap.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <numbers>
+
+namespace meshtex::uv {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void check_options(const AtlasOptions& o) {
+    auto usage = [](const std::string& what) { throw Error(ExitStatus::Usage, "", what); };
+    if (o.resolution < 16 || o.resolution > 16384) usage(fmt::format("--resolution {} is outside [16, 16384]", o.resolution));
+    if (o.padding < 0 || o.padding > o.resolution / 8)
+        usage(fmt::format("--padding {} is outside [0, resolution / 8 = {}]", o.padding, o.resolution / 8));
+    if (!(o.texel_density >= 0) || !std::isfinite(o.texel_density)) usage("--texel-density must be finite and >= 0");
+    if (!(o.max_stretch >= 1) || !std::isfinite(o.max_stretch)) usage("--max-stretch must be finite and >= 1");
+    if (!(o.cone_degrees > 0 && o.cone_degrees <= 90)) usage("--cone must be in (0, 90] degrees");
+}
+
+// A zero-area face's chart: its corners on a small regular polygon, so the
+// face has a valid counter-clockwise UV shape (packing shrinks it to a texel).
+AtlasChart degenerate_chart(const Mesh& mesh, uint32_t f) {
+    AtlasChart chart{{f}, {}, true};
+    const uint32_t n = mesh.face_size(f);
+    for (uint32_t k = 0; k < n; ++k) {
+        const double a = 2 * std::numbers::pi * k / n;
+        chart.uv.push_back({0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a)});
+    }
+    return chart;
+}
+
+enum class Outcome { Accepted, Failed, TooStretched };
+
+struct Flattening {
+    Outcome outcome = Outcome::Accepted;
+    AtlasChart chart;
+};
+
+// Corner UVs from one UV per local vertex.
+std::vector<Vec2> corner_uvs(const ChartMesh& cm, const std::vector<Vec2>& vertex_uv) {
+    std::vector<Vec2> uv(cm.corner_vertex.size());
+    for (size_t c = 0; c < uv.size(); ++c) uv[c] = vertex_uv[cm.corner_vertex[c]];
+    return uv;
+}
+
+// Flattens and checks one chart; mirrors a clockwise result and scales it to
+// its surface area (one texel density for all charts).
+Flattening flatten(const AtlasSurface& s, AtlasChart chart, double max_stretch) {
+    const ChartMesh cm = make_chart_mesh(s, chart);
+    const bool single = chart.faces.size() == 1;
+    if (single) {
+        chart.uv = flatten_face(s, chart.faces[0]);
+    } else {
+        std::optional<std::vector<Vec2>> uv = flatten_lscm(cm);
+        if (!uv) return {Outcome::Failed, std::move(chart)};
+        chart.uv = corner_uvs(cm, *uv);
+    }
+    ChartCheck check = check_chart(s, chart, cm);
+    if (!single && !check.valid()) return {Outcome::Failed, std::move(chart)};
+    if (!single && check.l2 > max_stretch) return {Outcome::TooStretched, std::move(chart)};
+    const double mirror = check.area_uv < 0 ? -1 : 1;
+    const double k = check.area_uv != 0 ? std::sqrt(check.area_3d / std::abs(check.area_uv)) : 1;
+    for (Vec2& p : chart.uv) p = {mirror * p.x * k, p.y * k};
+    return {Outcome::Accepted, std::move(chart)};
+}
+
+// Rounds of parallel flattening; rejected charts are split and retried.
+// Results are gathered in chart order, so the thread count changes nothing.
+std::vector<AtlasChart> flatten_all(const AtlasSurface& s, std::vector<AtlasChart> pending, double max_stretch,
+                                    AtlasResult& result) {
+    std::vector<AtlasChart> done;
+    while (!pending.empty()) {
+        std::vector<Flattening> out(pending.size());
+        parallel_for(pending.size(), 1, [&](size_t begin, size_t end) {
+            for (size_t i = begin; i < end; ++i) out[i] = flatten(s, std::move(pending[i]), max_stretch);
+        });
+        pending.clear();
+        for (Flattening& f : out) {
+            if (f.outcome == Outcome::Accepted) {
+                done.push_back(std::move(f.chart));
+                continue;
+            }
+            ++(f.outcome == Outcome::Failed ? result.failed_flattenings : result.stretch_splits);
+            for (AtlasChart& part : split_chart(s, f.chart)) pending.push_back(std::move(part));
+        }
+    }
+    std::sort(done.begin(), done.end(), [](const AtlasChart& a, const AtlasChart& b) { return a.faces[0] < b.faces[0]; });
+    return done;
+}
+
+// One UV value per (chart, vertex), in chart order.
+void write_uvs(const AtlasSurface& s, const std::vector<AtlasChart>& charts, Mesh& mesh) {
+    mesh.uv = Channel{2, {}, std::vector<uint32_t>(mesh.corner_count(), 0)};
+    for (const AtlasChart& chart : charts) {
+        const ChartMesh cm = make_chart_mesh(s, chart);
+        const uint32_t base = uint32_t(mesh.uv.value_count());
+        mesh.uv.values.resize(mesh.uv.values.size() + 2 * cm.vertex.size());
+        uint32_t corner = 0;
+        for (uint32_t f : chart.faces)
+            for (uint32_t c = mesh.face_begin(f); c < mesh.face_offsets[f + 1]; ++c, ++corner) {
+                const uint32_t value = base + cm.corner_vertex[corner];
+                mesh.uv.indices[c] = value;
+                mesh.uv.values[2 * value] = chart.uv[corner].x;
+                mesh.uv.values[2 * value + 1] = chart.uv[corner].y;
+            }
+    }
+}
+
+// The final UVs, read back from the mesh, checked per chart.
+size_t count_bad_angles(const AtlasSurface& s, const std::vector<AtlasChart>& charts, const Mesh& mesh) {
+    std::vector<size_t> bad(charts.size(), 0);
+    parallel_for(charts.size(), 16, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            AtlasChart written{charts[i].faces, {}, charts[i].degenerate};
+            for (uint32_t f : written.faces)
+                for (uint32_t c = mesh.face_begin(f); c < mesh.face_offsets[f + 1]; ++c) {
+                    const double* uv = mesh.uv.value(mesh.uv.indices[c]);
+                    written.uv.push_back({uv[0], uv[1]});
+                }
+            if (!written.degenerate) bad[i] = check_chart(s, written, make_chart_mesh(s, written)).bad_angle_vertices;
+        }
+    });
+    size_t total = 0;
+    for (size_t b : bad) total += b;
+    return total;
+}
+
+}  // namespace
+
+AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::string& name) {
+    check_options(options);
+    if (mesh.uv.present() && !options.replace)
+        throw Error(ExitStatus::Usage, name, "the mesh already has UVs; pass --replace to overwrite them");
+    AtlasResult result;
+    auto lap = [&, start = Clock::now()](const char* stage) mutable {
+        const auto now = Clock::now();
+        result.stage_seconds.emplace_back(stage, std::chrono::duration<double>(now - start).count());
+        start = now;
+    };
+    const AtlasSurface s = make_atlas_surface(mesh, name);
+    std::vector<uint32_t> all(mesh.face_count());
+    for (uint32_t f = 0; f < all.size(); ++f) all[f] = f;
+    std::vector<AtlasChart> grown = grow_charts(s, all, std::cos(options.cone_degrees * std::numbers::pi / 180));
+    lap("segment");
+    std::vector<AtlasChart> charts = flatten_all(s, std::move(grown), options.max_stretch, result);
+    for (uint32_t f = 0; f < mesh.face_count(); ++f)
+        if (s.degenerate[f]) charts.push_back(degenerate_chart(mesh, f)), ++result.degenerate_faces;
+    lap("flatten");
+    // Texels per normalised unit = texels per world unit * world units per normalised unit.
+    const double scale = pack_charts(charts, options.resolution, options.padding, options.texel_density * s.scale);
+    result.texel_density = scale / s.scale;
+    result.charts = charts.size();
+    write_uvs(s, charts, mesh);
+    lap("pack");
+    const TexelCoverage coverage = measure_overlap(mesh, options.resolution);
+    result.covered_texels = coverage.covered;
+    result.overlapping_texels = coverage.overlapped;
+    result.utilisation = double(coverage.covered) / (double(options.resolution) * options.resolution);
+    DistortionOptions measure;
+    measure.overlap_resolution = 0;
+    const DistortionMetrics m = measure_distortion(mesh, measure);
+    result.l2_stretch = m.l2_stretch;
+    result.linf_stretch = m.linf_stretch;
+    result.flipped = m.flipped;
+    result.bad_angle_vertices = count_bad_angles(s, charts, mesh);
+    lap("validate");
+    return result;
+}
+
+}  // namespace meshtex::uv

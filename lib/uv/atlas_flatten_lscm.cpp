@@ -1,0 +1,83 @@
+// Chart flattening by CGAL's LSCM (Surface_mesh_parameterization), the one
+// translation unit of the atlas that includes CGAL. Pinned as
+// shared/reference/uv.md prescribes: CGAL's default Two_vertices_parameterizer_3
+// pins the extremes of the bounding box's longest axis, which need not be
+// border vertices and gave thousands of flips on spothead; two border
+// vertices far apart give none. CGAL returns OK on degenerate input, so the
+// caller checks the result (check_chart) rather than trusting the code.
+#include "atlas_internal.h"
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Two_vertices_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+
+namespace meshtex::uv {
+
+namespace SMP = CGAL::Surface_mesh_parameterization;
+using Kernel = CGAL::Simple_cartesian<double>;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using VertexIndex = SurfaceMesh::Vertex_index;
+using HalfedgeIndex = SurfaceMesh::Halfedge_index;
+
+// The chart as a Surface_mesh, or false when Surface_mesh refuses a face
+// (the segmentation should never let that happen).
+static bool build(const ChartMesh& chart, SurfaceMesh& sm) {
+    for (const Vec3& p : chart.position) sm.add_vertex({p.x, p.y, p.z});
+    for (const auto& t : chart.triangles)
+        if (sm.add_face(VertexIndex(t[0]), VertexIndex(t[1]), VertexIndex(t[2])) == SurfaceMesh::null_face())
+            return false;
+    return true;
+}
+
+// The border loop's halfedges from `start`, or empty when the mesh has any
+// other border loop (not a disk).
+static std::vector<HalfedgeIndex> single_border(const SurfaceMesh& sm) {
+    std::vector<HalfedgeIndex> loop;
+    size_t border_halfedges = 0;
+    for (HalfedgeIndex h : sm.halfedges())
+        if (sm.is_border(h)) {
+            if (loop.empty())
+                for (HalfedgeIndex g = h; loop.empty() || g != h; g = sm.next(g)) loop.push_back(g);
+            ++border_halfedges;
+        }
+    if (border_halfedges != loop.size()) loop.clear();
+    return loop;
+}
+
+static double distance2(const Kernel::Point_3& a, const Kernel::Point_3& b) { return CGAL::squared_distance(a, b); }
+
+// Two border vertices far apart: the farthest from the first, then the
+// farthest from that (ties: first along the loop).
+static std::pair<VertexIndex, VertexIndex> far_pins(const SurfaceMesh& sm, const std::vector<HalfedgeIndex>& loop) {
+    auto farthest = [&](VertexIndex from) {
+        VertexIndex best = sm.target(loop[0]);
+        double best_d = -1;
+        for (HalfedgeIndex h : loop)
+            if (double d = distance2(sm.point(sm.target(h)), sm.point(from)); d > best_d) best_d = d, best = sm.target(h);
+        return best;
+    };
+    const VertexIndex a = farthest(sm.target(loop[0]));
+    return {a, farthest(a)};
+}
+
+std::optional<std::vector<Vec2>> flatten_lscm(const ChartMesh& chart) {
+    SurfaceMesh sm;
+    if (!build(chart, sm)) return std::nullopt;
+    const std::vector<HalfedgeIndex> loop = single_border(sm);
+    if (loop.size() < 3) return std::nullopt;
+    const auto [pin_a, pin_b] = far_pins(sm, loop);
+    if (pin_a == pin_b) return std::nullopt;
+    using Border = SMP::Two_vertices_parameterizer_3<SurfaceMesh>;
+    using Lscm = SMP::LSCM_parameterizer_3<SurfaceMesh, Border>;
+    auto uv = sm.add_property_map<VertexIndex, Kernel::Point_2>("v:uv").first;
+    // The codes are compared, never printed: CGAL 5.5's message table is one
+    // short and names the wrong error from code 4 on.
+    if (SMP::parameterize(sm, Lscm(Border(pin_a, pin_b)), loop[0], uv) != SMP::OK) return std::nullopt;
+    std::vector<Vec2> result(chart.position.size());
+    for (VertexIndex v : sm.vertices()) result[v] = {uv[v].x(), uv[v].y()};
+    return result;
+}
+
+}  // namespace meshtex::uv

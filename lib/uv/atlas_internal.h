@@ -1,0 +1,96 @@
+// Atlas internals (uv.h, "Atlas"): the normalised surface, charts and the
+// steps make_atlas chains. Internal to the uv module.
+#pragma once
+
+#include <meshtex/core.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace meshtex::uv {
+
+// The mesh's faces over positions centred on the bounding box and scaled to
+// unit diagonal, with what charting needs per face.
+struct AtlasSurface {
+    const Mesh* mesh = nullptr;
+    std::vector<Vec3> positions;        // normalised
+    double scale = 1;                   // world length = normalised length * scale
+    std::vector<Vec3> normal;           // unit Newell normal per face (0 for degenerate faces)
+    std::vector<double> area;           // per face, normalised units
+    std::vector<bool> degenerate;       // zero area (relative) or a vertex named twice
+    // Per corner: the face across the side from this corner to the next, when
+    // that side is a manifold edge of two faces traversing it in opposite
+    // directions (so the pair is consistently oriented); else kNoFace.
+    std::vector<uint32_t> across;
+};
+
+constexpr uint32_t kNoFace = UINT32_MAX;
+
+// Throws Error(InvalidInput, name) for a mesh without faces, with a
+// non-finite position, zero extent, or no face of usable area.
+AtlasSurface make_atlas_surface(const Mesh& mesh, const std::string& name);
+
+// A chart: faces (ascending) and, once flattened, a UV per corner of those
+// faces (concatenated in face order, corners in face order).
+struct AtlasChart {
+    std::vector<uint32_t> faces;
+    std::vector<Vec2> uv;
+    bool degenerate = false;   // a zero-area face: packed into one texel whatever the scale
+};
+
+// Region growing (atlas_segment.cpp). Every non-degenerate face of `faces`
+// (ascending) ends up in exactly one returned chart, each a topological disk
+// grown over AtlasSurface::across; with cone_cos > -1, a face joins only
+// while its normal is within the cone of the chart's mean normal. Seeds are
+// the largest unassigned faces (ties by index). max_area > 0 stops a chart
+// once it reaches that area (used to split a chart in two).
+std::vector<AtlasChart> grow_charts(const AtlasSurface& surface, const std::vector<uint32_t>& faces,
+                                    double cone_cos, double max_area = 0);
+
+// Splits a chart of two or more faces into at least two disks, the first
+// grown from the face farthest from the chart's centroid up to half its area.
+std::vector<AtlasChart> split_chart(const AtlasSurface& surface, const AtlasChart& chart);
+
+// A chart as an indexed triangle list over chart-local vertices, for the
+// solver: local vertex i is mesh vertex `vertex[i]`; corner_vertex maps each
+// corner of chart.faces (in order) to its local vertex.
+struct ChartMesh {
+    std::vector<uint32_t> vertex;
+    std::vector<Vec3> position;
+    std::vector<uint32_t> corner_vertex;
+    std::vector<std::array<uint32_t, 3>> triangles;   // fan triangles of the faces, local vertices
+};
+ChartMesh make_chart_mesh(const AtlasSurface& surface, const AtlasChart& chart);
+
+// LSCM by CGAL (atlas_flatten_lscm.cpp, the one CGAL translation unit of
+// the atlas) with two border vertices far apart pinned. One UV per local
+// vertex, or nullopt when CGAL reports an error or the mesh is not a disk.
+std::optional<std::vector<Vec2>> flatten_lscm(const ChartMesh& chart);
+
+// Lays a single face out in the plane of its normal, true to size.
+std::vector<Vec2> flatten_face(const AtlasSurface& surface, uint32_t face);
+
+// Checks of a flattened chart (atlas_chart_check.cpp), on its corner UVs.
+struct ChartCheck {
+    bool finite = true;
+    size_t flipped = 0;               // against the chart's net orientation
+    size_t degenerate = 0;            // UV triangles of (relative) zero area
+    size_t bad_angle_vertices = 0;    // boundary sum > 2 pi + eps, interior not 2 pi
+    bool boundary_crosses = false;    // two boundary edges intersect
+    double l2 = 1, linf = 1;          // Sander stretch of the chart
+    double area_3d = 0, area_uv = 0;  // signed UV area (> 0: counter-clockwise)
+    bool valid() const { return finite && !flipped && !degenerate && !bad_angle_vertices && !boundary_crosses; }
+};
+// `cm` is make_chart_mesh(surface, chart).
+ChartCheck check_chart(const AtlasSurface& surface, const AtlasChart& chart, const ChartMesh& cm);
+
+// Packing (atlas_pack.cpp): rotates each chart to its minimal-area bounding
+// rectangle, scales all by one factor (texels per normalised unit; 0: the
+// largest that fits) and places them in the resolution square with padding.
+// Rewrites chart.uv in [0, 1]^2. Returns the texels per normalised unit
+// used; throws Error(Usage) when a given density does not fit.
+double pack_charts(std::vector<AtlasChart>& charts, int resolution, int padding, double texels_per_unit);
+
+}  // namespace meshtex::uv
