@@ -2,6 +2,7 @@
 // a single face (atlas_internal.h).
 #include "atlas_internal.h"
 
+#include <cmath>
 #include <unordered_map>
 
 namespace meshtex::uv {
@@ -25,19 +26,23 @@ ChartMesh make_chart_mesh(const AtlasSurface& surface, const AtlasChart& chart) 
     return cm;
 }
 
-// In the plane of the face's normal: x along its first side, y = n x x, so
-// a counter-clockwise face stays counter-clockwise.
+// The face's fan triangles unfolded about corner 0, each true to size: a
+// non-planar polygon projected onto a plane can turn non-convex and its fan
+// triangles overlap, while the unfolded fan keeps every triangle
+// counter-clockwise as long as the angles at corner 0 sum below 2 pi.
 std::vector<Vec2> flatten_face(const AtlasSurface& surface, uint32_t face) {
     const Mesh& mesh = *surface.mesh;
     const uint32_t begin = mesh.face_begin(face), n = mesh.face_size(face);
-    const Vec3 origin = surface.positions[mesh.face_vertices[begin]];
-    Vec3 x = surface.positions[mesh.face_vertices[begin + 1]] - origin;
-    x = x * (1 / length(x));
-    const Vec3 y = cross(surface.normal[face], x);
+    auto position = [&](uint32_t k) { return surface.positions[mesh.face_vertices[begin + k]]; };
+    const Vec3 origin = position(0);
     std::vector<Vec2> uv(n);
-    for (uint32_t k = 0; k < n; ++k) {
-        const Vec3 d = surface.positions[mesh.face_vertices[begin + k]] - origin;
-        uv[k] = {dot(d, x), dot(d, y)};
+    double direction = 0;   // angle of corner k's edge from corner 0
+    uv[1] = {length(position(1) - origin), 0};
+    for (uint32_t k = 1; k + 1 < n; ++k) {
+        const Vec3 a = position(k) - origin, b = position(k + 1) - origin;
+        direction += std::atan2(length(cross(a, b)), dot(a, b));
+        const double r = length(b);
+        uv[k + 1] = {r * std::cos(direction), r * std::sin(direction)};
     }
     return uv;
 }

@@ -69,7 +69,7 @@ ChartMesh make_chart_mesh(const AtlasSurface& surface, const AtlasChart& chart);
 // vertex, or nullopt when CGAL reports an error or the mesh is not a disk.
 std::optional<std::vector<Vec2>> flatten_lscm(const ChartMesh& chart);
 
-// Lays a single face out in the plane of its normal, true to size.
+// Lays a single face out true to size, its fan triangles unfolded about corner 0.
 std::vector<Vec2> flatten_face(const AtlasSurface& surface, uint32_t face);
 
 // Checks of a flattened chart (atlas_chart_check.cpp), on its corner UVs.
