@@ -52,6 +52,19 @@ std::vector<Vec2> corner_uvs(const ChartMesh& cm, const std::vector<Vec2>& verte
     return uv;
 }
 
+// Rounds the chart's UVs to 2^-24 of its extent's power of two. LSCM's UVs
+// for a scaled or moved copy of the mesh differ in their last bits, and the
+// packing's whole-texel decisions would amplify that into another layout;
+// rounded, both copies pack from the same numbers (shared/reference/uv.md:
+// "same result after translating or scaling").
+void snap(std::vector<Vec2>& uv) {
+    double extent = 0;
+    for (Vec2 p : uv) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
+    if (!(extent > 0) || !std::isfinite(extent)) return;
+    const double grid = std::ldexp(1.0, std::ilogb(extent) - 24);
+    for (Vec2& p : uv) p = {std::round(p.x / grid) * grid, std::round(p.y / grid) * grid};
+}
+
 // Flattens and checks one chart; mirrors a clockwise result and scales it to
 // its surface area (one texel density for all charts).
 Flattening flatten(const AtlasSurface& s, AtlasChart chart, double max_stretch) {
@@ -70,6 +83,8 @@ Flattening flatten(const AtlasSurface& s, AtlasChart chart, double max_stretch) 
     const double mirror = check.area_uv < 0 ? -1 : 1;
     const double k = check.area_uv != 0 ? std::sqrt(check.area_3d / std::abs(check.area_uv)) : 1;
     for (Vec2& p : chart.uv) p = {mirror * p.x * k, p.y * k};
+    snap(chart.uv);
+    if (!single && !check_chart(s, chart, cm).valid()) return {Outcome::Failed, std::move(chart)};
     return {Outcome::Accepted, std::move(chart)};
 }
 
@@ -156,7 +171,7 @@ AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::strin
         if (s.degenerate[f]) charts.push_back(degenerate_chart(mesh, f)), ++result.degenerate_faces;
     lap("flatten");
     // Texels per normalised unit = texels per world unit * world units per normalised unit.
-    const double scale = pack_charts(charts, options.resolution, options.padding, options.texel_density * s.scale);
+    const double scale = pack_charts(charts, mesh, options.resolution, options.padding, options.texel_density * s.scale);
     result.texel_density = scale / s.scale;
     result.charts = charts.size();
     write_uvs(s, charts, mesh);

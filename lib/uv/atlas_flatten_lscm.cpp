@@ -7,6 +7,8 @@
 // caller checks the result (check_chart) rather than trusting the code.
 #include "atlas_internal.h"
 
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Eigen_sparse_matrix.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
@@ -70,7 +72,12 @@ std::optional<std::vector<Vec2>> flatten_lscm(const ChartMesh& chart) {
     const auto [pin_a, pin_b] = far_pins(sm, loop);
     if (pin_a == pin_b) return std::nullopt;
     using Border = SMP::Two_vertices_parameterizer_3<SurfaceMesh>;
-    using Lscm = SMP::LSCM_parameterizer_3<SurfaceMesh, Border>;
+    // A direct sparse solver: CGAL's default without CGAL_EIGEN3_ENABLED is
+    // OpenNL's conjugate gradients to a residual of 1e-6, whose iteration
+    // count, and so the UVs in their sixth digit, changed with the mesh's
+    // scale; LDLT gives the same UVs to rounding (and is faster here).
+    using Solver = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_symmetric_matrix<double>::EigenType>>;
+    using Lscm = SMP::LSCM_parameterizer_3<SurfaceMesh, Border, Solver>;
     auto uv = sm.add_property_map<VertexIndex, Kernel::Point_2>("v:uv").first;
     // The codes are compared, never printed: CGAL 5.5's message table is one
     // short and names the wrong error from code 4 on.

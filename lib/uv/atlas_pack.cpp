@@ -1,19 +1,25 @@
 // Chart packing (atlas_internal.h). Written by hand: no Debian library packs
 // UV charts (shared/reference/uv.md section 2). Each chart is turned to its
-// minimal-area bounding rectangle (rotating calipers over the convex hull:
-// the optimal rectangle has a side on a hull edge, Freeman and Shapira 1975),
-// the rectangles, grown by the padding, go into a skyline (largest first,
-// each at the lowest top over both orientations, ties leftmost), and the
-// scale is bisected to the largest at which every chart fits the square.
-// Positions are whole texels, so charts stay 2 * padding texels apart.
+// minimal-area bounding rectangle (the optimal rectangle has a side on a
+// hull edge, Freeman and Shapira 1975), then packed "tetris" style, as
+// UVAtlas does: per texel column, the chart's lowest and highest texel,
+// dilated by the padding, drop onto a skyline of the columns' heights, so
+// charts interlock rather than sit in boxes. Largest first, each in the
+// quarter turn and column where its top ends lowest; the scale is bisected
+// to the largest at which every chart fits the square.
+//
+// No overlap by construction: a chart lies above the dilated tops of every
+// earlier chart in its dilated columns, and charts sharing no dilated column
+// are 2 * padding texels apart horizontally; positions are whole texels.
 #include "atlas_internal.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
+#include <array>
 #include <numeric>
+#include <tuple>
 
 namespace meshtex::uv {
 
@@ -21,8 +27,15 @@ namespace {
 
 struct Placement {
     int x = 0, y = 0;
-    bool turned = false;   // rotated a quarter turn counter-clockwise
+    int turns = 0;   // quarter turns counter-clockwise
 };
+
+// The direction turned by whole quarter turns into [0, 90) degrees, so the
+// alignment does not depend on which of a rectangle's sides was chosen.
+Vec2 rotate_to_first_quadrant(Vec2 e) {
+    while (!(e.x > 0 && e.y >= 0)) e = {e.y, -e.x};
+    return e;
+}
 
 // Andrew's monotone chain: the hull counter-clockwise, without collinear points.
 std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
@@ -43,14 +56,20 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
     return hull;
 }
 
+// Quantised so that near ties (mirror-symmetric charts, a square's four
+// sides) are decided the same way for a scaled or moved copy of the mesh,
+// whose normalised coordinates differ in the last bits.
+int64_t quantised(double value) { return std::llround(value * 0x1p30); }
+
 // Rotates the chart so one hull edge of the minimal-area bounding rectangle
 // lies along u, then moves its box to the origin. Returns the box size.
-// The scan over hull edges is O(h^2), fine for chart hulls of a few hundred
-// points; the calipers' linear walk is not worth its bookkeeping here.
+// Ties go to the edge direction closest to u (as an angle modulo a quarter
+// turn). The scan over hull edges is O(h^2), fine for chart hulls of a few
+// hundred points; the calipers' linear walk is not worth its bookkeeping.
 Vec2 align_chart(AtlasChart& chart) {
     const std::vector<Vec2> hull = convex_hull(chart.uv);
-    Vec2 best_axis{1, 0};
-    double best_area = HUGE_VAL;
+    std::vector<std::tuple<double, double, Vec2>> candidates;   // (area, angle, direction)
+    double smallest = HUGE_VAL;
     for (size_t i = 0; i < hull.size() && hull.size() >= 3; ++i) {
         Vec2 e = hull[(i + 1) % hull.size()] - hull[i];
         const double len = std::hypot(e.x, e.y);
@@ -61,8 +80,18 @@ Vec2 align_chart(AtlasChart& chart) {
             const double u = p.x * e.x + p.y * e.y, v = -p.x * e.y + p.y * e.x;
             lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u), lo_v = std::min(lo_v, v), hi_v = std::max(hi_v, v);
         }
-        if (const double area = (hi_u - lo_u) * (hi_v - lo_v); area < best_area) best_area = area, best_axis = e;
+        const double area = (hi_u - lo_u) * (hi_v - lo_v);
+        smallest = std::min(smallest, area);
+        candidates.emplace_back(area, std::fmod(std::atan2(e.y, e.x) + 2 * M_PI, M_PI / 2), e);
     }
+    Vec2 best_axis{1, 0};
+    std::pair<int64_t, int64_t> best_key{INT64_MAX, INT64_MAX};
+    for (const auto& [area, angle, e] : candidates) {
+        const std::pair<int64_t, int64_t> key{quantised(area / smallest), quantised(angle)};
+        if (key < best_key) best_key = key, best_axis = e;
+    }
+    // The edge along u, turned to the quarter turn nearest its angle.
+    best_axis = rotate_to_first_quadrant(best_axis);
     Vec2 lo{HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL};
     for (Vec2& p : chart.uv) {
         p = {p.x * best_axis.x + p.y * best_axis.y, -p.x * best_axis.y + p.y * best_axis.x};
@@ -72,71 +101,142 @@ Vec2 align_chart(AtlasChart& chart) {
     return hi - lo;
 }
 
-// A chart's rectangle in texels at `scale`, padding included on every side.
-struct Rect {
-    int w, h;
+// A chart's footprint at one scale and turn, relative to its placement
+// (x, y): chart point q goes to (x + padding + q.x, y + padding + q.y), and
+// dilated column d (0 <= d < bottom.size()) holds texel rows
+// [bottom[d], top[d]) with the padding on every side included.
+struct Profile {
+    std::vector<int> bottom, top;
 };
 
-Rect rect_of(Vec2 size, bool degenerate, double scale, int padding) {
-    auto texels = [&](double extent) { return degenerate ? 1 : std::max(1, int(std::ceil(extent * scale))); };
-    return {texels(size.x) + 2 * padding, texels(size.y) + 2 * padding};
+// Column span of segment pq clipped to the slab [x0, x1]: widens [lo, hi].
+void clip_to_slab(Vec2 p, Vec2 q, double x0, double x1, double& lo, double& hi) {
+    if (p.x > q.x) std::swap(p, q);
+    const double a = std::max(p.x, x0), b = std::min(q.x, x1);
+    if (a > b) return;
+    auto y_at = [&](double x) { return q.x == p.x ? p.y : p.y + (q.y - p.y) * (x - p.x) / (q.x - p.x); };
+    const double ya = q.x == p.x ? std::min(p.y, q.y) : y_at(a), yb = q.x == p.x ? std::max(p.y, q.y) : y_at(b);
+    lo = std::min({lo, ya, yb}), hi = std::max({hi, ya, yb});
 }
 
-// The lowest top over every column window of width w: (top, x) with ties
-// leftmost. Sliding-window maximum, O(resolution).
-std::pair<int, int> lowest_slot(const std::vector<int>& sky, int w, int h) {
-    const int r = int(sky.size());
-    std::pair<int, int> best{INT32_MAX, 0};
-    std::deque<int> window;   // columns of decreasing height
-    for (int x = 0; x < r; ++x) {
-        while (!window.empty() && sky[window.back()] <= sky[x]) window.pop_back();
-        window.push_back(x);
-        if (window.front() <= x - w) window.pop_front();
-        if (x >= w - 1) best = std::min(best, {sky[window.front()] + h, x - w + 1});
+// Points q (texels, minimum at 0) of the chart's fan triangles.
+Profile profile_of(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding) {
+    double max_x = 0;
+    for (Vec2 p : q) max_x = std::max(max_x, p.x);
+    const int columns = int(std::floor(max_x)) + 1;
+    std::vector<double> lo(columns, HUGE_VAL), hi(columns, -HUGE_VAL);
+    uint32_t first = 0;
+    for (uint32_t n : face_sizes) {
+        for (uint32_t k = 1; k + 1 < n; ++k) {
+            const Vec2 t[3] = {q[first], q[first + k], q[first + k + 1]};
+            const int c0 = int(std::floor(std::min({t[0].x, t[1].x, t[2].x})));
+            const int c1 = int(std::floor(std::max({t[0].x, t[1].x, t[2].x})));
+            for (int c = c0; c <= c1; ++c)
+                for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], c, c + 1, lo[c], hi[c]);
+        }
+        first += n;
+    }
+    Profile p;
+    p.bottom.assign(columns + 2 * padding, INT32_MAX);
+    p.top.assign(columns + 2 * padding, 0);
+    for (int c = 0; c < columns; ++c) {
+        if (lo[c] > hi[c]) continue;   // not reached: a chart's columns are contiguous
+        for (int d = c; d <= c + 2 * padding; ++d) {
+            p.bottom[d] = std::min(p.bottom[d], int(std::floor(lo[c])));
+            p.top[d] = std::max(p.top[d], int(std::ceil(hi[c])) + 2 * padding);
+        }
+    }
+    for (size_t d = 0; d < p.bottom.size(); ++d)
+        if (p.bottom[d] == INT32_MAX) p.bottom[d] = p.top[d];
+    return p;
+}
+
+// The chart's corner UVs turned by `turns` quarter turns, minimum at 0.
+std::vector<Vec2> turned(const std::vector<Vec2>& uv, int turns) {
+    std::vector<Vec2> out(uv);
+    for (Vec2& p : out)
+        for (int t = 0; t < turns; ++t) p = {-p.y, p.x};
+    Vec2 lo{HUGE_VAL, HUGE_VAL};
+    for (Vec2 p : out) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    for (Vec2& p : out) p = p - lo;
+    return out;
+}
+
+// The area of a chart's fan triangles.
+double uv_area(const std::vector<Vec2>& uv, const std::vector<uint32_t>& face_sizes) {
+    double doubled = 0;
+    uint32_t first = 0;
+    for (uint32_t n : face_sizes) {
+        for (uint32_t k = 1; k + 1 < n; ++k) doubled += std::abs(cross2(uv[first + k] - uv[first], uv[first + k + 1] - uv[first]));
+        first += n;
+    }
+    return 0.5 * doubled;
+}
+
+struct Slot {
+    int top = INT32_MAX, x = 0, y = 0;
+};
+
+// The column where the profile's top ends lowest (ties leftmost) on `sky`.
+Slot lowest_slot(const std::vector<int>& sky, const Profile& p) {
+    const int r = int(sky.size()), w = int(p.bottom.size());
+    Slot best;
+    int height = 0;
+    for (int d = 0; d < w; ++d) height = std::max(height, p.top[d]);
+    for (int x = 0; x + w <= r; ++x) {
+        int y = 0;
+        for (int d = 0; d < w; ++d) y = std::max(y, sky[x + d] - p.bottom[d]);
+        if (y + height < best.top) best = {y + height, x, y};
     }
     return best;
 }
 
-// Skyline placement of every rectangle (in `order`), or false when one does
-// not fit the square.
-bool skyline(const std::vector<Rect>& rects, const std::vector<uint32_t>& order, int resolution,
-             std::vector<Placement>& placed) {
-    std::vector<int> sky(resolution, 0);
-    placed.assign(rects.size(), {});
-    for (uint32_t i : order) {
-        const Rect r = rects[i];
-        std::pair<int, int> best{INT32_MAX, 0};
-        bool turned = false;
-        if (r.w <= resolution) best = lowest_slot(sky, r.w, r.h);
-        if (r.h <= resolution && r.h != r.w)
-            if (auto t = lowest_slot(sky, r.h, r.w); t < best) best = t, turned = true;
-        if (best.first > resolution) return false;
-        const int w = turned ? r.h : r.w;
-        placed[i] = {best.second, best.first - (turned ? r.w : r.h), turned};
-        std::fill(sky.begin() + best.second, sky.begin() + best.second + w, best.first);
-    }
-    return true;
-}
-
 }  // namespace
 
-double pack_charts(std::vector<AtlasChart>& charts, int resolution, int padding, double texels_per_unit) {
-    std::vector<Vec2> size(charts.size());
+double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolution, int padding,
+                   double texels_per_unit) {
+    const size_t n = charts.size();
+    std::vector<std::array<std::vector<Vec2>, 4>> turns(n);
+    std::vector<std::vector<uint32_t>> sizes(n);
+    std::vector<double> box_area(n);
     double area = 0;
-    for (size_t i = 0; i < charts.size(); ++i) {
-        size[i] = align_chart(charts[i]);
-        if (!charts[i].degenerate) area += size[i].x * size[i].y;
+    for (size_t i = 0; i < n; ++i) {
+        const Vec2 size = align_chart(charts[i]);
+        if (charts[i].degenerate)
+            for (Vec2& p : charts[i].uv) p = p * (1 / std::max({size.x, size.y, 1e-300}));
+        for (int t = 0; t < 4; ++t) turns[i][t] = turned(charts[i].uv, t);
+        for (uint32_t f : charts[i].faces) sizes[i].push_back(mesh.face_size(f));
+        box_area[i] = charts[i].degenerate ? 0 : size.x * size.y;
+        if (!charts[i].degenerate) area += uv_area(charts[i].uv, sizes[i]);
     }
-    std::vector<Rect> rects(charts.size());
-    std::vector<uint32_t> order(charts.size());
-    std::vector<Placement> placed;
+    std::vector<uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    double largest = 0;
+    for (double a : box_area) largest = std::max(largest, a);
+    std::vector<int64_t> key(n);
+    for (size_t i = 0; i < n; ++i) key[i] = largest > 0 ? quantised(box_area[i] / largest) : 0;
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] > key[b]; });
+    std::vector<Placement> placed(n);
     auto fits = [&](double scale) {
-        for (size_t i = 0; i < charts.size(); ++i) rects[i] = rect_of(size[i], charts[i].degenerate, scale, padding);
-        std::iota(order.begin(), order.end(), 0u);
-        std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-            return int64_t(rects[a].w) * rects[a].h > int64_t(rects[b].w) * rects[b].h;
-        });
-        return skyline(rects, order, resolution, placed);
+        std::vector<int> sky(resolution, 0);
+        for (uint32_t i : order) {
+            // Degenerate charts take one texel whatever the scale.
+            const double s = charts[i].degenerate ? 1 : scale;
+            Slot best;
+            int best_turns = 0;
+            std::vector<Profile> profiles(4);
+            for (int t = 0; t < 4; ++t) {
+                std::vector<Vec2> q = turns[i][t];
+                for (Vec2& p : q) p = p * s;
+                profiles[t] = profile_of(q, sizes[i], padding);
+                if (Slot slot = lowest_slot(sky, profiles[t]); slot.top < best.top) best = slot, best_turns = t;
+            }
+            if (best.top > resolution) return false;
+            const Profile& p = profiles[best_turns];
+            for (size_t d = 0; d < p.bottom.size(); ++d) sky[best.x + d] = std::max(sky[best.x + d], best.y + p.top[d]);
+            placed[i] = {best.x, best.y, best_turns};
+        }
+        return true;
     };
     double scale = texels_per_unit;
     if (scale > 0) {
@@ -144,14 +244,18 @@ double pack_charts(std::vector<AtlasChart>& charts, int resolution, int padding,
             throw Error(ExitStatus::Usage, "",
                         fmt::format("the charts do not fit a {0}x{0} atlas at this --texel-density", resolution));
     } else {
-        // Bisection between a scale that fits and one whose charts' boxes
-        // alone exceed the square; 40 steps reach the last texel.
+        // Bisection between a scale that fits and one at which the charts'
+        // area alone exceeds the square; 16 steps leave 2^-16 of the scale.
+        // The bound is rounded to 1/64 octave so the trial scales, and with
+        // them every discrete decision, are the same for a scaled or moved
+        // copy of the mesh whose normalised areas differ in the last bits.
         double lo = 0, hi = area > 0 ? resolution / std::sqrt(area) : 1;
+        hi = std::exp2(std::ceil(std::log2(hi) * 64) / 64);
         if (!fits(lo))
             throw Error(ExitStatus::Usage, "",
-                        fmt::format("{0} charts with {1} texels of padding do not fit a {2}x{2} atlas", charts.size(),
-                                    padding, resolution));
-        for (int step = 0; step < 40; ++step) {
+                        fmt::format("{0} charts with {1} texels of padding do not fit a {2}x{2} atlas", n, padding,
+                                    resolution));
+        for (int step = 0; step < 16; ++step) {
             const double mid = 0.5 * (lo + hi);
             (fits(mid) ? lo : hi) = mid;
         }
@@ -159,13 +263,10 @@ double pack_charts(std::vector<AtlasChart>& charts, int resolution, int padding,
         fits(scale);
     }
     const double r = resolution;
-    for (size_t i = 0; i < charts.size(); ++i) {
-        const double s = charts[i].degenerate ? 1 / std::max({size[i].x, size[i].y, 1e-300}) : scale;
-        const double extent_y = (rects[i].h - 2 * padding) / s;   // texel box height in chart units
-        for (Vec2& p : charts[i].uv) {
-            Vec2 q = placed[i].turned ? Vec2{extent_y - p.y, p.x} : p;
-            p = {(placed[i].x + padding + q.x * s) / r, (placed[i].y + padding + q.y * s) / r};
-        }
+    for (size_t i = 0; i < n; ++i) {
+        const double s = charts[i].degenerate ? 1 : scale;
+        charts[i].uv = turns[i][placed[i].turns];
+        for (Vec2& p : charts[i].uv) p = {(placed[i].x + padding + p.x * s) / r, (placed[i].y + padding + p.y * s) / r};
     }
     return scale;
 }

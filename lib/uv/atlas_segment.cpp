@@ -53,6 +53,7 @@ public:
 
 private:
     static constexpr uint32_t kFree = UINT32_MAX;
+    static constexpr double kBoundaryWeight = 0.5;
     using Entry = std::pair<int64_t, uint32_t>;   // (quantised deviation, local face)
     using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
 
@@ -66,6 +67,19 @@ private:
     double deviation(uint32_t local_face) const {
         const double len = length(chart_normal_);
         return len > 0 ? 1 - dot(s_.normal[faces_[local_face]], chart_normal_ * (1 / len)) : 0;
+    }
+
+    // Normal deviation, plus a penalty for the sides the face would add to
+    // the chart's boundary: faces filling a notch come first, so boundaries
+    // stay short and charts pack tightly (xatlas weighs straightness alike).
+    double cost(uint32_t lf, uint32_t id) const {
+        const uint32_t f = faces_[lf], begin = mesh_.face_begin(f), n = mesh_.face_size(f);
+        uint32_t shared = 0;
+        for (uint32_t k = 0; k < n; ++k) {
+            const uint32_t other = local(s_.across[begin + k]);
+            shared += other != kFree && chart_of_[other] == id;
+        }
+        return deviation(lf) + kBoundaryWeight * double(n - shared) / n;
     }
 
     bool accepts(uint32_t lf, uint32_t id) const {
@@ -94,7 +108,7 @@ private:
         for (uint32_t k = 0; k < n; ++k) {
             const uint32_t other = local(s_.across[begin + k]);
             if (other != kFree && chart_of_[other] == kFree && !s_.degenerate[faces_[other]])
-                queue.push({quantised(deviation(other)), other});
+                queue.push({quantised(cost(other, id)), other});
         }
     }
 

@@ -42,8 +42,8 @@ expect_one_error_line meshtex-atlas
 printf 'v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n' > line.obj
 expect_status 3 "only zero-area faces" -- meshtex-atlas line.obj -o bad.obj
 expect_one_error_line meshtex-atlas
-head -c 100 cube.obj > truncated.obj
-expect_status 3 "truncated file" -- meshtex-atlas truncated.obj -o bad.obj
+meshtex-convert cube.obj -o cube.ply && head -c 250 cube.ply > truncated.ply
+expect_status 3 "truncated file" -- meshtex-atlas truncated.ply -o bad.obj
 expect_one_error_line meshtex-atlas
 head -c 300 /dev/urandom > garbage.obj
 expect_status 3 "garbage file" -- meshtex-atlas garbage.obj -o bad.obj
