@@ -168,8 +168,9 @@ DistortionMetrics measure_distortion(const Mesh& mesh, const DistortionOptions& 
 // down to single faces, which are laid out isometrically. Faces of zero area
 // (or naming a vertex twice) get charts of their own with a small valid UV
 // triangle. Charts are rotated to their minimal-area bounding rectangle and
-// packed (skyline, both orientations tried) at one texel density into a
-// `resolution` square with `padding` texels around every chart.
+// packed at one texel density into a `resolution` square with `padding`
+// texels around every chart: tetris style, each chart's per-column texel
+// span dropped onto a skyline, in the quarter turn that wastes least.
 
 struct AtlasOptions {
     int resolution = 1024;             // atlas side in texels, [16, 16384]
@@ -205,8 +206,9 @@ struct AtlasResult {
 // position or no face of non-zero area. A layout that fails validation is
 // still written into `mesh`; the caller checks result.valid(). The result
 // does not depend on the thread count. Cost: near-linear in the faces for
-// segmentation; LSCM solves one sparse system per chart (and per retry);
-// packing O(charts * resolution) per trial scale, about 30 trials.
+// segmentation; LSCM solves one sparse system (LDLT) per chart and retry;
+// packing costs O(charts * resolution * chart width) per trial scale, with
+// 18 trials when the density is not given.
 AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::string& name);
 
 }  // namespace meshtex::uv
