@@ -64,4 +64,24 @@ TEST(AtlasData, EverySmallSharedMesh) { atlas_every_file("meshes", true); }
 
 TEST(AtlasData, EveryDegeneracyCase) { atlas_every_file("degenerate", true); }
 
+// Spot's LSCM charts, unlike the bumpy sphere's, packed differently when
+// scaled or moved until chart UVs were rounded before packing: a guard of
+// that rounding (and of the quantised ties in segmentation and packing).
+TEST(AtlasData, SpotIsTheSameScaledOrMoved) {
+    const std::filesystem::path path = std::filesystem::path(MESHTEX_SHARED_DATA) / "meshes/spot_triangulated.obj";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no shared data at " << MESHTEX_SHARED_DATA;
+    Mesh reference = load(path);
+    uv::make_atlas(reference, {.replace = true}, "reference");
+    for (auto [scale, shift] : {std::pair{1e3, 0.0}, std::pair{1e-3, 0.0}, std::pair{1.0, 1e5}}) {
+        Mesh moved = load(path);
+        for (Vec3& p : moved.positions) p = p * scale + Vec3{shift, shift, -shift};
+        uv::make_atlas(moved, {.replace = true}, "moved");
+        ASSERT_EQ(reference.uv.indices, moved.uv.indices) << scale << " " << shift;
+        double worst = 0;
+        for (size_t i = 0; i < reference.uv.values.size(); ++i)
+            worst = std::max(worst, std::abs(reference.uv.values[i] - moved.uv.values[i]));
+        EXPECT_LE(worst, 1e-6) << scale << " " << shift;
+    }
+}
+
 }  // namespace

@@ -31,6 +31,7 @@ TEST(Atlas, ClosedSphereIsCut) {
     expect_valid_atlas(m, r);
     EXPECT_GE(r.charts, 2u);
     EXPECT_LT(r.charts, 40u);
+    EXPECT_EQ(r.failed_flattenings, 0u);
     EXPECT_LT(r.l2_stretch, 1.1);
     EXPECT_GT(r.utilisation, 0.4);
 }
@@ -42,6 +43,33 @@ TEST(Atlas, TubeIsCut) {
     // still cut the annulus.
     expect_valid_atlas(m, r);
     EXPECT_GE(r.charts, 2u);
+    // The disk rule cut it, not a rejected flattening and its retry.
+    EXPECT_EQ(r.failed_flattenings, 0u);
+}
+
+// A flat washer: one normal everywhere, so only the disk rule stops a chart
+// from closing around the hole.
+Mesh washer(int segments) {
+    Mesh m;
+    for (int i = 0; i < segments; ++i) {
+        const double a = 2 * std::numbers::pi * i / segments;
+        m.positions.push_back({std::cos(a), std::sin(a), 0});
+        m.positions.push_back({2 * std::cos(a), 2 * std::sin(a), 0});
+    }
+    for (int i = 0; i < segments; ++i) {
+        const uint32_t j = uint32_t((i + 1) % segments);
+        m.add_face({uint32_t(2 * i), uint32_t(2 * i + 1), 2 * j + 1, 2 * j});
+    }
+    return m;
+}
+
+TEST(Atlas, FlatAnnulusIsCutByTheDiskRule) {
+    Mesh m = washer(32);
+    const uv::AtlasResult r = atlas(m);
+    expect_valid_atlas(m, r);
+    EXPECT_EQ(r.failed_flattenings, 0u);   // CGAL never saw the annulus
+    EXPECT_LE(r.charts, 2u);
+    EXPECT_LT(r.l2_stretch, 1.1);
 }
 
 TEST(Atlas, NearClosedDiskIsValid) {
