@@ -171,6 +171,13 @@ std::vector<AtlasChart> split_chart(const AtlasSurface& surface, const AtlasChar
     std::vector<uint32_t> rest;
     std::set_difference(chart.faces.begin(), chart.faces.end(), parts[0].faces.begin(), parts[0].faces.end(),
                         std::back_inserter(rest));
+    if (rest.empty()) {
+        // The half took everything (its last face held most of the area):
+        // single faces always make progress.
+        parts.clear();
+        for (uint32_t f : chart.faces) parts.push_back(AtlasChart{{f}, {}});
+        return parts;
+    }
     for (AtlasChart& part : grow_charts(surface, rest, -2)) parts.push_back(std::move(part));
     return parts;
 }
