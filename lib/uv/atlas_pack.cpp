@@ -6,9 +6,9 @@
 // dilated by the padding, drop onto a skyline of the columns' heights, so
 // charts interlock rather than sit in boxes. Largest first, each in the
 // quarter turn and column that leaves the fewest texels between the skyline
-// and the chart (ties: lowest top, then leftmost), which measured 4 to 6
-// points of utilisation above the lowest top alone; the scale is bisected to
-// the largest at which every chart fits the square.
+// and the chart, plus the area under its top (ties: lowest top, then
+// leftmost), 4 to 8 points of utilisation above the lowest top alone; the
+// scale is bisected to the largest at which every chart fits the square.
 //
 // No overlap by construction: a chart lies above the dilated tops of every
 // earlier chart in its dilated columns, and charts sharing no dilated column
@@ -180,8 +180,11 @@ struct Slot {
     int top = INT32_MAX, x = 0, y = 0;
 };
 
-// The column where the profile wastes the fewest texels between the skyline
-// and its bottom, ties lowest top then leftmost; only slots within `limit`.
+// The column where the texels wasted between the skyline and the profile's
+// bottom plus the area below the chart's top over its width is least (ties:
+// lowest top, then leftmost); only slots within `limit`. The second term
+// keeps charts low; it measured about one point of utilisation over waste
+// alone on bunny, spot, kitten and teapot.
 Slot lowest_slot(const std::vector<int>& sky, const Profile& p, int limit) {
     const int r = int(sky.size()), w = int(p.bottom.size());
     Slot best;
@@ -193,7 +196,7 @@ Slot lowest_slot(const std::vector<int>& sky, const Profile& p, int limit) {
         if (y + height > limit) continue;
         int64_t waste = 0;
         for (int d = 0; d < w; ++d) waste += y + p.bottom[d] - sky[x + d];
-        const int64_t score = waste * 4 * limit + (y + height);
+        const int64_t score = (waste + int64_t(y + height) * w) * 4 * limit + (y + height);
         if (score < best.score) best = {score, y + height, x, y};
     }
     return best;
