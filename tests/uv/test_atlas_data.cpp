@@ -36,12 +36,13 @@ Mesh load(const std::filesystem::path& path) {
     return read_mesh(slurp(path), *mesh_format_from_path(path.string()), options, diag);
 }
 
-void atlas_every_file(const char* folder, bool degenerate_allowed) {
+void atlas_every_file(const char* folder, bool degenerate_allowed, const char* name_part = "") {
     const std::vector<std::filesystem::path> files = data_files(folder);
     if (files.empty()) GTEST_SKIP() << "no shared data at " << MESHTEX_SHARED_DATA;
     size_t tested = 0;
     for (const auto& path : files) {
         if (!mesh_format_from_path(path.string())) continue;
+        if (path.filename().string().find(name_part) == std::string::npos) continue;
         Mesh m = load(path);
         if (m.face_count() > kMaxFaces) continue;
         SCOPED_TRACE(path.filename().string());
@@ -63,6 +64,10 @@ void atlas_every_file(const char* folder, bool degenerate_allowed) {
 TEST(AtlasData, EverySmallSharedMesh) { atlas_every_file("meshes", true); }
 
 TEST(AtlasData, EveryDegeneracyCase) { atlas_every_file("degenerate", true); }
+
+// OpenSubdiv's non-manifold shapes: edges of three or more faces, bow-tie
+// vertices, faces of opposite orientation side by side.
+TEST(AtlasData, NonManifoldOpenSubdivShapes) { atlas_every_file("osd-shapes", true, "nonman"); }
 
 // Spot's LSCM charts, unlike the bumpy sphere's, packed differently when
 // scaled or moved until chart UVs were rounded before packing: a guard of
