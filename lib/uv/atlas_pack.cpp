@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
+#include <numbers>
 #include <numeric>
 #include <tuple>
 
@@ -84,7 +85,7 @@ Vec2 align_chart(AtlasChart& chart) {
         }
         const double area = (hi_u - lo_u) * (hi_v - lo_v);
         smallest = std::min(smallest, area);
-        candidates.emplace_back(area, std::fmod(std::atan2(e.y, e.x) + 2 * M_PI, M_PI / 2), e);
+        candidates.emplace_back(area, std::fmod(std::atan2(e.y, e.x) + 2 * std::numbers::pi, std::numbers::pi / 2), e);
     }
     Vec2 best_axis{1, 0};
     std::pair<int64_t, int64_t> best_key{INT64_MAX, INT64_MAX};
