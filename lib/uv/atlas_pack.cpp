@@ -1,0 +1,287 @@
+// Chart packing (atlas_internal.h). Written by hand: no Debian library packs
+// UV charts (shared/reference/uv.md section 2). Each chart is turned to its
+// minimal-area bounding rectangle (the optimal rectangle has a side on a
+// hull edge, Freeman and Shapira 1975), then packed "tetris" style, as
+// UVAtlas does: per texel column, the chart's lowest and highest texel,
+// dilated by the padding, drop onto a skyline of the columns' heights, so
+// charts interlock rather than sit in boxes. Largest first, each in the
+// quarter turn and column that leaves the fewest texels between the skyline
+// and the chart, plus the area under its top (ties: lowest top, then
+// leftmost), 4 to 8 points of utilisation above the lowest top alone; the
+// scale is bisected to the largest at which every chart fits the square.
+//
+// No overlap by construction: a chart lies above the dilated tops of every
+// earlier chart in its dilated columns, and charts sharing no dilated column
+// are 2 * padding texels apart horizontally; positions are whole texels.
+#include "atlas_internal.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <numbers>
+#include <numeric>
+#include <tuple>
+
+namespace meshtex::uv {
+
+namespace {
+
+struct Placement {
+    int x = 0, y = 0;
+    int turns = 0;   // quarter turns counter-clockwise
+};
+
+// The direction turned by whole quarter turns into [0, 90) degrees, so the
+// alignment does not depend on which of a rectangle's sides was chosen.
+Vec2 rotate_to_first_quadrant(Vec2 e) {
+    while (!(e.x > 0 && e.y >= 0)) e = {e.y, -e.x};
+    return e;
+}
+
+// Andrew's monotone chain: the hull counter-clockwise, without collinear points.
+std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
+    std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    p.erase(std::unique(p.begin(), p.end()), p.end());
+    if (p.size() < 3) return p;
+    std::vector<Vec2> hull(2 * p.size());
+    size_t k = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+        while (k >= 2 && cross2(hull[k - 1] - hull[k - 2], p[i] - hull[k - 2]) <= 0) --k;
+        hull[k++] = p[i];
+    }
+    for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+        while (k >= t && cross2(hull[k - 1] - hull[k - 2], p[i - 1] - hull[k - 2]) <= 0) --k;
+        hull[k++] = p[i - 1];
+    }
+    hull.resize(k - 1);
+    return hull;
+}
+
+// Quantised so that near ties (mirror-symmetric charts, a square's four
+// sides) are decided the same way for a scaled or moved copy of the mesh,
+// whose normalised coordinates differ in the last bits.
+int64_t quantised(double value) { return std::llround(value * 0x1p30); }
+
+// Rotates the chart so one hull edge of the minimal-area bounding rectangle
+// lies along u, then moves its box to the origin. Returns the box size.
+// Ties go to the edge direction closest to u (as an angle modulo a quarter
+// turn). The scan over hull edges is O(h^2), fine for chart hulls of a few
+// hundred points; the calipers' linear walk is not worth its bookkeeping.
+Vec2 align_chart(AtlasChart& chart) {
+    const std::vector<Vec2> hull = convex_hull(chart.uv);
+    std::vector<std::tuple<double, double, Vec2>> candidates;   // (area, angle, direction)
+    double smallest = HUGE_VAL;
+    for (size_t i = 0; i < hull.size() && hull.size() >= 3; ++i) {
+        Vec2 e = hull[(i + 1) % hull.size()] - hull[i];
+        const double len = std::hypot(e.x, e.y);
+        if (!(len > 0)) continue;
+        e = e * (1 / len);
+        double lo_u = HUGE_VAL, hi_u = -HUGE_VAL, lo_v = HUGE_VAL, hi_v = -HUGE_VAL;
+        for (Vec2 p : hull) {
+            const double u = p.x * e.x + p.y * e.y, v = -p.x * e.y + p.y * e.x;
+            lo_u = std::min(lo_u, u), hi_u = std::max(hi_u, u), lo_v = std::min(lo_v, v), hi_v = std::max(hi_v, v);
+        }
+        const double area = (hi_u - lo_u) * (hi_v - lo_v);
+        smallest = std::min(smallest, area);
+        candidates.emplace_back(area, std::fmod(std::atan2(e.y, e.x) + 2 * std::numbers::pi, std::numbers::pi / 2), e);
+    }
+    Vec2 best_axis{1, 0};
+    std::pair<int64_t, int64_t> best_key{INT64_MAX, INT64_MAX};
+    for (const auto& [area, angle, e] : candidates) {
+        const std::pair<int64_t, int64_t> key{quantised(area / smallest), quantised(angle)};
+        if (key < best_key) best_key = key, best_axis = e;
+    }
+    // The edge along u, turned to the quarter turn nearest its angle.
+    best_axis = rotate_to_first_quadrant(best_axis);
+    Vec2 lo{HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL};
+    for (Vec2& p : chart.uv) {
+        p = {p.x * best_axis.x + p.y * best_axis.y, -p.x * best_axis.y + p.y * best_axis.x};
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    for (Vec2& p : chart.uv) p = p - lo;
+    return hi - lo;
+}
+
+// A chart's footprint at one scale and turn, relative to its placement
+// (x, y): chart point q goes to (x + padding + q.x, y + padding + q.y), and
+// dilated column d (0 <= d < bottom.size()) holds texel rows
+// [bottom[d], top[d]) with the padding on every side included.
+struct Profile {
+    std::vector<int> bottom, top;
+};
+
+// Column span of segment pq clipped to the slab [x0, x1]: widens [lo, hi].
+void clip_to_slab(Vec2 p, Vec2 q, double x0, double x1, double& lo, double& hi) {
+    if (p.x > q.x) std::swap(p, q);
+    const double a = std::max(p.x, x0), b = std::min(q.x, x1);
+    if (a > b) return;
+    auto y_at = [&](double x) { return q.x == p.x ? p.y : p.y + (q.y - p.y) * (x - p.x) / (q.x - p.x); };
+    const double ya = q.x == p.x ? std::min(p.y, q.y) : y_at(a), yb = q.x == p.x ? std::max(p.y, q.y) : y_at(b);
+    lo = std::min({lo, ya, yb}), hi = std::max({hi, ya, yb});
+}
+
+// Points q (texels, minimum at 0) of the chart's fan triangles.
+Profile profile_of(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding) {
+    double max_x = 0;
+    for (Vec2 p : q) max_x = std::max(max_x, p.x);
+    const int columns = int(std::floor(max_x)) + 1;
+    std::vector<double> lo(columns, HUGE_VAL), hi(columns, -HUGE_VAL);
+    uint32_t first = 0;
+    for (uint32_t n : face_sizes) {
+        for (uint32_t k = 1; k + 1 < n; ++k) {
+            const Vec2 t[3] = {q[first], q[first + k], q[first + k + 1]};
+            const int c0 = int(std::floor(std::min({t[0].x, t[1].x, t[2].x})));
+            const int c1 = int(std::floor(std::max({t[0].x, t[1].x, t[2].x})));
+            for (int c = c0; c <= c1; ++c)
+                for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], c, c + 1, lo[c], hi[c]);
+        }
+        first += n;
+    }
+    Profile p;
+    p.bottom.assign(columns + 2 * padding, INT32_MAX);
+    p.top.assign(columns + 2 * padding, 0);
+    for (int c = 0; c < columns; ++c) {
+        if (lo[c] > hi[c]) continue;   // not reached: a chart's columns are contiguous
+        for (int d = c; d <= c + 2 * padding; ++d) {
+            p.bottom[d] = std::min(p.bottom[d], int(std::floor(lo[c])));
+            p.top[d] = std::max(p.top[d], int(std::ceil(hi[c])) + 2 * padding);
+        }
+    }
+    for (size_t d = 0; d < p.bottom.size(); ++d)
+        if (p.bottom[d] == INT32_MAX) p.bottom[d] = p.top[d];
+    return p;
+}
+
+// The chart's corner UVs turned by `turns` quarter turns, minimum at 0.
+std::vector<Vec2> turned(const std::vector<Vec2>& uv, int turns) {
+    std::vector<Vec2> out(uv);
+    for (Vec2& p : out)
+        for (int t = 0; t < turns; ++t) p = {-p.y, p.x};
+    Vec2 lo{HUGE_VAL, HUGE_VAL};
+    for (Vec2 p : out) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    for (Vec2& p : out) p = p - lo;
+    return out;
+}
+
+// The area of a chart's fan triangles.
+double uv_area(const std::vector<Vec2>& uv, const std::vector<uint32_t>& face_sizes) {
+    double doubled = 0;
+    uint32_t first = 0;
+    for (uint32_t n : face_sizes) {
+        for (uint32_t k = 1; k + 1 < n; ++k) doubled += std::abs(cross2(uv[first + k] - uv[first], uv[first + k + 1] - uv[first]));
+        first += n;
+    }
+    return 0.5 * doubled;
+}
+
+struct Slot {
+    int64_t score = INT64_MAX;
+    int top = INT32_MAX, x = 0, y = 0;
+};
+
+// The column where the texels wasted between the skyline and the profile's
+// bottom plus the area below the chart's top over its width is least (ties:
+// lowest top, then leftmost); only slots within `limit`. The second term
+// keeps charts low; it measured about one point of utilisation over waste
+// alone on bunny, spot, kitten and teapot.
+Slot lowest_slot(const std::vector<int>& sky, const Profile& p, int limit) {
+    const int r = int(sky.size()), w = int(p.bottom.size());
+    Slot best;
+    int height = 0;
+    for (int d = 0; d < w; ++d) height = std::max(height, p.top[d]);
+    for (int x = 0; x + w <= r; ++x) {
+        int y = 0;
+        for (int d = 0; d < w; ++d) y = std::max(y, sky[x + d] - p.bottom[d]);
+        if (y + height > limit) continue;
+        int64_t waste = 0;
+        for (int d = 0; d < w; ++d) waste += y + p.bottom[d] - sky[x + d];
+        const int64_t score = (waste + int64_t(y + height) * w) * 4 * limit + (y + height);
+        if (score < best.score) best = {score, y + height, x, y};
+    }
+    return best;
+}
+
+}  // namespace
+
+double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolution, int padding,
+                   double texels_per_unit) {
+    const size_t n = charts.size();
+    std::vector<std::array<std::vector<Vec2>, 4>> turns(n);
+    std::vector<std::vector<uint32_t>> sizes(n);
+    std::vector<double> box_area(n);
+    double area = 0;
+    for (size_t i = 0; i < n; ++i) {
+        const Vec2 size = align_chart(charts[i]);
+        if (charts[i].degenerate)
+            for (Vec2& p : charts[i].uv) p = p * (1 / std::max({size.x, size.y, 1e-300}));
+        for (int t = 0; t < 4; ++t) turns[i][t] = turned(charts[i].uv, t);
+        for (uint32_t f : charts[i].faces) sizes[i].push_back(mesh.face_size(f));
+        box_area[i] = charts[i].degenerate ? 0 : size.x * size.y;
+        if (!charts[i].degenerate) area += uv_area(charts[i].uv, sizes[i]);
+    }
+    std::vector<uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    double largest = 0;
+    for (double a : box_area) largest = std::max(largest, a);
+    std::vector<int64_t> key(n);
+    for (size_t i = 0; i < n; ++i) key[i] = largest > 0 ? quantised(box_area[i] / largest) : 0;
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] > key[b]; });
+    std::vector<Placement> placed(n);
+    auto fits = [&](double scale) {
+        std::vector<int> sky(resolution, 0);
+        for (uint32_t i : order) {
+            // Degenerate charts take one texel whatever the scale.
+            const double s = charts[i].degenerate ? 1 : scale;
+            Slot best;
+            int best_turns = 0;
+            std::vector<Profile> profiles(4);
+            for (int t = 0; t < 4; ++t) {
+                std::vector<Vec2> q = turns[i][t];
+                for (Vec2& p : q) p = p * s;
+                profiles[t] = profile_of(q, sizes[i], padding);
+                if (Slot slot = lowest_slot(sky, profiles[t], resolution); slot.score < best.score)
+                    best = slot, best_turns = t;
+            }
+            if (best.top > resolution) return false;
+            const Profile& p = profiles[best_turns];
+            for (size_t d = 0; d < p.bottom.size(); ++d) sky[best.x + d] = std::max(sky[best.x + d], best.y + p.top[d]);
+            placed[i] = {best.x, best.y, best_turns};
+        }
+        return true;
+    };
+    double scale = texels_per_unit;
+    if (scale > 0) {
+        if (!fits(scale))
+            throw Error(ExitStatus::Usage, "",
+                        fmt::format("the charts do not fit a {0}x{0} atlas at this --texel-density", resolution));
+    } else {
+        // Bisection between a scale that fits and one at which the charts'
+        // area alone exceeds the square; 16 steps leave 2^-16 of the scale.
+        // The bound is rounded to 1/64 octave so the trial scales, and with
+        // them every discrete decision, are the same for a scaled or moved
+        // copy of the mesh whose normalised areas differ in the last bits.
+        double lo = 0, hi = area > 0 ? resolution / std::sqrt(area) : 1;
+        hi = std::exp2(std::ceil(std::log2(hi) * 64) / 64);
+        if (!fits(lo))
+            throw Error(ExitStatus::Usage, "",
+                        fmt::format("{0} charts with {1} texels of padding do not fit a {2}x{2} atlas", n, padding,
+                                    resolution));
+        for (int step = 0; step < 16; ++step) {
+            const double mid = 0.5 * (lo + hi);
+            (fits(mid) ? lo : hi) = mid;
+        }
+        scale = lo;
+        fits(scale);
+    }
+    const double r = resolution;
+    for (size_t i = 0; i < n; ++i) {
+        const double s = charts[i].degenerate ? 1 : scale;
+        charts[i].uv = turns[i][placed[i].turns];
+        for (Vec2& p : charts[i].uv) p = {(placed[i].x + padding + p.x * s) / r, (placed[i].y + padding + p.y * s) / r};
+    }
+    return scale;
+}
+
+}  // namespace meshtex::uv
