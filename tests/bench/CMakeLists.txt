@@ -29,3 +29,14 @@ if(NVTT_LIBRARY AND NVTT_INCLUDE_DIR)
   target_include_directories(meshtex-bench-normalmap PRIVATE ${NVTT_INCLUDE_DIR})
   target_link_libraries(meshtex-bench-normalmap PRIVATE ${NVTT_LIBRARY})
 endif()
+
+# meshtex-render's scene drawn by Mesa's llvmpipe through EGL's surfaceless
+# platform (tests/bench/render.sh); built only when the GL and EGL
+# development files are there (libgl-dev, libegl-dev: libglvnd).
+find_package(OpenGL COMPONENTS OpenGL EGL)
+if(OpenGL_OpenGL_FOUND AND OpenGL_EGL_FOUND)
+  add_executable(meshtex-bench-render-llvmpipe render_llvmpipe.cpp)
+  target_link_libraries(meshtex-bench-render-llvmpipe PRIVATE meshtex CLI11::CLI11 OpenGL::OpenGL OpenGL::EGL)
+else()
+  message(STATUS "GL or EGL development files not found: meshtex-bench-render-llvmpipe not built")
+endif()
