@@ -40,3 +40,8 @@ if(OpenGL_OpenGL_FOUND AND OpenGL_EGL_FOUND)
 else()
   message(STATUS "GL or EGL development files not found: meshtex-bench-render-llvmpipe not built")
 endif()
+
+# The common measure of every atlas in tests/bench/atlas.sh (meshtex-atlas,
+# xatlas, Blender's Smart UV Project).
+add_executable(meshtex-bench-atlas-metrics atlas_metrics.cpp)
+target_link_libraries(meshtex-bench-atlas-metrics PRIVATE meshtex CLI11::CLI11)
