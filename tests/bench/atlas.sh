@@ -11,8 +11,8 @@
 # Tools and settings (RESOLUTION 1024, PADDING 4 texels):
 #   meshtex-atlas --resolution R --padding P; time: its --report stages
 #     other than read and write (the whole run when it reports none),
-#     median of RUNS. Skipped with a message until build/bin/meshtex-atlas
-#     exists.
+#     median of RUNS. Skipped with a message until BUILD_DIR/bin/meshtex-atlas
+#     exists (MESHTEX_ATLAS=PATH runs another build's).
 #   xatlas: the npm package xatlas-web 0.1.0, a WebAssembly build run by
 #     Node (tests/bench/atlas_xatlas.mjs), installed at run time into
 #     BUILD_DIR/bench-peers (never committed; needs npm and network once).
@@ -45,7 +45,7 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-meshtex_atlas=$bin/meshtex-atlas
+meshtex_atlas=${MESHTEX_ATLAS:-$bin/meshtex-atlas}
 if [[ ! -x $meshtex_atlas ]]; then
   echo "$meshtex_atlas not built yet: meshtex-atlas rows skipped."
   meshtex_atlas=""

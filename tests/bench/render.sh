@@ -41,7 +41,7 @@ if [[ ! -f $spot ]]; then
   echo "$spot not found: render benchmark skipped (set MESHTEX_SHARED_DATA)."
   exit 0
 fi
-for tool in meshtex-render meshtex-subdivide meshtex-diff; do
+for tool in meshtex-render meshtex-subdivide meshtex-convert meshtex-diff; do
   if [[ ! -x $bin/$tool ]]; then
     echo "$bin/$tool not built: render benchmark skipped."
     exit 0
@@ -54,9 +54,11 @@ mkdir -p "$cache"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-if [[ ! -f $cache/spot4.obj ]]; then
+# Binary PLY (seams split into vertices) reads twice as fast as the OBJ.
+if [[ ! -f $cache/spot4.ply ]]; then
   "$bin/meshtex-subdivide" -q "$spot" -o "$work/spot4.obj" --levels 4
-  mv "$work/spot4.obj" "$cache/spot4.obj"
+  "$bin/meshtex-convert" -q "$work/spot4.obj" -o "$work/spot4.ply"
+  mv "$work/spot4.ply" "$cache/spot4.ply"
 fi
 if [[ ! -f $cache/texture.png ]]; then
   python3 - "$work/texture.png" <<'PY'
@@ -96,7 +98,7 @@ python3 - "$bin" "$cache" "$work" "$runs" "$peer" <<'PYTHON'
 import json, os, statistics, subprocess, sys
 
 bin, cache, work, runs, peer = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5]
-mesh, texture = f"{cache}/spot4.obj", f"{cache}/texture.png"
+mesh, texture = f"{cache}/spot4.ply", f"{cache}/texture.png"
 SIZES = [(512, 512), (1920, 1080), (4096, 4096)]
 SAMPLERS = ["nearest", "bilinear", "trilinear", "anisotropic"]
 THREADS = [1, 2]
@@ -150,14 +152,15 @@ if peer_ok:
     print(f"Peer: {renderer} (Mesa, EGL surfaceless, GL 3.3 core).")
 print(f"meshtex: render stage of meshtex-render --report, median of {runs} runs (1 at 4096x4096); "
       "llvmpipe: glClear + draw + glFinish, median of 5 frames (3 at 4096x4096).")
-print("ratio = meshtex wall / llvmpipe wall (above 1: meshtex slower). Differences in 8-bit sRGB levels.\n")
+print("ratio = meshtex wall / llvmpipe wall, CPU ratio the same for CPU time (above 1: meshtex slower); "
+      "on a loaded machine the CPU ratio is the steadier. Differences in 8-bit sRGB levels.\n")
 for threads in THREADS:
-    setup, _, _ = meshtex(8, 8, "trilinear", threads, f"{work}/probe.png", runs)
-    print(f"meshtex set-up (render stage at 8x8), {threads} thread(s): {setup * 1e3:.0f} ms")
+    setup, setup_cpu, _ = meshtex(8, 8, "trilinear", threads, f"{work}/probe.png", runs)
+    print(f"meshtex set-up (render stage at 8x8), {threads} thread(s): {setup * 1e3:.0f} ms, CPU {setup_cpu * 1e3:.0f} ms")
 print()
 print("| size | sampler | threads | meshtex ms | meshtex CPU ms | meshtex MPix/s | llvmpipe ms | llvmpipe CPU ms "
-      "| llvmpipe MPix/s | ratio | PSNR dB | mean diff | max diff |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "| llvmpipe MPix/s | ratio | CPU ratio | PSNR dB | mean diff | max diff |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for width, height in SIZES:
     big = width * height > 4e6
     for sampler in SAMPLERS:
@@ -172,9 +175,10 @@ for width, height in SIZES:
                 peer_wall, peer_cpu = llvmpipe(width, height, sampler, threads, theirs, 3 if big else 5)
                 psnr, mean, peak = difference(ours, theirs)
                 cells += [f"{peer_wall * 1e3:.0f}", f"{peer_cpu * 1e3:.0f}", f"{mpix / peer_wall:.1f}",
-                          f"{wall / peer_wall:.2f}", f"{psnr:.1f}", f"{mean:.2f}", f"{peak:.0f}"]
+                          f"{wall / peer_wall:.2f}", f"{cpu / peer_cpu:.2f}", f"{psnr:.1f}", f"{mean:.2f}",
+                          f"{peak:.0f}"]
             else:
-                cells += ["-"] * 7
+                cells += ["-"] * 8
             print("| " + " | ".join(cells) + " |")
             sys.stdout.flush()
 PYTHON
