@@ -24,8 +24,8 @@
 #   Blender (when `blender` is on PATH): Smart UV Project, angle limit 66,
 #     island margin P / R of the UV square (tests/bench/blender_smart_uv.py);
 #     time: the operator call alone, one run.
-# Prints Markdown to standard output; takes about 10 minutes on 2 cores,
-# mostly xatlas-web.
+# Prints Markdown to standard output; takes about 6 minutes on 2 cores,
+# mostly xatlas-web (5 of them waiting for kitten).
 # Usage: tests/bench/atlas.sh [BUILD_DIR] [RUNS]
 set -euo pipefail
 build=${1:-build}

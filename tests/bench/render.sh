@@ -27,8 +27,22 @@
 # "1 thread" llvmpipe can use a little more than one core). The "set-up"
 # row is meshtex's render stage at 8x8: the per-frame cost that does not
 # depend on the size (clip transform, attributes, binning).
-# These machines are shared and noisy: quote ratios. Takes about 5 minutes
-# on 2 cores.
+# Where the images differ (measured: PSNR 60-65 dB for nearest, bilinear
+# and trilinear, 41-47 dB for anisotropic):
+#   nearest: a few pixels (mean 0.02-0.04 levels, max up to ~200) where
+#     float (GL) and double (meshtex) UV interpolation fall on either side of
+#     a texel boundary next to the texture's black grid lines;
+#   bilinear, trilinear: 8-bit mip levels and 8-bit sRGB decode in GL
+#     against meshtex's float pyramid; GL's level of detail comes from
+#     differences over 2 x 2 pixel quads, meshtex's from analytic per-pixel
+#     derivatives, so silhouettes and UV seams pick other levels;
+#   anisotropic: Mesa 22.3's llvmpipe filters an elliptical footprint with
+#     Gaussian weights over every texel in its bounding box, meshtex takes
+#     Vulkan's N equal trilinear probes along the major axis: the same
+#     intent, different kernels.
+# These machines are shared and noisy (single runs at 4096x4096 vary by 2x
+# under load): quote ratios, the CPU ratio first. Takes about 12 minutes on
+# a loaded 2-core machine.
 # Usage: tests/bench/render.sh [BUILD_DIR] [RUNS]
 set -euo pipefail
 build=${1:-build}

@@ -29,9 +29,9 @@
 //             cleared to sRGB 128 grey.
 // The remaining differences are the GPU pipeline's, which render.sh
 // explains: float instead of double arithmetic, derivatives for the level
-// of detail taken per 2 x 2 quad instead of analytically per pixel,
-// llvmpipe's approximations in level selection and anisotropic probes,
-// 8-bit mip levels.
+// of detail taken per 2 x 2 quad instead of analytically per pixel, 8-bit
+// mip levels, and llvmpipe's anisotropic filter, an elliptical weighted
+// average rather than Vulkan's equal probes along the major axis.
 #include <meshtex/cli.h>
 #include <meshtex/raster.h>
 
