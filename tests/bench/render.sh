@@ -29,7 +29,12 @@
 # depend on the size (clip transform, attributes, binning).
 # Where the images differ (measured: PSNR 60-65 dB for nearest, bilinear
 # and trilinear, 41-47 dB for anisotropic):
-#   nearest: a few pixels (mean 0.02-0.04 levels, max up to ~200) where
+#   every sampler: the max column is mostly a handful of silhouette pixels
+#     that one renderer covers and the other does not (GL transforms the
+#     vertices in float, meshtex in double; both then snap to 1/256 px): at
+#     4096x4096 bilinear, 3 pixels of 16.7M differ by over 20 levels, all
+#     of them background in one of the images;
+#   nearest: a few more pixels (mean 0.02-0.04 levels, max up to ~200) where
 #     float (GL) and double (meshtex) UV interpolation fall on either side of
 #     a texel boundary next to the texture's black grid lines;
 #   bilinear, trilinear: 8-bit mip levels and 8-bit sRGB decode in GL
