@@ -46,7 +46,7 @@
 #     Vulkan's N equal trilinear probes along the major axis: the same
 #     intent, different kernels.
 # These machines are shared and noisy (single runs at 4096x4096 vary by 2x
-# under load): quote ratios, the CPU ratio first. Takes about 12 minutes on
+# under load): quote ratios, the CPU ratio first. Takes 10 to 12 minutes on
 # a loaded 2-core machine.
 # Usage: tests/bench/render.sh [BUILD_DIR] [RUNS]
 set -euo pipefail
