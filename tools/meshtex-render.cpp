@@ -2,6 +2,7 @@
 // with its albedo texture, or one of the debug views.
 #include "choice_flag.h"
 
+#include <meshtex/bake.h>
 #include <meshtex/cli.h>
 #include <meshtex/raster.h>
 #include <meshtex/texture.h>
@@ -106,6 +107,17 @@ int main(int argc, char** argv) {
     app.add_option("--environment", environment_path,
                    "Environment for --reflect: latitude-longitude (2:1) or cube cross (4:3, 3:4) image; default a sky")
         ->needs(reflect_flag);
+    std::string solid_text, solid_ramp;
+    bake::Space solid_space = bake::Space::Object;
+    CLI::Option* solid_flag =
+        app.add_option("--solid", solid_text, "Albedo: a solid texture (as meshtex-bake --texture) evaluated per pixel")
+            ->excludes(albedo_flag);
+    app.add_option("--solid-ramp", solid_ramp, "With --solid: its colour ramp (as meshtex-bake --ramp)")->needs(solid_flag);
+    add_choice(app, "--solid-space", solid_space,
+               {{"object", bake::Space::Object}, {"world", bake::Space::World},
+                {"normalised", bake::Space::Normalised}, {"normalized", bake::Space::Normalised}},
+               "With --solid: its coordinates (as meshtex-bake --space)")
+        ->needs(solid_flag);
     app.add_flag("--wireframe", options.wireframe, "Overlay the polygons' edges as 1 px lines");
     app.add_option("--aa", options.samples, "Samples per pixel: 1, 4 (2 x 2) or 16 (4 x 4), averaged in linear light")
         ->capture_default_str();
@@ -133,12 +145,19 @@ int main(int argc, char** argv) {
         write.type = format == "exr" ? PixelType::Half : linear_output ? PixelType::Float : PixelType::UInt8;
         write.color_space = linear_output ? "linear" : "sRGB";
 
+        const bake::Ramp ramp = solid_ramp.empty() ? bake::Ramp{} : bake::parse_ramp(solid_ramp);
+        if (!solid_text.empty()) bake::SolidTexture(solid_text, ramp, bake::Space::Object, {});   // usage errors first
+        std::unique_ptr<bake::SolidTexture> solid;
         Mesh mesh;
         texture::MipMap albedo, normal_map, bump;
         std::unique_ptr<texture::Environment> environment;
         {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
+            if (!solid_text.empty()) {
+                solid = std::make_unique<bake::SolidTexture>(solid_text, ramp, solid_space, bounding_box(mesh.positions));
+                options.solid = solid.get();
+            }
             if (!albedo_path.empty()) {
                 Image image = read_image(program.read_file(albedo_path), albedo_path);
                 if (image.empty()) throw Error(ExitStatus::InvalidInput, albedo_path, "the albedo image is empty");

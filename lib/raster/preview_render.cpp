@@ -125,6 +125,7 @@ struct Shading {
     }
 
     Vec3 albedo(const Fragment& f, size_t c) const {
+        if (options.solid && options.view == PreviewView::Shaded) return solid_albedo(f, c);
         if (options.view != PreviewView::UvChecker && !options.albedo) return options.base_colour;
         const Vec2 uv = interpolate(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
         const Vec2 dx = interpolate_dx(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
@@ -142,6 +143,13 @@ struct Shading {
         texture::sample(map, uv, dx, dy, options.sampler, texel);
         if (map.channels() < 3) return {texel[0], texel[0], texel[0]};
         return {texel[0], texel[1], texel[2]};
+    }
+
+    Vec3 solid_albedo(const Fragment& f, size_t c) const {
+        const Vec3* p = &scene.position[c];
+        const double footprint = std::max(length(interpolate_dx(f, p[0], p[1], p[2])),
+                                          length(interpolate_dy(f, p[0], p[1], p[2])));
+        return options.solid->colour(interpolate(f, p[0], p[1], p[2]), footprint);
     }
 
     // dP/du and dP/dv of triangle c (constant over it), or false when its UVs

@@ -391,6 +391,11 @@ struct RenderOptions {
     const texture::MipMap* albedo = nullptr;
     texture::SampleOptions sampler;
     Vec3 base_colour{0.8, 0.8, 0.8};
+    // A solid texture evaluated per pixel at the surface point (mesh
+    // coordinates), filtered over the pixel's footprint max(|dP/dx|, |dP/dy|):
+    // the reference a baked texture is compared with. Takes the place of
+    // `albedo` and base_colour in the Shaded view; needs no UVs.
+    const texture::SolidShader* solid = nullptr;
     int checker_squares = 8;         // UvChecker: squares per unit of u and of v (> 0)
 
     // One directional light, given in the camera's basis (x right, y up,

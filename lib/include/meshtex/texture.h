@@ -589,4 +589,15 @@ private:
     int max_depth_ = 0;
 };
 
+// A solid texture seen as a colour: what the preview renderer evaluates per
+// pixel (raster::RenderOptions::solid) and meshtex-bake bakes
+// (bake::SolidTexture). `p` is a surface point in the mesh's coordinates,
+// `footprint` the width (in the same units) over which the caller averages,
+// 0 for a point sample. Returns linear RGB. Implementations are thread-safe.
+class SolidShader {
+public:
+    virtual ~SolidShader() = default;
+    virtual Vec3 colour(Vec3 p, double footprint) const = 0;
+};
+
 }  // namespace meshtex::texture

@@ -1,0 +1,157 @@
+// The solid-texture bake: texel coverage, regular n x n sampling over each
+// texel's footprint, gutters shaded through the seam fold, pull-push for
+// the rest (solid.md, sections 3 to 6).
+#include <meshtex/bake.h>
+
+#include "surface_map.h"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+
+namespace meshtex::bake {
+
+namespace {
+
+constexpr size_t kMaxProbes = 4096;
+
+// The texture averaged over the n x n regular grid of texel (x, y), through
+// triangle `id`: the value (channel 0) or the ramped colour (3 channels).
+struct TexelSampler {
+    const SurfaceMap& map;
+    const SolidTexture& texture;
+
+    template <class Value>
+    Value mean(int x, int y, uint32_t id, int n, size_t& folded, Value (*shade)(const SolidTexture&, Vec3, double)) const {
+        const double footprint = map.triangle(id).footprint / n;
+        Value sum{};
+        for (int b = 0; b < n; ++b)
+            for (int a = 0; a < n; ++a) {
+                bool was_folded = false;
+                const Vec3 p = map.point({x + (a + 0.5) / n, y + (b + 0.5) / n}, id, was_folded);
+                folded += was_folded;
+                sum = sum + shade(texture, p, footprint);
+            }
+        return sum * (1.0 / (n * n));
+    }
+};
+
+double shade_value(const SolidTexture& t, Vec3 p, double footprint) { return t.value(p, footprint); }
+Vec3 shade_colour(const SolidTexture& t, Vec3 p, double footprint) { return t.colour(p, footprint); }
+
+struct Probes {
+    std::vector<uint32_t> texels;   // indices of covered texels, a fixed stride apart
+    std::array<std::vector<double>, 6> means;   // means[log2 n], n = 1 .. 32, computed on first use
+};
+
+const std::vector<double>& probe_means(Probes& probes, const TexelSampler& sampler, const raster::TexelCoverage& coverage,
+                                       int log2n, size_t& evaluations) {
+    std::vector<double>& means = probes.means[size_t(log2n)];
+    if (!means.empty() || probes.texels.empty()) return means;
+    const int n = 1 << log2n;
+    means.resize(probes.texels.size());
+    parallel_for(probes.texels.size(), 64, [&](size_t begin, size_t end) {
+        size_t folded = 0;
+        for (size_t i = begin; i < end; ++i) {
+            const uint32_t t = probes.texels[i];
+            const int x = int(t % uint32_t(coverage.width)), y = int(t / uint32_t(coverage.width));
+            means[i] = sampler.mean<double>(x, y, coverage.texels[t].triangle, n, folded, shade_value);
+        }
+    });
+    evaluations += probes.texels.size() * size_t(n) * size_t(n);
+    return means;
+}
+
+// RMS difference between the n x n and 2n x 2n probe means.
+double estimate(Probes& probes, const TexelSampler& sampler, const raster::TexelCoverage& coverage, int log2n,
+                size_t& evaluations) {
+    const std::vector<double>& a = probe_means(probes, sampler, coverage, log2n, evaluations);
+    const std::vector<double>& b = probe_means(probes, sampler, coverage, log2n + 1, evaluations);
+    if (a.empty()) return 0;
+    double sum = 0;
+    for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
+    return std::sqrt(sum / double(a.size()));
+}
+
+}  // namespace
+
+void check_bake_options(const BakeOptions& o) {
+    auto fail = [](const std::string& message) { throw Error(ExitStatus::Usage, "", message); };
+    if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
+        fail(fmt::format("size {}x{}: width and height must be 1 to 16384", o.width, o.height));
+    if (o.samples < 1 || o.samples > 16) fail(fmt::format("samples {}: must be 1 to 16 (an n x n grid)", o.samples));
+    if (!(o.tolerance >= 0) || !std::isfinite(o.tolerance))
+        fail(fmt::format("tolerance {}: must be a finite number >= 0", o.tolerance));
+    if (o.padding < 0 || o.padding > 4096) fail(fmt::format("padding {}: must be 0 to 4096 texels", o.padding));
+}
+
+BakeResult bake_solid(const Mesh& input, const SolidTexture& texture, const BakeOptions& options,
+                      const std::string& mesh_name) {
+    check_bake_options(options);
+    if (input.face_count() == 0) throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no faces");
+    if (!input.uv.present())
+        throw Error(ExitStatus::InvalidInput, mesh_name,
+                    "mesh has no UV coordinates to bake into (assign them with meshtex-uv)");
+    Mesh mesh = input;
+    triangulate(mesh);
+    const int w = options.width, h = options.height;
+    const SurfaceMap map(mesh, w, h);
+    const raster::TexelCoverage coverage = raster::rasterize(map.texel_triangles(), w, h, true);
+    const std::vector<uint32_t> nearest = nearest_covered(coverage, options.padding);
+
+    BakeResult result;
+    result.overlapping_texels = coverage.overlapping_centres;
+    for (size_t f = 0; f < mesh.face_count(); ++f) result.degenerate_uv_triangles += !map.triangle(uint32_t(f)).valid;
+    Probes probes;
+    for (size_t t = 0; t < coverage.texels.size(); ++t)
+        if (coverage.texels[t].coverage != raster::Coverage::None) ++result.covered_texels;
+    const size_t stride = std::max<size_t>(1, (result.covered_texels + kMaxProbes - 1) / kMaxProbes);
+    for (size_t t = 0, k = 0; t < coverage.texels.size(); ++t)
+        if (coverage.texels[t].coverage != raster::Coverage::None && k++ % stride == 0)
+            probes.texels.push_back(uint32_t(t));
+    result.probe_texels = probes.texels.size();
+
+    const TexelSampler sampler{map, texture};
+    int log2n = 0;
+    if (options.tolerance > 0) {
+        // The smallest grid whose estimate meets the target, 16 x 16 at most.
+        while (log2n < 4 && estimate(probes, sampler, coverage, log2n, result.evaluations) > options.tolerance) ++log2n;
+    } else {
+        while ((1 << (log2n + 1)) <= options.samples) ++log2n;
+    }
+    const int n = options.tolerance > 0 ? 1 << log2n : options.samples;
+    result.samples = n;
+    if (n == 1 << log2n) result.error_estimate = estimate(probes, sampler, coverage, log2n, result.evaluations);
+
+    const int channels = texture.coloured() ? 3 : 1;
+    result.image = Image(w, h, channels);
+    std::vector<uint8_t> filled(coverage.texels.size(), 0);
+    std::vector<size_t> folded_rows(size_t(h), 0), shaded_rows(size_t(h), 0);
+    parallel_for(size_t(h), 4, [&](size_t begin, size_t end) {
+        for (size_t y = begin; y < end; ++y)
+            for (int x = 0; x < w; ++x) {
+                const size_t t = y * size_t(w) + size_t(x);
+                if (nearest[t] == UINT32_MAX) continue;
+                const uint32_t id = coverage.texels[nearest[t]].triangle;
+                float* out = &result.image.pixels[t * size_t(channels)];
+                if (channels == 1) {
+                    out[0] = float(sampler.mean<double>(x, int(y), id, n, folded_rows[y], shade_value));
+                } else {
+                    const Vec3 c = sampler.mean<Vec3>(x, int(y), id, n, folded_rows[y], shade_colour);
+                    out[0] = float(c.x), out[1] = float(c.y), out[2] = float(c.z);
+                }
+                filled[t] = 1;
+                ++shaded_rows[y];
+            }
+    });
+    size_t shaded = 0;
+    for (size_t y = 0; y < size_t(h); ++y) result.folded_samples += folded_rows[y], shaded += shaded_rows[y];
+    result.gutter_texels = shaded - result.covered_texels;
+    result.filled_texels = coverage.texels.size() - shaded;
+    result.evaluations += shaded * size_t(n) * size_t(n);
+    pull_push(result.image, filled);
+    return result;
+}
+
+}  // namespace meshtex::bake

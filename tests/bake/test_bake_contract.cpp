@@ -1,0 +1,174 @@
+// The bake's contract beyond accuracy: renderer agreement, thread-count
+// independence, the tolerance knob, ramps, spaces, hole filling and errors.
+#include "bake_meshes.h"
+
+#include <meshtex/bake.h>
+#include <meshtex/raster.h>
+#include <meshtex/texture.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+namespace meshtex {
+namespace {
+
+using ::testing::HasSubstr;
+
+// The status and message of the Error `f` throws.
+std::pair<ExitStatus, std::string> error_of(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return {e.status(), e.what()};
+    }
+    return {ExitStatus::Success, ""};
+}
+
+TEST(SolidBakeRender, BakedTextureRendersLikeThePerPixelSolidTexture) {
+    const Mesh sphere = testing::uv_sphere();
+    const bake::SolidTexture texture("marble", bake::parse_ramp("marble"), bake::Space::Object, {});
+    const bake::BakeResult baked = bake::bake_solid(sphere, texture, {});
+    ASSERT_EQ(baked.image.channels, 3);
+    const texture::MipMap albedo = texture::build_mipmap(baked.image);
+    raster::RenderOptions options;
+    options.width = options.height = 256;
+    options.background = {0, 0, 0};
+    options.albedo = &albedo;
+    const Image from_bake = raster::render(sphere, options).image;
+    options.albedo = nullptr;
+    options.solid = &texture;
+    const Image direct = raster::render(sphere, options).image;
+    double sum = 0;
+    size_t pixels = 0;
+    for (size_t p = 0; p < direct.pixels.size(); p += 3) {
+        if (direct.pixels[p] == 0 && direct.pixels[p + 1] == 0 && direct.pixels[p + 2] == 0) continue;
+        for (int k = 0; k < 3; ++k) {
+            const double d = texture::linear_to_srgb(from_bake.pixels[p + k]) - texture::linear_to_srgb(direct.pixels[p + k]);
+            sum += d * d;
+        }
+        ++pixels;
+    }
+    ASSERT_GT(pixels, 10000u);
+    const double db = testing::psnr(std::sqrt(sum / double(3 * pixels)));
+    std::cout << "render of the bake vs --solid, 256x256, sRGB: " << db << " dB over " << pixels << " pixels\n";
+    EXPECT_GE(db, 35);
+}
+
+TEST(SolidBakeContract, SameTexelsForOneAndTwoThreads) {
+    const Mesh cube = testing::split_cube();
+    const bake::SolidTexture texture("wood", bake::parse_ramp("wood"), bake::Space::Normalised,
+                                     bounding_box(cube.positions));
+    bake::BakeOptions options{.width = 200, .height = 136, .tolerance = 0.002};
+    set_thread_count(1);
+    const bake::BakeResult one = bake::bake_solid(cube, texture, options);
+    set_thread_count(2);
+    const bake::BakeResult two = bake::bake_solid(cube, texture, options);
+    set_thread_count(0);
+    ASSERT_EQ(one.image.pixels.size(), two.image.pixels.size());
+    EXPECT_TRUE(std::equal(one.image.pixels.begin(), one.image.pixels.end(), two.image.pixels.begin()));
+    EXPECT_EQ(one.samples, two.samples);
+    EXPECT_EQ(one.error_estimate, two.error_estimate);
+    EXPECT_EQ(one.folded_samples, two.folded_samples);
+}
+
+TEST(SolidBakeContract, ToleranceBuysSamplesUntilTheEstimateMeetsIt) {
+    const Mesh sphere = testing::uv_sphere(32, 16);
+    const bake::SolidTexture texture("marble", {}, bake::Space::Object, {});
+    const bake::BakeOptions coarse{.width = 128, .height = 128, .tolerance = 0.5};
+    const bake::BakeResult loose = bake::bake_solid(sphere, texture, coarse);
+    EXPECT_EQ(loose.samples, 1);
+    bake::BakeOptions fine = coarse;
+    fine.tolerance = 0.003;
+    const bake::BakeResult tight = bake::bake_solid(sphere, texture, fine);
+    EXPECT_GT(tight.samples, 1);
+    EXPECT_LE(tight.error_estimate, 0.003);
+    EXPECT_GT(loose.error_estimate, tight.error_estimate);
+    EXPECT_GT(tight.probe_texels, 1000u);
+}
+
+TEST(SolidBakeContract, EveryTexelIsSetAndFinite) {
+    const Mesh cube = testing::split_cube();
+    const bake::SolidTexture texture("granite", {}, bake::Space::Object, {});
+    const bake::BakeResult baked = bake::bake_solid(cube, texture, {.width = 128, .height = 128, .padding = 2});
+    EXPECT_GT(baked.filled_texels, 0u);
+    EXPECT_GT(baked.gutter_texels, 0u);
+    EXPECT_EQ(baked.covered_texels + baked.gutter_texels + baked.filled_texels, 128u * 128u);
+    for (float v : baked.image.pixels) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(SolidBakeContract, PullPushSpreadsTheOnlyValue) {
+    Image image(37, 21, 2);
+    std::vector<uint8_t> filled(37 * 21, 0);
+    image.at(5, 7, 0) = 0.25f, image.at(5, 7, 1) = 3.0f, filled[7 * 37 + 5] = 1;
+    bake::pull_push(image, filled);
+    for (size_t t = 0; t < filled.size(); ++t) {
+        ASSERT_FLOAT_EQ(image.pixels[2 * t], 0.25f);
+        ASSERT_FLOAT_EQ(image.pixels[2 * t + 1], 3.0f);
+    }
+}
+
+TEST(SolidBakeContract, PullPushKeepsFilledTexelsAndStaysWithinTheirRange) {
+    Image image(16, 16, 1);
+    std::vector<uint8_t> filled(256, 0);
+    for (int x = 0; x < 16; ++x) image.at(x, 0, 0) = float(x) / 15, filled[size_t(x)] = 1;
+    bake::pull_push(image, filled);
+    for (int x = 0; x < 16; ++x) EXPECT_EQ(image.at(x, 0, 0), float(x) / 15);
+    for (float v : image.pixels) EXPECT_TRUE(v >= 0 && v <= 1);
+    EXPECT_LT(image.at(1, 1, 0), image.at(14, 1, 0));   // near the filled row its gradient carries on
+    EXPECT_NEAR(image.at(8, 15, 0), 0.5, 0.05);         // far from it, the mean
+}
+
+TEST(SolidBakeTexture, RampsInterpolateInLinearLight) {
+    const bake::Ramp ramp = bake::parse_ramp("0:000000,1:ffffff");
+    EXPECT_DOUBLE_EQ(ramp.at(0.5).x, 0.5);   // linear 0.5 is sRGB 188, not 128
+    EXPECT_DOUBLE_EQ(ramp.at(-1).y, 0);
+    EXPECT_DOUBLE_EQ(ramp.at(2).z, 1);
+    const bake::Ramp red = bake::parse_ramp("0:#ff0000,0.5:00ff00,1:0000ff");
+    EXPECT_DOUBLE_EQ(red.at(0.25).x, 0.5);
+    EXPECT_DOUBLE_EQ(red.at(0.25).y, 0.5);
+    EXPECT_FALSE(bake::parse_ramp("marble").empty());
+}
+
+TEST(SolidBakeTexture, NormalisedSpaceMakesTheTextureIndependentOfUnits) {
+    Box3 box{{-10, 0, 0}, {10, 5, 2}};   // longest side 20
+    const bake::SolidTexture normalised("x + 2*y", {}, bake::Space::Normalised, box);
+    EXPECT_DOUBLE_EQ(normalised.value({-10, 0, 0}), 0);
+    EXPECT_DOUBLE_EQ(normalised.value({10, 5, 0}), 1 + 2 * 0.25);
+    const bake::SolidTexture object("x + 2*y", {}, bake::Space::Object, box);
+    EXPECT_DOUBLE_EQ(object.value({10, 5, 0}), 20);
+    EXPECT_EQ(bake::texture_expression("checker-3d"), "checker(p)");
+    EXPECT_EQ(bake::texture_expression("sin(x)"), "sin(x)");
+}
+
+TEST(SolidBakeErrors, MeshWithoutUvsIsInvalidInput) {
+    Mesh mesh = testing::split_cube();
+    mesh.uv = {2, {}, {}};
+    const bake::SolidTexture texture("marble", {}, bake::Space::Object, {});
+    auto [status, message] = error_of([&] { bake::bake_solid(mesh, texture, {}, "flat.obj"); });
+    EXPECT_EQ(status, ExitStatus::InvalidInput);
+    EXPECT_THAT(message, HasSubstr("no UV"));
+}
+
+TEST(SolidBakeErrors, BadExpressionNamesTheColumn) {
+    auto [status, message] = error_of([] { bake::SolidTexture("marble(p) + * 2", {}, bake::Space::Object, {}); });
+    EXPECT_EQ(status, ExitStatus::Usage);
+    EXPECT_THAT(message, HasSubstr("column 13"));
+    auto [s2, m2] = error_of([] { bake::SolidTexture("marbel", {}, bake::Space::Object, {}); });
+    EXPECT_EQ(s2, ExitStatus::Usage);
+    EXPECT_THAT(m2, HasSubstr("column 1"));
+}
+
+TEST(SolidBakeErrors, BadRampsAndOptionsAreUsageErrors) {
+    for (const char* bad : {"", "0:fff", "0:ffffff,0:000000", "x:ffffff", "0.5", "blue"})
+        EXPECT_EQ(error_of([&] { bake::parse_ramp(bad); }).first, ExitStatus::Usage) << bad;
+    EXPECT_EQ(error_of([] { bake::check_bake_options({.samples = 0}); }).first, ExitStatus::Usage);
+    EXPECT_EQ(error_of([] { bake::check_bake_options({.width = 0}); }).first, ExitStatus::Usage);
+    EXPECT_EQ(error_of([] { bake::check_bake_options({.padding = -1}); }).first, ExitStatus::Usage);
+    EXPECT_EQ(error_of([] { bake::check_bake_options({.tolerance = NAN}); }).first, ExitStatus::Usage);
+}
+
+}  // namespace
+}  // namespace meshtex

@@ -1,0 +1,151 @@
+// meshtex-bake: a solid (3D procedural) texture baked into a mesh's UV
+// atlas, anti-aliased over each texel's footprint, with seamless gutters.
+#include "choice_flag.h"
+
+#include <meshtex/bake.h>
+#include <meshtex/cli.h>
+#include <meshtex/raster.h>
+
+#include <CLI/CLI.hpp>
+
+#include <fmt/format.h>
+
+#include <charconv>
+
+using namespace meshtex;
+
+namespace {
+
+// "W" or "WxH", or Error(Usage).
+void parse_size(const std::string& text, int& width, int& height) {
+    auto number = [](std::string_view s, int& out) {
+        auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+        return ec == std::errc() && end == s.data() + s.size() && !s.empty();
+    };
+    const size_t x = text.find_first_of("xX");
+    const bool ok = x == std::string::npos ? number(text, width) && number(text, height)
+                                           : number(std::string_view(text).substr(0, x), width) &&
+                                                 number(std::string_view(text).substr(x + 1), height);
+    if (!ok) throw Error(ExitStatus::Usage, "", fmt::format("--size '{}': expected W or WxH, e.g. 1024 or 2048x1024", text));
+}
+
+// The pixel type for `bits` in `format`, or Error(Usage) naming what fits
+// (as meshtex-normalmap).
+PixelType pixel_type(const std::string& format, int bits) {
+    if (format == "png" && (bits == 8 || bits == 16)) return bits == 8 ? PixelType::UInt8 : PixelType::UInt16;
+    if (format == "tif" && bits != 32) return bits == 8 ? PixelType::UInt8 : PixelType::UInt16;
+    if (format == "tif") return PixelType::Float;
+    if (format == "exr" && bits != 8) return bits == 16 ? PixelType::Half : PixelType::Float;
+    if (format != "png" && format != "exr" && format != "tif")
+        throw Error(ExitStatus::Usage, "",
+                    fmt::format("cannot write a baked texture as '{}': use png, exr or tif (or --image-format)", format));
+    throw Error(ExitStatus::Usage, "",
+                fmt::format("--bits {} does not fit {}: png takes 8 or 16, exr 16 (half) or 32, tif 8, 16 or 32", bits,
+                            format));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
+    cli::Program program("meshtex-bake", "Bake a solid (3D procedural) texture into a mesh's UV atlas.");
+    CLI::App& app = program.app();
+    std::string input = "-", output = "-", image_format, size = "1024", texture_text = "marble", ramp_text, preview;
+    bake::BakeOptions options;
+    bake::Space space = bake::Space::Object;
+    int bits = 0;
+    app.add_option("MESH", input, "Mesh with UVs (- for standard input)");
+    app.add_option("-o,--output", output, "Baked image (- for standard output, with --image-format)");
+    app.add_option("--image-format", image_format, "Output format when it cannot come from the name: png, exr, tif");
+    app.add_option("--size", size, "Output resolution W or WxH in texels")->capture_default_str();
+    app.add_option("--texture", texture_text,
+                   "Built-in (stripes, marble, wood, granite, checker-3d) or an expression, e.g. 'marble(p*3)'")
+        ->capture_default_str();
+    app.add_option("--ramp", ramp_text,
+                   "Colour output through a ramp: grey, marble, wood, granite, or stops POS:RRGGBB,... (sRGB)");
+    add_choice(app, "--space", space,
+               {{"object", bake::Space::Object}, {"world", bake::Space::World},
+                {"normalised", bake::Space::Normalised}, {"normalized", bake::Space::Normalised}},
+               "Texture coordinates: object or world (the positions as read), normalised (bounding box to unit cube)");
+    CLI::Option* samples_flag =
+        app.add_option("--samples", options.samples, "N: a regular N x N grid of samples per texel, 1 to 16")
+            ->capture_default_str();
+    app.add_option("--tolerance", options.tolerance,
+                   "Pick the grid (1 to 16) from this target RMS error per texel instead of --samples")
+        ->excludes(samples_flag);
+    app.add_option("--padding", options.padding, "Gutter texels around every chart shaded with the texture itself")
+        ->capture_default_str();
+    app.add_option("--bits", bits, "Output depth: 8 or 16 (png, tif), 16 = half or 32 = float (exr, tif)")
+        ->check(CLI::IsMember({8, 16, 32}))
+        ->default_str("8; exr: 16");
+    app.add_option("--also-render", preview, "Also write a meshtex-render preview (PNG) with the bake as albedo");
+
+    return program.run(argc, argv, [&] {
+        parse_size(size, options.width, options.height);
+        bake::check_bake_options(options);
+        std::string format = image_format.empty() ? image_extension(output) : image_format;
+        if (format == "tiff") format = "tif";
+        if (format.empty())
+            throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
+        if (bits == 0) bits = format == "exr" ? 16 : 8;
+        ImageWriteOptions write;
+        write.type = pixel_type(format, bits);
+        const bool linear_file = format == "exr" || bits == 32;
+        const bake::Ramp ramp = ramp_text.empty() ? bake::Ramp{} : bake::parse_ramp(ramp_text);
+        // Colour is sRGB in integer files and linear in float ones; a scalar is data.
+        write.color_space = ramp.empty() ? "Raw" : linear_file ? "linear" : "sRGB";
+        if (!preview.empty() && image_extension(preview) != "png")
+            throw Error(ExitStatus::Usage, "", fmt::format("--also-render '{}': the preview is a .png", preview));
+        // An expression error is a usage error: compile before reading the mesh.
+        const bake::SolidTexture check(texture_text, ramp, bake::Space::Object, {});
+
+        Mesh mesh;
+        {
+            cli::Stage stage(program, "read");
+            mesh = program.read_mesh(input);
+        }
+        const bake::SolidTexture texture(texture_text, ramp, space, bounding_box(mesh.positions));
+        bake::BakeResult baked;
+        {
+            cli::Stage stage(program, "bake");
+            baked = bake::bake_solid(mesh, texture, options, input);
+        }
+        if (baked.overlapping_texels > 0)
+            program.warning(input, fmt::format("{} texels lie under overlapping UV triangles; the first triangle wins",
+                                               baked.overlapping_texels));
+        if (options.tolerance > 0 && baked.error_estimate > options.tolerance)
+            program.warning(input, fmt::format("tolerance {} not met: {} x {} samples reach an estimated {:.3g}",
+                                               options.tolerance, baked.samples, baked.samples, baked.error_estimate));
+        {
+            cli::Stage stage(program, "write");
+            const Image& image = ramp.empty() || linear_file ? baked.image : raster::encode_srgb(baked.image);
+            program.write_file(output, write_image(image, "bake." + format, write));
+            if (!preview.empty()) {
+                texture::MipMap albedo = texture::build_mipmap(baked.image);   // linear already
+                raster::RenderOptions render;
+                render.albedo = &albedo;
+                const raster::RenderResult shown = raster::render(mesh, render, input);
+                ImageWriteOptions png;
+                png.color_space = "sRGB";
+                program.write_file(preview, write_image(raster::encode_srgb(shown.image), "preview.png", png));
+            }
+        }
+        auto& report = program.report();
+        report.set("/bake/width", options.width);
+        report.set("/bake/height", options.height);
+        report.set("/bake/bits", bits);
+        report.set("/bake/texture", bake::texture_expression(texture_text));
+        report.set("/bake/channels", baked.image.channels);
+        report.set("/bake/samples", baked.samples);
+        report.set("/bake/error_estimate", baked.error_estimate);
+        report.set("/bake/probe_texels", baked.probe_texels);
+        report.set("/bake/covered_texels", baked.covered_texels);
+        report.set("/bake/gutter_texels", baked.gutter_texels);
+        report.set("/bake/filled_texels", baked.filled_texels);
+        report.set("/bake/folded_samples", baked.folded_samples);
+        report.set("/bake/overlapping_texels", baked.overlapping_texels);
+        report.set("/bake/degenerate_uv_triangles", baked.degenerate_uv_triangles);
+        report.set("/bake/evaluations", baked.evaluations);
+        return 0;
+    });
+}
