@@ -96,7 +96,7 @@ BakeResult bake_solid(const Mesh& input, const SolidTexture& texture, const Bake
     Mesh mesh = input;
     triangulate(mesh);
     const int w = options.width, h = options.height;
-    const SurfaceMap map(mesh, w, h);
+    const SurfaceMap map(mesh, w, h, options.gutter == Gutter::Fold);
     const raster::TexelCoverage coverage = raster::rasterize(map.texel_triangles(), w, h, true);
     const std::vector<uint32_t> nearest = nearest_covered(coverage, options.padding);
 

@@ -47,7 +47,7 @@ bool same_uv(const Mesh& m, uint32_t a, uint32_t b) {
 
 }  // namespace
 
-SurfaceMap::SurfaceMap(const Mesh& mesh, int width, int height) {
+SurfaceMap::SurfaceMap(const Mesh& mesh, int width, int height, bool fold) : fold_(fold) {
     const size_t n = mesh.face_count();
     texel_triangles_.resize(n);
     triangles_.resize(n);
@@ -116,6 +116,7 @@ Vec3 SurfaceMap::point(Vec2 q, uint32_t id, bool& folded) const {
         const Across& a = across_[3 * id + uint32_t(k)];
         if (a.triangle == kNone || step == 8) return extended;   // a mesh boundary: extend the plane
         if (!a.uv_shared) {
+            if (!fold_) return extended;
             folded = true;
             return fold(extended, id, k);
         }

@@ -22,7 +22,9 @@ struct SurfaceTriangle {
 class SurfaceMap {
 public:
     // `mesh` must be a triangle mesh with UVs. Cost: O(corners log corners).
-    SurfaceMap(const Mesh& mesh, int width, int height);
+    // `fold`: whether points past a UV seam fold onto the neighbour (else the
+    // triangle's plane extends past the seam as at a boundary).
+    SurfaceMap(const Mesh& mesh, int width, int height, bool fold);
 
     const std::vector<raster::TexelTriangle>& texel_triangles() const { return texel_triangles_; }
     const SurfaceTriangle& triangle(uint32_t id) const { return triangles_[id]; }
@@ -43,6 +45,7 @@ private:
     std::vector<raster::TexelTriangle> texel_triangles_;
     std::vector<SurfaceTriangle> triangles_;
     std::vector<Across> across_;   // 3 per triangle
+    bool fold_ = true;
 };
 
 // For every texel, the index (y * width + x) of the nearest covered texel

@@ -70,13 +70,22 @@ Jump seam_jump(const Mesh& cube, const texture::MipMap& map, int level, const st
     return j;
 }
 
+// A field smooth at the scale of a level-3 texel (8 texels of the atlas,
+// 0.03 units of the cube): then what the fetches measure is the gutter.
+// For a texture detailed at the texel scale the two islands' texel grids
+// (different phases along the seam) filter it differently with or without
+// a gutter: the default marble jumps by an RMS 0.007 / 0.016 / 0.032 /
+// 0.056 at levels 0-3 extended, 0.005 / 0.011 / 0.019 / 0.036 folded
+// (measured with this test's points; see SeamJumpOfADetailedTexture).
+constexpr const char* kSmoothField = "0.5 + 0.5*sin(3*x + 2*y + z)";
+
 TEST(SolidBakeSeams, DefaultPaddingKeepsMipLevels0To3WithinOneStep) {
     const Mesh cube = testing::split_cube();
-    const bake::SolidTexture texture("marble", {}, bake::Space::Object, {});
+    const bake::SolidTexture texture(kSmoothField, {}, bake::Space::Object, {});
     const auto points = seam_points(cube, 250);
     ASSERT_EQ(points.size(), 12u * 250u);
     const bake::BakeResult baked = bake::bake_solid(cube, texture, {});
-    EXPECT_GT(baked.folded_samples, 0u);
+    EXPECT_GT(baked.gutter_texels, 6u * 4u * 256u * 15u);
     const texture::MipMap map = texture::build_mipmap(baked.image);
     for (int level = 0; level <= 3; ++level) {
         const Jump j = seam_jump(cube, map, level, points);
@@ -85,17 +94,55 @@ TEST(SolidBakeSeams, DefaultPaddingKeepsMipLevels0To3WithinOneStep) {
     }
 }
 
-// The same fetches on a bake without gutters (pull-push only) jump by far
-// more than a step: the test above can fail.
+// Folding onto the adjacent face keeps level 0 within a step too, but its
+// kink at the edge (the field bends round the cube) biases each island's
+// bilinear fetch differently, more at coarser levels.
+TEST(SolidBakeSeams, FoldedGuttersKeepLevel0WithinOneStep) {
+    const Mesh cube = testing::split_cube();
+    const bake::SolidTexture texture(kSmoothField, {}, bake::Space::Object, {});
+    const auto points = seam_points(cube, 100);
+    bake::BakeOptions options;
+    options.gutter = bake::Gutter::Fold;
+    const bake::BakeResult baked = bake::bake_solid(cube, texture, options);
+    EXPECT_GT(baked.folded_samples, 0u);
+    const texture::MipMap map = texture::build_mipmap(baked.image);
+    EXPECT_LT(seam_jump(cube, map, 0, points).max, 1.0 / 255);
+    const bake::BakeResult extended = bake::bake_solid(cube, texture, {});
+    EXPECT_EQ(extended.folded_samples, 0u);
+    EXPECT_GT(seam_jump(cube, map, 3, points).rms,
+              4 * seam_jump(cube, texture::build_mipmap(extended.image), 3, points).rms);
+}
+
+// Without gutters (pull-push only) the same fetches jump by far more than a
+// step: the tests above can fail.
 TEST(SolidBakeSeams, WithoutPaddingTheSeamsShow) {
     const Mesh cube = testing::split_cube();
-    const bake::SolidTexture texture("marble", {}, bake::Space::Object, {});
+    const bake::SolidTexture texture(kSmoothField, {}, bake::Space::Object, {});
     const auto points = seam_points(cube, 100);
     bake::BakeOptions options;
     options.padding = 0;
     const texture::MipMap map = texture::build_mipmap(bake::bake_solid(cube, texture, options).image);
-    EXPECT_GT(seam_jump(cube, map, 0, points).max, 4.0 / 255);
+    EXPECT_GT(seam_jump(cube, map, 0, points).max, 1.0 / 255);
     EXPECT_GT(seam_jump(cube, map, 3, points).max, 4.0 / 255);
+}
+
+// The figures quoted above, for the default 6-octave marble (printed, and
+// bounded loosely so a regression in either mode shows).
+TEST(SolidBakeSeams, SeamJumpOfADetailedTexture) {
+    const Mesh cube = testing::split_cube();
+    const bake::SolidTexture texture("marble", {}, bake::Space::Object, {});
+    const auto points = seam_points(cube, 250);
+    for (bake::Gutter mode : {bake::Gutter::Extend, bake::Gutter::Fold}) {
+        bake::BakeOptions options;
+        options.gutter = mode;
+        const texture::MipMap map = texture::build_mipmap(bake::bake_solid(cube, texture, options).image);
+        for (int level = 0; level <= 3; ++level) {
+            const Jump j = seam_jump(cube, map, level, points);
+            std::cout << (mode == bake::Gutter::Fold ? "fold" : "extend") << " level " << level << ": jump rms "
+                      << j.rms << ", max " << j.max << "\n";
+            EXPECT_LT(j.rms, 0.02 * (1 << level)) << "level " << level;
+        }
+    }
 }
 
 }  // namespace

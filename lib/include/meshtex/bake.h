@@ -88,6 +88,19 @@ private:
 // ===========================================================================
 // The bake (lib/bake/solid_bake.cpp)
 
+// What the samples past a UV seam evaluate (gutters and the outer halves of
+// border texels).
+enum class Gutter : uint8_t {
+    // Fold about the shared 3D edge onto the adjacent face: the gutter holds
+    // what the surface holds across the seam (Blender's adjacent-faces
+    // margin, in 3D).
+    Fold,
+    // Extend the triangle's plane past the seam: the texture along straight
+    // lines, so filtering across the chart's edge sees a smooth function
+    // instead of the fold's kink.
+    Extend,
+};
+
 struct BakeOptions {
     int width = 1024, height = 1024;   // 1 .. 16384 each
     // n: a regular n x n grid of sub-samples per texel (1 .. 16). Each
@@ -100,6 +113,7 @@ struct BakeOptions {
     // Gutter texels (rings around every chart) shaded with the texture;
     // mip level L stays seamless with at least 2^L. 0 .. 4096.
     int padding = 16;
+    Gutter gutter = Gutter::Extend;
 };
 
 // Throws Error(Usage) naming the first option out of range.
