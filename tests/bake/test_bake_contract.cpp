@@ -37,6 +37,11 @@ TEST(SolidBakeRender, BakedTextureRendersLikeThePerPixelSolidTexture) {
     options.width = options.height = 256;
     options.background = {0, 0, 0};
     options.albedo = &albedo;
+    // 4 x 4 samples per pixel in both: at one sample the per-pixel texture's
+    // frequency clamping and the mip pyramid's box blur differently (27.6 dB
+    // measured), which says nothing about the bake.
+    options.samples = 16;
+    options.sampler.filter = texture::MipFilter::Anisotropic;
     const Image from_bake = raster::render(sphere, options).image;
     options.albedo = nullptr;
     options.solid = &texture;
@@ -54,14 +59,14 @@ TEST(SolidBakeRender, BakedTextureRendersLikeThePerPixelSolidTexture) {
     ASSERT_GT(pixels, 10000u);
     const double db = testing::psnr(std::sqrt(sum / double(3 * pixels)));
     std::cout << "render of the bake vs --solid, 256x256, sRGB: " << db << " dB over " << pixels << " pixels\n";
-    EXPECT_GE(db, 35);
+    EXPECT_GE(db, 40);   // 43.8 dB measured
 }
 
 TEST(SolidBakeContract, SameTexelsForOneAndTwoThreads) {
     const Mesh cube = testing::split_cube();
     const bake::SolidTexture texture("wood", bake::parse_ramp("wood"), bake::Space::Normalised,
                                      bounding_box(cube.positions));
-    bake::BakeOptions options{.width = 200, .height = 136, .tolerance = 0.002};
+    bake::BakeOptions options{.width = 200, .height = 136, .tolerance = 0.01};
     set_thread_count(1);
     const bake::BakeResult one = bake::bake_solid(cube, texture, options);
     set_thread_count(2);
