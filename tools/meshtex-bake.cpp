@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
         ->excludes(samples_flag);
     app.add_option("--padding", options.padding, "Gutter texels around every chart shaded with the texture itself")
         ->capture_default_str();
+    add_choice(app, "--gutter", options.gutter, {{"extend", bake::Gutter::Extend}, {"fold", bake::Gutter::Fold}},
+               "Past a UV seam: extend the triangle's plane, or fold onto the adjacent face");
     app.add_option("--bits", bits, "Output depth: 8 or 16 (png, tif), 16 = half or 32 = float (exr, tif)")
         ->check(CLI::IsMember({8, 16, 32}))
         ->default_str("8; exr: 16");

@@ -3,9 +3,10 @@
 // surface point through the texel-space rasterizer (raster::rasterize) and
 // the owning triangle's affine UV-to-surface map, the texture is averaged
 // over the texel's footprint on a regular n x n grid, and the gutters
-// around every chart are shaded with the texture itself, folded across UV
-// seams onto the adjacent 3D face, so both sides of a seam sample one
-// continuous field; whatever lies beyond the padding is filled by pull-push.
+// around every chart are shaded with the texture itself, evaluated where
+// the chart's triangles continue past their edges, so both sides of a seam
+// sample one continuous field; whatever lies beyond the padding is filled
+// by pull-push.
 #pragma once
 
 #include <meshtex/core.h>
@@ -141,16 +142,21 @@ struct BakeResult {
 // Bakes `texture` into `mesh`'s UV layout (polygons triangulated as fans).
 // Texel (i, j) covers [i, i+1) x [j, j+1) in texel space (raster.h); its
 // sub-samples sit at (i + (a + 0.5) / n, j + (b + 0.5) / n) and map to the
-// surface through the owning triangle, or, beyond its edges, through the
-// neighbour sharing that edge in UV, or folded across a UV seam onto the
-// adjacent 3D face (rotated about the shared edge into its plane), or by
-// extending the triangle's plane at a mesh boundary. Footprint: the
-// longer of the surface's steps per texel along x and y (|J e_x|, |J e_y|
-// of the triangle's Jacobian). Gutter texels (up to `padding` rings away
-// from the covered ones) take the triangle of their nearest covered texel
-// (Euclidean, rings propagated in a fixed order). Deterministic for any
-// thread count. Throws Error(InvalidInput, mesh_name) when the mesh has no
-// UVs or no faces. Cost: (covered + gutter texels) n^2 evaluations plus
+// surface through the owning triangle, or, past its edges, through the
+// neighbour sharing that edge in UV (walking up to 8 triangles), and past a
+// UV seam as options.gutter says (a mesh boundary always extends the plane).
+// Footprint: the longer of the surface's steps per texel along x and y
+// (|J e_x|, |J e_y| of the triangle's Jacobian). Gutter texels (up to
+// `padding` rings away from the covered ones) take the triangle of their
+// nearest covered texel (Euclidean, rings propagated in a fixed order).
+// Measured seam jumps (tests/bake/test_bake_seams.cpp, a cube of six
+// islands at 1024 x 1024, bilinear fetches of both sides at mip levels
+// 0-3): on a field smooth at the texel scale, extended gutters stay below
+// 0.0008 at every level, folded ones reach 0.008 at level 3; on the 6-octave
+// marble both are dominated by the islands' different texel grids (RMS
+// 0.005-0.056 either way, folding some 1.5 times lower). Deterministic for
+// any thread count. Throws Error(InvalidInput, mesh_name) when the mesh has
+// no UVs or no faces. Cost: (covered + gutter texels) n^2 evaluations plus
 // the probes; memory about 20 bytes per texel.
 BakeResult bake_solid(const Mesh& mesh, const SolidTexture& texture, const BakeOptions& options,
                       const std::string& mesh_name = "");
