@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
+            load_image_support();   // on the main thread, before the bake's parallel loops
         }
         const bake::SolidTexture texture(texture_text, ramp, space, bounding_box(mesh.positions));
         bake::BakeResult baked;

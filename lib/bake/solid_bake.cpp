@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include <array>
+#include <map>
 #include <cmath>
 
 namespace meshtex::bake {
@@ -22,16 +22,20 @@ struct TexelSampler {
     const SurfaceMap& map;
     const SolidTexture& texture;
 
+    // Inside a chart (`gutter` false) every sample finds its own triangle;
+    // a gutter texel's samples all follow its centre's continuation.
     template <class Value>
-    Value mean(int x, int y, uint32_t id, int n, size_t& folded, Value (*shade)(const SolidTexture&, Vec3, double)) const {
+    Value mean(int x, int y, uint32_t id, int n, bool gutter, size_t& folded,
+               Value (*shade)(const SolidTexture&, Vec3, double)) const {
         const double footprint = map.triangle(id).footprint / n;
+        const SurfaceMap::Continuation centre = map.continuation({x + 0.5, y + 0.5}, id);
         Value sum{};
         for (int b = 0; b < n; ++b)
             for (int a = 0; a < n; ++a) {
-                bool was_folded = false;
-                const Vec3 p = map.point({x + (a + 0.5) / n, y + (b + 0.5) / n}, id, was_folded);
-                folded += was_folded;
-                sum = sum + shade(texture, p, footprint);
+                const Vec2 q{x + (a + 0.5) / n, y + (b + 0.5) / n};
+                const SurfaceMap::Continuation c = gutter ? centre : map.continuation(q, id);
+                folded += c.fold_edge >= 0;
+                sum = sum + shade(texture, map.point(q, c), footprint);
             }
         return sum * (1.0 / (n * n));
     }
@@ -42,21 +46,20 @@ Vec3 shade_colour(const SolidTexture& t, Vec3 p, double footprint) { return t.co
 
 struct Probes {
     std::vector<uint32_t> texels;   // indices of covered texels, a fixed stride apart
-    std::array<std::vector<double>, 6> means;   // means[log2 n], n = 1 .. 32, computed on first use
+    std::map<int, std::vector<double>> means;   // by n, computed on first use (map: references stay valid)
 };
 
 const std::vector<double>& probe_means(Probes& probes, const TexelSampler& sampler, const raster::TexelCoverage& coverage,
-                                       int log2n, size_t& evaluations) {
-    std::vector<double>& means = probes.means[size_t(log2n)];
+                                       int n, size_t& evaluations) {
+    std::vector<double>& means = probes.means[n];
     if (!means.empty() || probes.texels.empty()) return means;
-    const int n = 1 << log2n;
     means.resize(probes.texels.size());
     parallel_for(probes.texels.size(), 64, [&](size_t begin, size_t end) {
         size_t folded = 0;
         for (size_t i = begin; i < end; ++i) {
             const uint32_t t = probes.texels[i];
             const int x = int(t % uint32_t(coverage.width)), y = int(t / uint32_t(coverage.width));
-            means[i] = sampler.mean<double>(x, y, coverage.texels[t].triangle, n, folded, shade_value);
+            means[i] = sampler.mean<double>(x, y, coverage.texels[t].triangle, n, false, folded, shade_value);
         }
     });
     evaluations += probes.texels.size() * size_t(n) * size_t(n);
@@ -64,10 +67,10 @@ const std::vector<double>& probe_means(Probes& probes, const TexelSampler& sampl
 }
 
 // RMS difference between the n x n and 2n x 2n probe means.
-double estimate(Probes& probes, const TexelSampler& sampler, const raster::TexelCoverage& coverage, int log2n,
+double estimate(Probes& probes, const TexelSampler& sampler, const raster::TexelCoverage& coverage, int n,
                 size_t& evaluations) {
-    const std::vector<double>& a = probe_means(probes, sampler, coverage, log2n, evaluations);
-    const std::vector<double>& b = probe_means(probes, sampler, coverage, log2n + 1, evaluations);
+    const std::vector<double>& a = probe_means(probes, sampler, coverage, n, evaluations);
+    const std::vector<double>& b = probe_means(probes, sampler, coverage, 2 * n, evaluations);
     if (a.empty()) return 0;
     double sum = 0;
     for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]) * (a[i] - b[i]);
@@ -113,16 +116,14 @@ BakeResult bake_solid(const Mesh& input, const SolidTexture& texture, const Bake
     result.probe_texels = probes.texels.size();
 
     const TexelSampler sampler{map, texture};
-    int log2n = 0;
+    int n = options.samples;
     if (options.tolerance > 0) {
         // The smallest grid whose estimate meets the target, 16 x 16 at most.
-        while (log2n < 4 && estimate(probes, sampler, coverage, log2n, result.evaluations) > options.tolerance) ++log2n;
-    } else {
-        while ((1 << (log2n + 1)) <= options.samples) ++log2n;
+        for (n = 1; n < 16; n *= 2)
+            if (estimate(probes, sampler, coverage, n, result.evaluations) <= options.tolerance) break;
     }
-    const int n = options.tolerance > 0 ? 1 << log2n : options.samples;
     result.samples = n;
-    if (n == 1 << log2n) result.error_estimate = estimate(probes, sampler, coverage, log2n, result.evaluations);
+    result.error_estimate = estimate(probes, sampler, coverage, n, result.evaluations);
 
     const int channels = texture.coloured() ? 3 : 1;
     result.image = Image(w, h, channels);
@@ -134,11 +135,12 @@ BakeResult bake_solid(const Mesh& input, const SolidTexture& texture, const Bake
                 const size_t t = y * size_t(w) + size_t(x);
                 if (nearest[t] == UINT32_MAX) continue;
                 const uint32_t id = coverage.texels[nearest[t]].triangle;
+                const bool gutter = nearest[t] != t;
                 float* out = &result.image.pixels[t * size_t(channels)];
                 if (channels == 1) {
-                    out[0] = float(sampler.mean<double>(x, int(y), id, n, folded_rows[y], shade_value));
+                    out[0] = float(sampler.mean<double>(x, int(y), id, n, gutter, folded_rows[y], shade_value));
                 } else {
-                    const Vec3 c = sampler.mean<Vec3>(x, int(y), id, n, folded_rows[y], shade_colour);
+                    const Vec3 c = sampler.mean<Vec3>(x, int(y), id, n, gutter, folded_rows[y], shade_colour);
                     out[0] = float(c.x), out[1] = float(c.y), out[2] = float(c.z);
                 }
                 filled[t] = 1;

@@ -102,26 +102,33 @@ Vec3 SurfaceMap::fold(Vec3 q, uint32_t id, int k) const {
     return foot + inward * (distance / l);
 }
 
-Vec3 SurfaceMap::point(Vec2 q, uint32_t id, bool& folded) const {
+SurfaceMap::Continuation SurfaceMap::continuation(Vec2 q, uint32_t id) const {
     // Walk across edges shared in UV (a quad's diagonal, a chart's interior)
     // until q lies inside, or past a seam or boundary. Eight steps cover any
     // fan around a vertex of degree 8; beyond, the last plane is extended.
     for (int step = 0;; ++step) {
-        const SurfaceTriangle& s = triangles_[id];
         double b[3];
-        weights(s, q, b);
+        weights(triangles_[id], q, b);
         const int k = int(std::min_element(b, b + 3) - b);
-        const Vec3 extended = affine(s, b);
-        if (b[k] >= 0) return extended;
+        if (b[k] >= 0) return {id, -1};
         const Across& a = across_[3 * id + uint32_t(k)];
-        if (a.triangle == kNone || step == 8) return extended;   // a mesh boundary: extend the plane
-        if (!a.uv_shared) {
-            if (!fold_) return extended;
-            folded = true;
-            return fold(extended, id, k);
-        }
+        if (a.triangle == kNone || step == 8) return {id, -1};   // a mesh boundary: extend the plane
+        if (!a.uv_shared) return {id, fold_ ? k : -1};
         id = a.triangle;
     }
+}
+
+Vec3 SurfaceMap::point(Vec2 q, const Continuation& c) const {
+    double b[3];
+    weights(triangles_[c.triangle], q, b);
+    const Vec3 extended = affine(triangles_[c.triangle], b);
+    return c.fold_edge < 0 ? extended : fold(extended, c.triangle, c.fold_edge);
+}
+
+Vec3 SurfaceMap::point(Vec2 q, uint32_t id, bool& folded) const {
+    const Continuation c = continuation(q, id);
+    folded = c.fold_edge >= 0;
+    return point(q, c);
 }
 
 std::vector<uint32_t> nearest_covered(const raster::TexelCoverage& coverage, int rings) {

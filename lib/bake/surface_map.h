@@ -33,6 +33,18 @@ public:
     // `id` (valid). Sets `folded` when the point was folded across a seam.
     Vec3 point(Vec2 q, uint32_t id, bool& folded) const;
 
+    // Where the walk from triangle `id` towards q ends: a triangle, and the
+    // seam edge to fold across (-1: its plane, extended if need be).
+    // Applying one continuation to every sample of a gutter texel keeps the
+    // texel's samples on one smooth piece, so the texel is a clean mean and
+    // not an average over the jumps between different triangles' planes.
+    struct Continuation {
+        uint32_t triangle = 0;
+        int fold_edge = -1;
+    };
+    Continuation continuation(Vec2 q, uint32_t id) const;
+    Vec3 point(Vec2 q, const Continuation& c) const;
+
 private:
     static constexpr uint32_t kNone = UINT32_MAX;
     struct Across {
