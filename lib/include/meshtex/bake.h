@@ -157,7 +157,7 @@ struct BakeResult {
 // 0.005-0.056 either way, folding some 1.5 times lower). Deterministic for
 // any thread count. Throws Error(InvalidInput, mesh_name) when the mesh has
 // no UVs or no faces. Cost: (covered + gutter texels) n^2 evaluations plus
-// the probes; memory about 20 bytes per texel.
+// the probes; memory about 30 bytes per texel besides the image.
 BakeResult bake_solid(const Mesh& mesh, const SolidTexture& texture, const BakeOptions& options,
                       const std::string& mesh_name = "");
 
