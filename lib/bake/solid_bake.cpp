@@ -102,6 +102,14 @@ BakeResult bake_solid(const Mesh& input, const SolidTexture& texture, const Bake
     const SurfaceMap map(mesh, w, h, options.gutter == Gutter::Fold);
     const raster::TexelCoverage coverage = raster::rasterize(map.texel_triangles(), w, h, true);
     const std::vector<uint32_t> nearest = nearest_covered(coverage, options.padding);
+    // Gutter texels continue the triangle of the nearest texel whose centre
+    // a triangle holds: a sliver that owns only conservative border texels
+    // (thin in UV, so its plane runs far off the surface within a few texels)
+    // would otherwise shade a whole stretch of gutter. On spot at 1024 x 1024
+    // that takes the gutter and fill texels' RMS difference between 2x2 and
+    // 8x8 bakes from 0.0085 to 0.0065, with the sliver stop of
+    // SurfaceMap::continuation to 0.0064 (charts: 0.0016).
+    const std::vector<uint32_t> nearest_centre = nearest_covered(coverage, options.padding + 2, false);
 
     BakeResult result;
     result.overlapping_texels = coverage.overlapping_centres;
@@ -134,8 +142,9 @@ BakeResult bake_solid(const Mesh& input, const SolidTexture& texture, const Bake
             for (int x = 0; x < w; ++x) {
                 const size_t t = y * size_t(w) + size_t(x);
                 if (nearest[t] == UINT32_MAX) continue;
-                const uint32_t id = coverage.texels[nearest[t]].triangle;
                 const bool gutter = nearest[t] != t;
+                const uint32_t seed = gutter && nearest_centre[t] != UINT32_MAX ? nearest_centre[t] : nearest[t];
+                const uint32_t id = coverage.texels[seed].triangle;
                 float* out = &result.image.pixels[t * size_t(channels)];
                 if (channels == 1) {
                     out[0] = float(sampler.mean<double>(x, int(y), id, n, gutter, folded_rows[y], shade_value));

@@ -114,6 +114,10 @@ SurfaceMap::Continuation SurfaceMap::continuation(Vec2 q, uint32_t id) const {
         const Across& a = across_[3 * id + uint32_t(k)];
         if (a.triangle == kNone || step == 8) return {id, -1};   // a mesh boundary: extend the plane
         if (!a.uv_shared) return {id, fold_ ? k : -1};
+        // A sliver (stretched 4 times more than this triangle) is no guide
+        // for what lies past it: its plane leaves the surface within a texel
+        // or two. Extend this triangle's plane instead.
+        if (triangles_[a.triangle].footprint > 4 * triangles_[id].footprint) return {id, -1};
         id = a.triangle;
     }
 }
@@ -131,12 +135,14 @@ Vec3 SurfaceMap::point(Vec2 q, uint32_t id, bool& folded) const {
     return point(q, c);
 }
 
-std::vector<uint32_t> nearest_covered(const raster::TexelCoverage& coverage, int rings) {
+std::vector<uint32_t> nearest_covered(const raster::TexelCoverage& coverage, int rings, bool conservative) {
     const int w = coverage.width, h = coverage.height;
     std::vector<uint32_t> nearest(coverage.texels.size(), UINT32_MAX);
     std::vector<size_t> frontier, next;
     for (size_t t = 0; t < coverage.texels.size(); ++t)
-        if (coverage.texels[t].coverage != raster::Coverage::None) nearest[t] = uint32_t(t), frontier.push_back(t);
+        if (coverage.texels[t].coverage == raster::Coverage::Centre ||
+            (conservative && coverage.texels[t].coverage == raster::Coverage::Conservative))
+            nearest[t] = uint32_t(t), frontier.push_back(t);
     std::vector<uint8_t> queued(coverage.texels.size(), 0);
     for (int ring = 0; ring < rings && !frontier.empty(); ++ring) {
         next.clear();

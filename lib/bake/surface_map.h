@@ -60,11 +60,13 @@ private:
     bool fold_ = true;
 };
 
-// For every texel, the index (y * width + x) of the nearest covered texel
-// at most `rings` rings away (8-connected growth, Euclidean distance
-// between centres decides, the smaller index on ties), or UINT32_MAX.
-// Covered texels name themselves. Ring r reads only rings < r, so the result
-// does not depend on visiting order. Cost: O(texels + rings * frontier * 8).
-std::vector<uint32_t> nearest_covered(const raster::TexelCoverage& coverage, int rings);
+// For every texel, the index (y * width + x) of the nearest seed texel at
+// most `rings` rings away (8-connected growth, Euclidean distance between
+// centres decides, the smaller index on ties), or UINT32_MAX. Seeds are the
+// texels whose centre a triangle holds; with `conservative`, also those a
+// triangle only overlaps. Seeds name themselves. Ring r reads only rings
+// < r, so the result does not depend on visiting order. Cost: O(texels +
+// rings * frontier * 8).
+std::vector<uint32_t> nearest_covered(const raster::TexelCoverage& coverage, int rings, bool conservative = true);
 
 }  // namespace meshtex::bake
