@@ -21,7 +21,7 @@ texture::SolidExpression compile(std::string_view text) {
     try {
         return texture::SolidExpression(expression);
     } catch (const Error& e) {
-        throw Error(ExitStatus::Usage, "", fmt::format("--texture '{}': {}", expression, e.what()));
+        throw Error(ExitStatus::Usage, "", fmt::format("texture '{}': {}", expression, e.what()));
     }
 }
 

@@ -68,6 +68,10 @@ expect_status 2 "8-bit EXR" -- meshtex-bake cube.obj --bits 8 -o x.exr
 expect_status 2 "bad size" -- meshtex-bake cube.obj --size 0x4 -o x.png
 expect_status 2 "samples out of range" -- meshtex-bake cube.obj --samples 17 -o x.png
 expect_status 2 "samples with tolerance" -- meshtex-bake cube.obj --samples 2 --tolerance 0.01 -o x.png
+expect_status 2 "render: bad --solid expression" -- meshtex-render cube.obj --solid 'sin(x' -o x.png
+expect_one_error_line meshtex-render
+grep -q "column" err.txt && pass "render names the column" || fail "$(cat err.txt)"
+expect_status 2 "render: --solid with --albedo" -- meshtex-render cube.obj --solid marble --albedo grey.png -o x.png
 head -c 200 cube.obj > truncated.obj
 expect_status 3 "truncated mesh" -- meshtex-bake truncated.obj --size 32 -o x.png
 expect_one_error_line meshtex-bake
