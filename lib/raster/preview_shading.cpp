@@ -87,6 +87,7 @@ void Shading::sample_map(const texture::MipMap& map, const Fragment& f, size_t c
 }
 
 Vec3 Shading::albedo(const Fragment& f, size_t c) const {
+    if (options.solid && options.view == PreviewView::Shaded) return solid_albedo(f, c);
     if (options.view == PreviewView::UvChecker) {
         const Vec2 uv = interpolate(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
         const Vec2 dx = interpolate_dx(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
@@ -104,6 +105,15 @@ Vec3 Shading::albedo(const Fragment& f, size_t c) const {
         return rgb(texel, options.albedo->channels());
     }
     return options.base_colour;
+}
+
+// The solid texture at the fragment's surface point, filtered over the
+// larger of the point's steps across a pixel.
+Vec3 Shading::solid_albedo(const Fragment& f, size_t c) const {
+    const Vec3* p = &scene.position[c];
+    const double footprint =
+        std::max(length(interpolate_dx(f, p[0], p[1], p[2])), length(interpolate_dy(f, p[0], p[1], p[2])));
+    return options.solid->colour(interpolate(f, p[0], p[1], p[2]), footprint);
 }
 
 // dP/du and dP/dv of triangle c (constant over it), or false when its UVs

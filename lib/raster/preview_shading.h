@@ -20,6 +20,7 @@ struct Shading {
 private:
     void sample_map(const texture::MipMap& map, const Fragment& f, size_t c, float* texel) const;
     Vec3 albedo(const Fragment& f, size_t c) const;
+    Vec3 solid_albedo(const Fragment& f, size_t c) const;
     bool surface_derivatives(size_t c, Vec3& pu, Vec3& pv) const;
     Vec3 normal_mapped(const Fragment& f, size_t c, Vec3 n) const;
     Vec3 bumped(const Fragment& f, size_t c, Vec3 n) const;
