@@ -10,9 +10,10 @@ UV := $(OUT)/vase.obj $(OUT)/vase.info.txt $(OUT)/vase-cylinder.obj $(OUT)/cube-
 SUBDIV := $(OUT)/cube-smooth.obj $(OUT)/cube-limit.glb $(OUT)/cube-bumpy.obj $(OUT)/cube-fine.obj \
           $(OUT)/cube-bumpy-fine.obj
 MAPS := $(OUT)/bumps-normal.png
-RENDERS := $(OUT)/cube-render.png
+ATLAS := $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png
+RENDERS := $(OUT)/cube-render.png $(OUT)/cube-marble-render.png $(OUT)/cube-sheet.png
 
-all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV) $(MAPS) $(RENDERS)
+all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV) $(MAPS) $(ATLAS) $(RENDERS)
 	@echo "sample outputs are in $(abspath $(OUT))"
 
 $(OUT):
@@ -73,6 +74,22 @@ $(OUT)/cube-bumpy-fine.obj: cube.obj bumps.png | $(OUT)
 $(OUT)/bumps-normal.png: bumps.png | $(OUT)
 	$(BIN)/meshtex-normalmap -q $< --height-range 0.05 --size 1 -o $@ --report $@.report.json --depfile $@.d
 
+# Solid texturing: the cube given a new atlas of its own (its UVs
+# replaced), Perlin's marble baked into it with seam-exact gutters, and the
+# result previewed.
+$(OUT)/cube-atlas.obj: cube.obj | $(OUT)
+	$(BIN)/meshtex-atlas -q --replace --resolution 256 $< -o $@ --report $@.report.json --depfile $@.d
+
+$(OUT)/cube-marble.png: $(OUT)/cube-atlas.obj
+	$(BIN)/meshtex-bake -q $< --texture marble --ramp marble --size 256 -o $@ --report $@.report.json --depfile $@.d
+
+$(OUT)/cube-marble-render.png: $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png
+	$(BIN)/meshtex-render -q $< --albedo $(OUT)/cube-marble.png --size 256x256 --aa 4 -o $@ --report $@.report.json --depfile $@.d
+
+# Four views with shadows and the UV seams drawn, on one sheet.
+$(OUT)/cube-sheet.png: $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png
+	$(BIN)/meshtex-render -q $< --albedo $(OUT)/cube-marble.png --shadows --show-seams --views 4 --size 192x192 -o $@ --report $@.report.json --depfile $@.d
+
 # A preview: the cube with the height map as its albedo, framed
 # automatically, trilinear filtering, 2 x 2 supersampling.
 $(OUT)/cube-render.png: cube.obj bumps.png | $(OUT)
@@ -85,7 +102,8 @@ $(OUT)/cube-render.png: cube.obj bumps.png | $(OUT)
 # last bits passes and a real regression fails (meshtex-diff exits 1).
 check: all
 	$(BIN)/meshtex-check -q --closed --format junit -o $(OUT)/check.xml \
-	  $(OUT)/cube-smooth.obj $(OUT)/cube-bumpy.obj $(OUT)/cube-fine.obj $(OUT)/bumps-normal.png
+	  $(OUT)/cube-smooth.obj $(OUT)/cube-bumpy.obj $(OUT)/cube-fine.obj $(OUT)/cube-atlas.obj \
+	  $(OUT)/bumps-normal.png
 	$(BIN)/meshtex-diff -q golden/bumps-normal.png $(OUT)/bumps-normal.png --fail 0.004
 	$(BIN)/meshtex-diff -q golden/cube-render.png $(OUT)/cube-render.png --fail 0.02 --fail-percent 0.5
 	$(BIN)/meshtex-diff -q golden/cube-smooth.obj $(OUT)/cube-smooth.obj --max-distance 1e-9 --relative
