@@ -15,6 +15,8 @@
 // are 2 * padding texels apart horizontally; positions are whole texels.
 #include "atlas_internal.h"
 
+#include "atlas_bitmap.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -104,56 +106,6 @@ Vec2 align_chart(AtlasChart& chart) {
     return hi - lo;
 }
 
-// A chart's footprint at one scale and turn, relative to its placement
-// (x, y): chart point q goes to (x + padding + q.x, y + padding + q.y), and
-// dilated column d (0 <= d < bottom.size()) holds texel rows
-// [bottom[d], top[d]) with the padding on every side included.
-struct Profile {
-    std::vector<int> bottom, top;
-};
-
-// Column span of segment pq clipped to the slab [x0, x1]: widens [lo, hi].
-void clip_to_slab(Vec2 p, Vec2 q, double x0, double x1, double& lo, double& hi) {
-    if (p.x > q.x) std::swap(p, q);
-    const double a = std::max(p.x, x0), b = std::min(q.x, x1);
-    if (a > b) return;
-    auto y_at = [&](double x) { return q.x == p.x ? p.y : p.y + (q.y - p.y) * (x - p.x) / (q.x - p.x); };
-    const double ya = q.x == p.x ? std::min(p.y, q.y) : y_at(a), yb = q.x == p.x ? std::max(p.y, q.y) : y_at(b);
-    lo = std::min({lo, ya, yb}), hi = std::max({hi, ya, yb});
-}
-
-// Points q (texels, minimum at 0) of the chart's fan triangles.
-Profile profile_of(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding) {
-    double max_x = 0;
-    for (Vec2 p : q) max_x = std::max(max_x, p.x);
-    const int columns = int(std::floor(max_x)) + 1;
-    std::vector<double> lo(columns, HUGE_VAL), hi(columns, -HUGE_VAL);
-    uint32_t first = 0;
-    for (uint32_t n : face_sizes) {
-        for (uint32_t k = 1; k + 1 < n; ++k) {
-            const Vec2 t[3] = {q[first], q[first + k], q[first + k + 1]};
-            const int c0 = int(std::floor(std::min({t[0].x, t[1].x, t[2].x})));
-            const int c1 = int(std::floor(std::max({t[0].x, t[1].x, t[2].x})));
-            for (int c = c0; c <= c1; ++c)
-                for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], c, c + 1, lo[c], hi[c]);
-        }
-        first += n;
-    }
-    Profile p;
-    p.bottom.assign(columns + 2 * padding, INT32_MAX);
-    p.top.assign(columns + 2 * padding, 0);
-    for (int c = 0; c < columns; ++c) {
-        if (lo[c] > hi[c]) continue;   // not reached: a chart's columns are contiguous
-        for (int d = c; d <= c + 2 * padding; ++d) {
-            p.bottom[d] = std::min(p.bottom[d], int(std::floor(lo[c])));
-            p.top[d] = std::max(p.top[d], int(std::ceil(hi[c])) + 2 * padding);
-        }
-    }
-    for (size_t d = 0; d < p.bottom.size(); ++d)
-        if (p.bottom[d] == INT32_MAX) p.bottom[d] = p.top[d];
-    return p;
-}
-
 // The chart's corner UVs turned by `turns` quarter turns, minimum at 0.
 std::vector<Vec2> turned(const std::vector<Vec2>& uv, int turns) {
     std::vector<Vec2> out(uv);
@@ -174,33 +126,6 @@ double uv_area(const std::vector<Vec2>& uv, const std::vector<uint32_t>& face_si
         first += n;
     }
     return 0.5 * doubled;
-}
-
-struct Slot {
-    int64_t score = INT64_MAX;
-    int top = INT32_MAX, x = 0, y = 0;
-};
-
-// The column where the texels wasted between the skyline and the profile's
-// bottom plus the area below the chart's top over its width is least (ties:
-// lowest top, then leftmost); only slots within `limit`. The second term
-// keeps charts low; it measured about one point of utilisation over waste
-// alone on bunny, spot, kitten and teapot.
-Slot lowest_slot(const std::vector<int>& sky, const Profile& p, int limit) {
-    const int r = int(sky.size()), w = int(p.bottom.size());
-    Slot best;
-    int height = 0;
-    for (int d = 0; d < w; ++d) height = std::max(height, p.top[d]);
-    for (int x = 0; x + w <= r; ++x) {
-        int y = 0;
-        for (int d = 0; d < w; ++d) y = std::max(y, sky[x + d] - p.bottom[d]);
-        if (y + height > limit) continue;
-        int64_t waste = 0;
-        for (int d = 0; d < w; ++d) waste += y + p.bottom[d] - sky[x + d];
-        const int64_t score = (waste + int64_t(y + height) * w) * 4 * limit + (y + height);
-        if (score < best.score) best = {score, y + height, x, y};
-    }
-    return best;
 }
 
 }  // namespace
@@ -230,24 +155,28 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
     std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] > key[b]; });
     std::vector<Placement> placed(n);
     auto fits = [&](double scale) {
-        std::vector<int> sky(resolution, 0);
+        Occupancy atlas(resolution);
         for (uint32_t i : order) {
             // Degenerate charts take one texel whatever the scale.
             const double s = charts[i].degenerate ? 1 : scale;
-            Slot best;
-            int best_turns = 0;
-            std::vector<Profile> profiles(4);
+            Placement best;
+            const Footprint* best_footprint = nullptr;
+            int best_top = INT32_MAX;
+            std::array<Footprint, 4> footprints;
             for (int t = 0; t < 4; ++t) {
                 std::vector<Vec2> q = turns[i][t];
                 for (Vec2& p : q) p = p * s;
-                profiles[t] = profile_of(q, sizes[i], padding);
-                if (Slot slot = lowest_slot(sky, profiles[t], resolution); slot.score < best.score)
-                    best = slot, best_turns = t;
+                footprints[t] = chart_footprint(q, sizes[i], padding);
+                // Only tops as low as the best so far: the search stops there.
+                const auto at = atlas.first_fit(footprints[t], best_top == INT32_MAX ? resolution : best_top);
+                if (!at) continue;
+                const int top = at->second + footprints[t].height;
+                if (top < best_top || (top == best_top && at->first < best.x))
+                    best = {at->first, at->second, t}, best_top = top, best_footprint = &footprints[t];
             }
-            if (best.top > resolution) return false;
-            const Profile& p = profiles[best_turns];
-            for (size_t d = 0; d < p.bottom.size(); ++d) sky[best.x + d] = std::max(sky[best.x + d], best.y + p.top[d]);
-            placed[i] = {best.x, best.y, best_turns};
+            if (!best_footprint) return false;
+            atlas.add(*best_footprint, best.x, best.y);
+            placed[i] = best;
         }
         return true;
     };

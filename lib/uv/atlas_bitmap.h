@@ -1,0 +1,60 @@
+// Texel bitmaps of the raster packer (atlas_pack.cpp): a chart's footprint
+// at one scale and turn, and the atlas square's occupancy. Internal to the
+// uv module. Written by hand: no Debian library packs irregular shapes on a
+// bitmap (shared/reference/uv.md section 2); the scheme is xatlas's.
+#pragma once
+
+#include <meshtex/core.h>
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace meshtex::uv {
+
+// A chart's texels, dilated by the padding, as rows of 64-bit words (bit b
+// of word k in row j is texel x = 64 k + b, y = j). Chart point q (texels,
+// minimum at 0) lies in texel (padding + q.x, padding + q.y).
+struct Footprint {
+    int width = 0, height = 0, words = 0;   // words per row
+    std::vector<uint64_t> bits;              // row-major, `words` per row
+    // Per row, its longest run of set texels [core_first, core_end): a texel
+    // taken anywhere under it rules out a whole range of placements at once.
+    std::vector<int> core_first, core_end;
+    std::vector<int> core_order;             // rows by decreasing core length (ties: lower row)
+    size_t texels = 0;                       // set bits
+    const uint64_t* row(int j) const { return bits.data() + size_t(j) * size_t(words); }
+};
+
+// The texels the fan triangles of `q` (corner points in texels, minimum at
+// 0; `face_sizes` as the chart's faces) touch, closed texel squares, so the
+// footprint is conservative, then dilated by `padding` texels in both axes
+// (a square neighbourhood): two footprints that do not intersect keep their
+// charts 2 * padding texels apart. Cost O(triangle area + width * height).
+Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding);
+
+// The taken texels of a `size` square.
+class Occupancy {
+public:
+    explicit Occupancy(int size);
+
+    // The lowest row, then leftmost column, at which `f` lies inside the
+    // square without taking a taken texel, with y + f.height <= max_top;
+    // nullopt when there is none. Cost: per candidate row, about one word
+    // operation per run of taken texels it meets.
+    std::optional<std::pair<int, int>> first_fit(const Footprint& f, int max_top) const;   // (x, y)
+
+    // Marks the footprint's texels taken at (x, y); it must fit there.
+    void add(const Footprint& f, int x, int y);
+
+    size_t free_texels() const { return free_; }
+
+private:
+    bool collides(const Footprint& f, int x, int y) const;
+    const uint64_t* row(int y) const { return bits_.data() + size_t(y) * size_t(stride_); }
+    int size_ = 0, stride_ = 0;   // words per row, one more than the square needs, left 0
+    std::vector<uint64_t> bits_;
+    size_t free_ = 0;
+};
+
+}  // namespace meshtex::uv

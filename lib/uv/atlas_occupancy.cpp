@@ -1,0 +1,89 @@
+// The atlas square's taken texels (atlas_bitmap.h): placement tests are
+// bit-parallel, 64 texels of a footprint row ANDed with the square's texels
+// under them at once.
+#include "atlas_bitmap.h"
+
+#include <algorithm>
+#include <bit>
+
+namespace meshtex::uv {
+
+namespace {
+
+// The 64 texels of a row starting at column x (the row has a zero word past
+// its last texel, so the word after x's is always there).
+uint64_t window(const uint64_t* row, int x) {
+    const int w = x >> 6, s = x & 63;
+    return s == 0 ? row[w] : (row[w] >> s) | (row[w + 1] << (64 - s));
+}
+
+// The last taken texel of a row in [from, to), or -1.
+int last_taken(const uint64_t* row, int from, int to) {
+    while (to > from) {
+        const int w = (to - 1) >> 6, base = w * 64, lo = std::max(from, base);
+        const int a = lo - base, b = to - base;
+        const uint64_t mask = (b == 64 ? ~uint64_t(0) : (uint64_t(1) << b) - 1) & (~uint64_t(0) << a);
+        if (const uint64_t hit = row[w] & mask) return base + 63 - std::countl_zero(hit);
+        to = lo;
+    }
+    return -1;
+}
+
+}  // namespace
+
+Occupancy::Occupancy(int size)
+    : size_(size), stride_((size + 63) / 64 + 1), bits_(size_t(size) * size_t(stride_), 0),
+      free_(size_t(size) * size_t(size)) {}
+
+bool Occupancy::collides(const Footprint& f, int x, int y) const {
+    for (int j = 0; j < f.height; ++j) {
+        const uint64_t* under = row(y + j);
+        const uint64_t* mine = f.row(j);
+        for (int k = 0; k < f.words; ++k)
+            if (mine[k] & window(under, x + 64 * k)) return true;
+    }
+    return false;
+}
+
+std::optional<std::pair<int, int>> Occupancy::first_fit(const Footprint& f, int max_top) const {
+    if (f.width > size_ || f.texels > free_) return std::nullopt;
+    const int last_y = std::min(size_, max_top) - f.height, last_x = size_ - f.width;
+    for (int y = 0; y <= last_y; ++y) {
+        int x = 0;
+        while (x <= last_x) {
+            // A taken texel at column o under row j's core rules out every x
+            // that puts the core over o: jump past them all.
+            int next = x;
+            for (int j : f.core_order) {
+                if (f.core_end[j] == f.core_first[j]) break;
+                const int o = last_taken(row(y + j), x + f.core_first[j], x + f.core_end[j]);
+                if (o >= 0) {
+                    next = o - f.core_first[j] + 1;
+                    break;
+                }
+            }
+            if (next != x) {
+                x = next;
+                continue;
+            }
+            if (!collides(f, x, y)) return std::pair{x, y};
+            ++x;
+        }
+    }
+    return std::nullopt;
+}
+
+void Occupancy::add(const Footprint& f, int x, int y) {
+    for (int j = 0; j < f.height; ++j) {
+        uint64_t* under = bits_.data() + size_t(y + j) * size_t(stride_);
+        for (int k = 0; k < f.words; ++k) {
+            const uint64_t mine = f.row(j)[k];
+            const int at = x + 64 * k, w = at >> 6, s = at & 63;
+            under[w] |= mine << s;
+            if (s != 0) under[w + 1] |= mine >> (64 - s);
+        }
+    }
+    free_ -= f.texels;
+}
+
+}  // namespace meshtex::uv
