@@ -6,11 +6,23 @@
 
 #include <meshtex/core.h>
 
+#include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 namespace meshtex::uv {
+
+// The first texel of a row at or after x that is set (or clear), or `width`.
+inline int find_texel(const uint64_t* row, int x, int width, bool set) {
+    while (x < width) {
+        const int w = x >> 6;
+        if (const uint64_t v = (set ? row[w] : ~row[w]) >> (x & 63)) return std::min(width, x + std::countr_zero(v));
+        x = (w + 1) * 64;
+    }
+    return width;
+}
 
 // A chart's texels, dilated by the padding, as rows of 64-bit words (bit b
 // of word k in row j is texel x = 64 k + b, y = j). Chart point q (texels,
@@ -55,6 +67,9 @@ private:
     int size_ = 0, stride_ = 0;   // words per row, one more than the square needs, left 0
     std::vector<uint64_t> bits_;
     size_t free_ = 0;
+    // Per row, its longest run of free texels: a row with less than a
+    // footprint row's core rules out a placement without a word test.
+    std::vector<int> longest_free_;
 };
 
 }  // namespace meshtex::uv

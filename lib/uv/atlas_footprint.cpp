@@ -23,11 +23,21 @@ void clip_to_slab(Vec2 p, Vec2 q, double x0, double x1, double& lo, double& hi) 
     lo = std::min({lo, ya, yb}), hi = std::max({hi, ya, yb});
 }
 
-// Undilated: cell (c, r) set when a triangle meets the closed square
-// [c, c + 1] x [r, r + 1] (a point on a texel line counts for the lower one).
-std::vector<uint8_t> touched_cells(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int columns,
-                                   int rows) {
-    std::vector<uint8_t> cell(size_t(columns) * size_t(rows), 0);
+// Row bits shifted by `s` texels towards higher x, ORed into themselves.
+void or_shifted(uint64_t* row, int words, int s) {
+    const int whole = s >> 6, part = s & 63;
+    for (int k = words - 1; k >= whole; --k) {
+        uint64_t v = row[k - whole] << part;
+        if (part != 0 && k - whole - 1 >= 0) v |= row[k - whole - 1] >> (64 - part);
+        row[k] |= v;
+    }
+}
+
+// Cell (c, r) is set (at texel (c, r) of the footprint, before dilation)
+// when a triangle meets the closed square [c, c + 1] x [r, r + 1] (a point
+// on a texel line counts for the lower one).
+void set_touched(Footprint& f, const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int columns,
+                 int rows) {
     uint32_t first = 0;
     for (uint32_t n : face_sizes) {
         for (uint32_t k = 1; k + 1 < n; ++k) {
@@ -40,40 +50,28 @@ std::vector<uint8_t> touched_cells(const std::vector<Vec2>& q, const std::vector
                 if (lo > hi) continue;
                 const int r0 = std::clamp(int(std::floor(lo)), 0, rows - 1);
                 const int r1 = std::clamp(int(std::ceil(hi)) - 1, r0, rows - 1);
-                for (int r = r0; r <= r1; ++r) cell[size_t(r) * columns + c] = 1;
+                for (int r = r0; r <= r1; ++r) {
+                    uint64_t* row = f.bits.data() + size_t(r) * f.words;
+                    row[c >> 6] |= uint64_t(1) << (c & 63);
+                }
             }
         }
         first += n;
     }
-    return cell;
 }
 
-// Dilation by `padding` in x then y with sliding-window counts: output
-// (x, y) is set when any input cell (c, r) has x - 2p <= c <= x and
-// y - 2p <= r <= y, which shifts the cells by the padding.
-std::vector<uint8_t> dilated(const std::vector<uint8_t>& cell, int columns, int rows, int padding) {
-    const int w = columns + 2 * padding, h = rows + 2 * padding, reach = 2 * padding + 1;
-    std::vector<uint8_t> wide(size_t(w) * rows, 0);
-    for (int r = 0; r < rows; ++r) {
-        const uint8_t* in = cell.data() + size_t(r) * columns;
-        uint8_t* out = wide.data() + size_t(r) * w;
-        int count = 0;
-        for (int x = 0; x < w; ++x) {
-            if (x < columns) count += in[x];
-            if (x - reach >= 0 && x - reach < columns) count -= in[x - reach];
-            out[x] = count > 0;
-        }
+// Dilation: each set texel spreads over the next 2 * padding texels in x,
+// then in y, which centres the cells (c, r) at (c + padding, r + padding)
+// with padding texels on every side. By doubling (steps 1, 2, 4, ..., the
+// last clipped): O(log padding) passes over the words.
+void dilate(Footprint& f, int padding) {
+    for (int done = 0; done < 2 * padding;) {
+        const int step = std::min(done + 1, 2 * padding - done);
+        for (int y = 0; y < f.height; ++y) or_shifted(f.bits.data() + size_t(y) * f.words, f.words, step);
+        for (int y = f.height - 1; y >= step; --y)
+            for (int k = 0; k < f.words; ++k) f.bits[size_t(y) * f.words + k] |= f.bits[size_t(y - step) * f.words + k];
+        done += step;
     }
-    std::vector<uint8_t> full(size_t(w) * h, 0);
-    std::vector<int> count(w, 0);
-    for (int y = 0; y < h; ++y) {
-        if (y < rows)
-            for (int x = 0; x < w; ++x) count[x] += wide[size_t(y) * w + x];
-        if (y - reach >= 0 && y - reach < rows)
-            for (int x = 0; x < w; ++x) count[x] -= wide[size_t(y - reach) * w + x];
-        for (int x = 0; x < w; ++x) full[size_t(y) * w + x] = count[x] > 0;
-    }
-    return full;
 }
 
 }  // namespace
@@ -82,22 +80,19 @@ Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t
     double max_x = 0, max_y = 0;
     for (Vec2 p : q) max_x = std::max(max_x, p.x), max_y = std::max(max_y, p.y);
     const int columns = int(std::floor(max_x)) + 1, rows = int(std::floor(max_y)) + 1;
-    const std::vector<uint8_t> texel = dilated(touched_cells(q, face_sizes, columns, rows), columns, rows, padding);
     Footprint f;
     f.width = columns + 2 * padding, f.height = rows + 2 * padding, f.words = (f.width + 63) / 64;
     f.bits.assign(size_t(f.words) * f.height, 0);
+    set_touched(f, q, face_sizes, columns, rows);
+    dilate(f, padding);
     f.core_first.assign(f.height, 0), f.core_end.assign(f.height, 0);
     for (int y = 0; y < f.height; ++y) {
-        const uint8_t* in = texel.data() + size_t(y) * f.width;
-        uint64_t* out = f.bits.data() + size_t(y) * f.words;
-        for (int x = 0, run = 0; x < f.width; ++x) {
-            if (!in[x]) {
-                run = 0;
-                continue;
-            }
-            out[x >> 6] |= uint64_t(1) << (x & 63);
-            ++f.texels;
-            if (++run > f.core_end[y] - f.core_first[y]) f.core_first[y] = x + 1 - run, f.core_end[y] = x + 1;
+        const uint64_t* row = f.row(y);
+        for (int x = find_texel(row, 0, f.width, true); x < f.width; x = find_texel(row, x, f.width, true)) {
+            const int end = find_texel(row, x, f.width, false);
+            f.texels += size_t(end - x);
+            if (end - x > f.core_end[y] - f.core_first[y]) f.core_first[y] = x, f.core_end[y] = end;
+            x = end;
         }
     }
     f.core_order.resize(f.height);

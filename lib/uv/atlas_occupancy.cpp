@@ -33,7 +33,7 @@ int last_taken(const uint64_t* row, int from, int to) {
 
 Occupancy::Occupancy(int size)
     : size_(size), stride_((size + 63) / 64 + 1), bits_(size_t(size) * size_t(stride_), 0),
-      free_(size_t(size) * size_t(size)) {}
+      free_(size_t(size) * size_t(size)), longest_free_(size, size) {}
 
 bool Occupancy::collides(const Footprint& f, int x, int y) const {
     for (int j = 0; j < f.height; ++j) {
@@ -49,6 +49,13 @@ std::optional<std::pair<int, int>> Occupancy::first_fit(const Footprint& f, int 
     if (f.width > size_ || f.texels > free_) return std::nullopt;
     const int last_y = std::min(size_, max_top) - f.height, last_x = size_ - f.width;
     for (int y = 0; y <= last_y; ++y) {
+        bool room = true;
+        for (int j : f.core_order)
+            if (f.core_end[j] - f.core_first[j] > longest_free_[y + j]) {
+                room = false;
+                break;
+            }
+        if (!room) continue;
         int x = 0;
         while (x <= last_x) {
             // A taken texel at column o under row j's core rules out every x
@@ -84,6 +91,16 @@ void Occupancy::add(const Footprint& f, int x, int y) {
         }
     }
     free_ -= f.texels;
+    for (int j = 0; j < f.height; ++j) {
+        const uint64_t* r = row(y + j);
+        int longest = 0;
+        for (int a = find_texel(r, 0, size_, false); a < size_; a = find_texel(r, a, size_, false)) {
+            const int b = find_texel(r, a, size_, true);
+            longest = std::max(longest, b - a);
+            a = b;
+        }
+        longest_free_[y + j] = longest;
+    }
 }
 
 }  // namespace meshtex::uv

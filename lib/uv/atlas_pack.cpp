@@ -128,6 +128,73 @@ double uv_area(const std::vector<Vec2>& uv, const std::vector<uint32_t>& face_si
     return 0.5 * doubled;
 }
 
+// The charts' footprints at one scale, in their four quarter turns. Each is
+// independent of the others, so any thread count gives the same ones.
+using Footprints = std::vector<std::array<Footprint, 4>>;
+Footprints footprints_at(double scale, const std::vector<AtlasChart>& charts,
+                         const std::vector<std::array<std::vector<Vec2>, 4>>& turns,
+                         const std::vector<std::vector<uint32_t>>& sizes, int padding) {
+    Footprints out(charts.size());
+    parallel_for(charts.size() * 4, 1, [&](size_t begin, size_t end) {
+        for (size_t k = begin; k < end; ++k) {
+            const size_t i = k / 4, t = k % 4;
+            // Degenerate charts take one texel whatever the scale.
+            const double s = charts[i].degenerate ? 1 : scale;
+            std::vector<Vec2> q = turns[i][t];
+            for (Vec2& p : q) p = p * s;
+            out[i][t] = chart_footprint(q, sizes[i], padding);
+        }
+    });
+    return out;
+}
+
+// Places the charts in `order`, each at its first fit (lowest, then
+// leftmost) in the quarter turn whose top is lowest (ties: leftmost, then
+// fewest turns). False as soon as one finds no room, or the fewest texels
+// the charts left could take exceed the free ones.
+bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order, int resolution,
+               std::vector<Placement>& placed) {
+    std::vector<size_t> still_needed(order.size() + 1, 0);
+    for (size_t k = order.size(); k-- > 0;) {
+        size_t least = SIZE_MAX;
+        for (const Footprint& f : footprints[order[k]]) least = std::min(least, f.texels);
+        still_needed[k] = still_needed[k + 1] + least;
+    }
+    Occupancy atlas(resolution);
+    for (size_t k = 0; k < order.size(); ++k) {
+        if (still_needed[k] > atlas.free_texels()) return false;
+        const uint32_t i = order[k];
+        Placement best;
+        int best_top = INT32_MAX;
+        for (int t = 0; t < 4; ++t) {
+            const Footprint& f = footprints[i][t];
+            // Only tops as low as the best so far: the search stops there.
+            const auto at = atlas.first_fit(f, std::min(resolution, best_top));
+            if (!at) continue;
+            const int top = at->second + f.height;
+            if (top < best_top || (top == best_top && at->first < best.x))
+                best = {at->first, at->second, t}, best_top = top;
+        }
+        if (best_top == INT32_MAX) return false;
+        atlas.add(footprints[i][best.turns], best.x, best.y);
+        placed[i] = best;
+    }
+    return true;
+}
+
+// Chart indices by decreasing key, quantised relative to the largest so a
+// scaled copy of the mesh sorts the same (ties: index).
+std::vector<uint32_t> decreasing(const std::vector<double>& key) {
+    double largest = 0;
+    for (double k : key) largest = std::max(largest, k);
+    std::vector<int64_t> q(key.size());
+    for (size_t i = 0; i < key.size(); ++i) q[i] = largest > 0 ? quantised(key[i] / largest) : 0;
+    std::vector<uint32_t> order(key.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return q[a] > q[b]; });
+    return order;
+}
+
 }  // namespace
 
 double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolution, int padding,
@@ -135,7 +202,7 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
     const size_t n = charts.size();
     std::vector<std::array<std::vector<Vec2>, 4>> turns(n);
     std::vector<std::vector<uint32_t>> sizes(n);
-    std::vector<double> box_area(n);
+    std::vector<double> box_area(n), box_perimeter(n);
     double area = 0;
     for (size_t i = 0; i < n; ++i) {
         const Vec2 size = align_chart(charts[i]);
@@ -144,41 +211,20 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
         for (int t = 0; t < 4; ++t) turns[i][t] = turned(charts[i].uv, t);
         for (uint32_t f : charts[i].faces) sizes[i].push_back(mesh.face_size(f));
         box_area[i] = charts[i].degenerate ? 0 : size.x * size.y;
+        box_perimeter[i] = charts[i].degenerate ? 0 : size.x + size.y;
         if (!charts[i].degenerate) area += uv_area(charts[i].uv, sizes[i]);
     }
-    std::vector<uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    double largest = 0;
-    for (double a : box_area) largest = std::max(largest, a);
-    std::vector<int64_t> key(n);
-    for (size_t i = 0; i < n; ++i) key[i] = largest > 0 ? quantised(box_area[i] / largest) : 0;
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] > key[b]; });
+    // Two orders, largest area first, then longest perimeter first (which
+    // puts long thin charts in early, before the square is fragmented); a
+    // scale fits when either order fits. Neither wins on every mesh: on
+    // bunny, spot, kitten and teapot the better one is 1 to 7 points ahead.
+    const std::array<std::vector<uint32_t>, 2> orders{decreasing(box_area), decreasing(box_perimeter)};
     std::vector<Placement> placed(n);
     auto fits = [&](double scale) {
-        Occupancy atlas(resolution);
-        for (uint32_t i : order) {
-            // Degenerate charts take one texel whatever the scale.
-            const double s = charts[i].degenerate ? 1 : scale;
-            Placement best;
-            const Footprint* best_footprint = nullptr;
-            int best_top = INT32_MAX;
-            std::array<Footprint, 4> footprints;
-            for (int t = 0; t < 4; ++t) {
-                std::vector<Vec2> q = turns[i][t];
-                for (Vec2& p : q) p = p * s;
-                footprints[t] = chart_footprint(q, sizes[i], padding);
-                // Only tops as low as the best so far: the search stops there.
-                const auto at = atlas.first_fit(footprints[t], best_top == INT32_MAX ? resolution : best_top);
-                if (!at) continue;
-                const int top = at->second + footprints[t].height;
-                if (top < best_top || (top == best_top && at->first < best.x))
-                    best = {at->first, at->second, t}, best_top = top, best_footprint = &footprints[t];
-            }
-            if (!best_footprint) return false;
-            atlas.add(*best_footprint, best.x, best.y);
-            placed[i] = best;
-        }
-        return true;
+        const Footprints footprints = footprints_at(scale, charts, turns, sizes, padding);
+        for (const std::vector<uint32_t>& order : orders)
+            if (place_all(footprints, order, resolution, placed)) return true;
+        return false;
     };
     double scale = texels_per_unit;
     if (scale > 0) {
