@@ -34,6 +34,8 @@ struct Footprint {
     // taken anywhere under it rules out a whole range of placements at once.
     std::vector<int> core_first, core_end;
     std::vector<int> core_order;             // rows by decreasing core length (ties: lower row)
+    // Every run of set texels, row by row: row j's are [row_runs[j], row_runs[j + 1]).
+    std::vector<int> run_first, run_end, row_runs;
     size_t texels = 0;                       // set bits
     const uint64_t* row(int j) const { return bits.data() + size_t(j) * size_t(words); }
 };
@@ -62,7 +64,6 @@ public:
     size_t free_texels() const { return free_; }
 
 private:
-    bool collides(const Footprint& f, int x, int y) const;
     const uint64_t* row(int y) const { return bits_.data() + size_t(y) * size_t(stride_); }
     int size_ = 0, stride_ = 0;   // words per row, one more than the square needs, left 0
     std::vector<uint64_t> bits_;

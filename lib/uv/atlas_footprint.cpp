@@ -46,7 +46,10 @@ void set_touched(Footprint& f, const std::vector<Vec2>& q, const std::vector<uin
             const int c1 = std::min(columns - 1, int(std::floor(std::max({t[0].x, t[1].x, t[2].x}))));
             for (int c = std::max(c0, 0); c <= c1; ++c) {
                 double lo = HUGE_VAL, hi = -HUGE_VAL;
-                for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], c, c + 1, lo, hi);
+                if (c0 == c1)   // inside one column, as most triangles of a dense mesh: no clipping
+                    lo = std::min({t[0].y, t[1].y, t[2].y}), hi = std::max({t[0].y, t[1].y, t[2].y});
+                else
+                    for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], c, c + 1, lo, hi);
                 if (lo > hi) continue;
                 const int r0 = std::clamp(int(std::floor(lo)), 0, rows - 1);
                 const int r1 = std::clamp(int(std::ceil(hi)) - 1, r0, rows - 1);
@@ -86,14 +89,17 @@ Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t
     set_touched(f, q, face_sizes, columns, rows);
     dilate(f, padding);
     f.core_first.assign(f.height, 0), f.core_end.assign(f.height, 0);
+    f.row_runs.assign(1, 0);
     for (int y = 0; y < f.height; ++y) {
         const uint64_t* row = f.row(y);
         for (int x = find_texel(row, 0, f.width, true); x < f.width; x = find_texel(row, x, f.width, true)) {
             const int end = find_texel(row, x, f.width, false);
             f.texels += size_t(end - x);
+            f.run_first.push_back(x), f.run_end.push_back(end);
             if (end - x > f.core_end[y] - f.core_first[y]) f.core_first[y] = x, f.core_end[y] = end;
             x = end;
         }
+        f.row_runs.push_back(int(f.run_first.size()));
     }
     f.core_order.resize(f.height);
     for (int y = 0; y < f.height; ++y) f.core_order[y] = y;

@@ -1,6 +1,6 @@
 // The atlas square's taken texels (atlas_bitmap.h): placement tests are
-// bit-parallel, 64 texels of a footprint row ANDed with the square's texels
-// under them at once.
+// bit-parallel, a footprint's run of texels tested against up to 64 of the
+// square's texels under it at once.
 #include "atlas_bitmap.h"
 
 #include <algorithm>
@@ -9,13 +9,6 @@
 namespace meshtex::uv {
 
 namespace {
-
-// The 64 texels of a row starting at column x (the row has a zero word past
-// its last texel, so the word after x's is always there).
-uint64_t window(const uint64_t* row, int x) {
-    const int w = x >> 6, s = x & 63;
-    return s == 0 ? row[w] : (row[w] >> s) | (row[w + 1] << (64 - s));
-}
 
 // The last taken texel of a row in [from, to), or -1.
 int last_taken(const uint64_t* row, int from, int to) {
@@ -35,16 +28,6 @@ Occupancy::Occupancy(int size)
     : size_(size), stride_((size + 63) / 64 + 1), bits_(size_t(size) * size_t(stride_), 0),
       free_(size_t(size) * size_t(size)), longest_free_(size, size) {}
 
-bool Occupancy::collides(const Footprint& f, int x, int y) const {
-    for (int j = 0; j < f.height; ++j) {
-        const uint64_t* under = row(y + j);
-        const uint64_t* mine = f.row(j);
-        for (int k = 0; k < f.words; ++k)
-            if (mine[k] & window(under, x + 64 * k)) return true;
-    }
-    return false;
-}
-
 std::optional<std::pair<int, int>> Occupancy::first_fit(const Footprint& f, int max_top) const {
     if (f.width > size_ || f.texels > free_) return std::nullopt;
     const int last_y = std::min(size_, max_top) - f.height, last_x = size_ - f.width;
@@ -56,25 +39,20 @@ std::optional<std::pair<int, int>> Occupancy::first_fit(const Footprint& f, int 
                 break;
             }
         if (!room) continue;
-        int x = 0;
-        while (x <= last_x) {
-            // A taken texel at column o under row j's core rules out every x
-            // that puts the core over o: jump past them all.
+        // A taken texel at column o under a run of the footprint rules out
+        // every x that puts the run over o: jump past them all. The rows
+        // with the longest runs first, as the likeliest to meet one.
+        for (int x = 0; x <= last_x;) {
             int next = x;
             for (int j : f.core_order) {
-                if (f.core_end[j] == f.core_first[j]) break;
-                const int o = last_taken(row(y + j), x + f.core_first[j], x + f.core_end[j]);
-                if (o >= 0) {
-                    next = o - f.core_first[j] + 1;
-                    break;
-                }
+                const uint64_t* under = row(y + j);
+                for (int r = f.row_runs[j]; r < f.row_runs[j + 1] && next == x; ++r)
+                    if (const int o = last_taken(under, x + f.run_first[r], x + f.run_end[r]); o >= 0)
+                        next = o - f.run_first[r] + 1;
+                if (next != x) break;
             }
-            if (next != x) {
-                x = next;
-                continue;
-            }
-            if (!collides(f, x, y)) return std::pair{x, y};
-            ++x;
+            if (next == x) return std::pair{x, y};
+            x = next;
         }
     }
     return std::nullopt;

@@ -197,6 +197,8 @@ std::vector<uint32_t> decreasing(const std::vector<double>& key) {
 
 }  // namespace
 
+constexpr int kBisectionSteps = 12;
+
 double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolution, int padding,
                    double texels_per_unit) {
     const size_t n = charts.size();
@@ -233,7 +235,8 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
                         fmt::format("the charts do not fit a {0}x{0} atlas at this --texel-density", resolution));
     } else {
         // Bisection between a scale that fits and one at which the charts'
-        // area alone exceeds the square; 16 steps leave 2^-16 of the scale.
+        // area alone exceeds the square; 12 steps leave 2^-12 of the scale,
+        // at most 0.05 points of utilisation.
         // The bound is rounded to 1/64 octave so the trial scales, and with
         // them every discrete decision, are the same for a scaled or moved
         // copy of the mesh whose normalised areas differ in the last bits.
@@ -243,7 +246,7 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
             throw Error(ExitStatus::Usage, "",
                         fmt::format("{0} charts with {1} texels of padding do not fit a {2}x{2} atlas", n, padding,
                                     resolution));
-        for (int step = 0; step < 16; ++step) {
+        for (int step = 0; step < kBisectionSteps; ++step) {
             const double mid = 0.5 * (lo + hi);
             (fits(mid) ? lo : hi) = mid;
         }
