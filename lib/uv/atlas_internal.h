@@ -88,8 +88,8 @@ ChartCheck check_chart(const AtlasSurface& surface, const AtlasChart& chart, con
 
 // Packing (atlas_pack.cpp): rotates each chart to its minimal-area bounding
 // rectangle, scales all by one factor (texels per normalised unit; 0: the
-// largest that fits) and drops them onto a skyline of texel columns in the
-// resolution square with padding.
+// largest that fits) and places their padded texel footprints on an
+// occupancy bitmap of the resolution square (atlas_bitmap.h).
 // Rewrites chart.uv in [0, 1]^2. Returns the texels per normalised unit
 // used; throws Error(Usage) when a given density does not fit.
 double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolution, int padding,

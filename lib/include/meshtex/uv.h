@@ -169,8 +169,9 @@ DistortionMetrics measure_distortion(const Mesh& mesh, const DistortionOptions& 
 // (or naming a vertex twice) get charts of their own with a small valid UV
 // triangle. Charts are rotated to their minimal-area bounding rectangle and
 // packed at one texel density into a `resolution` square with `padding`
-// texels around every chart: tetris style, each chart's per-column texel
-// span dropped onto a skyline, in the quarter turn that wastes least.
+// texels around every chart: on texel bitmaps (xatlas style), each chart's
+// touched texels, dilated by the padding, at the lowest free place of the
+// square in the quarter turn with the lowest top, largest first.
 
 struct AtlasOptions {
     int resolution = 1024;             // atlas side in texels, [16, 16384]
@@ -207,8 +208,10 @@ struct AtlasResult {
 // still written into `mesh`; the caller checks result.valid(). The result
 // does not depend on the thread count. Cost: near-linear in the faces for
 // segmentation; LSCM solves one sparse system (LDLT) per chart and retry;
-// packing costs O(charts * resolution * chart width) per trial scale, with
-// 18 trials when the density is not given.
+// packing rasterizes every chart in 4 turns and, per chart, scans the rows
+// of the square with about one word operation per run of taken texels met,
+// per trial scale and order (two orders), with 14 trial scales when the
+// density is not given.
 AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::string& name);
 
 }  // namespace meshtex::uv
