@@ -44,8 +44,12 @@ struct Footprint {
 // 0; `face_sizes` as the chart's faces) touch, closed texel squares, so the
 // footprint is conservative, then dilated by `padding` texels in both axes
 // (a square neighbourhood): two footprints that do not intersect keep their
-// charts 2 * padding texels apart. Cost O(triangle area + width * height).
-Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding);
+// charts 2 * padding texels apart. A footprint wider or taller than `limit`
+// (the square's side) has no texels and size limit + 1: it fits nowhere,
+// and a density far too large for the square costs nothing. Cost
+// O(triangles + width * height * log(padding) / 64).
+Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding,
+                          int limit);
 
 // The taken texels of a `size` square.
 class Occupancy {

@@ -79,11 +79,18 @@ void dilate(Footprint& f, int padding) {
 
 }  // namespace
 
-Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding) {
+Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding,
+                          int limit) {
     double max_x = 0, max_y = 0;
     for (Vec2 p : q) max_x = std::max(max_x, p.x), max_y = std::max(max_y, p.y);
-    const int columns = int(std::floor(max_x)) + 1, rows = int(std::floor(max_y)) + 1;
     Footprint f;
+    // Compared in double: a too large density can take the extent past int.
+    if (!(std::floor(max_x) + 1 + 2 * padding <= limit && std::floor(max_y) + 1 + 2 * padding <= limit)) {
+        f.width = f.height = limit + 1;
+        f.row_runs.assign(1, 0);
+        return f;
+    }
+    const int columns = int(std::floor(max_x)) + 1, rows = int(std::floor(max_y)) + 1;
     f.width = columns + 2 * padding, f.height = rows + 2 * padding, f.words = (f.width + 63) / 64;
     f.bits.assign(size_t(f.words) * f.height, 0);
     set_touched(f, q, face_sizes, columns, rows);

@@ -29,7 +29,7 @@ Occupancy::Occupancy(int size)
       free_(size_t(size) * size_t(size)), longest_free_(size, size) {}
 
 std::optional<std::pair<int, int>> Occupancy::first_fit(const Footprint& f, int max_top) const {
-    if (f.width > size_ || f.texels > free_) return std::nullopt;
+    if (f.width > size_ || f.height > size_ || f.texels > free_) return std::nullopt;
     const int last_y = std::min(size_, max_top) - f.height, last_x = size_ - f.width;
     for (int y = 0; y <= last_y; ++y) {
         bool room = true;

@@ -134,7 +134,7 @@ double uv_area(const std::vector<Vec2>& uv, const std::vector<uint32_t>& face_si
 using Footprints = std::vector<std::array<Footprint, 4>>;
 Footprints footprints_at(double scale, const std::vector<AtlasChart>& charts,
                          const std::vector<std::array<std::vector<Vec2>, 4>>& turns,
-                         const std::vector<std::vector<uint32_t>>& sizes, int padding) {
+                         const std::vector<std::vector<uint32_t>>& sizes, int padding, int resolution) {
     Footprints out(charts.size());
     parallel_for(charts.size() * 4, 1, [&](size_t begin, size_t end) {
         for (size_t k = begin; k < end; ++k) {
@@ -143,7 +143,7 @@ Footprints footprints_at(double scale, const std::vector<AtlasChart>& charts,
             const double s = charts[i].degenerate ? 1 : scale;
             std::vector<Vec2> q = turns[i][t];
             for (Vec2& p : q) p = p * s;
-            out[i][t] = chart_footprint(q, sizes[i], padding);
+            out[i][t] = chart_footprint(q, sizes[i], padding, resolution);
         }
     });
     return out;
@@ -224,7 +224,7 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
     const std::array<std::vector<uint32_t>, 2> orders{decreasing(box_area), decreasing(box_perimeter)};
     std::vector<Placement> placed(n);
     auto fits = [&](double scale) {
-        const Footprints footprints = footprints_at(scale, charts, turns, sizes, padding);
+        const Footprints footprints = footprints_at(scale, charts, turns, sizes, padding, resolution);
         for (const std::vector<uint32_t>& order : orders)
             if (place_all(footprints, order, resolution, placed)) return true;
         return false;
