@@ -6,7 +6,7 @@
 // padding, go to the lowest, then leftmost, free place of the square, in the
 // quarter turn with the lowest top, largest chart first; so charts fill the
 // holes beside, under and inside earlier ones, which a column skyline (the
-// packer before this one, 6 to 11 points of utilisation lower on bunny,
+// packer before this one, 8 to 13 points of utilisation lower on bunny,
 // spot, kitten and teapot) never does. The scale is bisected to the largest
 // at which every chart fits the square.
 //
@@ -149,11 +149,15 @@ Footprints footprints_at(double scale, const std::vector<AtlasChart>& charts,
     return out;
 }
 
+// What a chart's quarter turns compete on: the row of their footprint's top
+// (keeps the layout low and flat) or of its bottom (fills low holes first).
+enum class Rest { Top, Bottom };
+
 // Places the charts in `order`, each at its first fit (lowest, then
-// leftmost) in the quarter turn whose top is lowest (ties: leftmost, then
-// fewest turns). False as soon as one finds no room, or the fewest texels
-// the charts left could take exceed the free ones.
-bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order, int resolution,
+// leftmost) in the quarter turn whose top (or bottom) is lowest (ties:
+// leftmost, then fewest turns). False as soon as one finds no room, or the
+// fewest texels the charts left could take exceed the free ones.
+bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order, Rest rest, int resolution,
                std::vector<Placement>& placed) {
     std::vector<size_t> still_needed(order.size() + 1, 0);
     for (size_t k = order.size(); k-- > 0;) {
@@ -166,17 +170,19 @@ bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order,
         if (still_needed[k] > atlas.free_texels()) return false;
         const uint32_t i = order[k];
         Placement best;
-        int best_top = INT32_MAX;
+        int best_row = INT32_MAX;
         for (int t = 0; t < 4; ++t) {
             const Footprint& f = footprints[i][t];
-            // Only tops as low as the best so far: the search stops there.
-            const auto at = atlas.first_fit(f, std::min(resolution, best_top));
+            const int lift = rest == Rest::Top ? f.height : 0;
+            // Only placements as low as the best so far: the search stops there.
+            const int64_t max_top = best_row == INT32_MAX ? resolution : int64_t(best_row) - lift + f.height;
+            const auto at = atlas.first_fit(f, int(std::min<int64_t>(resolution, max_top)));
             if (!at) continue;
-            const int top = at->second + f.height;
-            if (top < best_top || (top == best_top && at->first < best.x))
-                best = {at->first, at->second, t}, best_top = top;
+            const int row = at->second + lift;
+            if (row < best_row || (row == best_row && at->first < best.x))
+                best = {at->first, at->second, t}, best_row = row;
         }
-        if (best_top == INT32_MAX) return false;
+        if (best_row == INT32_MAX) return false;
         atlas.add(footprints[i][best.turns], best.x, best.y);
         placed[i] = best;
     }
@@ -217,16 +223,20 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
         box_perimeter[i] = charts[i].degenerate ? 0 : size.x + size.y;
         if (!charts[i].degenerate) area += uv_area(charts[i].uv, sizes[i]);
     }
-    // Two orders, largest area first, then longest perimeter first (which
-    // puts long thin charts in early, before the square is fragmented); a
-    // scale fits when either order fits. Neither wins on every mesh: on
-    // bunny, spot, kitten and teapot the better one is 1 to 7 points ahead.
+    // Three strategies, tried in turn at each scale: largest area first, then
+    // longest perimeter first (long thin charts in early, before the square
+    // is fragmented), competing on the top; then largest area first on the
+    // bottom. A scale fits when one of them fits. None wins on every mesh:
+    // each of the three is the best on one of bunny, kitten and teapot, by up
+    // to 7 points; a strategy that fails mostly fails early, on the texels.
     const std::array<std::vector<uint32_t>, 2> orders{decreasing(box_area), decreasing(box_perimeter)};
+    const std::array<std::pair<const std::vector<uint32_t>*, Rest>, 3> strategies{
+        {{&orders[0], Rest::Top}, {&orders[1], Rest::Top}, {&orders[0], Rest::Bottom}}};
     std::vector<Placement> placed(n);
     auto fits = [&](double scale) {
         const Footprints footprints = footprints_at(scale, charts, turns, sizes, padding, resolution);
-        for (const std::vector<uint32_t>& order : orders)
-            if (place_all(footprints, order, resolution, placed)) return true;
+        for (const auto& [order, rest] : strategies)
+            if (place_all(footprints, *order, rest, resolution, placed)) return true;
         return false;
     };
     double scale = texels_per_unit;

@@ -210,8 +210,8 @@ struct AtlasResult {
 // segmentation; LSCM solves one sparse system (LDLT) per chart and retry;
 // packing rasterizes every chart in 4 turns and, per chart, scans the rows
 // of the square with about one word operation per run of taken texels met,
-// per trial scale and order (two orders), with 14 trial scales when the
-// density is not given.
+// per trial scale and strategy (up to three orders), with 14 trial scales
+// when the density is not given.
 AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::string& name);
 
 }  // namespace meshtex::uv
