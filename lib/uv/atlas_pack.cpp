@@ -1,19 +1,22 @@
 // Chart packing (atlas_internal.h). Written by hand: no Debian library packs
 // UV charts (shared/reference/uv.md section 2). Each chart is turned to its
 // minimal-area bounding rectangle (the optimal rectangle has a side on a
-// hull edge, Freeman and Shapira 1975), then packed "tetris" style, as
-// UVAtlas does: per texel column, the chart's lowest and highest texel,
-// dilated by the padding, drop onto a skyline of the columns' heights, so
-// charts interlock rather than sit in boxes. Largest first, each in the
-// quarter turn and column that leaves the fewest texels between the skyline
-// and the chart, plus the area under its top (ties: lowest top, then
-// leftmost), 4 to 8 points of utilisation above the lowest top alone; the
-// scale is bisected to the largest at which every chart fits the square.
+// hull edge, Freeman and Shapira 1975), then packed on texel bitmaps as
+// xatlas does (atlas_bitmap.h): the texels a chart touches, dilated by the
+// padding, go to the lowest, then leftmost, free place of the square, in the
+// quarter turn with the lowest top, largest chart first; so charts fill the
+// holes beside, under and inside earlier ones, which a column skyline (the
+// packer before this one, 8 to 13 points of utilisation lower on bunny,
+// spot, kitten and teapot) never does. The scale is bisected to the largest
+// at which every chart fits the square.
 //
-// No overlap by construction: a chart lies above the dilated tops of every
-// earlier chart in its dilated columns, and charts sharing no dilated column
-// are 2 * padding texels apart horizontally; positions are whole texels.
+// No overlap by construction: footprints are disjoint, each covers its
+// chart's closed texels grown by the padding, so charts are 2 * padding
+// texels apart and padding from the edges; positions are whole texels.
+// Mirrored placements are not tried: a mirror reverses the faces' winding.
 #include "atlas_internal.h"
+
+#include "atlas_bitmap.h"
 
 #include <fmt/format.h>
 
@@ -104,56 +107,6 @@ Vec2 align_chart(AtlasChart& chart) {
     return hi - lo;
 }
 
-// A chart's footprint at one scale and turn, relative to its placement
-// (x, y): chart point q goes to (x + padding + q.x, y + padding + q.y), and
-// dilated column d (0 <= d < bottom.size()) holds texel rows
-// [bottom[d], top[d]) with the padding on every side included.
-struct Profile {
-    std::vector<int> bottom, top;
-};
-
-// Column span of segment pq clipped to the slab [x0, x1]: widens [lo, hi].
-void clip_to_slab(Vec2 p, Vec2 q, double x0, double x1, double& lo, double& hi) {
-    if (p.x > q.x) std::swap(p, q);
-    const double a = std::max(p.x, x0), b = std::min(q.x, x1);
-    if (a > b) return;
-    auto y_at = [&](double x) { return q.x == p.x ? p.y : p.y + (q.y - p.y) * (x - p.x) / (q.x - p.x); };
-    const double ya = q.x == p.x ? std::min(p.y, q.y) : y_at(a), yb = q.x == p.x ? std::max(p.y, q.y) : y_at(b);
-    lo = std::min({lo, ya, yb}), hi = std::max({hi, ya, yb});
-}
-
-// Points q (texels, minimum at 0) of the chart's fan triangles.
-Profile profile_of(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding) {
-    double max_x = 0;
-    for (Vec2 p : q) max_x = std::max(max_x, p.x);
-    const int columns = int(std::floor(max_x)) + 1;
-    std::vector<double> lo(columns, HUGE_VAL), hi(columns, -HUGE_VAL);
-    uint32_t first = 0;
-    for (uint32_t n : face_sizes) {
-        for (uint32_t k = 1; k + 1 < n; ++k) {
-            const Vec2 t[3] = {q[first], q[first + k], q[first + k + 1]};
-            const int c0 = int(std::floor(std::min({t[0].x, t[1].x, t[2].x})));
-            const int c1 = int(std::floor(std::max({t[0].x, t[1].x, t[2].x})));
-            for (int c = c0; c <= c1; ++c)
-                for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], c, c + 1, lo[c], hi[c]);
-        }
-        first += n;
-    }
-    Profile p;
-    p.bottom.assign(columns + 2 * padding, INT32_MAX);
-    p.top.assign(columns + 2 * padding, 0);
-    for (int c = 0; c < columns; ++c) {
-        if (lo[c] > hi[c]) continue;   // not reached: a chart's columns are contiguous
-        for (int d = c; d <= c + 2 * padding; ++d) {
-            p.bottom[d] = std::min(p.bottom[d], int(std::floor(lo[c])));
-            p.top[d] = std::max(p.top[d], int(std::ceil(hi[c])) + 2 * padding);
-        }
-    }
-    for (size_t d = 0; d < p.bottom.size(); ++d)
-        if (p.bottom[d] == INT32_MAX) p.bottom[d] = p.top[d];
-    return p;
-}
-
 // The chart's corner UVs turned by `turns` quarter turns, minimum at 0.
 std::vector<Vec2> turned(const std::vector<Vec2>& uv, int turns) {
     std::vector<Vec2> out(uv);
@@ -176,41 +129,89 @@ double uv_area(const std::vector<Vec2>& uv, const std::vector<uint32_t>& face_si
     return 0.5 * doubled;
 }
 
-struct Slot {
-    int64_t score = INT64_MAX;
-    int top = INT32_MAX, x = 0, y = 0;
-};
+// The charts' footprints at one scale, in their four quarter turns. Each is
+// independent of the others, so any thread count gives the same ones.
+using Footprints = std::vector<std::array<Footprint, 4>>;
+Footprints footprints_at(double scale, const std::vector<AtlasChart>& charts,
+                         const std::vector<std::array<std::vector<Vec2>, 4>>& turns,
+                         const std::vector<std::vector<uint32_t>>& sizes, int padding, int resolution) {
+    Footprints out(charts.size());
+    parallel_for(charts.size() * 4, 1, [&](size_t begin, size_t end) {
+        for (size_t k = begin; k < end; ++k) {
+            const size_t i = k / 4, t = k % 4;
+            // Degenerate charts take one texel whatever the scale.
+            const double s = charts[i].degenerate ? 1 : scale;
+            std::vector<Vec2> q = turns[i][t];
+            for (Vec2& p : q) p = p * s;
+            out[i][t] = chart_footprint(q, sizes[i], padding, resolution);
+        }
+    });
+    return out;
+}
 
-// The column where the texels wasted between the skyline and the profile's
-// bottom plus the area below the chart's top over its width is least (ties:
-// lowest top, then leftmost); only slots within `limit`. The second term
-// keeps charts low; it measured about one point of utilisation over waste
-// alone on bunny, spot, kitten and teapot.
-Slot lowest_slot(const std::vector<int>& sky, const Profile& p, int limit) {
-    const int r = int(sky.size()), w = int(p.bottom.size());
-    Slot best;
-    int height = 0;
-    for (int d = 0; d < w; ++d) height = std::max(height, p.top[d]);
-    for (int x = 0; x + w <= r; ++x) {
-        int y = 0;
-        for (int d = 0; d < w; ++d) y = std::max(y, sky[x + d] - p.bottom[d]);
-        if (y + height > limit) continue;
-        int64_t waste = 0;
-        for (int d = 0; d < w; ++d) waste += y + p.bottom[d] - sky[x + d];
-        const int64_t score = (waste + int64_t(y + height) * w) * 4 * limit + (y + height);
-        if (score < best.score) best = {score, y + height, x, y};
+// What a chart's quarter turns compete on: the row of their footprint's top
+// (keeps the layout low and flat) or of its bottom (fills low holes first).
+enum class Rest { Top, Bottom };
+
+// Places the charts in `order`, each at its first fit (lowest, then
+// leftmost) in the quarter turn whose top (or bottom) is lowest (ties:
+// leftmost, then fewest turns). False as soon as one finds no room, or the
+// fewest texels the charts left could take exceed the free ones.
+bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order, Rest rest, int resolution,
+               std::vector<Placement>& placed) {
+    std::vector<size_t> still_needed(order.size() + 1, 0);
+    for (size_t k = order.size(); k-- > 0;) {
+        size_t least = SIZE_MAX;
+        for (const Footprint& f : footprints[order[k]]) least = std::min(least, f.texels);
+        still_needed[k] = still_needed[k + 1] + least;
     }
-    return best;
+    Occupancy atlas(resolution);
+    for (size_t k = 0; k < order.size(); ++k) {
+        if (still_needed[k] > atlas.free_texels()) return false;
+        const uint32_t i = order[k];
+        Placement best;
+        int best_row = INT32_MAX;
+        for (int t = 0; t < 4; ++t) {
+            const Footprint& f = footprints[i][t];
+            const int lift = rest == Rest::Top ? f.height : 0;
+            // Only placements as low as the best so far: the search stops there.
+            const int64_t max_top = best_row == INT32_MAX ? resolution : int64_t(best_row) - lift + f.height;
+            const auto at = atlas.first_fit(f, int(std::min<int64_t>(resolution, max_top)));
+            if (!at) continue;
+            const int row = at->second + lift;
+            if (row < best_row || (row == best_row && at->first < best.x))
+                best = {at->first, at->second, t}, best_row = row;
+        }
+        if (best_row == INT32_MAX) return false;
+        atlas.add(footprints[i][best.turns], best.x, best.y);
+        placed[i] = best;
+    }
+    return true;
+}
+
+// Chart indices by decreasing key, quantised relative to the largest so a
+// scaled copy of the mesh sorts the same (ties: index).
+std::vector<uint32_t> decreasing(const std::vector<double>& key) {
+    double largest = 0;
+    for (double k : key) largest = std::max(largest, k);
+    std::vector<int64_t> q(key.size());
+    for (size_t i = 0; i < key.size(); ++i) q[i] = largest > 0 ? quantised(key[i] / largest) : 0;
+    std::vector<uint32_t> order(key.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return q[a] > q[b]; });
+    return order;
 }
 
 }  // namespace
+
+constexpr int kBisectionSteps = 12;
 
 double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolution, int padding,
                    double texels_per_unit) {
     const size_t n = charts.size();
     std::vector<std::array<std::vector<Vec2>, 4>> turns(n);
     std::vector<std::vector<uint32_t>> sizes(n);
-    std::vector<double> box_area(n);
+    std::vector<double> box_area(n), box_perimeter(n);
     double area = 0;
     for (size_t i = 0; i < n; ++i) {
         const Vec2 size = align_chart(charts[i]);
@@ -219,37 +220,24 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
         for (int t = 0; t < 4; ++t) turns[i][t] = turned(charts[i].uv, t);
         for (uint32_t f : charts[i].faces) sizes[i].push_back(mesh.face_size(f));
         box_area[i] = charts[i].degenerate ? 0 : size.x * size.y;
+        box_perimeter[i] = charts[i].degenerate ? 0 : size.x + size.y;
         if (!charts[i].degenerate) area += uv_area(charts[i].uv, sizes[i]);
     }
-    std::vector<uint32_t> order(n);
-    std::iota(order.begin(), order.end(), 0u);
-    double largest = 0;
-    for (double a : box_area) largest = std::max(largest, a);
-    std::vector<int64_t> key(n);
-    for (size_t i = 0; i < n; ++i) key[i] = largest > 0 ? quantised(box_area[i] / largest) : 0;
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] > key[b]; });
+    // Three strategies, tried in turn at each scale: largest area first, then
+    // longest perimeter first (long thin charts in early, before the square
+    // is fragmented), competing on the top; then largest area first on the
+    // bottom. A scale fits when one of them fits. None wins on every mesh:
+    // each of the three is the best on one of bunny, kitten and teapot, by up
+    // to 7 points; a strategy that fails mostly fails early, on the texels.
+    const std::array<std::vector<uint32_t>, 2> orders{decreasing(box_area), decreasing(box_perimeter)};
+    const std::array<std::pair<const std::vector<uint32_t>*, Rest>, 3> strategies{
+        {{&orders[0], Rest::Top}, {&orders[1], Rest::Top}, {&orders[0], Rest::Bottom}}};
     std::vector<Placement> placed(n);
     auto fits = [&](double scale) {
-        std::vector<int> sky(resolution, 0);
-        for (uint32_t i : order) {
-            // Degenerate charts take one texel whatever the scale.
-            const double s = charts[i].degenerate ? 1 : scale;
-            Slot best;
-            int best_turns = 0;
-            std::vector<Profile> profiles(4);
-            for (int t = 0; t < 4; ++t) {
-                std::vector<Vec2> q = turns[i][t];
-                for (Vec2& p : q) p = p * s;
-                profiles[t] = profile_of(q, sizes[i], padding);
-                if (Slot slot = lowest_slot(sky, profiles[t], resolution); slot.score < best.score)
-                    best = slot, best_turns = t;
-            }
-            if (best.top > resolution) return false;
-            const Profile& p = profiles[best_turns];
-            for (size_t d = 0; d < p.bottom.size(); ++d) sky[best.x + d] = std::max(sky[best.x + d], best.y + p.top[d]);
-            placed[i] = {best.x, best.y, best_turns};
-        }
-        return true;
+        const Footprints footprints = footprints_at(scale, charts, turns, sizes, padding, resolution);
+        for (const auto& [order, rest] : strategies)
+            if (place_all(footprints, *order, rest, resolution, placed)) return true;
+        return false;
     };
     double scale = texels_per_unit;
     if (scale > 0) {
@@ -258,7 +246,8 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
                         fmt::format("the charts do not fit a {0}x{0} atlas at this --texel-density", resolution));
     } else {
         // Bisection between a scale that fits and one at which the charts'
-        // area alone exceeds the square; 16 steps leave 2^-16 of the scale.
+        // area alone exceeds the square; 12 steps leave 2^-12 of the scale,
+        // at most 0.05 points of utilisation.
         // The bound is rounded to 1/64 octave so the trial scales, and with
         // them every discrete decision, are the same for a scaled or moved
         // copy of the mesh whose normalised areas differ in the last bits.
@@ -268,7 +257,7 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
             throw Error(ExitStatus::Usage, "",
                         fmt::format("{0} charts with {1} texels of padding do not fit a {2}x{2} atlas", n, padding,
                                     resolution));
-        for (int step = 0; step < 16; ++step) {
+        for (int step = 0; step < kBisectionSteps; ++step) {
             const double mid = 0.5 * (lo + hi);
             (fits(mid) ? lo : hi) = mid;
         }

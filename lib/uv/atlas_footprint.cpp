@@ -1,0 +1,119 @@
+// A chart's conservative, dilated texel footprint (atlas_bitmap.h).
+#include "atlas_bitmap.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshtex::uv {
+
+namespace {
+
+// Row span of segment pq clipped to the column slab [x0, x1]: widens [lo, hi].
+// A triangle's part in a slab is convex, so the spans of its three sides
+// bound exactly the rows it touches there.
+void clip_to_slab(Vec2 p, Vec2 q, double x0, double x1, double& lo, double& hi) {
+    if (p.x > q.x) std::swap(p, q);
+    const double a = std::max(p.x, x0), b = std::min(q.x, x1);
+    if (a > b) return;
+    if (q.x == p.x) {
+        lo = std::min({lo, p.y, q.y}), hi = std::max({hi, p.y, q.y});
+        return;
+    }
+    const double ya = p.y + (q.y - p.y) * (a - p.x) / (q.x - p.x), yb = p.y + (q.y - p.y) * (b - p.x) / (q.x - p.x);
+    lo = std::min({lo, ya, yb}), hi = std::max({hi, ya, yb});
+}
+
+// Row bits shifted by `s` texels towards higher x, ORed into themselves.
+void or_shifted(uint64_t* row, int words, int s) {
+    const int whole = s >> 6, part = s & 63;
+    for (int k = words - 1; k >= whole; --k) {
+        uint64_t v = row[k - whole] << part;
+        if (part != 0 && k - whole - 1 >= 0) v |= row[k - whole - 1] >> (64 - part);
+        row[k] |= v;
+    }
+}
+
+// Cell (c, r) is set (at texel (c, r) of the footprint, before dilation)
+// when a triangle meets the closed square [c, c + 1] x [r, r + 1] (a point
+// on a texel line counts for the lower one).
+void set_touched(Footprint& f, const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int columns,
+                 int rows) {
+    uint32_t first = 0;
+    for (uint32_t n : face_sizes) {
+        for (uint32_t k = 1; k + 1 < n; ++k) {
+            const Vec2 t[3] = {q[first], q[first + k], q[first + k + 1]};
+            const int c0 = int(std::floor(std::min({t[0].x, t[1].x, t[2].x})));
+            const int c1 = std::min(columns - 1, int(std::floor(std::max({t[0].x, t[1].x, t[2].x}))));
+            for (int c = std::max(c0, 0); c <= c1; ++c) {
+                double lo = HUGE_VAL, hi = -HUGE_VAL;
+                if (c0 == c1)   // inside one column, as most triangles of a dense mesh: no clipping
+                    lo = std::min({t[0].y, t[1].y, t[2].y}), hi = std::max({t[0].y, t[1].y, t[2].y});
+                else
+                    for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], c, c + 1, lo, hi);
+                if (lo > hi) continue;
+                const int r0 = std::clamp(int(std::floor(lo)), 0, rows - 1);
+                const int r1 = std::clamp(int(std::ceil(hi)) - 1, r0, rows - 1);
+                for (int r = r0; r <= r1; ++r) {
+                    uint64_t* row = f.bits.data() + size_t(r) * f.words;
+                    row[c >> 6] |= uint64_t(1) << (c & 63);
+                }
+            }
+        }
+        first += n;
+    }
+}
+
+// Dilation: each set texel spreads over the next 2 * padding texels in x,
+// then in y, which centres the cells (c, r) at (c + padding, r + padding)
+// with padding texels on every side. By doubling (steps 1, 2, 4, ..., the
+// last clipped): O(log padding) passes over the words.
+void dilate(Footprint& f, int padding) {
+    for (int done = 0; done < 2 * padding;) {
+        const int step = std::min(done + 1, 2 * padding - done);
+        for (int y = 0; y < f.height; ++y) or_shifted(f.bits.data() + size_t(y) * f.words, f.words, step);
+        for (int y = f.height - 1; y >= step; --y)
+            for (int k = 0; k < f.words; ++k) f.bits[size_t(y) * f.words + k] |= f.bits[size_t(y - step) * f.words + k];
+        done += step;
+    }
+}
+
+}  // namespace
+
+Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding,
+                          int limit) {
+    double max_x = 0, max_y = 0;
+    for (Vec2 p : q) max_x = std::max(max_x, p.x), max_y = std::max(max_y, p.y);
+    Footprint f;
+    // Compared in double: a too large density can take the extent past int.
+    if (!(std::floor(max_x) + 1 + 2 * padding <= limit && std::floor(max_y) + 1 + 2 * padding <= limit)) {
+        f.width = f.height = limit + 1;
+        f.row_runs.assign(1, 0);
+        return f;
+    }
+    const int columns = int(std::floor(max_x)) + 1, rows = int(std::floor(max_y)) + 1;
+    f.width = columns + 2 * padding, f.height = rows + 2 * padding, f.words = (f.width + 63) / 64;
+    f.bits.assign(size_t(f.words) * f.height, 0);
+    set_touched(f, q, face_sizes, columns, rows);
+    dilate(f, padding);
+    f.core_first.assign(f.height, 0), f.core_end.assign(f.height, 0);
+    f.row_runs.assign(1, 0);
+    for (int y = 0; y < f.height; ++y) {
+        const uint64_t* row = f.row(y);
+        for (int x = find_texel(row, 0, f.width, true); x < f.width; x = find_texel(row, x, f.width, true)) {
+            const int end = find_texel(row, x, f.width, false);
+            f.texels += size_t(end - x);
+            f.run_first.push_back(x), f.run_end.push_back(end);
+            if (end - x > f.core_end[y] - f.core_first[y]) f.core_first[y] = x, f.core_end[y] = end;
+            x = end;
+        }
+        f.row_runs.push_back(int(f.run_first.size()));
+    }
+    f.core_order.resize(f.height);
+    for (int y = 0; y < f.height; ++y) f.core_order[y] = y;
+    std::stable_sort(f.core_order.begin(), f.core_order.end(), [&](int a, int b) {
+        return f.core_end[a] - f.core_first[a] > f.core_end[b] - f.core_first[b];
+    });
+    return f;
+}
+
+}  // namespace meshtex::uv
