@@ -39,19 +39,16 @@ const Vec3 kSeamInk{1, 0, 1};   // magenta: no shading of a grey or textured pre
 }  // namespace
 
 void Shading::operator()(const Fragment& f, float* out) const {
-    const size_t c = size_t(f.triangle) * 3;
-    const Vec3 p = interpolate(f, scene.position[c], scene.position[c + 1], scene.position[c + 2]);
-    Vec3 m = interpolate(f, scene.normal[c], scene.normal[c + 1], scene.normal[c + 2]);
-    Vec3 dm_dx = interpolate_dx(f, scene.normal[c], scene.normal[c + 1], scene.normal[c + 2]);
-    Vec3 dm_dy = interpolate_dy(f, scene.normal[c], scene.normal[c + 1], scene.normal[c + 2]);
-    if (!(length(m) > 1e-12)) {
-        m = cross(scene.position[c + 1] - scene.position[c], scene.position[c + 2] - scene.position[c]);
-        dm_dx = dm_dy = {};
-    }
+    Tri t{f.triangle, scene.triangle_positions(f.triangle), scene.corners(scene.normal, f.triangle), {}};
+    if (!scene.uv.values.empty()) t.uv = scene.corners(scene.uv, f.triangle);
+    const Vec3 p = interpolate(f, t.p[0], t.p[1], t.p[2]);
+    Vec3 m = interpolate(f, t.n[0], t.n[1], t.n[2]);
+    const bool degenerate_normal = !(length(m) > 1e-12);
+    if (degenerate_normal) m = cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
     const Vec3 geometric = normalized(m);
     Vec3 n = geometric;
-    if (options.normal_map) n = normal_mapped(f, c, n);
-    if (options.bump) n = bumped(f, c, n);
+    if (options.normal_map) n = normal_mapped(f, t, n);
+    if (options.bump) n = bumped(f, t, n);
     const double facing = f.front_facing ? 1 : -1;
     n = n * facing;
     Vec3 colour;
@@ -59,14 +56,17 @@ void Shading::operator()(const Fragment& f, float* out) const {
         colour = {texture::srgb_to_linear(float(n.x * 0.5 + 0.5)), texture::srgb_to_linear(float(n.y * 0.5 + 0.5)),
                   texture::srgb_to_linear(float(n.z * 0.5 + 0.5))};
     } else {
-        colour = lit(f, c, p, n, geometric, albedo(f, c));
+        colour = lit(f, t, p, n, geometric, albedo(f, t));
         if (options.environment && options.environment_surface != EnvironmentSurface::None) {
-            // The unit normal's derivative: that of m without its part along m.
+            // The unit normal's derivative: that of m without its part along m
+            // (none where m fell back to the flat normal).
+            const Vec3 dm_dx = degenerate_normal ? Vec3{} : interpolate_dx(f, t.n[0], t.n[1], t.n[2]);
+            const Vec3 dm_dy = degenerate_normal ? Vec3{} : interpolate_dy(f, t.n[0], t.n[1], t.n[2]);
             const double inv = facing / length(m);
             auto unit_derivative = [&](Vec3 dm) { return (dm - geometric * dot(geometric, dm)) * inv; };
             const SurfacePoint s{p,
-                                 interpolate_dx(f, scene.position[c], scene.position[c + 1], scene.position[c + 2]),
-                                 interpolate_dy(f, scene.position[c], scene.position[c + 1], scene.position[c + 2]),
+                                 interpolate_dx(f, t.p[0], t.p[1], t.p[2]),
+                                 interpolate_dy(f, t.p[0], t.p[1], t.p[2]),
                                  n,
                                  unit_derivative(dm_dx),
                                  unit_derivative(dm_dy)};
@@ -79,18 +79,18 @@ void Shading::operator()(const Fragment& f, float* out) const {
 }
 
 // All channels of `map` at the fragment's UV, filtered over its footprint.
-void Shading::sample_map(const texture::MipMap& map, const Fragment& f, size_t c, float* texel) const {
-    const Vec2 uv = interpolate(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
-    const Vec2 dx = interpolate_dx(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
-    const Vec2 dy = interpolate_dy(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+void Shading::sample_map(const texture::MipMap& map, const Fragment& f, const Tri& t, float* texel) const {
+    const Vec2 uv = interpolate(f, t.uv[0], t.uv[1], t.uv[2]);
+    const Vec2 dx = interpolate_dx(f, t.uv[0], t.uv[1], t.uv[2]);
+    const Vec2 dy = interpolate_dy(f, t.uv[0], t.uv[1], t.uv[2]);
     texture::sample(map, uv, dx, dy, options.sampler, texel);
 }
 
-Vec3 Shading::albedo(const Fragment& f, size_t c) const {
+Vec3 Shading::albedo(const Fragment& f, const Tri& t) const {
     if (options.view == PreviewView::UvChecker) {
-        const Vec2 uv = interpolate(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
-        const Vec2 dx = interpolate_dx(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
-        const Vec2 dy = interpolate_dy(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+        const Vec2 uv = interpolate(f, t.uv[0], t.uv[1], t.uv[2]);
+        const Vec2 dx = interpolate_dx(f, t.uv[0], t.uv[1], t.uv[2]);
+        const Vec2 dy = interpolate_dy(f, t.uv[0], t.uv[1], t.uv[2]);
         const double k = options.checker_squares;
         const double su = filtered_square(uv.x * k, (std::abs(dx.x) + std::abs(dy.x)) * k);
         const double sv = filtered_square(uv.y * k, (std::abs(dx.y) + std::abs(dy.y)) * k);
@@ -100,17 +100,17 @@ Vec3 Shading::albedo(const Fragment& f, size_t c) const {
     }
     if (options.albedo) {
         float texel[16];
-        sample_map(*options.albedo, f, c, texel);
+        sample_map(*options.albedo, f, t, texel);
         return rgb(texel, options.albedo->channels());
     }
     return options.base_colour;
 }
 
-// dP/du and dP/dv of triangle c (constant over it), or false when its UVs
+// dP/du and dP/dv of triangle t (constant over it), or false when its UVs
 // have no area.
-bool Shading::surface_derivatives(size_t c, Vec3& pu, Vec3& pv) const {
-    const Vec3 e1 = scene.position[c + 1] - scene.position[c], e2 = scene.position[c + 2] - scene.position[c];
-    const Vec2 t1 = scene.uv[c + 1] - scene.uv[c], t2 = scene.uv[c + 2] - scene.uv[c];
+bool Shading::surface_derivatives(const Tri& t, Vec3& pu, Vec3& pv) const {
+    const Vec3 e1 = t.p[1] - t.p[0], e2 = t.p[2] - t.p[0];
+    const Vec2 t1 = t.uv[1] - t.uv[0], t2 = t.uv[2] - t.uv[0];
     const double det = cross2(t1, t2);
     if (!(std::abs(det) > 1e-300)) return false;
     pu = (e1 * t2.y - e2 * t1.y) * (1 / det);
@@ -118,35 +118,37 @@ bool Shading::surface_derivatives(size_t c, Vec3& pu, Vec3& pv) const {
     return true;
 }
 
-Vec3 Shading::normal_mapped(const Fragment& f, size_t c, Vec3 n) const {
-    Vec3 t, b, frame_n = n;
-    if (!scene.tangent.empty()) {
+Vec3 Shading::normal_mapped(const Fragment& f, const Tri& t, Vec3 n) const {
+    Vec3 tangent, bitangent, frame_n = n;
+    if (!scene.tangent.values.empty()) {
         // MikkTSpace's pixel shader: unnormalised interpolated vectors.
-        frame_n = interpolate(f, scene.normal[c], scene.normal[c + 1], scene.normal[c + 2]);
-        t = interpolate(f, scene.tangent[c], scene.tangent[c + 1], scene.tangent[c + 2]);
-        b = cross(frame_n, t) * scene.tangent_sign[c];
+        const Corners<Vec3> tc = scene.corners(scene.tangent, t.index);
+        const double sign = scene.tangent_sign[scene.corner_indices(t.index, scene.tangent.indices)[0]];
+        frame_n = interpolate(f, t.n[0], t.n[1], t.n[2]);
+        tangent = interpolate(f, tc[0], tc[1], tc[2]);
+        bitangent = cross(frame_n, tangent) * sign;
     } else {
         Vec3 pu, pv;
-        if (!surface_derivatives(c, pu, pv)) return n;
-        t = normalized(pu - n * dot(n, pu));
-        b = cross(n, t) * (dot(cross(pu, pv), n) < 0 ? -1 : 1);
+        if (!surface_derivatives(t, pu, pv)) return n;
+        tangent = normalized(pu - n * dot(n, pu));
+        bitangent = cross(n, tangent) * (dot(cross(pu, pv), n) < 0 ? -1 : 1);
     }
     float texel[16];
-    sample_map(*options.normal_map, f, c, texel);
+    sample_map(*options.normal_map, f, t, texel);
     const double tx = texel[0] * 2.0 - 1, ty = (texel[1] * 2.0 - 1) * (options.normal_map_y_down ? -1 : 1),
                  tz = texel[2] * 2.0 - 1;
-    const Vec3 mapped = normalized(t * tx + b * ty + frame_n * tz);
+    const Vec3 mapped = normalized(tangent * tx + bitangent * ty + frame_n * tz);
     return length(mapped) > 0 ? mapped : n;
 }
 
-Vec3 Shading::bumped(const Fragment& f, size_t c, Vec3 n) const {
+Vec3 Shading::bumped(const Fragment& f, const Tri& t, Vec3 n) const {
     Vec3 pu, pv;
-    if (!surface_derivatives(c, pu, pv)) return n;
+    if (!surface_derivatives(t, pu, pv)) return n;
     const texture::MipMap& map = *options.bump;
-    const Vec2 uv = interpolate(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]);
+    const Vec2 uv = interpolate(f, t.uv[0], t.uv[1], t.uv[2]);
     const texture::LodSelection lod =
-        texture::select_lod(map, interpolate_dx(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]),
-                            interpolate_dy(f, scene.uv[c], scene.uv[c + 1], scene.uv[c + 2]), options.sampler);
+        texture::select_lod(map, interpolate_dx(f, t.uv[0], t.uv[1], t.uv[2]),
+                            interpolate_dy(f, t.uv[0], t.uv[1], t.uv[2]), options.sampler);
     const int level = options.sampler.filter == texture::MipFilter::Trilinear ||
                               options.sampler.filter == texture::MipFilter::Anisotropic
                           ? lod.level0
@@ -166,7 +168,7 @@ Vec3 Shading::bumped(const Fragment& f, size_t c, Vec3 n) const {
     return length(perturbed) > 0 ? normalized(perturbed) : n;
 }
 
-Vec3 Shading::lit(const Fragment& f, size_t c, Vec3 p, Vec3 n, Vec3 geometric_n, Vec3 albedo) const {
+Vec3 Shading::lit(const Fragment& f, const Tri& t, Vec3 p, Vec3 n, Vec3 geometric_n, Vec3 albedo) const {
     const Vec3 v = normalized(eye - p);
     const double nl = dot(n, light);
     double k = options.ambient;
@@ -178,12 +180,12 @@ Vec3 Shading::lit(const Fragment& f, size_t c, Vec3 p, Vec3 n, Vec3 geometric_n,
             float texel[16];
             double exponent = options.shininess;
             if (options.shininess_map) {
-                sample_map(*options.shininess_map, f, c, texel);
+                sample_map(*options.shininess_map, f, t, texel);
                 exponent = map_shininess(texel[0]);
             }
             Vec3 colour{1, 1, 1};
             if (options.specular_map) {
-                sample_map(*options.specular_map, f, c, texel);
+                sample_map(*options.specular_map, f, t, texel);
                 colour = rgb(texel, options.specular_map->channels());
             }
             const double nh = std::max(0.0, dot(n, normalized(light + v)));

@@ -7,6 +7,14 @@
 
 namespace meshtex::raster::detail {
 
+// A fragment's triangle as the shader reads it: its corners' values, loaded
+// once per fragment from the scene's index arrays.
+struct ShadedTriangle {
+    size_t index;
+    Corners<Vec3> p, n;
+    Corners<Vec2> uv;   // zero without UVs
+};
+
 struct Shading {
     const RenderOptions& options;
     const Scene& scene;
@@ -18,12 +26,13 @@ struct Shading {
     void operator()(const Fragment& f, float* out) const;
 
 private:
-    void sample_map(const texture::MipMap& map, const Fragment& f, size_t c, float* texel) const;
-    Vec3 albedo(const Fragment& f, size_t c) const;
-    bool surface_derivatives(size_t c, Vec3& pu, Vec3& pv) const;
-    Vec3 normal_mapped(const Fragment& f, size_t c, Vec3 n) const;
-    Vec3 bumped(const Fragment& f, size_t c, Vec3 n) const;
-    Vec3 lit(const Fragment& f, size_t c, Vec3 p, Vec3 n, Vec3 geometric_n, Vec3 albedo) const;
+    using Tri = ShadedTriangle;
+    void sample_map(const texture::MipMap& map, const Fragment& f, const Tri& t, float* texel) const;
+    Vec3 albedo(const Fragment& f, const Tri& t) const;
+    bool surface_derivatives(const Tri& t, Vec3& pu, Vec3& pv) const;
+    Vec3 normal_mapped(const Fragment& f, const Tri& t, Vec3 n) const;
+    Vec3 bumped(const Fragment& f, const Tri& t, Vec3 n) const;
+    Vec3 lit(const Fragment& f, const Tri& t, Vec3 p, Vec3 n, Vec3 geometric_n, Vec3 albedo) const;
     Vec3 edge_lines(const Fragment& f, EdgeBits edges, Vec3 colour, Vec3 ink) const;
 };
 
