@@ -70,12 +70,17 @@ const char* uv_need(const RenderOptions& o) {
     return nullptr;
 }
 
+// Parallel over rows: on a large frame this first touch of the memory
+// (page faults) is a good part of a frame's fixed cost.
 void fill(Framebuffer& frame, Vec3 colour) {
-    for (size_t i = 0; i < frame.colour.pixels.size(); i += 3) {
-        frame.colour.pixels[i] = float(colour.x);
-        frame.colour.pixels[i + 1] = float(colour.y);
-        frame.colour.pixels[i + 2] = float(colour.z);
-    }
+    const size_t row = size_t(frame.width()) * 3;
+    parallel_for(size_t(frame.height()), 16, [&](size_t begin, size_t end) {
+        for (size_t i = begin * row; i < end * row; i += 3) {
+            frame.colour.pixels[i] = float(colour.x);
+            frame.colour.pixels[i + 1] = float(colour.y);
+            frame.colour.pixels[i + 2] = float(colour.z);
+        }
+    });
 }
 
 }  // namespace
@@ -94,7 +99,7 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     result.triangles = scene.indices.size() / 3;
 
     const int factor = supersampling_factor(options.samples);
-    Framebuffer frame(options.width * factor, options.height * factor, 3);
+    Framebuffer frame(options.width * factor, options.height * factor, 3, Image::Unfilled{});   // filled next
     if (options.environment_background && options.environment)
         detail::fill_environment_background(frame, result.camera, *options.environment);
     else

@@ -23,11 +23,11 @@ void append_fan_bits(uint32_t n, Flag&& flag, std::vector<EdgeBits>& bits) {
 // (b, b + k, b + k + 1) of the face starting at corner b, k = 1 .. n - 2.
 std::vector<uint32_t> fan(const Mesh& mesh, const std::vector<uint32_t>& per_corner, size_t triangles) {
     if (mesh.is_triangle_mesh()) return per_corner;
-    std::vector<uint32_t> out;
-    out.reserve(triangles * 3);
+    std::vector<uint32_t> out(triangles * 3);
+    uint32_t* o = out.data();
     for (size_t f = 0; f < mesh.face_count(); ++f) {
         const uint32_t b = mesh.face_begin(f), n = mesh.face_size(f);
-        for (uint32_t k = 1; k + 1 < n; ++k) out.insert(out.end(), {per_corner[b], per_corner[b + k], per_corner[b + k + 1]});
+        for (uint32_t k = 1; k + 1 < n; ++k, o += 3) o[0] = per_corner[b], o[1] = per_corner[b + k], o[2] = per_corner[b + k + 1];
     }
     return out;
 }

@@ -33,6 +33,18 @@ Vec3 rgb(const float* texel, int channels) {
     return {texel[0], texel[1], texel[2]};
 }
 
+// x^e for x in [0, 1]: by repeated squaring when e is a whole number up to
+// 1024 (shininess is, unless a map sets it), a few multiplications instead of
+// std::pow, which was the costliest call of the shader; equal to within a few
+// ulps.
+double highlight_power(double x, double e) {
+    if (!(e >= 0 && e <= 1024 && e == std::floor(e))) return std::pow(x, e);
+    double result = 1;
+    for (auto n = unsigned(e); n; n >>= 1, x *= x)
+        if (n & 1) result *= x;
+    return result;
+}
+
 const Vec3 kWireInk{0.005, 0.005, 0.005};
 const Vec3 kSeamInk{1, 0, 1};   // magenta: no shading of a grey or textured preview produces it
 
@@ -190,7 +202,7 @@ Vec3 Shading::lit(const Fragment& f, const Tri& t, Vec3 p, Vec3 n, Vec3 geometri
             }
             const double nh = std::max(0.0, dot(n, normalized(light + v)));
             const double norm = (exponent + 8) / (8 * std::numbers::pi);   // Giesen 2009
-            highlight = colour * (options.specular * norm * std::pow(nh, exponent) * visible);
+            highlight = colour * (options.specular * norm * highlight_power(nh, exponent) * visible);
         }
     }
     return albedo * k + highlight;

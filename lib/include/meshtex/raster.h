@@ -116,6 +116,11 @@ struct Framebuffer {
     // Colour cleared to 0, depth to `clear_depth`.
     Framebuffer(int width, int height, int channels, float clear_depth = std::numeric_limits<float>::infinity())
         : colour(width, height, channels), depth(size_t(width) * size_t(height), clear_depth) {}
+    // Colour left unfilled, for a caller that writes every pixel before
+    // drawing (one pass over a large frame instead of two); depth cleared.
+    Framebuffer(int width, int height, int channels, Image::Unfilled,
+                float clear_depth = std::numeric_limits<float>::infinity())
+        : colour(width, height, channels, Image::Unfilled{}), depth(size_t(width) * size_t(height), clear_depth) {}
     int width() const { return colour.width; }
     int height() const { return colour.height; }
 };
