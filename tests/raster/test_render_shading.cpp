@@ -53,6 +53,21 @@ TEST(RenderShading, HighlightIsNormalisedBlinnPhong) {
     EXPECT_GT(highlight, 0.01);   // the test means something
 }
 
+// Whole exponents take repeated squaring in the shader, others std::pow:
+// odd ones and one past a power of two exercise every bit of the former.
+TEST(RenderShading, HighlightFollowsWholeAndFractionalExponents) {
+    for (double shininess : {1.0, 7.0, 20.5, 33.0, 65.0}) {
+        raster::RenderOptions o = plane_options();
+        o.shininess = shininess;
+        const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
+        const Vec3 l{0.6, 0, 0.8}, v{0, 0, 1};
+        const Vec3 h = (l + v) * (1 / length(l + v));
+        const double highlight = o.specular * (shininess + 8) / (8 * std::numbers::pi) * std::pow(h.z, shininess);
+        const double k = o.ambient + o.diffuse * 0.8;
+        EXPECT_NEAR(pixel(r.image, 32, 32).y, 0.25 * k + highlight, 1e-6) << "shininess " << shininess;
+    }
+}
+
 TEST(RenderShading, BackFaceIsLitWithTheFlippedNormal) {
     raster::RenderOptions o = plane_options();
     o.specular = 0;
