@@ -17,8 +17,11 @@
 # Without them its columns are skipped with a message.
 #
 # Times: meshtex is the "render" stage of meshtex-render's --report (scene
-# set-up, i.e. clip transform and per-corner attributes, plus drawing; not
-# reading or writing), median of RUNS runs (one run at 4096x4096);
+# set-up, i.e. fan indices, smooth normals and clip transform, the frame's
+# allocation and clear, plus drawing; not reading or writing), median of
+# RUNS runs (one run at 4096x4096); llvmpipe's framebuffer is allocated
+# before its timing starts, so at 4096x4096 meshtex also pays ~270 MB of
+# first-touch page faults that llvmpipe does not;
 # llvmpipe is glClear + glDrawElements + glFinish with the buffers uploaded
 # and the shaders compiled, median of 5 frames (3 at 4096x4096). CPU times
 # are the whole process's, so they include llvmpipe's threads.

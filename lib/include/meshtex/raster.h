@@ -555,8 +555,10 @@ struct RenderResult {
 // has no faces, or has no UVs and a texture (albedo, normal, bump,
 // specular or shininess map) is given, the view is UvChecker or seams are
 // shown. Cost: O(corners + samples); the
-// triangles are drawn in parallel over tiles, the per-corner set-up in
-// parallel chunks. A triangle mesh is not copied; polygons are.
+// triangles are drawn in parallel over tiles. The mesh is not copied: the
+// set-up keeps 4 bytes of fan indices per triangle corner (and per channel
+// indexed apart from the positions), a copy of each channel's values and a
+// clip position per vertex; the frame is 16 bytes per sample.
 RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::string& mesh_name = "");
 
 // A contact sheet: `views` renders of one mesh side by side, view k from
