@@ -17,7 +17,9 @@ using namespace meshtex::testing;
 
 namespace {
 
-// Faces beyond which a mesh is left to the end-to-end test.
+// Faces beyond which a mesh is left to the end-to-end test. The layouts are
+// validated at 512 texels square, which keeps the packing fast under the
+// sanitizers; the end-to-end test packs at the default 1024.
 constexpr size_t kMaxFaces = 12000;
 
 std::vector<std::filesystem::path> data_files(const char* folder) {
@@ -47,7 +49,7 @@ void atlas_every_file(const char* folder, bool degenerate_allowed, const char* n
         if (m.face_count() > kMaxFaces) continue;
         SCOPED_TRACE(path.filename().string());
         try {
-            const uv::AtlasResult r = uv::make_atlas(m, {.replace = true}, path.string());
+            const uv::AtlasResult r = uv::make_atlas(m, {.resolution = 512, .replace = true}, path.string());
             expect_valid_atlas(m, r);
             if (!degenerate_allowed) EXPECT_EQ(r.degenerate_faces, 0u);
             ++tested;
