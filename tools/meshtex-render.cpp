@@ -140,10 +140,8 @@ int main(int argc, char** argv) {
     app.add_option("--bump-scale", options.bump_scale, "World units a bump height of 1 stands for")
         ->capture_default_str()
         ->needs(bump_flag);
-    CLI::Option* specular_flag =
-        app.add_option("--specular", specular_path, "Specular colour map (sRGB colour) through the UVs");
-    CLI::Option* shininess_flag = app.add_option(
-        "--shininess", shininess_path, "Shininess map (data): channel 0 t in [0, 1] is the exponent 2 * 512^t");
+    app.add_option("--specular", specular_path, "Specular colour map (sRGB colour) through the UVs");
+    app.add_option("--shininess", shininess_path, "Shininess map (data): channel 0 t in [0, 1] is the exponent 2 * 512^t");
     CLI::Option* shadows_flag = app.add_flag("--shadows", options.shadows, "Shadows of the light from a shadow map");
     app.add_option("--shadow-size", options.shadow_size, "Shadow map texels per side, 16-8192")
         ->capture_default_str()
