@@ -29,20 +29,6 @@ void parse_size(const std::string& text, int& width, int& height) {
     if (!ok) throw Error(ExitStatus::Usage, "", fmt::format("--size '{}': expected W or WxH, e.g. 1024 or 2048x1024", text));
 }
 
-// The pixel type for `bits` in `format`, or Error(Usage) naming what fits
-// (as meshtex-normalmap).
-PixelType pixel_type(const std::string& format, int bits) {
-    if (format == "png" && (bits == 8 || bits == 16)) return bits == 8 ? PixelType::UInt8 : PixelType::UInt16;
-    if (format == "tif" && bits != 32) return bits == 8 ? PixelType::UInt8 : PixelType::UInt16;
-    if (format == "tif") return PixelType::Float;
-    if (format == "exr" && bits != 8) return bits == 16 ? PixelType::Half : PixelType::Float;
-    if (format != "png" && format != "exr" && format != "tif")
-        throw Error(ExitStatus::Usage, "",
-                    fmt::format("cannot write a baked texture as '{}': use png, exr or tif (or --image-format)", format));
-    throw Error(ExitStatus::Usage, "",
-                fmt::format("--bits {} does not fit {}: png takes 8 or 16, exr 16 (half) or 32, tif 8, 16 or 32", bits,
-                            format));
-}
 
 }  // namespace
 
@@ -91,7 +77,7 @@ int main(int argc, char** argv) {
             throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
         if (bits == 0) bits = format == "exr" ? 16 : 8;
         ImageWriteOptions write;
-        write.type = pixel_type(format, bits);
+        write.type = pixel_type_for_bits(format, bits, "a baked texture");
         const bool linear_file = format == "exr" || bits == 32;
         const bake::Ramp ramp = ramp_text.empty() ? bake::Ramp{} : bake::parse_ramp(ramp_text);
         // Colour is sRGB in integer files and linear in float ones; a scalar is data.

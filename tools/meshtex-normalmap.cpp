@@ -12,24 +12,6 @@
 
 using namespace meshtex;
 
-namespace {
-
-// The pixel type for `bits` in `format`, or Error(Usage) naming what fits.
-PixelType pixel_type(const std::string& format, int bits) {
-    if (format == "png" && (bits == 8 || bits == 16)) return bits == 8 ? PixelType::UInt8 : PixelType::UInt16;
-    if (format == "tif" && bits != 32) return bits == 8 ? PixelType::UInt8 : PixelType::UInt16;
-    if (format == "tif") return PixelType::Float;
-    if (format == "exr" && bits != 8) return bits == 16 ? PixelType::Half : PixelType::Float;
-    if (format != "png" && format != "exr" && format != "tif")
-        throw Error(ExitStatus::Usage, "",
-                    fmt::format("cannot write a normal map as '{}': use png, exr or tif (or --image-format)", format));
-    throw Error(ExitStatus::Usage, "",
-                fmt::format("--bits {} does not fit {}: png takes 8 or 16, exr 16 (half) or 32, tif 8, 16 or 32", bits,
-                            format));
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
     cli::Program program("meshtex-normalmap",
@@ -94,7 +76,7 @@ int main(int argc, char** argv) {
             throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
         if (bits == 0) bits = format == "exr" ? 16 : 8;
         ImageWriteOptions write;
-        write.type = pixel_type(format, bits);
+        write.type = pixel_type_for_bits(format, bits, "a normal map");
         write.color_space = "Raw";   // a normal map is data
         // Half is rounded by the writer; integer depths are rounded here.
         options.bits = write.type == PixelType::Half ? 32 : bits;

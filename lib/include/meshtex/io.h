@@ -137,6 +137,11 @@ void load_image_support();
 Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source = nullptr);
 
 enum class PixelType { UInt8, UInt16, Half, Float };
+// The pixel type a `bits`-deep file of `format` (an image_extension) is
+// written with: png 8 or 16 (integers), exr 16 (half) or 32 (float), tif 8,
+// 16 or 32. Throws Error(Usage) naming what fits, `what` naming the image
+// ("a normal map") when the format is none of these.
+PixelType pixel_type_for_bits(const std::string& format, int bits, std::string_view what);
 
 struct ImageWriteOptions {
     PixelType type = PixelType::UInt8;
