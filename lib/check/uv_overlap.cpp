@@ -1,6 +1,6 @@
 // UV_OVERLAP: every face's fan triangles scanned over one repeat-wrapped
-// UV tile at the check resolution (the exact, edge-consistent predicates of
-// uv/texel_scan.h, shared with the overlap metric), into a grid that keeps
+// UV tile at the check resolution (meshtex/texel_scan.h's strict-inside
+// rule, as the overlap metric), into a grid that keeps
 // the first face to cover each texel centre. A face covering texels that
 // earlier faces own overlaps them: it is reported once, with the number of
 // such texels and the first face it met.
@@ -11,7 +11,7 @@
 // whole square) stays linear in the number of rows it touches.
 #include "mesh_rules.h"
 
-#include "../uv/texel_scan.h"
+#include <meshtex/texel_scan.h>
 
 #include <algorithm>
 
@@ -27,17 +27,10 @@ public:
         : resolution_(uint32_t(resolution)), owner_(size_t(resolution) * resolution, kNone),
           owned_(resolution, 0), full_since_(resolution, kNone), overlaps_(faces, 0), first_other_(faces, kNone) {}
 
-    uint32_t resolution() const { return resolution_; }
-    bool row_full(uint32_t) const { return false; }
-    // A face repeating over more than 256 tiles is left to
-    // UV_SPANS_HALF_TEXTURE, which reports it.
-    void saturate() {}
-
     void set_face(uint32_t face) { face_ = face; }
-    void cover_span(uint32_t row, int64_t first, int64_t length) {
-        const int64_t r = resolution_;
-        length = std::min(length, r);   // a span wider than the tile covers each texel of the row
-        uint32_t column = uint32_t(((first % r) + r) % r);
+    void cover_span(int row, int first, int64_t length) {
+        length = std::min<int64_t>(length, resolution_);   // a span wider than the tile covers each texel of the row
+        uint32_t column = uint32_t(first);
         uint32_t* cells = owner_.data() + size_t(row) * resolution_;
         if (full_since_[row] < face_) {   // every texel owned by earlier faces
             overlap(cells[column], uint32_t(length));
@@ -79,17 +72,20 @@ void check_uv_overlap(const MeshContext& m, FindingSink& sink) {
     const Mesh& mesh = m.mesh;
     const int resolution = m.settings.thresholds.resolution;
     OwnerGrid grid(resolution, mesh.face_count());
+    const TexelScan scan{resolution, resolution, EdgeRule::StrictInside, TexelWrap::Repeat};
     const double r = resolution;
     auto texel_point = [&](uint32_t corner) {
         const double* uv = mesh.uv.value(mesh.uv.indices[corner]);
-        return uv::Point{uv[0] * r - 0.5, uv[1] * r - 0.5};
+        return Vec2{uv[0] * r, uv[1] * r};
     };
     for (uint32_t f = 0; f < mesh.face_count(); ++f) {
         grid.set_face(f);
         const uint32_t c0 = mesh.face_begin(f), size = mesh.face_size(f);
         for (uint32_t k = 1; k + 1 < size; ++k) {
-            const uv::Point triangle[3] = {texel_point(c0), texel_point(c0 + k), texel_point(c0 + k + 1)};
-            uv::scan_triangle(triangle, grid);
+            const Vec2 triangle[3] = {texel_point(c0), texel_point(c0 + k), texel_point(c0 + k + 1)};
+            // A face repeating over more than 256 tiles (Unscannable) is
+            // left to UV_SPANS_HALF_TEXTURE, which reports it.
+            scan_texel_centres(triangle, scan, grid);
         }
     }
     for (uint32_t f = 0; f < mesh.face_count(); ++f)

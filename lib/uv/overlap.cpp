@@ -1,7 +1,8 @@
-// Raster overlap test (overlap.h): a bounding-box scanline per triangle with
-// exact edge functions at texel centres, into a grid of saturating counts.
+// Raster overlap test (overlap.h): the texel scanner's strict-inside rule
+// over one repeating tile, into a grid of saturating counts.
 #include "overlap.h"
-#include "texel_scan.h"
+
+#include <meshtex/texel_scan.h>
 
 #include <atomic>
 #include <cmath>
@@ -23,19 +24,17 @@ public:
         : resolution_(uint32_t(resolution)), shared_(shared), counts_(size_t(resolution) * resolution, 0),
           full_(resolution) {}
 
-    uint32_t resolution() const { return resolution_; }
-    bool row_full(uint32_t row) const { return full_[row].load(std::memory_order_relaxed) == resolution_; }
+    bool row_done(int row) const { return full_[row].load(std::memory_order_relaxed) == resolution_; }
 
-    // Adds one to `length` consecutive texels of `row` from (unwrapped)
-    // column `first`, wrapping across the tile as often as needed.
-    void cover_span(uint32_t row, int64_t first, int64_t length) {
-        const int64_t r = resolution_;
-        if (length >= 2 * r) {
+    // Adds one to `length` consecutive texels of `row` from `first`,
+    // wrapping across the tile as often as needed.
+    void cover_span(int row, int first, int64_t length) {
+        if (length >= 2 * int64_t(resolution_)) {
             // Every texel of the row twice, however many more times.
             for (uint32_t i = 0; i < resolution_; ++i) hit(row, i), hit(row, i);
             return;
         }
-        uint32_t column = uint32_t(((first % r) + r) % r);
+        uint32_t column = uint32_t(first);
         for (int64_t k = 0; k < length; ++k) {
             hit(row, column);
             if (++column == resolution_) column = 0;
@@ -78,17 +77,18 @@ private:
 
 TexelCoverage measure_overlap(const Mesh& mesh, int resolution) {
     TexelGrid grid(resolution, thread_count() > 1);
+    const TexelScan scan{resolution, resolution, EdgeRule::StrictInside, TexelWrap::Repeat};
     const double r = resolution;
     auto texel_point = [&](uint32_t corner) {
         const double* uv = mesh.uv.value(mesh.uv.indices[corner]);
-        return Point{uv[0] * r - 0.5, uv[1] * r - 0.5};
+        return Vec2{uv[0] * r, uv[1] * r};
     };
     parallel_for(mesh.face_count(), 4096, [&](size_t begin, size_t end) {
         for (size_t f = begin; f < end; ++f) {
             const uint32_t c0 = mesh.face_begin(f), size = mesh.face_size(f);
             for (uint32_t k = 1; k + 1 < size; ++k) {
-                const Point triangle[3] = {texel_point(c0), texel_point(c0 + k), texel_point(c0 + k + 1)};
-                scan_triangle(triangle, grid);
+                const Vec2 triangle[3] = {texel_point(c0), texel_point(c0 + k), texel_point(c0 + k + 1)};
+                if (scan_texel_centres(triangle, scan, grid) == TexelScanResult::Unscannable) grid.saturate();
             }
         }
     });

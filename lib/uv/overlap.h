@@ -18,10 +18,11 @@ struct TexelCoverage {
 // both edges, and one larger than a tile covers some texels more than once
 // (the texture repeats on it, which counts as overlap).
 //
-// A centre counts only strictly inside a triangle. Each edge's function is
-// evaluated with its ends in a canonical order, so the two triangles beside a
-// shared edge compute the same number with opposite signs and a centre on
-// the edge is inside neither. A triangle whose UV bounding box is wider than
+// A centre counts only strictly inside a triangle (EdgeRule::StrictInside
+// of meshtex/texel_scan.h): each edge's function is evaluated with its ends
+// in a canonical order, so the two triangles beside a shared edge compute the
+// same number with opposite signs and a centre on the edge is inside
+// neither. A triangle whose UV bounding box is wider than
 // 256 tiles (or not finite) is taken to cover every texel twice rather than
 // scanned. Cost O(triangles + covered texels), about 1 byte per texel; the
 // result does not depend on the thread count. The mesh must pass

@@ -52,7 +52,8 @@ struct TexelCoverage {
 // Assigns texels to triangles in two passes.
 //   Centre pass: a texel whose centre lies inside a triangle belongs to it.
 //   Vertices are snapped to 1/256 texel and edge functions evaluated exactly
-//   in 64-bit integers with the top-left rule, so a centre on an edge two
+//   in 64-bit integers with the top-left rule (scan_texel_centres with
+//   EdgeRule::TopLeft, meshtex/texel_scan.h), so a centre on an edge two
 //   triangles share goes to exactly one of them, whichever way they wind
 //   (mirrored islands included): no gaps and no double writes.
 //   Conservative pass (if asked): a texel some triangle overlaps but whose
