@@ -176,7 +176,7 @@ AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::strin
     result.charts = charts.size();
     write_uvs(s, charts, mesh);
     lap("pack");
-    const TexelCoverage coverage = measure_overlap(mesh, options.resolution);
+    const OverlapTexelCounts coverage = measure_overlap(mesh, options.resolution);
     result.covered_texels = coverage.covered;
     result.overlapping_texels = coverage.overlapped;
     result.utilisation = double(coverage.covered) / (double(options.resolution) * options.resolution);

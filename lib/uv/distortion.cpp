@@ -237,7 +237,7 @@ DistortionMetrics measure_distortion(const Mesh& mesh, const DistortionOptions& 
 
     m.overlap_resolution = options.overlap_resolution;
     if (options.overlap_resolution > 0) {
-        TexelCoverage coverage = measure_overlap(mesh, options.overlap_resolution);
+        OverlapTexelCounts coverage = measure_overlap(mesh, options.overlap_resolution);
         m.overlap_texels = coverage.overlapped;
         m.overlap_fraction = coverage.covered ? double(coverage.overlapped) / double(coverage.covered) : 0;
     }

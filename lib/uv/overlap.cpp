@@ -43,8 +43,8 @@ public:
 
     void saturate() { saturated_.store(true, std::memory_order_relaxed); }
 
-    TexelCoverage coverage() const {
-        TexelCoverage c;
+    OverlapTexelCounts coverage() const {
+        OverlapTexelCounts c;
         if (saturated_) return {counts_.size(), counts_.size()};
         for (uint8_t n : counts_) c.covered += n >= 1, c.overlapped += n >= 2;
         return c;
@@ -75,7 +75,7 @@ private:
 
 }  // namespace
 
-TexelCoverage measure_overlap(const Mesh& mesh, int resolution) {
+OverlapTexelCounts measure_overlap(const Mesh& mesh, int resolution) {
     TexelGrid grid(resolution, thread_count() > 1);
     const TexelScan scan{resolution, resolution, EdgeRule::StrictInside, TexelWrap::Repeat};
     const double r = resolution;

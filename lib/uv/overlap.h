@@ -6,7 +6,7 @@
 
 namespace meshtex::uv {
 
-struct TexelCoverage {
+struct OverlapTexelCounts {
     size_t covered = 0;      // texels whose centre is strictly inside at least one triangle
     size_t overlapped = 0;   // ... inside at least two
 };
@@ -27,6 +27,6 @@ struct TexelCoverage {
 // scanned. Cost O(triangles + covered texels), about 1 byte per texel; the
 // result does not depend on the thread count. The mesh must pass
 // find_mesh_defect(), have UVs, and resolution must be in [1, 16384].
-TexelCoverage measure_overlap(const Mesh& mesh, int resolution);
+OverlapTexelCounts measure_overlap(const Mesh& mesh, int resolution);
 
 }  // namespace meshtex::uv
