@@ -49,7 +49,7 @@ void centre_pass(const std::vector<TexelTriangle>& triangles, TexelCoverage& out
     }
 }
 
-// Not uv's chart_footprint scan: that marks squares merely touched, this weighs overlap areas.
+// Not shared with uv's chart_footprint: that marks squares merely touched, this weighs overlap areas.
 void conservative_pass(const std::vector<TexelTriangle>& triangles, TexelCoverage& out) {
     std::vector<double> best_area(out.texels.size(), 0.0);
     for (uint32_t id = 0; id < triangles.size(); ++id) {

@@ -36,6 +36,7 @@ void or_shifted(uint64_t* row, int words, int s) {
 // Cell (c, r) is set (at texel (c, r) of the footprint, before dilation)
 // when a triangle meets the closed square [c, c + 1] x [r, r + 1] (a point
 // on a texel line counts for the lower one).
+// Not shared with raster's conservative pass: that keeps only squares of positive overlap area.
 void set_touched(Footprint& f, const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int columns,
                  int rows) {
     uint32_t first = 0;
