@@ -1,4 +1,4 @@
-// Homogeneous clipping (raster.md, "Clipping"; Giesen, "A trip through the
+// Homogeneous clipping (Blinn and Newell 1978; Giesen, "A trip through the
 // graphics pipeline", part 5): only the near plane is needed for a correct
 // divide, the guard-band planes only keep snapped coordinates inside the
 // int64 budget, so nearly every triangle that leaves the viewport sideways is

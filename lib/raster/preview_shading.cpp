@@ -35,7 +35,7 @@ Vec3 rgb(const float* texel, int channels) {
 
 // x^e for x in [0, 1]: by repeated squaring when e is a whole number up to
 // 1024 (shininess is, unless a map sets it), a few multiplications instead of
-// std::pow, which was the costliest call of the shader; equal to within a few
+// std::pow, otherwise the costliest call of the shader; equal to within a few
 // ulps.
 double highlight_power(double x, double e) {
     if (!(e >= 0 && e <= 1024 && e == std::floor(e))) return std::pow(x, e);

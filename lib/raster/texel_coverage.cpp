@@ -1,5 +1,5 @@
 // Texel coverage: the centre pass is the shared texel scanner's top-left
-// rule (meshtex/texel_scan.h; raster.md, section 1), the conservative pass an
+// rule (meshtex/texel_scan.h), the conservative pass an
 // exact clip of each texel square against the triangle.
 #include <meshtex/raster.h>
 #include <meshtex/texel_scan.h>

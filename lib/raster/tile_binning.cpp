@@ -1,4 +1,4 @@
-// Binning into 64 x 64 tiles (raster.md, "Traversal and threads"; llvmpipe
+// Binning into 64 x 64 tiles (as Mesa's llvmpipe does, lp_limits.h
 // TILE_ORDER 6). Vertices are projected once, triangles are culled, clipped
 // where they must be and appended to the bins of the tiles their bounding
 // box touches, in parallel over fixed chunks of triangles; the chunks are
@@ -40,7 +40,7 @@ struct Context {
     const DrawOptions& options;
 };
 
-// Culls on the snapped integer area (raster.md: never on float area) and
+// Culls on the snapped integer area (the one coverage uses, not a float one) and
 // finds the pixel centres the bounding box holds; false if nothing to draw.
 bool cull_and_bound(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, const Context& ctx,
                     DrawStats& stats, PixelRect& rect) {

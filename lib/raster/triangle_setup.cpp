@@ -1,5 +1,5 @@
 // Triangle setup for one tile.
-// Coverage (raster.md, "Edge functions and the top-left rule"; Pineda 1988;
+// Coverage (Pineda 1988, "A Parallel Algorithm for Polygon Rasterization";
 // D3D11 functional spec 3.4.2, "Rasterization Rules") comes from the snapped
 // integer vertices alone, so it is exact and the same for every triangle
 // sharing an edge.
@@ -36,7 +36,7 @@ Source source_of(const Binning& binning, uint32_t entry) {
 }
 
 // y down, triangle wound so that E_01(p2) > 0: an edge is top-left when it
-// goes up, or is horizontal and goes right (raster.md). Other edges need
+// goes up, or is horizontal and goes right (D3D11's rule). Other edges need
 // E > 0, i.e. E - 1 >= 0 in integers.
 int64_t fill_rule_bias(const ScreenVertex& i, const ScreenVertex& j) {
     int64_t dy = int64_t(j.sy) - i.sy, dx = int64_t(j.sx) - i.sx;

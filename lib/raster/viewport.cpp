@@ -1,6 +1,6 @@
-// Viewport transform and outcodes (raster.md, "Fixed point and ranges" and
-// "Clipping"): NDC y up to a y-down screen, round-to-nearest snapping to
-// 1/256 px as D3D11 and llvmpipe (FIXED_ORDER 8) do.
+// Viewport transform and outcodes (one bit per clip and guard-band plane):
+// NDC y up to a y-down screen, round-to-nearest snapping to 1/256 px as
+// D3D11 (8 sub-pixel bits) and llvmpipe (FIXED_ORDER 8) do.
 #include "viewport.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Watertightness of the screen-space rasterizer (raster.md, section 4):
+// Watertightness of the screen-space rasterizer, by exact counts:
 // meshes that tile the screen cover every pixel centre exactly once, whatever
 // the jitter, sub-pixel offset, winding, diagonal or per-vertex w, and the
 // top-left rule decides centres that lie exactly on edges.

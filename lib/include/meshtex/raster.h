@@ -1,6 +1,6 @@
 // meshtex raster: triangles onto a texel grid, the core the bakers share
-// (reference: shared/reference/raster.md, "UV-space baking with the same
-// core"). Texel space has x to the right and y down, texel (i, j) covering
+// (the screen-space rules run in texel space with w = 1, as lightmap
+// bakers do). Texel space has x to the right and y down, texel (i, j) covering
 // [i, i+1) x [j, j+1) with its centre at (i + 0.5, j + 0.5), the DESIGN.md
 // convention (u = (i + 0.5) / W, v = 1 - (j + 0.5) / H).
 #pragma once
@@ -74,8 +74,8 @@ TexelCoverage rasterize(const std::vector<TexelTriangle>& triangles, int width, 
 void dilate(Image& image, std::vector<uint8_t>& filled, int texels);
 
 // ===========================================================================
-// Screen-space rasterizer: the core of the preview renderer (raster.md,
-// sections 1 and 3). Triangles arrive in homogeneous clip space; the near
+// Screen-space rasterizer: the core of the preview renderer (Pineda 1988,
+// D3D11 fill rules). Triangles arrive in homogeneous clip space; the near
 // plane (w >= near_w) is clipped before the divide, x and y go through a
 // guard band of 2^20 px, vertices snap to 1/256 px, edge functions are exact
 // 64-bit integers with the top-left rule, so triangles sharing an edge cover
@@ -131,7 +131,7 @@ struct Framebuffer {
 // corners 1 and 2 at the pixel centre (corner 0 has 1 - b1 - b2), also for
 // pieces of a clipped triangle; their derivatives are per pixel, exact for the
 // plane, computed as du/dx = (dU/dx - u dQ/dx) / Q with U = u/w and Q = 1/w
-// affine in screen space (raster.md, "Interpolation and derivatives").
+// affine in screen space (the quotient rule applied to u = U / Q).
 struct Fragment {
     int x = 0, y = 0;
     uint32_t triangle = 0;       // index of the submitted triangle
@@ -276,7 +276,7 @@ size_t draw_triangle(const Binning& binning, TriangleSetup& s, Framebuffer& targ
                 if (!(depth < target.depth[index])) continue;
                 target.depth[index] = depth;
             }
-            // Perspective-correct weights once per pixel (raster.md).
+            // Perspective-correct weights once per pixel, for every attribute.
             const double q = s.q.at + s.q.dy * ry + s.q.dx * rx, inv_q = 1 / q;
             Fragment f;
             f.x = x;
