@@ -1,6 +1,6 @@
 // Texel scanning (texel_scan.h): each rule's set-up of a triangle. TopLeft
 // is Pineda's half-space test in integer fixed point with the top-left rule
-// (raster.md, section 1); StrictInside the canonical-order double edge
+// of the D3D11 functional spec; StrictInside the canonical-order double edge
 // functions of the overlap tests.
 #include <meshtex/texel_scan.h>
 
