@@ -1,4 +1,4 @@
-// Sphere and cylinder projections (shared/reference/uv.md section 4): u is
+// Sphere and cylinder projections (docs/uv-mapping.md, same heading): u is
 // the angle about the axis, theta = atan2(d . side, d . seam) of d = p - c,
 // as u = theta / 2 pi in [0, 1); v is the polar angle (sphere) or the height
 // along the axis (cylinder). Seams and poles are resolved per face in

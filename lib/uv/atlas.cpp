@@ -55,8 +55,8 @@ std::vector<Vec2> corner_uvs(const ChartMesh& cm, const std::vector<Vec2>& verte
 // Rounds the chart's UVs to 2^-24 of its extent's power of two. LSCM's UVs
 // for a scaled or moved copy of the mesh differ in their last bits, and the
 // packing's whole-texel decisions would amplify that into another layout;
-// rounded, both copies pack from the same numbers (shared/reference/uv.md:
-// "same result after translating or scaling").
+// rounded, both copies pack from the same numbers (docs/uv-mapping.md,
+// "Scale and position").
 void snap(std::vector<Vec2>& uv) {
     double extent = 0;
     for (Vec2 p : uv) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});

@@ -1,7 +1,7 @@
 // Texel bitmaps of the raster packer (atlas_pack.cpp): a chart's footprint
 // at one scale and turn, and the atlas square's occupancy. Internal to the
 // uv module. Written by hand: no Debian library packs irregular shapes on a
-// bitmap (shared/reference/uv.md section 2); the scheme is xatlas's.
+// bitmap (docs/uv-mapping.md, "Libraries"); the scheme is xatlas's.
 #pragma once
 
 #include <meshtex/core.h>

@@ -1,5 +1,5 @@
-// Validation of one flattened chart (atlas_internal.h; shared/reference/uv.md
-// section 5): finite UVs, no degenerate or flipped triangle, vertex angle
+// Validation of one flattened chart (atlas_internal.h; docs/uv-mapping.md,
+// "Validation"): finite UVs, no degenerate or flipped triangle, vertex angle
 // sums (boundary at most 2 pi, interior 2 pi: xatlas' overlaps without
 // flips show up only here), no crossing boundary edges, and Sander's L2 and
 // L-infinity stretch (Sander et al. 2001, as in distortion.cpp).

@@ -1,8 +1,8 @@
 // Chart flattening by CGAL's LSCM (Surface_mesh_parameterization), the one
-// translation unit of the atlas that includes CGAL. Pinned as
-// shared/reference/uv.md prescribes: CGAL's default Two_vertices_parameterizer_3
+// translation unit of the atlas that includes CGAL. Pinned on the border
+// (docs/uv-mapping.md, "LSCM pinning"): CGAL's default Two_vertices_parameterizer_3
 // pins the extremes of the bounding box's longest axis, which need not be
-// border vertices and gave thousands of flips on spothead; two border
+// border vertices and gives 1,856 flips on spothead; two border
 // vertices far apart give none. CGAL returns OK on degenerate input, so the
 // caller checks the result (check_chart) rather than trusting the code.
 #include "atlas_internal.h"
@@ -74,7 +74,7 @@ std::optional<std::vector<Vec2>> flatten_lscm(const ChartMesh& chart) {
     using Border = SMP::Two_vertices_parameterizer_3<SurfaceMesh>;
     // A direct sparse solver: CGAL's default without CGAL_EIGEN3_ENABLED is
     // OpenNL's conjugate gradients to a residual of 1e-6, whose iteration
-    // count, and so the UVs in their sixth digit, changed with the mesh's
+    // count, and so the UVs in their sixth digit, change with the mesh's
     // scale; LDLT gives the same UVs to rounding (and is faster here).
     using Solver = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_symmetric_matrix<double>::EigenType>>;
     using Lscm = SMP::LSCM_parameterizer_3<SurfaceMesh, Border, Solver>;

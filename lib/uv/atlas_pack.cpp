@@ -1,13 +1,13 @@
 // Chart packing (atlas_internal.h). Written by hand: no Debian library packs
-// UV charts (shared/reference/uv.md section 2). Each chart is turned to its
+// UV charts (docs/uv-mapping.md, "Libraries"). Each chart is turned to its
 // minimal-area bounding rectangle (the optimal rectangle has a side on a
 // hull edge, Freeman and Shapira 1975), then packed on texel bitmaps as
 // xatlas does (atlas_bitmap.h): the texels a chart touches, dilated by the
 // padding, go to the lowest, then leftmost, free place of the square, in the
 // quarter turn with the lowest top, largest chart first; so charts fill the
-// holes beside, under and inside earlier ones, which a column skyline (the
-// packer before this one, 8 to 13 points of utilisation lower on bunny,
-// spot, kitten and teapot) never does. The scale is bisected to the largest
+// holes beside, under and inside earlier ones, which a column skyline (8 to
+// 13 points of utilisation lower when measured on bunny, spot, kitten and
+// teapot) never does. The scale is bisected to the largest
 // at which every chart fits the square.
 //
 // No overlap by construction: footprints are disjoint, each covers its

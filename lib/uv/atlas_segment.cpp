@@ -1,6 +1,6 @@
 // Chart segmentation by greedy region growing (atlas_internal.h). Written by
 // hand: no Debian library segments a mesh into disk charts (CGAL 5.5's
-// parameterization takes one disk; shared/reference/uv.md section 2).
+// parameterization takes one disk; docs/uv-mapping.md, "Libraries").
 //
 // A chart grows best-first (smallest normal deviation, ties by face index)
 // and a face joins only when the chart stays a disk: it must share with the

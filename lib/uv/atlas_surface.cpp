@@ -1,5 +1,5 @@
 // The normalised surface the atlas works on (atlas_internal.h): positions
-// centred and scaled to unit diagonal in double (shared/reference/uv.md:
+// centred and scaled to unit diagonal in double (docs/uv-mapping.md:
 // absolute thresholds on raw coordinates give tiny meshes no charts and far
 // ones degenerate charts), per-face normals and areas, and the consistently
 // oriented manifold adjacency charts may grow across.

@@ -1,5 +1,5 @@
 // Distortion metrics of a UV layout (uv.h, "Distortion metrics";
-// shared/reference/uv.md section 1). Stretch follows Sander, Snyder, Gortler
+// normalised as xatlas' computeMetrics). Stretch follows Sander, Snyder, Gortler
 // and Hoppe, "Texture Mapping Progressive Meshes", SIGGRAPH 2001, section 3:
 // per triangle the Jacobian of UV -> 3D has columns Ss = dq/du, St = dq/dv,
 // and with a = Ss.Ss, b = Ss.St, c = St.St its singular values are

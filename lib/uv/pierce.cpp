@@ -1,5 +1,5 @@
-// Faces the projection axis passes through (shared/reference/uv.md section
-// 4: "Pole inside a face: no consistent u; split at the pierce point").
+// Faces the projection axis passes through (docs/uv-mapping.md, "Sphere
+// and cylinder projections"), and their split at the pierce point.
 // Around such a face u runs through a whole turn, so no assignment of u to
 // its corners can be right. Splitting it into a fan around the point where
 // the axis pierces it gives triangles that each span a small angle, with

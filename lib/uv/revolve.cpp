@@ -1,5 +1,5 @@
-// Surfaces of revolution (uv.h, "Surfaces of revolution"; reference uv.md
-// section 4): a profile of (radius, height) points is sampled into rings,
+// Surfaces of revolution (uv.h and docs/uv-mapping.md, both under that
+// heading): a profile of (radius, height) points is sampled into rings,
 // each ring is swept about the axis in N steps, and the mesh is measured
 // against the true surface afterwards.
 #include "revolve_internal.h"
@@ -53,7 +53,7 @@ static double checked_length(const std::vector<Vec2>& profile, const std::string
 }
 
 // Drops points within `epsilon` of the previous kept point (zero-length
-// segments would give duplicate v and undefined normals, uv.md section 4).
+// segments would give duplicate v and undefined normals).
 static std::vector<Vec2> merge_repeated(const std::vector<Vec2>& profile, double epsilon, const std::string& name,
                                         size_t& merged, Diagnostics& diag) {
     std::vector<Vec2> kept{profile.front()};

@@ -19,7 +19,7 @@ namespace meshtex::uv {
 
 constexpr double kPi = 3.14159265358979323846;
 // Points closer than this times the profile length are one point; radii
-// below it are on the axis (uv.md section 4: epsilons relative to the profile).
+// below it are on the axis (relative, so the mesh does not depend on scale).
 constexpr double kRelativeEpsilon = 1e-12;
 constexpr int kMaxSegments = 1 << 20;
 constexpr size_t kMaxRings = size_t(1) << 22;

@@ -1,6 +1,6 @@
 // The mesh of a surface of revolution (revolve_internal.h): ring points are
 // classified (poles, sharp rings), given v, and swept about the axis into
-// positions, UVs, normals, faces and creases (uv.md section 4).
+// positions, UVs, normals, faces and creases (docs/uv-mapping.md).
 #include "revolve_internal.h"
 
 #include <fmt/format.h>
@@ -45,7 +45,7 @@ static Vec2 unit(Vec2 v) { return v * (1 / norm(v)); }
 // profile running up at positive radius faces away from the axis.
 static Vec2 outward(Vec2 tangent) { return {tangent.y, -tangent.x}; }
 
-// Poles, sharp rings and smooth ring tangents (uv.md section 4, "Normals").
+// Poles, sharp rings and smooth ring tangents, from which the normals come.
 static std::vector<Ring> classify_rings(const std::vector<RingPoint>& points, double epsilon, double crease_angle) {
     std::vector<Ring> rings(points.size());
     for (size_t j = 0; j < points.size(); ++j) {
@@ -65,7 +65,7 @@ static std::vector<Ring> classify_rings(const std::vector<RingPoint>& points, do
     return rings;
 }
 
-// v per ring (uv.md section 4): the arc length from the profile's start over
+// v per ring (even texel density): the arc length from the profile's start over
 // its whole length, v = 0 at the first ring and 1 at the last exactly, or the
 // ring index for VMode::Index.
 static void assign_v(std::vector<Ring>& rings, VMode mode) {

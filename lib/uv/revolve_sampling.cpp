@@ -1,7 +1,7 @@
 // Ring points of a profile (revolve_internal.h): the points of a polyline,
 // or samples of a smooth curve, each with its arc length from the start of
-// the profile, from which v is made (uv.md section 4: "v = arc-length
-// fraction along the profile, accumulated in double").
+// the profile, from which v is made (the arc-length fraction along the
+// profile, accumulated in double: even texel density along it).
 #include "revolve_internal.h"
 
 #include <algorithm>

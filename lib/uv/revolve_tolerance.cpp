@@ -1,6 +1,6 @@
 // Measuring a revolved mesh against the true surface of revolution, and the
-// search for the cheapest mesh within a tolerance (revolve_internal.h; uv.md
-// section 4).
+// search for the cheapest mesh within a tolerance (revolve_internal.h;
+// docs/uv-mapping.md, "Surfaces of revolution").
 #include "revolve_internal.h"
 
 #include <fmt/format.h>

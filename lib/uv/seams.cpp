@@ -1,5 +1,5 @@
 // Seams and poles of the sphere and cylinder projections
-// (shared/reference/uv.md section 4, "Sphere and cylinder projection").
+// (docs/uv-mapping.md, "Sphere and cylinder projections").
 //
 // u is an angle, so it jumps from 1 back to 0 where a face crosses the seam
 // and is undefined on the axis. Each face is unwrapped on its own: its

@@ -2,7 +2,7 @@
 // a profile curve, projections (sphere, cylinder, planar, box) with their
 // seams and poles, and the distortion metrics that tell how good any UV
 // layout is. Exact where the mathematics is exact, graceful where it is
-// singular (reference: shared/reference/uv.md).
+// singular (docs/uv-mapping.md).
 #pragma once
 
 #include <meshtex/core.h>
