@@ -1,6 +1,6 @@
 // Internal: tessellating a limit surface face by face, each face only as
 // finely as an error measure asks, watertight because every base edge has
-// one rate that both of its faces use (subdiv.md, section 6). Used by
+// one rate that both of its faces use (OpenSubdiv, "Tessellation"). Used by
 // subdivide's --tolerance and by displace's.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Internal: the limit surface of a mesh, evaluated face by face through
-// OpenSubdiv's Bfr (subdiv.md, section 2), with positions, unit normals and
+// OpenSubdiv's Bfr (its "BFR Overview"), with positions, unit normals and
 // UVs in double.
 #pragma once
 
@@ -25,7 +25,7 @@ using SurfaceFactory = Bfr::RefinerSurfaceFactory<ThreadSafeCache>;
 
 // Bfr's limit surface is exact wherever its patches are regular and
 // approximated by Gregory patches in a region of parametric size 2^-level
-// around each extraordinary vertex (subdiv.md, section 4), and near a
+// around each extraordinary vertex (docs/subdivision.md), and near a
 // semi-sharp crease until the level reaches its sharpness. So a face is
 // prepared for the finest rate it will be sampled at: the level is chosen so
 // that every sample but the extraordinary vertex itself (where the Gregory

@@ -1,6 +1,6 @@
 // Uniform refinement through OpenSubdiv's Far: positions and face-varying
 // channels interpolated in double, and the exact limit of the output
-// vertices (subdiv.md, "Exact oracle": Limit() applies the last level's
+// vertices (docs/subdivision.md: Limit() applies the last level's
 // vertex rule, so refine past every semi-sharp crease first).
 #include "topology.h"
 

@@ -1,7 +1,7 @@
 // meshtex subdiv: subdivision surfaces through OpenSubdiv (Far), with every
 // scheme option set explicitly, because OpenSubdiv's own defaults (no
 // boundary interpolation, UVs interpolated linearly everywhere) are not what
-// users expect (reference: shared/reference/subdiv.md).
+// users expect (Sdc::Options: VTX_BOUNDARY_NONE, FVAR_LINEAR_ALL).
 #pragma once
 
 #include <meshtex/core.h>
