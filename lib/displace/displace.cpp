@@ -1,4 +1,4 @@
-// Height-map displacement along vertex normals (subdiv.md, section 6:
+// Height-map displacement along vertex normals (RenderMan's convention:
 // P += amplitude * N in object space, "centred" by a midlevel), welded at UV
 // seams by averaging the heights a seam vertex's UVs sample.
 #include <meshtex/displace.h>

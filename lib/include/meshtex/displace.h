@@ -1,6 +1,6 @@
 // meshtex displace: moving a mesh's vertices along their normals by a height
-// map sampled at their UVs (reference: shared/reference/subdiv.md,
-// section 6), optionally after uniform subdivision, keeping the surface
+// map sampled at their UVs (RenderMan's PxrDisplace and PxrDispTransform
+// conventions), optionally after uniform subdivision, keeping the surface
 // welded across UV seams.
 #pragma once
 
