@@ -1,5 +1,5 @@
 # Dependency lookup for meshtex on Debian 12, with workarounds for the
-# packaging bugs documented in shared/reference/io.md section 1.
+# packaging bugs of its packages, each explained where it is worked around.
 
 find_package(Threads REQUIRED)
 find_package(fmt REQUIRED)
