@@ -1,9 +1,9 @@
 // Height map to normal map over a mesh's UV layout: each texel inside the
 // layout is traced to its triangle (raster's texel coverage), the height
 // gradient is taken through that triangle's UV-to-surface Jacobian (the
-// surface-gradient formulation, normalmap.md section 2), and the perturbed
+// surface gradient of Mikkelsen 2020, JCGT 9(3)), and the perturbed
 // normal is written in the MikkTSpace frame with the exact inverse of the
-// renderer's transform (section 5), or in object space.
+// renderer's transform (as mikktspace.h asks of bakers), or in object space.
 #include <meshtex/normalmap.h>
 #include <meshtex/raster.h>
 

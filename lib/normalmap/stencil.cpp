@@ -1,5 +1,5 @@
 // Stencil tables. One-sided ends for Clamp: second order
-// (-3 h0 + 4 h1 - h2) / 2 for Central (normalmap.md, section 6), fourth
+// (-3 h0 + 4 h1 - h2) / 2 for Central (weights as in Fornberg 1988), fourth
 // order (-25 h0 + 48 h1 - 36 h2 + 16 h3 - 3 h4) / 12 and
 // (-3 h0 - 10 h1 + 18 h2 - 6 h3 + h4) / 12 for Central4, backward at the
 // last texel for Forward; each is exact on a ramp.

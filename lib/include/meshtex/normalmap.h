@@ -1,5 +1,5 @@
 // meshtex normalmap: tangent-space normal maps from height maps
-// (reference: shared/reference/normalmap.md). Heights are data in [0, 1];
+// (docs/normal-maps.md). Heights are data in [0, 1];
 // a height of 1 stands for height_range world units over texels of
 // texel_width x texel_height world units, so slopes have physical meaning
 // and one setting carries across resolutions.
@@ -12,7 +12,7 @@
 namespace meshtex::normalmap {
 
 // Derivative filters, all scaled to unit gain on a linear ramp. Measured
-// accuracy on plane waves (normalmap.md, section 1): Central4 is the most
+// accuracy on plane waves (docs/normal-maps.md): Central4 is the most
 // accurate by 10-30x below a wavelength of 8 texels; Scharr is the most
 // isotropic 3 x 3; Forward is shifted by half a texel and kept only to
 // match tools that use it.
