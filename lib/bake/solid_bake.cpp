@@ -1,6 +1,6 @@
 // The solid-texture bake: texel coverage, regular n x n sampling over each
 // texel's footprint, gutters shaded through the seam fold, pull-push for
-// the rest (solid.md, sections 3 to 6).
+// the rest (docs/solid-textures.md).
 #include <meshtex/bake.h>
 
 #include "surface_map.h"

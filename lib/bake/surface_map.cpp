@@ -2,7 +2,7 @@
 // Blender's "adjacent faces" margin (texture_margin.cc) done in 3D: rather
 // than copying texels from the other chart, the gutter point is unrolled
 // onto the neighbouring face and the texture evaluated there, so the gutter
-// holds what the other side of the seam holds (solid.md, section 6).
+// holds what the other side of the seam holds (docs/solid-textures.md).
 #include "surface_map.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // meshtex bake: solid (3D procedural) textures baked into a mesh's UV atlas
-// (reference: shared/reference/solid.md). Each texel is traced to its
+// (docs/solid-textures.md). Each texel is traced to its
 // surface point through the texel-space rasterizer (raster::rasterize) and
 // the owning triangle's affine UV-to-surface map, the texture is averaged
 // over the texel's footprint on a regular n x n grid, and the gutters
