@@ -52,7 +52,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/cgal_view.cpp
 file(GLOB _normalmap_sources ${CMAKE_CURRENT_SOURCE_DIR}/normalmap/*.cpp)
 set_source_files_properties(${_normalmap_sources} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 
-# Perlin's noise is bit-exact with the reference only without fused
+# Perlin's noise is bit-exact with his Java reference only without fused
 # multiply-adds, which a -march build would otherwise let GCC contract.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/texture/perlin_noise.cpp
   PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

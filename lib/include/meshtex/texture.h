@@ -376,7 +376,7 @@ inline double perlin_noise(Vec3 p) { return perlin_noise(p.x, p.y, p.z); }
 // 2^25 uniformly random points of its 256^3 period (std::mt19937_64 seed
 // 12345; standard error below 1e-4 for each figure): mean 0.000045,
 // standard deviation 0.270468, E|n| 0.220475, min -0.99869, max 1.00372,
-// RMS |grad n| 1.22454. They agree with solid.md's published figures (E|n|
+// RMS |grad n| 1.22454. They agree with docs/solid-textures.md (E|n|
 // 0.2204, std 0.2705 over 16.7 M samples); the tests re-measure them over
 // 200 000 other points.
 // E|n|, the mean that frequency clamping puts in place of a |noise| octave.
