@@ -11,7 +11,7 @@
 //
 // NVTT converts with setNormalFilter(1, 0, 0, 0) (its 3 x 3 Sobel, unit
 // gain) and a fixed z of 1/16, so its strength is 16 per unit height per
-// texel and its x is mirrored against OpenGL (normalmap.md, sections 1-3);
+// texel and its x is mirrored against OpenGL (docs/normal-maps.md, "NVTT");
 // it is fed the same waves with that height range, reads only 8-bit BGRA,
 // and its x is re-signed before measuring; its gamma is set to 1 (it
 // applies 2.2 by default) and it truncates when encoding. Times are in-process medians of

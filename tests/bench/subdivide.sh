@@ -21,7 +21,7 @@
 # runs against the whole meshtex-subdivide run. Every tool uses the
 # EDGE_ONLY boundary rule (meshtex --boundary edge, Blender's default
 # boundary_smooth ALL); OpenMesh's Catmull-Clark boundary rule differs
-# (subdiv.md section 7). Blender evaluates the limit surface
+# ((4V + a + b) / 6, not (6V + a + b) / 8). Blender evaluates the limit surface
 # (use_limit_surface, quality 3), so compare it with the "to limit" column.
 # Prints Markdown to standard output; takes about 10 minutes on 2 cores.
 # Usage: tests/bench/subdivide.sh [BUILD_DIR] [RUNS]

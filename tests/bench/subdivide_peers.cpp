@@ -12,7 +12,7 @@
 // the same against meshtex's --limit result, both divided by the bounding
 // box diagonal. Vertex orders differ between tools, so this is a point-set
 // distance; it is meaningful only where the tools apply the same rules:
-// closed, crease-free manifolds (subdiv.md section 7: CGAL has no creases,
+// closed, crease-free manifolds (docs/subdivision.md: CGAL has no creases,
 // OpenMesh's Catmull-Clark boundary rule differs). UVs and normals are
 // dropped from the input first, because the peers do not carry them.
 #include <meshtex/adapters/cgal.h>
@@ -166,7 +166,7 @@ static ToolResult run_meshtex(const Mesh& mesh, int levels, subdiv::Scheme schem
     options.scheme = scheme;
     options.levels = levels;
     options.limit = limit;
-    options.boundary = subdiv::Boundary::Edge;  // CGAL's border rule (subdiv.md section 7)
+    options.boundary = subdiv::Boundary::Edge;  // CGAL's border rule, (1, 6, 1) / 8
     Diagnostics diag;
     Mesh result;
     ToolResult out;

@@ -1,5 +1,5 @@
 // Height map to normal map against exact normals: plane waves per filter
-// within the reference's measured errors (normalmap.md, section 1), a
+// within the errors measured in docs/normal-maps.md, a
 // spherical cap, ramps exact to the borders, the flat map, orientation,
 // resolution independence, encoding and bad input.
 #include <meshtex/normalmap.h>
@@ -84,7 +84,7 @@ ImageOptions with_filter(Filter filter) {
     return options;
 }
 
-// The reference's measured mean / max (degrees, worst of 0, 30 and 45
+// docs/normal-maps.md's measured mean / max (degrees, worst of 0, 30 and 45
 // degrees) at wavelengths 64, 16 and 6 texels.
 struct Expected {
     Filter filter;
@@ -111,8 +111,8 @@ TEST(NormalMapImage, PlaneWavesWithinTheMeasuredErrors) {
                 worst.max = std::max(worst.max, e.max);
             }
             SCOPED_TRACE(::testing::Message() << "filter " << int(row.filter) << ", wavelength " << wavelengths[w]);
-            // The reference's figures, rounded to 0.01 degree and measured
-            // on its own grid: allow the rounding and 2 %.
+            // The page's figures, rounded to 0.01 degree and measured
+            // on their own grid: allow the rounding and 2 %.
             EXPECT_LE(worst.mean, row.mean[w] * 1.02 + 0.005);
             EXPECT_LE(worst.max, row.max[w] * 1.02 + 0.005);
             EXPECT_GT(worst.max, row.max[w] * 0.5 - 0.006);   // the figures are the filter's own, not looser

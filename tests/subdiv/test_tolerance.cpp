@@ -1,6 +1,6 @@
 // Tolerance-driven subdivision. The references do not share the code under
 // test: Far's exact limit (uniform refinement then Limit(), the oracle of
-// subdiv.md section 4) checks the Bfr limit the tessellator samples, and the
+// docs/subdivision.md) checks the Bfr limit the tessellator samples, and the
 // uniform levels' errors are measured from Far alone.
 #include <meshtex/io.h>
 #include <meshtex/subdiv.h>

@@ -133,7 +133,7 @@ TEST(SubdivideUniform, LimitOfARegularVertexMatchesTheClosedFormMask) {
 }
 
 // Regular regions converge by 4 per level; next to the cube's valence-3
-// corners by 1/lambda(3) = 2.44 (subdiv.md, "Accuracy").
+// corners by 1/lambda(3) = 2.44 (docs/subdivision.md, "Convergence").
 TEST(SubdivideUniform, ConvergesAtTheKnownRates) {
     Mesh ring = torus(12, 8);
     double d2 = distance_to_limit(ring, 2, subdiv::Scheme::CatmullClark);

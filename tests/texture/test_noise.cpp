@@ -1,5 +1,5 @@
-// Perlin noise against the reference's test value and a literal port of the
-// reference; its zeros, range, statistics and continuity; fBm and
+// Perlin noise against Rosetta Code's check value and a literal port of his
+// Java reference; its zeros, range, statistics and continuity; fBm and
 // turbulence against sums written here; frequency clamping.
 #include <meshtex/texture.h>
 
@@ -84,7 +84,7 @@ Moments moments(const std::vector<Vec3>& points, F f) {
 }  // namespace
 
 TEST(PerlinNoise, ReferenceTestValueToTheLastBit) {
-    // The reference's check value (solid.md, Rosetta Code).
+    // The check value of Rosetta Code's "Perlin noise" task.
     EXPECT_EQ(perlin_noise(3.14, 42, 7), 0.13691995878400012);
     EXPECT_EQ(perlin_noise(Vec3{3.14, 42, 7}), 0.13691995878400012);
 }
@@ -111,8 +111,8 @@ TEST(PerlinNoise, IsExactlyZeroAtLatticePoints) {
 }
 
 TEST(PerlinNoise, RangeAndMomentsMatchThePublishedFigures) {
-    // solid.md: min -0.9987, max 1.0037 over 33.5 M points (1.0272 after local
-    // ascent); std 0.2705, E|n| 0.2204.
+    // docs/solid-textures.md: min -0.9987, max 1.0037 over 33.5 M points
+    // (1.0272 after local ascent); std 0.2705, E|n| 0.2204.
     std::vector<Vec3> points = random_points(200000, 0, 256, 4);
     double lo = 0, hi = 0;
     for (Vec3 p : points) {
@@ -170,8 +170,8 @@ TEST(PerlinNoise, IsDeterministicAndPeriodic256) {
 }
 
 TEST(PerlinNoise, SmallStepsGiveSmallChangesAcrossCellFaces) {
-    // |grad n| stays below 3.3 (solid.md: max observed 3.23); the fade makes
-    // the noise C2, so crossing an integer plane is no different.
+    // |grad n| stays below 3.3 (3.23 the largest in docs/solid-textures.md);
+    // the fade makes the noise C2, so crossing an integer plane is no different.
     const double h = 1e-7;
     for (Vec3 p : random_points(20000, -20, 20, 7)) {
         Vec3 q{std::round(p.x) - h / 2, p.y, p.z};   // straddles the plane x = round(p.x)

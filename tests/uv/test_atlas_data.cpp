@@ -71,8 +71,8 @@ TEST(AtlasData, EveryDegeneracyCase) { atlas_every_file("degenerate", true); }
 // vertices, faces of opposite orientation side by side.
 TEST(AtlasData, NonManifoldOpenSubdivShapes) { atlas_every_file("osd-shapes", true, "nonman"); }
 
-// Spot's LSCM charts, unlike the bumpy sphere's, packed differently when
-// scaled or moved until chart UVs were rounded before packing: a guard of
+// Spot's LSCM charts, unlike the bumpy sphere's, pack differently when
+// scaled or moved unless chart UVs are rounded before packing: a guard of
 // that rounding (and of the quantised ties in segmentation and packing).
 TEST(AtlasData, SpotIsTheSameScaledOrMoved) {
     const std::filesystem::path path = std::filesystem::path(MESHTEX_SHARED_DATA) / "meshes/spot_triangulated.obj";

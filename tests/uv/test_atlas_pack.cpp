@@ -89,7 +89,7 @@ TEST(AtlasPack, ManyEqualSquaresTileTheSquare) {
 TEST(AtlasPack, MixedSquaresFillTheGapsBesideLargeOnes) {
     // 4 squares of side 4, 16 of side 2 and 64 of side 1: area 192; the
     // small ones fill the gaps beside and between the large ones. Measured
-    // 81.6 %; the column skyline packer this replaced reached 70.8 %.
+    // 81.6 %; a column skyline packer reached 70.8 % on the same squares.
     Mesh m;
     int k = 0;
     for (int i = 0; i < 4; ++i, ++k) add_square(m, 10.0 * k, 0, 4);
@@ -105,8 +105,8 @@ TEST(AtlasPack, SmallChartNestsInARingsHole) {
     // The ring alone spans the square at the best scale (about 101 texels
     // per unit); the 3 x 3 square beside it would force the scale down to
     // about 10 / 13 of that (utilisation about 42 %), inside the 6 x 6 hole
-    // it costs nothing (about 70 %). Measured 70.8 %; the column skyline
-    // packer this replaced, which never fills under a chart, 41.2 %.
+    // it costs nothing (about 70 %). Measured 70.8 %; a column skyline
+    // packer, which never fills under a chart, reached 41.2 %.
     Mesh m = slit_ring();
     const size_t ring_faces = m.face_count();
     const uint32_t b = uint32_t(m.positions.size());
