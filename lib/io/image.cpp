@@ -245,8 +245,8 @@ const io::ImageCodec kCodec = {io::kImageCodecVersion, decode_image, encode_imag
 }  // namespace meshtex
 
 // OpenEXR's own thread pool is turned off (-1: no worker threads): its
-// threads, started inside a module loaded at run time, were still running
-// when LeakSanitizer stopped the world at exit and crashed its tracer, and
+// threads, started inside a module loaded at run time, are still running
+// when LeakSanitizer stops the world at exit and crash its tracer, and
 // meshtex's images are encoded whole in memory, where the pool buys little.
 extern "C" __attribute__((visibility("default"))) const meshtex::io::ImageCodec* meshtex_image_codec() {
     OIIO::attribute("exr_threads", -1);
