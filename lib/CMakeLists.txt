@@ -1,6 +1,6 @@
 # libmeshtex: one static library, one source directory per module.
 # Modules are listed in dependency order (DESIGN.md's module table).
-set(MESHTEX_MODULES core io uv texture raster bake subdiv displace normalmap check cli)
+set(MESHTEX_MODULES core io uv texture raster render bake subdiv displace normalmap check cli)
 
 set(_sources)
 foreach(module IN LISTS MESHTEX_MODULES)

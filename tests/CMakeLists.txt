@@ -6,7 +6,7 @@ include(GoogleTest)
 set(MESHTEX_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data")
 
 # One GoogleTest binary per module: tests/<module>/*.cpp -> meshtex-test-<module>.
-foreach(module core io uv texture raster bake subdiv displace normalmap check cli)
+foreach(module core io uv texture raster render bake subdiv displace normalmap check cli)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT _tests)
     continue()

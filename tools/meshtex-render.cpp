@@ -4,7 +4,7 @@
 
 #include <meshtex/bake.h>
 #include <meshtex/cli.h>
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 #include <meshtex/texture.h>
 
 #include <CLI/CLI.hpp>
@@ -49,7 +49,7 @@ std::unique_ptr<texture::Environment> read_environment(cli::Program& program, co
 }
 
 // "R,G,B" (sRGB 0-255) to linear RGB, or "environment"; else Error(Usage).
-void parse_background(const std::string& text, raster::RenderOptions& options) {
+void parse_background(const std::string& text, render::RenderOptions& options) {
     if (text == "environment") {
         options.environment_background = true;
         return;
@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
     std::string input = "-", output = "-", image_format, albedo_path, normal_map_path, bump_path, environment_path;
     std::string specular_path, shininess_path;
     std::string size = "512x512", background = "128,128,128";
-    raster::ContactSheetOptions sheet;
-    raster::RenderOptions options;
+    render::ContactSheetOptions sheet;
+    render::RenderOptions options;
     std::vector<double> view{options.framing.azimuth, options.framing.elevation};
     int checker = 0;
     bool normals = false;
@@ -186,25 +186,25 @@ int main(int argc, char** argv) {
         options.framing.azimuth = view[0];
         options.framing.elevation = view[1];
         parse_background(background, options);
-        options.environment_surface = reflect_flag->count() > 0   ? raster::EnvironmentSurface::Reflect
-                                      : refract_flag->count() > 0 ? raster::EnvironmentSurface::Refract
-                                                                  : raster::EnvironmentSurface::None;
+        options.environment_surface = reflect_flag->count() > 0   ? render::EnvironmentSurface::Reflect
+                                      : refract_flag->count() > 0 ? render::EnvironmentSurface::Refract
+                                                                  : render::EnvironmentSurface::None;
         const bool uses_environment =
-            options.environment_surface != raster::EnvironmentSurface::None || options.environment_background;
+            options.environment_surface != render::EnvironmentSurface::None || options.environment_background;
         if (environment_flag->count() > 0 && !uses_environment)
             throw Error(ExitStatus::Usage, "",
                         "--environment needs --reflect, --refract or --background environment to use it");
         options.sampler.wrap_u = options.sampler.wrap_v = wrap;
         if (checker_flag->count() > 0) {
-            options.view = raster::PreviewView::UvChecker;
+            options.view = render::PreviewView::UvChecker;
             options.checker_squares = checker;
         }
-        if (normals) options.view = raster::PreviewView::Normals;
+        if (normals) options.view = render::PreviewView::Normals;
         const bool contact_sheet = views_flag->count() > 0;
         if (contact_sheet)
-            raster::check_contact_sheet(options, sheet);
+            render::check_contact_sheet(options, sheet);
         else
-            raster::check_render_options(options);
+            render::check_render_options(options);
         const std::string format = image_extension(image_format.empty() ? output : "x." + image_format);
         if (format.empty())
             throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
@@ -254,15 +254,15 @@ int main(int argc, char** argv) {
             if (uses_environment) environment = read_environment(program, environment_path);
             options.environment = environment.get();
         }
-        raster::RenderResult result;
+        render::RenderResult result;
         {
             cli::Stage stage(program, "render");
-            result = contact_sheet ? raster::render_contact_sheet(mesh, options, sheet, input)
-                                   : raster::render(mesh, options, input);
+            result = contact_sheet ? render::render_contact_sheet(mesh, options, sheet, input)
+                                   : render::render(mesh, options, input);
         }
         {
             cli::Stage stage(program, "write");
-            const Image& image = linear_output ? result.image : raster::encode_srgb(result.image);
+            const Image& image = linear_output ? result.image : render::encode_srgb(result.image);
             program.write_file(output, write_image(image, "render." + format, write));
         }
         auto& report = program.report();

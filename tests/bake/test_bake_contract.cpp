@@ -3,7 +3,7 @@
 #include "bake_meshes.h"
 
 #include <meshtex/bake.h>
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 #include <meshtex/texture.h>
 
 #include <gmock/gmock.h>
@@ -33,7 +33,7 @@ TEST(SolidBakeRender, BakedTextureRendersLikeThePerPixelSolidTexture) {
     const bake::BakeResult baked = bake::bake_solid(sphere, texture, {});
     ASSERT_EQ(baked.image.channels, 3);
     const texture::MipMap albedo = texture::build_mipmap(baked.image);
-    raster::RenderOptions options;
+    render::RenderOptions options;
     options.width = options.height = 256;
     options.background = {0, 0, 0};
     options.albedo = &albedo;
@@ -42,10 +42,10 @@ TEST(SolidBakeRender, BakedTextureRendersLikeThePerPixelSolidTexture) {
     // measured), which says nothing about the bake.
     options.samples = 16;
     options.sampler.filter = texture::MipFilter::Anisotropic;
-    const Image from_bake = raster::render(sphere, options).image;
+    const Image from_bake = render::render(sphere, options).image;
     options.albedo = nullptr;
     options.solid = &texture;
-    const Image direct = raster::render(sphere, options).image;
+    const Image direct = render::render(sphere, options).image;
     double sum = 0;
     size_t pixels = 0;
     for (size_t p = 0; p < direct.pixels.size(); p += 3) {

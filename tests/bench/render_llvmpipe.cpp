@@ -13,8 +13,8 @@
 // rasterizer threads included). LP_NUM_THREADS sets llvmpipe's rasterizer
 // threads. Exits 3 (Unsupported) when no llvmpipe context can be made.
 //
-// What matches meshtex-render's defaults (lib/raster/preview_render.cpp):
-//   camera    raster::frame_camera with the default Framing; the matrix is
+// What matches meshtex-render's defaults (lib/render/preview_render.cpp):
+//   camera    render::frame_camera with the default Framing; the matrix is
 //             Camera::clip's (gluPerspective) built from its basis;
 //   normals   the mesh's own, else smooth_vertex_normals, normalised per
 //             fragment and flipped on back faces;
@@ -33,7 +33,7 @@
 // mip levels, and llvmpipe's anisotropic filter, an elliptical weighted
 // average rather than Vulkan's equal probes along the major axis.
 #include <meshtex/cli.h>
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <EGL/egl.h>
@@ -154,7 +154,7 @@ GLuint link_program() {
 }
 
 // Camera::clip as a column-major matrix: rows x, y, z, w of clip space.
-std::array<float, 16> clip_matrix(const raster::Camera& c) {
+std::array<float, 16> clip_matrix(const render::Camera& c) {
     const double f = 1 / std::tan(c.fov_y * std::numbers::pi / 360);
     const double a = (c.far + c.near) / (c.near - c.far), b = 2 * c.far * c.near / (c.near - c.far);
     // Eye space: x = right.(p - eye), y = up.(p - eye), z = back.(p - eye).
@@ -290,7 +290,7 @@ int main(int argc, char** argv) {
         const Mesh mesh = program.read_mesh(mesh_path);
         if (!mesh.uv.present()) throw Error(ExitStatus::InvalidInput, mesh_path, "the mesh has no UVs");
         const Image albedo = read_image(program.read_file(albedo_path), albedo_path);
-        const raster::Camera camera = raster::frame_camera(bounding_box(mesh.positions), {}, width, height);
+        const render::Camera camera = render::frame_camera(bounding_box(mesh.positions), {}, width, height);
         const VertexData data = vertex_data(mesh);
 
         GlContext gl;
@@ -345,7 +345,7 @@ int main(int argc, char** argv) {
 
         const GLuint shaders = link_program();
         glUseProgram(shaders);
-        const raster::RenderOptions defaults;
+        const render::RenderOptions defaults;
         const Vec3 l = camera.right * defaults.light.x + camera.up * defaults.light.y + camera.back * defaults.light.z;
         const Vec3 light = l * (1 / length(l));
         const std::array<float, 16> matrix = clip_matrix(camera);

@@ -4,7 +4,7 @@
 
 #include <utility>
 
-namespace meshtex::raster::detail {
+namespace meshtex::render::detail {
 
 namespace {
 
@@ -100,4 +100,4 @@ Scene build_scene(const Mesh& mesh, const Camera& camera, const SceneNeeds& need
     return s;
 }
 
-}  // namespace meshtex::raster::detail
+}  // namespace meshtex::render::detail

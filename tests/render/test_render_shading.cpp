@@ -3,7 +3,7 @@
 // 1:1, thread independence, the debug views.
 #include "render_scenes.h"
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 #include <meshtex/texture.h>
 
 #include <gtest/gtest.h>
@@ -17,8 +17,8 @@ using namespace render_test;
 namespace {
 
 // A plane facing the camera, lit at 36.87 degrees from its normal (N.L = 0.8).
-raster::RenderOptions plane_options() {
-    raster::RenderOptions o;
+render::RenderOptions plane_options() {
+    render::RenderOptions o;
     o.width = o.height = 65;
     o.camera = front_camera(2);
     o.light = {0.6, 0, 0.8};
@@ -27,9 +27,9 @@ raster::RenderOptions plane_options() {
 }
 
 TEST(RenderShading, PlaneFacingTheLightIsLambertPlusAmbient) {
-    raster::RenderOptions o = plane_options();
+    render::RenderOptions o = plane_options();
     o.specular = 0;
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
     const double k = o.ambient + o.diffuse * 0.8;
     const Vec3 c = pixel(r.image, 32, 32);
     EXPECT_NEAR(c.x, 0.5 * k, 1e-6);
@@ -42,8 +42,8 @@ TEST(RenderShading, PlaneFacingTheLightIsLambertPlusAmbient) {
 }
 
 TEST(RenderShading, HighlightIsNormalisedBlinnPhong) {
-    raster::RenderOptions o = plane_options();
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
+    render::RenderOptions o = plane_options();
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
     // At the image centre V = (0, 0, 1); H = normalize(L + V).
     const Vec3 l{0.6, 0, 0.8}, v{0, 0, 1};
     const Vec3 h = (l + v) * (1 / length(l + v));
@@ -57,9 +57,9 @@ TEST(RenderShading, HighlightIsNormalisedBlinnPhong) {
 // odd ones and one past a power of two exercise every bit of the former.
 TEST(RenderShading, HighlightFollowsWholeAndFractionalExponents) {
     for (double shininess : {1.0, 7.0, 20.5, 33.0, 65.0}) {
-        raster::RenderOptions o = plane_options();
+        render::RenderOptions o = plane_options();
         o.shininess = shininess;
-        const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
+        const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
         const Vec3 l{0.6, 0, 0.8}, v{0, 0, 1};
         const Vec3 h = (l + v) * (1 / length(l + v));
         const double highlight = o.specular * (shininess + 8) / (8 * std::numbers::pi) * std::pow(h.z, shininess);
@@ -69,15 +69,15 @@ TEST(RenderShading, HighlightFollowsWholeAndFractionalExponents) {
 }
 
 TEST(RenderShading, BackFaceIsLitWithTheFlippedNormal) {
-    raster::RenderOptions o = plane_options();
+    render::RenderOptions o = plane_options();
     o.specular = 0;
     Mesh m = quad(-4, -4, 4, 4);
     m.face_vertices = {0, 3, 2, 1};   // clockwise from the camera
     m.normal.values = {0, 0, -1};
-    const raster::RenderResult r = raster::render(m, o);
+    const render::RenderResult r = render::render(m, o);
     EXPECT_NEAR(pixel(r.image, 32, 32).x, 0.5 * (o.ambient + o.diffuse * 0.8), 1e-6);
     o.cull_back_faces = true;
-    const raster::RenderResult culled = raster::render(m, o);
+    const render::RenderResult culled = render::render(m, o);
     EXPECT_NEAR(pixel(culled.image, 32, 32).x, float(o.background.x), 1e-7);
 }
 
@@ -92,7 +92,7 @@ TEST(RenderShading, TexturedQuadReproducesTheAlbedoTexelsOneToOne) {
     const int w = 48, h = 32;
     const Image texture = random_texture(w, h, 7);
     const texture::MipMap map = texture::build_mipmap(texture, {.srgb = true});
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = w;
     o.height = h;
     o.camera = front_camera(2, double(w) / h);
@@ -101,7 +101,7 @@ TEST(RenderShading, TexturedQuadReproducesTheAlbedoTexelsOneToOne) {
     o.ambient = 1;
     o.diffuse = o.specular = 0;
     // The quad exactly covers the view: half height 2 tan(45) = 2.
-    const raster::RenderResult r = raster::render(quad(-2.0 * w / h, -2, 2.0 * w / h, 2), o);
+    const render::RenderResult r = render::render(quad(-2.0 * w / h, -2, 2.0 * w / h, 2), o);
     int mismatches = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
@@ -120,7 +120,7 @@ TEST(RenderShading, MinifiedTextureSamplesTheMipLevelOfItsFootprint) {
     const int w = 48, h = 32;
     const texture::MipMap map = texture::build_mipmap(random_texture(4 * w, 4 * h, 11), {.srgb = true});
     ASSERT_EQ(map.levels[2].width, w);
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = w;
     o.height = h;
     o.camera = front_camera(2, double(w) / h);
@@ -130,7 +130,7 @@ TEST(RenderShading, MinifiedTextureSamplesTheMipLevelOfItsFootprint) {
     o.diffuse = o.specular = 0;
     Mesh m = quad(-2.0 * w / h, -2, 2.0 * w / h, 2);
     for (size_t i = 0; i < m.uv.values.size(); i += 2) m.uv.values[i] += 0.5 / w;
-    const raster::RenderResult r = raster::render(m, o);
+    const render::RenderResult r = render::render(m, o);
     const Image& level = map.levels[2];
     double worst = 0;
     for (int y = 0; y < h; ++y)
@@ -158,7 +158,7 @@ TEST(RenderShading, OutputIsIdenticalForOneAndTwoThreads) {
     const Image texture = random_texture(64, 64, 3);
     const texture::MipMap map = texture::build_mipmap(texture, {.srgb = true});
     for (auto filter : {texture::MipFilter::Trilinear, texture::MipFilter::Anisotropic}) {
-        raster::RenderOptions o;
+        render::RenderOptions o;
         o.width = 150;
         o.height = 130;   // partial tiles
         o.albedo = &map;
@@ -166,9 +166,9 @@ TEST(RenderShading, OutputIsIdenticalForOneAndTwoThreads) {
         o.wireframe = true;
         o.samples = 4;
         set_thread_count(1);
-        const raster::RenderResult a = raster::render(unit_cube(), o);
+        const render::RenderResult a = render::render(unit_cube(), o);
         set_thread_count(2);
-        const raster::RenderResult b = raster::render(unit_cube(), o);
+        const render::RenderResult b = render::render(unit_cube(), o);
         set_thread_count(0);
         ASSERT_EQ(a.image.pixels.size(), b.image.pixels.size());
         EXPECT_EQ(std::memcmp(a.image.pixels.data(), b.image.pixels.data(), a.image.pixels.size() * sizeof(float)), 0);
@@ -178,10 +178,10 @@ TEST(RenderShading, OutputIsIdenticalForOneAndTwoThreads) {
 }
 
 TEST(RenderShading, NormalsViewEncodesTheNormal) {
-    raster::RenderOptions o = plane_options();
-    o.view = raster::PreviewView::Normals;
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
-    const Image encoded = raster::encode_srgb(r.image);
+    render::RenderOptions o = plane_options();
+    o.view = render::PreviewView::Normals;
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
+    const Image encoded = render::encode_srgb(r.image);
     EXPECT_NEAR(encoded.at(10, 20, 0), 0.5, 1e-5);
     EXPECT_NEAR(encoded.at(10, 20, 1), 0.5, 1e-5);
     EXPECT_NEAR(encoded.at(10, 20, 2), 1.0, 1e-5);
@@ -189,14 +189,14 @@ TEST(RenderShading, NormalsViewEncodesTheNormal) {
 
 TEST(RenderShading, UvCheckerAlternatesSquares) {
     // 64 x 64 pixels over the unit UV square, 8 squares per unit: 8 px squares.
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = o.height = 64;
     o.camera = front_camera(2);
-    o.view = raster::PreviewView::UvChecker;
+    o.view = render::PreviewView::UvChecker;
     o.checker_squares = 8;
     o.ambient = 1;
     o.diffuse = o.specular = 0;
-    const raster::RenderResult r = raster::render(quad(-2, -2, 2, 2), o);
+    const render::RenderResult r = render::render(quad(-2, -2, 2, 2), o);
     // Centres of squares: (u, v) square (0, 0) at the bottom left is light.
     const float light = r.image.at(4, 60, 0), dark = r.image.at(12, 60, 0);
     EXPECT_NEAR(light, 0.8, 1e-6);
@@ -207,11 +207,11 @@ TEST(RenderShading, UvCheckerAlternatesSquares) {
 }
 
 TEST(RenderShading, WireframeDrawsPolygonEdgesNotDiagonals) {
-    raster::RenderOptions o = plane_options();
+    render::RenderOptions o = plane_options();
     o.specular = 0;
     o.wireframe = true;
     o.width = o.height = 64;   // 16 px per unit: the quad covers pixels [8, 56)
-    const raster::RenderResult r = raster::render(quad(-1.5, -1.5, 1.5, 1.5), o);
+    const render::RenderResult r = render::render(quad(-1.5, -1.5, 1.5, 1.5), o);
     const double lit = 0.5 * (o.ambient + o.diffuse * 0.8);
     EXPECT_LT(r.image.at(8, 32, 0), 0.6 * lit) << "no line on the polygon edge";
     EXPECT_NEAR(r.image.at(10, 32, 0), lit, 1e-6) << "line wider than a pixel";
@@ -221,13 +221,13 @@ TEST(RenderShading, WireframeDrawsPolygonEdgesNotDiagonals) {
 }
 
 TEST(RenderShading, SupersamplingAveragesInLinearLight) {
-    raster::RenderOptions o = plane_options();
+    render::RenderOptions o = plane_options();
     o.specular = 0;
     o.width = o.height = 64;
     o.samples = 4;
     // 16 px per unit: a quad edge through the middle of pixel column 31
     // (x = 31.5 px), so one of its two sample columns is covered.
-    const raster::RenderResult r = raster::render(quad(31.5 / 16 - 2, -4, 4, 4), o);
+    const render::RenderResult r = render::render(quad(31.5 / 16 - 2, -4, 4, 4), o);
     const double lit = 0.5 * (o.ambient + o.diffuse * 0.8);
     EXPECT_NEAR(r.image.at(31, 10, 0), 0.5 * (lit + o.background.x), 1e-6);
     EXPECT_NEAR(r.image.at(33, 10, 0), lit, 1e-6);
@@ -237,10 +237,10 @@ TEST(RenderShading, MissingUvsAreInvalidInputForTheAlbedo) {
     Mesh m = quad(-1, -1, 1, 1);
     m.uv.indices.clear();
     const texture::MipMap map = texture::build_mipmap(random_texture(4, 4, 1));
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.albedo = &map;
     try {
-        raster::render(m, o, "flat.obj");
+        render::render(m, o, "flat.obj");
         FAIL() << "no error";
     } catch (const Error& e) {
         EXPECT_EQ(e.status(), ExitStatus::InvalidInput);
@@ -250,24 +250,24 @@ TEST(RenderShading, MissingUvsAreInvalidInputForTheAlbedo) {
 
 TEST(RenderShading, OptionsOutOfRangeAreUsageErrors) {
     auto status = [](auto change) {
-        raster::RenderOptions o;
+        render::RenderOptions o;
         change(o);
         try {
-            raster::check_render_options(o);
+            render::check_render_options(o);
         } catch (const Error& e) {
             return e.status();
         }
         return ExitStatus::Success;
     };
-    EXPECT_EQ(status([](raster::RenderOptions&) {}), ExitStatus::Success);
-    EXPECT_EQ(status([](raster::RenderOptions& o) { o.width = 0; }), ExitStatus::Usage);
-    EXPECT_EQ(status([](raster::RenderOptions& o) { o.framing.elevation = 91; }), ExitStatus::Usage);
-    EXPECT_EQ(status([](raster::RenderOptions& o) { o.framing.fov_y = 180; }), ExitStatus::Usage);
-    EXPECT_EQ(status([](raster::RenderOptions& o) { o.framing.distance = 0; }), ExitStatus::Usage);
-    EXPECT_EQ(status([](raster::RenderOptions& o) { o.samples = 2; }), ExitStatus::Usage);
-    EXPECT_EQ(status([](raster::RenderOptions& o) { o.width = 16384, o.samples = 4; }), ExitStatus::Success);
-    EXPECT_EQ(status([](raster::RenderOptions& o) { o.width = 16384, o.samples = 16; }), ExitStatus::Usage);
-    EXPECT_EQ(status([](raster::RenderOptions& o) { o.checker_squares = 0; }), ExitStatus::Usage);
+    EXPECT_EQ(status([](render::RenderOptions&) {}), ExitStatus::Success);
+    EXPECT_EQ(status([](render::RenderOptions& o) { o.width = 0; }), ExitStatus::Usage);
+    EXPECT_EQ(status([](render::RenderOptions& o) { o.framing.elevation = 91; }), ExitStatus::Usage);
+    EXPECT_EQ(status([](render::RenderOptions& o) { o.framing.fov_y = 180; }), ExitStatus::Usage);
+    EXPECT_EQ(status([](render::RenderOptions& o) { o.framing.distance = 0; }), ExitStatus::Usage);
+    EXPECT_EQ(status([](render::RenderOptions& o) { o.samples = 2; }), ExitStatus::Usage);
+    EXPECT_EQ(status([](render::RenderOptions& o) { o.width = 16384, o.samples = 4; }), ExitStatus::Success);
+    EXPECT_EQ(status([](render::RenderOptions& o) { o.width = 16384, o.samples = 16; }), ExitStatus::Usage);
+    EXPECT_EQ(status([](render::RenderOptions& o) { o.checker_squares = 0; }), ExitStatus::Usage);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // A contact sheet: one mesh rendered from views spread evenly in azimuth,
 // the cells laid out in a near-square grid of one image.
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <cassert>
 #include <cmath>
 
-namespace meshtex::raster {
+namespace meshtex::render {
 
 namespace {
 
@@ -69,4 +69,4 @@ RenderResult render_contact_sheet(const Mesh& mesh, const RenderOptions& options
     return result;
 }
 
-}  // namespace meshtex::raster
+}  // namespace meshtex::render

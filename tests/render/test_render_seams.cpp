@@ -3,7 +3,7 @@
 #include "fixtures/meshes.h"
 #include "render_scenes.h"
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <gtest/gtest.h>
 
@@ -67,12 +67,12 @@ TEST(RenderSeams, SeamColourLiesOnExactlyTheSeamEdges) {
     const Mesh cube = meshtex::testing::seamed_quad_cube();
     const std::vector<Edge> edges = classify_edges(cube);
     ASSERT_EQ(edges.size(), 12u);
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = o.height = 160;
     o.specular = 0;
     o.show_seams = true;
-    const raster::RenderResult r = raster::render(cube, o);
-    const raster::Camera& cam = r.camera;
+    const render::RenderResult r = render::render(cube, o);
+    const render::Camera& cam = r.camera;
     auto screen = [&](Vec3 p) {
         const raster::ClipPosition c = cam.clip(p);
         return Vec2{(c.x / c.w + 1) * 0.5 * o.width, (1 - c.y / c.w) * 0.5 * o.height};
@@ -128,12 +128,12 @@ TEST(RenderSeams, BoundaryEdgesAreSeamsAndSharedUvsAreNot) {
     m.add_face({1, 4, 5, 2});
     m.uv.values = {0, 0, 0.5, 0, 0.5, 1, 0, 1, 1, 0, 1, 1, 0.5, 0, 0.5, 1};
     m.uv.indices = {0, 1, 2, 3, 1, 4, 5, 2};
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = o.height = 64;   // 16 px per unit: x = 0 is pixel column boundary 32
     o.camera = front_camera(2);
     o.specular = 0;
     o.show_seams = true;
-    const raster::RenderResult shared = raster::render(m, o);
+    const render::RenderResult shared = render::render(m, o);
     EXPECT_LT(magenta(shared.image, 32, 32), 1e-6);
     EXPECT_GT(magenta(shared.image, 32, 16), 0.4);   // the top edge y = 1, half a pixel above row 16's centre
     EXPECT_GT(magenta(shared.image, 0, 32), 0.4);        // the left edge x = -2 at column 0
@@ -141,20 +141,20 @@ TEST(RenderSeams, BoundaryEdgesAreSeamsAndSharedUvsAreNot) {
     for (std::vector<uint32_t> indices : {std::vector<uint32_t>{0, 1, 2, 3, 6, 4, 5, 2}, {0, 1, 2, 3, 1, 4, 5, 7},
                                           {0, 1, 2, 3, 6, 4, 5, 7}}) {
         m.uv.indices = indices;
-        const raster::RenderResult split = raster::render(m, o);
+        const render::RenderResult split = render::render(m, o);
         EXPECT_GT(magenta(split.image, 32, 32), 0.4) << indices[4] << indices[7];
         EXPECT_GT(magenta(split.image, 31, 32), 0.4) << indices[4] << indices[7];
     }
     o.show_seams = false;
-    EXPECT_LT(magenta(raster::render(m, o).image, 32, 32), 1e-6);
+    EXPECT_LT(magenta(render::render(m, o).image, 32, 32), 1e-6);
 }
 
 TEST(RenderSeams, SeamsNeedUvs) {
     Mesh m = quad(-1, -1, 1, 1);
     m.uv.indices.clear();
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.show_seams = true;
-    EXPECT_THROW(raster::render(m, o), Error);
+    EXPECT_THROW(render::render(m, o), Error);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <cassert>
 #include <cmath>
 
-namespace meshtex::raster::detail {
+namespace meshtex::render::detail {
 
 ShadowMap::ShadowMap(const std::vector<Vec3>& positions, std::span<const uint32_t> indices, Vec3 light, int size)
     : light_(light), size_(size) {
@@ -23,18 +23,18 @@ ShadowMap::ShadowMap(const std::vector<Vec3>& positions, std::span<const uint32_
     right_ = right_ * (1 / length(right_));
     up_ = cross(light, right_);
 
-    std::vector<ClipPosition> clip(positions.size());
+    std::vector<raster::ClipPosition> clip(positions.size());
     parallel_for(positions.size(), 4096, [&](size_t begin, size_t end) {
         for (size_t v = begin; v < end; ++v) {
             const Vec3 d = positions[v] - centre_;
             clip[v] = {dot(d, right_) / radius_, dot(d, up_) / radius_, -dot(d, light_) / radius_, 1};
         }
     });
-    Framebuffer frame(size, size, 1);
-    DrawOptions options;
-    options.depth_test = DepthTest::Less;
+    raster::Framebuffer frame(size, size, 1);
+    raster::DrawOptions options;
+    options.depth_test = raster::DepthTest::Less;
     options.cull_back_faces = false;   // a lone sheet casts its shadow whichever way it winds
-    draw(frame, clip, indices, options, [](const Fragment&, float*) {});
+    raster::draw(frame, clip, indices, options, [](const raster::Fragment&, float*) {});
     depth_ = std::move(frame.depth);
 }
 
@@ -68,4 +68,4 @@ double ShadowMap::lit(Vec3 p, Vec3 n) const {
     return sum / 9;
 }
 
-}  // namespace meshtex::raster::detail
+}  // namespace meshtex::render::detail

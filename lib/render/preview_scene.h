@@ -1,15 +1,15 @@
 // The mesh as the preview renderer's shader reads it: fan triangles indexing
-// each attribute's values. Internal to lib/raster.
+// each attribute's values. Internal to lib/render.
 #pragma once
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
 
-namespace meshtex::raster::detail {
+namespace meshtex::render::detail {
 
 // Edge bits of a triangle: bit k set names the edge opposite corner k.
 using EdgeBits = uint8_t;
@@ -31,7 +31,7 @@ template <class T>
 using Corners = std::array<T, 3>;
 
 struct Scene {
-    std::vector<ClipPosition> clip;   // per vertex
+    std::vector<raster::ClipPosition> clip;   // per vertex
     std::vector<uint32_t> indices;    // three position indices per triangle
     std::span<const Vec3> positions;  // the input mesh's: the Scene must not outlive it
     Attribute<Vec3> normal;
@@ -82,4 +82,4 @@ Scene build_scene(const Mesh& input, const Camera& camera, const SceneNeeds& nee
 // has UVs. Cost: O(corners log corners).
 std::vector<uint8_t> uv_seam_edges(const Mesh& mesh);
 
-}  // namespace meshtex::raster::detail
+}  // namespace meshtex::render::detail

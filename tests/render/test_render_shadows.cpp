@@ -2,7 +2,7 @@
 // no acne on a lone tilted plane, thread independence.
 #include "render_scenes.h"
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <gtest/gtest.h>
 
@@ -34,8 +34,8 @@ double rectangle_distance(double x, double y, double x0, double y0, double x1, d
     return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
 }
 
-raster::RenderOptions shadow_options(Vec3 light) {
-    raster::RenderOptions o;
+render::RenderOptions shadow_options(Vec3 light) {
+    render::RenderOptions o;
     o.width = o.height = 128;   // 1/16 unit per pixel on the ground
     o.camera = front_camera(4);  // camera basis = world basis: the light is in world coordinates
     o.light = light;
@@ -49,8 +49,8 @@ TEST(RenderShadows, OccluderShadowsTheGroundWhereItsProjectionFalls) {
     // Light at 45 degrees from +z towards +x: the occluder's points (x, y, 1)
     // fall on (x - 1, y, 0), so its shadow is [-1, 0] x [-1, 1]. Seen from
     // (0, 0, 4) the occluder itself covers [0, 4/3] x [-4/3, 4/3] of the ground.
-    const raster::RenderOptions o = shadow_options({1, 0, 1});
-    const raster::RenderResult r = raster::render(ground_and_occluder(), o);
+    const render::RenderOptions o = shadow_options({1, 0, 1});
+    const render::RenderResult r = render::render(ground_and_occluder(), o);
     const double lit = 0.8 * (o.ambient + o.diffuse * std::sqrt(0.5)), dark = 0.8 * o.ambient;
     const double px = 1.0 / 16, margin = 2 * px;
     int checked_dark = 0, checked_lit = 0, wrong = 0;
@@ -78,19 +78,19 @@ TEST(RenderShadows, OccluderShadowsTheGroundWhereItsProjectionFalls) {
         }
     }
     // Without shadows the same pixels are lit: the darkness is the shadow's.
-    raster::RenderOptions unshadowed = o;
+    render::RenderOptions unshadowed = o;
     unshadowed.shadows = false;
-    const raster::RenderResult plain = raster::render(ground_and_occluder(), unshadowed);
+    const render::RenderResult plain = render::render(ground_and_occluder(), unshadowed);
     EXPECT_NEAR(plain.image.at(56, 64, 0), lit, 1e-6);   // x = -0.47, inside the shadow
     EXPECT_NEAR(r.image.at(56, 64, 0), dark, 1e-6);
 }
 
 TEST(RenderShadows, LonePlaneLitAtSixtyDegreesHasNoAcne) {
-    raster::RenderOptions o = shadow_options({std::sin(std::numbers::pi / 3), 0, 0.5});
+    render::RenderOptions o = shadow_options({std::sin(std::numbers::pi / 3), 0, 0.5});
     o.width = o.height = 96;
     for (int size : {64, 512, 2048}) {
         o.shadow_size = size;
-        const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
+        const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
         const double lit = 0.8 * (o.ambient + o.diffuse * 0.5);
         int wrong = 0;
         for (int y = 0; y < o.height; ++y)
@@ -100,29 +100,29 @@ TEST(RenderShadows, LonePlaneLitAtSixtyDegreesHasNoAcne) {
 }
 
 TEST(RenderShadows, OutputIsIdenticalForOneAndTwoThreads) {
-    raster::RenderOptions o = shadow_options({1, 0.5, 1});
+    render::RenderOptions o = shadow_options({1, 0.5, 1});
     o.width = 150;
     o.height = 130;
     o.samples = 4;
     o.camera.reset();   // framed, at an angle
     o.specular = 0.3;
     set_thread_count(1);
-    const raster::RenderResult a = raster::render(ground_and_occluder(), o);
+    const render::RenderResult a = render::render(ground_and_occluder(), o);
     set_thread_count(2);
-    const raster::RenderResult b = raster::render(ground_and_occluder(), o);
+    const render::RenderResult b = render::render(ground_and_occluder(), o);
     set_thread_count(0);
     ASSERT_EQ(a.image.pixels.size(), b.image.pixels.size());
     EXPECT_EQ(std::memcmp(a.image.pixels.data(), b.image.pixels.data(), a.image.pixels.size() * sizeof(float)), 0);
 }
 
 TEST(RenderShadows, ShadowSizeOutOfRangeIsAUsageError) {
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.shadow_size = 15;
-    EXPECT_THROW(raster::check_render_options(o), Error);
+    EXPECT_THROW(render::check_render_options(o), Error);
     o.shadow_size = 8193;
-    EXPECT_THROW(raster::check_render_options(o), Error);
+    EXPECT_THROW(render::check_render_options(o), Error);
     o.shadow_size = 16;
-    EXPECT_NO_THROW(raster::check_render_options(o));
+    EXPECT_NO_THROW(render::check_render_options(o));
 }
 
 }  // namespace

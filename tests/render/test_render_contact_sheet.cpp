@@ -2,7 +2,7 @@
 // pixel, in the documented grid; gutters and empty cells are background.
 #include "render_scenes.h"
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <gtest/gtest.h>
 
@@ -26,23 +26,23 @@ Mesh box() {
 }
 
 TEST(RenderContactSheet, EachCellIsTheSingleRenderOfItsView) {
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = 40;
     o.height = 30;
     o.framing.azimuth = 10;
     o.framing.elevation = 25;
     o.wireframe = true;
-    const raster::ContactSheetOptions sheet{.views = 3, .gutter = 3};
-    raster::check_contact_sheet(o, sheet);
-    const raster::RenderResult r = raster::render_contact_sheet(box(), o, sheet);
+    const render::ContactSheetOptions sheet{.views = 3, .gutter = 3};
+    render::check_contact_sheet(o, sheet);
+    const render::RenderResult r = render::render_contact_sheet(box(), o, sheet);
     // 3 views: 2 columns, 2 rows, the last cell empty.
     ASSERT_EQ(r.image.width, 2 * 40 + 3);
     ASSERT_EQ(r.image.height, 2 * 30 + 3);
     size_t fragments = 0;
     for (int k = 0; k < 3; ++k) {
-        raster::RenderOptions single = o;
+        render::RenderOptions single = o;
         single.framing.azimuth = 10 + k * 120;
-        const raster::RenderResult cell = raster::render(box(), single);
+        const render::RenderResult cell = render::render(box(), single);
         fragments += cell.stats.fragments;
         const int x0 = (k % 2) * 43, y0 = (k / 2) * 33;
         int mismatched_rows = 0;
@@ -58,19 +58,19 @@ TEST(RenderContactSheet, EachCellIsTheSingleRenderOfItsView) {
 }
 
 TEST(RenderContactSheet, OneViewIsTheRender) {
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = o.height = 32;
-    const raster::RenderResult sheet = raster::render_contact_sheet(box(), o, {.views = 1, .gutter = 5});
-    const raster::RenderResult single = raster::render(box(), o);
+    const render::RenderResult sheet = render::render_contact_sheet(box(), o, {.views = 1, .gutter = 5});
+    const render::RenderResult single = render::render(box(), o);
     ASSERT_EQ(sheet.image.pixels.size(), single.image.pixels.size());
     EXPECT_EQ(std::memcmp(sheet.image.pixels.data(), single.image.pixels.data(), single.image.pixels.size() * 4), 0);
 }
 
 TEST(RenderContactSheet, OutOfRangeSheetsAreUsageErrors) {
-    raster::RenderOptions o;
-    auto status = [&](raster::ContactSheetOptions s) {
+    render::RenderOptions o;
+    auto status = [&](render::ContactSheetOptions s) {
         try {
-            raster::check_contact_sheet(o, s);
+            render::check_contact_sheet(o, s);
         } catch (const Error& e) {
             return e.status();
         }

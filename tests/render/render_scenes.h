@@ -1,7 +1,7 @@
 // Meshes for the preview renderer tests, built in code.
 #pragma once
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 #include <meshtex/texture.h>
 
 #include <cmath>
@@ -25,8 +25,8 @@ inline meshtex::Mesh quad(double x0, double y0, double x1, double y1) {
 // A camera on the +z axis at distance `d` from the origin looking at it with
 // a vertical field of view of 90 degrees: the square [-d, d]^2 of the plane
 // z = 0 fills a square image exactly.
-inline meshtex::raster::Camera front_camera(double d, double aspect = 1) {
-    meshtex::raster::Camera c;
+inline meshtex::render::Camera front_camera(double d, double aspect = 1) {
+    meshtex::render::Camera c;
     c.eye = {0, 0, d};
     c.fov_y = 90;
     c.aspect = aspect;

@@ -2,7 +2,7 @@
 // for, and against the normalised Blinn-Phong formula.
 #include "render_scenes.h"
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 #include <meshtex/texture.h>
 
 #include <gtest/gtest.h>
@@ -23,8 +23,8 @@ Image constant_image(int w, int h, std::vector<float> value) {
 }
 
 // A plane facing the camera, lit at 36.87 degrees from its normal (N.L = 0.8).
-raster::RenderOptions plane_options() {
-    raster::RenderOptions o;
+render::RenderOptions plane_options() {
+    render::RenderOptions o;
     o.width = o.height = 65;
     o.camera = front_camera(2);
     o.light = {0.6, 0, 0.8};
@@ -44,7 +44,7 @@ double max_difference(const Image& a, const Image& b) {
 }
 
 // The highlight at the image centre, where V = (0, 0, 1), for exponent s.
-double centre_highlight(const raster::RenderOptions& o, double s) {
+double centre_highlight(const render::RenderOptions& o, double s) {
     const Vec3 l{0.6, 0, 0.8}, v{0, 0, 1};
     const Vec3 h = (l + v) * (1 / length(l + v));
     return o.specular * (s + 8) / (8 * std::numbers::pi) * std::pow(h.z, s);
@@ -52,13 +52,13 @@ double centre_highlight(const raster::RenderOptions& o, double s) {
 
 TEST(RenderSpecularMaps, BlackSpecularMapRemovesTheHighlight) {
     const texture::MipMap black = texture::build_mipmap(constant_image(4, 4, {0, 0, 0}), {.srgb = true});
-    raster::RenderOptions o = plane_options();
-    const raster::RenderResult plain = raster::render(quad(-4, -4, 4, 4), o);
+    render::RenderOptions o = plane_options();
+    const render::RenderResult plain = render::render(quad(-4, -4, 4, 4), o);
     o.specular_map = &black;
-    const raster::RenderResult mapped = raster::render(quad(-4, -4, 4, 4), o);
+    const render::RenderResult mapped = render::render(quad(-4, -4, 4, 4), o);
     o.specular_map = nullptr;
     o.specular = 0;
-    const raster::RenderResult none = raster::render(quad(-4, -4, 4, 4), o);
+    const render::RenderResult none = render::render(quad(-4, -4, 4, 4), o);
     EXPECT_TRUE(same_pixels(mapped.image, none.image));
     EXPECT_GT(max_difference(plain.image, none.image), 0.01) << "no highlight to remove";
 }
@@ -67,9 +67,9 @@ TEST(RenderSpecularMaps, SpecularMapColoursTheHighlight) {
     // sRGB (255, 128, 0): linear (1, 0.21586, 0) times the white highlight.
     const texture::MipMap orange =
         texture::build_mipmap(constant_image(4, 4, {1, 128 / 255.0f, 0}), {.srgb = true});
-    raster::RenderOptions o = plane_options();
+    render::RenderOptions o = plane_options();
     o.specular_map = &orange;
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
     const double k = o.ambient + o.diffuse * 0.8, h = centre_highlight(o, o.shininess);
     EXPECT_GT(h, 0.01);
     const Vec3 c = pixel(r.image, 32, 32);
@@ -81,12 +81,12 @@ TEST(RenderSpecularMaps, SpecularMapColoursTheHighlight) {
 TEST(RenderSpecularMaps, ConstantShininessMapEqualsTheExponentItMapsTo) {
     for (float t : {0.0f, 0.5f, 0.75f, 1.0f}) {
         const texture::MipMap map = texture::build_mipmap(constant_image(4, 4, {t}));
-        raster::RenderOptions o = plane_options();
+        render::RenderOptions o = plane_options();
         o.shininess_map = &map;
-        const raster::RenderResult mapped = raster::render(quad(-4, -4, 4, 4), o);
+        const render::RenderResult mapped = render::render(quad(-4, -4, 4, 4), o);
         o.shininess_map = nullptr;
         o.shininess = 2 * std::pow(512.0, double(t));   // the documented 2 (1024 / 2)^t
-        const raster::RenderResult scalar = raster::render(quad(-4, -4, 4, 4), o);
+        const render::RenderResult scalar = render::render(quad(-4, -4, 4, 4), o);
         // Within float filtering of the map: bilinear weights of a constant
         // texel sum to 1 within an ulp, and at s = 1024 the highlight of 8
         // moves by s ln(512) ulp.
@@ -94,7 +94,7 @@ TEST(RenderSpecularMaps, ConstantShininessMapEqualsTheExponentItMapsTo) {
         const double k = o.ambient + o.diffuse * 0.8;
         EXPECT_NEAR(mapped.image.at(32, 32, 1), 0.25 * k + centre_highlight(o, o.shininess), 1e-5) << "t = " << t;
         o.shininess = 32;
-        EXPECT_GT(max_difference(mapped.image, raster::render(quad(-4, -4, 4, 4), o).image), 1e-4)
+        EXPECT_GT(max_difference(mapped.image, render::render(quad(-4, -4, 4, 4), o).image), 1e-4)
             << "t = " << t << " looks like exponent 32";
     }
 }
@@ -103,13 +103,13 @@ TEST(RenderSpecularMaps, MapsWithoutUvsAreInvalidInput) {
     const texture::MipMap map = texture::build_mipmap(constant_image(2, 2, {0.5f}));
     Mesh m = quad(-1, -1, 1, 1);
     m.uv.indices.clear();
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.shininess_map = &map;
-    EXPECT_THROW(raster::render(m, o, "flat.obj"), Error);
+    EXPECT_THROW(render::render(m, o, "flat.obj"), Error);
     o.shininess_map = nullptr;
     o.specular_map = &map;
     try {
-        raster::render(m, o, "flat.obj");
+        render::render(m, o, "flat.obj");
         FAIL() << "no error";
     } catch (const Error& e) {
         EXPECT_EQ(e.status(), ExitStatus::InvalidInput);

@@ -5,7 +5,7 @@
 
 #include "preview_scene.h"
 
-namespace meshtex::raster::detail {
+namespace meshtex::render::detail {
 
 // A shaded point and how it changes across one sample of the frame.
 struct SurfacePoint {
@@ -22,6 +22,7 @@ Vec3 environment_term(const RenderOptions& options, const SurfacePoint& s, Vec3 
 // Fills every sample of `frame` (3 channels) with the environment's
 // radiance along the camera's ray through the sample's centre, filtered over
 // the sample. Parallel over rows; deterministic.
-void fill_environment_background(Framebuffer& frame, const Camera& camera, const texture::Environment& environment);
+void fill_environment_background(raster::Framebuffer& frame, const Camera& camera,
+                                 const texture::Environment& environment);
 
-}  // namespace meshtex::raster::detail
+}  // namespace meshtex::render::detail

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace meshtex::raster::detail {
+namespace meshtex::render::detail {
 
 namespace {
 
@@ -236,4 +236,4 @@ Vec3 Shading::edge_lines(const Fragment& f, EdgeBits edges, Vec3 colour, Vec3 in
     return colour * (1 - alpha) + ink * alpha;
 }
 
-}  // namespace meshtex::raster::detail
+}  // namespace meshtex::render::detail

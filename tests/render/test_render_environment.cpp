@@ -3,7 +3,7 @@
 // filtered over the pixel's footprint.
 #include "render_scenes.h"
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 #include <meshtex/texture.h>
 
 #include <gtest/gtest.h>
@@ -40,14 +40,14 @@ Mesh sphere(int rings, int segments) {
 
 TEST(RenderEnvironment, BackgroundIsTheEnvironmentAlongEachPixelsRay) {
     const DirectionEnvironment environment;
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = 40;
     o.height = 20;
     o.camera = front_camera(2, 2.0);
     o.environment = &environment;
-    o.environment_surface = raster::EnvironmentSurface::None;
+    o.environment_surface = render::EnvironmentSurface::None;
     o.environment_background = true;
-    const raster::RenderResult r = raster::render(quad(-0.5, -0.5, 0.5, 0.5), o);
+    const render::RenderResult r = render::render(quad(-0.5, -0.5, 0.5, 0.5), o);
     // Front camera at (0, 0, 2): pixel (x, y)'s ray goes to its point of z = 0.
     int checked = 0;
     for (auto [x, y] : std::initializer_list<std::pair<int, int>>{{0, 0}, {39, 0}, {0, 19}, {39, 19}, {3, 11}, {25, 2}}) {
@@ -58,17 +58,17 @@ TEST(RenderEnvironment, BackgroundIsTheEnvironmentAlongEachPixelsRay) {
     EXPECT_EQ(checked, 6);
     // The quad still covers the middle, shaded, not background.
     o.environment_background = false;
-    EXPECT_NEAR(r.image.at(20, 10, 0), raster::render(quad(-0.5, -0.5, 0.5, 0.5), o).image.at(20, 10, 0), 1e-7);
+    EXPECT_NEAR(r.image.at(20, 10, 0), render::render(quad(-0.5, -0.5, 0.5, 0.5), o).image.at(20, 10, 0), 1e-7);
 }
 
 TEST(RenderEnvironment, RefractionOfIndexOneShowsTheBackgroundUndistorted) {
     const texture::SkyEnvironment sky;
     const Mesh ball = sphere(24, 48);
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = o.height = 64;
     o.framing.azimuth = 200;   // away from the sun
     o.framing.elevation = 10;
-    o.camera = raster::frame_camera(bounding_box(ball.positions), o.framing, o.width, o.height);
+    o.camera = render::frame_camera(bounding_box(ball.positions), o.framing, o.width, o.height);
     o.environment = &sky;
     o.environment_background = true;
     // The background alone: a triangle behind the eye draws nothing.
@@ -76,15 +76,15 @@ TEST(RenderEnvironment, RefractionOfIndexOneShowsTheBackgroundUndistorted) {
     const Vec3 e = o.camera->eye + o.camera->back;
     behind.positions = {e, e + o.camera->right, e + o.camera->up};
     behind.add_face({0, 1, 2});
-    o.environment_surface = raster::EnvironmentSurface::None;
-    const raster::RenderResult background = raster::render(behind, o);
+    o.environment_surface = render::EnvironmentSurface::None;
+    const render::RenderResult background = render::render(behind, o);
     ASSERT_EQ(background.stats.fragments, 0u);
 
-    o.environment_surface = raster::EnvironmentSurface::Refract;
+    o.environment_surface = render::EnvironmentSurface::Refract;
     o.ior = 1;
-    const raster::RenderResult clear = raster::render(ball, o);
+    const render::RenderResult clear = render::render(ball, o);
     o.ior = 1.5;
-    const raster::RenderResult glass = raster::render(ball, o);
+    const render::RenderResult glass = render::render(ball, o);
     ASSERT_GT(clear.stats.fragments, 500u);
     double clear_worst = 0, glass_worst = 0;
     for (size_t i = 0; i < background.image.pixels.size(); ++i) {
@@ -95,24 +95,24 @@ TEST(RenderEnvironment, RefractionOfIndexOneShowsTheBackgroundUndistorted) {
     EXPECT_GT(glass_worst, 0.02) << "index 1.5 should bend the view";
 }
 
-raster::RenderOptions refracting_plane(const texture::Environment& environment, double ior) {
-    raster::RenderOptions o;
+render::RenderOptions refracting_plane(const texture::Environment& environment, double ior) {
+    render::RenderOptions o;
     o.width = o.height = 33;
     o.camera = front_camera(2);
     o.environment = &environment;
-    o.environment_surface = raster::EnvironmentSurface::Refract;
+    o.environment_surface = render::EnvironmentSurface::Refract;
     o.ior = ior;
     return o;
 }
 
 TEST(RenderEnvironment, FresnelAtNormalIncidenceIsTheReflectanceFormula) {
-    EXPECT_NEAR(raster::dielectric_fresnel(1, 1.5), 0.04, 1e-12);
-    EXPECT_NEAR(raster::dielectric_fresnel(1, 1.0), 0, 1e-15);
+    EXPECT_NEAR(render::dielectric_fresnel(1, 1.5), 0.04, 1e-12);
+    EXPECT_NEAR(render::dielectric_fresnel(1, 1.0), 0, 1e-15);
     // Glass at 45 degrees: R_s = 0.0920, R_p = 0.0085 (Hecht, Optics, fig. 4.49).
-    EXPECT_NEAR(raster::dielectric_fresnel(std::sqrt(0.5), 1.5), 0.5 * (0.0920 + 0.0085), 2e-4);
-    EXPECT_DOUBLE_EQ(raster::dielectric_fresnel(0.5, 0.5), 1);   // 60 degrees, past the critical 30
+    EXPECT_NEAR(render::dielectric_fresnel(std::sqrt(0.5), 1.5), 0.5 * (0.0920 + 0.0085), 2e-4);
+    EXPECT_DOUBLE_EQ(render::dielectric_fresnel(0.5, 0.5), 1);   // 60 degrees, past the critical 30
     const DirectionEnvironment environment;
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), refracting_plane(environment, 1.5));
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), refracting_plane(environment, 1.5));
     // The centre: R = (0, 0, 1) shows (1, 1, 2), T = (0, 0, -1) shows (1, 1, 0).
     const double f = std::pow((1.5 - 1) / (1.5 + 1), 2);
     expect_near(pixel(r.image, 16, 16), {1, 1, 2 * f}, 1e-6);
@@ -121,12 +121,12 @@ TEST(RenderEnvironment, FresnelAtNormalIncidenceIsTheReflectanceFormula) {
 TEST(RenderEnvironment, RefractionBendsByTheLawOfSnell) {
     // A pixel off centre: T from sin_t = sin_i / n in the plane of V and N.
     const DirectionEnvironment environment;
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), refracting_plane(environment, 1.5));
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), refracting_plane(environment, 1.5));
     const int x = 26, y = 16;
     const Vec3 incident = unit(plane_point(x, y, 33, 33, 2) - Vec3{0, 0, 2});
     const double sin_i = std::hypot(incident.x, incident.y), sin_t = sin_i / 1.5;
     const Vec3 t{incident.x / sin_i * sin_t, incident.y / sin_i * sin_t, -std::sqrt(1 - sin_t * sin_t)};
-    const double f = raster::dielectric_fresnel(-incident.z, 1.5);
+    const double f = render::dielectric_fresnel(-incident.z, 1.5);
     const Vec3 reflected{incident.x, incident.y, -incident.z};
     const Vec3 want = Vec3{reflected.x + 1, reflected.y + 1, reflected.z + 1} * f + Vec3{t.x + 1, t.y + 1, t.z + 1} * (1 - f);
     expect_near(pixel(r.image, x, y), want, 1e-6);
@@ -135,7 +135,7 @@ TEST(RenderEnvironment, RefractionBendsByTheLawOfSnell) {
 TEST(RenderEnvironment, TotalInternalReflectionShowsTheReflection) {
     // Index 0.5 (a bubble): beyond 30 degrees from the normal no light refracts.
     const DirectionEnvironment environment;
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), refracting_plane(environment, 0.5));
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), refracting_plane(environment, 0.5));
     const Vec3 v = unit(Vec3{0, 0, 2} - plane_point(0, 0, 33, 33, 2));   // 54.7 degrees
     expect_near(pixel(r.image, 0, 0), {1 - v.x, 1 - v.y, 1 + v.z}, 1e-6);
     // The centre refracts: F = ((0.5 - 1) / 1.5)^2 = 1/9.
@@ -143,13 +143,13 @@ TEST(RenderEnvironment, TotalInternalReflectionShowsTheReflection) {
 }
 
 TEST(RenderEnvironment, IndexOfRefractionOutOfRangeIsAUsageError) {
-    raster::RenderOptions o;
+    render::RenderOptions o;
     for (double ior : {0.0, 0.05, 11.0, std::nan("")}) {
         o.ior = ior;
-        EXPECT_THROW(raster::check_render_options(o), Error) << ior;
+        EXPECT_THROW(render::check_render_options(o), Error) << ior;
     }
     o.ior = 1;
-    EXPECT_NO_THROW(raster::check_render_options(o));
+    EXPECT_NO_THROW(render::check_render_options(o));
 }
 
 // An equirectangular map of alternating black and white columns, one texel each.
@@ -165,19 +165,19 @@ TEST(RenderEnvironment, MirrorFiltersTheEnvironmentOverThePixelFootprint) {
     // some 5 degrees per pixel, 7 texels of a 512-wide map, so each pixel
     // sees the stripes' mean. A point lookup would see single stripes.
     const texture::EquirectEnvironment environment = stripes(512);
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = o.height = 16;
     o.camera = front_camera(2);
     o.environment = &environment;
     o.reflectance = 1;
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
     double worst = 0;
     for (int y = 0; y < o.height; ++y)
         for (int x = 0; x < o.width; ++x) worst = std::max(worst, std::abs(r.image.at(x, y, 0) - 0.5));
     EXPECT_LT(worst, 0.05);
     // With 32 times the pixels a pixel spans a quarter texel: the stripes show.
     o.width = o.height = 512;
-    const raster::RenderResult fine = raster::render(quad(-4, -4, 4, 4), o);
+    const render::RenderResult fine = render::render(quad(-4, -4, 4, 4), o);
     float low = 1, high = 0;
     for (int x = 244; x < 268; ++x) low = std::min(low, fine.image.at(x, 256, 0)), high = std::max(high, fine.image.at(x, 256, 0));
     EXPECT_LT(low, 0.2);

@@ -1,6 +1,6 @@
 // The automatic camera: the bounding box's centre lands on the image centre,
 // and the whole bounding sphere lies inside the frame, touching it.
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@ struct Extent {
 };
 
 // The NDC extent of points spread over the sphere's surface.
-Extent sphere_extent(const raster::Camera& camera, Vec3 centre, double radius) {
+Extent sphere_extent(const render::Camera& camera, Vec3 centre, double radius) {
     Extent e;
     const int n = 4000;
     for (int i = 0; i < n; ++i) {
@@ -33,7 +33,7 @@ Extent sphere_extent(const raster::Camera& camera, Vec3 centre, double radius) {
 
 struct Case {
     Box3 box;
-    raster::Framing framing;
+    render::Framing framing;
     int width, height;
 };
 
@@ -47,7 +47,7 @@ TEST(RenderCamera, CentreOnImageCentreAndSphereInsideFrame) {
         {offset_box, {.azimuth = 75, .elevation = -90, .fov_y = 100}, 300, 200},   // straight up
     };
     for (const Case& k : cases) {
-        const raster::Camera camera = raster::frame_camera(k.box, k.framing, k.width, k.height);
+        const render::Camera camera = render::frame_camera(k.box, k.framing, k.width, k.height);
         const Vec3 centre = (k.box.min + k.box.max) * 0.5;
         const double radius = length(k.box.size()) * 0.5;
         const raster::ClipPosition c = camera.clip(centre);
@@ -71,25 +71,25 @@ TEST(RenderCamera, CentreOnImageCentreAndSphereInsideFrame) {
 
 TEST(RenderCamera, DistanceMultipliesTheFittingDistance) {
     const Box3 box{{-1, -1, -1}, {1, 1, 1}};
-    raster::Framing near_framing, far_framing;
+    render::Framing near_framing, far_framing;
     far_framing.distance = 2.5;
-    const raster::Camera a = raster::frame_camera(box, near_framing, 100, 100);
-    const raster::Camera b = raster::frame_camera(box, far_framing, 100, 100);
+    const render::Camera a = render::frame_camera(box, near_framing, 100, 100);
+    const render::Camera b = render::frame_camera(box, far_framing, 100, 100);
     EXPECT_NEAR(length(b.eye), 2.5 * length(a.eye), 1e-12);
     // Fitting distance r / sin(fov / 2).
     EXPECT_NEAR(length(a.eye), std::sqrt(3.0) / std::sin(20 * std::numbers::pi / 180), 1e-12);
 }
 
 TEST(RenderCamera, InsideTheSphereTheNearPlaneStaysPositive) {
-    raster::Framing framing;
+    render::Framing framing;
     framing.distance = 0.2;
-    const raster::Camera c = raster::frame_camera({{0, 0, 0}, {1, 1, 1}}, framing, 64, 64);
+    const render::Camera c = render::frame_camera({{0, 0, 0}, {1, 1, 1}}, framing, 64, 64);
     EXPECT_GT(c.near, 0);
     EXPECT_LT(c.near, 0.01);
 }
 
 TEST(RenderCamera, ProjectionIsGluPerspective) {
-    raster::Camera c;   // at (0, 0, 1) looking down -z, fov 40
+    render::Camera c;   // at (0, 0, 1) looking down -z, fov 40
     c.near = 0.5;
     c.far = 10;
     const raster::ClipPosition at_near = c.clip({0, 0, 0.5});

@@ -1,14 +1,14 @@
 // The preview camera: GL's perspective projection, and a camera framed on a
 // bounding sphere.
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <cassert>
 #include <cmath>
 #include <numbers>
 
-namespace meshtex::raster {
+namespace meshtex::render {
 
-ClipPosition Camera::clip(Vec3 world) const {
+raster::ClipPosition Camera::clip(Vec3 world) const {
     const Vec3 d = world - eye;
     const double x = dot(d, right), y = dot(d, up), z = dot(d, back);   // eye space, looking down -z
     const double f = 1 / std::tan(fov_y * std::numbers::pi / 360);
@@ -53,4 +53,4 @@ Camera frame_camera(const Box3& box, const Framing& framing, int width, int heig
     return camera;
 }
 
-}  // namespace meshtex::raster
+}  // namespace meshtex::render

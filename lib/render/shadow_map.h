@@ -2,12 +2,12 @@
 // (RenderOptions::shadows documents the model).
 #pragma once
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <span>
 #include <vector>
 
-namespace meshtex::raster::detail {
+namespace meshtex::render::detail {
 
 class ShadowMap {
 public:
@@ -31,4 +31,4 @@ private:
     float depth_at(int x, int y) const;
 };
 
-}  // namespace meshtex::raster::detail
+}  // namespace meshtex::render::detail

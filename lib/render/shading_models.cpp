@@ -1,11 +1,11 @@
 // The closed-form models of the preview's shading: the shininess map's
 // exponent, Snell's refraction and the dielectric Fresnel reflectance.
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace meshtex::raster {
+namespace meshtex::render {
 
 double map_shininess(double t) { return 2 * std::pow(kMaxShininess / 2, std::clamp(t, 0.0, 1.0)); }
 
@@ -27,4 +27,4 @@ std::optional<Vec3> refract_direction(Vec3 incident, Vec3 normal, double ior) {
     return t * (1 / length(t));
 }
 
-}  // namespace meshtex::raster
+}  // namespace meshtex::render

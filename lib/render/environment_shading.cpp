@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace meshtex::raster::detail {
+namespace meshtex::render::detail {
 
 namespace {
 
@@ -69,7 +69,8 @@ Vec3 environment_term(const RenderOptions& options, const SurfacePoint& s, Vec3 
     return lit;
 }
 
-void fill_environment_background(Framebuffer& frame, const Camera& camera, const texture::Environment& environment) {
+void fill_environment_background(raster::Framebuffer& frame, const Camera& camera,
+                                 const texture::Environment& environment) {
     const int w = frame.width(), h = frame.height();
     const Vec3 origin = camera.ray(0, 0, w, h);
     const Vec3 ddx = camera.ray(1, 0, w, h) - origin, ddy = camera.ray(0, 1, w, h) - origin;
@@ -83,4 +84,4 @@ void fill_environment_background(Framebuffer& frame, const Camera& camera, const
     });
 }
 
-}  // namespace meshtex::raster::detail
+}  // namespace meshtex::render::detail

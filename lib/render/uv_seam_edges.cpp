@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <tuple>
 
-namespace meshtex::raster::detail {
+namespace meshtex::render::detail {
 
 namespace {
 
@@ -51,4 +51,4 @@ std::vector<uint8_t> uv_seam_edges(const Mesh& mesh) {
     return seam;
 }
 
-}  // namespace meshtex::raster::detail
+}  // namespace meshtex::render::detail

@@ -1,11 +1,17 @@
 // Internal: the preview renderer's fragment shader (the shading model is
-// documented at raster::render).
+// documented at render::render).
 #pragma once
 
 #include "preview_scene.h"
 #include "shadow_map.h"
 
-namespace meshtex::raster::detail {
+namespace meshtex::render::detail {
+
+// The shader speaks the screen-space rasterizer's fragment vocabulary.
+using raster::Fragment;
+using raster::interpolate;
+using raster::interpolate_dx;
+using raster::interpolate_dy;
 
 // A fragment's triangle as the shader reads it: its corners' values, loaded
 // once per fragment from the scene's index arrays.
@@ -37,4 +43,4 @@ private:
     Vec3 edge_lines(const Fragment& f, EdgeBits edges, Vec3 colour, Vec3 ink) const;
 };
 
-}  // namespace meshtex::raster::detail
+}  // namespace meshtex::render::detail

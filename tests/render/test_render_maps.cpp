@@ -2,7 +2,7 @@
 // camera, read back through the normals view or against analytic values.
 #include "render_scenes.h"
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 #include <meshtex/texture.h>
 
 #include <gtest/gtest.h>
@@ -13,8 +13,8 @@ using namespace render_test;
 namespace {
 
 // The normal the Normals view shows at pixel (x, y), decoded from n * 0.5 + 0.5.
-Vec3 shown_normal(const raster::RenderResult& r, int x, int y) {
-    const Image e = raster::encode_srgb(r.image);
+Vec3 shown_normal(const render::RenderResult& r, int x, int y) {
+    const Image e = render::encode_srgb(r.image);
     return {e.at(x, y, 0) * 2.0 - 1, e.at(x, y, 1) * 2.0 - 1, e.at(x, y, 2) * 2.0 - 1};
 }
 
@@ -24,11 +24,11 @@ Image constant_image(int w, int h, std::vector<float> value) {
     return image;
 }
 
-raster::RenderOptions normals_view() {
-    raster::RenderOptions o;
+render::RenderOptions normals_view() {
+    render::RenderOptions o;
     o.width = o.height = 32;
     o.camera = front_camera(2);
-    o.view = raster::PreviewView::Normals;
+    o.view = render::PreviewView::Normals;
     return o;
 }
 
@@ -41,15 +41,15 @@ void expect_near(Vec3 a, Vec3 b, double tolerance) {
 TEST(RenderMaps, NormalMapTurnsTheNormalInTheUvFrame) {
     // t = (0.6, 0, 0.8) in a frame where u runs along +x: the normal tips to +x.
     const texture::MipMap map = texture::build_mipmap(constant_image(8, 8, {0.8f, 0.5f, 0.9f}));
-    raster::RenderOptions o = normals_view();
+    render::RenderOptions o = normals_view();
     o.normal_map = &map;
-    expect_near(shown_normal(raster::render(quad(-2, -2, 2, 2), o), 16, 16), {0.6, 0, 0.8}, 2e-5);
+    expect_near(shown_normal(render::render(quad(-2, -2, 2, 2), o), 16, 16), {0.6, 0, 0.8}, 2e-5);
     // Green (t_y) follows +v, or -v with y down.
     const texture::MipMap green = texture::build_mipmap(constant_image(8, 8, {0.5f, 0.8f, 0.9f}));
     o.normal_map = &green;
-    expect_near(shown_normal(raster::render(quad(-2, -2, 2, 2), o), 16, 16), {0, 0.6, 0.8}, 2e-5);
+    expect_near(shown_normal(render::render(quad(-2, -2, 2, 2), o), 16, 16), {0, 0.6, 0.8}, 2e-5);
     o.normal_map_y_down = true;
-    expect_near(shown_normal(raster::render(quad(-2, -2, 2, 2), o), 16, 16), {0, -0.6, 0.8}, 2e-5);
+    expect_near(shown_normal(render::render(quad(-2, -2, 2, 2), o), 16, 16), {0, -0.6, 0.8}, 2e-5);
 }
 
 TEST(RenderMaps, NormalMapUsesTheMeshTangents) {
@@ -59,17 +59,17 @@ TEST(RenderMaps, NormalMapUsesTheMeshTangents) {
     Mesh m = quad(-2, -2, 2, 2);
     m.tangent.values = {0, 1, 0, 1};
     m.tangent.indices = {0, 0, 0, 0};
-    raster::RenderOptions o = normals_view();
+    render::RenderOptions o = normals_view();
     o.normal_map = &map;
-    expect_near(shown_normal(raster::render(m, o), 16, 16), {0, 0.6, 0.8}, 2e-5);
+    expect_near(shown_normal(render::render(m, o), 16, 16), {0, 0.6, 0.8}, 2e-5);
     m.tangent.values = {0, 1, 0, -1};   // mirrored: B = +x; t_y = 0 so the same normal
-    expect_near(shown_normal(raster::render(m, o), 16, 16), {0, 0.6, 0.8}, 2e-5);
+    expect_near(shown_normal(render::render(m, o), 16, 16), {0, 0.6, 0.8}, 2e-5);
     // Green follows B: -x with sign +1, +x with sign -1.
     const texture::MipMap green = texture::build_mipmap(constant_image(8, 8, {0.5f, 0.8f, 0.9f}));
     o.normal_map = &green;
-    expect_near(shown_normal(raster::render(m, o), 16, 16), {0.6, 0, 0.8}, 2e-5);
+    expect_near(shown_normal(render::render(m, o), 16, 16), {0.6, 0, 0.8}, 2e-5);
     m.tangent.values = {0, 1, 0, 1};
-    expect_near(shown_normal(raster::render(m, o), 16, 16), {-0.6, 0, 0.8}, 2e-5);
+    expect_near(shown_normal(render::render(m, o), 16, 16), {-0.6, 0, 0.8}, 2e-5);
 }
 
 TEST(RenderMaps, BumpMapOfARampTiltsTheNormalByItsSlope) {
@@ -80,27 +80,27 @@ TEST(RenderMaps, BumpMapOfARampTiltsTheNormalByItsSlope) {
     for (int y = 0; y < 4; ++y)
         for (int x = 0; x < w; ++x) ramp.at(x, y, 0) = (x + 0.5f) / w;
     const texture::MipMap map = texture::build_mipmap(ramp);
-    raster::RenderOptions o = normals_view();
+    render::RenderOptions o = normals_view();
     o.bump = &map;
     o.bump_scale = 2;
     o.sampler.wrap_u = o.sampler.wrap_v = texture::Wrap::Clamp;
     const Vec3 want = Vec3{-0.5, 0, 1} * (1 / std::sqrt(1.25));
-    expect_near(shown_normal(raster::render(quad(-2, -2, 2, 2), o), 16, 16), want, 2e-5);
+    expect_near(shown_normal(render::render(quad(-2, -2, 2, 2), o), 16, 16), want, 2e-5);
     // Mirrored UVs (u runs along -x): the slope along x changes sign, and the
     // normal stays on the front.
     Mesh mirrored = quad(-2, -2, 2, 2);
     mirrored.uv.values = {1, 0, 0, 0, 0, 1, 1, 1};
-    expect_near(shown_normal(raster::render(mirrored, o), 16, 16), {-want.x, 0, want.z}, 2e-5);
+    expect_near(shown_normal(render::render(mirrored, o), 16, 16), {-want.x, 0, want.z}, 2e-5);
 }
 
 TEST(RenderMaps, MirrorReflectsTheEnvironmentAboutTheNormal) {
     const DirectionEnvironment environment;
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = o.height = 32;
     o.camera = front_camera(2);
     o.environment = &environment;
     o.reflectance = 1;   // F = 1 at every angle
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
     // Pixel (24, 8): on the plane at x = (24.5 / 32) * 4 - 2 = 1.0625,
     // y = 2 - (8.5 / 32) * 4 = 0.9375; V = normalize(eye - p), R = (-Vx, -Vy, Vz).
     const Vec3 p{1.0625, 0.9375, 0}, v = (Vec3{0, 0, 2} - p) * (1 / length(Vec3{0, 0, 2} - p));
@@ -109,14 +109,14 @@ TEST(RenderMaps, MirrorReflectsTheEnvironmentAboutTheNormal) {
 
 TEST(RenderMaps, FresnelBlendsByTheViewAngle) {
     const DirectionEnvironment environment;
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.width = o.height = 33;
     o.camera = front_camera(2);
     o.environment = &environment;
     o.reflectance = 0.25;
     o.specular = 0;
     o.light = {0, 0, 1};
-    const raster::RenderResult r = raster::render(quad(-4, -4, 4, 4), o);
+    const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
     // The centre looks straight down the normal: F = F0, R = (0, 0, 1).
     const double lit = 0.8 * (o.ambient + o.diffuse);
     EXPECT_NEAR(r.image.at(16, 16, 0), 0.75 * lit + 0.25 * 1, 1e-6);
@@ -132,11 +132,11 @@ TEST(RenderMaps, MapsWithoutUvsAreInvalidInput) {
     const texture::MipMap map = texture::build_mipmap(constant_image(2, 2, {0.5f, 0.5f, 1}));
     Mesh m = quad(-1, -1, 1, 1);
     m.uv.indices.clear();
-    raster::RenderOptions o;
+    render::RenderOptions o;
     o.bump = &map;
-    EXPECT_THROW(raster::render(m, o), Error);
+    EXPECT_THROW(render::render(m, o), Error);
     o.normal_map = &map;
-    EXPECT_THROW(raster::check_render_options(o), Error);   // both at once
+    EXPECT_THROW(render::check_render_options(o), Error);   // both at once
 }
 
 }  // namespace

@@ -6,14 +6,14 @@
 #include "preview_shading.h"
 #include "shadow_map.h"
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <numbers>
 
-namespace meshtex::raster {
+namespace meshtex::render {
 
 namespace {
 
@@ -72,7 +72,7 @@ const char* uv_need(const RenderOptions& o) {
 
 // Parallel over rows: on a large frame this first touch of the memory
 // (page faults) is a good part of a frame's fixed cost.
-void fill(Framebuffer& frame, Vec3 colour) {
+void fill(raster::Framebuffer& frame, Vec3 colour) {
     const size_t row = size_t(frame.width()) * 3;
     parallel_for(size_t(frame.height()), 16, [&](size_t begin, size_t end) {
         for (size_t i = begin * row; i < end * row; i += 3) {
@@ -99,7 +99,7 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     result.triangles = scene.indices.size() / 3;
 
     const int factor = supersampling_factor(options.samples);
-    Framebuffer frame(options.width * factor, options.height * factor, 3, Image::Unfilled{});   // filled next
+    raster::Framebuffer frame(options.width * factor, options.height * factor, 3, Image::Unfilled{});   // filled next
     if (options.environment_background && options.environment)
         detail::fill_environment_background(frame, result.camera, *options.environment);
     else
@@ -110,11 +110,11 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     if (options.shadows && options.view != PreviewView::Normals)
         shadow.emplace(mesh.positions, scene.indices, light, options.shadow_size);
     const detail::Shading shading{options, scene, cam.eye, light, 1.0 / factor, shadow ? &*shadow : nullptr};
-    DrawOptions draw_options;
+    raster::DrawOptions draw_options;
     draw_options.near_w = cam.near;
     draw_options.cull_back_faces = options.cull_back_faces;
-    result.stats = draw(frame, scene.clip, scene.indices, draw_options, shading);
-    result.image = factor == 1 ? std::move(frame.colour) : downsample_box(frame.colour, factor);
+    result.stats = raster::draw(frame, scene.clip, scene.indices, draw_options, shading);
+    result.image = factor == 1 ? std::move(frame.colour) : raster::downsample_box(frame.colour, factor);
     return result;
 }
 
@@ -127,4 +127,4 @@ Image encode_srgb(const Image& linear) {
     return out;
 }
 
-}  // namespace meshtex::raster
+}  // namespace meshtex::render

@@ -6,7 +6,7 @@
 // positions, indices of their own) are compared pixel for pixel.
 #include "fixtures/meshes.h"
 
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
 #include <meshtex/texture.h>
 
 #include <gtest/gtest.h>
@@ -53,8 +53,8 @@ Image random_texture(int size, uint32_t seed) {
     return t;
 }
 
-raster::RenderOptions cube_view(const texture::MipMap& albedo) {
-    raster::RenderOptions o;
+render::RenderOptions cube_view(const texture::MipMap& albedo) {
+    render::RenderOptions o;
     o.width = 96, o.height = 80;
     o.framing.azimuth = 35, o.framing.elevation = 25;
     o.albedo = &albedo;
@@ -77,9 +77,9 @@ const texture::MipMap& albedo() {
 
 TEST(RenderIndexing, SeamedPolygonsRenderLikeDeindexedTriangles) {
     const Mesh cube = meshtex::testing::seamed_quad_cube();
-    const raster::RenderOptions o = cube_view(albedo());
-    const raster::RenderResult polygons = raster::render(cube, o);
-    const raster::RenderResult triangles = raster::render(deindexed_triangles(cube), o);
+    const render::RenderOptions o = cube_view(albedo());
+    const render::RenderResult polygons = render::render(cube, o);
+    const render::RenderResult triangles = render::render(deindexed_triangles(cube), o);
     EXPECT_EQ(polygons.triangles, 12u);
     expect_same_image(triangles.image, polygons.image);
     // The picture is not flat: a wrong UV or normal index would change it.
@@ -89,18 +89,18 @@ TEST(RenderIndexing, SeamedPolygonsRenderLikeDeindexedTriangles) {
 TEST(RenderIndexing, SmoothNormalsOfPolygonsMatchThoseOfTheirFans) {
     Mesh cube = meshtex::testing::seamed_quad_cube();
     cube.normal = Channel{3, {}, {}};   // smooth normals, indexed like the positions
-    raster::RenderOptions o = cube_view(albedo());
-    const raster::RenderResult polygons = raster::render(cube, o);
-    const raster::RenderResult triangles = raster::render(deindexed_triangles(cube), o);
+    render::RenderOptions o = cube_view(albedo());
+    const render::RenderResult polygons = render::render(cube, o);
+    const render::RenderResult triangles = render::render(deindexed_triangles(cube), o);
     expect_same_image(triangles.image, polygons.image);
 }
 
 TEST(RenderIndexing, TangentsAndTheirSignsFollowTheirOwnIndices) {
     const Mesh cube = cube_with_tangents();
     const texture::MipMap normal_map = texture::build_mipmap(random_texture(32, 5));
-    raster::RenderOptions o = cube_view(albedo());
+    render::RenderOptions o = cube_view(albedo());
     o.normal_map = &normal_map;
-    const raster::RenderResult polygons = raster::render(cube, o);
-    const raster::RenderResult triangles = raster::render(deindexed_triangles(cube), o);
+    const render::RenderResult polygons = render::render(cube, o);
+    const render::RenderResult triangles = render::render(deindexed_triangles(cube), o);
     expect_same_image(triangles.image, polygons.image);
 }
