@@ -2,7 +2,7 @@
 // frequency clamping after Peachey (Ebert et al., "Texturing & Modeling: A
 // Procedural Approach", ch. 2): octaves above the footprint's Nyquist limit
 // fade out over one octave and are replaced by their mean.
-#include <meshtex/texture.h>
+#include <meshtex/solid.h>
 
 #include <cassert>
 #include <cmath>

@@ -2,7 +2,7 @@
 // bit the value of his Java reference implementation in double: the same
 // permutation table, the quintic fade 6t^5 - 15t^4 + 10t^3 and the same
 // order of every floating-point operation.
-#include <meshtex/texture.h>
+#include <meshtex/solid.h>
 
 #include <cmath>
 #include <cstdint>

@@ -1,8 +1,8 @@
-// The solid-texture expression language (grammar in texture.h): a
+// The solid-texture expression language (grammar in solid.h): a
 // recursive-descent parser that type-checks as it goes, an emitter that
 // folds constant subtrees, and a stack machine that evaluates the program
 // per point with or without width (footprint) propagation.
-#include <meshtex/texture.h>
+#include <meshtex/solid.h>
 
 #include <cassert>
 #include <charconv>

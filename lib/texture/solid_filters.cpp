@@ -1,7 +1,7 @@
 // Analytic box filters of the periodic profiles that solid textures are
 // made of (sine stripes, the ring sawtooth), over the width of their
 // argument: the integral of the profile across the box divided by its width.
-#include <meshtex/texture.h>
+#include <meshtex/solid.h>
 
 #include <cmath>
 #include <numbers>

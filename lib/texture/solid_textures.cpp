@@ -1,7 +1,7 @@
 // The built-in solid textures: marble (Perlin 1985), wood rings, granite
 // (RenderMan Companion) and a 3D checkerboard, each filtered over a
-// footprint (see texture.h, "Solid textures").
-#include <meshtex/texture.h>
+// footprint (see solid.h).
+#include <meshtex/solid.h>
 
 #include <cassert>
 #include <cmath>

@@ -1,7 +1,7 @@
 // Perlin noise against the reference's test value and a literal port of the
 // reference; its zeros, range, statistics and continuity; fBm and
 // turbulence against sums written here; frequency clamping.
-#include <meshtex/texture.h>
+#include <meshtex/solid.h>
 
 #include <gtest/gtest.h>
 

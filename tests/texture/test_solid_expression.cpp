@@ -2,7 +2,7 @@
 // written in C++, precedence and associativity, vector arithmetic, footprints
 // threaded to the noise, agreement with the built-ins, and every error with
 // its column.
-#include <meshtex/texture.h>
+#include <meshtex/solid.h>
 
 #include <gtest/gtest.h>
 

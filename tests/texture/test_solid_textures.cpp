@@ -1,7 +1,7 @@
 // The built-in solid textures and the box filters they use: formulas
 // recomputed by hand, filters against numerical box averages, the checker's
 // parity and the wood's ring radius.
-#include <meshtex/texture.h>
+#include <meshtex/solid.h>
 
 #include <gtest/gtest.h>
 

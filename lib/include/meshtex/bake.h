@@ -10,6 +10,7 @@
 #pragma once
 
 #include <meshtex/core.h>
+#include <meshtex/solid.h>
 #include <meshtex/texture.h>
 
 #include <string>

@@ -2,12 +2,13 @@
 // (lib/render/preview_render.cpp and the files beside it): a mesh drawn with
 // the screen-space rasterizer of raster.h, Blinn-Phong shaded in linear
 // light, textured through the samplers and environments of texture.h or by a
-// solid texture (texture::SolidShader). Deterministic: the image does not
-// depend on the thread count.
+// solid texture (solid.h). Deterministic: the image does not depend on the
+// thread count.
 #pragma once
 
 #include <meshtex/core.h>
 #include <meshtex/raster.h>
+#include <meshtex/solid.h>
 #include <meshtex/texture.h>
 
 #include <cstdint>
