@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     CLI::App& app = program.app();
     std::string input = "-", output = "-", image_format, size = "1024", texture_text = "marble", ramp_text, preview;
     bake::BakeOptions options;
-    bake::Space space = bake::Space::Object;
+    texture::Space space = texture::Space::Object;
     int bits = 0;
     app.add_option("MESH", input, "Mesh with UVs (- for standard input)");
     app.add_option("-o,--output", output, "Baked image (- for standard output, with --image-format)");
@@ -50,8 +50,8 @@ int main(int argc, char** argv) {
     app.add_option("--ramp", ramp_text,
                    "Colour output through a ramp: grey, marble, wood, granite, or stops POS:RRGGBB,... (sRGB)");
     add_choice(app, "--space", space,
-               {{"object", bake::Space::Object}, {"world", bake::Space::World},
-                {"normalised", bake::Space::Normalised}, {"normalized", bake::Space::Normalised}},
+               {{"object", texture::Space::Object}, {"world", texture::Space::World},
+                {"normalised", texture::Space::Normalised}, {"normalized", texture::Space::Normalised}},
                "Texture coordinates: object or world (the positions as read), normalised (bounding box to unit cube)");
     CLI::Option* samples_flag =
         app.add_option("--samples", options.samples, "N: a regular N x N grid of samples per texel, 1 to 16")
@@ -79,13 +79,13 @@ int main(int argc, char** argv) {
         ImageWriteOptions write;
         write.type = pixel_type_for_bits(format, bits, "a baked texture");
         const bool linear_file = format == "exr" || bits == 32;
-        const bake::Ramp ramp = ramp_text.empty() ? bake::Ramp{} : bake::parse_ramp(ramp_text);
+        const texture::Ramp ramp = ramp_text.empty() ? texture::Ramp{} : texture::parse_ramp(ramp_text);
         // Colour is sRGB in integer files and linear in float ones; a scalar is data.
         write.color_space = ramp.empty() ? "Raw" : linear_file ? "linear" : "sRGB";
         if (!preview.empty() && image_extension(preview) != "png")
             throw Error(ExitStatus::Usage, "", fmt::format("--also-render '{}': the preview is a .png", preview));
         // An expression error is a usage error: compile before reading the mesh.
-        const bake::SolidTexture check(texture_text, ramp, bake::Space::Object, {});
+        const texture::SolidTexture check(texture_text, ramp, texture::Space::Object, {});
 
         Mesh mesh;
         {
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
             mesh = program.read_mesh(input);
             load_image_support();   // on the main thread, before the bake's parallel loops
         }
-        const bake::SolidTexture texture(texture_text, ramp, space, bounding_box(mesh.positions));
+        const texture::SolidTexture texture(texture_text, ramp, space, bounding_box(mesh.positions));
         bake::BakeResult baked;
         {
             cli::Stage stage(program, "bake");
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
         report.set("/bake/width", options.width);
         report.set("/bake/height", options.height);
         report.set("/bake/bits", bits);
-        report.set("/bake/texture", bake::texture_expression(texture_text));
+        report.set("/bake/texture", texture::texture_expression(texture_text));
         report.set("/bake/channels", baked.image.channels);
         report.set("/bake/samples", baked.samples);
         report.set("/bake/error_estimate", baked.error_estimate);

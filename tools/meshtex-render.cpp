@@ -2,9 +2,9 @@
 // with its albedo texture, or one of the debug views.
 #include "choice_flag.h"
 
-#include <meshtex/bake.h>
 #include <meshtex/cli.h>
 #include <meshtex/render.h>
+#include <meshtex/solid.h>
 #include <meshtex/texture.h>
 
 #include <CLI/CLI.hpp>
@@ -159,14 +159,14 @@ int main(int argc, char** argv) {
         "Environment for --reflect, --refract, --background environment: latitude-longitude (2:1) or cube cross "
         "(4:3, 3:4) image; default a sky");
     std::string solid_text, solid_ramp;
-    bake::Space solid_space = bake::Space::Object;
+    texture::Space solid_space = texture::Space::Object;
     CLI::Option* solid_flag =
         app.add_option("--solid", solid_text, "Albedo: a solid texture (as meshtex-bake --texture) evaluated per pixel")
             ->excludes(albedo_flag);
     app.add_option("--solid-ramp", solid_ramp, "With --solid: its colour ramp (as meshtex-bake --ramp)")->needs(solid_flag);
     add_choice(app, "--solid-space", solid_space,
-               {{"object", bake::Space::Object}, {"world", bake::Space::World},
-                {"normalised", bake::Space::Normalised}, {"normalized", bake::Space::Normalised}},
+               {{"object", texture::Space::Object}, {"world", texture::Space::World},
+                {"normalised", texture::Space::Normalised}, {"normalized", texture::Space::Normalised}},
                "With --solid: its coordinates (as meshtex-bake --space)")
         ->needs(solid_flag);
     app.add_flag("--wireframe", options.wireframe, "Overlay the polygons' edges as 1 px lines");
@@ -213,9 +213,9 @@ int main(int argc, char** argv) {
         write.type = format == "exr" ? PixelType::Half : linear_output ? PixelType::Float : PixelType::UInt8;
         write.color_space = linear_output ? "linear" : "sRGB";
 
-        const bake::Ramp ramp = solid_ramp.empty() ? bake::Ramp{} : bake::parse_ramp(solid_ramp);
-        if (!solid_text.empty()) bake::SolidTexture(solid_text, ramp, bake::Space::Object, {});   // usage errors first
-        std::unique_ptr<bake::SolidTexture> solid;
+        const texture::Ramp ramp = solid_ramp.empty() ? texture::Ramp{} : texture::parse_ramp(solid_ramp);
+        if (!solid_text.empty()) texture::SolidTexture(solid_text, ramp, texture::Space::Object, {});   // usage errors first
+        std::unique_ptr<texture::SolidTexture> solid;
         Mesh mesh;
         texture::MipMap albedo, normal_map, bump, specular, shininess;
         std::unique_ptr<texture::Environment> environment;
@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
             if (!solid_text.empty()) {
-                solid = std::make_unique<bake::SolidTexture>(solid_text, ramp, solid_space, bounding_box(mesh.positions));
+                solid = std::make_unique<texture::SolidTexture>(solid_text, ramp, solid_space, bounding_box(mesh.positions));
                 options.solid = solid.get();
             }
             if (!albedo_path.empty()) {

@@ -20,13 +20,13 @@ constexpr size_t kMaxProbes = 4096;
 // triangle `id`: the value (channel 0) or the ramped colour (3 channels).
 struct TexelSampler {
     const SurfaceMap& map;
-    const SolidTexture& texture;
+    const texture::SolidTexture& texture;
 
     // Inside a chart (`gutter` false) every sample finds its own triangle;
     // a gutter texel's samples all follow its centre's continuation.
     template <class Value>
     Value mean(int x, int y, uint32_t id, int n, bool gutter, size_t& folded,
-               Value (*shade)(const SolidTexture&, Vec3, double)) const {
+               Value (*shade)(const texture::SolidTexture&, Vec3, double)) const {
         const double footprint = map.triangle(id).footprint / n;
         const SurfaceMap::Continuation centre = map.continuation({x + 0.5, y + 0.5}, id);
         Value sum{};
@@ -41,8 +41,8 @@ struct TexelSampler {
     }
 };
 
-double shade_value(const SolidTexture& t, Vec3 p, double footprint) { return t.value(p, footprint); }
-Vec3 shade_colour(const SolidTexture& t, Vec3 p, double footprint) { return t.colour(p, footprint); }
+double shade_value(const texture::SolidTexture& t, Vec3 p, double footprint) { return t.value(p, footprint); }
+Vec3 shade_colour(const texture::SolidTexture& t, Vec3 p, double footprint) { return t.colour(p, footprint); }
 
 struct Probes {
     std::vector<uint32_t> texels;   // indices of covered texels, a fixed stride apart
@@ -89,7 +89,7 @@ void check_bake_options(const BakeOptions& o) {
     if (o.padding < 0 || o.padding > 4096) fail(fmt::format("padding {}: must be 0 to 4096 texels", o.padding));
 }
 
-BakeResult bake_solid(const Mesh& input, const SolidTexture& texture, const BakeOptions& options,
+BakeResult bake_solid(const Mesh& input, const texture::SolidTexture& texture, const BakeOptions& options,
                       const std::string& mesh_name) {
     check_bake_options(options);
     if (input.face_count() == 0) throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no faces");

@@ -92,7 +92,7 @@ inline std::optional<std::array<double, 3>> weights_in(const Vec2 t[3], Vec2 q) 
 }
 
 inline std::optional<double> reference_texel(const std::vector<ReferenceTriangle>& triangles,
-                                             const bake::SolidTexture& texture, int x, int y, int width, int height,
+                                             const texture::SolidTexture& texture, int x, int y, int width, int height,
                                              int s = 16) {
     const Vec2 centre{(x + 0.5) / width, 1 - (y + 0.5) / height};
     for (const ReferenceTriangle& t : triangles) {

@@ -1,5 +1,6 @@
 // The bake's contract beyond accuracy: renderer agreement, thread-count
-// independence, the tolerance knob, ramps, spaces, hole filling and errors.
+// independence, the tolerance knob, hole filling and errors (the texture's
+// own specification is tested in tests/texture/test_solid_texture.cpp).
 #include "bake_meshes.h"
 
 #include <meshtex/bake.h>
@@ -29,7 +30,7 @@ std::pair<ExitStatus, std::string> error_of(const std::function<void()>& f) {
 
 TEST(SolidBakeRender, BakedTextureRendersLikeThePerPixelSolidTexture) {
     const Mesh sphere = testing::uv_sphere();
-    const bake::SolidTexture texture("marble", bake::parse_ramp("marble"), bake::Space::Object, {});
+    const texture::SolidTexture texture("marble", texture::parse_ramp("marble"), texture::Space::Object, {});
     const bake::BakeResult baked = bake::bake_solid(sphere, texture, {});
     ASSERT_EQ(baked.image.channels, 3);
     const texture::MipMap albedo = texture::build_mipmap(baked.image);
@@ -64,7 +65,7 @@ TEST(SolidBakeRender, BakedTextureRendersLikeThePerPixelSolidTexture) {
 
 TEST(SolidBakeContract, SameTexelsForOneAndTwoThreads) {
     const Mesh cube = testing::split_cube();
-    const bake::SolidTexture texture("wood", bake::parse_ramp("wood"), bake::Space::Normalised,
+    const texture::SolidTexture texture("wood", texture::parse_ramp("wood"), texture::Space::Normalised,
                                      bounding_box(cube.positions));
     bake::BakeOptions options{.width = 200, .height = 136, .tolerance = 0.01};
     set_thread_count(1);
@@ -81,7 +82,7 @@ TEST(SolidBakeContract, SameTexelsForOneAndTwoThreads) {
 
 TEST(SolidBakeContract, ToleranceBuysSamplesUntilTheEstimateMeetsIt) {
     const Mesh sphere = testing::uv_sphere(32, 16);
-    const bake::SolidTexture texture("marble", {}, bake::Space::Object, {});
+    const texture::SolidTexture texture("marble", {}, texture::Space::Object, {});
     const bake::BakeOptions coarse{.width = 128, .height = 128, .tolerance = 0.5};
     const bake::BakeResult loose = bake::bake_solid(sphere, texture, coarse);
     EXPECT_EQ(loose.samples, 1);
@@ -96,7 +97,7 @@ TEST(SolidBakeContract, ToleranceBuysSamplesUntilTheEstimateMeetsIt) {
 
 TEST(SolidBakeContract, EveryTexelIsSetAndFinite) {
     const Mesh cube = testing::split_cube();
-    const bake::SolidTexture texture("granite", {}, bake::Space::Object, {});
+    const texture::SolidTexture texture("granite", {}, texture::Space::Object, {});
     const bake::BakeResult baked = bake::bake_solid(cube, texture, {.width = 128, .height = 128, .padding = 2});
     EXPECT_GT(baked.filled_texels, 0u);
     EXPECT_GT(baked.gutter_texels, 0u);
@@ -126,49 +127,16 @@ TEST(SolidBakeContract, PullPushKeepsFilledTexelsAndStaysWithinTheirRange) {
     EXPECT_NEAR(image.at(8, 15, 0), 0.5, 0.05);         // far from it, the mean
 }
 
-TEST(SolidBakeTexture, RampsInterpolateInLinearLight) {
-    const bake::Ramp ramp = bake::parse_ramp("0:000000,1:ffffff");
-    EXPECT_DOUBLE_EQ(ramp.at(0.5).x, 0.5);   // linear 0.5 is sRGB 188, not 128
-    EXPECT_DOUBLE_EQ(ramp.at(-1).y, 0);
-    EXPECT_DOUBLE_EQ(ramp.at(2).z, 1);
-    const bake::Ramp red = bake::parse_ramp("0:#ff0000,0.5:00ff00,1:0000ff");
-    EXPECT_DOUBLE_EQ(red.at(0.25).x, 0.5);
-    EXPECT_DOUBLE_EQ(red.at(0.25).y, 0.5);
-    EXPECT_FALSE(bake::parse_ramp("marble").empty());
-}
-
-TEST(SolidBakeTexture, NormalisedSpaceMakesTheTextureIndependentOfUnits) {
-    Box3 box{{-10, 0, 0}, {10, 5, 2}};   // longest side 20
-    const bake::SolidTexture normalised("x + 2*y", {}, bake::Space::Normalised, box);
-    EXPECT_DOUBLE_EQ(normalised.value({-10, 0, 0}), 0);
-    EXPECT_DOUBLE_EQ(normalised.value({10, 5, 0}), 1 + 2 * 0.25);
-    const bake::SolidTexture object("x + 2*y", {}, bake::Space::Object, box);
-    EXPECT_DOUBLE_EQ(object.value({10, 5, 0}), 20);
-    EXPECT_EQ(bake::texture_expression("checker-3d"), "checker(p)");
-    EXPECT_EQ(bake::texture_expression("sin(x)"), "sin(x)");
-}
-
 TEST(SolidBakeErrors, MeshWithoutUvsIsInvalidInput) {
     Mesh mesh = testing::split_cube();
     mesh.uv = {2, {}, {}};
-    const bake::SolidTexture texture("marble", {}, bake::Space::Object, {});
+    const texture::SolidTexture texture("marble", {}, texture::Space::Object, {});
     auto [status, message] = error_of([&] { bake::bake_solid(mesh, texture, {}, "flat.obj"); });
     EXPECT_EQ(status, ExitStatus::InvalidInput);
     EXPECT_THAT(message, HasSubstr("no UV"));
 }
 
-TEST(SolidBakeErrors, BadExpressionNamesTheColumn) {
-    auto [status, message] = error_of([] { bake::SolidTexture("marble(p) + * 2", {}, bake::Space::Object, {}); });
-    EXPECT_EQ(status, ExitStatus::Usage);
-    EXPECT_THAT(message, HasSubstr("column 13"));
-    auto [s2, m2] = error_of([] { bake::SolidTexture("marbel", {}, bake::Space::Object, {}); });
-    EXPECT_EQ(s2, ExitStatus::Usage);
-    EXPECT_THAT(m2, HasSubstr("column 1"));
-}
-
-TEST(SolidBakeErrors, BadRampsAndOptionsAreUsageErrors) {
-    for (const char* bad : {"", "0:fff", "0:ffffff,0:000000", "x:ffffff", "0.5", "blue"})
-        EXPECT_EQ(error_of([&] { bake::parse_ramp(bad); }).first, ExitStatus::Usage) << bad;
+TEST(SolidBakeErrors, BadOptionsAreUsageErrors) {
     EXPECT_EQ(error_of([] { bake::check_bake_options({.samples = 0}); }).first, ExitStatus::Usage);
     EXPECT_EQ(error_of([] { bake::check_bake_options({.width = 0}); }).first, ExitStatus::Usage);
     EXPECT_EQ(error_of([] { bake::check_bake_options({.padding = -1}); }).first, ExitStatus::Usage);

@@ -81,7 +81,7 @@ constexpr const char* kSmoothField = "0.5 + 0.5*sin(3*x + 2*y + z)";
 
 TEST(SolidBakeSeams, DefaultPaddingKeepsMipLevels0To3WithinOneStep) {
     const Mesh cube = testing::split_cube();
-    const bake::SolidTexture texture(kSmoothField, {}, bake::Space::Object, {});
+    const texture::SolidTexture texture(kSmoothField, {}, texture::Space::Object, {});
     const auto points = seam_points(cube, 250);
     ASSERT_EQ(points.size(), 12u * 250u);
     const bake::BakeResult baked = bake::bake_solid(cube, texture, {});
@@ -99,7 +99,7 @@ TEST(SolidBakeSeams, DefaultPaddingKeepsMipLevels0To3WithinOneStep) {
 // bilinear fetch differently, more at coarser levels.
 TEST(SolidBakeSeams, FoldedGuttersKeepLevel0WithinOneStep) {
     const Mesh cube = testing::split_cube();
-    const bake::SolidTexture texture(kSmoothField, {}, bake::Space::Object, {});
+    const texture::SolidTexture texture(kSmoothField, {}, texture::Space::Object, {});
     const auto points = seam_points(cube, 100);
     bake::BakeOptions options;
     options.gutter = bake::Gutter::Fold;
@@ -117,7 +117,7 @@ TEST(SolidBakeSeams, FoldedGuttersKeepLevel0WithinOneStep) {
 // step: the tests above can fail.
 TEST(SolidBakeSeams, WithoutPaddingTheSeamsShow) {
     const Mesh cube = testing::split_cube();
-    const bake::SolidTexture texture(kSmoothField, {}, bake::Space::Object, {});
+    const texture::SolidTexture texture(kSmoothField, {}, texture::Space::Object, {});
     const auto points = seam_points(cube, 100);
     bake::BakeOptions options;
     options.padding = 0;
@@ -130,7 +130,7 @@ TEST(SolidBakeSeams, WithoutPaddingTheSeamsShow) {
 // bounded loosely so a regression in either mode shows).
 TEST(SolidBakeSeams, SeamJumpOfADetailedTexture) {
     const Mesh cube = testing::split_cube();
-    const bake::SolidTexture texture("marble", {}, bake::Space::Object, {});
+    const texture::SolidTexture texture("marble", {}, texture::Space::Object, {});
     const auto points = seam_points(cube, 250);
     for (bake::Gutter mode : {bake::Gutter::Extend, bake::Gutter::Fold}) {
         bake::BakeOptions options;

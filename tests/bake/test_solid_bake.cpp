@@ -21,14 +21,14 @@ namespace {
 
 using testing::psnr;
 
-const bake::SolidTexture& marble() {
-    static const bake::SolidTexture texture("marble", {}, bake::Space::Object, {});
+const texture::SolidTexture& marble() {
+    static const texture::SolidTexture texture("marble", {}, texture::Space::Object, {});
     return texture;
 }
 
 // PSNR of `baked` against the 16 x 16 reference over `count` covered texels
 // drawn uniformly (fixed seed) among those whose centre a triangle holds.
-double psnr_against_reference(const Mesh& mesh, const bake::SolidTexture& texture, const Image& baked, size_t count) {
+double psnr_against_reference(const Mesh& mesh, const texture::SolidTexture& texture, const Image& baked, size_t count) {
     const auto triangles = testing::reference_triangles(mesh);
     std::mt19937_64 random(7);
     std::uniform_int_distribution<int> column(0, baked.width - 1), row(0, baked.height - 1);

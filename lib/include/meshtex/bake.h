@@ -11,81 +11,11 @@
 
 #include <meshtex/core.h>
 #include <meshtex/solid.h>
-#include <meshtex/texture.h>
 
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace meshtex::bake {
-
-// ===========================================================================
-// Texture specification (lib/bake/solid_texture.cpp, colour_ramp.cpp)
-
-// Which coordinates feed the texture. meshtex's readers apply every
-// transform a file carries (glTF node matrices) and hand over one mesh, so
-// for any mesh read from a file Object and World are the same positions,
-// the raw ones; both names exist so that pipelines can say what they mean.
-// Normalised maps the bounding box into the unit cube, p' = (p - min) / L
-// with L the longest side of the box (aspect kept), so a texture's scale
-// means the same on every mesh whatever its units.
-enum class Space : uint8_t { Object, World, Normalised };
-
-// A colour ramp: stops at ascending positions, each a linear RGB colour;
-// values between stops interpolate in linear light, values outside clamp to
-// the end stops. Empty: no ramp (grey data output).
-struct RampStop {
-    double position = 0;
-    Vec3 linear;
-};
-struct Ramp {
-    std::vector<RampStop> stops;
-    bool empty() const { return stops.empty(); }
-    // The colour at t. Precondition: not empty. Cost: a search over the stops.
-    Vec3 at(double t) const;
-};
-
-// Parses a ramp: a name (grey, marble, wood, granite) or stops
-// "POS:RRGGBB,POS:RRGGBB,..." with POS ascending numbers and RRGGBB sRGB
-// hex colours (decoded with texture::srgb_to_linear). Throws
-// Error(Usage) naming the malformed stop. Cost: linear in the text.
-Ramp parse_ramp(std::string_view text);
-
-// The expression a built-in texture name stands for, or `text` itself when
-// it is not one: stripes = stripes(x), marble = marble(p), wood = wood(p),
-// granite = granite(p), checker-3d (or checker) = checker(p). Parameters are
-// given through the expression form, e.g. "marble(p, 2, 4, 2, 8)".
-std::string texture_expression(std::string_view text);
-
-// A solid texture as both the baker and the renderer (meshtex-render
-// --solid) evaluate it: the expression, the map from object coordinates to
-// texture coordinates, and the ramp. Thread-safe (const).
-class SolidTexture final : public texture::SolidShader {
-public:
-    // Compiles `texture` (a built-in name or an expression). `bounds` (the
-    // mesh's bounding box) is used by Space::Normalised only. Throws
-    // Error(Usage, "", "texture 'TEXT': column N: ...") for a bad
-    // expression, Error(InvalidInput) for Normalised with an empty or
-    // non-finite box.
-    SolidTexture(std::string_view texture, Ramp ramp, Space space, const Box3& bounds);
-
-    // The scalar texture at object-space point p, filtered over an object-space
-    // footprint of width `footprint` (0: a point sample).
-    double value(Vec3 p, double footprint = 0) const;
-    // value() through the ramp, in linear RGB; (v, v, v) without a ramp.
-    Vec3 colour(Vec3 p, double footprint = 0) const override;
-    bool coloured() const { return !ramp_.empty(); }
-
-    // Texture coordinates are (p - origin) * scale.
-    Vec3 origin() const { return origin_; }
-    double scale() const { return scale_; }
-
-private:
-    texture::SolidExpression expression_;
-    Ramp ramp_;
-    Vec3 origin_;
-    double scale_ = 1;
-};
 
 // ===========================================================================
 // The bake (lib/bake/solid_bake.cpp)
@@ -159,7 +89,7 @@ struct BakeResult {
 // any thread count. Throws Error(InvalidInput, mesh_name) when the mesh has
 // no UVs or no faces. Cost: (covered + gutter texels) n^2 evaluations plus
 // the probes; memory about 30 bytes per texel besides the image.
-BakeResult bake_solid(const Mesh& mesh, const SolidTexture& texture, const BakeOptions& options,
+BakeResult bake_solid(const Mesh& mesh, const texture::SolidTexture& texture, const BakeOptions& options,
                       const std::string& mesh_name = "");
 
 // Fills the texels of `image` whose `filled` entry is 0 by pull-push

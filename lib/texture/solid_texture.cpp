@@ -1,13 +1,13 @@
 // A solid texture as meshtex-bake and meshtex-render --solid see it: an
 // expression (built-ins are named expressions, so both forms filter alike),
 // the map from mesh coordinates into the texture's domain, and a ramp.
-#include <meshtex/bake.h>
+#include <meshtex/solid.h>
 
 #include <fmt/format.h>
 
 #include <cmath>
 
-namespace meshtex::bake {
+namespace meshtex::texture {
 
 namespace {
 
@@ -16,10 +16,10 @@ constexpr std::string_view kBuiltins[][2] = {
     {"granite", "granite(p)"}, {"checker-3d", "checker(p)"}, {"checker", "checker(p)"},
 };
 
-texture::SolidExpression compile(std::string_view text) {
+SolidExpression compile(std::string_view text) {
     const std::string expression = texture_expression(text);
     try {
-        return texture::SolidExpression(expression);
+        return SolidExpression(expression);
     } catch (const Error& e) {
         throw Error(ExitStatus::Usage, "", fmt::format("texture '{}': {}", expression, e.what()));
     }
@@ -54,4 +54,4 @@ Vec3 SolidTexture::colour(Vec3 p, double footprint) const {
     return ramp_.empty() ? Vec3{v, v, v} : ramp_.at(v);
 }
 
-}  // namespace meshtex::bake
+}  // namespace meshtex::texture
