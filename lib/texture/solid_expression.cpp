@@ -2,6 +2,8 @@
 // recursive-descent parser that type-checks as it goes, an emitter that
 // folds constant subtrees, and a stack machine that evaluates the program
 // per point with or without width (footprint) propagation.
+#include "solid_program.h"
+
 #include <meshtex/solid.h>
 
 #include <cassert>
@@ -14,15 +16,7 @@ namespace meshtex::texture {
 
 namespace {
 
-enum Op : uint8_t {
-    PushS, PushV, LoadX, LoadY, LoadZ, LoadP,
-    AddSS, SubSS, MulSS, DivSS,
-    AddG, SubG, MulG, DivG,   // argc bit 0: left is a vector, bit 1: right is a vector
-    NegS, NegV,
-    Sin, Cos, Abs, Floor, Frac, Sqrt, Stripes,
-    Min, Max, Clamp, Mix, Length, MakeVec,
-    Noise, Fbm, Turbulence, Marble, Wood, Granite, Checker,
-};
+using namespace detail;
 
 constexpr int kMaxStack = 64;
 constexpr int kMaxNesting = 100;
@@ -46,15 +40,15 @@ double min_square(const Slot& s, bool vector) {
 
 Vec3 as_vec(const Slot& s) { return {s.v[0], s.v[1], s.v[2]}; }
 
-FractalOptions fractal_params(const SolidExpression::Instruction& in) {
+FractalOptions fractal_params(const Instruction& in) {
     return {int(in.k[0]), in.k[1], in.k[2]};
 }
 
 template <bool kWidth>
-void run(const SolidExpression::Instruction* code, size_t n, Vec3 p, double footprint, Slot* stack) {
+void run(const Instruction* code, size_t n, Vec3 p, double footprint, Slot* stack) {
     Slot* top = stack - 1;   // the top value
     for (size_t pc = 0; pc < n; ++pc) {
-        const SolidExpression::Instruction& in = code[pc];
+        const Instruction& in = code[pc];
         switch (Op(in.op)) {
         case PushS: *++top = {{in.k[0], 0, 0}, 0}; break;
         case PushV: *++top = {{in.k[0], in.k[1], in.k[2]}, 0}; break;
@@ -371,12 +365,12 @@ class Compiler {
 public:
     explicit Compiler(std::string_view text) : lexer_(text) { advance(); }
 
-    std::vector<SolidExpression::Instruction> compile(int& max_depth) {
+    std::vector<Instruction> compile(int& max_depth) {
         int root = expression(0);
         if (token_.kind != Tok::End) fail(token_.column, "expected an operator or the end, found ", describe(token_));
         if (nodes_[root].type != Type::Scalar)
             fail(1, "the expression is a vector; a solid texture must be a scalar");
-        std::vector<SolidExpression::Instruction> code;
+        std::vector<Instruction> code;
         emit(root, code);
         int depth = 0;
         max_depth = 0;
@@ -573,11 +567,11 @@ private:
     Slot constant_value(int node) { return constant_value_raw(node); }
 
     // Post-order code, with every constant subtree replaced by its value.
-    void emit(int index, std::vector<SolidExpression::Instruction>& code) {
+    void emit(int index, std::vector<Instruction>& code) {
         const Node& n = nodes_[index];
         if (n.constant && n.kind != Node::Const) {
             Slot s = constant_value_raw(index);
-            SolidExpression::Instruction in;
+            Instruction in;
             in.op = n.type == Type::Scalar ? PushS : PushV;
             in.k[0] = s.v[0];
             if (n.type == Type::Vector) in.k[1] = s.v[1], in.k[2] = s.v[2];
@@ -588,17 +582,17 @@ private:
     }
 
     Slot constant_value_raw(int index) {
-        std::vector<SolidExpression::Instruction> code;
+        std::vector<Instruction> code;
         emit_raw(index, code);
         Slot stack[kMaxStack + 8];
         run<false>(code.data(), code.size(), {}, 0, stack);
         return stack[0];
     }
 
-    void emit_raw(int index, std::vector<SolidExpression::Instruction>& code) {
+    void emit_raw(int index, std::vector<Instruction>& code) {
         const Node& n = nodes_[index];
         for (int a : n.args) emit(a, code);
-        SolidExpression::Instruction in;
+        Instruction in;
         in.op = n.op;
         in.argc = n.argc;
         for (int i = 0; i < 4; ++i) in.k[i] = n.k[i];
@@ -613,15 +607,20 @@ private:
 }  // namespace
 
 SolidExpression::SolidExpression(std::string_view text) {
+    auto program = std::make_shared<detail::SolidProgram>();
     Compiler compiler(text);
-    code_ = compiler.compile(max_depth_);
+    program->code = compiler.compile(program->max_depth);
+    program_ = std::move(program);
 }
 
 double SolidExpression::evaluate(Vec3 p, double footprint) const {
+    const std::vector<detail::Instruction>& code = program_->code;
     Slot stack[kMaxStack];
-    if (footprint > 0) run<true>(code_.data(), code_.size(), p, footprint, stack);
-    else run<false>(code_.data(), code_.size(), p, 0, stack);
+    if (footprint > 0) run<true>(code.data(), code.size(), p, footprint, stack);
+    else run<false>(code.data(), code.size(), p, 0, stack);
     return stack[0].v[0];
 }
+
+size_t SolidExpression::size() const { return program_->code.size(); }
 
 }  // namespace meshtex::texture

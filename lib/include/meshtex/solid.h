@@ -25,6 +25,7 @@
 #include <meshtex/core.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -179,6 +180,10 @@ struct CheckerOptions {
 };
 double checker(Vec3 p, const CheckerOptions& options = {}, double footprint = 0);
 
+namespace detail {
+struct SolidProgram;   // the compiled form of a SolidExpression
+}
+
 // A custom solid texture written as an expression, compiled once into a
 // compact stack program and evaluated per point. Grammar (EBNF):
 //
@@ -246,17 +251,12 @@ public:
     double evaluate(Vec3 p, double footprint = 0) const;
 
     // Number of instructions of the compiled program (after folding).
-    size_t size() const { return code_.size(); }
-
-    struct Instruction {
-        uint8_t op = 0;
-        uint8_t argc = 0;
-        double k[4] = {0, 0, 0, 0};   // a constant, or a built-in's parameters
-    };
+    size_t size() const;
 
 private:
-    std::vector<Instruction> code_;
-    int max_depth_ = 0;
+    // The instructions are the texture module's own (solid_program.h); the
+    // program is immutable once compiled, so copies share it.
+    std::shared_ptr<const detail::SolidProgram> program_;
 };
 
 // A solid texture seen as a colour: what the preview renderer evaluates per
