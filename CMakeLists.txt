@@ -28,6 +28,10 @@ add_link_options(-Wl,--as-needed)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(MeshtexDependencies)
 
+# The modules of libmeshtex in dependency order (DESIGN.md's module table):
+# each has its sources in lib/<module>/ and its unit tests in tests/<module>/.
+set(MESHTEX_MODULES core io uv texture raster render bake subdiv displace normalmap check cli)
+
 add_subdirectory(lib)
 add_subdirectory(tools)
 if(MESHTEX_TESTS)

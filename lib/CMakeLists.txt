@@ -1,7 +1,5 @@
-# libmeshtex: one static library, one source directory per module.
-# Modules are listed in dependency order (DESIGN.md's module table).
-set(MESHTEX_MODULES core io uv texture raster render bake subdiv displace normalmap check cli)
-
+# libmeshtex: one static library, one source directory per module
+# (MESHTEX_MODULES, listed in the top-level CMakeLists.txt).
 set(_sources)
 foreach(module IN LISTS MESHTEX_MODULES)
   file(GLOB _module_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
@@ -12,8 +10,8 @@ endforeach()
 # relocation costs about half a second per process, so it lives in a module
 # of its own, meshtex-image-codec.so beside the programs, which the small
 # meshtex_image archive (read_image, write_image) loads on first use. A
-# program that never touches an image never pays for it; programs that read
-# or write images link meshtex_image.
+# program that never touches an image never pays for it, so every program
+# and test binary links meshtex_image.
 set(_image_sources ${CMAKE_CURRENT_SOURCE_DIR}/io/image.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/image_loader.cpp)
 list(REMOVE_ITEM _sources ${_image_sources})
 

@@ -6,14 +6,15 @@ include(GoogleTest)
 set(MESHTEX_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data")
 
 # One GoogleTest binary per module: tests/<module>/*.cpp -> meshtex-test-<module>.
-foreach(module core io uv texture raster render bake subdiv displace normalmap check cli)
+# Each links meshtex_image, whose image codec loads only on first use.
+foreach(module IN LISTS MESHTEX_MODULES)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT _tests)
     continue()
   endif()
   add_executable(meshtex-test-${module} ${_tests})
   target_include_directories(meshtex-test-${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(meshtex-test-${module} PRIVATE meshtex GTest::gtest_main GTest::gmock)
+  target_link_libraries(meshtex-test-${module} PRIVATE meshtex meshtex_image GTest::gtest_main GTest::gmock)
   target_compile_definitions(meshtex-test-${module} PRIVATE
     MESHTEX_SHARED_DATA="${MESHTEX_SHARED_DATA}"
     MESHTEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -22,10 +23,7 @@ foreach(module core io uv texture raster render bake subdiv displace normalmap c
     PROPERTIES TIMEOUT 120)
 endforeach()
 if(TARGET meshtex-test-io)
-  target_link_libraries(meshtex-test-io PRIVATE meshtex_image OpenMeshCore draco::draco)
-endif()
-if(TARGET meshtex-test-displace)
-  target_link_libraries(meshtex-test-displace PRIVATE meshtex_image)
+  target_link_libraries(meshtex-test-io PRIVATE OpenMeshCore draco::draco)
 endif()
 
 # End-to-end tests: each tests/e2e/*.sh runs the real programs on real files
