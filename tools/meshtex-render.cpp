@@ -2,9 +2,9 @@
 // with its albedo texture, or one of the debug views.
 #include "choice_flag.h"
 
-#include <meshtex/bake.h>
 #include <meshtex/cli.h>
-#include <meshtex/raster.h>
+#include <meshtex/render.h>
+#include <meshtex/solid.h>
 #include <meshtex/texture.h>
 
 #include <CLI/CLI.hpp>
@@ -49,7 +49,7 @@ std::unique_ptr<texture::Environment> read_environment(cli::Program& program, co
 }
 
 // "R,G,B" (sRGB 0-255) to linear RGB, or "environment"; else Error(Usage).
-void parse_background(const std::string& text, raster::RenderOptions& options) {
+void parse_background(const std::string& text, render::RenderOptions& options) {
     if (text == "environment") {
         options.environment_background = true;
         return;
@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
     std::string input = "-", output = "-", image_format, albedo_path, normal_map_path, bump_path, environment_path;
     std::string specular_path, shininess_path;
     std::string size = "512x512", background = "128,128,128";
-    raster::ContactSheetOptions sheet;
-    raster::RenderOptions options;
+    render::ContactSheetOptions sheet;
+    render::RenderOptions options;
     std::vector<double> view{options.framing.azimuth, options.framing.elevation};
     int checker = 0;
     bool normals = false;
@@ -159,14 +159,14 @@ int main(int argc, char** argv) {
         "Environment for --reflect, --refract, --background environment: latitude-longitude (2:1) or cube cross "
         "(4:3, 3:4) image; default a sky");
     std::string solid_text, solid_ramp;
-    bake::Space solid_space = bake::Space::Object;
+    texture::Space solid_space = texture::Space::Object;
     CLI::Option* solid_flag =
         app.add_option("--solid", solid_text, "Albedo: a solid texture (as meshtex-bake --texture) evaluated per pixel")
             ->excludes(albedo_flag);
     app.add_option("--solid-ramp", solid_ramp, "With --solid: its colour ramp (as meshtex-bake --ramp)")->needs(solid_flag);
     add_choice(app, "--solid-space", solid_space,
-               {{"object", bake::Space::Object}, {"world", bake::Space::World},
-                {"normalised", bake::Space::Normalised}, {"normalized", bake::Space::Normalised}},
+               {{"object", texture::Space::Object}, {"world", texture::Space::World},
+                {"normalised", texture::Space::Normalised}, {"normalized", texture::Space::Normalised}},
                "With --solid: its coordinates (as meshtex-bake --space)")
         ->needs(solid_flag);
     app.add_flag("--wireframe", options.wireframe, "Overlay the polygons' edges as 1 px lines");
@@ -186,25 +186,25 @@ int main(int argc, char** argv) {
         options.framing.azimuth = view[0];
         options.framing.elevation = view[1];
         parse_background(background, options);
-        options.environment_surface = reflect_flag->count() > 0   ? raster::EnvironmentSurface::Reflect
-                                      : refract_flag->count() > 0 ? raster::EnvironmentSurface::Refract
-                                                                  : raster::EnvironmentSurface::None;
+        options.environment_surface = reflect_flag->count() > 0   ? render::EnvironmentSurface::Reflect
+                                      : refract_flag->count() > 0 ? render::EnvironmentSurface::Refract
+                                                                  : render::EnvironmentSurface::None;
         const bool uses_environment =
-            options.environment_surface != raster::EnvironmentSurface::None || options.environment_background;
+            options.environment_surface != render::EnvironmentSurface::None || options.environment_background;
         if (environment_flag->count() > 0 && !uses_environment)
             throw Error(ExitStatus::Usage, "",
                         "--environment needs --reflect, --refract or --background environment to use it");
         options.sampler.wrap_u = options.sampler.wrap_v = wrap;
         if (checker_flag->count() > 0) {
-            options.view = raster::PreviewView::UvChecker;
+            options.view = render::PreviewView::UvChecker;
             options.checker_squares = checker;
         }
-        if (normals) options.view = raster::PreviewView::Normals;
+        if (normals) options.view = render::PreviewView::Normals;
         const bool contact_sheet = views_flag->count() > 0;
         if (contact_sheet)
-            raster::check_contact_sheet(options, sheet);
+            render::check_contact_sheet(options, sheet);
         else
-            raster::check_render_options(options);
+            render::check_render_options(options);
         const std::string format = image_extension(image_format.empty() ? output : "x." + image_format);
         if (format.empty())
             throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
@@ -213,9 +213,9 @@ int main(int argc, char** argv) {
         write.type = format == "exr" ? PixelType::Half : linear_output ? PixelType::Float : PixelType::UInt8;
         write.color_space = linear_output ? "linear" : "sRGB";
 
-        const bake::Ramp ramp = solid_ramp.empty() ? bake::Ramp{} : bake::parse_ramp(solid_ramp);
-        if (!solid_text.empty()) bake::SolidTexture(solid_text, ramp, bake::Space::Object, {});   // usage errors first
-        std::unique_ptr<bake::SolidTexture> solid;
+        const texture::Ramp ramp = solid_ramp.empty() ? texture::Ramp{} : texture::parse_ramp(solid_ramp);
+        if (!solid_text.empty()) texture::SolidTexture(solid_text, ramp, texture::Space::Object, {});   // usage errors first
+        std::unique_ptr<texture::SolidTexture> solid;
         Mesh mesh;
         texture::MipMap albedo, normal_map, bump, specular, shininess;
         std::unique_ptr<texture::Environment> environment;
@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
             if (!solid_text.empty()) {
-                solid = std::make_unique<bake::SolidTexture>(solid_text, ramp, solid_space, bounding_box(mesh.positions));
+                solid = std::make_unique<texture::SolidTexture>(solid_text, ramp, solid_space, bounding_box(mesh.positions));
                 options.solid = solid.get();
             }
             if (!albedo_path.empty()) {
@@ -254,15 +254,15 @@ int main(int argc, char** argv) {
             if (uses_environment) environment = read_environment(program, environment_path);
             options.environment = environment.get();
         }
-        raster::RenderResult result;
+        render::RenderResult result;
         {
             cli::Stage stage(program, "render");
-            result = contact_sheet ? raster::render_contact_sheet(mesh, options, sheet, input)
-                                   : raster::render(mesh, options, input);
+            result = contact_sheet ? render::render_contact_sheet(mesh, options, sheet, input)
+                                   : render::render(mesh, options, input);
         }
         {
             cli::Stage stage(program, "write");
-            const Image& image = linear_output ? result.image : raster::encode_srgb(result.image);
+            const Image& image = linear_output ? result.image : render::encode_srgb(result.image);
             program.write_file(output, write_image(image, "render." + format, write));
         }
         auto& report = program.report();
