@@ -9,16 +9,18 @@
 
 using namespace meshtex;
 
-// Formats that store positions in fewer bits than the double they came from.
-static bool is_lossy(MeshFormat format) {
-    return format == MeshFormat::Drc || format == MeshFormat::Stl || format == MeshFormat::Gltf ||
-           format == MeshFormat::Glb;
+// "Convert a mesh between OBJ, PLY, ... and GLB.", from the format registry.
+static std::string summary() {
+    std::string titles;
+    const auto formats = mesh_formats();
+    for (size_t i = 0; i < formats.size(); ++i)
+        titles += std::string(i == 0 ? "" : i + 1 == formats.size() ? " and " : ", ") + formats[i].title;
+    return "Convert a mesh between " + titles + ".";
 }
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
-    cli::Program program("meshtex-convert",
-                         "Convert a mesh between OBJ, PLY, OFF, STL, OM, DRC (Draco), glTF and GLB.");
+    cli::Program program("meshtex-convert", summary());
     CLI::App& app = program.app();
     std::string input = "-", output = "-", measure = "auto";
     MeshWriteOptions options;
@@ -44,7 +46,7 @@ int main(int argc, char** argv) {
 
     return program.run(argc, argv, [&] {
         MeshFormat format = program.output_format_for(output);
-        bool measuring = measure == "always" || (measure == "auto" && is_lossy(format));
+        bool measuring = measure == "always" || (measure == "auto" && mesh_format_info(format).lossy());
         cli::Progress progress(program, "converting", measuring ? 3 : 2);
         Mesh mesh;
         {

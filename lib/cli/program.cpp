@@ -37,8 +37,8 @@ CLI::App& Program::app() { return *app_; }
 // The names --input-format / --output-format take, from the io module's table.
 static std::string format_names() {
     std::string names;
-    for (int f = int(MeshFormat::Obj); f <= int(MeshFormat::Glb); ++f)
-        names += std::string(names.empty() ? "" : ", ") + mesh_format_name(MeshFormat(f));
+    for (const MeshFormatInfo& format : mesh_formats())
+        names += std::string(names.empty() ? "" : ", ") + format.name;
     return names;
 }
 

@@ -39,6 +39,8 @@ static void warn_unread_attributes(const draco::Mesh& mesh, const DracoAttribute
     }
 }
 
+bool sniff_drc(std::string_view bytes) { return bytes.starts_with("DRACO"); }
+
 Mesh read_drc(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
     draco::DecoderBuffer buffer;
     buffer.Init(bytes.data(), bytes.size());

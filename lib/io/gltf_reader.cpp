@@ -12,6 +12,7 @@
 // glTF's v axis points down (spec 3.7.2.1), ours up: v is flipped.
 #include "draco_mesh.h"
 #include "gltf_format.h"
+#include "text_scanner.h"
 
 #include <draco/compression/decode.h>
 #include <fmt/format.h>
@@ -735,6 +736,15 @@ static std::vector<VertexArrays> read_instances(Document& doc, Diagnostics& diag
         diag.warn_unmodelled("glTF attributes not read: " + names);
     }
     return parts;
+}
+
+bool sniff_glb(std::string_view bytes) { return bytes.starts_with("glTF"); }
+
+// A JSON object with an "asset" key near the start (glTF 2.0, section 3.2).
+bool sniff_gltf(std::string_view bytes) {
+    std::string_view text = skip_space(bytes.substr(0, 1 << 16));
+    text = skip_space(without_bom(text));
+    return text.starts_with("{") && text.find("\"asset\"") != std::string_view::npos;
 }
 
 Mesh read_gltf(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {

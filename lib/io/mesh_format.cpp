@@ -1,41 +1,16 @@
-// Mesh format names, detection, capabilities, and the read/write dispatch
-// that enforces the data model's invariants on every reader's result.
+// Mesh format names and detection from the registry (format_registry.cpp),
+// and the read/write dispatch that enforces the data model's invariants on
+// every reader's result and fits meshes to what the writer's format holds.
 #include "formats.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cstring>
 
 namespace meshtex {
 
 namespace {
-
-struct FormatEntry {
-    MeshFormat format;
-    const char* name;
-    const char* aliases;   // further extensions, space separated
-    FormatCapabilities caps;
-};
-
-//  polygons uv normals tangents creases split_at_seams
-constexpr FormatEntry kFormats[] = {
-    {MeshFormat::Obj, "obj", "", {true, true, true, false, true, false}},
-    {MeshFormat::Ply, "ply", "", {true, true, true, false, false, false}},
-    {MeshFormat::Off, "off", "", {true, false, false, false, false, false}},
-    {MeshFormat::Stl, "stl", "stla stlb", {false, false, false, false, false, false}},
-    {MeshFormat::Om, "om", "", {true, true, true, false, true, false}},
-    {MeshFormat::Drc, "drc", "draco", {false, true, true, true, false, false}},
-    {MeshFormat::Gltf, "gltf", "", {false, true, true, true, false, true}},
-    {MeshFormat::Glb, "glb", "", {false, true, true, true, false, true}},
-};
-
-const FormatEntry& entry(MeshFormat format) {
-    for (const auto& e : kFormats)
-        if (e.format == format) return e;
-    return kFormats[0];
-}
 
 std::string lower(std::string_view s) {
     std::string out(s);
@@ -43,53 +18,14 @@ std::string lower(std::string_view s) {
     return out;
 }
 
-bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
-
-std::string_view skip_space(std::string_view s) {
-    size_t i = 0;
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-    return s.substr(i);
-}
-
-// The first line that is not blank and not a # comment.
-std::string_view first_statement(std::string_view s) {
-    while (!s.empty()) {
-        s = skip_space(s);
-        size_t eol = s.find('\n');
-        std::string_view line = s.substr(0, eol);
-        if (!line.empty() && line[0] != '#') return line;
-        if (eol == std::string_view::npos) break;
-        s.remove_prefix(eol + 1);
-    }
-    return {};
-}
-
-bool looks_like_obj(std::string_view s) {
-    std::string_view line = first_statement(s.substr(0, 1 << 16));
-    static const char* keywords[] = {"v", "vt", "vn", "vp", "f", "o", "g", "s", "l", "p",
-                                     "mtllib", "usemtl", "t"};
-    size_t end = 0;
-    while (end < line.size() && !std::isspace(static_cast<unsigned char>(line[end]))) ++end;
-    if (end == line.size()) return false;
-    std::string_view word = line.substr(0, end);
-    return std::any_of(std::begin(keywords), std::end(keywords), [&](const char* k) { return word == k; });
-}
-
 }  // namespace
 
-const char* mesh_format_name(MeshFormat format) { return entry(format).name; }
+const char* mesh_format_name(MeshFormat format) { return mesh_format_info(format).name; }
 
 std::optional<MeshFormat> mesh_format_from_name(std::string_view name) {
-    std::string n = lower(name);
-    for (const auto& e : kFormats) {
-        if (n == e.name) return e.format;
-        std::string_view aliases = e.aliases;
-        while (!aliases.empty()) {
-            size_t sp = aliases.find(' ');
-            if (aliases.substr(0, sp) == n) return e.format;
-            aliases = sp == std::string_view::npos ? std::string_view{} : aliases.substr(sp + 1);
-        }
-    }
+    const std::string n = lower(name);
+    for (const MeshFormatInfo& info : mesh_formats())
+        if (std::find(info.extensions.begin(), info.extensions.end(), n) != info.extensions.end()) return info.format;
     return std::nullopt;
 }
 
@@ -102,29 +38,9 @@ std::optional<MeshFormat> mesh_format_from_path(std::string_view path) {
 }
 
 std::optional<MeshFormat> sniff_mesh_format(std::string_view bytes) {
-    if (starts_with(bytes, "ply\n") || starts_with(bytes, "ply\r\n")) return MeshFormat::Ply;
-    if (starts_with(bytes, "DRACO")) return MeshFormat::Drc;
-    if (starts_with(bytes, "glTF")) return MeshFormat::Glb;
-    if (bytes.size() >= 4 && bytes[0] == 'O' && bytes[1] == 'M' &&
-        (bytes[2] == 'T' || bytes[2] == 'Q' || bytes[2] == 'P'))
-        return MeshFormat::Om;
-    // Binary STL: an 80-byte header, a triangle count, 50 bytes per triangle.
-    // Checked before ASCII STL because many binary headers begin with "solid".
-    if (bytes.size() >= 84) {
-        uint32_t n;
-        std::memcpy(&n, bytes.data() + 80, 4);
-        if (bytes.size() == 84 + 50 * uint64_t(n)) return MeshFormat::Stl;
-    }
-    std::string_view text = skip_space(bytes.substr(0, 1 << 16));
-    if (starts_with(text, "\xEF\xBB\xBF")) text = skip_space(text.substr(3));
-    if (starts_with(text, "solid") && text.find("facet") != std::string_view::npos) return MeshFormat::Stl;
-    if (starts_with(text, "{") && text.find("\"asset\"") != std::string_view::npos) return MeshFormat::Gltf;
-    std::string_view head = first_statement(bytes.substr(0, 1 << 16));
-    for (const char* magic : {"OFF", "COFF", "NOFF", "CNOFF", "STOFF", "STCOFF"})
-        if (starts_with(head, magic) &&
-            (head.size() == std::strlen(magic) || std::isspace(static_cast<unsigned char>(head[std::strlen(magic)]))))
-            return MeshFormat::Off;
-    if (looks_like_obj(bytes)) return MeshFormat::Obj;
+    for (io::SniffPass pass : {io::SniffPass::Magic, io::SniffPass::Size, io::SniffPass::Text})
+        for (const io::FormatEntry& entry : io::format_registry())
+            if (entry.pass == pass && entry.sniff(bytes)) return entry.info.format;
     return std::nullopt;
 }
 
@@ -136,7 +52,7 @@ MeshFormat detect_mesh_format(std::string_view bytes, std::string_view path, std
                 "unknown mesh format (not recognised by content or extension; use --input-format)");
 }
 
-FormatCapabilities mesh_format_capabilities(MeshFormat format) { return entry(format).caps; }
+FormatCapabilities mesh_format_capabilities(MeshFormat format) { return mesh_format_info(format).holds; }
 
 namespace io {
 void fail(const MeshReadOptions& options, const std::string& what, const std::string& where) {
@@ -146,17 +62,7 @@ void fail(const MeshReadOptions& options, const std::string& what, const std::st
 
 Mesh read_mesh(std::string_view bytes, MeshFormat format, const MeshReadOptions& options, Diagnostics& diag) {
     if (bytes.empty()) io::fail(options, "file is empty");
-    Mesh mesh;
-    switch (format) {
-        case MeshFormat::Obj: mesh = io::read_obj(bytes, options, diag); break;
-        case MeshFormat::Ply: mesh = io::read_ply(bytes, options, diag); break;
-        case MeshFormat::Off: mesh = io::read_off(bytes, options, diag); break;
-        case MeshFormat::Stl: mesh = io::read_stl(bytes, options, diag); break;
-        case MeshFormat::Om: mesh = io::read_om(bytes, options, diag); break;
-        case MeshFormat::Drc: mesh = io::read_drc(bytes, options, diag); break;
-        case MeshFormat::Gltf:
-        case MeshFormat::Glb: mesh = io::read_gltf(bytes, options, diag); break;
-    }
+    Mesh mesh = io::format_entry(format).read(bytes, options, diag);
     if (std::string defect = find_mesh_defect(mesh); !defect.empty()) io::fail(options, defect);
     if (mesh.face_count() == 0) io::fail(options, fmt::format("no faces ({} vertices)", mesh.vertex_count()));
     return mesh;
@@ -172,8 +78,8 @@ static bool needs_fitting(const Mesh& mesh, const FormatCapabilities& caps) {
 
 // Drops what `format` cannot hold, warning once per kind of loss.
 static void fit_to_format(Mesh& mesh, MeshFormat format, Diagnostics& diag) {
-    const FormatCapabilities caps = entry(format).caps;
-    const char* name = entry(format).name;
+    const FormatCapabilities caps = mesh_format_capabilities(format);
+    const char* name = mesh_format_name(format);
     auto drop = [&](Channel& channel, bool kept, const char* what) {
         if (channel.present() && !kept) {
             channel = Channel{channel.dimension, {}, {}};
@@ -195,28 +101,14 @@ static void fit_to_format(Mesh& mesh, MeshFormat format, Diagnostics& diag) {
     }
 }
 
-static std::string write_fitted(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
-                                Diagnostics& diag) {
-    switch (format) {
-        case MeshFormat::Obj: return io::write_obj(mesh, options, diag);
-        case MeshFormat::Ply: return io::write_ply(mesh, options, diag);
-        case MeshFormat::Off: return io::write_off(mesh, options, diag);
-        case MeshFormat::Stl: return io::write_stl(mesh, options, diag);
-        case MeshFormat::Om: return io::write_om(mesh, options, diag);
-        case MeshFormat::Drc: return io::write_drc(mesh, options, diag);
-        case MeshFormat::Gltf: return io::write_gltf(mesh, options, diag);
-        case MeshFormat::Glb: return io::write_glb(mesh, options, diag);
-    }
-    throw Error(ExitStatus::Internal, "", "unknown mesh format");
-}
-
 std::string write_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options, Diagnostics& diag) {
     // Copy only when the format forces a change: meshes of millions of faces
     // usually need none.
-    if (!needs_fitting(mesh, entry(format).caps)) return write_fitted(mesh, format, options, diag);
+    const io::MeshWriter write = io::format_entry(format).write;
+    if (!needs_fitting(mesh, mesh_format_capabilities(format))) return write(mesh, options, diag);
     Mesh fitted = mesh;
     fit_to_format(fitted, format, diag);
-    return write_fitted(fitted, format, options, diag);
+    return write(fitted, options, diag);
 }
 
 }  // namespace meshtex

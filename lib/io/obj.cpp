@@ -471,6 +471,18 @@ void write_positions(TextWriter& out, const std::vector<Vec3>& positions) {
 
 }   // namespace
 
+// The first statement is one of OBJ's keywords followed by arguments.
+bool sniff_obj(std::string_view bytes) {
+    std::string_view line = first_statement(bytes.substr(0, 1 << 16));
+    static const char* keywords[] = {"v", "vt", "vn", "vp", "f", "o", "g", "s", "l", "p",
+                                     "mtllib", "usemtl", "t"};
+    size_t end = 0;
+    while (end < line.size() && !std::isspace(static_cast<unsigned char>(line[end]))) ++end;
+    if (end == line.size()) return false;
+    std::string_view word = line.substr(0, end);
+    return std::any_of(std::begin(keywords), std::end(keywords), [&](const char* k) { return word == k; });
+}
+
 Mesh read_obj(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
     return ObjReader(bytes, options, diag).read();
 }

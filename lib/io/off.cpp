@@ -168,6 +168,16 @@ private:
 
 }   // namespace
 
+// The first statement is a header keyword, alone or followed by white space.
+bool sniff_off(std::string_view bytes) {
+    std::string_view head = first_statement(bytes.substr(0, 1 << 16));
+    for (std::string_view magic : {"OFF", "COFF", "NOFF", "CNOFF", "STOFF", "STCOFF"})
+        if (head.starts_with(magic) &&
+            (head.size() == magic.size() || std::isspace(static_cast<unsigned char>(head[magic.size()]))))
+            return true;
+    return false;
+}
+
 Mesh read_off(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
     return OffReader(bytes, options, diag).read();
 }

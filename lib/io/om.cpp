@@ -386,6 +386,12 @@ void make_persistent(PolyMesh& pm, const char* name) {
 
 }  // namespace
 
+// "OM" and the mesh type: triangles, quads or polygons.
+bool sniff_om(std::string_view bytes) {
+    return bytes.size() >= 4 && bytes[0] == 'O' && bytes[1] == 'M' &&
+           (bytes[2] == 'T' || bytes[2] == 'Q' || bytes[2] == 'P');
+}
+
 Mesh read_om(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
     const OmContents contents = Validator(bytes, options).run();
     if (contents.trailing_bytes)

@@ -613,6 +613,8 @@ Mesh read_body(const Header& header, Source& src, const MeshReadOptions& options
 }
 }  // namespace
 
+bool sniff_ply(std::string_view bytes) { return bytes.starts_with("ply\n") || bytes.starts_with("ply\r\n"); }
+
 Mesh read_ply(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
     Header header = HeaderParser(bytes, options).parse();
     check_counts(header, bytes.size() - header.body_offset, options);

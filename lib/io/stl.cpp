@@ -11,6 +11,7 @@
 // back into shared vertices so that topology (edges, seams, components) is
 // recovered. Facet normals are dropped; they follow from the triangles.
 #include "formats.h"
+#include "text_scanner.h"
 
 #include <fmt/format.h>
 
@@ -280,6 +281,17 @@ std::string write_ascii(const Mesh& mesh, const MeshWriteOptions& options) {
 }
 
 }  // namespace
+
+// Binary STL: an 80-byte header, a triangle count, 50 bytes per triangle;
+// tested first because many binary headers begin with "solid". ASCII STL:
+// "solid", and a facet further on.
+bool sniff_stl(std::string_view bytes) {
+    if (bytes.size() >= kHeaderSize && bytes.size() == kHeaderSize + kTriangleSize * uint64_t(load_count(bytes)))
+        return true;
+    std::string_view text = skip_space(bytes.substr(0, 1 << 16));
+    text = skip_space(without_bom(text));
+    return text.starts_with("solid") && text.find("facet") != std::string_view::npos;
+}
 
 Mesh read_stl(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
     Mesh mesh;

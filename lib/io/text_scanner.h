@@ -5,6 +5,7 @@
 // reads back exactly what std::to_chars (TextWriter) wrote.
 #pragma once
 
+#include <cctype>
 #include <charconv>
 #include <cstddef>
 #include <cstring>
@@ -221,6 +222,26 @@ private:
 inline std::string_view without_bom(std::string_view text) {
     constexpr std::string_view kBom = "\xEF\xBB\xBF";
     return text.substr(0, kBom.size()) == kBom ? text.substr(kBom.size()) : text;
+}
+
+// For the text formats' sniffers: the text after leading white space, and
+// the first line that is neither blank nor a '#' comment.
+inline std::string_view skip_space(std::string_view s) {
+    size_t i = 0;
+    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    return s.substr(i);
+}
+
+inline std::string_view first_statement(std::string_view s) {
+    while (!s.empty()) {
+        s = skip_space(s);
+        size_t eol = s.find('\n');
+        std::string_view line = s.substr(0, eol);
+        if (!line.empty() && line[0] != '#') return line;
+        if (eol == std::string_view::npos) break;
+        s.remove_prefix(eol + 1);
+    }
+    return {};
 }
 
 }   // namespace meshtex::io

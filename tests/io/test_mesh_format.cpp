@@ -15,9 +15,7 @@ TEST(MeshFormat, NamesAndExtensions) {
     EXPECT_EQ(mesh_format_from_path("dir.v2/model.GLB"), MeshFormat::Glb);
     EXPECT_EQ(mesh_format_from_path("dir.obj/model"), std::nullopt);
     EXPECT_EQ(mesh_format_from_path(".obj"), std::nullopt);
-    for (MeshFormat f : {MeshFormat::Obj, MeshFormat::Ply, MeshFormat::Off, MeshFormat::Stl, MeshFormat::Om,
-                         MeshFormat::Drc, MeshFormat::Gltf, MeshFormat::Glb})
-        EXPECT_EQ(mesh_format_from_name(mesh_format_name(f)), f);
+    for (const MeshFormatInfo& f : mesh_formats()) EXPECT_EQ(mesh_format_from_name(mesh_format_name(f.format)), f.format);
 }
 
 TEST(MeshFormat, SniffsContent) {

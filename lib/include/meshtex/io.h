@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -16,9 +17,43 @@ namespace meshtex {
 
 enum class MeshFormat { Obj, Ply, Off, Stl, Om, Drc, Gltf, Glb };
 
+// What a format can hold. write_mesh drops what the target cannot hold
+// (polygons, uv, normals, tangents, creases; with a warning each) before
+// calling the format's writer, so writers never have to decide that
+// themselves; the other fields describe what the writers do themselves, and
+// warn or note about.
+struct FormatCapabilities {
+    bool polygons;           // faces of more than 3 corners (else triangulated)
+    bool uv, normals, tangents;
+    bool creases;            // edge creases and vertex corners
+    bool uv_seams;           // UVs per corner: a seam costs no vertex split
+    bool normal_seams;       // normals per corner: a hard edge costs no vertex split
+    bool isolated_vertices;  // vertices no face uses are kept
+    bool float64;            // values stored as doubles, so round trips are exact
+};
+
+// One entry of the mesh format registry (lib/io/format_registry.cpp), which
+// the name lookups, detection, read_mesh and write_mesh below, the programs'
+// --input-format / --output-format and meshtex-convert --list-formats read.
+struct MeshFormatInfo {
+    MeshFormat format;
+    const char* name;                           // "obj": what --output-format and reports say
+    std::vector<std::string_view> extensions;   // lower case, no dot; name first ("stl", "stla", "stlb")
+    const char* title;                          // "OBJ", "DRC (Draco)": for help texts
+    FormatCapabilities holds;
+    // Stores values in fewer bits than the doubles they came from (float32,
+    // Draco's quantization), so writing changes them.
+    bool lossy() const { return !holds.float64; }
+};
+
+// Every mesh format meshtex reads and writes, in MeshFormat order.
+std::span<const MeshFormatInfo> mesh_formats();
+const MeshFormatInfo& mesh_format_info(MeshFormat format);
+
 // "obj", "ply", ...; the lower-case extension without the dot.
 const char* mesh_format_name(MeshFormat format);
-// From a name as given to --input-format / --output-format (case-insensitive).
+// From a name as given to --input-format / --output-format, or any of a
+// format's extensions (case-insensitive).
 std::optional<MeshFormat> mesh_format_from_name(std::string_view name);
 // From a path's extension (case-insensitive); nullopt for none or unknown.
 std::optional<MeshFormat> mesh_format_from_path(std::string_view path);
@@ -34,15 +69,6 @@ std::optional<MeshFormat> sniff_mesh_format(std::string_view bytes);
 MeshFormat detect_mesh_format(std::string_view bytes, std::string_view path,
                               std::optional<MeshFormat> declared);
 
-// What each format can hold. write_mesh drops what the target cannot hold
-// (with a warning each) before calling the format's writer, so writers never
-// have to decide that themselves.
-struct FormatCapabilities {
-    bool polygons;      // faces of more than 3 corners (else triangulated)
-    bool uv, normals, tangents;
-    bool creases;       // edge creases and vertex corners
-    bool split_at_seams;  // per-vertex attributes only: seam vertices are duplicated
-};
 FormatCapabilities mesh_format_capabilities(MeshFormat format);
 
 struct MeshReadOptions {
