@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
+
 using namespace meshtex;
 
 // "Convert a mesh between OBJ, PLY, ... and GLB.", from the format registry.
@@ -18,15 +20,40 @@ static std::string summary() {
     return "Convert a mesh between " + titles + ".";
 }
 
+static std::string joined(const std::vector<std::string_view>& words) {
+    std::string out;
+    for (std::string_view word : words) out += std::string(out.empty() ? "" : ",") + std::string(word);
+    return out.empty() ? "-" : out;
+}
+
+// --list-formats: one line per format of the registry, in columns separated
+// by spaces: name, extensions, "lossy" or "exact", and what it holds (lists
+// comma-separated, "-" for none).
+static std::string format_table() {
+    size_t name_width = 0, extensions_width = 0;
+    for (const MeshFormatInfo& f : mesh_formats()) {
+        name_width = std::max(name_width, std::string_view(f.name).size());
+        extensions_width = std::max(extensions_width, joined(f.extensions).size());
+    }
+    std::string table;
+    for (const MeshFormatInfo& f : mesh_formats())
+        table += fmt::format("{:{}} {:{}} {:5} {}\n", f.name, name_width, joined(f.extensions), extensions_width,
+                             f.lossy() ? "lossy" : "exact", joined(capability_names(f.holds)));
+    return table;
+}
+
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
     cli::Program program("meshtex-convert", summary());
     CLI::App& app = program.app();
     std::string input = "-", output = "-", measure = "auto";
     MeshWriteOptions options;
+    bool list_formats = false;
     app.add_option("INPUT", input, "Input mesh (- for standard input)");
     app.add_option("-o,--output", output, "Output mesh (- for standard output)");
     program.add_mesh_format_flags(true, true);
+    app.add_flag("--list-formats", list_formats,
+                 "Print every mesh format: name, extensions, lossy or exact, and what it can hold");
     app.add_flag("--ascii", options.ascii, "PLY and STL: write text instead of binary");
     app.add_option("--draco-position-bits", options.draco.position_bits, "DRC: position quantization bits (0: lossless)")
         ->check(CLI::Range(0, 30));
@@ -45,6 +72,10 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"auto", "always", "never"}));
 
     return program.run(argc, argv, [&] {
+        if (list_formats) {
+            program.write_file("-", format_table());
+            return 0;
+        }
         MeshFormat format = program.output_format_for(output);
         bool measuring = measure == "always" || (measure == "auto" && mesh_format_info(format).lossy());
         cli::Progress progress(program, "converting", measuring ? 3 : 2);

@@ -5,6 +5,7 @@
 #include "formats.h"
 
 #include <cassert>
+#include <utility>
 
 namespace meshtex::io {
 
@@ -56,5 +57,23 @@ std::span<const MeshFormatInfo> mesh_formats() {
 }
 
 const MeshFormatInfo& mesh_format_info(MeshFormat format) { return io::format_entry(format).info; }
+
+std::vector<std::string_view> capability_names(const FormatCapabilities& holds) {
+    static constexpr std::pair<const char*, bool FormatCapabilities::*> kNames[] = {
+        {"polygons", &FormatCapabilities::polygons},
+        {"uv", &FormatCapabilities::uv},
+        {"normals", &FormatCapabilities::normals},
+        {"tangents", &FormatCapabilities::tangents},
+        {"creases", &FormatCapabilities::creases},
+        {"uv-seams", &FormatCapabilities::uv_seams},
+        {"normal-seams", &FormatCapabilities::normal_seams},
+        {"isolated-vertices", &FormatCapabilities::isolated_vertices},
+        {"float64", &FormatCapabilities::float64},
+    };
+    std::vector<std::string_view> names;
+    for (const auto& [name, member] : kNames)
+        if (holds.*member) names.push_back(name);
+    return names;
+}
 
 }  // namespace meshtex

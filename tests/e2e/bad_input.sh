@@ -14,7 +14,8 @@ check_bad() {  # check_bad FILE DESCRIPTION [ALLOW_SUCCESS]
 }
 : > empty.obj
 check_bad empty.obj "empty file"
-for format in obj ply off stl om drc gltf glb; do
+formats=$(mesh_formats) || exit 1
+for format in $formats; do
   meshtex-convert -q "$SAMPLES/cube.obj" -o good.$format
   [ $format = ply ] && meshtex-convert -q --ascii "$SAMPLES/cube.obj" -o good-ascii.ply
   size=$(stat -c %s good.$format)

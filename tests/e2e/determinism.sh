@@ -1,6 +1,7 @@
 # Outputs are byte-identical across runs and thread counts.
 source "$(dirname "$0")/lib/common.bash"
-for format in obj ply off stl om drc gltf glb; do
+formats=$(mesh_formats) || exit 1
+for format in $formats; do
   meshtex-convert -q --threads 1 "$SAMPLES/cube.obj" -o a.$format
   meshtex-convert -q --threads 2 "$SAMPLES/cube.obj" -o b.$format
   meshtex-convert -q "$SAMPLES/cube.obj" -o c.$format

@@ -3,7 +3,8 @@
 # hold creases, and PLY splits vertices at normal seams. (Value-by-value
 # round trips are in the io unit tests.)
 source "$(dirname "$0")/lib/common.bash"
-formats="obj ply off stl om drc gltf glb"
+formats=$(mesh_formats) || exit 1
+uv=$(mesh_formats uv) && polygons=$(mesh_formats polygons) || exit 1
 for a in $formats; do
   meshtex-convert -q --draco-position-bits 0 --draco-uv-bits 0 "$SAMPLES/cube.obj" -o x.$a || fail "write $a"
   for b in $formats; do
@@ -12,11 +13,11 @@ for a in $formats; do
   done
 done
 # One checker for all pairs (a Python start per pair would dominate the time).
-python3 - $formats <<'PY' || fail "format pair expectations"
+python3 - "$uv" "$polygons" $formats <<'PY' || fail "format pair expectations"
 import json, sys
-formats = sys.argv[1:]
-uv = {"obj", "ply", "om", "drc", "gltf", "glb"}          # also the formats with normals
-polygons = {"obj", "ply", "off", "om"}
+uv = set(sys.argv[1].split())          # also the formats with normals
+polygons = set(sys.argv[2].split())
+formats = sys.argv[3:]
 bad = 0
 for a in formats:
     for b in formats:

@@ -1,7 +1,8 @@
 # Standard input and output: every format through a pipe, content sniffed.
 source "$(dirname "$0")/lib/common.bash"
 
-for format in obj ply off stl om drc gltf glb; do
+formats=$(mesh_formats) || exit 1
+for format in $formats; do
   meshtex-convert -q "$SAMPLES/cube.obj" -o cube.$format || fail "write $format"
   # Pipe in (content sniffed, no --input-format) and out (--output-format).
   if cat cube.$format | meshtex-convert -q --output-format obj > piped.obj 2>err.txt; then

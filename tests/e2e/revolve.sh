@@ -23,7 +23,8 @@ cmp -s out.txt sphere.obj && pass "stdin and file give the same bytes" || fail "
 expect_status 0 "explicit - for both" -- sh -c 'meshtex-revolve - -o - --segments 8 --output-format obj < sphere.profile'
 cmp -s out.txt sphere.obj || fail "'-' differs from the implicit standard input"
 
-for format in obj ply off stl om drc gltf glb; do
+formats=$(mesh_formats) || exit 1
+for format in $formats; do
   expect_status 0 "write $format" -- meshtex-revolve sphere.profile -o sphere.$format --triangulate
   expect_status 0 "read back $format" -- meshtex-info --json sphere.$format
 done

@@ -70,6 +70,10 @@ MeshFormat detect_mesh_format(std::string_view bytes, std::string_view path,
                               std::optional<MeshFormat> declared);
 
 FormatCapabilities mesh_format_capabilities(MeshFormat format);
+// The names of the capabilities `holds` has, in the struct's order:
+// "polygons", "uv", "normals", "tangents", "creases", "uv-seams",
+// "normal-seams", "isolated-vertices", "float64" (meshtex-convert --list-formats).
+std::vector<std::string_view> capability_names(const FormatCapabilities& holds);
 
 struct MeshReadOptions {
     // Name used in error messages ("-" for standard input).

@@ -36,6 +36,17 @@ json_get() {  # json_get FILE PYTHON-EXPRESSION-ON-d
   python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print($2)" "$1"
 }
 
+# mesh_formats [CAPABILITY]: the names of the mesh formats meshtex-convert
+# --list-formats prints (those that can hold CAPABILITY), space-separated.
+# Use as `formats=$(mesh_formats) || exit 1`: an empty list is a failure, so
+# a loop over it cannot pass by doing nothing.
+mesh_formats() {
+  local names
+  names=$(meshtex-convert --list-formats | awk -v cap="${1:-}" 'cap == "" || index("," $4 ",", "," cap ",") {print $1}')
+  [ -n "$names" ] || { echo "FAIL: meshtex-convert --list-formats lists no format ${1:+holding $1}" >&2; return 1; }
+  echo $names
+}
+
 finish() {
   if [ "$failures" -ne 0 ]; then echo "$failures expectation(s) failed" >&2; exit 1; fi
   echo "all expectations met"
