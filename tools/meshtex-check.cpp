@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <map>
 #include <mutex>
 
 using namespace meshtex;
@@ -24,8 +25,8 @@ struct Overrides {
     size_t max_issues = 1000;
     check::Severity fail_on = check::Severity::Error;
     check::ImageRole image_role = check::ImageRole::Auto;
-    std::string texel_density;
     check::Thresholds t;
+    std::map<std::string, std::string> intervals;   // MIN:MAX as given, by threshold key
 };
 
 std::vector<std::string> split_codes(const std::vector<std::string>& values) {
@@ -39,7 +40,7 @@ std::vector<std::string> split_codes(const std::vector<std::string>& values) {
     return codes;
 }
 
-void apply_flags(const CLI::App& app, const Overrides& o, check::Settings& s) {
+void apply_selection_flags(const CLI::App& app, const Overrides& o, check::Settings& s) {
     auto given = [&](const char* flag) { return app.count(flag) > 0; };
     if (given("--ignore")) for (auto& c : split_codes(o.ignore)) s.ignore.insert(c);
     if (given("--only")) for (auto& c : split_codes(o.only)) s.only.insert(c);
@@ -53,24 +54,47 @@ void apply_flags(const CLI::App& app, const Overrides& o, check::Settings& s) {
     if (given("--max-issues")) s.max_issues = o.max_issues;
     if (given("--fail-on")) s.fail_on = o.fail_on;
     if (given("--image-role")) s.image_role = o.image_role;
-    check::Thresholds& t = s.thresholds;
-    if (given("--closed")) t.closed = true;
-    if (given("--allow-tiling")) t.allow_tiling = true;
-    if (given("--tiny-component")) t.tiny_component = o.t.tiny_component;
-    if (given("--resolution")) t.resolution = o.t.resolution;
-    if (given("--max-stretch")) t.max_stretch = o.t.max_stretch;
-    if (given("--max-density-ratio")) t.max_density_ratio = o.t.max_density_ratio;
-    if (given("--vector-tolerance")) t.vector_tolerance = o.t.vector_tolerance;
-    if (given("--orthogonality")) t.orthogonality = o.t.orthogonality;
-    if (given("--max-image-size")) t.max_image_size = o.t.max_image_size;
-    if (given("--normal-map-tolerance")) t.normal_map_tolerance = o.t.normal_map_tolerance;
-    if (given("--padding")) t.padding = o.t.padding;
-    if (given("--texel-density")) {
-        double lo = 0, hi = 0;
-        char extra;
-        if (std::sscanf(o.texel_density.c_str(), "%lf:%lf%c", &lo, &hi, &extra) != 2)
-            throw Error(ExitStatus::Usage, "", fmt::format("--texel-density {}: expected MIN:MAX", o.texel_density));
-        t.density_min = lo, t.density_max = hi;
+}
+
+// A threshold's flag value from `o` into `t`: switches, integers and
+// numbers as parsed, intervals from MIN:MAX.
+void apply_threshold(const check::ThresholdSpec& spec, const Overrides& o, check::Thresholds& t) {
+    std::visit(
+        [&](auto member) {
+            if constexpr (std::is_same_v<decltype(member), check::ThresholdInterval>) {
+                const std::string& text = o.intervals.at(spec.key);
+                double lo = 0, hi = 0;
+                char extra;
+                if (std::sscanf(text.c_str(), "%lf:%lf%c", &lo, &hi, &extra) != 2)
+                    throw Error(ExitStatus::Usage, "", fmt::format("--{} {}: expected MIN:MAX", spec.key, text));
+                t.*member.min = lo, t.*member.max = hi;
+            } else {
+                t.*member = o.t.*member;
+            }
+        },
+        spec.member);
+}
+
+void apply_flags(const CLI::App& app, const Overrides& o, check::Settings& s) {
+    apply_selection_flags(app, o, s);
+    for (const check::ThresholdSpec& spec : check::threshold_specs())
+        if (app.count(std::string("--") + spec.key)) apply_threshold(spec, o, s.thresholds);
+}
+
+// One flag per threshold of the check module's table, bound to `o`.
+void add_threshold_flags(CLI::App& app, Overrides& o) {
+    for (const check::ThresholdSpec& spec : check::threshold_specs()) {
+        const std::string flag = std::string("--") + spec.key;
+        std::visit(
+            [&](auto member) {
+                if constexpr (std::is_same_v<decltype(member), check::ThresholdInterval>)
+                    app.add_option(flag, o.intervals[spec.key], spec.help);
+                else if constexpr (std::is_same_v<decltype(member), bool check::Thresholds::*>)
+                    app.add_flag(flag, o.t.*member, spec.help);
+                else
+                    app.add_option(flag, o.t.*member, spec.help)->capture_default_str();
+            },
+            spec.member);
     }
 }
 
@@ -128,7 +152,7 @@ int main(int argc, char** argv) {
     CLI::App& app = program.app();
     std::vector<std::string> inputs;
     std::string config_path, format = "text", output = "-", layout_path;
-    bool recursive = false, rules_only = false, closed = false, tiling = false;
+    bool recursive = false, rules_only = false;
     Overrides o;
     app.add_option("ASSET", inputs, "Meshes and images to check; directories with --recursive");
     app.add_flag("--list-rules", rules_only, "Print every rule: code, default severity, message, description");
@@ -154,27 +178,7 @@ int main(int argc, char** argv) {
                       check::ImageRole::Data, check::ImageRole::Unknown})
         roles[check::image_role_name(role)] = role;
     add_choice(app, "--image-role", o.image_role, roles, "What the images hold (auto: from their names)");
-    app.add_flag("--closed", closed, "Meshes should be closed: report boundary edges (MESH_BOUNDARY_EDGE)");
-    app.add_flag("--allow-tiling", tiling, "UVs outside [0, 1] are meant to repeat (no UV_OUT_OF_RANGE)");
-    app.add_option("--tiny-component", o.t.tiny_component, "MESH_TINY_COMPONENT below this fraction of the area")
-        ->capture_default_str();
-    app.add_option("--resolution", o.t.resolution, "Texture size for UV_OVERLAP and texel densities")
-        ->capture_default_str();
-    app.add_option("--max-stretch", o.t.max_stretch, "UV_STRETCH above this per-face L2 stretch")
-        ->capture_default_str();
-    app.add_option("--texel-density", o.texel_density, "UV_TEXEL_DENSITY_RANGE: MIN:MAX texels per unit at --resolution");
-    app.add_option("--max-density-ratio", o.t.max_density_ratio, "UV_TEXEL_DENSITY_VARIATION beyond this factor")
-        ->capture_default_str();
-    app.add_option("--vector-tolerance", o.t.vector_tolerance, "NORMAL_NOT_UNIT, TANGENT_NOT_UNIT: allowed | |v| - 1 |")
-        ->capture_default_str();
-    app.add_option("--orthogonality", o.t.orthogonality, "TANGENT_NOT_ORTHOGONAL above this |cos|")
-        ->capture_default_str();
-    app.add_option("--max-image-size", o.t.max_image_size, "IMAGE_TOO_LARGE above this width or height")
-        ->capture_default_str();
-    app.add_option("--normal-map-tolerance", o.t.normal_map_tolerance, "IMAGE_NORMAL_NOT_UNIT: allowed | |n| - 1 |")
-        ->capture_default_str();
-    app.add_option("--padding", o.t.padding, "IMAGE_UNPADDED: gutter texels that must be filled")
-        ->capture_default_str();
+    add_threshold_flags(app, o);
 
     return program.run(argc, argv, [&]() -> int {
         if (rules_only) {

@@ -106,29 +106,28 @@ private:
 
     void thresholds(const json& value) {
         object(value, "\"thresholds\"");
-        Thresholds& t = settings_.thresholds;
         for (const auto& [key, v] : value.items()) {
-            if (key == "closed") t.closed = boolean(v, key);
-            else if (key == "allow-tiling") t.allow_tiling = boolean(v, key);
-            else if (key == "tiny-component") t.tiny_component = number(v, key);
-            else if (key == "resolution") t.resolution = int(integer(v, "thresholds.resolution", 1, 16384));
-            else if (key == "max-stretch") t.max_stretch = number(v, key);
-            else if (key == "texel-density") texel_density(v);
-            else if (key == "max-density-ratio") t.max_density_ratio = number(v, key);
-            else if (key == "vector-tolerance") t.vector_tolerance = number(v, key);
-            else if (key == "orthogonality") t.orthogonality = number(v, key);
-            else if (key == "max-image-size") t.max_image_size = int(integer(v, "thresholds.max-image-size", 1, 1 << 20));
-            else if (key == "normal-map-tolerance") t.normal_map_tolerance = number(v, key);
-            else if (key == "padding") t.padding = int(integer(v, "thresholds.padding", 0, 64));
-            else fail(fmt::format("unknown key \"thresholds.{}\"", key));
+            const ThresholdSpec* spec = find_threshold(key);
+            if (!spec) fail(fmt::format("unknown key \"thresholds.{}\"", key));
+            std::visit([&](auto member) { set(*spec, member, v); }, spec->member);
         }
     }
 
-    void texel_density(const json& v) {
+    void set(const ThresholdSpec& spec, bool Thresholds::*member, const json& v) {
+        settings_.thresholds.*member = boolean(v, spec.key);
+    }
+    void set(const ThresholdSpec& spec, int Thresholds::*member, const json& v) {
+        settings_.thresholds.*member = int(integer(v, fmt::format("thresholds.{}", spec.key), (long long)spec.allowed.lo,
+                                                   (long long)spec.allowed.hi));
+    }
+    void set(const ThresholdSpec& spec, double Thresholds::*member, const json& v) {
+        settings_.thresholds.*member = number(v, spec.key);
+    }
+    void set(const ThresholdSpec& spec, ThresholdInterval member, const json& v) {
         if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-            fail("\"thresholds.texel-density\" must be [MIN, MAX]");
-        settings_.thresholds.density_min = v[0].get<double>();
-        settings_.thresholds.density_max = v[1].get<double>();
+            fail(fmt::format("\"thresholds.{}\" must be [MIN, MAX]", spec.key));
+        settings_.thresholds.*member.min = v[0].get<double>();
+        settings_.thresholds.*member.max = v[1].get<double>();
     }
 
     const std::string& name_;

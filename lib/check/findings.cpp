@@ -63,20 +63,7 @@ void validate_settings(const Settings& settings) {
     for (const std::string& code : settings.ignore) known(code, "ignore");
     for (const std::string& code : settings.only) known(code, "only");
     for (const auto& [code, severity] : settings.overrides) known(code, "override");
-    const Thresholds& t = settings.thresholds;
-    auto require = [](bool ok, const char* what) {
-        if (!ok) throw Error(ExitStatus::Usage, "", what);
-    };
-    require(t.resolution >= 1 && t.resolution <= 16384, "resolution must be in [1, 16384]");
-    require(t.tiny_component >= 0 && t.tiny_component < 1, "tiny-component must be in [0, 1)");
-    require(t.max_stretch >= 1, "max-stretch must be at least 1");
-    require(t.density_min >= 0 && t.density_max >= t.density_min, "texel-density needs 0 <= MIN <= MAX");
-    require(t.max_density_ratio >= 1, "max-density-ratio must be at least 1");
-    require(t.vector_tolerance > 0 && t.vector_tolerance < 1, "vector-tolerance must be in (0, 1)");
-    require(t.orthogonality > 0 && t.orthogonality < 1, "orthogonality must be in (0, 1)");
-    require(t.max_image_size >= 1, "max-image-size must be positive");
-    require(t.normal_map_tolerance > 0 && t.normal_map_tolerance < 1, "normal-map-tolerance must be in (0, 1)");
-    require(t.padding >= 0 && t.padding <= 64, "padding must be in [0, 64]");
+    validate_thresholds(settings.thresholds);
 }
 
 std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings) {

@@ -159,3 +159,36 @@ TEST(CheckRules, TableIsWellFormed) {
     }
     EXPECT_EQ(check::find_rule("NOPE"), nullptr);
 }
+
+TEST(CheckThresholds, TableIsWellFormedAndItsDefaultsAreAllowed) {
+    std::set<std::string> keys;
+    for (const check::ThresholdSpec& spec : check::threshold_specs()) {
+        EXPECT_TRUE(keys.insert(spec.key).second) << spec.key;
+        EXPECT_EQ(check::find_threshold(spec.key), &spec);
+        EXPECT_GT(std::string(spec.help).size(), 10u) << spec.key;
+        if (std::holds_alternative<int check::Thresholds::*>(spec.member)) {
+            EXPECT_TRUE(std::isfinite(spec.allowed.hi)) << spec.key << ": the config reader needs integer bounds";
+        }
+    }
+    EXPECT_EQ(check::find_threshold("nope"), nullptr);
+    EXPECT_NO_THROW(check::validate_thresholds({}));
+}
+
+TEST(CheckThresholds, RangesSayWhatTheyAllow) {
+    EXPECT_EQ((check::ThresholdRange{0, 1, false, true}.text()), "in [0, 1)");
+    EXPECT_EQ((check::ThresholdRange{0, 1, true, true}.text()), "in (0, 1)");
+    EXPECT_EQ((check::ThresholdRange{1, 16384}.text()), "in [1, 16384]");
+    EXPECT_EQ(check::ThresholdRange{1}.text(), "at least 1");
+    EXPECT_EQ((check::ThresholdRange{0, HUGE_VAL, true}.text()), "positive");
+    EXPECT_TRUE((check::ThresholdRange{0, 1, false, true}.contains(0)));
+    EXPECT_FALSE((check::ThresholdRange{0, 1, false, true}.contains(1)));
+    EXPECT_FALSE(check::ThresholdRange{1}.contains(std::nan("")));
+    check::Thresholds t;
+    t.tiny_component = 1;
+    try {
+        check::validate_thresholds(t);
+        FAIL() << "tiny-component 1 accepted";
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "tiny-component must be in [0, 1)");
+    }
+}

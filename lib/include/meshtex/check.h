@@ -19,8 +19,10 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 namespace meshtex::check {
@@ -77,6 +79,45 @@ struct Thresholds {
     int padding = 2;                  // IMAGE_UNPADDED: gutter texels around each chart that must be filled
 };
 
+// The values a threshold allows: from lo to hi, each end open or closed; hi
+// infinite for no upper bound.
+struct ThresholdRange {
+    double lo, hi = HUGE_VAL;
+    bool lo_open = false, hi_open = false;
+
+    bool contains(double value) const;   // false for NaN
+    // For messages: "in [0, 1)", "in (0, 1)", "at least 1", "positive".
+    std::string text() const;
+};
+
+// A threshold set from two numbers, MIN:MAX on the command line and
+// [MIN, MAX] in a config file.
+struct ThresholdInterval {
+    double Thresholds::*min;
+    double Thresholds::*max;
+};
+
+// One threshold of Thresholds: its key (under [thresholds] in config files,
+// and --KEY as a flag), the member(s) it sets, the values it allows and its
+// --help text. Its default is the member's initial value in Thresholds.
+struct ThresholdSpec {
+    const char* key;   // "tiny-component"
+    // A switch (a flag; true or false in a config), an integer, a number, or
+    // an interval whose ends must both lie in `allowed`, MIN <= MAX.
+    std::variant<bool Thresholds::*, int Thresholds::*, double Thresholds::*, ThresholdInterval> member;
+    ThresholdRange allowed;   // unused for switches
+    const char* help;
+};
+
+// Every threshold, in the order of meshtex-check --help. The config reader,
+// validate_settings and the program's flags all read this table.
+std::span<const ThresholdSpec> threshold_specs();
+// The threshold with `key`, or nullptr.
+const ThresholdSpec* find_threshold(std::string_view key);
+// Throws Error(Usage) for the first threshold, in table order, outside its
+// allowed range: "tiny-component must be in [0, 1)".
+void validate_thresholds(const Thresholds& thresholds);
+
 struct Settings {
     std::set<std::string> ignore;                 // rules never reported
     std::set<std::string> only;                   // if not empty: the only rules reported
@@ -96,7 +137,7 @@ struct Settings {
 // parse, with its line and column (TOML) or byte (JSON).
 void read_config(std::string_view text, const std::string& name, Settings& settings);
 
-// Throws Error(Usage) for unknown codes and out-of-range thresholds.
+// Throws Error(Usage) for unknown codes, then as validate_thresholds.
 void validate_settings(const Settings& settings);
 
 struct Finding {

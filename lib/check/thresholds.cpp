@@ -1,0 +1,79 @@
+// The thresholds table of meshtex-check: each threshold's key, member,
+// allowed values and help text, written once for the config reader, the
+// settings check and the program's flags. The defaults are the members'
+// initial values in Thresholds (check.h).
+#include <meshtex/check.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace meshtex::check {
+
+namespace {
+
+using T = Thresholds;
+
+const ThresholdSpec kThresholds[] = {
+    {"closed", &T::closed, {}, "Meshes should be closed: report boundary edges (MESH_BOUNDARY_EDGE)"},
+    {"allow-tiling", &T::allow_tiling, {}, "UVs outside [0, 1] are meant to repeat (no UV_OUT_OF_RANGE)"},
+    {"tiny-component", &T::tiny_component, {0, 1, false, true}, "MESH_TINY_COMPONENT below this fraction of the area"},
+    {"resolution", &T::resolution, {1, 16384}, "Texture size for UV_OVERLAP and texel densities"},
+    {"max-stretch", &T::max_stretch, {1}, "UV_STRETCH above this per-face L2 stretch"},
+    {"texel-density", ThresholdInterval{&T::density_min, &T::density_max}, {0},
+     "UV_TEXEL_DENSITY_RANGE: MIN:MAX texels per unit at --resolution"},
+    {"max-density-ratio", &T::max_density_ratio, {1}, "UV_TEXEL_DENSITY_VARIATION beyond this factor"},
+    {"vector-tolerance", &T::vector_tolerance, {0, 1, true, true}, "NORMAL_NOT_UNIT, TANGENT_NOT_UNIT: allowed | |v| - 1 |"},
+    {"orthogonality", &T::orthogonality, {0, 1, true, true}, "TANGENT_NOT_ORTHOGONAL above this |cos|"},
+    {"max-image-size", &T::max_image_size, {1, 1 << 20}, "IMAGE_TOO_LARGE above this width or height"},
+    {"normal-map-tolerance", &T::normal_map_tolerance, {0, 1, true, true}, "IMAGE_NORMAL_NOT_UNIT: allowed | |n| - 1 |"},
+    {"padding", &T::padding, {0, 64}, "IMAGE_UNPADDED: gutter texels that must be filled"},
+};
+
+// Bounds are whole numbers: written as integers ("16384", not "16384.0").
+std::string bound(double value) {
+    return value == std::floor(value) ? fmt::format("{}", (long long)value) : fmt::format("{}", value);
+}
+
+void check_value(const ThresholdSpec& spec, double value) {
+    if (!spec.allowed.contains(value))
+        throw Error(ExitStatus::Usage, "", fmt::format("{} must be {}", spec.key, spec.allowed.text()));
+}
+
+void check_threshold(const ThresholdSpec&, bool T::*, const Thresholds&) {}
+void check_threshold(const ThresholdSpec& spec, int T::*member, const Thresholds& t) { check_value(spec, t.*member); }
+void check_threshold(const ThresholdSpec& spec, double T::*member, const Thresholds& t) {
+    check_value(spec, t.*member);
+}
+void check_threshold(const ThresholdSpec& spec, ThresholdInterval member, const Thresholds& t) {
+    const double min = t.*member.min, max = t.*member.max;
+    if (!spec.allowed.contains(min) || !spec.allowed.contains(max) || !(min <= max))
+        throw Error(ExitStatus::Usage, "", fmt::format("{} needs {} <= MIN <= MAX", spec.key, bound(spec.allowed.lo)));
+}
+
+}  // namespace
+
+bool ThresholdRange::contains(double value) const {
+    return (lo_open ? value > lo : value >= lo) && (hi_open ? value < hi : value <= hi);
+}
+
+std::string ThresholdRange::text() const {
+    if (std::isinf(hi))
+        return lo_open ? (lo == 0 ? "positive" : "greater than " + bound(lo)) : "at least " + bound(lo);
+    return fmt::format("in {}{}, {}{}", lo_open ? '(' : '[', bound(lo), bound(hi), hi_open ? ')' : ']');
+}
+
+std::span<const ThresholdSpec> threshold_specs() { return kThresholds; }
+
+const ThresholdSpec* find_threshold(std::string_view key) {
+    for (const ThresholdSpec& spec : kThresholds)
+        if (key == spec.key) return &spec;
+    return nullptr;
+}
+
+void validate_thresholds(const Thresholds& t) {
+    for (const ThresholdSpec& spec : kThresholds)
+        std::visit([&](auto member) { check_threshold(spec, member, t); }, spec.member);
+}
+
+}  // namespace meshtex::check
