@@ -27,6 +27,9 @@ endif()
 if(TARGET meshtex-test-displace)
   target_link_libraries(meshtex-test-displace PRIVATE meshtex_image)
 endif()
+if(TARGET meshtex-test-check)
+  target_link_libraries(meshtex-test-check PRIVATE meshtex_image)   # check_files decodes images
+endif()
 
 # End-to-end tests: each tests/e2e/*.sh runs the real programs on real files
 # and pipes. They get the program directory and the shared data directory.

@@ -10,12 +10,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <map>
-#include <mutex>
 
 using namespace meshtex;
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -98,33 +95,6 @@ void add_threshold_flags(CLI::App& app, Overrides& o) {
     }
 }
 
-bool checkable(const fs::path& path) {
-    const std::string name = path.string();
-    return is_image_path(name) || mesh_format_from_path(name).has_value();
-}
-
-// The files to check, in the order given; a directory's files (with
-// --recursive) in sorted order, those with a mesh or image extension only.
-std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs, bool recursive) {
-    std::vector<std::string> files;
-    for (const std::string& input : inputs) {
-        std::error_code ec;
-        if (input == "-" || !fs::is_directory(input, ec)) {
-            files.push_back(input);
-            continue;
-        }
-        if (!recursive) throw Error(ExitStatus::Usage, input, "is a directory (add --recursive to check its files)");
-        std::vector<std::string> found;
-        for (auto it = fs::recursive_directory_iterator(input, ec); !ec && it != fs::recursive_directory_iterator();
-             it.increment(ec))
-            if (it->is_regular_file(ec) && checkable(it->path())) found.push_back(it->path().string());
-        if (ec) throw Error(ExitStatus::InvalidInput, input, fmt::format("cannot list the directory: {}", ec.message()));
-        std::sort(found.begin(), found.end());
-        files.insert(files.end(), found.begin(), found.end());
-    }
-    return files;
-}
-
 void list_rules(const std::string& format) {
     if (format == "json") {
         cli::JsonObject list;
@@ -144,19 +114,16 @@ void list_rules(const std::string& format) {
                     r.description);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    cli::enable_huge_pages(argv);
-    cli::Program program("meshtex-check", "Validate meshes and images for CI: rules with codes and severities.");
-    CLI::App& app = program.app();
+// Every flag of the command line, and what it sets.
+struct Flags {
     std::vector<std::string> inputs;
     std::string config_path, format = "text", output = "-", layout_path;
     bool recursive = false, rules_only = false;
     Overrides o;
-    app.add_option("ASSET", inputs, "Meshes and images to check; directories with --recursive");
-    app.add_flag("--list-rules", rules_only, "Print every rule: code, default severity, message, description");
-    app.add_option("--config", config_path, "Settings from a JSON or TOML (.toml) file; flags given override it");
+};
+
+// --ignore .. --fail-on: which rules report, at which severity, and what fails.
+void add_selection_flags(CLI::App& app, Overrides& o) {
     app.add_option("--ignore", o.ignore, "Rules not to report (codes, comma-separated or repeated)")
         ->allow_extra_args(false);
     app.add_option("--only", o.only, "Report only these rules (codes, comma-separated or repeated)")
@@ -169,88 +136,72 @@ int main(int argc, char** argv) {
                {{"error", check::Severity::Error}, {"warning", check::Severity::Warning},
                 {"info", check::Severity::Info}, {"hint", check::Severity::Hint}},
                "Exit 1 when a finding is this severe or worse");
-    add_choice(app, "--format", format, {{"text", "text"}, {"json", "json"}, {"junit", "junit"}}, "Report format");
-    app.add_option("-o,--output", output, "Write the report here instead of standard output");
-    app.add_flag("-r,--recursive", recursive, "Check the mesh and image files under directories");
-    app.add_option("--mesh", layout_path, "Images: the mesh whose UV layout they map by (IMAGE_UNPADDED)");
+}
+
+void add_flags(CLI::App& app, Flags& f) {
+    app.add_option("ASSET", f.inputs, "Meshes and images to check; directories with --recursive");
+    app.add_flag("--list-rules", f.rules_only, "Print every rule: code, default severity, message, description");
+    app.add_option("--config", f.config_path, "Settings from a JSON or TOML (.toml) file; flags given override it");
+    add_selection_flags(app, f.o);
+    add_choice(app, "--format", f.format, {{"text", "text"}, {"json", "json"}, {"junit", "junit"}}, "Report format");
+    app.add_option("-o,--output", f.output, "Write the report here instead of standard output");
+    app.add_flag("-r,--recursive", f.recursive, "Check the mesh and image files under directories");
+    app.add_option("--mesh", f.layout_path, "Images: the mesh whose UV layout they map by (IMAGE_UNPADDED)");
     std::map<std::string, check::ImageRole> roles;
     for (auto role : {check::ImageRole::Auto, check::ImageRole::Color, check::ImageRole::Height, check::ImageRole::Normal,
                       check::ImageRole::Data, check::ImageRole::Unknown})
         roles[check::image_role_name(role)] = role;
-    add_choice(app, "--image-role", o.image_role, roles, "What the images hold (auto: from their names)");
-    add_threshold_flags(app, o);
+    add_choice(app, "--image-role", f.o.image_role, roles, "What the images hold (auto: from their names)");
+    add_threshold_flags(app, f.o);
+}
 
+// The config file's settings, then the flags given over them.
+check::Settings settings_from(cli::Program& program, const Flags& f) {
+    check::Settings settings;
+    if (!f.config_path.empty()) check::read_config(program.read_file(f.config_path), f.config_path, settings);
+    apply_flags(program.app(), f.o, settings);
+    check::validate_settings(settings);
+    return settings;
+}
+
+std::string report_text(const std::string& format, const std::vector<check::FileReport>& reports,
+                        const check::Settings& settings) {
+    if (format == "json") return check::json_report(reports, settings, cli::version_string("meshtex-check"));
+    return format == "junit" ? check::junit_report(reports, settings) : check::text_report(reports, settings);
+}
+
+void add_counts(cli::JsonObject& report, const std::vector<check::FileReport>& reports) {
+    const check::SeverityCounts total = check::total_counts(reports);
+    report.set("/counts/files", reports.size());
+    for (check::Severity s : check::kSeverities)
+        report.set(fmt::format("/counts/{}s", check::severity_name(s)), total[s]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
+    cli::Program program("meshtex-check", "Validate meshes and images for CI: rules with codes and severities.");
+    Flags f;
+    add_flags(program.app(), f);
     return program.run(argc, argv, [&]() -> int {
-        if (rules_only) {
-            list_rules(format);
+        if (f.rules_only) {
+            list_rules(f.format);
             return 0;
         }
-        if (inputs.empty()) throw Error(ExitStatus::Usage, "", "no ASSET given (see --help)");
-        check::Settings settings;
-        if (!config_path.empty()) check::read_config(program.read_file(config_path), config_path, settings);
-        apply_flags(app, o, settings);
-        check::validate_settings(settings);
-
+        if (f.inputs.empty()) throw Error(ExitStatus::Usage, "", "no ASSET given (see --help)");
+        const check::Settings settings = settings_from(program, f);
         std::optional<Mesh> layout;
-        if (!layout_path.empty()) layout = program.read_mesh(layout_path);
-        const std::vector<std::string> files = expand_inputs(inputs, recursive);
-        if (std::any_of(files.begin(), files.end(), [](const std::string& f) { return is_image_path(f); })) {
-            try {
-                load_image_support();   // on this thread, before the parallel loop
-            } catch (const Error&) {
-                // Each image then reports IMAGE_UNREADABLE with the reason.
-            }
-        }
-        std::vector<check::FileReport> reports(files.size());
-        std::mutex reading;   // Program records every input for --report and --depfile
-        auto read = [&](const std::string& path) {
-            std::lock_guard<std::mutex> lock(reading);
-            return program.read_file(path);
-        };
+        if (!f.layout_path.empty()) layout = program.read_mesh(f.layout_path);
+        const std::vector<std::string> files = check::expand_assets(f.inputs, f.recursive);
+        std::vector<check::FileReport> reports;
         {
             cli::Stage stage(program, "check");
-            parallel_for(files.size(), 1, [&](size_t begin, size_t end) {
-                for (size_t i = begin; i < end; ++i) {
-                    const std::string& path = files[i];
-                    const bool image = is_image_path(path);
-                    try {
-                        std::string bytes = read(path);
-                        if (image) {
-                            ImageSourceFormat source;
-                            Image pixels = read_image(bytes, path, &source);
-                            reports[i] = check::check_image(pixels, source, path, settings, layout ? &*layout : nullptr);
-                        } else {
-                            const fs::path dir = fs::path(path).parent_path();
-                            reports[i] = check::check_mesh_file(bytes, path, settings, [&](const std::string& uri) {
-                                return read((dir / uri).string());
-                            });
-                        }
-                    } catch (const Error& e) {
-                        reports[i] = check::unreadable_file(path, e, image ? check::Subject::Image : check::Subject::Mesh,
-                                                            settings);
-                    }
-                }
-            });
+            reports = check::check_files(files, settings, layout ? &*layout : nullptr,
+                                         [&](const std::string& path) { return program.read_file(path); });
         }
-        std::string text = format == "json"    ? check::json_report(reports, settings, cli::version_string("meshtex-check"))
-                           : format == "junit" ? check::junit_report(reports, settings)
-                                               : check::text_report(reports, settings);
-        program.write_file(output, std::move(text));
-
-        int status = 0;
-        size_t counts[4] = {0, 0, 0, 0};
-        for (const check::FileReport& r : reports) {
-            for (int s = 0; s < 4; ++s) counts[s] += r.counts[s];
-            if (r.unreadable_status && !status) status = r.unreadable_status;
-        }
-        for (const check::FileReport& r : reports)
-            if (!status && r.fails(settings.fail_on)) status = int(ExitStatus::ProblemsFound);
-        auto& report = program.report();
-        report.set("/counts/files", files.size());
-        report.set("/counts/errors", counts[0]);
-        report.set("/counts/warnings", counts[1]);
-        report.set("/counts/infos", counts[2]);
-        report.set("/counts/hints", counts[3]);
-        return status;
+        program.write_file(f.output, report_text(f.format, reports, settings));
+        add_counts(program.report(), reports);
+        return check::exit_status(reports, settings);
     });
 }

@@ -42,7 +42,7 @@ int FindingSink::rule(const char* code) const { return int(rule_index(code)); }
 
 void FindingSink::add_message(int rule, std::string message, std::string pointer) {
     if (!enabled_[rule]) return;
-    ++report_.counts[int(severity_[rule])];
+    ++report_.counts[severity_[rule]];
     if (listing_full()) {
         report_.truncated = true;
         return;

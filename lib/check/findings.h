@@ -42,7 +42,7 @@ public:
     template <class... Args>
     void add(int rule, Pointer pointer, const Args&... args) {
         if (!enabled_[rule]) return;
-        ++report_.counts[int(severity_[rule])];
+        ++report_.counts[severity_[rule]];
         if (listing_full()) {
             report_.truncated = true;
             return;

@@ -7,22 +7,27 @@
 
 namespace meshtex::check {
 
+using json = nlohmann::ordered_json;
+
+// The validator's names for the counts per severity.
+static void add_counts(json& object, const SeverityCounts& counts) {
+    object["numErrors"] = counts[Severity::Error];
+    object["numWarnings"] = counts[Severity::Warning];
+    object["numInfos"] = counts[Severity::Info];
+    object["numHints"] = counts[Severity::Hint];
+}
+
 std::string json_report(const std::vector<FileReport>& files, const Settings& settings, const std::string& tool) {
-    using json = nlohmann::ordered_json;
     json document;
     document["generator"] = tool;
     document["failOn"] = severity_name(settings.fail_on);
-    size_t totals[4] = {0, 0, 0, 0};
     json list = json::array();
     for (const FileReport& r : files) {
         json file;
         file["uri"] = r.file;
         file["kind"] = r.kind;
         json issues;
-        issues["numErrors"] = r.counts[0];
-        issues["numWarnings"] = r.counts[1];
-        issues["numInfos"] = r.counts[2];
-        issues["numHints"] = r.counts[3];
+        add_counts(issues, r.counts);
         issues["truncated"] = r.truncated;
         json messages = json::array();
         for (const Finding& f : r.findings)
@@ -35,12 +40,8 @@ std::string json_report(const std::vector<FileReport>& files, const Settings& se
         file["info"] = std::move(info);
         file["passed"] = !r.unreadable_status && !r.fails(settings.fail_on);
         list.push_back(std::move(file));
-        for (int s = 0; s < 4; ++s) totals[s] += r.counts[s];
     }
-    document["numErrors"] = totals[0];
-    document["numWarnings"] = totals[1];
-    document["numInfos"] = totals[2];
-    document["numHints"] = totals[3];
+    add_counts(document, total_counts(files));
     document["files"] = std::move(list);
     return document.dump(2) + "\n";
 }

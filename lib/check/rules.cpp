@@ -132,7 +132,7 @@ const char* severity_name(Severity severity) {
 }
 
 std::optional<Severity> severity_from_name(std::string_view name) {
-    for (Severity s : {Severity::Error, Severity::Warning, Severity::Info, Severity::Hint})
+    for (Severity s : kSeverities)
         if (name == severity_name(s)) return s;
     return std::nullopt;
 }
@@ -168,8 +168,8 @@ ImageRole image_role_for(const std::string& path) {
 }
 
 bool FileReport::fails(Severity fail_on) const {
-    for (int s = 0; s <= int(fail_on); ++s)
-        if (counts[s]) return true;
+    for (Severity s : kSeverities)
+        if (s <= fail_on && counts[s]) return true;
     return false;
 }
 

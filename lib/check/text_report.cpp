@@ -8,7 +8,7 @@ namespace meshtex::check {
 
 static std::string summary(const FileReport& r) {
     std::string out;
-    for (Severity s : {Severity::Error, Severity::Warning, Severity::Info, Severity::Hint}) {
+    for (Severity s : kSeverities) {
         const size_t n = r.count(s);
         if (!n) continue;
         if (!out.empty()) out += ", ";
@@ -25,8 +25,8 @@ std::string text_report(const std::vector<FileReport>& files, const Settings&) {
             out += fmt::format("  {} {}{}{}: {}\n", severity_name(f.severity), f.code, f.pointer.empty() ? "" : " ",
                                f.pointer, f.message);
         if (r.truncated) {
-            const size_t total = r.counts[0] + r.counts[1] + r.counts[2] + r.counts[3];
-            out += fmt::format("  ... {} more not listed (max-issues {})\n", total - r.findings.size(), r.findings.size());
+            out += fmt::format("  ... {} more not listed (max-issues {})\n", r.counts.total() - r.findings.size(),
+                               r.findings.size());
         }
     }
     return out;

@@ -15,6 +15,7 @@
 #include <meshtex/core.h>
 #include <meshtex/io.h>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -29,8 +30,29 @@ namespace meshtex::check {
 
 // The glTF-Validator's severities, numbered as it numbers them.
 enum class Severity : int { Error = 0, Warning = 1, Info = 2, Hint = 3 };
+// Every severity, most severe first.
+inline constexpr Severity kSeverities[] = {Severity::Error, Severity::Warning, Severity::Info, Severity::Hint};
 const char* severity_name(Severity severity);   // "error", "warning", "info", "hint"
 std::optional<Severity> severity_from_name(std::string_view name);
+
+// Findings counted per severity.
+class SeverityCounts {
+public:
+    size_t& operator[](Severity s) { return counts_[size_t(s)]; }
+    size_t operator[](Severity s) const { return counts_[size_t(s)]; }
+    size_t total() const {
+        size_t n = 0;
+        for (size_t c : counts_) n += c;
+        return n;
+    }
+    SeverityCounts& operator+=(const SeverityCounts& other) {
+        for (Severity s : kSeverities) (*this)[s] += other[s];
+        return *this;
+    }
+
+private:
+    std::array<size_t, std::size(kSeverities)> counts_{};
+};
 
 enum class Subject { Mesh, Uv, Normal, Tangent, Image };
 
@@ -151,14 +173,14 @@ struct FileReport {
     std::string file;
     std::string kind;                   // "mesh", "image" or "" (unreadable, unknown)
     std::vector<Finding> findings;      // in rule order, then element order; at most max_issues
-    size_t counts[4] = {0, 0, 0, 0};    // every finding by severity, listed or not
+    SeverityCounts counts;              // every finding by severity, listed or not
     bool truncated = false;             // findings were left out of the list
     // Nonzero when the file could not be checked: its ExitStatus (3 unreadable, 5 unsupported).
     int unreadable_status = 0;
     // A few figures for the report: vertices, faces, width, height, ...
     std::vector<std::pair<std::string, double>> info;
 
-    size_t count(Severity s) const { return counts[int(s)]; }
+    size_t count(Severity s) const { return counts[s]; }
     bool fails(Severity fail_on) const;   // a finding at fail_on or more severe
 };
 
@@ -184,6 +206,30 @@ FileReport check_image(const Image& image, const ImageSourceFormat& source, cons
 // A file that could not be read at all (missing, unreadable, not an image).
 FileReport unreadable_file(const std::string& name, const Error& error, Subject subject,
                            const Settings& settings);
+
+// The files a command line names, for check_files: each input in the order
+// given, and for a directory (only with `recursive`, else Error(Usage)) the
+// files under it with a mesh or image extension, in sorted order. "-" is
+// standard input. Throws Error(InvalidInput) for a directory it cannot list.
+std::vector<std::string> expand_assets(const std::vector<std::string>& inputs, bool recursive);
+
+// Checks every file of `paths`: meshes with check_mesh_file, images (by
+// their extension) decoded and checked with check_image against `layout`
+// (may be null); a file that cannot be read becomes unreadable_file. Files
+// run in parallel on thread_count() workers (set_thread_count, --threads);
+// the reports are in the order of `paths` and do not depend on the thread
+// count. `read_file` returns a file's bytes (a mesh's resources too) or
+// throws Error; it is called under a lock, one call at a time, so it may
+// record what was read. Loads image support first, on the calling thread,
+// when a path names an image; a program calling this links meshtex_image.
+std::vector<FileReport> check_files(const std::vector<std::string>& paths, const Settings& settings,
+                                    const Mesh* layout, const std::function<std::string(const std::string&)>& read_file);
+
+// The run's exit status: the first unreadable file's unreadable_status,
+// else 1 (ExitStatus::ProblemsFound) when a file fails settings.fail_on, else 0.
+int exit_status(const std::vector<FileReport>& reports, const Settings& settings);
+// The findings of all reports, by severity.
+SeverityCounts total_counts(const std::vector<FileReport>& reports);
 
 // Report writers. Text: grouped by file, one line per finding. JSON: the
 // glTF-Validator's issue object per file (schemas/check-report.schema.json).
