@@ -1,6 +1,5 @@
 // meshtex-bake: a solid (3D procedural) texture baked into a mesh's UV
 // atlas, anti-aliased over each texel's footprint, with seamless gutters.
-#include "choice_flag.h"
 
 #include <meshtex/bake.h>
 #include <meshtex/cli.h>
@@ -49,10 +48,8 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--ramp", ramp_text,
                    "Colour output through a ramp: grey, marble, wood, granite, or stops POS:RRGGBB,... (sRGB)");
-    add_choice(app, "--space", space,
-               {{"object", bake::Space::Object}, {"world", bake::Space::World},
-                {"normalised", bake::Space::Normalised}, {"normalized", bake::Space::Normalised}},
-               "Texture coordinates: object or world (the positions as read), normalised (bounding box to unit cube)");
+    cli::add_choice(app, "--space", space, bake::kSpaceNames,
+                    "Texture coordinates: object or world (the positions as read), normalised (bounding box to unit cube)");
     CLI::Option* samples_flag =
         app.add_option("--samples", options.samples, "N: a regular N x N grid of samples per texel, 1 to 16")
             ->capture_default_str();
@@ -61,8 +58,8 @@ int main(int argc, char** argv) {
         ->excludes(samples_flag);
     app.add_option("--padding", options.padding, "Gutter texels around every chart shaded with the texture itself")
         ->capture_default_str();
-    add_choice(app, "--gutter", options.gutter, {{"extend", bake::Gutter::Extend}, {"fold", bake::Gutter::Fold}},
-               "Past a UV seam: extend the triangle's plane, or fold onto the adjacent face");
+    cli::add_choice(app, "--gutter", options.gutter, bake::kGutterNames,
+                    "Past a UV seam: extend the triangle's plane, or fold onto the adjacent face");
     app.add_option("--bits", bits, "Output depth: 8 or 16 (png, tif), 16 = half or 32 = float (exr, tif)")
         ->check(CLI::IsMember({8, 16, 32}))
         ->default_str("8; exr: 16");

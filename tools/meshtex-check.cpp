@@ -2,8 +2,6 @@
 // check module, and reports as text, glTF-Validator-style JSON or JUnit XML.
 // Exit 0 when nothing fails, 1 when a finding is at --fail-on or worse, 3
 // (5 unsupported) when an input could not be read at all.
-#include "choice_flag.h"
-
 #include <meshtex/check.h>
 #include <meshtex/cli.h>
 
@@ -43,7 +41,7 @@ void apply_selection_flags(const CLI::App& app, const Overrides& o, check::Setti
     if (given("--only")) for (auto& c : split_codes(o.only)) s.only.insert(c);
     for (const std::string& pair : o.severity) {
         const size_t eq = pair.find('=');
-        auto severity = eq == std::string::npos ? std::nullopt : check::severity_from_name(pair.substr(eq + 1));
+        auto severity = eq == std::string::npos ? std::nullopt : check::parse_severity(std::string_view(pair).substr(eq + 1));
         if (!severity)
             throw Error(ExitStatus::Usage, "", fmt::format("--severity {}: expected CODE=error|warning|info|hint", pair));
         s.overrides[pair.substr(0, eq)] = *severity;
@@ -101,7 +99,7 @@ void list_rules(const std::string& format) {
         for (const check::Rule& r : check::rules()) {
             cli::JsonObject rule;
             rule.set("/code", r.code);
-            rule.set("/severity", check::severity_name(r.severity));
+            rule.set("/severity", check::name(r.severity));
             rule.set("/message", r.message);
             rule.set("/description", r.description);
             list.append("/rules", rule);
@@ -110,8 +108,7 @@ void list_rules(const std::string& format) {
         return;
     }
     for (const check::Rule& r : check::rules())
-        std::printf("%-30s %-8s %s\n%-39s %s\n", r.code, check::severity_name(r.severity), r.message, "",
-                    r.description);
+        fmt::print("{:<30} {:<8} {}\n{:<39} {}\n", r.code, check::name(r.severity), r.message, "", r.description);
 }
 
 // Every flag of the command line, and what it sets.
@@ -132,10 +129,7 @@ void add_selection_flags(CLI::App& app, Overrides& o) {
         ->allow_extra_args(false);
     app.add_option("--max-issues", o.max_issues, "Findings listed per file, 0 for all (counts stay complete)")
         ->capture_default_str();
-    add_choice(app, "--fail-on", o.fail_on,
-               {{"error", check::Severity::Error}, {"warning", check::Severity::Warning},
-                {"info", check::Severity::Info}, {"hint", check::Severity::Hint}},
-               "Exit 1 when a finding is this severe or worse");
+    cli::add_choice(app, "--fail-on", o.fail_on, check::kSeverityNames, "Exit 1 when a finding is this severe or worse");
 }
 
 void add_flags(CLI::App& app, Flags& f) {
@@ -143,15 +137,13 @@ void add_flags(CLI::App& app, Flags& f) {
     app.add_flag("--list-rules", f.rules_only, "Print every rule: code, default severity, message, description");
     app.add_option("--config", f.config_path, "Settings from a JSON or TOML (.toml) file; flags given override it");
     add_selection_flags(app, f.o);
-    add_choice(app, "--format", f.format, {{"text", "text"}, {"json", "json"}, {"junit", "junit"}}, "Report format");
+    static const NamedValue<std::string> kFormats[] = {{"text", "text"}, {"json", "json"}, {"junit", "junit"}};
+    cli::add_choice(app, "--format", f.format, kFormats, "Report format");
     app.add_option("-o,--output", f.output, "Write the report here instead of standard output");
     app.add_flag("-r,--recursive", f.recursive, "Check the mesh and image files under directories");
     app.add_option("--mesh", f.layout_path, "Images: the mesh whose UV layout they map by (IMAGE_UNPADDED)");
-    std::map<std::string, check::ImageRole> roles;
-    for (auto role : {check::ImageRole::Auto, check::ImageRole::Color, check::ImageRole::Height, check::ImageRole::Normal,
-                      check::ImageRole::Data, check::ImageRole::Unknown})
-        roles[check::image_role_name(role)] = role;
-    add_choice(app, "--image-role", f.o.image_role, roles, "What the images hold (auto: from their names)");
+    cli::add_choice(app, "--image-role", f.o.image_role, check::kImageRoleNames,
+                    "What the images hold (auto: from their names)");
     add_threshold_flags(app, f.o);
 }
 
@@ -174,7 +166,7 @@ void add_counts(cli::JsonObject& report, const std::vector<check::FileReport>& r
     const check::SeverityCounts total = check::total_counts(reports);
     report.set("/counts/files", reports.size());
     for (check::Severity s : check::kSeverities)
-        report.set(fmt::format("/counts/{}s", check::severity_name(s)), total[s]);
+        report.set(fmt::format("/counts/{}s", check::name(s)), total[s]);
 }
 
 }  // namespace

@@ -1,7 +1,5 @@
 // meshtex-displace: moves a mesh's vertices along their normals by a height
 // map sampled at their UVs, optionally subdividing first.
-#include "choice_flag.h"
-
 #include <meshtex/cli.h>
 #include <meshtex/displace.h>
 
@@ -25,16 +23,11 @@ int main(int argc, char** argv) {
     app.add_option("--channel", options.channel, "Image channel holding the height (0 = first)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    add_choice(app, "--filter", options.sampler.filter,
-               {{"nearest", texture::Filter::Nearest}, {"bilinear", texture::Filter::Bilinear},
-                {"bicubic", texture::Filter::Bicubic}},
-               "Height sampling: nearest, bilinear, bicubic");
-    add_choice(app, "--wrap", options.sampler.wrap,
-               {{"repeat", texture::Wrap::Repeat}, {"clamp", texture::Wrap::Clamp}, {"mirror", texture::Wrap::Mirror}},
-               "UVs outside [0, 1]: repeat, clamp, mirror");
-    add_choice(app, "--normals", options.normals,
-               {{"smooth", displace::NormalSource::Smooth}, {"mesh", displace::NormalSource::Mesh}},
-               "Direction: smooth (area-weighted vertex normals) or mesh (its own normals)");
+    cli::add_choice(app, "--filter", options.sampler.filter, texture::kFilterNames,
+                    "Height sampling: nearest, bilinear, bicubic");
+    cli::add_choice(app, "--wrap", options.sampler.wrap, texture::kWrapNames, "UVs outside [0, 1]: repeat, clamp, mirror");
+    cli::add_choice(app, "--normals", options.normals, displace::kNormalSourceNames,
+                    "Direction: smooth (area-weighted vertex normals) or mesh (its own normals)");
     CLI::Option* levels = app.add_option("--levels", options.levels, "Uniform subdivision levels before displacing")
                               ->check(CLI::Range(0, 10))
                               ->capture_default_str();
@@ -45,10 +38,8 @@ int main(int argc, char** argv) {
         ->excludes(levels);
     app.add_flag("--tolerance-relative", options.tolerance_relative,
                  "Read --tolerance as a fraction of the bounding-box diagonal");
-    add_choice(app, "--scheme", options.subdivision.scheme,
-               {{"catmull-clark", subdiv::Scheme::CatmullClark}, {"loop", subdiv::Scheme::Loop},
-                {"bilinear", subdiv::Scheme::Bilinear}},
-               "Subdivision scheme with --levels or --tolerance: catmull-clark, loop, bilinear");
+    cli::add_choice(app, "--scheme", options.subdivision.scheme, subdiv::kSchemeNames,
+                    "Subdivision scheme with --levels or --tolerance: catmull-clark, loop, bilinear");
 
     return program.run(argc, argv, [&] {
         displace::check_displace_options(options);   // a bad flag exits 2 whatever the input holds

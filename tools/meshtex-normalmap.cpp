@@ -1,8 +1,6 @@
 // meshtex-normalmap: a normal map from a height map, in physical units:
 // image-only, or over a mesh's UV layout in its MikkTSpace frames or object
 // space.
-#include "choice_flag.h"
-
 #include <meshtex/cli.h>
 #include <meshtex/normalmap.h>
 
@@ -39,25 +37,20 @@ int main(int argc, char** argv) {
                                   ->expected(1, 2)
                                   ->excludes(size_flag);
     app.add_option("--strength", options.strength, "Plain multiplier on the slopes")->capture_default_str();
-    add_choice(app, "--filter", options.filter,
-               {{"forward", normalmap::Filter::Forward}, {"central", normalmap::Filter::Central},
-                {"central4", normalmap::Filter::Central4}, {"sobel", normalmap::Filter::Sobel},
-                {"scharr", normalmap::Filter::Scharr}},
-               "Derivative: central4 (fourth order, most accurate), central, scharr, sobel, forward");
-    add_choice(app, "--wrap", options.wrap, {{"repeat", normalmap::Wrap::Repeat}, {"clamp", normalmap::Wrap::Clamp}},
-               "Edges: repeat (tiling map) or clamp (one-sided stencils)");
+    cli::add_choice(app, "--filter", options.filter, normalmap::kFilterNames,
+                    "Derivative: central4 (fourth order, most accurate), central, scharr, sobel, forward");
+    cli::add_choice(app, "--wrap", options.wrap, normalmap::kWrapNames,
+                    "Edges: repeat (tiling map) or clamp (one-sided stencils)");
     app.add_flag("--y-down", y_down, "DirectX orientation: green points down (OpenGL's up is the default)");
     CLI::Option* mesh_flag =
         app.add_option("--mesh", mesh_path, "Bake over this mesh's UV layout (its tangent frames or object space)")
             ->excludes(size_flag)
             ->excludes(texel_flag);
-    add_choice(app, "--space", mesh_options.space,
-               {{"tangent", normalmap::Space::Tangent}, {"object", normalmap::Space::Object}},
-               "With --mesh: tangent (MikkTSpace frames) or object space")
+    cli::add_choice(app, "--space", mesh_options.space, normalmap::kSpaceNames,
+                    "With --mesh: tangent (MikkTSpace frames) or object space")
         ->needs(mesh_flag);
-    add_choice(app, "--bitangent", mesh_options.bitangent,
-               {{"per-pixel", normalmap::Bitangent::PerPixel}, {"per-vertex", normalmap::Bitangent::PerVertex}},
-               "With --mesh: rebuild the bitangent per pixel (Unreal, Blender) or per vertex (xNormal)")
+    cli::add_choice(app, "--bitangent", mesh_options.bitangent, normalmap::kBitangentNames,
+                    "With --mesh: rebuild the bitangent per pixel (Unreal, Blender) or per vertex (xNormal)")
         ->needs(mesh_flag);
     app.add_option("--padding", mesh_options.padding, "With --mesh: gutter texels filled around every UV island")
         ->capture_default_str()
@@ -131,7 +124,7 @@ int main(int argc, char** argv) {
         }
         auto& report = program.report();
         if (!mesh_path.empty()) {
-            report.set("/normalmap/space", mesh_options.space == normalmap::Space::Tangent ? "tangent" : "object");
+            report.set("/normalmap/space", normalmap::name(mesh_options.space));
             report.set("/normalmap/covered_texels", baked.covered_texels);
             report.set("/normalmap/overlapping_texels", baked.overlapping_texels);
             report.set("/normalmap/degenerate_uv_triangles", baked.degenerate_uv_triangles);
@@ -139,7 +132,7 @@ int main(int argc, char** argv) {
         report.set("/normalmap/width", map.width);
         report.set("/normalmap/height", map.height);
         report.set("/normalmap/bits", bits);
-        report.set("/normalmap/y", y_down ? "down" : "up");
+        report.set("/normalmap/y", normalmap::name(options.y));
         if (mesh_path.empty()) {
             report.set("/normalmap/texel_width", options.texel_width);
             report.set("/normalmap/texel_height", options.texel_height);

@@ -1,7 +1,5 @@
 // meshtex-render: a preview image of a mesh, framed automatically, shaded
 // with its albedo texture, or one of the debug views.
-#include "choice_flag.h"
-
 #include <meshtex/bake.h>
 #include <meshtex/cli.h>
 #include <meshtex/raster.h>
@@ -118,13 +116,9 @@ int main(int argc, char** argv) {
                    "Background colour R,G,B (sRGB, 0-255), or environment: the environment seen through each pixel")
         ->capture_default_str();
     CLI::Option* albedo_flag = app.add_option("--albedo", albedo_path, "Albedo texture (sRGB colour) through the UVs");
-    add_choice(app, "--sampler", options.sampler.filter,
-               {{"nearest", texture::MipFilter::Nearest}, {"bilinear", texture::MipFilter::Bilinear},
-                {"trilinear", texture::MipFilter::Trilinear}, {"anisotropic", texture::MipFilter::Anisotropic}},
-               "Albedo filter: nearest, bilinear (level 0), trilinear (mipmapped) or anisotropic (16 probes)");
-    add_choice(app, "--wrap", wrap,
-               {{"repeat", texture::Wrap::Repeat}, {"clamp", texture::Wrap::Clamp}, {"mirror", texture::Wrap::Mirror}},
-               "Albedo outside [0, 1]: repeat, clamp or mirror");
+    cli::add_choice(app, "--sampler", options.sampler.filter, texture::kMipFilterNames,
+                    "Albedo filter: nearest, bilinear (level 0), trilinear (mipmapped) or anisotropic (16 probes)");
+    cli::add_choice(app, "--wrap", wrap, texture::kWrapNames, "Albedo outside [0, 1]: repeat, clamp or mirror");
     CLI::Option* checker_flag =
         app.add_option("--uv-checker", checker, "Debug view: a checkerboard of N squares per UV unit, shaded")
             ->excludes(albedo_flag);
@@ -164,10 +158,8 @@ int main(int argc, char** argv) {
         app.add_option("--solid", solid_text, "Albedo: a solid texture (as meshtex-bake --texture) evaluated per pixel")
             ->excludes(albedo_flag);
     app.add_option("--solid-ramp", solid_ramp, "With --solid: its colour ramp (as meshtex-bake --ramp)")->needs(solid_flag);
-    add_choice(app, "--solid-space", solid_space,
-               {{"object", bake::Space::Object}, {"world", bake::Space::World},
-                {"normalised", bake::Space::Normalised}, {"normalized", bake::Space::Normalised}},
-               "With --solid: its coordinates (as meshtex-bake --space)")
+    cli::add_choice(app, "--solid-space", solid_space, bake::kSpaceNames,
+                    "With --solid: its coordinates (as meshtex-bake --space)")
         ->needs(solid_flag);
     app.add_flag("--wireframe", options.wireframe, "Overlay the polygons' edges as 1 px lines");
     app.add_flag("--show-seams", options.show_seams, "Overlay the UV seams as magenta 1 px lines");

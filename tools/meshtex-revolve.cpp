@@ -4,7 +4,6 @@
 #include <meshtex/io.h>
 #include <meshtex/uv.h>
 
-#include "choice_flag.h"
 #include "distortion_report.h"
 
 #include <CLI/CLI.hpp>
@@ -20,14 +19,13 @@ int main(int argc, char** argv) {
     uv::RevolveOptions options;
     app.add_option("PROFILE", input, "Profile: one 'radius height' pair per line (- for standard input)");
     app.add_option("-o,--output", output, "Output mesh (- for standard output)");
-    add_choice(app, "--axis", options.axis, {{"x", Vec3{1, 0, 0}}, {"y", Vec3{0, 1, 0}}, {"z", Vec3{0, 0, 1}}},
-               "Axis of revolution");
+    cli::add_choice(app, "--axis", options.axis, kAxisNames, "Axis of revolution");
     app.add_option("--segments", options.segments, "Segments N around the axis (ignored with --tolerance)")
         ->capture_default_str();
     app.add_option("--sweep", options.sweep_degrees, "Sweep angle in degrees, (0, 360]; 360 welds the seam")
         ->capture_default_str();
-    add_choice(app, "--v-mode", options.v_mode, {{"arc-length", uv::VMode::ArcLength}, {"index", uv::VMode::Index}},
-               "v along the profile: by arc length or by point index");
+    cli::add_choice(app, "--v-mode", options.v_mode, uv::kVModeNames,
+                    "v along the profile: by arc length or by point index");
     app.add_flag("--triangulate", options.triangulate, "Triangles instead of quads");
     app.add_option("--crease-angle", options.crease_angle_degrees,
                    "Profile turns sharper than this (degrees) split the normals")
@@ -36,10 +34,8 @@ int main(int argc, char** argv) {
     app.add_option("--tolerance", options.tolerance,
                    "Largest distance to the true surface; picks the segments and the profile sampling")
         ->capture_default_str();
-    add_choice(app, "--smooth", options.smoothing,
-               {{"none", uv::ProfileSmoothing::None}, {"catmull-rom", uv::ProfileSmoothing::CatmullRom},
-                {"bspline", uv::ProfileSmoothing::BSpline}},
-               "Smooth curve through (catmull-rom) or controlled by (bspline) the points");
+    cli::add_choice(app, "--smooth", options.smoothing, uv::kProfileSmoothingNames,
+                    "Smooth curve through (catmull-rom) or controlled by (bspline) the points");
     app.add_option("--samples-per-span", options.samples_per_span,
                    "Samples per span of a smooth profile (ignored with --tolerance)")
         ->capture_default_str();

@@ -1,7 +1,5 @@
 // meshtex-subdivide: subdivision surfaces through OpenSubdiv, with every
 // scheme option set explicitly and UVs carried as face-varying data.
-#include "choice_flag.h"
-
 #include <meshtex/cli.h>
 #include <meshtex/subdiv.h>
 
@@ -19,10 +17,8 @@ int main(int argc, char** argv) {
     app.add_option("INPUT", input, "Input mesh (- for standard input)");
     app.add_option("-o,--output", output, "Output mesh (- for standard output)");
     program.add_mesh_format_flags(true, true);
-    add_choice(app, "--scheme", options.scheme,
-               {{"catmull-clark", subdiv::Scheme::CatmullClark}, {"loop", subdiv::Scheme::Loop},
-                {"bilinear", subdiv::Scheme::Bilinear}},
-               "Subdivision scheme: catmull-clark, loop (triangles only), bilinear");
+    cli::add_choice(app, "--scheme", options.scheme, subdiv::kSchemeNames,
+                    "Subdivision scheme: catmull-clark, loop (triangles only), bilinear");
     app.add_option("--levels", options.levels, "Uniform refinement levels")->check(CLI::Range(0, 10))->capture_default_str();
     CLI::Option* levels = app.get_option("--levels");
     app.add_option("--tolerance", options.tolerance,
@@ -35,21 +31,12 @@ int main(int argc, char** argv) {
     app.add_flag("--limit", options.limit, "Move the output vertices onto the limit surface");
     app.add_flag("--limit-normals", options.limit_normals,
                  "With --limit or --tolerance: write the limit surface's normals");
-    add_choice(app, "--boundary", options.boundary,
-               {{"none", subdiv::Boundary::None}, {"edge", subdiv::Boundary::Edge},
-                {"edge-and-corner", subdiv::Boundary::EdgeAndCorner}},
-               "Boundary interpolation: none, edge, edge-and-corner");
-    add_choice(app, "--uv-interp", options.uv_interpolation,
-               {{"none", subdiv::UvInterpolation::Smooth},
-                {"corners-only", subdiv::UvInterpolation::CornersOnly},
-                {"corners-plus1", subdiv::UvInterpolation::CornersPlus1},
-                {"corners-plus2", subdiv::UvInterpolation::CornersPlus2},
-                {"boundaries", subdiv::UvInterpolation::Boundaries},
-                {"all", subdiv::UvInterpolation::All}},
-               "UV interpolation, smooth to linear: none, corners-only, corners-plus1, corners-plus2, boundaries, all");
-    add_choice(app, "--triangle-rule", options.triangle_rule,
-               {{"catmull-clark", subdiv::TriangleRule::CatmullClark}, {"smooth", subdiv::TriangleRule::Smooth}},
-               "Catmull-Clark weights on triangles: catmull-clark, smooth");
+    cli::add_choice(app, "--boundary", options.boundary, subdiv::kBoundaryNames,
+                    "Boundary interpolation: none, edge, edge-and-corner");
+    cli::add_choice(app, "--uv-interp", options.uv_interpolation, subdiv::kUvInterpolationNames,
+                    "UV interpolation, smooth to linear: none, corners-only, corners-plus1, corners-plus2, boundaries, all");
+    cli::add_choice(app, "--triangle-rule", options.triangle_rule, subdiv::kTriangleRuleNames,
+                    "Catmull-Clark weights on triangles: catmull-clark, smooth");
     app.add_option("--crease-angle", options.crease_angle_degrees,
                    "Make edges sharper than this dihedral angle (degrees) infinitely sharp creases (0: off)")
         ->check(CLI::Range(0.0, 180.0))

@@ -1,7 +1,6 @@
 // meshtex-uv: gives a mesh UVs by a sphere, cylinder, planar or box
 // projection, with seams unwrapped per face and poles resolved
 // (uv::project), and reports the projection and its distortion.
-#include "choice_flag.h"
 #include "distortion_report.h"
 
 #include <meshtex/cli.h>
@@ -11,7 +10,6 @@
 #include <fmt/format.h>
 
 #include <charconv>
-#include <map>
 
 using namespace meshtex;
 
@@ -34,21 +32,10 @@ static std::vector<double> parse_numbers(const std::string& flag, const std::str
 static std::optional<Vec3> parse_vector(const std::string& flag, const std::string& text, bool named_axes) {
     if (text.empty()) return std::nullopt;
     if (named_axes) {
-        static const std::map<std::string, Vec3> axes{{"x", {1, 0, 0}}, {"y", {0, 1, 0}}, {"z", {0, 0, 1}}};
-        if (auto it = axes.find(text); it != axes.end()) return it->second;
+        if (std::optional<Vec3> axis = parse_in<Vec3>(kAxisNames, text)) return axis;
     }
     std::vector<double> v = parse_numbers(flag, text, 3);
     return Vec3{v[0], v[1], v[2]};
-}
-
-static const char* projection_name(uv::Projection map) {
-    switch (map) {
-    case uv::Projection::Sphere: return "sphere";
-    case uv::Projection::Cylinder: return "cylinder";
-    case uv::Projection::Planar: return "planar";
-    case uv::Projection::Box: return "box";
-    }
-    return "";
 }
 
 static std::vector<double> components(Vec3 v) { return {v.x, v.y, v.z}; }
@@ -61,10 +48,7 @@ int main(int argc, char** argv) {
     CLI::App& app = program.app();
     app.add_option("MESH", input, "Input mesh (- for standard input)");
     app.add_option("-o,--output", output, "Output mesh (- for standard output)");
-    add_choice(app, "--map", options.map,
-               {{"sphere", uv::Projection::Sphere}, {"cylinder", uv::Projection::Cylinder},
-                {"planar", uv::Projection::Planar}, {"box", uv::Projection::Box}},
-               "Projection: sphere, cylinder, planar or box")
+    cli::add_choice(app, "--map", options.map, uv::kProjectionNames, "Projection: sphere, cylinder, planar or box")
         ->required()
         ->default_str("");
     app.add_option("--center", center, "Projection centre X,Y,Z (default: bounding-box centre)");
@@ -73,8 +57,9 @@ int main(int argc, char** argv) {
                    "planar direction (default: thinnest bounding-box axis)");
     app.add_option("--seam", seam, "Direction X,Y,Z of u = 0 (sphere, cylinder) or of u (planar)");
     app.add_option("--height-range", height_range, "Cylinder: axis coordinates LO,HI of v = 0 and v = 1");
-    add_choice(app, "--caps", options.planar_caps, {{"none", false}, {"planar", true}},
-               "Cylinder: none, or planar caps for faces facing along the axis");
+    static constexpr NamedValue<bool> kCaps[] = {{"none", false}, {"planar", true}};
+    cli::add_choice(app, "--caps", options.planar_caps, kCaps,
+                    "Cylinder: none, or planar caps for faces facing along the axis");
     app.add_option("--cap-angle", options.cap_angle_degrees, "Cylinder caps: largest angle in degrees to the axis")
         ->check(CLI::Range(0.0, 89.999))
         ->capture_default_str();
@@ -99,7 +84,7 @@ int main(int argc, char** argv) {
             result = uv::project(mesh, options, input);
         }
         cli::JsonObject& report = program.report();
-        report.set("/projection/map", projection_name(options.map));
+        report.set("/projection/map", uv::name(options.map));
         report.set("/projection/center", components(result.center));
         if (options.map != uv::Projection::Box) {
             report.set("/projection/axis", components(result.frame.axis));

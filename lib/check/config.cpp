@@ -71,7 +71,7 @@ private:
     }
 
     Severity severity(const json& value, const std::string& key) const {
-        std::optional<Severity> s = value.is_string() ? severity_from_name(value.get<std::string>()) : std::nullopt;
+        std::optional<Severity> s = value.is_string() ? parse_severity(value.get<std::string>()) : std::nullopt;
         if (!s) fail(fmt::format("\"{}\" must be error, warning, info or hint", key));
         return *s;
     }
@@ -83,7 +83,7 @@ private:
     }
 
     void image_role(const json& value) {
-        std::optional<ImageRole> role = value.is_string() ? image_role_from_name(value.get<std::string>()) : std::nullopt;
+        std::optional<ImageRole> role = value.is_string() ? parse_image_role(value.get<std::string>()) : std::nullopt;
         if (!role) fail("\"image-role\" must be auto, color, height, normal, data or unknown");
         settings_.image_role = *role;
     }

@@ -153,7 +153,7 @@ FileReport check_image(const Image& image, const ImageSourceFormat& source, cons
         sink.add(sink.rule("IMAGE_HEIGHT_LOW_BIT_DEPTH"), Pointer{}, fmt::arg("bits", source.bits));
     const bool data = role == ImageRole::Height || role == ImageRole::Normal || role == ImageRole::Data;
     if (data && source.srgb_tagged)
-        sink.add(sink.rule("IMAGE_DATA_SRGB"), Pointer{}, fmt::arg("role", image_role_name(role)));
+        sink.add(sink.rule("IMAGE_DATA_SRGB"), Pointer{}, fmt::arg("role", check::name(role)));
     if (role == ImageRole::Normal) normal_map(image, t, sink);
     if (layout) unpadded(image, *layout, t, sink);
     sink.finish();

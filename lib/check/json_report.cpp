@@ -20,7 +20,7 @@ static void add_counts(json& object, const SeverityCounts& counts) {
 std::string json_report(const std::vector<FileReport>& files, const Settings& settings, const std::string& tool) {
     json document;
     document["generator"] = tool;
-    document["failOn"] = severity_name(settings.fail_on);
+    document["failOn"] = std::string(name(settings.fail_on));
     json list = json::array();
     for (const FileReport& r : files) {
         json file;

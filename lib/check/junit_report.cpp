@@ -33,7 +33,7 @@ static std::string testcase(const FileReport& r, const Rule& rule, const std::ve
                             Severity fail_on) {
     std::string body, failing;
     for (const Finding* f : findings) {
-        std::string line = fmt::format("{} {} {}: {}\n", severity_name(f->severity), f->code, f->pointer, f->message);
+        std::string line = fmt::format("{} {} {}: {}\n", name(f->severity), f->code, f->pointer, f->message);
         (int(f->severity) <= int(fail_on) ? failing : body) += line;
     }
     std::string out = fmt::format("    <testcase classname=\"{}\" name=\"{}\">\n", escape(r.file), rule.code);

@@ -121,41 +121,6 @@ const Rule* find_rule(std::string_view code) {
     return nullptr;
 }
 
-const char* severity_name(Severity severity) {
-    switch (severity) {
-        case Severity::Error: return "error";
-        case Severity::Warning: return "warning";
-        case Severity::Info: return "info";
-        case Severity::Hint: return "hint";
-    }
-    return "error";
-}
-
-std::optional<Severity> severity_from_name(std::string_view name) {
-    for (Severity s : kSeverities)
-        if (name == severity_name(s)) return s;
-    return std::nullopt;
-}
-
-const char* image_role_name(ImageRole role) {
-    switch (role) {
-        case ImageRole::Auto: return "auto";
-        case ImageRole::Color: return "color";
-        case ImageRole::Height: return "height";
-        case ImageRole::Normal: return "normal";
-        case ImageRole::Data: return "data";
-        case ImageRole::Unknown: return "unknown";
-    }
-    return "unknown";
-}
-
-std::optional<ImageRole> image_role_from_name(std::string_view name) {
-    for (ImageRole r : {ImageRole::Auto, ImageRole::Color, ImageRole::Height, ImageRole::Normal, ImageRole::Data,
-                        ImageRole::Unknown})
-        if (name == image_role_name(r)) return r;
-    return std::nullopt;
-}
-
 ImageRole image_role_for(const std::string& path) {
     std::string name = path.substr(path.find_last_of('/') + 1);
     for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));

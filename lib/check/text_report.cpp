@@ -12,7 +12,7 @@ static std::string summary(const FileReport& r) {
         const size_t n = r.count(s);
         if (!n) continue;
         if (!out.empty()) out += ", ";
-        out += fmt::format("{} {}{}", n, severity_name(s), n == 1 ? "" : "s");
+        out += fmt::format("{} {}{}", n, name(s), n == 1 ? "" : "s");
     }
     return out.empty() ? "ok" : out;
 }
@@ -22,7 +22,7 @@ std::string text_report(const std::vector<FileReport>& files, const Settings&) {
     for (const FileReport& r : files) {
         out += fmt::format("{}: {}\n", r.file, summary(r));
         for (const Finding& f : r.findings)
-            out += fmt::format("  {} {}{}{}: {}\n", severity_name(f.severity), f.code, f.pointer.empty() ? "" : " ",
+            out += fmt::format("  {} {}{}{}: {}\n", name(f.severity), f.code, f.pointer.empty() ? "" : " ",
                                f.pointer, f.message);
         if (r.truncated) {
             out += fmt::format("  ... {} more not listed (max-issues {})\n", r.counts.total() - r.findings.size(),

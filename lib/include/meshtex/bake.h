@@ -29,6 +29,13 @@ namespace meshtex::bake {
 // with L the longest side of the box (aspect kept), so a texture's scale
 // means the same on every mesh whatever its units.
 enum class Space : uint8_t { Object, World, Normalised };
+// "normalized" is an alias of "normalised".
+inline constexpr NamedValue<Space> kSpaceNames[] = {
+    {"object", Space::Object}, {"world", Space::World}, {"normalised", Space::Normalised},
+    {"normalized", Space::Normalised}
+};
+constexpr std::string_view name(Space value) { return name_in(kSpaceNames, value); }
+constexpr std::optional<Space> parse_space(std::string_view text) { return parse_in<Space>(kSpaceNames, text); }
 
 // A colour ramp: stops at ascending positions, each a linear RGB colour;
 // values between stops interpolate in linear light, values outside clamp to
@@ -101,6 +108,9 @@ enum class Gutter : uint8_t {
     // instead of the fold's kink.
     Extend,
 };
+inline constexpr NamedValue<Gutter> kGutterNames[] = {{"extend", Gutter::Extend}, {"fold", Gutter::Fold}};
+constexpr std::string_view name(Gutter value) { return name_in(kGutterNames, value); }
+constexpr std::optional<Gutter> parse_gutter(std::string_view text) { return parse_in<Gutter>(kGutterNames, text); }
 
 struct BakeOptions {
     int width = 1024, height = 1024;   // 1 .. 16384 each

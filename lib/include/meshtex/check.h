@@ -30,10 +30,14 @@ namespace meshtex::check {
 
 // The glTF-Validator's severities, numbered as it numbers them.
 enum class Severity : int { Error = 0, Warning = 1, Info = 2, Hint = 3 };
+inline constexpr NamedValue<Severity> kSeverityNames[] = {
+    {"error", Severity::Error}, {"warning", Severity::Warning}, {"info", Severity::Info}, {"hint", Severity::Hint}};
+constexpr std::string_view name(Severity value) { return name_in(kSeverityNames, value); }
+constexpr std::optional<Severity> parse_severity(std::string_view text) {
+    return parse_in<Severity>(kSeverityNames, text);
+}
 // Every severity, most severe first.
 inline constexpr Severity kSeverities[] = {Severity::Error, Severity::Warning, Severity::Info, Severity::Hint};
-const char* severity_name(Severity severity);   // "error", "warning", "info", "hint"
-std::optional<Severity> severity_from_name(std::string_view name);
 
 // Findings counted per severity.
 class SeverityCounts {
@@ -81,8 +85,13 @@ enum class ImageRole {
     Data,     // other data (roughness, masks): linear, never sRGB
     Unknown,  // only the rules every image has
 };
-const char* image_role_name(ImageRole role);
-std::optional<ImageRole> image_role_from_name(std::string_view name);
+inline constexpr NamedValue<ImageRole> kImageRoleNames[] = {
+    {"auto", ImageRole::Auto}, {"color", ImageRole::Color}, {"height", ImageRole::Height},
+    {"normal", ImageRole::Normal}, {"data", ImageRole::Data}, {"unknown", ImageRole::Unknown}};
+constexpr std::string_view name(ImageRole value) { return name_in(kImageRoleNames, value); }
+constexpr std::optional<ImageRole> parse_image_role(std::string_view text) {
+    return parse_in<ImageRole>(kImageRoleNames, text);
+}
 // The role Auto stands for, from the file name.
 ImageRole image_role_for(const std::string& path);
 
@@ -223,7 +232,8 @@ std::vector<std::string> expand_assets(const std::vector<std::string>& inputs, b
 // record what was read. Loads image support first, on the calling thread,
 // when a path names an image; a program calling this links meshtex_image.
 std::vector<FileReport> check_files(const std::vector<std::string>& paths, const Settings& settings,
-                                    const Mesh* layout, const std::function<std::string(const std::string&)>& read_file);
+                                    const Mesh* layout,
+                                    const std::function<std::string(const std::string&)>& read_file);
 
 // The run's exit status: the first unreadable file's unreadable_status,
 // else 1 (ExitStatus::ProblemsFound) when a file fails settings.fail_on, else 0.

@@ -13,11 +13,15 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace CLI {
 class App;
+class Option;
 }
 
 namespace meshtex::cli {
@@ -39,6 +43,7 @@ public:
     void set(const std::string& pointer, bool value);
     void set(const std::string& pointer, const std::string& value);
     void set(const std::string& pointer, const char* value) { set(pointer, std::string(value)); }
+    void set(const std::string& pointer, std::string_view value) { set(pointer, std::string(value)); }
     void set(const std::string& pointer, const std::vector<std::string>& values);
     void set(const std::string& pointer, const std::vector<double>& values);
     // Appends an object to the array at `pointer` (created if absent).
@@ -170,6 +175,26 @@ private:
     std::vector<std::string> warnings_;
     JsonObject report_;
 };
+
+// A flag that takes one of the names of a table of NamedValue (core.h; the
+// enums' tables sit beside them, e.g. texture::kFilterNames) and stores the
+// value it names in `value`, which keeps its current value unless the flag
+// is given. --help lists the names, sorted, and shows the current value's
+// first name as the default. The table is copied.
+CLI::Option* add_choice_flag(CLI::App& app, const std::string& flag, std::vector<std::string> names,
+                             const std::string& current, std::function<void(const std::string&)> store,
+                             const std::string& help);
+
+template <class T>
+CLI::Option* add_choice(CLI::App& app, const std::string& flag, T& value,
+                        std::span<const NamedValue<std::type_identity_t<T>>> choices, const std::string& help) {
+    std::vector<std::string> names;
+    for (const NamedValue<T>& choice : choices) names.emplace_back(choice.name);
+    auto store = [&value, table = std::vector<NamedValue<T>>(choices.begin(), choices.end())](const std::string& name) {
+        value = *parse_in<T>(table, name);
+    };
+    return add_choice_flag(app, flag, std::move(names), std::string(name_in(choices, value)), store, help);
+}
 
 // Re-executes the program once with glibc's huge-page tunable set (when the
 // kernel runs transparent huge pages in madvise mode), so the large arrays

@@ -8,8 +8,12 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <span>
 #include <stdexcept>
+#include <type_traits>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -273,5 +277,39 @@ T parallel_reduce(size_t count, size_t grain, T identity, ChunkFn chunk, Combine
     for (auto& p : partial) result = combine(std::move(result), std::move(p));
     return result;
 }
+
+// ---------------------------------------------------------------------------
+// Names of values, for flags, config files and reports. Every enum a user
+// names has a table of NamedValue beside it in its module's header, and
+// from the table `std::string_view name(E)` and
+// `std::optional<E> parse_e(std::string_view)`; programs build their flag
+// choices from the same table (cli::add_choice). A value may have more than
+// one name (an alias); name() gives the first.
+
+template <class T>
+struct NamedValue {
+    std::string_view name;
+    T value;
+};
+
+// The first name of `value` in `table`, or "" when it has none.
+template <class T>
+constexpr std::string_view name_in(std::span<const NamedValue<std::type_identity_t<T>>> table, const T& value) {
+    for (const NamedValue<T>& entry : table)
+        if (entry.value == value) return entry.name;
+    return {};
+}
+
+// The value `name` names in `table` (exact, case-sensitive), or nullopt.
+// T is given: parse_in<Filter>(kFilterNames, text).
+template <class T>
+constexpr std::optional<T> parse_in(std::span<const NamedValue<std::type_identity_t<T>>> table, std::string_view name) {
+    for (const NamedValue<T>& entry : table)
+        if (entry.name == name) return entry.value;
+    return std::nullopt;
+}
+
+// The coordinate axes by name, as --axis flags take them.
+inline constexpr NamedValue<Vec3> kAxisNames[] = {{"x", {1, 0, 0}}, {"y", {0, 1, 0}}, {"z", {0, 0, 1}}};
 
 }  // namespace meshtex

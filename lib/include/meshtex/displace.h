@@ -17,6 +17,13 @@ enum class NormalSource {
     Smooth,   // area-weighted mean of the face normals around the vertex
     Mesh,     // the mesh's own normal channel; several values: their normalised mean
 };
+inline constexpr NamedValue<NormalSource> kNormalSourceNames[] = {
+    {"smooth", NormalSource::Smooth}, {"mesh", NormalSource::Mesh}
+};
+constexpr std::string_view name(NormalSource value) { return name_in(kNormalSourceNames, value); }
+constexpr std::optional<NormalSource> parse_normal_source(std::string_view text) {
+    return parse_in<NormalSource>(kNormalSourceNames, text);
+}
 
 struct DisplaceOptions {
     double scale = 1;              // object units per unit of height

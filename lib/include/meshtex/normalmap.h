@@ -23,15 +23,27 @@ enum class Filter {
     Sobel,      // central, smoothed (1 2 1) / 4 across
     Scharr,     // central, smoothed (3 10 3) / 16 across
 };
+inline constexpr NamedValue<Filter> kFilterNames[] = {
+    {"forward", Filter::Forward}, {"central", Filter::Central}, {"central4", Filter::Central4},
+    {"sobel", Filter::Sobel}, {"scharr", Filter::Scharr}
+};
+constexpr std::string_view name(Filter value) { return name_in(kFilterNames, value); }
+constexpr std::optional<Filter> parse_filter(std::string_view text) { return parse_in<Filter>(kFilterNames, text); }
 
 enum class Wrap {
     Repeat,   // the map tiles: stencils wrap around
     Clamp,    // one-sided stencils at the edges, so a ramp keeps its slope there
 };
+inline constexpr NamedValue<Wrap> kWrapNames[] = {{"repeat", Wrap::Repeat}, {"clamp", Wrap::Clamp}};
+constexpr std::string_view name(Wrap value) { return name_in(kWrapNames, value); }
+constexpr std::optional<Wrap> parse_wrap(std::string_view text) { return parse_in<Wrap>(kWrapNames, text); }
 
 // Which way the green channel points: OpenGL's +v up (glTF, Blender, Unity,
 // Maya) or DirectX's down (Unreal, 3ds Max). They differ only by g -> 1 - g.
 enum class YAxis { Up, Down };
+inline constexpr NamedValue<YAxis> kYAxisNames[] = {{"up", YAxis::Up}, {"down", YAxis::Down}};
+constexpr std::string_view name(YAxis value) { return name_in(kYAxisNames, value); }
+constexpr std::optional<YAxis> parse_y_axis(std::string_view text) { return parse_in<YAxis>(kYAxisNames, text); }
 
 struct ImageOptions {
     Filter filter = Filter::Central4;
@@ -68,12 +80,22 @@ Image normal_map_from_height(const Image& height, const ImageOptions& options, c
 // Mesh mode: the height map laid over a mesh's UV layout.
 
 enum class Space { Tangent, Object };
+inline constexpr NamedValue<Space> kSpaceNames[] = {{"tangent", Space::Tangent}, {"object", Space::Object}};
+constexpr std::string_view name(Space value) { return name_in(kSpaceNames, value); }
+constexpr std::optional<Space> parse_space(std::string_view text) { return parse_in<Space>(kSpaceNames, text); }
 
 // How the baker rebuilds the bitangent, as the renderer that will read the
 // map does: per pixel, w * cross(n, t) from the interpolated n and t
 // (Unreal, Blender, Unity HDRP), or interpolated from the vertices'
 // (xNormal's default, Unity's built-in pipeline).
 enum class Bitangent { PerPixel, PerVertex };
+inline constexpr NamedValue<Bitangent> kBitangentNames[] = {
+    {"per-pixel", Bitangent::PerPixel}, {"per-vertex", Bitangent::PerVertex}
+};
+constexpr std::string_view name(Bitangent value) { return name_in(kBitangentNames, value); }
+constexpr std::optional<Bitangent> parse_bitangent(std::string_view text) {
+    return parse_in<Bitangent>(kBitangentNames, text);
+}
 
 struct MeshOptions {
     // Filter, y axis, channel, height_range, strength and bits as in image

@@ -12,18 +12,47 @@
 namespace meshtex::subdiv {
 
 enum class Scheme { CatmullClark, Loop, Bilinear };
+inline constexpr NamedValue<Scheme> kSchemeNames[] = {
+    {"catmull-clark", Scheme::CatmullClark}, {"loop", Scheme::Loop}, {"bilinear", Scheme::Bilinear}
+};
+constexpr std::string_view name(Scheme value) { return name_in(kSchemeNames, value); }
+constexpr std::optional<Scheme> parse_scheme(std::string_view text) { return parse_in<Scheme>(kSchemeNames, text); }
 
 // How the vertex boundary is interpolated (Sdc::Options::VtxBoundaryInterpolation).
 enum class Boundary { None, Edge, EdgeAndCorner };
+inline constexpr NamedValue<Boundary> kBoundaryNames[] = {
+    {"none", Boundary::None}, {"edge", Boundary::Edge}, {"edge-and-corner", Boundary::EdgeAndCorner}
+};
+constexpr std::string_view name(Boundary value) { return name_in(kBoundaryNames, value); }
+constexpr std::optional<Boundary> parse_boundary(std::string_view text) {
+    return parse_in<Boundary>(kBoundaryNames, text);
+}
 
 // How face-varying data (UVs, normals) is interpolated, from smooth
 // everywhere (Smooth, OpenSubdiv's FVAR_LINEAR_NONE) to linear everywhere
 // (All). The names follow OpenSubdiv's FVarLinearInterpolation.
 enum class UvInterpolation { Smooth, CornersOnly, CornersPlus1, CornersPlus2, Boundaries, All };
+// Smooth is "none": no linear interpolation, as OpenSubdiv's FVAR_LINEAR_NONE.
+inline constexpr NamedValue<UvInterpolation> kUvInterpolationNames[] = {
+    {"none", UvInterpolation::Smooth}, {"corners-only", UvInterpolation::CornersOnly},
+    {"corners-plus1", UvInterpolation::CornersPlus1}, {"corners-plus2", UvInterpolation::CornersPlus2},
+    {"boundaries", UvInterpolation::Boundaries}, {"all", UvInterpolation::All}
+};
+constexpr std::string_view name(UvInterpolation value) { return name_in(kUvInterpolationNames, value); }
+constexpr std::optional<UvInterpolation> parse_uv_interpolation(std::string_view text) {
+    return parse_in<UvInterpolation>(kUvInterpolationNames, text);
+}
 
 // Catmull-Clark's rule for triangles: the scheme's own, or the smoother
 // weights of Sdc::Options::TRI_SUB_SMOOTH.
 enum class TriangleRule { CatmullClark, Smooth };
+inline constexpr NamedValue<TriangleRule> kTriangleRuleNames[] = {
+    {"catmull-clark", TriangleRule::CatmullClark}, {"smooth", TriangleRule::Smooth}
+};
+constexpr std::string_view name(TriangleRule value) { return name_in(kTriangleRuleNames, value); }
+constexpr std::optional<TriangleRule> parse_triangle_rule(std::string_view text) {
+    return parse_in<TriangleRule>(kTriangleRuleNames, text);
+}
 
 struct SubdivideOptions {
     Scheme scheme = Scheme::CatmullClark;

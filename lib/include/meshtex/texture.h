@@ -30,6 +30,11 @@ enum class Filter {
     // of the texels.
     Bicubic,
 };
+inline constexpr NamedValue<Filter> kFilterNames[] = {
+    {"nearest", Filter::Nearest}, {"bilinear", Filter::Bilinear}, {"bicubic", Filter::Bicubic}
+};
+constexpr std::string_view name(Filter value) { return name_in(kFilterNames, value); }
+constexpr std::optional<Filter> parse_filter(std::string_view text) { return parse_in<Filter>(kFilterNames, text); }
 
 // What texel index outside [0, n) stands for. Applied to texel indices, as
 // OpenGL's wrap modes are, so a filter's footprint wraps texel by texel.
@@ -38,6 +43,11 @@ enum class Wrap {
     Clamp,    // the edge texel extends outward
     Mirror,   // the image reflects at each edge (period 2n, edge texels doubled)
 };
+inline constexpr NamedValue<Wrap> kWrapNames[] = {
+    {"repeat", Wrap::Repeat}, {"clamp", Wrap::Clamp}, {"mirror", Wrap::Mirror}
+};
+constexpr std::string_view name(Wrap value) { return name_in(kWrapNames, value); }
+constexpr std::optional<Wrap> parse_wrap(std::string_view text) { return parse_in<Wrap>(kWrapNames, text); }
 
 struct Sampler {
     Filter filter = Filter::Bilinear;
@@ -119,6 +129,14 @@ enum class MipFilter {
     Trilinear,     // bilinear in the two levels around lambda, blended linearly
     Anisotropic,   // ceil(eta) trilinear probes along the footprint's major axis
 };
+inline constexpr NamedValue<MipFilter> kMipFilterNames[] = {
+    {"nearest", MipFilter::Nearest}, {"bilinear", MipFilter::Bilinear}, {"trilinear", MipFilter::Trilinear},
+    {"anisotropic", MipFilter::Anisotropic}
+};
+constexpr std::string_view name(MipFilter value) { return name_in(kMipFilterNames, value); }
+constexpr std::optional<MipFilter> parse_mip_filter(std::string_view text) {
+    return parse_in<MipFilter>(kMipFilterNames, text);
+}
 
 struct SampleOptions {
     MipFilter filter = MipFilter::Trilinear;

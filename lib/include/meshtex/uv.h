@@ -40,7 +40,18 @@ Frame make_frame(Vec3 axis, std::optional<Vec3> seam = std::nullopt);
 // Surfaces of revolution (meshtex-revolve).
 
 enum class VMode { ArcLength, Index };
+inline constexpr NamedValue<VMode> kVModeNames[] = {{"arc-length", VMode::ArcLength}, {"index", VMode::Index}};
+constexpr std::string_view name(VMode value) { return name_in(kVModeNames, value); }
+constexpr std::optional<VMode> parse_v_mode(std::string_view text) { return parse_in<VMode>(kVModeNames, text); }
 enum class ProfileSmoothing { None, CatmullRom, BSpline };
+inline constexpr NamedValue<ProfileSmoothing> kProfileSmoothingNames[] = {
+    {"none", ProfileSmoothing::None}, {"catmull-rom", ProfileSmoothing::CatmullRom},
+    {"bspline", ProfileSmoothing::BSpline}
+};
+constexpr std::string_view name(ProfileSmoothing value) { return name_in(kProfileSmoothingNames, value); }
+constexpr std::optional<ProfileSmoothing> parse_profile_smoothing(std::string_view text) {
+    return parse_in<ProfileSmoothing>(kProfileSmoothingNames, text);
+}
 
 struct RevolveOptions {
     Vec3 axis{0, 1, 0};
@@ -87,6 +98,14 @@ void check_revolve_options(const RevolveOptions& options);
 // Projections (meshtex-uv).
 
 enum class Projection { Sphere, Cylinder, Planar, Box };
+inline constexpr NamedValue<Projection> kProjectionNames[] = {
+    {"sphere", Projection::Sphere}, {"cylinder", Projection::Cylinder}, {"planar", Projection::Planar},
+    {"box", Projection::Box}
+};
+constexpr std::string_view name(Projection value) { return name_in(kProjectionNames, value); }
+constexpr std::optional<Projection> parse_projection(std::string_view text) {
+    return parse_in<Projection>(kProjectionNames, text);
+}
 
 struct ProjectionOptions {
     Projection map = Projection::Sphere;
