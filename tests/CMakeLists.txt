@@ -25,6 +25,9 @@ endforeach()
 if(TARGET meshtex-test-io)
   target_link_libraries(meshtex-test-io PRIVATE OpenMeshCore draco::draco)
 endif()
+if(TARGET meshtex-test-check)
+  target_link_libraries(meshtex-test-check PRIVATE meshtex_image)   # check_files decodes images
+endif()
 
 # End-to-end tests: each tests/e2e/*.sh runs the real programs on real files
 # and pipes. They get the program directory and the shared data directory.

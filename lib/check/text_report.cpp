@@ -8,11 +8,11 @@ namespace meshtex::check {
 
 static std::string summary(const FileReport& r) {
     std::string out;
-    for (Severity s : {Severity::Error, Severity::Warning, Severity::Info, Severity::Hint}) {
+    for (Severity s : kSeverities) {
         const size_t n = r.count(s);
         if (!n) continue;
         if (!out.empty()) out += ", ";
-        out += fmt::format("{} {}{}", n, severity_name(s), n == 1 ? "" : "s");
+        out += fmt::format("{} {}{}", n, name(s), n == 1 ? "" : "s");
     }
     return out.empty() ? "ok" : out;
 }
@@ -22,11 +22,11 @@ std::string text_report(const std::vector<FileReport>& files, const Settings&) {
     for (const FileReport& r : files) {
         out += fmt::format("{}: {}\n", r.file, summary(r));
         for (const Finding& f : r.findings)
-            out += fmt::format("  {} {}{}{}: {}\n", severity_name(f.severity), f.code, f.pointer.empty() ? "" : " ",
+            out += fmt::format("  {} {}{}{}: {}\n", name(f.severity), f.code, f.pointer.empty() ? "" : " ",
                                f.pointer, f.message);
         if (r.truncated) {
-            const size_t total = r.counts[0] + r.counts[1] + r.counts[2] + r.counts[3];
-            out += fmt::format("  ... {} more not listed (max-issues {})\n", total - r.findings.size(), r.findings.size());
+            out += fmt::format("  ... {} more not listed (max-issues {})\n", r.counts.total() - r.findings.size(),
+                               r.findings.size());
         }
     }
     return out;

@@ -32,6 +32,9 @@ enum class Gutter : uint8_t {
     // instead of the fold's kink.
     Extend,
 };
+inline constexpr NamedValue<Gutter> kGutterNames[] = {{"extend", Gutter::Extend}, {"fold", Gutter::Fold}};
+constexpr std::string_view name(Gutter value) { return name_in(kGutterNames, value); }
+constexpr std::optional<Gutter> parse_gutter(std::string_view text) { return parse_in<Gutter>(kGutterNames, text); }
 
 struct BakeOptions {
     int width = 1024, height = 1024;   // 1 .. 16384 each

@@ -15,20 +15,48 @@
 #include <meshtex/core.h>
 #include <meshtex/io.h>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 namespace meshtex::check {
 
 // The glTF-Validator's severities, numbered as it numbers them.
 enum class Severity : int { Error = 0, Warning = 1, Info = 2, Hint = 3 };
-const char* severity_name(Severity severity);   // "error", "warning", "info", "hint"
-std::optional<Severity> severity_from_name(std::string_view name);
+inline constexpr NamedValue<Severity> kSeverityNames[] = {
+    {"error", Severity::Error}, {"warning", Severity::Warning}, {"info", Severity::Info}, {"hint", Severity::Hint}};
+constexpr std::string_view name(Severity value) { return name_in(kSeverityNames, value); }
+constexpr std::optional<Severity> parse_severity(std::string_view text) {
+    return parse_in<Severity>(kSeverityNames, text);
+}
+// Every severity, most severe first.
+inline constexpr Severity kSeverities[] = {Severity::Error, Severity::Warning, Severity::Info, Severity::Hint};
+
+// Findings counted per severity.
+class SeverityCounts {
+public:
+    size_t& operator[](Severity s) { return counts_[size_t(s)]; }
+    size_t operator[](Severity s) const { return counts_[size_t(s)]; }
+    size_t total() const {
+        size_t n = 0;
+        for (size_t c : counts_) n += c;
+        return n;
+    }
+    SeverityCounts& operator+=(const SeverityCounts& other) {
+        for (Severity s : kSeverities) (*this)[s] += other[s];
+        return *this;
+    }
+
+private:
+    std::array<size_t, std::size(kSeverities)> counts_{};
+};
 
 enum class Subject { Mesh, Uv, Normal, Tangent, Image };
 
@@ -57,8 +85,13 @@ enum class ImageRole {
     Data,     // other data (roughness, masks): linear, never sRGB
     Unknown,  // only the rules every image has
 };
-const char* image_role_name(ImageRole role);
-std::optional<ImageRole> image_role_from_name(std::string_view name);
+inline constexpr NamedValue<ImageRole> kImageRoleNames[] = {
+    {"auto", ImageRole::Auto}, {"color", ImageRole::Color}, {"height", ImageRole::Height},
+    {"normal", ImageRole::Normal}, {"data", ImageRole::Data}, {"unknown", ImageRole::Unknown}};
+constexpr std::string_view name(ImageRole value) { return name_in(kImageRoleNames, value); }
+constexpr std::optional<ImageRole> parse_image_role(std::string_view text) {
+    return parse_in<ImageRole>(kImageRoleNames, text);
+}
 // The role Auto stands for, from the file name.
 ImageRole image_role_for(const std::string& path);
 
@@ -76,6 +109,45 @@ struct Thresholds {
     double normal_map_tolerance = 0.1;   // IMAGE_NORMAL_NOT_UNIT: | |n| - 1 | of a decoded texel
     int padding = 2;                  // IMAGE_UNPADDED: gutter texels around each chart that must be filled
 };
+
+// The values a threshold allows: from lo to hi, each end open or closed; hi
+// infinite for no upper bound.
+struct ThresholdRange {
+    double lo, hi = HUGE_VAL;
+    bool lo_open = false, hi_open = false;
+
+    bool contains(double value) const;   // false for NaN
+    // For messages: "in [0, 1)", "in (0, 1)", "at least 1", "positive".
+    std::string text() const;
+};
+
+// A threshold set from two numbers, MIN:MAX on the command line and
+// [MIN, MAX] in a config file.
+struct ThresholdInterval {
+    double Thresholds::*min;
+    double Thresholds::*max;
+};
+
+// One threshold of Thresholds: its key (under [thresholds] in config files,
+// and --KEY as a flag), the member(s) it sets, the values it allows and its
+// --help text. Its default is the member's initial value in Thresholds.
+struct ThresholdSpec {
+    const char* key;   // "tiny-component"
+    // A switch (a flag; true or false in a config), an integer, a number, or
+    // an interval whose ends must both lie in `allowed`, MIN <= MAX.
+    std::variant<bool Thresholds::*, int Thresholds::*, double Thresholds::*, ThresholdInterval> member;
+    ThresholdRange allowed;   // unused for switches
+    const char* help;
+};
+
+// Every threshold, in the order of meshtex-check --help. The config reader,
+// validate_settings and the program's flags all read this table.
+std::span<const ThresholdSpec> threshold_specs();
+// The threshold with `key`, or nullptr.
+const ThresholdSpec* find_threshold(std::string_view key);
+// Throws Error(Usage) for the first threshold, in table order, outside its
+// allowed range: "tiny-component must be in [0, 1)".
+void validate_thresholds(const Thresholds& thresholds);
 
 struct Settings {
     std::set<std::string> ignore;                 // rules never reported
@@ -96,7 +168,7 @@ struct Settings {
 // parse, with its line and column (TOML) or byte (JSON).
 void read_config(std::string_view text, const std::string& name, Settings& settings);
 
-// Throws Error(Usage) for unknown codes and out-of-range thresholds.
+// Throws Error(Usage) for unknown codes, then as validate_thresholds.
 void validate_settings(const Settings& settings);
 
 struct Finding {
@@ -110,14 +182,14 @@ struct FileReport {
     std::string file;
     std::string kind;                   // "mesh", "image" or "" (unreadable, unknown)
     std::vector<Finding> findings;      // in rule order, then element order; at most max_issues
-    size_t counts[4] = {0, 0, 0, 0};    // every finding by severity, listed or not
+    SeverityCounts counts;              // every finding by severity, listed or not
     bool truncated = false;             // findings were left out of the list
     // Nonzero when the file could not be checked: its ExitStatus (3 unreadable, 5 unsupported).
     int unreadable_status = 0;
     // A few figures for the report: vertices, faces, width, height, ...
     std::vector<std::pair<std::string, double>> info;
 
-    size_t count(Severity s) const { return counts[int(s)]; }
+    size_t count(Severity s) const { return counts[s]; }
     bool fails(Severity fail_on) const;   // a finding at fail_on or more severe
 };
 
@@ -143,6 +215,31 @@ FileReport check_image(const Image& image, const ImageSourceFormat& source, cons
 // A file that could not be read at all (missing, unreadable, not an image).
 FileReport unreadable_file(const std::string& name, const Error& error, Subject subject,
                            const Settings& settings);
+
+// The files a command line names, for check_files: each input in the order
+// given, and for a directory (only with `recursive`, else Error(Usage)) the
+// files under it with a mesh or image extension, in sorted order. "-" is
+// standard input. Throws Error(InvalidInput) for a directory it cannot list.
+std::vector<std::string> expand_assets(const std::vector<std::string>& inputs, bool recursive);
+
+// Checks every file of `paths`: meshes with check_mesh_file, images (by
+// their extension) decoded and checked with check_image against `layout`
+// (may be null); a file that cannot be read becomes unreadable_file. Files
+// run in parallel on thread_count() workers (set_thread_count, --threads);
+// the reports are in the order of `paths` and do not depend on the thread
+// count. `read_file` returns a file's bytes (a mesh's resources too) or
+// throws Error; it is called under a lock, one call at a time, so it may
+// record what was read. Loads image support first, on the calling thread,
+// when a path names an image; a program calling this links meshtex_image.
+std::vector<FileReport> check_files(const std::vector<std::string>& paths, const Settings& settings,
+                                    const Mesh* layout,
+                                    const std::function<std::string(const std::string&)>& read_file);
+
+// The run's exit status: the first unreadable file's unreadable_status,
+// else 1 (ExitStatus::ProblemsFound) when a file fails settings.fail_on, else 0.
+int exit_status(const std::vector<FileReport>& reports, const Settings& settings);
+// The findings of all reports, by severity.
+SeverityCounts total_counts(const std::vector<FileReport>& reports);
 
 // Report writers. Text: grouped by file, one line per finding. JSON: the
 // glTF-Validator's issue object per file (schemas/check-report.schema.json).

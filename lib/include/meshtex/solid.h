@@ -281,6 +281,13 @@ public:
 // with L the longest side of the box (aspect kept), so a texture's scale
 // means the same on every mesh whatever its units.
 enum class Space : uint8_t { Object, World, Normalised };
+// "normalized" is an alias of "normalised".
+inline constexpr NamedValue<Space> kSpaceNames[] = {
+    {"object", Space::Object}, {"world", Space::World}, {"normalised", Space::Normalised},
+    {"normalized", Space::Normalised}
+};
+constexpr std::string_view name(Space value) { return name_in(kSpaceNames, value); }
+constexpr std::optional<Space> parse_space(std::string_view text) { return parse_in<Space>(kSpaceNames, text); }
 
 // A colour ramp: stops at ascending positions, each a linear RGB colour;
 // values between stops interpolate in linear light, values outside clamp to
