@@ -30,7 +30,7 @@ include(MeshtexDependencies)
 
 # The modules of libmeshtex in dependency order (DESIGN.md's module table):
 # each has its sources in lib/<module>/ and its unit tests in tests/<module>/.
-set(MESHTEX_MODULES core io uv texture raster render bake subdiv displace normalmap check cli)
+set(MESHTEX_MODULES core imageops io uv texture raster render bake subdiv displace normalmap check cli)
 
 add_subdirectory(lib)
 add_subdirectory(tools)

@@ -4,6 +4,7 @@
 
 #include <meshtex/bake.h>
 #include <meshtex/cli.h>
+#include <meshtex/imageops.h>
 #include <meshtex/render.h>
 
 #include <CLI/CLI.hpp>
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
                                                options.tolerance, baked.samples, baked.samples, baked.error_estimate));
         {
             cli::Stage stage(program, "write");
-            const Image& image = ramp.empty() || linear_file ? baked.image : render::encode_srgb(baked.image);
+            const Image& image = ramp.empty() || linear_file ? baked.image : imageops::encode_srgb(baked.image);
             program.write_file(output, write_image(image, "bake." + format, write));
             if (!preview.empty()) {
                 texture::MipMap albedo = texture::build_mipmap(baked.image);   // linear already
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
                 const render::RenderResult shown = render::render(mesh, view, input);
                 ImageWriteOptions png;
                 png.color_space = "sRGB";
-                program.write_file(preview, write_image(render::encode_srgb(shown.image), "preview.png", png));
+                program.write_file(preview, write_image(imageops::encode_srgb(shown.image), "preview.png", png));
             }
         }
         auto& report = program.report();

@@ -3,6 +3,7 @@
 // Hausdorff distance between their surfaces. Exit 1 when over tolerance.
 #include <meshtex/cli.h>
 #include <meshtex/diff.h>
+#include <meshtex/imageops.h>
 
 #include <CLI/CLI.hpp>
 
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
                 cli::Stage stage(program, "write");
                 ImageWriteOptions options;
                 options.color_space = "Raw";
-                program.write_file(difference_path, write_image(diff::difference_image(ia, ib, scale),
+                program.write_file(difference_path, write_image(imageops::difference_image(ia, ib, scale),
                                                                 difference_path, options));
             }
         } else {

@@ -3,6 +3,7 @@
 #include "choice_flag.h"
 
 #include <meshtex/cli.h>
+#include <meshtex/imageops.h>
 #include <meshtex/render.h>
 #include <meshtex/solid.h>
 #include <meshtex/texture.h>
@@ -66,8 +67,8 @@ void parse_background(const std::string& text, render::RenderOptions& options) {
                         fmt::format("--background '{}': expected R,G,B of 0 to 255, or environment", text));
         rest = k < 2 ? rest.substr(comma + 1) : std::string_view{};
     }
-    options.background = {texture::srgb_to_linear(rgb[0] / 255.0f), texture::srgb_to_linear(rgb[1] / 255.0f),
-                          texture::srgb_to_linear(rgb[2] / 255.0f)};
+    options.background = {imageops::srgb_to_linear(rgb[0] / 255.0f), imageops::srgb_to_linear(rgb[1] / 255.0f),
+                          imageops::srgb_to_linear(rgb[2] / 255.0f)};
 }
 
 // An sRGB colour map of 1 to 4 channels (albedo, specular), mipmapped in linear light.
@@ -262,7 +263,7 @@ int main(int argc, char** argv) {
         }
         {
             cli::Stage stage(program, "write");
-            const Image& image = linear_output ? result.image : render::encode_srgb(result.image);
+            const Image& image = linear_output ? result.image : imageops::encode_srgb(result.image);
             program.write_file(output, write_image(image, "render." + format, write));
         }
         auto& report = program.report();

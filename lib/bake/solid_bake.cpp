@@ -2,6 +2,7 @@
 // texel's footprint, gutters shaded through the seam fold, pull-push for
 // the rest (docs/solid-textures.md).
 #include <meshtex/bake.h>
+#include <meshtex/imageops.h>
 
 #include "surface_map.h"
 
@@ -161,7 +162,7 @@ BakeResult bake_solid(const Mesh& input, const texture::SolidTexture& texture, c
     result.gutter_texels = shaded - result.covered_texels;
     result.filled_texels = coverage.texels.size() - shaded;
     result.evaluations += shaded * size_t(n) * size_t(n);
-    pull_push(result.image, filled);
+    imageops::pull_push(result.image, filled);
     return result;
 }
 

@@ -4,7 +4,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 
 namespace meshtex::diff {
@@ -42,13 +41,6 @@ ImageDifference compare_images(const Image& a, const Image& b, double threshold,
     }
     d.psnr = d.rms > 0 ? 10 * std::log10(1 / (d.rms * d.rms)) : HUGE_VAL;
     return d;
-}
-
-Image difference_image(const Image& a, const Image& b, double scale) {
-    Image out(a.width, a.height, a.channels);
-    for (size_t i = 0; i < out.pixels.size() && i < b.pixels.size(); ++i)
-        out.pixels[i] = float(std::clamp(std::abs(double(a.pixels[i]) - b.pixels[i]) * scale, 0.0, 1.0));
-    return out;
 }
 
 }  // namespace meshtex::diff

@@ -4,6 +4,7 @@
 // surface gradient of Mikkelsen 2020, JCGT 9(3)), and the perturbed
 // normal is written in the MikkTSpace frame with the exact inverse of the
 // renderer's transform (as mikktspace.h asks of bakers), or in object space.
+#include <meshtex/imageops.h>
 #include <meshtex/normalmap.h>
 #include <meshtex/raster.h>
 
@@ -140,7 +141,7 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
             }
     });
     for (uint8_t f : filled) result.covered_texels += f;
-    raster::dilate(normals, filled, options.padding);
+    imageops::dilate(normals, filled, options.padding);
     const Vec3 flat{0, 0, 1};
     result.map = Image(w, h, 3, Image::Unfilled{});
     for (size_t t = 0; t < filled.size(); ++t) {

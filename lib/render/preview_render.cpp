@@ -6,6 +6,7 @@
 #include "preview_shading.h"
 #include "shadow_map.h"
 
+#include <meshtex/imageops.h>
 #include <meshtex/render.h>
 
 #include <fmt/format.h>
@@ -114,17 +115,8 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     draw_options.near_w = cam.near;
     draw_options.cull_back_faces = options.cull_back_faces;
     result.stats = raster::draw(frame, scene.clip, scene.indices, draw_options, shading);
-    result.image = factor == 1 ? std::move(frame.colour) : raster::downsample_box(frame.colour, factor);
+    result.image = factor == 1 ? std::move(frame.colour) : imageops::downsample_box(frame.colour, factor);
     return result;
-}
-
-Image encode_srgb(const Image& linear) {
-    Image out(linear.width, linear.height, linear.channels, Image::Unfilled{});
-    const size_t row = size_t(linear.width) * size_t(linear.channels);
-    parallel_for(size_t(linear.height), 16, [&](size_t begin, size_t end) {
-        for (size_t i = begin * row; i < end * row; ++i) out.pixels[i] = texture::linear_to_srgb(linear.pixels[i]);
-    });
-    return out;
 }
 
 }  // namespace meshtex::render

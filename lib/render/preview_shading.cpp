@@ -5,6 +5,8 @@
 
 #include "environment_shading.h"
 
+#include <meshtex/imageops.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -65,8 +67,8 @@ void Shading::operator()(const Fragment& f, float* out) const {
     n = n * facing;
     Vec3 colour;
     if (options.view == PreviewView::Normals) {
-        colour = {texture::srgb_to_linear(float(n.x * 0.5 + 0.5)), texture::srgb_to_linear(float(n.y * 0.5 + 0.5)),
-                  texture::srgb_to_linear(float(n.z * 0.5 + 0.5))};
+        colour = {imageops::srgb_to_linear(float(n.x * 0.5 + 0.5)), imageops::srgb_to_linear(float(n.y * 0.5 + 0.5)),
+                  imageops::srgb_to_linear(float(n.z * 0.5 + 0.5))};
     } else {
         colour = lit(f, t, p, n, geometric, albedo(f, t));
         if (options.environment && options.environment_surface != EnvironmentSurface::None) {

@@ -1,6 +1,7 @@
 // Colour ramps for scalar solid textures: named palettes and user stops in
 // sRGB hex, interpolated in linear light (so a ramp from black to white
 // passes linear 0.5, not sRGB 0.5, at its middle).
+#include <meshtex/imageops.h>
 #include <meshtex/solid.h>
 #include <meshtex/texture.h>
 
@@ -40,7 +41,7 @@ RampStop parse_stop(std::string_view ramp, std::string_view stop) {
     auto [hex_end, hex_ec] = std::from_chars(hex.data(), hex.data() + hex.size(), rgb, 16);
     if (hex.size() != 6 || hex_ec != std::errc() || hex_end != hex.data() + hex.size())
         fail(ramp, fmt::format("stop '{}': '{}' is not an RRGGBB colour", stop, hex));
-    auto channel = [&](int shift) { return double(srgb_to_linear(float((rgb >> shift) & 255) / 255.0f)); };
+    auto channel = [&](int shift) { return double(imageops::srgb_to_linear(float((rgb >> shift) & 255) / 255.0f)); };
     out.linear = {channel(16), channel(8), channel(0)};
     return out;
 }

@@ -6,6 +6,7 @@
 // n = 2m + 1 gives the 3-tap ((m - k), m, (k + 1)) / n of NVIDIA's
 // "Non-Power-of-Two Mipmapping" whitepaper; n = 1 gives the identity. Every
 // input texel's weights sum to m / n, which is why the mean is preserved.
+#include <meshtex/imageops.h>
 #include <meshtex/texture.h>
 
 #include <cassert>
@@ -72,7 +73,7 @@ Image linear_copy(const Image& image, const MipOptions& options) {
         for (size_t i = begin; i < end; ++i)
             for (int c = 0; c < colour; ++c) {
                 float& v = out.pixels[i * image.channels + c];
-                v = srgb_to_linear(v);
+                v = imageops::srgb_to_linear(v);
             }
     });
     return out;

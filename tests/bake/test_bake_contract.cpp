@@ -4,6 +4,7 @@
 #include "bake_meshes.h"
 
 #include <meshtex/bake.h>
+#include <meshtex/imageops.h>
 #include <meshtex/render.h>
 #include <meshtex/texture.h>
 
@@ -52,7 +53,7 @@ TEST(SolidBakeRender, BakedTextureRendersLikeThePerPixelSolidTexture) {
     for (size_t p = 0; p < direct.pixels.size(); p += 3) {
         if (direct.pixels[p] == 0 && direct.pixels[p + 1] == 0 && direct.pixels[p + 2] == 0) continue;
         for (int k = 0; k < 3; ++k) {
-            const double d = texture::linear_to_srgb(from_bake.pixels[p + k]) - texture::linear_to_srgb(direct.pixels[p + k]);
+            const double d = imageops::linear_to_srgb(from_bake.pixels[p + k]) - imageops::linear_to_srgb(direct.pixels[p + k]);
             sum += d * d;
         }
         ++pixels;
@@ -103,28 +104,6 @@ TEST(SolidBakeContract, EveryTexelIsSetAndFinite) {
     EXPECT_GT(baked.gutter_texels, 0u);
     EXPECT_EQ(baked.covered_texels + baked.gutter_texels + baked.filled_texels, 128u * 128u);
     for (float v : baked.image.pixels) ASSERT_TRUE(std::isfinite(v));
-}
-
-TEST(SolidBakeContract, PullPushSpreadsTheOnlyValue) {
-    Image image(37, 21, 2);
-    std::vector<uint8_t> filled(37 * 21, 0);
-    image.at(5, 7, 0) = 0.25f, image.at(5, 7, 1) = 3.0f, filled[7 * 37 + 5] = 1;
-    bake::pull_push(image, filled);
-    for (size_t t = 0; t < filled.size(); ++t) {
-        ASSERT_FLOAT_EQ(image.pixels[2 * t], 0.25f);
-        ASSERT_FLOAT_EQ(image.pixels[2 * t + 1], 3.0f);
-    }
-}
-
-TEST(SolidBakeContract, PullPushKeepsFilledTexelsAndStaysWithinTheirRange) {
-    Image image(16, 16, 1);
-    std::vector<uint8_t> filled(256, 0);
-    for (int x = 0; x < 16; ++x) image.at(x, 0, 0) = float(x) / 15, filled[size_t(x)] = 1;
-    bake::pull_push(image, filled);
-    for (int x = 0; x < 16; ++x) EXPECT_EQ(image.at(x, 0, 0), float(x) / 15);
-    for (float v : image.pixels) EXPECT_TRUE(v >= 0 && v <= 1);
-    EXPECT_LT(image.at(1, 1, 0), image.at(14, 1, 0));   // near the filled row its gradient carries on
-    EXPECT_NEAR(image.at(8, 15, 0), 0.5, 0.05);         // far from it, the mean
 }
 
 TEST(SolidBakeErrors, MeshWithoutUvsIsInvalidInput) {

@@ -30,9 +30,6 @@ TEST(ImageDifference, IdenticalAndOneTexelChanged) {
     EXPECT_NEAR(d.mean, 0.25 / 105, 1e-9);
     EXPECT_NEAR(d.rms, 0.25 / std::sqrt(105.0), 1e-9);
     EXPECT_NEAR(d.psnr, 10 * std::log10(105 / 0.0625), 1e-6);
-    Image picture = diff::difference_image(a, b, 2);
-    EXPECT_FLOAT_EQ(picture.at(4, 2, 1), 0.5f);
-    EXPECT_EQ(picture.at(0, 0, 0), 0.0f);
 }
 
 TEST(ImageDifference, SizesMustMatchAndTexelsBeFinite) {

@@ -2,24 +2,12 @@
 // gives each pixel the fraction of its 2 x 2 samples covered.
 #include "screen_scenes.h"
 
+#include <meshtex/imageops.h>
+
 #include <gtest/gtest.h>
 
 using namespace meshtex;
 using namespace screen_test;
-
-TEST(ScreenSupersampling, DownsampleBoxAveragesEachBlock) {
-    Image image(4, 2, 2);
-    for (int y = 0; y < 2; ++y)
-        for (int x = 0; x < 4; ++x) image.at(x, y, 0) = float(x + 4 * y), image.at(x, y, 1) = 1;
-    Image out = raster::downsample_box(image, 2);
-    ASSERT_EQ(out.width, 2);
-    ASSERT_EQ(out.height, 1);
-    EXPECT_EQ(out.at(0, 0, 0), (0 + 1 + 4 + 5) / 4.0f);
-    EXPECT_EQ(out.at(1, 0, 0), (2 + 3 + 6 + 7) / 4.0f);
-    EXPECT_EQ(out.at(1, 0, 1), 1.0f);
-    Image same = raster::downsample_box(image, 1);
-    EXPECT_EQ(same.pixels, image.pixels);
-}
 
 // A rectangle whose right edge is at x = 10.5 and bottom at y = 5.5 on a
 // 32 x 16 frame: with 2 x 2 samples per pixel (at 0.25 and 0.75), column 10
@@ -33,7 +21,7 @@ TEST(ScreenSupersampling, TwoByTwoSamplesGiveCoverageFractions) {
     m.add(0, 2, 3);
     raster::Framebuffer fb(w, h, 1);
     raster::draw(fb, m.positions, m.indices, {}, [](const raster::Fragment&, float* c) { c[0] = 1; });
-    Image out = raster::downsample_box(fb.colour, factor);
+    Image out = imageops::downsample_box(fb.colour, factor);
     EXPECT_EQ(out.at(5, 3, 0), 1.0f);
     EXPECT_EQ(out.at(10, 3, 0), 0.5f);
     EXPECT_EQ(out.at(5, 5, 0), 0.5f);

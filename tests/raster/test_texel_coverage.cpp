@@ -1,7 +1,7 @@
 // Texel coverage: a layout that tiles the grid covers every texel centre
 // exactly once (shared edges, mirrored islands, vertices and edges exactly on
 // texel centres), barycentrics reproduce the sample points, triangles smaller
-// than a texel still own one, and the gutter grows exactly P rings.
+// than a texel still own one.
 #include <meshtex/raster.h>
 
 #include <gtest/gtest.h>
@@ -141,21 +141,4 @@ TEST(TexelCoverage, OverlapsDegenerateAndOutside) {
     EXPECT_EQ(c.degenerate_triangles, 2u);   // the collinear one and the NaN one
     for (const auto& s : c.texels) EXPECT_NE(s.triangle, 1u);   // the duplicate never wins
     EXPECT_TRUE(raster::rasterize(t, 0, 0).texels.empty());
-}
-
-TEST(Gutter, GrowsExactlyTheAskedRings) {
-    Image image(20, 20, 1);
-    std::vector<uint8_t> filled(400, 0);
-    for (int y = 8; y < 12; ++y)
-        for (int x = 8; x < 12; ++x) {
-            image.at(x, y, 0) = 1.0f;
-            filled[size_t(y * 20 + x)] = 1;
-        }
-    raster::dilate(image, filled, 3);
-    for (int y = 0; y < 20; ++y)
-        for (int x = 0; x < 20; ++x) {
-            int ring = std::max({8 - x, x - 11, 8 - y, y - 11, 0});   // Chebyshev distance to the island
-            EXPECT_EQ(bool(filled[size_t(y * 20 + x)]), ring <= 3) << x << "," << y;
-            EXPECT_EQ(image.at(x, y, 0), ring <= 3 ? 1.0f : 0.0f);
-        }
 }

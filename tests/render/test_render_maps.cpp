@@ -2,6 +2,7 @@
 // camera, read back through the normals view or against analytic values.
 #include "render_scenes.h"
 
+#include <meshtex/imageops.h>
 #include <meshtex/render.h>
 #include <meshtex/texture.h>
 
@@ -14,7 +15,7 @@ namespace {
 
 // The normal the Normals view shows at pixel (x, y), decoded from n * 0.5 + 0.5.
 Vec3 shown_normal(const render::RenderResult& r, int x, int y) {
-    const Image e = render::encode_srgb(r.image);
+    const Image e = imageops::encode_srgb(r.image);
     return {e.at(x, y, 0) * 2.0 - 1, e.at(x, y, 1) * 2.0 - 1, e.at(x, y, 2) * 2.0 - 1};
 }
 

@@ -3,6 +3,7 @@
 // 1:1, thread independence, the debug views.
 #include "render_scenes.h"
 
+#include <meshtex/imageops.h>
 #include <meshtex/render.h>
 #include <meshtex/texture.h>
 
@@ -106,7 +107,7 @@ TEST(RenderShading, TexturedQuadReproducesTheAlbedoTexelsOneToOne) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             for (int c = 0; c < 3; ++c)
-                mismatches += r.image.at(x, y, c) != texture::srgb_to_linear(texture.at(x, y, c));
+                mismatches += r.image.at(x, y, c) != imageops::srgb_to_linear(texture.at(x, y, c));
     EXPECT_EQ(mismatches, 0);
     EXPECT_EQ(r.stats.fragments, size_t(w * h));
 }
@@ -181,7 +182,7 @@ TEST(RenderShading, NormalsViewEncodesTheNormal) {
     render::RenderOptions o = plane_options();
     o.view = render::PreviewView::Normals;
     const render::RenderResult r = render::render(quad(-4, -4, 4, 4), o);
-    const Image encoded = render::encode_srgb(r.image);
+    const Image encoded = imageops::encode_srgb(r.image);
     EXPECT_NEAR(encoded.at(10, 20, 0), 0.5, 1e-5);
     EXPECT_NEAR(encoded.at(10, 20, 1), 0.5, 1e-5);
     EXPECT_NEAR(encoded.at(10, 20, 2), 1.0, 1e-5);

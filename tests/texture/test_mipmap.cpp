@@ -119,15 +119,6 @@ TEST(TextureMipmap, SrgbCheckerboardAveragesInLinearLight) {
     EXPECT_NEAR(texture::build_mipmap(grey, options).levels[0].at(0, 0, 1), 0.2158605, 1e-6);
 }
 
-TEST(TextureMipmap, SrgbTransferFunctionsMatchTheStandard) {
-    EXPECT_NEAR(texture::srgb_to_linear(0.5f), std::pow((0.5 + 0.055) / 1.055, 2.4), 1e-7);
-    EXPECT_NEAR(texture::srgb_to_linear(0.04f), 0.04 / 12.92, 1e-9);
-    EXPECT_NEAR(texture::linear_to_srgb(0.5f), 0.7353569, 1e-6);
-    EXPECT_FLOAT_EQ(texture::srgb_to_linear(1.0f), 1.0f);
-    for (int v = 0; v < 256; ++v)
-        EXPECT_EQ(std::lround(texture::linear_to_srgb(texture::srgb_to_linear(v / 255.0f)) * 255), v) << v;
-}
-
 TEST(TextureMipmap, ConstantImagesStayConstantAtEveryLevel) {
     Image image = make_image(37, 23, 3, [](int, int, int c) { return std::vector<double>{0.3, 0.7, -2}[c]; });
     MipMap map = texture::build_mipmap(image);

@@ -92,10 +92,4 @@ struct BakeResult {
 BakeResult bake_solid(const Mesh& mesh, const texture::SolidTexture& texture, const BakeOptions& options,
                       const std::string& mesh_name = "");
 
-// Fills the texels of `image` whose `filled` entry is 0 by pull-push
-// (Gortler et al. 1996): a coverage-weighted pyramid is pulled down to
-// 1 x 1, then each empty texel takes the bilinear value of the level
-// below it. Deterministic. Cost: 4/3 of the image in memory and time.
-void pull_push(Image& image, const std::vector<uint8_t>& filled);
-
 }  // namespace meshtex::bake

@@ -27,10 +27,6 @@ struct ImageDifference {
 ImageDifference compare_images(const Image& a, const Image& b, double threshold, const std::string& name_a,
                                const std::string& name_b);
 
-// |a - b| * scale per channel, clamped to [0, 1]: a picture of where the
-// images differ.
-Image difference_image(const Image& a, const Image& b, double scale);
-
 struct MeshDistance {
     double hausdorff = 0;       // max of the two one-sided distances
     double a_to_b = 0, b_to_a = 0;

@@ -63,13 +63,6 @@ struct TexelCoverage {
 TexelCoverage rasterize(const std::vector<TexelTriangle>& triangles, int width, int height,
                         bool conservative = true);
 
-// Fills up to `texels` rings of empty texels around the filled ones: each
-// pass gives every empty texel with a filled 8-neighbour the mean of those
-// neighbours (from the previous pass), so bilinear and mipmapped sampling
-// near an island's edge read island values, not the background.
-// `filled` (row-major, one per texel) is updated. Deterministic.
-void dilate(Image& image, std::vector<uint8_t>& filled, int texels);
-
 // ===========================================================================
 // Screen-space rasterizer: the core of the preview renderer (Pineda 1988,
 // D3D11 fill rules). Triangles arrive in homogeneous clip space; the near
@@ -191,10 +184,8 @@ DrawStats draw(Framebuffer& target, std::span<const ClipPosition> positions, std
 
 // Supersampling: draw into a framebuffer `factor` times wider and taller
 // (same clip-space positions; --aa 4 is factor 2, 2 x 2 samples per pixel),
-// then average each factor x factor block of samples into one pixel, in a
-// fixed order, so the result is deterministic. Preconditions: factor >= 1,
-// image dimensions divisible by factor. Cost: O(samples), parallel over rows.
-Image downsample_box(const Image& image, int factor);
+// then average each factor x factor block of samples into one pixel with
+// imageops::downsample_box.
 
 // ---------------------------------------------------------------------------
 // Implementation details the draw template needs; not part of the API.

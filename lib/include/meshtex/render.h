@@ -238,8 +238,8 @@ struct RenderResult {
 // distance b_i / |grad b_i| to each edge, a tent of unit area across the
 // edge; the seams are drawn the same way in magenta over it.
 // With samples 4 or 16 the frame is drawn at 2 or 4 times the size and box
-// filtered (downsample_box) in linear light. Preconditions: options valid
-// (check_render_options). Throws Error(InvalidInput, mesh_name) when the mesh
+// filtered (imageops::downsample_box) in linear light. Preconditions:
+// options valid (check_render_options). Throws Error(InvalidInput, mesh_name) when the mesh
 // has no faces, or has no UVs and a texture (albedo, normal, bump,
 // specular or shininess map) is given, the view is UvChecker or seams are
 // shown. Cost: O(corners + samples); the
@@ -271,10 +271,5 @@ void check_contact_sheet(const RenderOptions& options, const ContactSheetOptions
 // Errors as render(). Cost: views times render() of one cell, plus a copy.
 RenderResult render_contact_sheet(const Mesh& mesh, const RenderOptions& options, const ContactSheetOptions& sheet,
                                   const std::string& mesh_name = "");
-
-// Encodes linear RGB to sRGB (IEC 61966-2-1, texture::linear_to_srgb) for an
-// 8-bit file: every channel clamped to [0, 1] and encoded. Deterministic,
-// parallel over rows.
-Image encode_srgb(const Image& linear);
 
 }  // namespace meshtex::render

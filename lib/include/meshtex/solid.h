@@ -298,7 +298,7 @@ struct Ramp {
 
 // Parses a ramp: a name (grey, marble, wood, granite) or stops
 // "POS:RRGGBB,POS:RRGGBB,..." with POS ascending numbers and RRGGBB sRGB
-// hex colours (decoded with srgb_to_linear, texture.h). Throws
+// hex colours (decoded with imageops::srgb_to_linear). Throws
 // Error(Usage) naming the malformed stop. Cost: linear in the text.
 Ramp parse_ramp(std::string_view text);
 

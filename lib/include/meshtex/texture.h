@@ -54,22 +54,12 @@ int wrap_index(double i, int n, Wrap wrap);
 double sample(const Image& image, Vec2 uv, int channel, const Sampler& sampler);
 
 // ===========================================================================
-// Colour encoding (lib/texture/srgb.cpp)
-
-// The exact sRGB transfer functions of IEC 61966-2-1: decoding is
-// c / 12.92 up to 0.04045, else ((c + 0.055) / 1.055)^2.4; encoding is its
-// inverse (threshold 0.0031308). Values outside [0, 1] are clamped first.
-// Cost: one pow.
-float srgb_to_linear(float encoded);
-float linear_to_srgb(float linear);
-
-// ===========================================================================
 // Mip pyramid (lib/texture/mipmap.cpp)
 
 struct MipOptions {
     // Whether the colour channels of the source are sRGB-encoded. They are
-    // decoded with srgb_to_linear before any filtering, so the pyramid holds
-    // linear light; alpha and data channels are never converted.
+    // decoded with imageops::srgb_to_linear before any filtering, so the
+    // pyramid holds linear light; alpha and data channels are never converted.
     bool srgb = false;
     // How many leading channels are colour. -1: 1 for images of 1 or 2
     // channels (grey, grey + alpha), else 3 (RGB, RGB + alpha, ...).

@@ -1,11 +1,11 @@
 // Box-filter resolve of a supersampled frame: each output pixel is the mean
 // of its factor x factor samples, summed row by row in a fixed order, so the
 // result is the same for any thread count.
-#include <meshtex/raster.h>
+#include <meshtex/imageops.h>
 
 #include <cassert>
 
-namespace meshtex::raster {
+namespace meshtex::imageops {
 
 Image downsample_box(const Image& image, int factor) {
     assert(factor >= 1 && image.width % factor == 0 && image.height % factor == 0);
@@ -29,4 +29,4 @@ Image downsample_box(const Image& image, int factor) {
     return out;
 }
 
-}  // namespace meshtex::raster
+}  // namespace meshtex::imageops

@@ -4,12 +4,12 @@
 // Written here because no library of ours offers it (OpenImageIO's
 // fillholes_pushpull needs an alpha channel and an ImageBuf, which stay
 // inside io).
-#include <meshtex/bake.h>
+#include <meshtex/imageops.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace meshtex::bake {
+namespace meshtex::imageops {
 
 namespace {
 
@@ -89,4 +89,4 @@ void pull_push(Image& image, const std::vector<uint8_t>& filled) {
     std::copy(levels[0].value.begin(), levels[0].value.end(), image.pixels.begin());
 }
 
-}  // namespace meshtex::bake
+}  // namespace meshtex::imageops

@@ -1,11 +1,11 @@
 // Gutter padding by repeated one-ring dilation (Blender's EXTEND margin):
 // each pass reads only the previous pass's values, so the result does not
 // depend on the order texels are visited.
-#include <meshtex/raster.h>
+#include <meshtex/imageops.h>
 
 #include <vector>
 
-namespace meshtex::raster {
+namespace meshtex::imageops {
 
 void dilate(Image& image, std::vector<uint8_t>& filled, int texels) {
     const int w = image.width, h = image.height, c = image.channels;
@@ -41,4 +41,4 @@ void dilate(Image& image, std::vector<uint8_t>& filled, int texels) {
     }
 }
 
-}  // namespace meshtex::raster
+}  // namespace meshtex::imageops
