@@ -142,3 +142,23 @@ TEST(TextureEquirect, WideFootprintsReturnTheMeanOfTheirRegion) {
     EXPECT_NEAR(env.radiance(r, along_u * (4 * std::numbers::pi), {}).x, 0.5, 1e-6);
     EXPECT_NEAR(env.radiance(r, {}, along_u * (4 * std::numbers::pi)).x, 0.5, 1e-6);
 }
+
+TEST(EnvironmentFromImage, TheAspectChoosesTheLayout) {
+    const auto latlong = texture::environment_from_image(Image(8, 4, 3), {}, "env.exr");
+    EXPECT_NE(dynamic_cast<const texture::EquirectEnvironment*>(latlong.get()), nullptr);
+    for (Image cross : {Image(8, 6, 3), Image(6, 8, 3)}) {
+        const auto cube = texture::environment_from_image(cross, {}, "env.exr");
+        EXPECT_NE(dynamic_cast<const texture::CubeEnvironment*>(cube.get()), nullptr) << cross.width;
+    }
+}
+
+TEST(EnvironmentFromImage, AnyOtherAspectIsInvalidInputNamingTheFile) {
+    try {
+        texture::environment_from_image(Image(8, 8, 3), {}, "odd.png");
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.status(), ExitStatus::InvalidInput);
+        EXPECT_EQ(e.file(), "odd.png");
+        EXPECT_STREQ(e.what(), "8x8: an environment is a 2:1 latitude-longitude map or a 4:3 or 3:4 cube cross");
+    }
+}

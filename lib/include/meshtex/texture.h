@@ -15,7 +15,9 @@
 #include <meshtex/core.h>
 
 #include <array>
+#include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace meshtex::texture {
@@ -338,5 +340,16 @@ private:
     SkyOptions options_;
     Vec3 sun_unit_;
 };
+
+// The environment an image holds, told by its aspect: 2:1 is a
+// latitude-longitude map (EquirectEnvironment), 4:3 or 3:4 a cube cross
+// (split_cube_cross, CubeEnvironment); each mipmapped with `mip` (for colour
+// images, mip.srgb). `name` is the file the image came from, for errors.
+// Throws Error(InvalidInput, name, "WxH: an environment is a 2:1
+// latitude-longitude map or a 4:3 or 3:4 cube cross") for any other aspect,
+// and what build_mipmap, build_cube_map and the environments throw. Cost:
+// the mip pyramid(s) of the image. (lib/texture/environment_from_image.cpp)
+std::unique_ptr<Environment> environment_from_image(const Image& image, const MipOptions& mip,
+                                                    const std::string& name);
 
 }  // namespace meshtex::texture
