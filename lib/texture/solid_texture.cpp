@@ -33,6 +33,8 @@ std::string texture_expression(std::string_view text) {
     return std::string(text);
 }
 
+void check_solid_texture(std::string_view texture) { compile(texture); }
+
 SolidTexture::SolidTexture(std::string_view texture, Ramp ramp, Space space, const Box3& bounds)
     : expression_(compile(texture)), ramp_(std::move(ramp)) {
     if (space != Space::Normalised) return;

@@ -56,6 +56,16 @@ TEST(SolidTextureSpec, BadExpressionNamesTheColumn) {
     EXPECT_THAT(m2, HasSubstr("column 1"));
 }
 
+TEST(SolidTextureSpec, CheckReportsWhatTheConstructorWould) {
+    EXPECT_NO_THROW(texture::check_solid_texture("marble"));
+    EXPECT_NO_THROW(texture::check_solid_texture("x + 2*y"));
+    for (const char* bad : {"marble(p) + * 2", "marbel", "p", ""}) {
+        const auto checked = error_of([&] { texture::check_solid_texture(bad); });
+        EXPECT_EQ(checked.first, ExitStatus::Usage) << bad;
+        EXPECT_EQ(checked, error_of([&] { texture::SolidTexture(bad, {}, texture::Space::Object, {}); })) << bad;
+    }
+}
+
 TEST(SolidTextureSpec, BadRampsAreUsageErrors) {
     for (const char* bad : {"", "0:fff", "0:ffffff,0:000000", "x:ffffff", "0.5", "blue"})
         EXPECT_EQ(error_of([&] { texture::parse_ramp(bad); }).first, ExitStatus::Usage) << bad;

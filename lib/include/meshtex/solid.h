@@ -308,6 +308,12 @@ Ramp parse_ramp(std::string_view text);
 // given through the expression form, e.g. "marble(p, 2, 4, 2, 8)".
 std::string texture_expression(std::string_view text);
 
+// Checks that `texture` (a built-in name or an expression) compiles, so a
+// program can report a bad --texture as a usage error before it reads any
+// input. Throws the Error(Usage, "", "texture 'TEXT': column N: ...") that
+// SolidTexture's constructor would. Cost: one compile, linear in the text.
+void check_solid_texture(std::string_view texture);
+
 // A solid texture as both the baker and the renderer (meshtex-render
 // --solid) evaluate it: the expression, the map from object coordinates to
 // texture coordinates, and the ramp. Thread-safe (const).
