@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace CLI {
@@ -170,6 +171,62 @@ private:
     std::vector<std::string> warnings_;
     JsonObject report_;
 };
+
+// ===========================================================================
+// Output image flags (lib/cli/output_image_flags.cpp): --size, and the
+// encoding that --image-format, --bits and the image's content choose, as
+// the image-writing programs (render, bake, normalmap) read them.
+
+// The forms a program's --size accepts.
+enum class SizeSyntax {
+    WidthByHeight,         // "WxH" (x or X): meshtex-render
+    SideOrWidthByHeight,   // also "N" for N x N: meshtex-bake
+};
+
+struct ImageSize {
+    int width = 0, height = 0;
+};
+
+// Parses --size: decimal integers W and H joined by x or X, or with
+// SideOrWidthByHeight a single N for both. Only the form is checked; the
+// range is the library's (render::check_render_options,
+// bake::check_bake_options). Throws Error(Usage, "", "--size 'TEXT':
+// expected WIDTHxHEIGHT, e.g. 512x512") for WidthByHeight, "--size 'TEXT':
+// expected W or WxH, e.g. 1024 or 2048x1024" for SideOrWidthByHeight.
+ImageSize parse_size(std::string_view text, SizeSyntax syntax);
+
+// What an output image holds, which decides its colour handling.
+enum class ImageContent {
+    Colour,   // linear RGB: sRGB-encoded in integer files, linear in float ones
+    Data,     // heights, normals, scalars: written as computed, tagged "Raw"
+};
+
+// How a program writes its output image.
+struct ImageEncoding {
+    std::string format;         // an image_extension (io.h): "png", "exr", "tif" ...
+    int bits = 8;               // per channel (16 for half), as reported
+    ImageWriteOptions write;    // pixel type and colour-space tag
+    bool srgb = false;          // Colour to sRGB-encode before writing
+};
+
+// The encoding of a program with --bits (meshtex-bake, meshtex-normalmap):
+// the format is `image_format` as given ("tiff" read as "tif"), else the
+// extension of `output`; `bits` 0 means the default, 16 (half) for exr and
+// 8 otherwise; the pixel type is pixel_type_for_bits's (io.h), `what`
+// naming the image in its errors ("a normal map"). Colour is linear in exr
+// and 32-bit files, sRGB otherwise. Throws Error(Usage, "", "the output
+// format cannot come from the name: give --image-format") when neither
+// names a format, and pixel_type_for_bits's errors for a format or depth it
+// cannot write.
+ImageEncoding image_encoding(const std::string& output, const std::string& image_format, int bits,
+                             ImageContent content, std::string_view what);
+
+// The encoding of meshtex-render's colour output (no --bits): the format is
+// `image_format` read as an extension would be (any case), else the
+// extension of `output`; any format the writer knows. exr is written as
+// linear half, hdr and pfm as linear float, everything else as 8-bit sRGB.
+// Throws the same Error(Usage) as image_encoding when no format is named.
+ImageEncoding preview_encoding(const std::string& output, const std::string& image_format);
 
 // Re-executes the program once with glibc's huge-page tunable set (when the
 // kernel runs transparent huge pages in madvise mode), so the large arrays
