@@ -10,27 +10,7 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
-
 using namespace meshtex;
-
-namespace {
-
-// "W" or "WxH", or Error(Usage).
-void parse_size(const std::string& text, int& width, int& height) {
-    auto number = [](std::string_view s, int& out) {
-        auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-        return ec == std::errc() && end == s.data() + s.size() && !s.empty();
-    };
-    const size_t x = text.find_first_of("xX");
-    const bool ok = x == std::string::npos ? number(text, width) && number(text, height)
-                                           : number(std::string_view(text).substr(0, x), width) &&
-                                                 number(std::string_view(text).substr(x + 1), height);
-    if (!ok) throw Error(ExitStatus::Usage, "", fmt::format("--size '{}': expected W or WxH, e.g. 1024 or 2048x1024", text));
-}
-
-
-}  // namespace
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
@@ -69,23 +49,21 @@ int main(int argc, char** argv) {
     app.add_option("--also-render", preview, "Also write a meshtex-render preview (PNG) with the bake as albedo");
 
     return program.run(argc, argv, [&] {
-        parse_size(size, options.width, options.height);
+        const cli::ImageSize texels = cli::parse_size(size, cli::SizeSyntax::SideOrWidthByHeight);
+        options.width = texels.width;
+        options.height = texels.height;
         bake::check_bake_options(options);
-        std::string format = image_format.empty() ? image_extension(output) : image_format;
-        if (format == "tiff") format = "tif";
-        if (format.empty())
-            throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
-        if (bits == 0) bits = format == "exr" ? 16 : 8;
-        ImageWriteOptions write;
-        write.type = pixel_type_for_bits(format, bits, "a baked texture");
-        const bool linear_file = format == "exr" || bits == 32;
-        const texture::Ramp ramp = ramp_text.empty() ? texture::Ramp{} : texture::parse_ramp(ramp_text);
         // Colour is sRGB in integer files and linear in float ones; a scalar is data.
-        write.color_space = ramp.empty() ? "Raw" : linear_file ? "linear" : "sRGB";
+        const cli::ImageEncoding encoding =
+            cli::image_encoding(output, image_format, bits,
+                                ramp_text.empty() ? cli::ImageContent::Data : cli::ImageContent::Colour,
+                                "a baked texture");
+        const bool linear_file = !encoding.srgb;   // or data, which is never encoded
+        const texture::Ramp ramp = ramp_text.empty() ? texture::Ramp{} : texture::parse_ramp(ramp_text);
         if (!preview.empty() && image_extension(preview) != "png")
             throw Error(ExitStatus::Usage, "", fmt::format("--also-render '{}': the preview is a .png", preview));
         // An expression error is a usage error: compile before reading the mesh.
-        const texture::SolidTexture check(texture_text, ramp, texture::Space::Object, {});
+        texture::check_solid_texture(texture_text);
 
         Mesh mesh;
         {
@@ -108,7 +86,7 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "write");
             const Image& image = ramp.empty() || linear_file ? baked.image : render::encode_srgb(baked.image);
-            program.write_file(output, write_image(image, "bake." + format, write));
+            program.write_file(output, write_image(image, "bake." + encoding.format, encoding.write));
             if (!preview.empty()) {
                 texture::MipMap albedo = texture::build_mipmap(baked.image);   // linear already
                 render::RenderOptions view;
@@ -122,7 +100,7 @@ int main(int argc, char** argv) {
         auto& report = program.report();
         report.set("/bake/width", options.width);
         report.set("/bake/height", options.height);
-        report.set("/bake/bits", bits);
+        report.set("/bake/bits", encoding.bits);
         report.set("/bake/texture", texture::texture_expression(texture_text));
         report.set("/bake/channels", baked.image.channels);
         report.set("/bake/samples", baked.samples);

@@ -70,16 +70,10 @@ int main(int argc, char** argv) {
         ->default_str("8; exr: 16");
 
     return program.run(argc, argv, [&] {
-        std::string format = image_format.empty() ? image_extension(output) : image_format;
-        if (format == "tiff") format = "tif";
-        if (format.empty())
-            throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
-        if (bits == 0) bits = format == "exr" ? 16 : 8;
-        ImageWriteOptions write;
-        write.type = pixel_type_for_bits(format, bits, "a normal map");
-        write.color_space = "Raw";   // a normal map is data
+        const cli::ImageEncoding encoding =
+            cli::image_encoding(output, image_format, bits, cli::ImageContent::Data, "a normal map");
         // Half is rounded by the writer; integer depths are rounded here.
-        options.bits = write.type == PixelType::Half ? 32 : bits;
+        options.bits = encoding.write.type == PixelType::Half ? 32 : encoding.bits;
         options.y = y_down ? normalmap::YAxis::Down : normalmap::YAxis::Up;
         normalmap::check_image_options(options);
         mesh_options.image = options;
@@ -126,7 +120,7 @@ int main(int argc, char** argv) {
         }
         {
             cli::Stage stage(program, "write");
-            program.write_file(output, write_image(map, "normals." + format, write));
+            program.write_file(output, write_image(map, "normals." + encoding.format, encoding.write));
             if (!tangents_path.empty()) program.write_mesh(tangents_path, baked.mesh, {});
         }
         auto& report = program.report();
@@ -138,7 +132,7 @@ int main(int argc, char** argv) {
         }
         report.set("/normalmap/width", map.width);
         report.set("/normalmap/height", map.height);
-        report.set("/normalmap/bits", bits);
+        report.set("/normalmap/bits", encoding.bits);
         report.set("/normalmap/y", y_down ? "down" : "up");
         if (mesh_path.empty()) {
             report.set("/normalmap/texel_width", options.texel_width);

@@ -11,7 +11,6 @@
 
 #include <fmt/format.h>
 
-#include <array>
 #include <charconv>
 #include <memory>
 
@@ -19,33 +18,13 @@ using namespace meshtex;
 
 namespace {
 
-// "WxH" to width and height, or Error(Usage).
-void parse_size(const std::string& text, int& width, int& height) {
-    const size_t x = text.find_first_of("xX");
-    auto number = [&](std::string_view s, int& out) {
-        auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-        return ec == std::errc() && end == s.data() + s.size() && !s.empty();
-    };
-    if (x == std::string::npos || !number(std::string_view(text).substr(0, x), width) ||
-        !number(std::string_view(text).substr(x + 1), height))
-        throw Error(ExitStatus::Usage, "", fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 512x512", text));
-}
-
 // The environment named by `path`, or the procedural sky for "". 8-bit
 // images are sRGB colour; float images linear.
 std::unique_ptr<texture::Environment> read_environment(cli::Program& program, const std::string& path) {
     if (path.empty()) return std::make_unique<texture::SkyEnvironment>();
     ImageSourceFormat stored;
     Image image = read_image(program.read_file(path), path, &stored);
-    texture::MipOptions mip{.srgb = !stored.floating};
-    if (image.width == 2 * image.height) return std::make_unique<texture::EquirectEnvironment>(texture::build_mipmap(image, mip));
-    if (4 * image.height == 3 * image.width || 3 * image.height == 4 * image.width) {
-        const std::array<Image, 6> faces = texture::split_cube_cross(image);
-        return std::make_unique<texture::CubeEnvironment>(texture::build_cube_map(faces, mip));
-    }
-    throw Error(ExitStatus::InvalidInput, path,
-                fmt::format("{}x{}: an environment is a 2:1 latitude-longitude map or a 4:3 or 3:4 cube cross",
-                            image.width, image.height));
+    return texture::environment_from_image(image, {.srgb = !stored.floating}, path);
 }
 
 // "R,G,B" (sRGB 0-255) to linear RGB, or "environment"; else Error(Usage).
@@ -80,6 +59,15 @@ texture::MipMap read_colour_map(cli::Program& program, const std::string& path, 
     return texture::build_mipmap(image, {.srgb = true});
 }
 
+// A tangent-space normal map (data) of 3 or 4 channels.
+texture::MipMap read_normal_map(cli::Program& program, const std::string& path) {
+    Image image = read_image(program.read_file(path), path);
+    if (image.channels < 3 || image.channels > 4)
+        throw Error(ExitStatus::InvalidInput, path, fmt::format("{} channels: a normal map has 3 (or 4)", image.channels));
+    cli::Stage mip(program, "mipmap");
+    return texture::build_mipmap(image);
+}
+
 // A data map (bump, shininess): no colour decoding.
 texture::MipMap read_data_map(cli::Program& program, const std::string& path, const char* what) {
     Image image = read_image(program.read_file(path), path);
@@ -88,12 +76,8 @@ texture::MipMap read_data_map(cli::Program& program, const std::string& path, co
     return texture::build_mipmap(image);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    cli::enable_huge_pages(argv);
-    cli::Program program("meshtex-render", "Render a preview image of a mesh, textured or as a debug view.");
-    CLI::App& app = program.app();
+// The flags, and the options they set directly.
+struct Flags {
     std::string input = "-", output = "-", image_format, albedo_path, normal_map_path, bump_path, environment_path;
     std::string specular_path, shininess_path;
     std::string size = "512x512", background = "128,128,128";
@@ -103,6 +87,22 @@ int main(int argc, char** argv) {
     int checker = 0;
     bool normals = false;
     texture::Wrap wrap = texture::Wrap::Repeat;
+    std::string solid_text, solid_ramp;
+    texture::Space solid_space = texture::Space::Object;
+    CLI::Option *checker_flag = nullptr, *views_flag = nullptr, *reflect_flag = nullptr, *refract_flag = nullptr;
+    CLI::Option* environment_flag = nullptr;
+
+    void add_to(CLI::App& app);
+    // The flags that are not options yet, into `options`; Error(Usage) for
+    // any bad flag or combination.
+    void apply();
+    bool contact_sheet() const { return views_flag->count() > 0; }
+    bool uses_environment() const {
+        return options.environment_surface != render::EnvironmentSurface::None || options.environment_background;
+    }
+};
+
+void Flags::add_to(CLI::App& app) {
     app.add_option("MESH", input, "Mesh to render (- for standard input)");
     app.add_option("-o,--output", output, "Image (- for standard output, with --image-format)");
     app.add_option("--image-format", image_format, "Output format when it cannot come from the name: png, exr, tif ...");
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
     add_choice(app, "--wrap", wrap,
                {{"repeat", texture::Wrap::Repeat}, {"clamp", texture::Wrap::Clamp}, {"mirror", texture::Wrap::Mirror}},
                "Albedo outside [0, 1]: repeat, clamp or mirror");
-    CLI::Option* checker_flag =
+    checker_flag =
         app.add_option("--uv-checker", checker, "Debug view: a checkerboard of N squares per UV unit, shaded")
             ->excludes(albedo_flag);
     app.add_flag("--normals", normals, "Debug view: shading normals as colours, n * 0.5 + 0.5, unlit")
@@ -146,20 +146,18 @@ int main(int argc, char** argv) {
     app.add_option("--shadow-size", options.shadow_size, "Shadow map texels per side, 16-8192")
         ->capture_default_str()
         ->needs(shadows_flag);
-    CLI::Option* reflect_flag =
+    reflect_flag =
         app.add_option("--reflect", options.reflectance,
                        "Reflect the environment with Fresnel reflectance F0 at normal incidence, 0-1 (1: a mirror)");
-    CLI::Option* refract_flag =
+    refract_flag =
         app.add_option("--refract", options.ior,
                        "Clear dielectric of this index of refraction, 0.1-10: Fresnel blend of reflected and refracted "
                        "environment")
             ->excludes(reflect_flag);
-    CLI::Option* environment_flag = app.add_option(
+    environment_flag = app.add_option(
         "--environment", environment_path,
         "Environment for --reflect, --refract, --background environment: latitude-longitude (2:1) or cube cross "
         "(4:3, 3:4) image; default a sky");
-    std::string solid_text, solid_ramp;
-    texture::Space solid_space = texture::Space::Object;
     CLI::Option* solid_flag =
         app.add_option("--solid", solid_text, "Albedo: a solid texture (as meshtex-bake --texture) evaluated per pixel")
             ->excludes(albedo_flag);
@@ -171,7 +169,7 @@ int main(int argc, char** argv) {
         ->needs(solid_flag);
     app.add_flag("--wireframe", options.wireframe, "Overlay the polygons' edges as 1 px lines");
     app.add_flag("--show-seams", options.show_seams, "Overlay the UV seams as magenta 1 px lines");
-    CLI::Option* views_flag =
+    views_flag =
         app.add_option("--views", sheet.views, "A contact sheet of N views, azimuths 360/N apart, 1-64")
             ->default_str("1");
     app.add_option("--gutter", sheet.gutter, "Pixels between the contact sheet's cells, 0-256")
@@ -179,104 +177,123 @@ int main(int argc, char** argv) {
         ->needs(views_flag);
     app.add_option("--aa", options.samples, "Samples per pixel: 1, 4 (2 x 2) or 16 (4 x 4), averaged in linear light")
         ->capture_default_str();
+}
+
+void Flags::apply() {
+    const cli::ImageSize pixels = cli::parse_size(size, cli::SizeSyntax::WidthByHeight);
+    options.width = pixels.width;
+    options.height = pixels.height;
+    options.framing.azimuth = view[0];
+    options.framing.elevation = view[1];
+    parse_background(background, options);
+    options.environment_surface = reflect_flag->count() > 0   ? render::EnvironmentSurface::Reflect
+                                  : refract_flag->count() > 0 ? render::EnvironmentSurface::Refract
+                                                              : render::EnvironmentSurface::None;
+    if (environment_flag->count() > 0 && !uses_environment())
+        throw Error(ExitStatus::Usage, "",
+                    "--environment needs --reflect, --refract or --background environment to use it");
+    options.sampler.wrap_u = options.sampler.wrap_v = wrap;
+    if (checker_flag->count() > 0) {
+        options.view = render::PreviewView::UvChecker;
+        options.checker_squares = checker;
+    }
+    if (normals) options.view = render::PreviewView::Normals;
+    if (contact_sheet())
+        render::check_contact_sheet(options, sheet);
+    else
+        render::check_render_options(options);
+}
+
+// The inputs the options point into, so they outlive the render.
+struct Inputs {
+    Mesh mesh;
+    std::unique_ptr<texture::SolidTexture> solid;
+    texture::MipMap albedo, normal_map, bump, specular, shininess;
+    std::unique_ptr<texture::Environment> environment;
+};
+
+// Reads the mesh and every map the flags name into `in`, and points
+// `options` at them.
+void read_inputs(cli::Program& program, const Flags& flags, const texture::Ramp& ramp, Inputs& in,
+                 render::RenderOptions& options) {
+    in.mesh = program.read_mesh(flags.input);
+    if (!flags.solid_text.empty()) {
+        in.solid = std::make_unique<texture::SolidTexture>(flags.solid_text, ramp, flags.solid_space,
+                                                           bounding_box(in.mesh.positions));
+        options.solid = in.solid.get();
+    }
+    if (!flags.albedo_path.empty()) {
+        in.albedo = read_colour_map(program, flags.albedo_path, "albedo");
+        options.albedo = &in.albedo;
+    }
+    if (!flags.specular_path.empty()) {
+        in.specular = read_colour_map(program, flags.specular_path, "specular map");
+        options.specular_map = &in.specular;
+    }
+    if (!flags.shininess_path.empty()) {
+        in.shininess = read_data_map(program, flags.shininess_path, "shininess map");
+        options.shininess_map = &in.shininess;
+    }
+    if (!flags.normal_map_path.empty()) {
+        in.normal_map = read_normal_map(program, flags.normal_map_path);
+        options.normal_map = &in.normal_map;
+    }
+    if (!flags.bump_path.empty()) {
+        in.bump = read_data_map(program, flags.bump_path, "bump map");
+        options.bump = &in.bump;
+    }
+    if (flags.uses_environment()) in.environment = read_environment(program, flags.environment_path);
+    options.environment = in.environment.get();
+}
+
+void report_render(cli::JsonObject& report, const render::RenderResult& result, int views, int samples) {
+    report.set("/render/width", result.image.width);
+    report.set("/render/height", result.image.height);
+    report.set("/render/views", views);
+    report.set("/render/samples", samples);
+    report.set("/render/triangles", result.triangles);
+    report.set("/render/fragments", result.stats.fragments);
+    report.set("/render/clipped", result.stats.clipped);
+    report.set("/render/culled_degenerate", result.stats.culled_degenerate);
+    report.set("/render/camera/eye", std::vector<double>{result.camera.eye.x, result.camera.eye.y,
+                                                         result.camera.eye.z});
+    report.set("/render/camera/near", result.camera.near);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    cli::enable_huge_pages(argv);
+    cli::Program program("meshtex-render", "Render a preview image of a mesh, textured or as a debug view.");
+    Flags flags;
+    flags.add_to(program.app());
 
     return program.run(argc, argv, [&] {
         // Every flag is checked before any input is read.
-        parse_size(size, options.width, options.height);
-        options.framing.azimuth = view[0];
-        options.framing.elevation = view[1];
-        parse_background(background, options);
-        options.environment_surface = reflect_flag->count() > 0   ? render::EnvironmentSurface::Reflect
-                                      : refract_flag->count() > 0 ? render::EnvironmentSurface::Refract
-                                                                  : render::EnvironmentSurface::None;
-        const bool uses_environment =
-            options.environment_surface != render::EnvironmentSurface::None || options.environment_background;
-        if (environment_flag->count() > 0 && !uses_environment)
-            throw Error(ExitStatus::Usage, "",
-                        "--environment needs --reflect, --refract or --background environment to use it");
-        options.sampler.wrap_u = options.sampler.wrap_v = wrap;
-        if (checker_flag->count() > 0) {
-            options.view = render::PreviewView::UvChecker;
-            options.checker_squares = checker;
-        }
-        if (normals) options.view = render::PreviewView::Normals;
-        const bool contact_sheet = views_flag->count() > 0;
-        if (contact_sheet)
-            render::check_contact_sheet(options, sheet);
-        else
-            render::check_render_options(options);
-        const std::string format = image_extension(image_format.empty() ? output : "x." + image_format);
-        if (format.empty())
-            throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
-        ImageWriteOptions write;
-        const bool linear_output = format == "exr" || format == "hdr" || format == "pfm";
-        write.type = format == "exr" ? PixelType::Half : linear_output ? PixelType::Float : PixelType::UInt8;
-        write.color_space = linear_output ? "linear" : "sRGB";
-
-        const texture::Ramp ramp = solid_ramp.empty() ? texture::Ramp{} : texture::parse_ramp(solid_ramp);
-        if (!solid_text.empty()) texture::SolidTexture(solid_text, ramp, texture::Space::Object, {});   // usage errors first
-        std::unique_ptr<texture::SolidTexture> solid;
-        Mesh mesh;
-        texture::MipMap albedo, normal_map, bump, specular, shininess;
-        std::unique_ptr<texture::Environment> environment;
+        flags.apply();
+        render::RenderOptions& options = flags.options;
+        const std::string& input = flags.input;
+        const cli::ImageEncoding encoding = cli::preview_encoding(flags.output, flags.image_format);
+        const bool linear_output = !encoding.srgb;
+        const texture::Ramp ramp = flags.solid_ramp.empty() ? texture::Ramp{} : texture::parse_ramp(flags.solid_ramp);
+        if (!flags.solid_text.empty()) texture::check_solid_texture(flags.solid_text);
+        Inputs in;
         {
             cli::Stage stage(program, "read");
-            mesh = program.read_mesh(input);
-            if (!solid_text.empty()) {
-                solid = std::make_unique<texture::SolidTexture>(solid_text, ramp, solid_space, bounding_box(mesh.positions));
-                options.solid = solid.get();
-            }
-            if (!albedo_path.empty()) {
-                albedo = read_colour_map(program, albedo_path, "albedo");
-                options.albedo = &albedo;
-            }
-            if (!specular_path.empty()) {
-                specular = read_colour_map(program, specular_path, "specular map");
-                options.specular_map = &specular;
-            }
-            if (!shininess_path.empty()) {
-                shininess = read_data_map(program, shininess_path, "shininess map");
-                options.shininess_map = &shininess;
-            }
-            if (!normal_map_path.empty()) {
-                Image image = read_image(program.read_file(normal_map_path), normal_map_path);
-                if (image.channels < 3 || image.channels > 4)
-                    throw Error(ExitStatus::InvalidInput, normal_map_path,
-                                fmt::format("{} channels: a normal map has 3 (or 4)", image.channels));
-                cli::Stage mip(program, "mipmap");
-                normal_map = texture::build_mipmap(image);
-                options.normal_map = &normal_map;
-            }
-            if (!bump_path.empty()) {
-                bump = read_data_map(program, bump_path, "bump map");
-                options.bump = &bump;
-            }
-            if (uses_environment) environment = read_environment(program, environment_path);
-            options.environment = environment.get();
+            read_inputs(program, flags, ramp, in, options);
         }
         render::RenderResult result;
         {
             cli::Stage stage(program, "render");
-            result = contact_sheet ? render::render_contact_sheet(mesh, options, sheet, input)
-                                   : render::render(mesh, options, input);
+            result = flags.contact_sheet() ? render::render_contact_sheet(in.mesh, options, flags.sheet, input)
+                                           : render::render(in.mesh, options, input);
         }
         {
             cli::Stage stage(program, "write");
             const Image& image = linear_output ? result.image : render::encode_srgb(result.image);
-            program.write_file(output, write_image(image, "render." + format, write));
+            program.write_file(flags.output, write_image(image, "render." + encoding.format, encoding.write));
         }
-        auto& report = program.report();
-        report.set("/render/width", result.image.width);
-        report.set("/render/height", result.image.height);
-        report.set("/render/views", contact_sheet ? sheet.views : 1);
-        report.set("/render/samples", options.samples);
-        report.set("/render/triangles", result.triangles);
-        report.set("/render/fragments", result.stats.fragments);
-        report.set("/render/clipped", result.stats.clipped);
-        report.set("/render/culled_degenerate", result.stats.culled_degenerate);
-        report.set("/render/camera/eye", std::vector<double>{result.camera.eye.x, result.camera.eye.y,
-                                                             result.camera.eye.z});
-        report.set("/render/camera/near", result.camera.near);
+        report_render(program.report(), result, flags.contact_sheet() ? flags.sheet.views : 1, options.samples);
         return 0;
     });
 }
