@@ -4,8 +4,9 @@
 // rule; everything else is a pass over faces or vertices.
 #include "mesh_rules.h"
 
+#include <meshtex/disjoint_sets.h>
+
 #include "../core/edge_map.h"
-#include "disjoint_sets.h"
 
 #include <algorithm>
 

@@ -23,36 +23,16 @@
 //   is counter-clockwise in UV space, and a negative one shows its texture
 //   mirrored. Zero-area UV faces are never flipped.
 #include <meshtex/core.h>
+#include <meshtex/disjoint_sets.h>
 
 #include "edge_map.h"
 
 #include <cassert>
-#include <numeric>
 
 namespace meshtex {
 
 static constexpr double relative_area_epsilon = 1e-12;
 static constexpr uint32_t none = UINT32_MAX;
-
-// Union-find with path halving; joining keeps the smaller root.
-class DisjointSets {
-public:
-    explicit DisjointSets(size_t count) : parent_(count) {
-        std::iota(parent_.begin(), parent_.end(), uint32_t(0));
-    }
-    uint32_t find(uint32_t x) {
-        while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-        return x;
-    }
-    void join(uint32_t a, uint32_t b) {
-        a = find(a), b = find(b);
-        if (a < b) parent_[b] = a;
-        else if (b < a) parent_[a] = b;
-    }
-
-private:
-    std::vector<uint32_t> parent_;
-};
 
 static void count_face_sizes(const Mesh& mesh, MeshStatistics& s) {
     for (size_t f = 0; f < mesh.face_count(); ++f) {

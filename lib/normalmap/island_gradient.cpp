@@ -4,35 +4,27 @@
 // their weights renormalised.
 #include "island_gradient.h"
 
+#include <meshtex/disjoint_sets.h>
+
 #include <cmath>
 #include <map>
-#include <numeric>
 
 namespace meshtex::normalmap {
-
-namespace {
-
-uint32_t find(std::vector<uint32_t>& parent, uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-}
-
-}  // namespace
 
 IslandGradient::IslandGradient(const HeightPlane& field, const raster::TexelCoverage& coverage, const Mesh& m,
                                const ImageOptions& options)
     : field_(field), coverage_(coverage), filter_(options.filter) {
     const uint32_t n = uint32_t(m.face_count());
-    island_of_triangle_.resize(n);
-    std::iota(island_of_triangle_.begin(), island_of_triangle_.end(), 0u);
+    DisjointSets islands(n);
     std::map<std::pair<uint32_t, uint32_t>, uint32_t> edge_owner;
     for (uint32_t f = 0; f < n; ++f)
         for (int i = 0; i < 3; ++i) {
             uint32_t a = m.uv.indices[3 * f + uint32_t(i)], b = m.uv.indices[3 * f + uint32_t((i + 1) % 3)];
             auto [it, added] = edge_owner.emplace(std::minmax(a, b), f);
-            if (!added) island_of_triangle_[find(island_of_triangle_, f)] = find(island_of_triangle_, it->second);
+            if (!added) islands.join(f, it->second);
         }
-    for (uint32_t f = 0; f < n; ++f) island_of_triangle_[f] = find(island_of_triangle_, f);
+    island_of_triangle_.resize(n);
+    for (uint32_t f = 0; f < n; ++f) island_of_triangle_[f] = islands.find(f);
 }
 
 bool IslandGradient::same_island(int x, int y, uint32_t island) const {
