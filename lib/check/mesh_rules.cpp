@@ -5,8 +5,7 @@
 #include "mesh_rules.h"
 
 #include <meshtex/disjoint_sets.h>
-
-#include "../core/edge_map.h"
+#include <meshtex/edge_map.h>
 
 #include <algorithm>
 

@@ -2,9 +2,10 @@
 // per-face figures they share. Internal to the check module.
 #pragma once
 
+#include <meshtex/edge_map.h>
+
 #include "findings.h"
 
-#include "../core/edge_map.h"
 #include "../uv/charts.h"
 
 #include <optional>

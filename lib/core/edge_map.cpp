@@ -3,7 +3,7 @@
 // meshes of bounded valence, so the build is linear, and it writes every
 // array once at its final size: on 2 million triangles, fresh memory is what
 // costs.
-#include "edge_map.h"
+#include <meshtex/edge_map.h>
 
 #include <cassert>
 

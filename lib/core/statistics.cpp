@@ -24,8 +24,7 @@
 //   mirrored. Zero-area UV faces are never flipped.
 #include <meshtex/core.h>
 #include <meshtex/disjoint_sets.h>
-
-#include "edge_map.h"
+#include <meshtex/edge_map.h>
 
 #include <cassert>
 

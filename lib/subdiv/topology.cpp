@@ -2,7 +2,7 @@
 // refiner built from it, with every Sdc option set explicitly.
 #include "topology.h"
 
-#include "../core/edge_map.h"
+#include <meshtex/edge_map.h>
 
 #include <opensubdiv/far/error.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>

@@ -5,7 +5,7 @@
 // oriented manifold adjacency charts may grow across.
 #include "atlas_internal.h"
 
-#include "../core/edge_map.h"
+#include <meshtex/edge_map.h>
 
 #include <fmt/format.h>
 

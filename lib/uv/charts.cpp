@@ -3,8 +3,6 @@
 
 #include <meshtex/disjoint_sets.h>
 
-#include "../core/edge_map.h"
-
 #include <algorithm>
 
 namespace meshtex::uv {

@@ -3,8 +3,7 @@
 #pragma once
 
 #include <meshtex/core.h>
-
-#include "../core/edge_map.h"
+#include <meshtex/edge_map.h>
 
 #include <vector>
 

@@ -1,6 +1,7 @@
-// Internal edge table of a polygon mesh: every face side grouped by the
-// unordered vertex pair it joins. Used by the statistics and validation code;
-// not part of the public API.
+// meshtex core: the edge table of a polygon mesh, every face side grouped by
+// the unordered vertex pair it joins. What the statistics, the checks, UV
+// charts, the atlas and the subdivision topology find boundaries, seams and
+// non-manifold edges with.
 #pragma once
 
 #include <meshtex/core.h>
@@ -17,6 +18,10 @@ struct Edge {
     uint32_t v0, v1;   // v0 < v1
 };
 
+// The edges of a mesh and the sides that use each: one side is a boundary
+// edge, two a manifold edge (consistently oriented when they run in opposite
+// directions), more a non-manifold edge. Memory: 12 bytes per edge and 8 per
+// side.
 struct EdgeMap {
     std::vector<Edge> edges;              // sorted by (v0, v1)
     std::vector<uint32_t> side_offsets;   // edge e has sides[side_offsets[e] .. side_offsets[e+1])
@@ -34,7 +39,8 @@ struct EdgeMap {
 // the result does not depend on the thread count.
 EdgeMap build_edge_map(const Mesh& mesh);
 
-// The corner a side ends at.
+// The corner a side of `mesh` ends at (the face's next corner, wrapping
+// round to its first).
 inline uint32_t side_end_corner(const Mesh& mesh, EdgeSide side) {
     uint32_t next = side.corner + 1;
     return next < mesh.face_offsets[side.face + 1] ? next : mesh.face_offsets[side.face];
