@@ -3,10 +3,9 @@
 #pragma once
 
 #include <meshtex/edge_map.h>
+#include <meshtex/uv.h>
 
 #include "findings.h"
-
-#include "../uv/charts.h"
 
 #include <optional>
 

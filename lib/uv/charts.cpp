@@ -1,7 +1,6 @@
 // UV-connected components by union-find over the edges of the edge map.
-#include "charts.h"
-
 #include <meshtex/disjoint_sets.h>
+#include <meshtex/uv.h>
 
 #include <algorithm>
 

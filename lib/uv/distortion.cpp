@@ -13,7 +13,6 @@
 // would be infinite) but still rasterized for the overlap test.
 #include <meshtex/uv.h>
 
-#include "charts.h"
 #include "overlap.h"
 
 #include <algorithm>

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <meshtex/core.h>
+#include <meshtex/edge_map.h>
 
 #include <optional>
 #include <string>
@@ -151,6 +152,25 @@ struct DistortionMetrics {
 // Throws Error(Usage) when the mesh has no UVs or overlap_resolution is
 // outside [0, 16384].
 DistortionMetrics measure_distortion(const Mesh& mesh, const DistortionOptions& options = {});
+
+// ---------------------------------------------------------------------------
+// UV charts: the faces of a mesh grouped into UV-connected components (the
+// charts the distortion metrics and meshtex-check measure per chart).
+
+struct Charts {
+    std::vector<uint32_t> chart_of_face;   // chart index per face, numbered in order of first face
+    size_t count = 0;
+};
+
+// Two faces are in one chart when they share an edge whose ends have the same
+// UV index in both faces (a seam, where the UV indices differ, separates
+// them); charts are the connected components of that relation. A face shares
+// no edge with itself, so every face is in exactly one chart. The mesh must
+// pass find_mesh_defect() and have UVs. Cost: one edge map (build_edge_map)
+// plus near-linear union-find; independent of the thread count.
+Charts find_charts(const Mesh& mesh);
+// The same from an edge map the caller already built (build_edge_map).
+Charts find_charts(const Mesh& mesh, const EdgeMap& map);
 
 // ---------------------------------------------------------------------------
 // Atlas (meshtex-atlas): charts, flattening and packing for a mesh without
