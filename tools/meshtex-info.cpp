@@ -4,6 +4,7 @@
 
 #include <meshtex/cli.h>
 #include <meshtex/core.h>
+#include <meshtex/statistics.h>
 #include <meshtex/uv.h>
 
 #include <CLI/CLI.hpp>

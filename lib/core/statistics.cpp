@@ -1,5 +1,5 @@
 // Mesh statistics for meshtex-info and meshtex-check (see MeshStatistics in
-// core.h). Topology comes from the edge table and two union-find passes;
+// statistics.h). Topology comes from the edge table and two union-find passes;
 // areas come from one deterministic parallel reduction over the faces.
 //
 // Choices the header leaves open:
@@ -22,9 +22,9 @@
 //   UVs follow OBJ's counter-clockwise face winding: a correctly mapped face
 //   is counter-clockwise in UV space, and a negative one shows its texture
 //   mirrored. Zero-area UV faces are never flipped.
-#include <meshtex/core.h>
 #include <meshtex/disjoint_sets.h>
 #include <meshtex/edge_map.h>
+#include <meshtex/statistics.h>
 
 #include <cassert>
 

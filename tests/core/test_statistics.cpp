@@ -1,6 +1,7 @@
 // compute_statistics on fixtures built in code; expected values are worked
 // out by hand or by an independent (slow, obvious) calculation in the test.
 #include <meshtex/core.h>
+#include <meshtex/statistics.h>
 
 #include <gtest/gtest.h>
 

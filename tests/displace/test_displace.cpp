@@ -3,6 +3,7 @@
 // that stay welded, midlevel and scale, mesh normals, subdivision first, and
 // the errors a user's input can cause.
 #include <meshtex/displace.h>
+#include <meshtex/statistics.h>
 #include <meshtex/uv.h>
 
 #include "fixtures/meshes.h"

@@ -3,6 +3,7 @@
 // facet's edge midpoints and centre), refinement goes where the height
 // field has detail, and seams stay closed.
 #include <meshtex/displace.h>
+#include <meshtex/statistics.h>
 #include <meshtex/uv.h>
 
 #include <gtest/gtest.h>

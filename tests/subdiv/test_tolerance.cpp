@@ -3,6 +3,7 @@
 // subdiv.md section 4) checks the Bfr limit the tessellator samples, and the
 // uniform levels' errors are measured from Far alone.
 #include <meshtex/io.h>
+#include <meshtex/statistics.h>
 #include <meshtex/subdiv.h>
 
 #include "../lib/subdiv/limit_surface.h"
