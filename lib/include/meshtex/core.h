@@ -2,6 +2,8 @@
 // parallel loops. Every other module speaks in these types.
 #pragma once
 
+#include <meshtex/detail/uninitialized_allocator.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -129,33 +131,12 @@ Box3 bounding_box(const std::vector<Vec3>& points);
 // count, rows from the top, channels interleaved. No colour space is implied;
 // the io module never converts.
 
-// An allocator that leaves elements default-initialised (for float: not
-// written), so an image about to be filled by parallel loops is not first
-// zeroed by one thread; its pages are touched where they are written.
-template <class T>
-struct UninitializedAllocator : std::allocator<T> {
-    template <class U>
-    struct rebind {
-        using other = UninitializedAllocator<U>;
-    };
-    UninitializedAllocator() = default;
-    template <class U>
-    UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
-    template <class U>
-    void construct(U* p) noexcept {
-        ::new (static_cast<void*>(p)) U;
-    }
-    template <class U, class... Args>
-    void construct(U* p, Args&&... args) {
-        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-    }
-};
-
 struct Image {
     int width = 0, height = 0, channels = 0;
-    std::vector<float, UninitializedAllocator<float>> pixels;   // width * height * channels
+    std::vector<float, detail::UninitializedAllocator<float>> pixels;   // width * height * channels
 
-    // Tag for an image whose every pixel the caller writes.
+    // Tag for an image whose every pixel the caller writes: its pixels are
+    // left unwritten (detail::UninitializedAllocator), not zeroed first.
     struct Unfilled {};
 
     Image() = default;
