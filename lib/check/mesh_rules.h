@@ -2,10 +2,10 @@
 // per-face figures they share. Internal to the check module.
 #pragma once
 
-#include "findings.h"
+#include <meshtex/edge_map.h>
+#include <meshtex/uv.h>
 
-#include "../core/edge_map.h"
-#include "../uv/charts.h"
+#include "findings.h"
 
 #include <optional>
 

@@ -1,5 +1,5 @@
 // Mesh statistics for meshtex-info and meshtex-check (see MeshStatistics in
-// core.h). Topology comes from the edge table and two union-find passes;
+// statistics.h). Topology comes from the edge table and two union-find passes;
 // areas come from one deterministic parallel reduction over the faces.
 //
 // Choices the header leaves open:
@@ -22,37 +22,16 @@
 //   UVs follow OBJ's counter-clockwise face winding: a correctly mapped face
 //   is counter-clockwise in UV space, and a negative one shows its texture
 //   mirrored. Zero-area UV faces are never flipped.
-#include <meshtex/core.h>
-
-#include "edge_map.h"
+#include <meshtex/disjoint_sets.h>
+#include <meshtex/edge_map.h>
+#include <meshtex/statistics.h>
 
 #include <cassert>
-#include <numeric>
 
 namespace meshtex {
 
 static constexpr double relative_area_epsilon = 1e-12;
 static constexpr uint32_t none = UINT32_MAX;
-
-// Union-find with path halving; joining keeps the smaller root.
-class DisjointSets {
-public:
-    explicit DisjointSets(size_t count) : parent_(count) {
-        std::iota(parent_.begin(), parent_.end(), uint32_t(0));
-    }
-    uint32_t find(uint32_t x) {
-        while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-        return x;
-    }
-    void join(uint32_t a, uint32_t b) {
-        a = find(a), b = find(b);
-        if (a < b) parent_[b] = a;
-        else if (b < a) parent_[a] = b;
-    }
-
-private:
-    std::vector<uint32_t> parent_;
-};
 
 static void count_face_sizes(const Mesh& mesh, MeshStatistics& s) {
     for (size_t f = 0; f < mesh.face_count(); ++f) {
