@@ -28,6 +28,9 @@ Program::Program(std::string name, std::string summary)
     app.add_option("--report", report_path_, "Write a JSON report of counts, timings and measured errors");
     app.add_option("--depfile", depfile_path_, "Write a Make rule naming every file read");
     if (::isatty(STDERR_FILENO)) progress_ = true;
+    // read_mesh passes --input-format as this argument (programs without the
+    // flag have always named it too).
+    bind_parameters({{"detect_mesh_format(declared)", "--input-format"}});
 }
 
 Program::~Program() { discard_outputs(); }
@@ -85,8 +88,8 @@ void Program::note(const std::string& file, const std::string& message) {
 }
 
 void Program::print(const Diagnostics& diag, const std::string& file) {
-    for (const auto& w : diag.warnings) warning(file, w);
-    for (const auto& n : diag.notes) note(file, n);
+    for (const auto& w : diag.warnings) warning(file, user_message(w, diag.parameters));
+    for (const auto& n : diag.notes) note(file, user_message(n, diag.parameters));
 }
 
 // ---------------------------------------------------------------------------
@@ -167,7 +170,7 @@ int Program::run(int argc, char** argv, const std::function<int()>& body) {
         commit_outputs();
         if (!depfile_path_.empty()) write_depfile();
     } catch (const Error& e) {
-        error = diagnostic_line(name_, "error", e.file(), e.what(), e.where());
+        error = diagnostic_line(name_, "error", e.file(), user_message(e.what(), e.parameters()), e.where());
         status = status_code(e.status());
     } catch (const std::bad_alloc&) {
         error = diagnostic_line(name_, "error", "", "out of memory");

@@ -11,9 +11,13 @@
 
 #include <chrono>
 #include <functional>
+#include <initializer_list>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace CLI {
@@ -98,6 +102,21 @@ public:
     // The CLI11 application, for the program's own flags and positionals.
     CLI::App& app();
 
+    // Library errors and warnings name parameters by their C++ names (core.h,
+    // above Error). Binds each parameter to this program's name for it: the
+    // flag that sets it ("--resolution"), the flag and value that select an
+    // enumerator ("--boundary none"), or, where the message has always named
+    // it so, the flag without dashes ("size"). Errors and warnings the
+    // Program prints show that name; a parameter the program does not bind
+    // keeps the library's. Each program binds the parameters its own flags
+    // set, next to its flags. Every Program binds read_mesh's
+    // detect_mesh_format(declared) to --input-format.
+    void bind_parameters(std::initializer_list<std::pair<std::string_view, std::string_view>> bindings);
+    // `message` with each of `parameters` that this program binds replaced by
+    // its name: the text run() and print() show. A name matches whole, not
+    // as the start of a longer one (..::tolerance in ..::tolerance_relative).
+    std::string user_message(std::string_view message, const std::vector<std::string>& parameters) const;
+
     // Adds --input-format and/or --output-format (mesh format names).
     void add_mesh_format_flags(bool input, bool output);
     std::optional<MeshFormat> input_format() const;
@@ -168,6 +187,7 @@ private:
     std::vector<std::string> inputs_;
     std::vector<StagedOutput> outputs_;
     std::vector<std::string> warnings_;
+    std::map<std::string, std::string, std::less<>> parameter_names_;
     JsonObject report_;
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -212,6 +214,24 @@ enum class ExitStatus : int {
     Internal = 70,
 };
 
+// A message about a parameter names it by its C++ name, relative to namespace
+// meshtex, never by a program's flag: the library has callers that are not
+// programs, and one parameter is set by different flags in different programs.
+// The forms, all unambiguous across modules (hence the namespace: normalmap
+// and io both have image options):
+//   a field of an options struct    uv::AtlasOptions::resolution
+//   a field of a member struct      raster::RenderOptions::framing.fov_y
+//   fields given as one value       raster::RenderOptions::{width,height}
+//   an enumerator, standing for the setting of the one field of its type
+//                                   subdiv::Boundary::None
+//   an argument of a function       pixel_type_for_bits(bits)
+//   a function                      check::rules()
+// The Error lists the names its message holds (parameters()), so a program
+// can put its own names in their place without parsing the prose: cli's
+// Program does, for the parameters it binds to its flags (cli.h). Plain
+// descriptions ("the tolerance must be a finite positive number") name no
+// parameter, and a pointer to another program ("assign them with
+// meshtex-uv") is right whoever calls; neither is listed.
 class Error : public std::runtime_error {
 public:
     // file: the file the problem is in ("" if none, "-" for standard input);
@@ -222,9 +242,23 @@ public:
     const std::string& file() const { return file_; }
     const std::string& where() const { return where_; }
 
+    // The parameters the message names, each spelled in what() exactly as
+    // listed, in no particular order.
+    const std::vector<std::string>& parameters() const { return parameters_; }
+    // Adds `names` to parameters(); each must occur in what(). Returns *this,
+    // for `throw Error(...).naming({"uv::AtlasOptions::resolution"})`.
+    Error& naming(std::vector<std::string> names) {
+        for (std::string& name : names) {
+            assert(std::string_view(what()).find(name) != std::string_view::npos);
+            parameters_.push_back(std::move(name));
+        }
+        return *this;
+    }
+
 private:
     ExitStatus status_;
     std::string file_, where_;
+    std::vector<std::string> parameters_;
 };
 
 // Warnings and notes that a library call wants the user to see (data dropped
@@ -232,11 +266,21 @@ private:
 struct Diagnostics {
     std::vector<std::string> warnings;
     std::vector<std::string> notes;    // shown with -v
+    // The parameters the warnings and notes name, as in Error::parameters().
+    std::vector<std::string> parameters;
     // Indices of the warnings that only drop data meshtex does not model
     // (groups, materials, colours, unknown attributes), as opposed to
     // changes to the geometry, topology or attributes it does model.
     std::vector<size_t> unmodelled;
     void warn(std::string message) { warnings.push_back(std::move(message)); }
+    // A warning naming `names` (each must occur in `message`).
+    void warn(std::string message, const std::vector<std::string>& names) {
+        for (const std::string& name : names) {
+            assert(message.find(name) != std::string::npos);
+            parameters.push_back(name);
+        }
+        warn(std::move(message));
+    }
     void warn_unmodelled(std::string message) {
         unmodelled.push_back(warnings.size());
         warnings.push_back(std::move(message));
