@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
     app.add_option("--cone", options.cone_degrees, "Largest angle in degrees of a face normal to its chart's mean normal")
         ->capture_default_str();
     app.add_flag("--replace", options.replace, "Overwrite UVs the mesh already has");
+    program.bind_parameters({{"uv::AtlasOptions::resolution", "--resolution"},
+                             {"uv::AtlasOptions::padding", "--padding"},
+                             {"uv::AtlasOptions::texel_density", "--texel-density"},
+                             {"uv::AtlasOptions::max_stretch", "--max-stretch"},
+                             {"uv::AtlasOptions::cone_degrees", "--cone"},
+                             {"uv::AtlasOptions::replace", "--replace"}});
     program.add_mesh_format_flags(true, true);
     return program.run(argc, argv, [&] {
         Mesh mesh;

@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 89.999))
         ->capture_default_str();
     app.add_flag("--replace", options.replace, "Overwrite UVs the mesh already has");
+    program.bind_parameters({{"uv::ProjectionOptions::replace", "--replace"}});
     program.add_mesh_format_flags(true, true);
     return program.run(argc, argv, [&] {
         options.center = parse_vector("--center", center, false);

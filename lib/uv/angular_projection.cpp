@@ -147,7 +147,7 @@ void project_sphere_or_cylinder(Mesh& mesh, const ProjectionOptions& options, co
     try {
         setup.frame = make_frame(axis, options.seam);
     } catch (const Error& e) {
-        throw Error(e.status(), name, e.what());
+        throw Error(e.status(), name, e.what()).naming(e.parameters());
     }
     result.frame = setup.frame;
     setup.pole_radius = 1e-9 * diagonal;

@@ -16,14 +16,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Each message begins with the field it is about (core.h, above Error).
 void check_options(const AtlasOptions& o) {
-    auto usage = [](const std::string& what) { throw Error(ExitStatus::Usage, "", what); };
-    if (o.resolution < 16 || o.resolution > 16384) usage(fmt::format("--resolution {} is outside [16, 16384]", o.resolution));
+    auto usage = [](const std::string& field, const std::string& what) {
+        const std::string parameter = "uv::AtlasOptions::" + field;
+        throw Error(ExitStatus::Usage, "", parameter + " " + what).naming({parameter});
+    };
+    if (o.resolution < 16 || o.resolution > 16384)
+        usage("resolution", fmt::format("{} is outside [16, 16384]", o.resolution));
     if (o.padding < 0 || o.padding > o.resolution / 8)
-        usage(fmt::format("--padding {} is outside [0, resolution / 8 = {}]", o.padding, o.resolution / 8));
-    if (!(o.texel_density >= 0) || !std::isfinite(o.texel_density)) usage("--texel-density must be finite and >= 0");
-    if (!(o.max_stretch >= 1) || !std::isfinite(o.max_stretch)) usage("--max-stretch must be finite and >= 1");
-    if (!(o.cone_degrees > 0 && o.cone_degrees <= 90)) usage("--cone must be in (0, 90] degrees");
+        usage("padding", fmt::format("{} is outside [0, resolution / 8 = {}]", o.padding, o.resolution / 8));
+    if (!(o.texel_density >= 0) || !std::isfinite(o.texel_density)) usage("texel_density", "must be finite and >= 0");
+    if (!(o.max_stretch >= 1) || !std::isfinite(o.max_stretch)) usage("max_stretch", "must be finite and >= 1");
+    if (!(o.cone_degrees > 0 && o.cone_degrees <= 90)) usage("cone_degrees", "must be in (0, 90] degrees");
 }
 
 // A zero-area face's chart: its corners on a small regular polygon, so the
@@ -154,7 +159,9 @@ size_t count_bad_angles(const AtlasSurface& s, const std::vector<AtlasChart>& ch
 AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::string& name) {
     check_options(options);
     if (mesh.uv.present() && !options.replace)
-        throw Error(ExitStatus::Usage, name, "the mesh already has UVs; pass --replace to overwrite them");
+        throw Error(ExitStatus::Usage, name,
+                    "the mesh already has UVs; pass uv::AtlasOptions::replace to overwrite them")
+            .naming({"uv::AtlasOptions::replace"});
     AtlasResult result;
     auto lap = [&, start = Clock::now()](const char* stage) mutable {
         const auto now = Clock::now();

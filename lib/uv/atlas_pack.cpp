@@ -243,7 +243,9 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
     if (scale > 0) {
         if (!fits(scale))
             throw Error(ExitStatus::Usage, "",
-                        fmt::format("the charts do not fit a {0}x{0} atlas at this --texel-density", resolution));
+                        fmt::format("the charts do not fit a {0}x{0} atlas at this uv::AtlasOptions::texel_density",
+                                    resolution))
+                .naming({"uv::AtlasOptions::texel_density"});
     } else {
         // Bisection between a scale that fits and one at which the charts'
         // area alone exceeds the square; 12 steps leave 2^-12 of the scale,

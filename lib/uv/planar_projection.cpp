@@ -21,7 +21,7 @@ void project_planar(Mesh& mesh, const ProjectionOptions& options, const std::str
     try {
         result.frame = make_frame(direction, options.seam);
     } catch (const Error& e) {
-        throw Error(e.status(), name, e.what());
+        throw Error(e.status(), name, e.what()).naming(e.parameters());
     }
     const Frame& frame = result.frame;
     std::vector<Vec2> uv(mesh.positions.size());

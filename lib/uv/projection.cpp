@@ -23,7 +23,9 @@ static Vec3 box_center(const Box3& box) { return (box.min + box.max) * 0.5; }
 
 ProjectionResult project(Mesh& mesh, const ProjectionOptions& options, const std::string& name) {
     if (mesh.uv.present() && !options.replace)
-        throw Error(ExitStatus::Usage, name, "the mesh already has UVs; pass --replace to overwrite them");
+        throw Error(ExitStatus::Usage, name,
+                    "the mesh already has UVs; pass uv::ProjectionOptions::replace to overwrite them")
+            .naming({"uv::ProjectionOptions::replace"});
     check_mappable(mesh, name);
     const Box3 box = bounding_box(mesh.positions);
     ProjectionResult result;

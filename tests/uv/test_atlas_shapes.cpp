@@ -121,6 +121,8 @@ TEST(Atlas, ExistingUvsNeedReplace) {
         atlas(m);
     } catch (const Error& e) {
         EXPECT_EQ(e.status(), ExitStatus::Usage);
+        EXPECT_STREQ(e.what(), "the mesh already has UVs; pass uv::AtlasOptions::replace to overwrite them");
+        EXPECT_EQ(e.parameters(), std::vector<std::string>{"uv::AtlasOptions::replace"});
     }
     EXPECT_NO_THROW(atlas(m, {.replace = true}));
 }
@@ -138,16 +140,24 @@ TEST(Atlas, RejectsMeshesWithoutArea) {
     }
 }
 
-TEST(Atlas, RejectsBadOptions) {
+TEST(Atlas, RejectsBadOptionsNamingTheField) {
     Mesh m = atlas_cube();
-    for (uv::AtlasOptions o : {uv::AtlasOptions{.resolution = 8}, uv::AtlasOptions{.padding = -1},
-                               uv::AtlasOptions{.max_stretch = 0.5}, uv::AtlasOptions{.cone_degrees = 0},
-                               uv::AtlasOptions{.texel_density = -1}}) {
+    const std::pair<uv::AtlasOptions, std::string> cases[] = {
+        {{.resolution = 8}, "uv::AtlasOptions::resolution 8 is outside [16, 16384]"},
+        {{.padding = -1}, "uv::AtlasOptions::padding -1 is outside [0, resolution / 8 = 128]"},
+        {{.max_stretch = 0.5}, "uv::AtlasOptions::max_stretch must be finite and >= 1"},
+        {{.cone_degrees = 0}, "uv::AtlasOptions::cone_degrees must be in (0, 90] degrees"},
+        {{.texel_density = -1}, "uv::AtlasOptions::texel_density must be finite and >= 0"},
+    };
+    for (const auto& [o, message] : cases) {
         try {
             atlas(m, o);
             ADD_FAILURE() << "accepted";
         } catch (const Error& e) {
             EXPECT_EQ(e.status(), ExitStatus::Usage);
+            EXPECT_EQ(e.what(), message);
+            ASSERT_EQ(e.parameters().size(), 1u);
+            EXPECT_EQ(message.substr(0, e.parameters()[0].size()), e.parameters()[0]);
         }
     }
 }
@@ -165,6 +175,7 @@ TEST(Atlas, TexelDensityIsHonouredOrRefused) {
         FAIL() << "no error";
     } catch (const Error& e) {
         EXPECT_EQ(e.status(), ExitStatus::Usage);
+        EXPECT_EQ(e.parameters(), std::vector<std::string>{"uv::AtlasOptions::texel_density"});
     }
 }
 

@@ -448,7 +448,8 @@ TEST(Projection, ExistingUVsNeedReplace) {
     } catch (const Error& e) {
         EXPECT_EQ(e.status(), ExitStatus::Usage);
         EXPECT_EQ(e.file(), "with-uv.obj");
-        EXPECT_NE(std::string(e.what()).find("--replace"), std::string::npos);
+        EXPECT_STREQ(e.what(), "the mesh already has UVs; pass uv::ProjectionOptions::replace to overwrite them");
+        EXPECT_EQ(e.parameters(), std::vector<std::string>{"uv::ProjectionOptions::replace"});
     }
     EXPECT_EQ(m.uv.value_count(), 1u);   // untouched
     uv::ProjectionOptions options = map(uv::Projection::Sphere);
