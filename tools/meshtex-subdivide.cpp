@@ -54,6 +54,11 @@ int main(int argc, char** argv) {
                    "Make edges sharper than this dihedral angle (degrees) infinitely sharp creases (0: off)")
         ->check(CLI::Range(0.0, 180.0))
         ->capture_default_str();
+    program.bind_parameters({{"subdiv::SubdivideOptions::levels", "--levels"},
+                             {"subdiv::SubdivideOptions::limit", "--limit"},
+                             {"subdiv::SubdivideOptions::tolerance", "--tolerance"},
+                             {"subdiv::SubdivideOptions::tolerance_relative", "--tolerance-relative"},
+                             {"subdiv::Boundary::None", "--boundary none"}});
 
     return program.run(argc, argv, [&] {
         subdiv::check_subdivide_options(options);   // a bad flag exits 2 whatever the input holds

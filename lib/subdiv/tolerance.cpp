@@ -71,9 +71,10 @@ SubdivideResult subdivide_to_tolerance(const Mesh& mesh, const SubdivideOptions&
                               "(at most 128 segments per base edge; refine the mesh first for a finer result)",
                               result.tolerance, result.max_distance));
     if (result.faces_without_limit > 0)
-        diag.warn(fmt::format("{} faces have no limit surface (holes, or boundary faces with --boundary none) "
+        diag.warn(fmt::format("{} faces have no limit surface (holes, or boundary faces with subdiv::Boundary::None) "
                               "and were left out",
-                              result.faces_without_limit));
+                              result.faces_without_limit),
+                  {"subdiv::Boundary::None"});
     if (mesh.tangent.present())
         diag.warn("tangents were dropped: they do not fit the subdivided surface (recompute them)");
     return result;

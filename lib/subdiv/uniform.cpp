@@ -18,6 +18,12 @@ using Far::Index;
 using Refiner = Far::TopologyRefiner;
 using PrimvarRefiner = Far::PrimvarRefinerReal<double>;
 
+// The fields the messages name (core.h, above Error).
+constexpr const char* kLevels = "subdiv::SubdivideOptions::levels";
+constexpr const char* kLimit = "subdiv::SubdivideOptions::limit";
+constexpr const char* kTolerance = "subdiv::SubdivideOptions::tolerance";
+constexpr const char* kToleranceRelative = "subdiv::SubdivideOptions::tolerance_relative";
+
 // A primvar of N doubles, in the shape PrimvarRefiner interpolates.
 template <int N>
 struct Value {
@@ -130,9 +136,10 @@ void check_limit_budget(const Mesh& mesh, const SubdivideResult& result, const s
     double faces = double(mesh.face_count()) * std::pow(4.0, result.limit_levels);
     if (result.limit_levels > result.levels && faces > max_faces)
         throw Error(ExitStatus::Unsupported, name,
-                    fmt::format("--limit needs {} levels to get past crease sharpness {:g}, about {:.3g} faces; "
-                                "lower the sharpness or drop --limit",
-                                result.limit_levels, result.max_sharpness, faces));
+                    fmt::format("{0} needs {1} levels to get past crease sharpness {2:g}, about {3:.3g} faces; "
+                                "lower the sharpness or drop {0}",
+                                kLimit, result.limit_levels, result.max_sharpness, faces))
+            .naming({kLimit});
 }
 
 // OpenSubdiv 3.5's Limit() sizes its mask buffers by the largest vertex
@@ -142,8 +149,10 @@ void check_limit_masks_fit(const Far::TopologyLevel& level, const std::string& n
     for (Index v = 0; v < level.GetNumVertices(); ++v)
         if (level.GetVertexFaces(v).size() > level.GetVertexEdges(v).size())
             throw Error(ExitStatus::Unsupported, name,
-                        "--limit is not supported on edges shared by more than two faces "
-                        "(OpenSubdiv 3.5's limit masks overflow there); subdivide without --limit");
+                        fmt::format("{0} is not supported on edges shared by more than two faces "
+                                    "(OpenSubdiv 3.5's limit masks overflow there); subdivide without {0}",
+                                    kLimit))
+                .naming({kLimit});
 }
 
 }  // namespace
@@ -156,15 +165,20 @@ bool has_non_quads(const Mesh& mesh) {
 
 void check_subdivide_options(const SubdivideOptions& options) {
     if (options.levels < 0 || options.levels > 10)
-        throw Error(ExitStatus::Usage, "", fmt::format("--levels must be 0 to 10, not {}", options.levels));
+        throw Error(ExitStatus::Usage, "", fmt::format("{} must be 0 to 10, not {}", kLevels, options.levels))
+            .naming({kLevels});
     if (options.limit_normals && !options.limit && options.tolerance == 0)
-        throw Error(ExitStatus::Usage, "", "limit normals need --limit or --tolerance");
+        throw Error(ExitStatus::Usage, "", fmt::format("limit normals need {} or {}", kLimit, kTolerance))
+            .naming({kLimit, kTolerance});
     if (!(options.tolerance >= 0 && options.tolerance < HUGE_VAL))
         throw Error(ExitStatus::Usage, "", "the tolerance must be a finite positive number");
     if (options.tolerance_relative && options.tolerance == 0)
-        throw Error(ExitStatus::Usage, "", "--tolerance-relative needs --tolerance");
+        throw Error(ExitStatus::Usage, "", fmt::format("{} needs {}", kToleranceRelative, kTolerance))
+            .naming({kToleranceRelative, kTolerance});
     if (options.tolerance > 0 && options.limit)
-        throw Error(ExitStatus::Usage, "", "--tolerance output already lies on the limit surface; drop --limit");
+        throw Error(ExitStatus::Usage, "",
+                    fmt::format("{} output already lies on the limit surface; drop {}", kTolerance, kLimit))
+            .naming({kTolerance, kLimit});
     if (!(options.crease_angle_degrees >= 0 && options.crease_angle_degrees <= 180))
         throw Error(ExitStatus::Usage, "", "the crease angle must be 0 to 180 degrees");
 }
