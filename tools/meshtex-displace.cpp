@@ -49,6 +49,14 @@ int main(int argc, char** argv) {
                {{"catmull-clark", subdiv::Scheme::CatmullClark}, {"loop", subdiv::Scheme::Loop},
                 {"bilinear", subdiv::Scheme::Bilinear}},
                "Subdivision scheme with --levels or --tolerance: catmull-clark, loop, bilinear");
+    // scale and midlevel: as the messages have always named them.
+    program.bind_parameters({{"displace::DisplaceOptions::scale", "scale"},
+                             {"displace::DisplaceOptions::midlevel", "midlevel"},
+                             {"displace::DisplaceOptions::levels", "--levels"},
+                             {"displace::DisplaceOptions::tolerance", "--tolerance"},
+                             {"displace::DisplaceOptions::tolerance_relative", "--tolerance-relative"},
+                             {"displace::NormalSource::Mesh", "--normals mesh"},
+                             {"displace::NormalSource::Smooth", "--normals smooth"}});
 
     return program.run(argc, argv, [&] {
         displace::check_displace_options(options);   // a bad flag exits 2 whatever the input holds

@@ -12,6 +12,15 @@
 
 namespace meshtex::displace {
 
+// The parameters the messages name (core.h, above Error).
+constexpr const char* kScale = "displace::DisplaceOptions::scale";
+constexpr const char* kMidlevel = "displace::DisplaceOptions::midlevel";
+constexpr const char* kLevels = "displace::DisplaceOptions::levels";
+constexpr const char* kTolerance = "displace::DisplaceOptions::tolerance";
+constexpr const char* kToleranceRelative = "displace::DisplaceOptions::tolerance_relative";
+constexpr const char* kMeshNormals = "displace::NormalSource::Mesh";
+constexpr const char* kSmoothNormals = "displace::NormalSource::Smooth";
+
 static Vec3 normalized(Vec3 v) {
     double l = length(v);
     return l > 0 ? v * (1 / l) : Vec3{};
@@ -67,13 +76,16 @@ static double height_range(const Image& image, const DisplaceOptions& options, c
 
 void check_displace_options(const DisplaceOptions& options) {
     if (!std::isfinite(options.scale) || !std::isfinite(options.midlevel))
-        throw Error(ExitStatus::Usage, "", "scale and midlevel must be finite");
+        throw Error(ExitStatus::Usage, "", fmt::format("{} and {} must be finite", kScale, kMidlevel))
+            .naming({kScale, kMidlevel});
     if (options.levels < 0 || options.levels > 10)
-        throw Error(ExitStatus::Usage, "", fmt::format("levels must be 0 to 10, not {}", options.levels));
+        throw Error(ExitStatus::Usage, "", fmt::format("{} must be 0 to 10, not {}", kLevels, options.levels))
+            .naming({kLevels});
     if (!(options.tolerance >= 0 && options.tolerance < HUGE_VAL))
         throw Error(ExitStatus::Usage, "", "the tolerance must be a finite positive number");
     if (options.tolerance_relative && options.tolerance == 0)
-        throw Error(ExitStatus::Usage, "", "--tolerance-relative needs --tolerance");
+        throw Error(ExitStatus::Usage, "", fmt::format("{} needs {}", kToleranceRelative, kTolerance))
+            .naming({kToleranceRelative, kTolerance});
     if (options.tolerance > 0 && options.levels > 0)
         throw Error(ExitStatus::Usage, "", "a tolerance chooses the refinement itself; drop the levels");
     if (options.tolerance > 0 && options.sampler.filter == texture::Filter::Nearest)
@@ -81,7 +93,9 @@ void check_displace_options(const DisplaceOptions& options) {
                     "the nearest filter makes the surface step at texel edges, which no tolerance can follow; "
                     "use bilinear or bicubic");
     if (options.tolerance > 0 && options.normals == NormalSource::Mesh)
-        throw Error(ExitStatus::Usage, "", "a tolerance displaces along the limit surface's normals; drop --normals mesh");
+        throw Error(ExitStatus::Usage, "",
+                    fmt::format("a tolerance displaces along the limit surface's normals; drop {}", kMeshNormals))
+            .naming({kMeshNormals});
 }
 
 static void check_inputs(const Mesh& mesh, const Image& height, const DisplaceOptions& options,
@@ -99,7 +113,9 @@ static void check_inputs(const Mesh& mesh, const Image& height, const DisplaceOp
         throw Error(ExitStatus::InvalidInput, mesh_name,
                     "mesh has no UV coordinates to sample the height map at (assign them with meshtex-uv)");
     if (options.normals == NormalSource::Mesh && !mesh.normal.present())
-        throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no normals to displace along (use --normals smooth)");
+        throw Error(ExitStatus::InvalidInput, mesh_name,
+                    fmt::format("mesh has no normals to displace along (use {})", kSmoothNormals))
+            .naming({kSmoothNormals});
 }
 
 // The limit surface tessellated finely enough for the displaced surface's
@@ -192,7 +208,8 @@ DisplaceResult displace(const Mesh& input, const Image& height, const DisplaceOp
         Vec3 moved = mesh.positions[v] + directions[v] * amount;
         if (!std::isfinite(moved.x) || !std::isfinite(moved.y) || !std::isfinite(moved.z))
             throw Error(ExitStatus::Usage, "",
-                        fmt::format("scale {} moves vertex {} beyond the range of double", options.scale, v));
+                        fmt::format("{} {} moves vertex {} beyond the range of double", kScale, options.scale, v))
+                .naming({kScale});
         mesh.positions[v] = moved;
         result.max_displacement = std::max(result.max_displacement, std::abs(amount));
     }
