@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({8, 16, 32}))
         ->default_str("8; exr: 16");
     app.add_option("--also-render", preview, "Also write a meshtex-render preview (PNG) with the bake as albedo");
+    program.bind_parameters({{"pixel_type_for_bits(format)", "--image-format"}, {"pixel_type_for_bits(bits)", "--bits"}});
 
     return program.run(argc, argv, [&] {
         parse_size(size, options.width, options.height);

@@ -23,10 +23,14 @@ PixelType pixel_type_for_bits(const std::string& format, int bits, std::string_v
     if (format == "exr" && bits != 8) return bits == 16 ? PixelType::Half : PixelType::Float;
     if (format != "png" && format != "exr" && format != "tif")
         throw Error(ExitStatus::Usage, "",
-                    fmt::format("cannot write {} as '{}': use png, exr or tif (or --image-format)", what, format));
+                    fmt::format("cannot write {} as '{}': use png, exr or tif (or pixel_type_for_bits(format))", what,
+                                format))
+            .naming({"pixel_type_for_bits(format)"});
     throw Error(ExitStatus::Usage, "",
-                fmt::format("--bits {} does not fit {}: png takes 8 or 16, exr 16 (half) or 32, tif 8, 16 or 32", bits,
-                            format));
+                fmt::format("pixel_type_for_bits(bits) {} does not fit {}: png takes 8 or 16, exr 16 (half) or 32, "
+                            "tif 8, 16 or 32",
+                            bits, format))
+        .naming({"pixel_type_for_bits(bits)"});
 }
 
 bool is_image_path(std::string_view path) {

@@ -1,0 +1,34 @@
+// Usage errors name the argument they are about, as a library caller knows
+// it (pixel_type_for_bits(bits), detect_mesh_format(declared)).
+#include <meshtex/io.h>
+
+#include <gtest/gtest.h>
+
+using namespace meshtex;
+
+namespace {
+
+using Strings = std::vector<std::string>;
+
+template <class Body>
+std::pair<std::string, Strings> error_of(Body body) {
+    try {
+        body();
+    } catch (const Error& e) {
+        return {e.what(), e.parameters()};
+    }
+    return {};
+}
+
+}  // namespace
+
+TEST(IoMessages, PixelTypeErrorsNameTheArgument) {
+    EXPECT_EQ(error_of([] { pixel_type_for_bits("exr", 8, "a normal map"); }),
+              std::pair(std::string("pixel_type_for_bits(bits) 8 does not fit exr: png takes 8 or 16, exr 16 (half) or "
+                                    "32, tif 8, 16 or 32"),
+                        Strings{"pixel_type_for_bits(bits)"}));
+    EXPECT_EQ(error_of([] { pixel_type_for_bits("bmp", 8, "a normal map"); }),
+              std::pair(std::string("cannot write a normal map as 'bmp': use png, exr or tif (or "
+                                    "pixel_type_for_bits(format))"),
+                        Strings{"pixel_type_for_bits(format)"}));
+}
