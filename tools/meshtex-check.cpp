@@ -175,6 +175,22 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--padding", o.t.padding, "IMAGE_UNPADDED: gutter texels that must be filled")
         ->capture_default_str();
+    // validate_settings checks the flags and the config file alike: its
+    // messages name a setting as the flag and the config key both spell it.
+    program.bind_parameters({{"check::rules()", "--list-rules"},
+                             {"check::Settings::ignore", "ignore"},
+                             {"check::Settings::only", "only"},
+                             {"check::Settings::overrides", "override"},
+                             {"check::Thresholds::resolution", "resolution"},
+                             {"check::Thresholds::tiny_component", "tiny-component"},
+                             {"check::Thresholds::max_stretch", "max-stretch"},
+                             {"check::Thresholds::{density_min,density_max}", "texel-density"},
+                             {"check::Thresholds::max_density_ratio", "max-density-ratio"},
+                             {"check::Thresholds::vector_tolerance", "vector-tolerance"},
+                             {"check::Thresholds::orthogonality", "orthogonality"},
+                             {"check::Thresholds::max_image_size", "max-image-size"},
+                             {"check::Thresholds::normal_map_tolerance", "normal-map-tolerance"},
+                             {"check::Thresholds::padding", "padding"}});
 
     return program.run(argc, argv, [&]() -> int {
         if (rules_only) {
@@ -228,6 +244,8 @@ int main(int argc, char** argv) {
                 }
             });
         }
+        for (check::FileReport& r : reports)
+            for (check::Finding& f : r.findings) f.message = program.user_message(f.message, f.parameters);
         std::string text = format == "json"    ? check::json_report(reports, settings, cli::version_string("meshtex-check"))
                            : format == "junit" ? check::junit_report(reports, settings)
                                                : check::text_report(reports, settings);

@@ -22,7 +22,7 @@ FileReport unreadable_file(const std::string& name, const Error& error, Subject 
     // (tests/check pin it for each format).
     const bool non_finite = subject == Subject::Mesh && std::string_view(error.what()).starts_with("non-finite");
     const char* code = subject == Subject::Image ? "IMAGE_UNREADABLE" : non_finite ? "MESH_NON_FINITE" : "MESH_UNREADABLE";
-    sink.add_message(sink.rule(code), with_where(error), "");
+    sink.add_message(sink.rule(code), with_where(error), "", error.parameters());
     return report;
 }
 
@@ -36,7 +36,8 @@ FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::st
     const int changed = sink.rule("MESH_IMPORT_CHANGED"), unmodelled = sink.rule("MESH_IMPORT_UNMODELLED");
     for (size_t i = 0; i < import.warnings.size(); ++i) {
         const bool data_only = std::find(import.unmodelled.begin(), import.unmodelled.end(), i) != import.unmodelled.end();
-        sink.add_message(data_only ? unmodelled : changed, import.warnings[i], "");
+        sink.add_message(data_only ? unmodelled : changed, import.warnings[i], "",
+                         import.parameters);
     }
     if (mesh.face_count() == 0) {
         sink.add(sink.rule("MESH_EMPTY"), Pointer{});

@@ -163,7 +163,7 @@ void read_config(std::string_view text, const std::string& name, Settings& setti
     try {
         validate_settings(settings);
     } catch (const Error& e) {
-        throw Error(ExitStatus::Usage, name, e.what());
+        throw Error(ExitStatus::Usage, name, e.what()).naming(e.parameters());
     }
 }
 

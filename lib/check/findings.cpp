@@ -40,14 +40,15 @@ FindingSink::FindingSink(FileReport& report, const Settings& settings)
 
 int FindingSink::rule(const char* code) const { return int(rule_index(code)); }
 
-void FindingSink::add_message(int rule, std::string message, std::string pointer) {
+void FindingSink::add_message(int rule, std::string message, std::string pointer, std::vector<std::string> parameters) {
     if (!enabled_[rule]) return;
     ++report_.counts[int(severity_[rule])];
     if (listing_full()) {
         report_.truncated = true;
         return;
     }
-    report_.findings.push_back({rules()[rule].code, severity_[rule], std::move(message), std::move(pointer)});
+    report_.findings.push_back(
+        {rules()[rule].code, severity_[rule], std::move(message), std::move(pointer), std::move(parameters)});
 }
 
 void FindingSink::finish() {
@@ -56,27 +57,33 @@ void FindingSink::finish() {
 }
 
 void validate_settings(const Settings& settings) {
-    auto known = [](const std::string& code, const char* where) {
+    // Each message names the field it is about (core.h, above Error).
+    auto known = [](const std::string& code, const std::string& field) {
+        const std::string parameter = "check::Settings::" + field;
         if (!find_rule(code))
-            throw Error(ExitStatus::Usage, "", fmt::format("unknown rule {} in {} (see --list-rules)", code, where));
+            throw Error(ExitStatus::Usage, "",
+                        fmt::format("unknown rule {} in {} (see check::rules())", code, parameter))
+                .naming({parameter, "check::rules()"});
     };
     for (const std::string& code : settings.ignore) known(code, "ignore");
     for (const std::string& code : settings.only) known(code, "only");
-    for (const auto& [code, severity] : settings.overrides) known(code, "override");
+    for (const auto& [code, severity] : settings.overrides) known(code, "overrides");
     const Thresholds& t = settings.thresholds;
-    auto require = [](bool ok, const char* what) {
-        if (!ok) throw Error(ExitStatus::Usage, "", what);
+    auto require = [](bool ok, const std::string& field, const char* what) {
+        const std::string parameter = "check::Thresholds::" + field;
+        if (!ok) throw Error(ExitStatus::Usage, "", parameter + " " + what).naming({parameter});
     };
-    require(t.resolution >= 1 && t.resolution <= 16384, "resolution must be in [1, 16384]");
-    require(t.tiny_component >= 0 && t.tiny_component < 1, "tiny-component must be in [0, 1)");
-    require(t.max_stretch >= 1, "max-stretch must be at least 1");
-    require(t.density_min >= 0 && t.density_max >= t.density_min, "texel-density needs 0 <= MIN <= MAX");
-    require(t.max_density_ratio >= 1, "max-density-ratio must be at least 1");
-    require(t.vector_tolerance > 0 && t.vector_tolerance < 1, "vector-tolerance must be in (0, 1)");
-    require(t.orthogonality > 0 && t.orthogonality < 1, "orthogonality must be in (0, 1)");
-    require(t.max_image_size >= 1, "max-image-size must be positive");
-    require(t.normal_map_tolerance > 0 && t.normal_map_tolerance < 1, "normal-map-tolerance must be in (0, 1)");
-    require(t.padding >= 0 && t.padding <= 64, "padding must be in [0, 64]");
+    require(t.resolution >= 1 && t.resolution <= 16384, "resolution", "must be in [1, 16384]");
+    require(t.tiny_component >= 0 && t.tiny_component < 1, "tiny_component", "must be in [0, 1)");
+    require(t.max_stretch >= 1, "max_stretch", "must be at least 1");
+    require(t.density_min >= 0 && t.density_max >= t.density_min, "{density_min,density_max}",
+            "needs 0 <= MIN <= MAX");
+    require(t.max_density_ratio >= 1, "max_density_ratio", "must be at least 1");
+    require(t.vector_tolerance > 0 && t.vector_tolerance < 1, "vector_tolerance", "must be in (0, 1)");
+    require(t.orthogonality > 0 && t.orthogonality < 1, "orthogonality", "must be in (0, 1)");
+    require(t.max_image_size >= 1, "max_image_size", "must be positive");
+    require(t.normal_map_tolerance > 0 && t.normal_map_tolerance < 1, "normal_map_tolerance", "must be in (0, 1)");
+    require(t.padding >= 0 && t.padding <= 64, "padding", "must be in [0, 64]");
 }
 
 std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings) {

@@ -51,8 +51,9 @@ public:
                                     fmt::format(fmt::runtime(rules()[rule].message), args...),
                                     to_string(pointer)});
     }
-    // A finding whose message is given whole (reader errors and warnings).
-    void add_message(int rule, std::string message, std::string pointer);
+    // A finding whose message is given whole (reader errors and warnings),
+    // naming `parameters` (Error::parameters).
+    void add_message(int rule, std::string message, std::string pointer, std::vector<std::string> parameters = {});
 
     // Sorts the listed findings by rule, keeping each rule's element order.
     void finish();

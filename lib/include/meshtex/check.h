@@ -39,6 +39,8 @@ struct Rule {
     // fmt-style named fields, e.g. "edge ({v0}, {v1}) is shared by {faces} faces".
     const char* message;
     // When the rule runs, and what it means, for --list-rules and the man page.
+    // It is meshtex-check's documentation, so it names that program's flags
+    // (not parameters, as errors do; core.h, above Error).
     const char* description;
 };
 
@@ -104,6 +106,9 @@ struct Finding {
     Severity severity;
     std::string message;
     std::string pointer;
+    // The parameters `message` names (as Error::parameters), for a program
+    // to show its own names for them; reader errors can name one.
+    std::vector<std::string> parameters{};
 };
 
 struct FileReport {
