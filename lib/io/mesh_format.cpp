@@ -133,7 +133,8 @@ MeshFormat detect_mesh_format(std::string_view bytes, std::string_view path, std
     if (auto sniffed = sniff_mesh_format(bytes)) return *sniffed;
     if (auto by_name = mesh_format_from_path(path)) return *by_name;
     throw Error(ExitStatus::Unsupported, std::string(path),
-                "unknown mesh format (not recognised by content or extension; use --input-format)");
+                "unknown mesh format (not recognised by content or extension; use detect_mesh_format(declared))")
+        .naming({"detect_mesh_format(declared)"});
 }
 
 FormatCapabilities mesh_format_capabilities(MeshFormat format) { return entry(format).caps; }

@@ -32,3 +32,10 @@ TEST(IoMessages, PixelTypeErrorsNameTheArgument) {
                                     "pixel_type_for_bits(format))"),
                         Strings{"pixel_type_for_bits(format)"}));
 }
+
+TEST(IoMessages, AnUnknownMeshFormatNamesTheDeclaredArgument) {
+    EXPECT_EQ(error_of([] { detect_mesh_format("????", "x.unknown", std::nullopt); }),
+              std::pair(std::string("unknown mesh format (not recognised by content or extension; use "
+                                    "detect_mesh_format(declared))"),
+                        Strings{"detect_mesh_format(declared)"}));
+}
