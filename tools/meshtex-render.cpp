@@ -179,6 +179,12 @@ int main(int argc, char** argv) {
         ->needs(views_flag);
     app.add_option("--aa", options.samples, "Samples per pixel: 1, 4 (2 x 2) or 16 (4 x 4), averaged in linear light")
         ->capture_default_str();
+    // As the messages have always named them: the solid texture's by
+    // meshtex-bake's names (texture, --ramp, --space) for --solid,
+    // --solid-ramp and --solid-space.
+    program.bind_parameters({{"bake::parse_ramp(text)", "--ramp"},
+                             {"bake::SolidTexture(texture)", "texture"},
+                             {"bake::Space::Normalised", "--space normalised"}});
 
     return program.run(argc, argv, [&] {
         // Every flag is checked before any input is read.

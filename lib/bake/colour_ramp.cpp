@@ -23,7 +23,8 @@ constexpr std::string_view kNamedRamps[][2] = {
 };
 
 [[noreturn]] void fail(std::string_view text, const std::string& why) {
-    throw Error(ExitStatus::Usage, "", fmt::format("--ramp '{}': {}", text, why));
+    throw Error(ExitStatus::Usage, "", fmt::format("bake::parse_ramp(text) '{}': {}", text, why))
+        .naming({"bake::parse_ramp(text)"});
 }
 
 RampStop parse_stop(std::string_view ramp, std::string_view stop) {

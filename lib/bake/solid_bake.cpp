@@ -79,14 +79,18 @@ double estimate(Probes& probes, const TexelSampler& sampler, const raster::Texel
 
 }  // namespace
 
+// Each message begins with the fields it is about (core.h, above Error).
 void check_bake_options(const BakeOptions& o) {
-    auto fail = [](const std::string& message) { throw Error(ExitStatus::Usage, "", message); };
+    auto fail = [](const std::string& fields, const std::string& what) {
+        const std::string parameter = "bake::BakeOptions::" + fields;
+        throw Error(ExitStatus::Usage, "", parameter + " " + what).naming({parameter});
+    };
     if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
-        fail(fmt::format("size {}x{}: width and height must be 1 to 16384", o.width, o.height));
-    if (o.samples < 1 || o.samples > 16) fail(fmt::format("samples {}: must be 1 to 16 (an n x n grid)", o.samples));
+        fail("{width,height}", fmt::format("{}x{}: width and height must be 1 to 16384", o.width, o.height));
+    if (o.samples < 1 || o.samples > 16) fail("samples", fmt::format("{}: must be 1 to 16 (an n x n grid)", o.samples));
     if (!(o.tolerance >= 0) || !std::isfinite(o.tolerance))
-        fail(fmt::format("tolerance {}: must be a finite number >= 0", o.tolerance));
-    if (o.padding < 0 || o.padding > 4096) fail(fmt::format("padding {}: must be 0 to 4096 texels", o.padding));
+        fail("tolerance", fmt::format("{}: must be a finite number >= 0", o.tolerance));
+    if (o.padding < 0 || o.padding > 4096) fail("padding", fmt::format("{}: must be 0 to 4096 texels", o.padding));
 }
 
 BakeResult bake_solid(const Mesh& input, const SolidTexture& texture, const BakeOptions& options,

@@ -21,7 +21,9 @@ texture::SolidExpression compile(std::string_view text) {
     try {
         return texture::SolidExpression(expression);
     } catch (const Error& e) {
-        throw Error(ExitStatus::Usage, "", fmt::format("texture '{}': {}", expression, e.what()));
+        throw Error(ExitStatus::Usage, "", fmt::format("bake::SolidTexture(texture) '{}': {}", expression, e.what()))
+            .naming({"bake::SolidTexture(texture)"})
+            .naming(e.parameters());
     }
 }
 
@@ -39,7 +41,8 @@ SolidTexture::SolidTexture(std::string_view texture, Ramp ramp, Space space, con
     const Vec3 size = bounds.size();
     const double longest = std::max({size.x, size.y, size.z});
     if (bounds.empty() || !std::isfinite(longest))
-        throw Error(ExitStatus::InvalidInput, "", "--space normalised needs a finite, non-empty bounding box");
+        throw Error(ExitStatus::InvalidInput, "", "bake::Space::Normalised needs a finite, non-empty bounding box")
+            .naming({"bake::Space::Normalised"});
     origin_ = bounds.min;
     // A flat or point-like mesh keeps unit scale rather than dividing by 0.
     scale_ = longest > 0 ? 1 / longest : 1;

@@ -63,7 +63,7 @@ class SolidTexture final : public texture::SolidShader {
 public:
     // Compiles `texture` (a built-in name or an expression). `bounds` (the
     // mesh's bounding box) is used by Space::Normalised only. Throws
-    // Error(Usage, "", "texture 'TEXT': column N: ...") for a bad
+    // Error(Usage, "", "bake::SolidTexture(texture) 'TEXT': column N: ...") for a bad
     // expression, Error(InvalidInput) for Normalised with an empty or
     // non-finite box.
     SolidTexture(std::string_view texture, Ramp ramp, Space space, const Box3& bounds);
