@@ -179,10 +179,22 @@ int main(int argc, char** argv) {
         ->needs(views_flag);
     app.add_option("--aa", options.samples, "Samples per pixel: 1, 4 (2 x 2) or 16 (4 x 4), averaged in linear light")
         ->capture_default_str();
-    // As the messages have always named them: the solid texture's by
-    // meshtex-bake's names (texture, --ramp, --space) for --solid,
+    // As the messages have always named them: the render options by their
+    // flags without dashes (reflectance for --reflect), the solid texture's
+    // by meshtex-bake's names (texture, --ramp, --space) for --solid,
     // --solid-ramp and --solid-space.
-    program.bind_parameters({{"bake::parse_ramp(text)", "--ramp"},
+    program.bind_parameters({{"raster::RenderOptions::{width,height}", "size"},
+                             {"raster::RenderOptions::framing.{azimuth,elevation}", "view"},
+                             {"raster::RenderOptions::framing.fov_y", "fov"},
+                             {"raster::RenderOptions::framing.distance", "distance"},
+                             {"raster::RenderOptions::samples", "aa"},
+                             {"raster::RenderOptions::checker_squares", "uv-checker"},
+                             {"raster::RenderOptions::reflectance", "reflectance"},
+                             {"raster::RenderOptions::ior", "refract"},
+                             {"raster::RenderOptions::shadow_size", "shadow size"},
+                             {"raster::ContactSheetOptions::views", "views"},
+                             {"raster::ContactSheetOptions::gutter", "gutter"},
+                             {"bake::parse_ramp(text)", "--ramp"},
                              {"bake::SolidTexture(texture)", "texture"},
                              {"bake::Space::Normalised", "--space normalised"}});
 

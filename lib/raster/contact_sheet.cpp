@@ -28,8 +28,15 @@ int64_t extent(int cells, int cell, int gutter) { return int64_t(cells) * cell +
 
 void check_contact_sheet(const RenderOptions& options, const ContactSheetOptions& sheet) {
     auto fail = [](const std::string& message) { throw Error(ExitStatus::Usage, "", message); };
-    if (sheet.views < 1 || sheet.views > 64) fail(fmt::format("views {}: a contact sheet has 1 to 64 views", sheet.views));
-    if (sheet.gutter < 0 || sheet.gutter > 256) fail(fmt::format("gutter {}: must be 0 to 256 pixels", sheet.gutter));
+    // Each names the field it begins with (core.h, above Error).
+    auto fail_on = [](const std::string& field, const std::string& what) {
+        const std::string parameter = "raster::ContactSheetOptions::" + field;
+        throw Error(ExitStatus::Usage, "", parameter + " " + what).naming({parameter});
+    };
+    if (sheet.views < 1 || sheet.views > 64)
+        fail_on("views", fmt::format("{}: a contact sheet has 1 to 64 views", sheet.views));
+    if (sheet.gutter < 0 || sheet.gutter > 256)
+        fail_on("gutter", fmt::format("{}: must be 0 to 256 pixels", sheet.gutter));
     check_render_options(options);
     const Grid grid = grid_of(sheet.views);
     const int64_t w = extent(grid.columns, options.width, sheet.gutter), h = extent(grid.rows, options.height, sheet.gutter);

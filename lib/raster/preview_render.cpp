@@ -26,34 +26,43 @@ int supersampling_factor(int samples) { return samples == 16 ? 4 : samples == 4 
 
 }  // namespace
 
+// A message that begins with the fields it is about (core.h, above Error)
+// names them; the plain descriptions name none.
 void check_render_options(const RenderOptions& o) {
     auto fail = [](const std::string& message) { throw Error(ExitStatus::Usage, "", message); };
+    auto fail_on = [](const std::string& fields, const std::string& what) {
+        const std::string parameter = "raster::RenderOptions::" + fields;
+        throw Error(ExitStatus::Usage, "", parameter + " " + what).naming({parameter});
+    };
     if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
-        fail(fmt::format("size {}x{}: width and height must be 1 to 16384", o.width, o.height));
+        fail_on("{width,height}", fmt::format("{}x{}: width and height must be 1 to 16384", o.width, o.height));
     const Framing& f = o.framing;
     if (!std::isfinite(f.azimuth) || !(f.elevation >= -90 && f.elevation <= 90))
-        fail(fmt::format("view {},{}: the azimuth must be finite and the elevation in [-90, 90]", f.azimuth,
-                         f.elevation));
-    if (!(f.fov_y > 0 && f.fov_y < 180)) fail(fmt::format("fov {}: must lie in (0, 180) degrees", f.fov_y));
+        fail_on("framing.{azimuth,elevation}",
+                fmt::format("{},{}: the azimuth must be finite and the elevation in [-90, 90]", f.azimuth,
+                            f.elevation));
+    if (!(f.fov_y > 0 && f.fov_y < 180))
+        fail_on("framing.fov_y", fmt::format("{}: must lie in (0, 180) degrees", f.fov_y));
     if (!(f.distance > 0) || !std::isfinite(f.distance))
-        fail(fmt::format("distance {}: must be a positive multiple of the fitting distance", f.distance));
+        fail_on("framing.distance", fmt::format("{}: must be a positive multiple of the fitting distance", f.distance));
     if (o.samples != 1 && o.samples != 4 && o.samples != 16)
-        fail(fmt::format("aa {}: samples per pixel must be 1, 4 or 16", o.samples));
+        fail_on("samples", fmt::format("{}: samples per pixel must be 1, 4 or 16", o.samples));
     const int factor = supersampling_factor(o.samples);
     if (std::max(o.width, o.height) * factor > 32768)
-        fail(fmt::format("size {}x{} with {} samples: the supersampled frame exceeds 32768 pixels", o.width, o.height,
-                         o.samples));
-    if (o.checker_squares < 1) fail(fmt::format("uv-checker {}: needs at least 1 square per unit", o.checker_squares));
+        fail_on("{width,height}", fmt::format("{}x{} with {} samples: the supersampled frame exceeds 32768 pixels",
+                                              o.width, o.height, o.samples));
+    if (o.checker_squares < 1)
+        fail_on("checker_squares", fmt::format("{}: needs at least 1 square per unit", o.checker_squares));
     if (!std::isfinite(length(o.light)) || !(length(o.light) > 0)) fail("the light direction must be finite, not zero");
     for (double term : {o.ambient, o.diffuse, o.specular, o.shininess})
         if (!(term >= 0) || !std::isfinite(term)) fail("shading terms must be finite and not negative");
     if (!std::isfinite(o.bump_scale)) fail("the bump scale must be finite");
     if (!(o.reflectance >= 0 && o.reflectance <= 1))
-        fail(fmt::format("reflectance {}: must lie in [0, 1]", o.reflectance));
+        fail_on("reflectance", fmt::format("{}: must lie in [0, 1]", o.reflectance));
     if (!(o.ior >= 0.1 && o.ior <= 10))
-        fail(fmt::format("refract {}: the index of refraction must lie in [0.1, 10]", o.ior));
+        fail_on("ior", fmt::format("{}: the index of refraction must lie in [0.1, 10]", o.ior));
     if (o.shadow_size < 16 || o.shadow_size > 8192)
-        fail(fmt::format("shadow size {}: must be 16 to 8192 texels", o.shadow_size));
+        fail_on("shadow_size", fmt::format("{}: must be 16 to 8192 texels", o.shadow_size));
     if (o.normal_map && o.bump) fail("a normal map and a bump map cannot be combined: give one");
 }
 

@@ -1,0 +1,61 @@
+// Option errors name the RenderOptions and ContactSheetOptions fields they
+// begin with, as a library caller knows them; plain descriptions name none.
+#include <meshtex/raster.h>
+
+#include <gtest/gtest.h>
+
+namespace meshtex {
+namespace {
+
+using Strings = std::vector<std::string>;
+
+template <class Body>
+std::pair<std::string, Strings> error_of(Body body) {
+    try {
+        body();
+    } catch (const Error& e) {
+        EXPECT_EQ(e.status(), ExitStatus::Usage);
+        return {e.what(), e.parameters()};
+    }
+    return {};
+}
+
+template <class Set>
+std::pair<std::string, Strings> rejection(Set set) {
+    raster::RenderOptions o;
+    set(o);
+    return error_of([&] { raster::check_render_options(o); });
+}
+
+TEST(RenderMessages, OptionErrorsNameTheFields) {
+    EXPECT_EQ(rejection([](raster::RenderOptions& o) { o.width = 0; }),
+              std::pair(std::string("raster::RenderOptions::{width,height} 0x512: width and height must be 1 to 16384"),
+                        Strings{"raster::RenderOptions::{width,height}"}));
+    EXPECT_EQ(rejection([](raster::RenderOptions& o) { o.framing.elevation = 100; }),
+              std::pair(std::string("raster::RenderOptions::framing.{azimuth,elevation} 30,100: the azimuth must be "
+                                    "finite and the elevation in [-90, 90]"),
+                        Strings{"raster::RenderOptions::framing.{azimuth,elevation}"}));
+    EXPECT_EQ(rejection([](raster::RenderOptions& o) { o.framing.fov_y = 0; }),
+              std::pair(std::string("raster::RenderOptions::framing.fov_y 0: must lie in (0, 180) degrees"),
+                        Strings{"raster::RenderOptions::framing.fov_y"}));
+    EXPECT_EQ(rejection([](raster::RenderOptions& o) { o.samples = 3; }),
+              std::pair(std::string("raster::RenderOptions::samples 3: samples per pixel must be 1, 4 or 16"),
+                        Strings{"raster::RenderOptions::samples"}));
+    EXPECT_EQ(rejection([](raster::RenderOptions& o) { o.ior = 20; }),
+              std::pair(std::string("raster::RenderOptions::ior 20: the index of refraction must lie in [0.1, 10]"),
+                        Strings{"raster::RenderOptions::ior"}));
+    EXPECT_EQ(rejection([](raster::RenderOptions& o) { o.bump_scale = HUGE_VAL; }),
+              std::pair(std::string("the bump scale must be finite"), Strings{}));
+}
+
+TEST(RenderMessages, ContactSheetErrorsNameTheFields) {
+    EXPECT_EQ(error_of([] { raster::check_contact_sheet({}, {.views = 0}); }),
+              std::pair(std::string("raster::ContactSheetOptions::views 0: a contact sheet has 1 to 64 views"),
+                        Strings{"raster::ContactSheetOptions::views"}));
+    EXPECT_EQ(error_of([] { raster::check_contact_sheet({}, {.views = 2, .gutter = 300}); }),
+              std::pair(std::string("raster::ContactSheetOptions::gutter 300: must be 0 to 256 pixels"),
+                        Strings{"raster::ContactSheetOptions::gutter"}));
+}
+
+}  // namespace
+}  // namespace meshtex
