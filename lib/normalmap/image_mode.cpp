@@ -42,7 +42,9 @@ struct Kernel {
 
 void check_image_options(const ImageOptions& o) {
     if (o.bits != 8 && o.bits != 16 && o.bits != 32)
-        throw Error(ExitStatus::Usage, "", fmt::format("bits must be 8, 16 or 32, not {}", o.bits));
+        throw Error(ExitStatus::Usage, "",
+                    fmt::format("normalmap::ImageOptions::bits must be 8, 16 or 32, not {}", o.bits))
+            .naming({"normalmap::ImageOptions::bits"});
     for (double v : {o.height_range, o.texel_width, o.texel_height, o.strength})
         if (!std::isfinite(v)) throw Error(ExitStatus::Usage, "", "height range, texel size and strength must be finite");
     if (!(o.texel_width > 0 && o.texel_height > 0))

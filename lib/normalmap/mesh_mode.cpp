@@ -56,7 +56,9 @@ Frame uv_frame(const Mesh& m, size_t f, Vec3 normal) {
 void check_mesh_options(const MeshOptions& options) {
     check_image_options(options.image);
     if (options.padding < 0 || options.padding > 4096)
-        throw Error(ExitStatus::Usage, "", fmt::format("padding must be 0 to 4096 texels, not {}", options.padding));
+        throw Error(ExitStatus::Usage, "",
+                    fmt::format("normalmap::MeshOptions::padding must be 0 to 4096 texels, not {}", options.padding))
+            .naming({"normalmap::MeshOptions::padding"});
 }
 
 MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, const MeshOptions& options,
