@@ -40,14 +40,15 @@ FindingSink::FindingSink(FileReport& report, const Settings& settings)
 
 int FindingSink::rule(const char* code) const { return int(rule_index(code)); }
 
-void FindingSink::add_message(int rule, std::string message, std::string pointer) {
+void FindingSink::add_message(int rule, std::string message, std::string pointer, std::vector<std::string> parameters) {
     if (!enabled_[rule]) return;
     ++report_.counts[severity_[rule]];
     if (listing_full()) {
         report_.truncated = true;
         return;
     }
-    report_.findings.push_back({rules()[rule].code, severity_[rule], std::move(message), std::move(pointer)});
+    report_.findings.push_back(
+        {rules()[rule].code, severity_[rule], std::move(message), std::move(pointer), std::move(parameters)});
 }
 
 void FindingSink::finish() {
@@ -56,13 +57,17 @@ void FindingSink::finish() {
 }
 
 void validate_settings(const Settings& settings) {
-    auto known = [](const std::string& code, const char* where) {
+    // Each message names the field it is about (core.h, above Error).
+    auto known = [](const std::string& code, const std::string& field) {
+        const std::string parameter = "check::Settings::" + field;
         if (!find_rule(code))
-            throw Error(ExitStatus::Usage, "", fmt::format("unknown rule {} in {} (see --list-rules)", code, where));
+            throw Error(ExitStatus::Usage, "",
+                        fmt::format("unknown rule {} in {} (see check::rules())", code, parameter))
+                .naming({parameter, "check::rules()"});
     };
     for (const std::string& code : settings.ignore) known(code, "ignore");
     for (const std::string& code : settings.only) known(code, "only");
-    for (const auto& [code, severity] : settings.overrides) known(code, "override");
+    for (const auto& [code, severity] : settings.overrides) known(code, "overrides");
     validate_thresholds(settings.thresholds);
 }
 

@@ -21,7 +21,9 @@ SolidExpression compile(std::string_view text) {
     try {
         return SolidExpression(expression);
     } catch (const Error& e) {
-        throw Error(ExitStatus::Usage, "", fmt::format("texture '{}': {}", expression, e.what()));
+        throw Error(ExitStatus::Usage, "", fmt::format("texture::SolidTexture(texture) '{}': {}", expression, e.what()))
+            .naming({"texture::SolidTexture(texture)"})
+            .naming(e.parameters());
     }
 }
 
@@ -41,7 +43,8 @@ SolidTexture::SolidTexture(std::string_view texture, Ramp ramp, Space space, con
     const Vec3 size = bounds.size();
     const double longest = std::max({size.x, size.y, size.z});
     if (bounds.empty() || !std::isfinite(longest))
-        throw Error(ExitStatus::InvalidInput, "", "--space normalised needs a finite, non-empty bounding box");
+        throw Error(ExitStatus::InvalidInput, "", "texture::Space::Normalised needs a finite, non-empty bounding box")
+            .naming({"texture::Space::Normalised"});
     origin_ = bounds.min;
     // A flat or point-like mesh keeps unit scale rather than dividing by 0.
     scale_ = longest > 0 ? 1 / longest : 1;
