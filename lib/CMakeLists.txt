@@ -34,7 +34,7 @@ target_link_libraries(meshtex-image-codec PRIVATE OpenImageIO::OpenImageIO fmt::
 add_library(meshtex_image STATIC io/image_loader.cpp)
 target_link_libraries(meshtex_image PUBLIC meshtex)
 add_dependencies(meshtex_image meshtex-image-codec)
-# Third-party headers stay inside the modules (see DESIGN.md); the adapter
+# Third-party headers stay inside the modules (see docs/architecture.md); the adapter
 # headers in include/meshtex/adapters/ are the exception and link on demand.
 target_compile_definitions(meshtex PRIVATE _USE_MATH_DEFINES)
 

@@ -169,6 +169,19 @@ void add_counts(cli::JsonObject& report, const std::vector<check::FileReport>& r
         report.set(fmt::format("/counts/{}s", check::name(s)), total[s]);
 }
 
+// The settings' errors name them as the flags and the config keys both
+// spell them (without dashes), as they always have.
+void bind_setting_names(cli::Program& program) {
+    program.bind_parameters({{"check::rules()", "--list-rules"},
+                             {"check::Settings::ignore", "ignore"},
+                             {"check::Settings::only", "only"},
+                             {"check::Settings::overrides", "override"}});
+    for (const check::ThresholdSpec& spec : check::threshold_specs()) {
+        const std::string parameter = check::threshold_parameter(spec);
+        program.bind_parameters({{parameter, spec.key}});
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -176,6 +189,7 @@ int main(int argc, char** argv) {
     cli::Program program("meshtex-check", "Validate meshes and images for CI: rules with codes and severities.");
     Flags f;
     add_flags(program.app(), f);
+    bind_setting_names(program);
     return program.run(argc, argv, [&]() -> int {
         if (f.rules_only) {
             list_rules(f.format);

@@ -3,7 +3,7 @@
 // level-0 texels, lambda = log2(rho_max) (isotropic) or log2(rho_max / eta)
 // with N = ceil(eta) probes (anisotropic), clamping, and trilinear blending
 // of floor(lambda) and the next level. Texel coordinates follow the
-// convention of DESIGN.md (Vulkan's i0 = floor(u W - 0.5)). Texel positions
+// convention of docs/architecture.md (Vulkan's i0 = floor(u W - 0.5)). Texel positions
 // are computed in double so that large UVs keep sub-texel precision;
 // weights and sums are float.
 #include <meshtex/texture.h>

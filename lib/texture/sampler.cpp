@@ -1,6 +1,6 @@
 // Point sampling with nearest, bilinear and bicubic (Keys a = -0.5)
 // filters. Positions are converted to continuous texel coordinates, in
-// which texel i's centre is at x = i (DESIGN.md, conventions).
+// which texel i's centre is at x = i (docs/architecture.md).
 #include <meshtex/texture.h>
 
 #include <algorithm>

@@ -189,6 +189,7 @@ TEST(CheckThresholds, RangesSayWhatTheyAllow) {
         check::validate_thresholds(t);
         FAIL() << "tiny-component 1 accepted";
     } catch (const Error& e) {
-        EXPECT_STREQ(e.what(), "tiny-component must be in [0, 1)");
+        EXPECT_STREQ(e.what(), "check::Thresholds::tiny_component must be in [0, 1)");
+        EXPECT_EQ(e.parameters(), std::vector<std::string>{"check::Thresholds::tiny_component"});
     }
 }

@@ -99,16 +99,19 @@ TEST(ImageEncoding, ColourIsSrgbInIntegerFilesAndLinearInFloatOnes) {
     }
 }
 
+// io's messages name pixel_type_for_bits's arguments; a program binds them
+// to --image-format and --bits (bake, normalmap).
 TEST(ImageEncoding, FormatsAndDepthsItCannotWriteAreUsageErrors) {
     EXPECT_EQ(error_of([] { cli::image_encoding("a.jpg", "", 0, ImageContent::Data, "a normal map"); }),
               std::make_pair(ExitStatus::Usage,
-                             std::string("cannot write a normal map as 'jpg': use png, exr or tif (or --image-format)")));
+                             std::string("cannot write a normal map as 'jpg': use png, exr or tif (or "
+                                         "pixel_type_for_bits(format))")));
     // --image-format is taken as given here, not case-folded.
     EXPECT_EQ(error_of([] { cli::image_encoding("-", "PNG", 0, ImageContent::Data, "a map"); }).first,
               ExitStatus::Usage);
     EXPECT_EQ(error_of([] { cli::image_encoding("a.exr", "", 8, ImageContent::Data, "a map"); }),
               std::make_pair(ExitStatus::Usage,
-                             std::string("--bits 8 does not fit exr: png takes 8 or 16, exr 16 (half) or 32, tif 8, "
+                             std::string("pixel_type_for_bits(bits) 8 does not fit exr: png takes 8 or 16, exr 16 (half) or 32, tif 8, "
                                          "16 or 32")));
     EXPECT_EQ(error_of([] { cli::image_encoding("a.png", "", 32, ImageContent::Colour, "a map"); }).first,
               ExitStatus::Usage);

@@ -1,4 +1,4 @@
-# The program contract of DESIGN.md: help, version, usage errors, the error
+# The program contract of meshtex(7) (man/meshtex.7): help, version, usage errors, the error
 # format and exit statuses, shared by every program.
 source "$(dirname "$0")/lib/common.bash"
 

@@ -134,7 +134,8 @@ struct ThresholdInterval {
 // and --KEY as a flag), the member(s) it sets, the values it allows and its
 // --help text. Its default is the member's initial value in Thresholds.
 struct ThresholdSpec {
-    const char* key;   // "tiny-component"
+    const char* key;     // "tiny-component": the config key (and, with dashes, the flag)
+    const char* field;   // "tiny_component": the Thresholds member(s) its errors name
     // A switch (a flag; true or false in a config), an integer, a number, or
     // an interval whose ends must both lie in `allowed`, MIN <= MAX.
     std::variant<bool Thresholds::*, int Thresholds::*, double Thresholds::*, ThresholdInterval> member;
@@ -145,10 +146,14 @@ struct ThresholdSpec {
 // Every threshold, in the order of meshtex-check --help. The config reader,
 // validate_settings and the program's flags all read this table.
 std::span<const ThresholdSpec> threshold_specs();
+// The parameter a threshold's errors name, as a library caller knows it
+// (core.h, above Error): "check::Thresholds::tiny_component".
+std::string threshold_parameter(const ThresholdSpec& spec);
 // The threshold with `key`, or nullptr.
 const ThresholdSpec* find_threshold(std::string_view key);
 // Throws Error(Usage) for the first threshold, in table order, outside its
-// allowed range: "tiny-component must be in [0, 1)".
+// allowed range, naming its threshold_parameter:
+// "check::Thresholds::tiny_component must be in [0, 1)".
 void validate_thresholds(const Thresholds& thresholds);
 
 struct Settings {

@@ -1,9 +1,10 @@
-// meshtex cli: the contract every program keeps (DESIGN.md, "The contract of
-// every program"), implemented once. A program constructs a Program, adds its
-// own flags, and calls run() with a body that reads inputs, calls the library
-// and stages outputs through the Program; everything else — flag parsing,
-// exit statuses, the one-line error format, -q/-v, progress, --report,
-// --depfile, --threads, --version, atomic output and pipes — happens here.
+// meshtex cli: the contract every program keeps (man/meshtex.7, and
+// docs/architecture.md, "How a program is built"), implemented once. A
+// program constructs a Program, adds its own flags, and calls run() with a
+// body that reads inputs, calls the library and stages outputs through the
+// Program; everything else — flag parsing, exit statuses, the one-line error
+// format, -q/-v, progress, --report, --depfile, --threads, --version, atomic
+// output and pipes — happens here.
 #pragma once
 
 #include <meshtex/core.h>

@@ -1,7 +1,7 @@
 // meshtex raster: triangles onto a texel grid, the core the bakers share
 // (the screen-space rules run in texel space with w = 1, as lightmap
 // bakers do). Texel space has x to the right and y down, texel (i, j) covering
-// [i, i+1) x [j, j+1) with its centre at (i + 0.5, j + 0.5), the DESIGN.md
+// [i, i+1) x [j, j+1) with its centre at (i + 0.5, j + 0.5), the docs/architecture.md
 // convention (u = (i + 0.5) / W, v = 1 - (j + 0.5) / H).
 #pragma once
 

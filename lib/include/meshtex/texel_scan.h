@@ -4,7 +4,7 @@
 // meshtex-check's UV_OVERLAP rule: they differ only in the EdgeRule and
 // TexelWrap they ask for and in the sink that takes the spans.
 //
-// Texel space as in DESIGN.md: texel (i, j) covers [i, i + 1) x [j, j + 1)
+// Texel space as in docs/architecture.md: texel (i, j) covers [i, i + 1) x [j, j + 1)
 // and has its centre at (i + 0.5, j + 0.5). Rows may count down from the
 // top (images) or up from v = 0 (the overlap tests); "top" below means the
 // smaller y.

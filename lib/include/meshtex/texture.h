@@ -1,6 +1,6 @@
 // meshtex texture: sampling images at UV coordinates. Point samplers
 // (nearest, bilinear, bicubic) with repeat / clamp / mirror wrap, in the
-// texel convention of DESIGN.md: texel (i, j), row j counted from the top,
+// texel convention of docs/architecture.md: texel (i, j), row j counted from the top,
 // has its centre at u = (i + 0.5) / W, v = 1 - (j + 0.5) / H, so sampling at
 // a texel centre returns that texel's value under every filter.
 //
