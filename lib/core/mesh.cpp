@@ -99,10 +99,7 @@ std::vector<Vec3> smooth_vertex_normals(const Mesh& mesh, const std::vector<Vec3
         for (uint32_t c = begin; c < mesh.face_offsets[f + 1]; ++c)
             normals[mesh.face_vertices[c]] = normals[mesh.face_vertices[c]] + area;
     }
-    for (Vec3& n : normals) {
-        double l = length(n);
-        n = l > 0 ? n * (1 / l) : Vec3{};
-    }
+    for (Vec3& n : normals) n = normalized(n);
     return normals;
 }
 

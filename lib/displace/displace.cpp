@@ -12,11 +12,6 @@
 
 namespace meshtex::displace {
 
-static Vec3 normalized(Vec3 v) {
-    double l = length(v);
-    return l > 0 ? v * (1 / l) : Vec3{};
-}
-
 // Calls visit(vertex, value index) once for each distinct value (compared by
 // content, so duplicated values count once) that a vertex's corners use.
 template <class Visit>

@@ -217,9 +217,8 @@ bool is_ascii(std::string_view bytes) {
 }
 
 Vec3 facet_normal(const Vec3& a, const Vec3& b, const Vec3& c) {
-    Vec3 n = cross(b - a, c - a);
-    double l = length(n);
-    return l > 0 && std::isfinite(l) ? n * (1 / l) : Vec3{};
+    const Vec3 n = cross(b - a, c - a);
+    return std::isfinite(length(n)) ? normalized(n) : Vec3{};
 }
 
 void put_float(char*& p, double value) {

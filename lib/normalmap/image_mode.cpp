@@ -106,8 +106,7 @@ Image normal_map_from_height(const Image& height, const ImageOptions& options, c
 
 Vec3 decode_normal(const Image& map, int x, int y) {
     Vec3 n{map.at(x, y, 0) * 2.0 - 1, map.at(x, y, 1) * 2.0 - 1, map.at(x, y, 2) * 2.0 - 1};
-    double l = length(n);
-    return l > 0 ? n * (1 / l) : n;
+    return normalized(n, n);
 }
 
 }  // namespace meshtex::normalmap

@@ -18,10 +18,9 @@ namespace meshtex::normalmap {
 
 namespace {
 
-Vec3 unit_or(Vec3 v, Vec3 fallback) {
-    double l = length(v);
-    return l > 0 && std::isfinite(l) ? v * (1 / l) : fallback;
-}
+// Unit v, or fallback also where v's length overflows (normalized() lets
+// that through).
+Vec3 unit_or(Vec3 v, Vec3 fallback) { return std::isfinite(length(v)) ? normalized(v, fallback) : fallback; }
 
 Vec3 corner_normal(const Mesh& m, size_t c) {
     const double* n = m.normal.value(m.normal.indices[c]);

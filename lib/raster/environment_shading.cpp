@@ -11,20 +11,15 @@ namespace meshtex::raster::detail {
 
 namespace {
 
-Vec3 normalized(Vec3 v) {
-    const double l = length(v);
-    return l > 0 ? v * (1 / l) : v;
-}
-
 Vec3 reflection(Vec3 eye, Vec3 p, Vec3 n) {
-    const Vec3 v = normalized(eye - p);
+    const Vec3 v = normalized(eye - p, eye - p);
     return n * (2 * dot(n, v)) - v;
 }
 
 // Where the view ray goes on from the surface: refracted, or reflected
 // under total internal reflection (where the light does go).
 Vec3 transmission(Vec3 eye, Vec3 p, Vec3 n, double ior) {
-    const Vec3 incident = normalized(p - eye);
+    const Vec3 incident = normalized(p - eye, p - eye);
     if (const std::optional<Vec3> t = refract_direction(incident, n, ior)) return *t;
     return n * (-2 * dot(n, incident)) + incident;
 }
@@ -36,8 +31,8 @@ Vec3 transmission(Vec3 eye, Vec3 p, Vec3 n, double ior) {
 template <class Direction>
 Vec3 filtered_lookup(const texture::Environment& environment, const SurfacePoint& s, Direction&& direction) {
     auto across = [&](Vec3 dp, Vec3 dn) {
-        return direction(s.p + dp * 0.5, normalized(s.n + dn * 0.5)) -
-               direction(s.p - dp * 0.5, normalized(s.n - dn * 0.5));
+        const Vec3 n1 = s.n + dn * 0.5, n0 = s.n - dn * 0.5;
+        return direction(s.p + dp * 0.5, normalized(n1, n1)) - direction(s.p - dp * 0.5, normalized(n0, n0));
     };
     return environment.radiance(direction(s.p, s.n), across(s.dp_dx, s.dn_dx), across(s.dp_dy, s.dn_dy));
 }
@@ -46,7 +41,7 @@ Vec3 filtered_lookup(const texture::Environment& environment, const SurfacePoint
 
 Vec3 environment_term(const RenderOptions& options, const SurfacePoint& s, Vec3 eye, Vec3 lit) {
     const texture::Environment& environment = *options.environment;
-    const double nv = std::max(0.0, dot(s.n, normalized(eye - s.p)));
+    const double nv = std::max(0.0, dot(s.n, normalized(eye - s.p, eye - s.p)));
     auto reflected = [&] {
         return filtered_lookup(environment, s, [&](Vec3 p, Vec3 n) { return reflection(eye, p, n); });
     };

@@ -17,11 +17,6 @@ namespace meshtex::raster {
 
 namespace {
 
-Vec3 normalized(Vec3 v) {
-    const double l = length(v);
-    return l > 0 ? v * (1 / l) : v;
-}
-
 int supersampling_factor(int samples) { return samples == 16 ? 4 : samples == 4 ? 2 : 1; }
 
 }  // namespace
@@ -105,7 +100,8 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     else
         fill(frame, options.background);
     const Camera& cam = result.camera;
-    const Vec3 light = normalized(cam.right * options.light.x + cam.up * options.light.y + cam.back * options.light.z);
+    const Vec3 to_light = cam.right * options.light.x + cam.up * options.light.y + cam.back * options.light.z;
+    const Vec3 light = normalized(to_light, to_light);
     std::optional<detail::ShadowMap> shadow;
     if (options.shadows && options.view != PreviewView::Normals)
         shadow.emplace(mesh.positions, scene.indices, light, options.shadow_size);

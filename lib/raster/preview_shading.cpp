@@ -12,11 +12,6 @@ namespace meshtex::raster::detail {
 
 namespace {
 
-Vec3 normalized(Vec3 v) {
-    const double l = length(v);
-    return l > 0 ? v * (1 / l) : v;
-}
-
 // The mean of the square wave +1 on [2k, 2k + 1), -1 on [2k + 1, 2k + 2) over
 // [x - w/2, x + w/2], from its integral, the triangle wave.
 double filtered_square(double x, double w) {
@@ -57,7 +52,7 @@ void Shading::operator()(const Fragment& f, float* out) const {
     Vec3 m = interpolate(f, t.n[0], t.n[1], t.n[2]);
     const bool degenerate_normal = !(length(m) > 1e-12);
     if (degenerate_normal) m = cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
-    const Vec3 geometric = normalized(m);
+    const Vec3 geometric = normalized(m, m);
     Vec3 n = geometric;
     if (options.normal_map) n = normal_mapped(f, t, n);
     if (options.bump) n = bumped(f, t, n);
@@ -151,14 +146,15 @@ Vec3 Shading::normal_mapped(const Fragment& f, const Tri& t, Vec3 n) const {
     } else {
         Vec3 pu, pv;
         if (!surface_derivatives(t, pu, pv)) return n;
-        tangent = normalized(pu - n * dot(n, pu));
+        const Vec3 across = pu - n * dot(n, pu);
+        tangent = normalized(across, across);
         bitangent = cross(n, tangent) * (dot(cross(pu, pv), n) < 0 ? -1 : 1);
     }
     float texel[16];
     sample_map(*options.normal_map, f, t, texel);
     const double tx = texel[0] * 2.0 - 1, ty = (texel[1] * 2.0 - 1) * (options.normal_map_y_down ? -1 : 1),
                  tz = texel[2] * 2.0 - 1;
-    const Vec3 mapped = normalized(tangent * tx + bitangent * ty + frame_n * tz);
+    const Vec3 mapped = normalized(tangent * tx + bitangent * ty + frame_n * tz, n);
     return length(mapped) > 0 ? mapped : n;
 }
 
@@ -186,11 +182,11 @@ Vec3 Shading::bumped(const Fragment& f, const Tri& t, Vec3 n) const {
     // Blinn 1978 with N = P_u x P_v; sigma keeps N' on the side of n for mirrored UVs.
     const double sigma = dot(cross(pu, pv), n) < 0 ? -1 : 1;
     const Vec3 perturbed = n * length(cross(pu, pv)) + (cross(n, pv) * hu - cross(n, pu) * hv) * sigma;
-    return length(perturbed) > 0 ? normalized(perturbed) : n;
+    return normalized(perturbed, n);
 }
 
 Vec3 Shading::lit(const Fragment& f, const Tri& t, Vec3 p, Vec3 n, Vec3 geometric_n, Vec3 albedo) const {
-    const Vec3 v = normalized(eye - p);
+    const Vec3 v = normalized(eye - p, eye - p);
     const double nl = dot(n, light);
     double k = options.ambient;
     Vec3 highlight{};
@@ -209,7 +205,7 @@ Vec3 Shading::lit(const Fragment& f, const Tri& t, Vec3 p, Vec3 n, Vec3 geometri
                 sample_map(*options.specular_map, f, t, texel);
                 colour = rgb(texel, options.specular_map->channels());
             }
-            const double nh = std::max(0.0, dot(n, normalized(light + v)));
+            const double nh = std::max(0.0, dot(n, normalized(light + v, light + v)));
             const double norm = (exponent + 8) / (8 * std::numbers::pi);   // Giesen 2009
             highlight = colour * (options.specular * norm * highlight_power(nh, exponent) * visible);
         }

@@ -23,11 +23,6 @@ using PointDescriptor = Bfr::Surface<double>::PointDescriptor;
 
 Vec3 to_vec(const double* p) { return {p[0], p[1], p[2]}; }
 
-Vec3 unit_or_zero(Vec3 v) {
-    double l = length(v);
-    return l > 0 ? v * (1 / l) : Vec3{};
-}
-
 }  // namespace
 
 LimitSurface::LimitSurface(const Mesh& mesh, const SubdivideOptions& options, const std::string& name)
@@ -77,7 +72,7 @@ LimitPoint LimitSurface::Face::evaluate(const double st[2]) const {
     vertex_.Evaluate(st, vertex_points_.data(), xyz, p, du, dv);
     LimitPoint point;
     point.position = to_vec(p);
-    point.normal = unit_or_zero(cross(to_vec(du), to_vec(dv)));
+    point.normal = normalized(cross(to_vec(du), to_vec(dv)));
     if (point.normal == Vec3{}) {
         // A degenerate tangent plane (a collapsed corner): take the normal a
         // hair inside the face, where the derivatives are independent.
@@ -85,7 +80,7 @@ LimitPoint LimitSurface::Face::evaluate(const double st[2]) const {
         parameterization().GetCenterCoord(centre);
         for (int i = 0; i < 2; ++i) nudged[i] = st[i] + 1e-7 * (centre[i] - st[i]);
         vertex_.Evaluate(nudged, vertex_points_.data(), xyz, p, du, dv);
-        point.normal = unit_or_zero(cross(to_vec(du), to_vec(dv)));
+        point.normal = normalized(cross(to_vec(du), to_vec(dv)));
     }
     if (has_uv_) uv_.Evaluate(st, uv_points_.data(), PointDescriptor(2), point.uv);
     return point;

@@ -76,11 +76,6 @@ std::vector<Index> descendants(const Refiner& refiner, int from, int to) {
     return vertex;
 }
 
-Vec3 unit(Vec3 v) {
-    double n = length(v);
-    return n > 0 ? v * (1.0 / n) : v;
-}
-
 void copy_faces(const Far::TopologyLevel& level, Mesh& out) {
     out.face_offsets.assign(1, 0);
     out.face_offsets.reserve(size_t(level.GetNumFaces()) + 1);
@@ -221,7 +216,7 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
             out.normal.values.resize(out.positions.size() * 3);
             for (size_t v = 0; v < out.positions.size(); ++v) {
                 const double *a = du[child[v]].v, *b = dv[child[v]].v;
-                Vec3 n = unit(cross({a[0], a[1], a[2]}, {b[0], b[1], b[2]}));
+                const Vec3 c = cross({a[0], a[1], a[2]}, {b[0], b[1], b[2]}), n = normalized(c, c);
                 std::copy_n(&n.x, 3, out.normal.values.data() + v * 3);
             }
             out.normal.indices.assign(out.face_vertices.begin(), out.face_vertices.end());
@@ -240,7 +235,7 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
         auto normals = refine_values<3>(*refiner, result.levels, result.levels, channel_values<3>(mesh.normal),
                                         topology.normal_channel).second;
         for (Value<3>& n : normals) {
-            Vec3 u = unit({n.v[0], n.v[1], n.v[2]});
+            const Vec3 refined{n.v[0], n.v[1], n.v[2]}, u = normalized(refined, refined);
             n = {{u.x, u.y, u.z}};
         }
         copy_channel(out_level, topology.normal_channel, normals, out.normal);

@@ -3,8 +3,6 @@
 
 namespace meshtex::uv {
 
-static Vec3 normalized(Vec3 v) { return v * (1.0 / length(v)); }
-
 // The world axis least aligned with `axis`; the first of x, y, z on a tie,
 // so the usual axes get the usual seams (y -> x, z -> x, x -> y).
 static Vec3 least_aligned_world_axis(Vec3 axis) {

@@ -41,6 +41,21 @@ inline Vec3 cross(Vec3 a, Vec3 b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline double length(Vec3 v) { return std::sqrt(dot(v, v)); }
+
+// v scaled to unit length, as v * (1 / length(v)). A vector with no length
+// to divide by gives `fallback` instead (the zero vector unless one is given;
+// pass v itself to keep such a vector as it is): length 0, which includes a
+// vector so short that its squared length underflows (every component below
+// about 1e-162 in magnitude), and NaN, from a NaN component. Overflow is not
+// caught: where the squared length is infinite (a component beyond about
+// 1e154 in magnitude, or infinite) the result is 0 in each finite component
+// and NaN in each infinite one, so a caller that can meet such vectors tests
+// std::isfinite(length(v)) first. Cost: a square root and a division.
+inline Vec3 normalized(Vec3 v, Vec3 fallback = {}) {
+    const double l = length(v);
+    return l > 0 ? v * (1 / l) : fallback;
+}
+
 inline double cross2(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 
 // ---------------------------------------------------------------------------
