@@ -4,6 +4,8 @@
 #include <meshtex/bake.h>
 #include <meshtex/solid.h>
 
+#include "fixtures/error_of.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,17 +13,8 @@
 namespace meshtex {
 namespace {
 
-using Strings = std::vector<std::string>;
-
-template <class Body>
-std::pair<std::string, Strings> error_of(Body body) {
-    try {
-        body();
-    } catch (const Error& e) {
-        return {e.what(), e.parameters()};
-    }
-    return {};
-}
+using meshtex::test_support::Strings;
+using meshtex::test_support::error_of;
 
 TEST(BakeMessages, OptionErrorsNameTheFields) {
     EXPECT_EQ(error_of([] { bake::check_bake_options({.width = 0, .height = 4}); }),

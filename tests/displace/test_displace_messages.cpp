@@ -2,6 +2,8 @@
 // settings they are about, as a library caller knows them.
 #include <meshtex/displace.h>
 
+#include "fixtures/error_of.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,18 +12,8 @@ namespace meshtex {
 namespace {
 
 using displace::DisplaceOptions;
-using Strings = std::vector<std::string>;
-
-// The message and parameters of the Error `body` throws.
-template <class Body>
-std::pair<std::string, Strings> error_of(Body body) {
-    try {
-        body();
-    } catch (const Error& e) {
-        return {e.what(), e.parameters()};
-    }
-    return {};
-}
+using meshtex::test_support::Strings;
+using meshtex::test_support::error_of;
 
 // Default options changed by `set` (designated initializers would leave the
 // sampler and subdivision members to warnings).

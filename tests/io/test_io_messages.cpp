@@ -2,23 +2,16 @@
 // it (pixel_type_for_bits(bits), detect_mesh_format(declared)).
 #include <meshtex/io.h>
 
+#include "fixtures/error_of.h"
+
 #include <gtest/gtest.h>
 
 using namespace meshtex;
 
 namespace {
 
-using Strings = std::vector<std::string>;
-
-template <class Body>
-std::pair<std::string, Strings> error_of(Body body) {
-    try {
-        body();
-    } catch (const Error& e) {
-        return {e.what(), e.parameters()};
-    }
-    return {};
-}
+using meshtex::test_support::Strings;
+using meshtex::test_support::error_of;
 
 }  // namespace
 

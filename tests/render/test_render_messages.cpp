@@ -2,29 +2,21 @@
 // begin with, as a library caller knows them; plain descriptions name none.
 #include <meshtex/render.h>
 
+#include "fixtures/error_of.h"
+
 #include <gtest/gtest.h>
 
 namespace meshtex {
 namespace {
 
-using Strings = std::vector<std::string>;
-
-template <class Body>
-std::pair<std::string, Strings> error_of(Body body) {
-    try {
-        body();
-    } catch (const Error& e) {
-        EXPECT_EQ(e.status(), ExitStatus::Usage);
-        return {e.what(), e.parameters()};
-    }
-    return {};
-}
+using meshtex::test_support::Strings;
+using meshtex::test_support::usage_error_of;
 
 template <class Set>
 std::pair<std::string, Strings> rejection(Set set) {
     render::RenderOptions o;
     set(o);
-    return error_of([&] { render::check_render_options(o); });
+    return usage_error_of([&] { render::check_render_options(o); });
 }
 
 TEST(RenderMessages, OptionErrorsNameTheFields) {
@@ -49,10 +41,10 @@ TEST(RenderMessages, OptionErrorsNameTheFields) {
 }
 
 TEST(RenderMessages, ContactSheetErrorsNameTheFields) {
-    EXPECT_EQ(error_of([] { render::check_contact_sheet({}, {.views = 0}); }),
+    EXPECT_EQ(usage_error_of([] { render::check_contact_sheet({}, {.views = 0}); }),
               std::pair(std::string("render::ContactSheetOptions::views 0: a contact sheet has 1 to 64 views"),
                         Strings{"render::ContactSheetOptions::views"}));
-    EXPECT_EQ(error_of([] { render::check_contact_sheet({}, {.views = 2, .gutter = 300}); }),
+    EXPECT_EQ(usage_error_of([] { render::check_contact_sheet({}, {.views = 2, .gutter = 300}); }),
               std::pair(std::string("render::ContactSheetOptions::gutter 300: must be 0 to 256 pixels"),
                         Strings{"render::ContactSheetOptions::gutter"}));
 }
