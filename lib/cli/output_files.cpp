@@ -1,8 +1,12 @@
 // Atomic output: every output is written to a temporary file in the target's
 // directory and renamed into place only when the whole run succeeded, so a
 // failed run leaves no partial file and an existing output is never damaged.
-// rename() within one directory is atomic on POSIX file systems.
+// rename() within one directory is atomic on POSIX file systems. The
+// temporaries are also removed when a signal ends the run, and swept up by
+// the next run when a SIGKILL left them (temporary_files.h).
 #include <meshtex/cli.h>
+
+#include "temporary_files.h"
 
 #include <fmt/format.h>
 
@@ -15,17 +19,6 @@
 #include <cstring>
 
 namespace meshtex::cli {
-
-static std::string directory_of(const std::string& path) {
-    size_t slash = path.find_last_of('/');
-    if (slash == std::string::npos) return ".";
-    return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-static std::string base_of(const std::string& path) {
-    size_t slash = path.find_last_of('/');
-    return slash == std::string::npos ? path : path.substr(slash + 1);
-}
 
 static void write_all(int fd, const std::string& bytes, const std::string& path) {
     size_t done = 0;
@@ -40,10 +33,10 @@ static void write_all(int fd, const std::string& bytes, const std::string& path)
 // Writes `bytes` to a new temporary file in `path`'s directory and returns
 // its name; on failure nothing is left behind.
 static std::string write_temp_beside(const std::string& path, const std::string& bytes) {
-    std::string temp = directory_of(path) + "/." + base_of(path) + ".tmp-XXXXXX";
-    int fd = ::mkstemp(temp.data());
+    std::string temp;
+    int fd = create_temporary(path, temp);
     if (fd < 0) throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot create: {}", std::strerror(errno)));
-    // mkstemp creates 0600; give the file the mode a plain open() would.
+    // The temporary is created 0600; give the file the mode a plain open() would.
     mode_t mask = ::umask(0);
     ::umask(mask);
     ::fchmod(fd, 0666 & ~mask);
@@ -51,20 +44,20 @@ static std::string write_temp_beside(const std::string& path, const std::string&
         write_all(fd, bytes, path);
     } catch (...) {
         ::close(fd);
-        ::unlink(temp.c_str());
+        remove_temporary(temp);
         throw;
     }
     if (::close(fd) != 0) {
-        ::unlink(temp.c_str());
+        remove_temporary(temp);
         throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot write: {}", std::strerror(errno)));
     }
     return temp;
 }
 
 static void rename_into_place(const std::string& temp, const std::string& path) {
-    if (::rename(temp.c_str(), path.c_str()) != 0) {
+    if (commit_temporary(temp, path) != 0) {
         int error = errno;
-        ::unlink(temp.c_str());
+        remove_temporary(temp);
         throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot rename into place: {}", std::strerror(error)));
     }
 }
@@ -82,6 +75,8 @@ void Program::write_file(const std::string& path, std::string bytes) {
     struct stat target{};
     if (::stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
         throw Error(ExitStatus::OutputFailed, path, "is a directory");
+    if (int swept = sweep_stale_temporaries(path))
+        note(path, fmt::format("removed {} temporary file{} that a killed run left", swept, swept == 1 ? "" : "s"));
     std::string temp = write_temp_beside(path, bytes);
     outputs_.push_back({path, std::move(temp), std::move(bytes)});
 }
@@ -102,7 +97,7 @@ void Program::commit_outputs() {
 
 void Program::discard_outputs() {
     for (auto& staged : outputs_)
-        if (!staged.temp.empty()) ::unlink(staged.temp.c_str());
+        if (!staged.temp.empty()) remove_temporary(staged.temp);
     outputs_.clear();
 }
 
@@ -126,6 +121,7 @@ void Program::write_depfile() {
     for (const auto& input : inputs_)
         if (input != "-") rule += " " + make_escape(input);
     rule += "\n";
+    sweep_stale_temporaries(depfile_path_);
     rename_into_place(write_temp_beside(depfile_path_, rule), depfile_path_);
 }
 
