@@ -45,15 +45,14 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({8, 16, 32}))
         ->default_str("8; exr: 16");
     app.add_option("--also-render", preview, "Also write a meshtex-render preview (PNG) with the bake as albedo");
-    // size, samples, tolerance, padding, texture: as the messages have always named them.
     program.bind_parameters({{"pixel_type_for_bits(format)", "--image-format"},
                              {"pixel_type_for_bits(bits)", "--bits"},
-                             {"bake::BakeOptions::{width,height}", "size"},
-                             {"bake::BakeOptions::samples", "samples"},
-                             {"bake::BakeOptions::tolerance", "tolerance"},
-                             {"bake::BakeOptions::padding", "padding"},
+                             {"bake::BakeOptions::{width,height}", "--size"},
+                             {"bake::BakeOptions::samples", "--samples"},
+                             {"bake::BakeOptions::tolerance", "--tolerance"},
+                             {"bake::BakeOptions::padding", "--padding"},
                              {"texture::parse_ramp(text)", "--ramp"},
-                             {"texture::SolidTexture(texture)", "texture"},
+                             {"texture::SolidTexture(texture)", "--texture"},
                              {"texture::Space::Normalised", "--space normalised"}});
 
     return program.run(argc, argv, [&] {

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include <cstdio>
 
 using namespace meshtex;
@@ -19,7 +21,8 @@ int main(int argc, char** argv) {
     cli::Program program("meshtex-diff", "Compare a mesh or an image against a reference, with tolerances.");
     CLI::App& app = program.app();
     std::string a, b, difference_path;
-    double max_distance = 0, hausdorff_error = 1e-9, fail = 1e-6, warn = -1, fail_percent = 0, scale = 1;
+    // hausdorff_error 0: the default, 1e-5 of the reference's diagonal.
+    double max_distance = 0, hausdorff_error = 0, fail = 1e-6, warn = -1, fail_percent = 0, scale = 1;
     bool relative = false;
     app.add_option("REFERENCE", a, "The reference mesh or image")->required();
     app.add_option("OTHER", b, "The mesh or image to compare with it")->required();
@@ -28,9 +31,10 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_flag("--relative", relative,
                  "Meshes: read --max-distance and --hausdorff-error as fractions of the reference's bounding-box diagonal");
-    app.add_option("--hausdorff-error", hausdorff_error, "Meshes: the error bound of the Hausdorff distance")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
+    app.add_option("--hausdorff-error", hausdorff_error,
+                   "Meshes: the error bound of the Hausdorff distance (default 1e-5 of the reference's diagonal; "
+                   "1e-4 of the distance where larger)")
+        ->check(CLI::PositiveNumber);
     app.add_option("--fail", fail, "Images: a texel fails when a channel differs by more than this")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
@@ -87,9 +91,18 @@ int main(int argc, char** argv) {
                 ma = program.read_mesh(a);
                 mb = program.read_mesh(b);
             }
-            double unit = relative ? length(bounding_box(ma.positions).size()) : 1;
+            const double diagonal = diagonal_length(bounding_box(ma.positions));
+            double unit = relative ? diagonal : 1;
+            // The refinement's cost grows as diagonal / bound on surfaces that
+            // coincide but are triangulated differently: 1e-5 takes well under
+            // a second where 1e-9 would take hours.
+            const double bound = hausdorff_error > 0 ? hausdorff_error * unit : 1e-5 * diagonal;
+            if (!std::isfinite(bound))
+                throw Error(ExitStatus::InvalidInput, a,
+                            "the mesh's extent overflows double precision (its diagonal is over 1.8e308), "
+                            "so no error bound can be relative to it");
             Diagnostics diag;
-            diff::MeshDistance d = diff::compare_surfaces(ma, mb, hausdorff_error * unit, a, b, diag);
+            diff::MeshDistance d = diff::compare_surfaces(ma, mb, bound > 0 ? bound : 1e-9, a, b, diag);
             program.print(diag, b);
             double allowed = max_distance * unit;
             passed = d.hausdorff <= allowed + d.error_bound;

@@ -40,9 +40,8 @@ int main(int argc, char** argv) {
                  "Read --tolerance as a fraction of the bounding-box diagonal");
     cli::add_choice(app, "--scheme", options.subdivision.scheme, subdiv::kSchemeNames,
                     "Subdivision scheme with --levels or --tolerance: catmull-clark, loop, bilinear");
-    // scale and midlevel: as the messages have always named them.
-    program.bind_parameters({{"displace::DisplaceOptions::scale", "scale"},
-                             {"displace::DisplaceOptions::midlevel", "midlevel"},
+    program.bind_parameters({{"displace::DisplaceOptions::scale", "--scale"},
+                             {"displace::DisplaceOptions::midlevel", "--midlevel"},
                              {"displace::DisplaceOptions::levels", "--levels"},
                              {"displace::DisplaceOptions::tolerance", "--tolerance"},
                              {"displace::DisplaceOptions::tolerance_relative", "--tolerance-relative"},

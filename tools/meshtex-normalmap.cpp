@@ -61,11 +61,10 @@ int main(int argc, char** argv) {
     app.add_option("--bits", bits, "Output depth: 8 or 16 (png, tif), 16 = half or 32 = float (exr, tif)")
         ->check(CLI::IsMember({8, 16, 32}))
         ->default_str("8; exr: 16");
-    // padding: as its message has always named it.
     program.bind_parameters({{"pixel_type_for_bits(format)", "--image-format"},
                              {"pixel_type_for_bits(bits)", "--bits"},
                              {"normalmap::ImageOptions::bits", "--bits"},
-                             {"normalmap::MeshOptions::padding", "padding"}});
+                             {"normalmap::MeshOptions::padding", "--padding"}});
 
     return program.run(argc, argv, [&] {
         const cli::ImageEncoding encoding =

@@ -255,25 +255,23 @@ void report_render(cli::JsonObject& report, const render::RenderResult& result, 
 
 }  // namespace
 
-// As the messages have always named them: the render options by their
-// flags without dashes (reflectance for --reflect), the solid texture's
-// by meshtex-bake's names (texture, --ramp, --space) for --solid,
-// --solid-ramp and --solid-space.
+// The render options by the flags that set them, as typed; the solid
+// texture's by meshtex-render's own --solid flags.
 static void bind_parameters(cli::Program& program) {
-    program.bind_parameters({{"render::RenderOptions::{width,height}", "size"},
-                             {"render::RenderOptions::framing.{azimuth,elevation}", "view"},
-                             {"render::RenderOptions::framing.fov_y", "fov"},
-                             {"render::RenderOptions::framing.distance", "distance"},
-                             {"render::RenderOptions::samples", "aa"},
-                             {"render::RenderOptions::checker_squares", "uv-checker"},
-                             {"render::RenderOptions::reflectance", "reflectance"},
-                             {"render::RenderOptions::ior", "refract"},
-                             {"render::RenderOptions::shadow_size", "shadow size"},
-                             {"render::ContactSheetOptions::views", "views"},
-                             {"render::ContactSheetOptions::gutter", "gutter"},
-                             {"texture::parse_ramp(text)", "--ramp"},
-                             {"texture::SolidTexture(texture)", "texture"},
-                             {"texture::Space::Normalised", "--space normalised"}});
+    program.bind_parameters({{"render::RenderOptions::{width,height}", "--size"},
+                             {"render::RenderOptions::framing.{azimuth,elevation}", "--view"},
+                             {"render::RenderOptions::framing.fov_y", "--fov"},
+                             {"render::RenderOptions::framing.distance", "--distance"},
+                             {"render::RenderOptions::samples", "--aa"},
+                             {"render::RenderOptions::checker_squares", "--uv-checker"},
+                             {"render::RenderOptions::reflectance", "--reflect"},
+                             {"render::RenderOptions::ior", "--refract"},
+                             {"render::RenderOptions::shadow_size", "--shadow-size"},
+                             {"render::ContactSheetOptions::views", "--views"},
+                             {"render::ContactSheetOptions::gutter", "--gutter"},
+                             {"texture::parse_ramp(text)", "--solid-ramp"},
+                             {"texture::SolidTexture(texture)", "--solid"},
+                             {"texture::Space::Normalised", "--solid-space normalised"}});
 }
 
 int main(int argc, char** argv) {

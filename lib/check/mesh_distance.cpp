@@ -10,6 +10,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace meshtex::diff {
@@ -34,13 +35,49 @@ CgalMesh triangulated_surface(const Mesh& mesh, const std::string& name, Diagnos
     return sm;
 }
 
-// Sum of the distances of `from`'s vertices to the surface `to`.
-double vertex_distance_sum(const CgalMesh& from, const CgalMesh& to) {
+struct VertexDistances {
+    double sum = 0, max = 0;
+};
+
+// The distances of `from`'s vertices to the surface `to`: their sum (for the
+// mean) and their largest, a lower bound on the one-sided Hausdorff distance.
+VertexDistances vertex_distances(const CgalMesh& from, const CgalMesh& to) {
     Tree tree(faces(to).first, faces(to).second, to);
     tree.accelerate_distance_queries();
-    double sum = 0;
-    for (auto v : from.vertices()) sum += std::sqrt(tree.squared_distance(from.point(v)));
-    return sum;
+    VertexDistances d;
+    for (auto v : from.vertices()) {
+        const double distance = std::sqrt(tree.squared_distance(from.point(v)));
+        d.sum += distance;
+        d.max = std::max(d.max, distance);
+    }
+    return d;
+}
+
+// CGAL's bounded-error refinement costs about distance / bound where the
+// surfaces are apart: an absolute 1e-9 on surfaces a unit apart takes
+// minutes. Each direction's bound is the one asked for, or this fraction of
+// that direction's vertex lower bound on the distance when that is larger;
+// the larger of the two is reported as the result's bound.
+constexpr double kRelativeErrorBound = 1e-4;
+
+// The power of two nearest the largest coordinate magnitude of both meshes
+// (1 for meshes at the origin). CGAL's distances square coordinate
+// differences, which overflow from about 1e154 on, and its bounded-error
+// refinement then never ends; in units of this scale nothing overflows,
+// and since the scale is a power of two every coordinate and distance is
+// the unscaled one exactly, times it.
+double common_unit(const Mesh& a, const Mesh& b) {
+    double largest = 0;
+    for (const Mesh* mesh : {&a, &b})
+        for (Vec3 p : mesh->positions) largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    return largest > 0 && std::isfinite(largest) ? std::ldexp(1.0, std::ilogb(largest)) : 1;
+}
+
+void scale_points(CgalMesh& mesh, double factor) {
+    for (auto v : mesh.vertices()) {
+        const auto& p = mesh.point(v);
+        mesh.point(v) = {p.x() * factor, p.y() * factor, p.z() * factor};
+    }
 }
 
 }  // namespace
@@ -50,14 +87,24 @@ MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, 
     if (!(error_bound > 0 && std::isfinite(error_bound)))
         throw Error(ExitStatus::Usage, "", "the Hausdorff error bound must be a finite positive number");
     CgalMesh sa = triangulated_surface(a, name_a, diag), sb = triangulated_surface(b, name_b, diag);
+    const double unit = common_unit(a, b);
+    if (unit != 1) {
+        scale_points(sa, 1 / unit);
+        scale_points(sb, 1 / unit);
+    }
+    const VertexDistances from_a = vertex_distances(sa, sb), from_b = vertex_distances(sb, sa);
+    // Each direction's bound from its own lower bound, so a surface close to
+    // the other keeps the bound asked for even when the other is far away.
+    const double bound_a = std::max(error_bound / unit, kRelativeErrorBound * from_a.max);
+    const double bound_b = std::max(error_bound / unit, kRelativeErrorBound * from_b.max);
     MeshDistance d;
-    d.error_bound = error_bound;
-    d.a_to_b = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(sa, sb, error_bound);
-    d.b_to_a = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(sb, sa, error_bound);
+    d.error_bound = unit * std::max(bound_a, bound_b);
+    d.a_to_b = unit * PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(sa, sb, bound_a);
+    d.b_to_a = unit * PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(sb, sa, bound_b);
     d.hausdorff = std::max(d.a_to_b, d.b_to_a);
     double vertices = double(sa.number_of_vertices() + sb.number_of_vertices());
-    d.mean = (vertex_distance_sum(sa, sb) + vertex_distance_sum(sb, sa)) / vertices;
-    d.diagonal = length(bounding_box(a.positions).size());
+    d.mean = unit * ((from_a.sum + from_b.sum) / vertices);
+    d.diagonal = diagonal_length(bounding_box(a.positions));
     d.attributes = compare_meshes(a, b);
     d.vertices_a = a.vertex_count(), d.vertices_b = b.vertex_count();
     d.faces_a = a.face_count(), d.faces_b = b.face_count();

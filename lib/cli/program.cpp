@@ -108,11 +108,21 @@ Mesh Program::read_mesh(const std::string& path) {
         return read_file(uri.starts_with('/') ? uri : base + uri);
     };
     Diagnostics diag;
-    Mesh mesh = meshtex::read_mesh(bytes, format, options, diag);
+    Mesh mesh;
+    try {
+        mesh = meshtex::read_mesh(bytes, format, options, diag);
+    } catch (const Error& e) {
+        if (!e.file().empty()) throw;
+        throw Error(e.status(), path, e.what(), e.where()).naming(e.parameters());
+    }
     print(diag, path);
     report_.set("/input_format", mesh_format_name(format));
     return mesh;
 }
+
+// How diagnostics name an output: "-" is standard output here, where for an
+// input it is standard input.
+static std::string output_name(const std::string& path) { return path == "-" ? "<stdout>" : path; }
 
 MeshFormat Program::output_format_for(const std::string& path) const {
     if (auto declared = output_format()) return *declared;
@@ -127,8 +137,14 @@ std::string_view Program::write_mesh(const std::string& path, const Mesh& mesh, 
     MeshWriteOptions with_generator = options;
     with_generator.generator = fmt::format("{} {}", name_, MESHTEX_VERSION_STRING);
     Diagnostics diag;
-    std::string bytes = meshtex::write_mesh(mesh, format, with_generator, diag);
-    print(diag, path);
+    std::string bytes;
+    try {
+        bytes = meshtex::write_mesh(mesh, format, with_generator, diag);
+    } catch (const Error& e) {
+        if (!e.file().empty()) throw;
+        throw Error(e.status(), output_name(path), e.what(), e.where()).naming(e.parameters());
+    }
+    print(diag, output_name(path));
     write_file(path, std::move(bytes));
     report_.set("/output_format", mesh_format_name(format));
     return outputs_.back().bytes;

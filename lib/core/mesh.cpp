@@ -120,4 +120,14 @@ Box3 bounding_box(const std::vector<Vec3>& points) {
     return box;
 }
 
+double diagonal_length(const Box3& box) {
+    const Vec3 size = box.size();
+    const double plain = length(size);
+    if (std::isfinite(plain)) return plain;
+    // libstdc++ 12's three-argument hypot returns NaN for an infinite
+    // argument (it divides by the largest), so an overflowed side is +inf here.
+    if (!std::isfinite(size.x) || !std::isfinite(size.y) || !std::isfinite(size.z)) return HUGE_VAL;
+    return std::hypot(size.x, size.y, size.z);
+}
+
 }  // namespace meshtex

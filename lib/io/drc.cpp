@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 namespace meshtex::io {
 
@@ -135,9 +136,56 @@ static std::unique_ptr<draco::Mesh> to_draco_mesh(const Mesh& mesh) {
     return draco_mesh;
 }
 
-std::string write_drc(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+// Whether triangle f has two corners at the same position (by value: Draco
+// builds its connectivity from position values), which Draco's encoder
+// drops or, when every face is such, refuses.
+static bool repeats_a_position(const Mesh& mesh, size_t f) {
+    const uint32_t* v = mesh.face_vertices.data() + mesh.face_begin(f);
+    const Vec3 &a = mesh.positions[v[0]], &b = mesh.positions[v[1]], &c = mesh.positions[v[2]];
+    return a == b || b == c || a == c;
+}
+
+// `mesh` with only the faces `kept` (ascending), all values kept.
+static Mesh select_faces(const Mesh& mesh, const std::vector<size_t>& kept) {
+    Mesh out;
+    out.positions = mesh.positions;
+    Channel* out_channels[] = {&out.uv, &out.normal, &out.tangent};
+    const Channel* channels[] = {&mesh.uv, &mesh.normal, &mesh.tangent};
+    for (int k = 0; k < 3; ++k) out_channels[k]->values = channels[k]->values;
+    for (size_t f : kept) {
+        for (uint32_t c = mesh.face_begin(f); c < mesh.face_begin(f + 1); ++c) {
+            out.face_vertices.push_back(mesh.face_vertices[c]);
+            for (int k = 0; k < 3; ++k)
+                if (channels[k]->present()) out_channels[k]->indices.push_back(channels[k]->indices[c]);
+        }
+        out.face_offsets.push_back(uint32_t(out.face_vertices.size()));
+    }
+    return out;
+}
+
+// The faces Draco can hold: those that repeat no position, dropped here with
+// a warning rather than silently by the encoder. Error(InvalidInput) when
+// none is left. Returns nullopt when every face is kept (no copy).
+static std::optional<Mesh> without_repeating_faces(const Mesh& mesh, Diagnostics& diag) {
+    std::vector<size_t> kept;
+    for (size_t f = 0; f < mesh.face_count(); ++f)
+        if (!repeats_a_position(mesh, f)) kept.push_back(f);
+    if (kept.size() == mesh.face_count()) return std::nullopt;
+    if (kept.empty())
+        throw Error(ExitStatus::InvalidInput, "",
+                    fmt::format("every face repeats a vertex position ({} faces): drc cannot hold such faces, "
+                                "so nothing is left to write",
+                                mesh.face_count()));
+    diag.warn(fmt::format("drc cannot hold faces that repeat a vertex position: {} of {} dropped",
+                          mesh.face_count() - kept.size(), mesh.face_count()));
+    return select_faces(mesh, kept);
+}
+
+std::string write_drc(const Mesh& input, const MeshWriteOptions& options, Diagnostics& diag) {
     const DracoOptions& draco_options = options.draco;
     check_options(draco_options);
+    const std::optional<Mesh> kept = without_repeating_faces(input, diag);
+    const Mesh& mesh = kept ? *kept : input;
     if (size_t isolated = count_isolated_vertices(mesh))
         diag.warn(fmt::format("drc keeps only vertices of faces: {} isolated vertices dropped", isolated));
     std::unique_ptr<draco::Mesh> draco_mesh = to_draco_mesh(mesh);
@@ -157,7 +205,8 @@ std::string write_drc(const Mesh& mesh, const MeshWriteOptions& options, Diagnos
 
     draco::EncoderBuffer buffer;
     draco::Status status = encoder.EncodeMeshToBuffer(*draco_mesh, &buffer);
-    if (!status.ok()) throw Error(ExitStatus::OutputFailed, "", "Draco encoder: " + status.error_msg_string());
+    // What the encoder refuses is the mesh's content, not a failed write.
+    if (!status.ok()) throw Error(ExitStatus::Unsupported, "", "Draco's encoder refused the mesh: " + status.error_msg_string());
     diag.note("Draco stores positions as float32");
     return std::string(buffer.data(), buffer.size());
 }

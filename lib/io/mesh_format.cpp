@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <utility>
 
 namespace meshtex {
 
@@ -102,14 +104,45 @@ static void fit_to_format(Mesh& mesh, MeshFormat format, Diagnostics& diag) {
     }
 }
 
+// Formats without float64 store float32: a finite double beyond float's
+// range (3.4e38) would be written as infinity, which no reader accepts, so
+// it is refused before writing (Unsupported: the format cannot hold it),
+// naming the value in the mesh being written.
+static bool fits_float32(double value) { return std::isfinite(float(value)); }
+
+static void check_float32_range(const Mesh& mesh, MeshFormat format) {
+    const char* title = mesh_format_info(format).title;
+    static constexpr char kAxis[] = {'x', 'y', 'z'};
+    for (size_t v = 0; v < mesh.positions.size(); ++v)
+        for (int k = 0; k < 3; ++k)
+            if (double x = (&mesh.positions[v].x)[k]; !fits_float32(x))
+                throw Error(ExitStatus::Unsupported, "",
+                            fmt::format("{} stores float32, which cannot hold vertex {}'s {} = {}", title, v, kAxis[k], x));
+    const std::pair<const Channel*, const char*> channels[] = {
+        {&mesh.uv, "UV"}, {&mesh.normal, "normal"}, {&mesh.tangent, "tangent"}};
+    for (auto [channel, name] : channels) {
+        if (!channel->present()) continue;
+        for (size_t i = 0; i < channel->values.size(); ++i)
+            if (!fits_float32(channel->values[i]))
+                throw Error(ExitStatus::Unsupported, "",
+                            fmt::format("{} stores float32, which cannot hold {} value {}'s component {} = {}", title,
+                                        name, i / channel->dimension, i % channel->dimension, channel->values[i]));
+    }
+}
+
+static std::string write_fitted(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
+                                Diagnostics& diag) {
+    if (!mesh_format_capabilities(format).float64) check_float32_range(mesh, format);
+    return io::format_entry(format).write(mesh, options, diag);
+}
+
 std::string write_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options, Diagnostics& diag) {
     // Copy only when the format forces a change: meshes of millions of faces
     // usually need none.
-    const io::MeshWriter write = io::format_entry(format).write;
-    if (!needs_fitting(mesh, mesh_format_capabilities(format))) return write(mesh, options, diag);
+    if (!needs_fitting(mesh, mesh_format_capabilities(format))) return write_fitted(mesh, format, options, diag);
     Mesh fitted = mesh;
     fit_to_format(fitted, format, diag);
-    return write(fitted, options, diag);
+    return write_fitted(fitted, format, options, diag);
 }
 
 }  // namespace meshtex

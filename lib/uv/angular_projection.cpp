@@ -6,6 +6,8 @@
 // planar caps the cylinder's end faces get a disk each.
 #include "projection_internal.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <numbers>
 
@@ -147,6 +149,9 @@ void project_sphere_or_cylinder(Mesh& mesh, const ProjectionOptions& options, co
     try {
         setup.frame = make_frame(axis, options.seam);
     } catch (const Error& e) {
+        // A computed axis that make_frame refuses is the input's doing.
+        if (!options.axis && !setup.sphere)
+            throw Error(ExitStatus::InvalidInput, name, fmt::format("the positions have no principal axis ({})", e.what()));
         throw Error(e.status(), name, e.what()).naming(e.parameters());
     }
     result.frame = setup.frame;

@@ -37,8 +37,10 @@ static void normalise_positions(const Mesh& mesh, const std::string& name, Atlas
         if (!finite(mesh.positions[v]))
             throw Error(ExitStatus::InvalidInput, name, "a vertex position is not finite", fmt::format("vertex {}", v));
     const Box3 box = bounding_box(mesh.positions);
-    const Vec3 centre = (box.min + box.max) * 0.5;
-    s.scale = length(box.size());
+    const Vec3 centre = box.min * 0.5 + box.max * 0.5;   // halves first: no overflow near 1e308
+    s.scale = diagonal_length(box);
+    if (!std::isfinite(s.scale))
+        throw Error(ExitStatus::InvalidInput, name, "the mesh's extent overflows double precision (its diagonal is over 1.8e308)");
     if (!(s.scale > 0)) throw Error(ExitStatus::InvalidInput, name, "the mesh has zero extent: all its vertices coincide");
     s.positions.resize(mesh.vertex_count());
     for (size_t v = 0; v < mesh.vertex_count(); ++v) s.positions[v] = (mesh.positions[v] - centre) * (1 / s.scale);

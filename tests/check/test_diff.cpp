@@ -79,3 +79,38 @@ TEST(MeshDistance, IdenticalAndMovedMeshes) {
     Mesh empty;
     EXPECT_THROW(diff::compare_surfaces(cube, empty, 1e-9, "a.obj", "e.obj", diag), Error);
 }
+
+// CGAL squares coordinate differences; meshes near 1e200 would overflow and
+// its refinement never end. The distances scale exactly with the meshes.
+TEST(MeshDistance, HugeCoordinatesScaleExactly) {
+    Mesh cube = meshtex::testing::seamed_quad_cube(), moved = cube;
+    for (Vec3& p : moved.positions) p.x += 0.25;
+    Diagnostics diag;
+    const diff::MeshDistance unit = diff::compare_surfaces(cube, moved, 1e-12, "a.obj", "b.obj", diag);
+    const double scale = std::ldexp(1.0, 660);   // about 1e199: squares overflow double
+    Mesh big = cube, big_moved = moved;
+    for (Vec3& p : big.positions) p = p * scale;
+    for (Vec3& p : big_moved.positions) p = p * scale;
+    const diff::MeshDistance huge = diff::compare_surfaces(big, big_moved, 1e-12 * scale, "a.obj", "b.obj", diag);
+    EXPECT_EQ(huge.hausdorff, unit.hausdorff * scale);
+    EXPECT_EQ(huge.mean, unit.mean * scale);
+    EXPECT_NEAR(huge.hausdorff / scale, 0.25, 1e-9);
+}
+
+// An absolute bound of 1e-9 on surfaces a unit apart would refine for
+// hours: the bound is raised to 1e-4 of that direction's distance, and
+// the direction that coincides keeps the bound asked for.
+TEST(MeshDistance, BoundIsRelativeForFarSurfaces) {
+    Mesh cube = meshtex::testing::seamed_quad_cube();
+    Mesh triangle;
+    triangle.positions = {{0.1, 0.1, 0}, {0.9, 0.1, 0}, {0.1, 0.9, 0}};   // on the cube's z = 0 face
+    triangle.add_face({0, 1, 2});
+    Diagnostics diag;
+    const diff::MeshDistance d = diff::compare_surfaces(cube, triangle, 1e-5, "cube.obj", "tri.obj", diag);
+    // The cube's farthest point from the triangle: corner (1, 1, 1) to the
+    // hypotenuse's midpoint (0.5, 0.5, 0).
+    const double exact = std::sqrt(0.25 + 0.25 + 1);
+    EXPECT_NEAR(d.a_to_b, exact, d.error_bound);
+    EXPECT_NEAR(d.error_bound, 1e-4 * exact, 1e-4 * exact * 0.2);
+    EXPECT_NEAR(d.b_to_a, 0, 1e-5);
+}

@@ -89,11 +89,11 @@ TEST(ParameterNames, NamesMatchOnlyWhole) {
 TEST(ParameterNames, ProgramsBindTheirOwnNames) {
     // One library parameter, a different name in each program.
     cli::Program render("meshtex-render", "test"), other("meshtex-other", "test");
-    render.bind_parameters({{"render::RenderOptions::{width,height}", "size"}});
+    render.bind_parameters({{"render::RenderOptions::{width,height}", "--size"}});
     other.bind_parameters({{"render::RenderOptions::{width,height}", "--resolution"}});
     const std::string message = "render::RenderOptions::{width,height} 0x0: width and height must be 1 to 16384";
     EXPECT_EQ(render.user_message(message, {"render::RenderOptions::{width,height}"}),
-              "size 0x0: width and height must be 1 to 16384");
+              "--size 0x0: width and height must be 1 to 16384");
     EXPECT_EQ(other.user_message(message, {"render::RenderOptions::{width,height}"}),
               "--resolution 0x0: width and height must be 1 to 16384");
 }

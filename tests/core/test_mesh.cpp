@@ -174,5 +174,14 @@ TEST(BoundingBox, SinglePointIsNotEmpty) {
     EXPECT_EQ(box.size(), (Vec3{0, 0, 0}));
 }
 
+TEST(BoundingBox, DiagonalLengthWithoutOverflow) {
+    EXPECT_EQ(diagonal_length(bounding_box({{0, 0, 0}, {3, 4, 12}})), 13);
+    // Squares overflow near 1e200, the length does not.
+    const double d = diagonal_length(bounding_box({{0, 0, 0}, {3e200, 4e200, 12e200}}));
+    EXPECT_NEAR(d / 13e200, 1, 1e-15);
+    // A side beyond double's range is +inf (libstdc++'s hypot would say NaN).
+    EXPECT_EQ(diagonal_length(bounding_box({{-1e308, 0, 0}, {1e308, 1e308, 1}})), HUGE_VAL);
+}
+
 }  // namespace
 }  // namespace meshtex

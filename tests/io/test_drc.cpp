@@ -303,5 +303,32 @@ TEST(DrcTest, TruncatedAndCorruptedFilesNeverCrash) {
     }
 }
 
+// Draco's encoder drops faces that repeat a position, and refuses when all
+// do ("All triangles are degenerate", which read as a failed write): they
+// are dropped before it with a warning, and a mesh of nothing else is
+// invalid input.
+TEST(DrcTest, FacesRepeatingAPositionAreDroppedWithAWarning) {
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+    mesh.add_face({0, 0, 1});
+    mesh.add_face({1, 3, 2});
+    Diagnostics diag;
+    const Mesh back = read_drc(write_mesh(mesh, MeshFormat::Drc, lossless(), diag));
+    EXPECT_EQ(back.face_count(), 1u);
+    ASSERT_FALSE(diag.warnings.empty());
+    EXPECT_NE(diag.warnings[0].find("1 of 2 dropped"), std::string::npos) << diag.warnings[0];
+
+    Mesh all;
+    all.positions = mesh.positions;
+    all.add_face({0, 0, 1});
+    all.add_face({1, 2, 2});
+    try {
+        write_drc(all, lossless());
+        ADD_FAILURE() << "wrote a mesh of degenerate faces";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.status(), ExitStatus::InvalidInput);
+    }
+}
+
 }  // namespace
 }  // namespace meshtex

@@ -77,3 +77,36 @@ TEST(MeshFormat, ReadRejectsEmptyInput) {
         EXPECT_STREQ(e.what(), "file is empty");
     }
 }
+
+// One check before any float32 writer: a value beyond float's range is
+// Unsupported (the format cannot hold it), naming the vertex or value; the
+// float64 formats write it.
+TEST(MeshFormat, Float32FormatsRefuseValuesBeyondFloat) {
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1e300, 0}};
+    mesh.add_face({0, 1, 2});
+    for (const MeshFormatInfo& f : mesh_formats()) {
+        Diagnostics diag;
+        if (f.holds.float64) {
+            EXPECT_NO_THROW(write_mesh(mesh, f.format, {}, diag)) << f.name;
+            continue;
+        }
+        try {
+            write_mesh(mesh, f.format, {}, diag);
+            ADD_FAILURE() << f.name << " wrote 1e300";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.status(), ExitStatus::Unsupported) << f.name;
+            EXPECT_NE(std::string(e.what()).find("vertex 2's y = 1e+300"), std::string::npos) << e.what();
+        }
+    }
+    // The largest float is held; a UV beyond it is named as a UV value.
+    mesh.positions[2].y = 3.4e38;
+    mesh.uv = {2, {0, 0, 1, 0, 0, -1e39}, {0, 1, 2}};
+    Diagnostics diag;
+    try {
+        write_mesh(mesh, MeshFormat::Glb, {}, diag);
+        ADD_FAILURE() << "wrote a UV of -1e39";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("UV value 2's component 1 = -1e+39"), std::string::npos) << e.what();
+    }
+}

@@ -548,3 +548,48 @@ TEST(Projection, SharedRealMeshesMapWithoutSpanningFaces) {
         }
     }
 }
+
+// Coordinates whose squares overflow (1e200) give the same axis as the same
+// shape at unit size, and a cylinder projection of them has finite UVs.
+TEST(Projection, PrincipalAxisAndCylinderOfHugeCoordinates) {
+    std::vector<Vec3> points;
+    for (int i = 0; i < 8; ++i) points.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 0.5 : -0.5, i & 4 ? 7.0 : -3.0});
+    const Vec3 small = uv::detail::principal_axis(points, {0, 0, 2});
+    for (Vec3& p : points) p = p * 1e200;
+    const Vec3 huge = uv::detail::principal_axis(points, {0, 0, 2e200});
+    EXPECT_NEAR(huge.x, small.x, 1e-12);
+    EXPECT_NEAR(huge.y, small.y, 1e-12);
+    EXPECT_NEAR(huge.z, small.z, 1e-12);
+
+    Mesh mesh = uv_sphere(6, 8, 1e200);
+    uv::ProjectionOptions options;
+    options.map = uv::Projection::Cylinder;
+    ASSERT_NO_THROW(uv::project(mesh, options, "huge.obj"));
+    for (double v : mesh.uv.values) ASSERT_TRUE(std::isfinite(v));
+}
+
+// What the computation cannot handle is the input's fault (exit 3, the
+// file named), never a usage error: an extent beyond double's range, and
+// faces that all lack area.
+TEST(Projection, InputsTheComputationCannotHandleAreInvalidInput) {
+    Mesh far;
+    far.positions = {{1e308, 0, 0}, {-1e308, 1e308, 0}, {0, 0, 1e308}};
+    far.add_face({0, 1, 2});
+    Mesh collinear;
+    collinear.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}};
+    collinear.add_face({0, 1, 2});
+    collinear.add_face({1, 2, 3});
+    for (uv::Projection map : {uv::Projection::Sphere, uv::Projection::Cylinder, uv::Projection::Planar, uv::Projection::Box})
+        for (const Mesh* input : {&far, &collinear}) {
+            Mesh mesh = *input;
+            uv::ProjectionOptions options;
+            options.map = map;
+            try {
+                uv::project(mesh, options, "in.obj");
+                ADD_FAILURE() << "projected";
+            } catch (const Error& e) {
+                EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << e.what();
+                EXPECT_EQ(e.file(), "in.obj");
+            }
+        }
+}

@@ -109,9 +109,10 @@ public:
 
     // Library errors and warnings name parameters by their C++ names (core.h,
     // above Error). Binds each parameter to this program's name for it: the
-    // flag that sets it ("--resolution"), the flag and value that select an
-    // enumerator ("--boundary none"), or, where the message has always named
-    // it so, the flag without dashes ("size"). Errors and warnings the
+    // flag that sets it, spelled as the user types it ("--resolution"), or
+    // the flag and value that select an enumerator ("--boundary none"); only
+    // where a value may come from a flag or a configuration file's key alike
+    // (meshtex-check's settings) the name both share ("max-stretch"). Errors and warnings the
     // Program prints show that name; a parameter the program does not bind
     // keeps the library's. Each program binds the parameters its own flags
     // set, next to its flags. Every Program binds read_mesh's

@@ -145,6 +145,12 @@ struct Box3 {
     Vec3 size() const { return max - min; }
 };
 Box3 bounding_box(const std::vector<Vec3>& points);
+// The length of a non-empty box's diagonal, without overflow in between
+// (the plain sum of squares, or std::hypot when that overflows, so boxes
+// near 1e200 get their length and every other box the usual digits); +inf
+// only when the length itself exceeds double's range (a mesh spanning
+// -1e308 to 1e308), which callers report as input they cannot handle.
+double diagonal_length(const Box3& box);
 
 // ---------------------------------------------------------------------------
 // Image: float data for data maps (height, normal, masks), any channel

@@ -30,7 +30,7 @@ ImageDifference compare_images(const Image& a, const Image& b, double threshold,
 struct MeshDistance {
     double hausdorff = 0;       // max of the two one-sided distances
     double a_to_b = 0, b_to_a = 0;
-    double error_bound = 0;     // each one-sided distance is within this of the exact one
+    double error_bound = 0;     // each one-sided distance is within this of the exact one (the larger of the two bounds used)
     double mean = 0;            // mean distance of both meshes' vertices to the other surface
     double diagonal = 0;        // of the reference's bounding box
     MeshDifference attributes;  // positions, UVs and normals at matching corners (topology_matches)
@@ -39,7 +39,14 @@ struct MeshDistance {
 
 // Surfaces are triangulated first; faces CGAL's Surface_mesh cannot hold
 // (non-manifold) are left out with a warning in diag. error_bound: absolute,
-// > 0 (CGAL's bounded-error Hausdorff distance, Polygon Mesh Processing).
+// > 0 (CGAL's bounded-error Hausdorff distance, Polygon Mesh Processing);
+// for each direction raised to 1e-4 of its largest vertex-to-surface
+// distance when that is larger, since the refinement's cost grows as
+// distance / bound (MeshDistance::error_bound is the larger bound used).
+// Cost: where the surfaces coincide but are triangulated differently it
+// grows as diagonal / bound, so bounds below about 1e-6 of the diagonal can
+// take minutes. Coordinates of any finite magnitude are compared without
+// overflow (in units of a power of two).
 // Error(InvalidInput, name) for a mesh without faces.
 MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, const std::string& name_a,
                               const std::string& name_b, Diagnostics& diag);

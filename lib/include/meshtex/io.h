@@ -108,7 +108,11 @@ struct MeshWriteOptions {
 // Serialises `mesh` (which must satisfy find_mesh_defect() == "") as `format`.
 // Whatever the format cannot hold is dropped or converted (polygons
 // triangulated, seams split into vertices) with one warning each in `diag`.
-// Deterministic: same mesh and options, same bytes.
+// Deterministic: same mesh and options, same bytes. Throws
+// Error(Unsupported) for a value a float32 format cannot hold (beyond
+// 3.4e38), naming the vertex or channel value, and Error(InvalidInput) for a
+// mesh the format cannot hold at all (Draco: every face repeats a vertex);
+// these errors name no file, for the caller to name the output.
 std::string write_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
                        Diagnostics& diag);
 
