@@ -113,13 +113,20 @@ static std::string make_escape(const std::string& path) {
 }
 
 void Program::write_depfile() {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + std::string.
     std::string targets;
-    for (const auto& staged : outputs_)
-        if (staged.path != "-") targets += (targets.empty() ? "" : " ") + make_escape(staged.path);
+    for (const auto& staged : outputs_) {
+        if (staged.path == "-") continue;
+        if (!targets.empty()) targets += ' ';
+        targets += make_escape(staged.path);
+    }
     if (targets.empty()) throw Error(ExitStatus::Usage, depfile_path_, "--depfile needs an output file (not standard output)");
     std::string rule = targets + ":";
-    for (const auto& input : inputs_)
-        if (input != "-") rule += " " + make_escape(input);
+    for (const auto& input : inputs_) {
+        if (input == "-") continue;
+        rule += ' ';
+        rule += make_escape(input);
+    }
     rule += "\n";
     sweep_stale_temporaries(depfile_path_);
     rename_into_place(write_temp_beside(depfile_path_, rule), depfile_path_);
