@@ -55,6 +55,12 @@ std::string find_mesh_defect(const Mesh& mesh) {
     for (const auto& corner : mesh.corners)
         if (corner.vertex >= mesh.positions.size() || !(corner.sharpness >= 0))
             return fmt::format("invalid vertex corner {}", corner.vertex);
+    if (!mesh.face_material.empty() && mesh.face_material.size() != mesh.face_count())
+        return fmt::format("{} face material indices for {} faces", mesh.face_material.size(), mesh.face_count());
+    for (size_t f = 0; f < mesh.face_material.size(); ++f)
+        if (mesh.face_material[f] >= mesh.materials.size())
+            return fmt::format("material index {} out of range at face {} ({} materials)", mesh.face_material[f], f,
+                               mesh.materials.size());
     return {};
 }
 
@@ -64,6 +70,7 @@ size_t triangulate(Mesh& mesh) {
     Mesh out;
     out.face_offsets.reserve(mesh.corner_count());
     std::vector<uint32_t> corner_of;   // new corner -> old corner
+    std::vector<uint32_t> face_material;
     corner_of.reserve(mesh.corner_count() * 3);
     for (size_t f = 0; f < mesh.face_count(); ++f) {
         uint32_t b = mesh.face_begin(f), n = mesh.face_size(f);
@@ -71,6 +78,7 @@ size_t triangulate(Mesh& mesh) {
         for (uint32_t k = 1; k + 1 < n; ++k) {
             for (uint32_t c : {b, b + k, b + k + 1}) corner_of.push_back(c);
             out.face_offsets.push_back(uint32_t(corner_of.size()));
+            if (!mesh.face_material.empty()) face_material.push_back(mesh.face_material[f]);
         }
     }
     auto remap = [&](const std::vector<uint32_t>& per_corner) {
@@ -85,6 +93,7 @@ size_t triangulate(Mesh& mesh) {
     mesh.normal.indices = remap(mesh.normal.indices);
     mesh.tangent.indices = remap(mesh.tangent.indices);
     mesh.face_offsets = std::move(out.face_offsets);
+    mesh.face_material = std::move(face_material);
     return split;
 }
 

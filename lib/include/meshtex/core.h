@@ -3,6 +3,7 @@
 #pragma once
 
 #include <meshtex/detail/uninitialized_allocator.h>
+#include <meshtex/material.h>
 
 #include <algorithm>
 #include <cassert>
@@ -104,6 +105,13 @@ struct Mesh {
     std::vector<EdgeCrease> creases;
     std::vector<VertexCorner> corners;
 
+    // Materials (material.h) and one index into them per face, or no
+    // indices: the mesh has no material binding. A program that rebuilds
+    // faces carries face_material along (a split face's parts keep its
+    // material).
+    std::vector<Material> materials;
+    std::vector<uint32_t> face_material;
+
     size_t vertex_count() const { return positions.size(); }
     size_t face_count() const { return face_offsets.size() - 1; }
     size_t corner_count() const { return face_vertices.size(); }
@@ -119,15 +127,19 @@ struct Mesh {
 // Checks the structural invariants every reader must establish: offsets
 // monotonic from 0, faces of 3 or more corners, indices in range, channel
 // index arrays empty or one per corner, values finite, crease and corner
-// vertices in range. Returns an empty string when valid, else what is wrong
+// vertices in range, face_material empty or one index per face below
+// materials.size(). Returns an empty string when valid, else what is wrong
 // (with the first offending element) for the caller to put in an Error.
 std::string find_mesh_defect(const Mesh& mesh);
 
 // Splits every face of more than three corners into a fan of triangles,
-// carrying face-varying indices along. Faces that are already triangles keep
+// carrying face-varying indices and face materials along. Faces that are already triangles keep
 // their order; a face of n corners becomes n-2 consecutive triangles.
 // Cost O(corners). Returns how many faces were split.
 size_t triangulate(Mesh& mesh);
+
+// Whether a material the mesh's faces use has a texture bound.
+bool has_bound_textures(const Mesh& mesh);
 
 // Unit area-weighted vertex normals: each face adds its vector area
 // (Newell's method, so non-planar polygons count fairly) to its vertices.
