@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
     app.add_flag("--list-formats", list_formats,
                  "Print every mesh format: name, extensions, lossy or exact, and what it can hold");
     app.add_flag("--ascii", options.ascii, "PLY and STL: write text instead of binary");
+    app.add_flag("--external", options.external,
+                 "glTF: write the buffer to a .bin and the images to files beside the .gltf (default: embedded)");
     app.add_option("--draco-position-bits", options.draco.position_bits, "DRC: position quantization bits (0: lossless)")
         ->check(CLI::Range(0, 30));
     app.add_option("--draco-uv-bits", options.draco.uv_bits, "DRC: UV quantization bits (0: lossless)")
@@ -99,7 +101,16 @@ int main(int argc, char** argv) {
         if (measuring) {
             cli::Stage stage(program, "measure");
             Diagnostics ignored;
-            Mesh reread = read_mesh(bytes, format, {output, {}}, ignored);
+            // Resources resolve to the files just staged beside the output
+            // (a .gltf's external .bin), as a reader of the output would.
+            const size_t slash = output.find_last_of('/');
+            const std::string directory = slash == std::string::npos ? "" : output.substr(0, slash + 1);
+            auto staged = [&](const std::string& uri) {
+                const std::string* side = program.staged_file(directory + uri);
+                if (!side) throw Error(ExitStatus::InvalidInput, output, fmt::format("'{}' was not written", uri));
+                return *side;
+            };
+            Mesh reread = read_mesh(bytes, format, {output, staged}, ignored);
             MeshDifference diff = compare_meshes(mesh, reread);
             report.set("/error/max_position", diff.max_position_error);
             report.set("/error/max_uv", diff.max_uv_error);

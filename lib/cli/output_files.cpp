@@ -86,6 +86,12 @@ void Program::write_file(const std::string& path, std::string bytes) {
     outputs_.push_back({path, std::move(temp), std::move(bytes)});
 }
 
+const std::string* Program::staged_file(const std::string& path) const {
+    for (auto it = outputs_.rbegin(); it != outputs_.rend(); ++it)
+        if (it->path == path) return &it->bytes;
+    return nullptr;
+}
+
 void Program::commit_outputs() {
     for (auto& staged : outputs_) {
         if (staged.committed) continue;

@@ -126,10 +126,16 @@ std::string_view Program::write_mesh(const std::string& path, const Mesh& mesh, 
     MeshFormat format = output_format_for(path);
     MeshWriteOptions with_generator = options;
     with_generator.generator = fmt::format("{} {}", name_, MESHTEX_VERSION_STRING);
+    // Standard output has nothing beside it: the writer puts everything in
+    // the one file or drops it with a warning.
+    const size_t slash = path.find_last_of('/');
+    with_generator.file_name = path == "-" ? "" : path.substr(slash == std::string::npos ? 0 : slash + 1);
+    const std::string directory = slash == std::string::npos ? "" : path.substr(0, slash + 1);
     Diagnostics diag;
-    std::string bytes = meshtex::write_mesh(mesh, format, with_generator, diag);
+    MeshFiles files = meshtex::write_mesh_files(mesh, format, with_generator, diag);
     print(diag, path);
-    write_file(path, std::move(bytes));
+    for (SideFile& side : files.side_files) write_file(directory + side.name, std::move(side.bytes));
+    write_file(path, std::move(files.bytes));
     report_.set("/output_format", mesh_format_name(format));
     return outputs_.back().bytes;
 }

@@ -14,7 +14,7 @@ namespace {
 const FormatEntry kRegistry[] = {
     //                                        poly   uv     normal tangent crease uvseam nseam  isol   float64
     {{MeshFormat::Obj, "obj", {"obj"}, "OBJ", {true, true, true, false, true, true, true, true, true}},
-     SniffPass::Text, sniff_obj, read_obj, write_obj},
+     SniffPass::Text, sniff_obj, read_obj, write_obj, write_obj_files},
     {{MeshFormat::Ply, "ply", {"ply"}, "PLY", {true, true, true, false, false, true, false, true, true}},
      SniffPass::Magic, sniff_ply, read_ply, write_ply},
     {{MeshFormat::Off, "off", {"off"}, "OFF", {true, false, false, false, false, false, false, true, true}},
@@ -28,9 +28,9 @@ const FormatEntry kRegistry[] = {
       {false, true, true, true, false, true, true, false, false}},
      SniffPass::Magic, sniff_drc, read_drc, write_drc},
     {{MeshFormat::Gltf, "gltf", {"gltf"}, "glTF", {false, true, true, true, false, false, false, false, false}},
-     SniffPass::Text, sniff_gltf, read_gltf, write_gltf},
+     SniffPass::Text, sniff_gltf, read_gltf, write_gltf, write_gltf_files},
     {{MeshFormat::Glb, "glb", {"glb"}, "GLB", {false, true, true, true, false, false, false, false, false}},
-     SniffPass::Magic, sniff_glb, read_gltf, write_glb},
+     SniffPass::Magic, sniff_glb, read_gltf, write_glb, write_glb_files},
 };
 
 }  // namespace

@@ -15,6 +15,8 @@ namespace meshtex::io {
 
 using MeshReader = Mesh (*)(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag);
 using MeshWriter = std::string (*)(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag);
+// Writes the mesh file and the files beside it (write_mesh_files, io.h).
+using MeshFilesWriter = MeshFiles (*)(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag);
 // Whether `bytes` begin as the format's files do. Cheap: looks at the first
 // 64 KiB at most, and never past bytes.size().
 using MeshSniffer = bool (*)(std::string_view bytes);
@@ -31,6 +33,10 @@ struct FormatEntry {
     MeshSniffer sniff;
     MeshReader read;
     MeshWriter write;
+    // Set for the formats that hold materials (their writers may write
+    // files beside the mesh); `write` is then write_files' main file with
+    // options.file_name "". Formats without it drop materials.
+    MeshFilesWriter write_files = nullptr;
 };
 
 // The registry, one entry per MeshFormat in enum order.
@@ -57,6 +63,9 @@ bool sniff_gltf(std::string_view bytes);
 bool sniff_glb(std::string_view bytes);
 std::string write_gltf(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag);
 std::string write_glb(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag);
+MeshFiles write_gltf_files(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag);
+MeshFiles write_glb_files(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag);
+MeshFiles write_obj_files(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag);
 
 // Shorthand for a reader's failure: Error(InvalidInput, options.name, what, where).
 [[noreturn]] void fail(const MeshReadOptions& options, const std::string& what, const std::string& where = {});

@@ -688,8 +688,171 @@ static VertexArrays merge(std::vector<VertexArrays>& parts, Diagnostics& diag) {
     return merged;
 }
 
-static std::vector<VertexArrays> read_instances(Document& doc, Diagnostics& diag) {
+// ---------------------------------------------------------------------------
+// Materials, textures, samplers and images (spec 3.8, 3.9; the colour
+// textures hold sRGB and the data textures linear values, which the model
+// keeps as they are)
+
+// The primitive's material index, checked to exist; nullopt without one.
+static std::optional<uint64_t> primitive_material(const Document& doc, const json& primitive,
+                                                  const std::string& where) {
+    if (!member(primitive, "material")) return std::nullopt;
+    const uint64_t index = get_uint(doc, primitive, "material", where);
+    element(doc, "materials", index, where + "/material");
+    return index;
+}
+
+// A finite number property, or `fallback` when absent.
+static double get_double(const Document& doc, const json& object, const char* key, const std::string& where,
+                         double fallback) {
+    const json* value = member(object, key);
+    return value ? get_number(doc, *value, where + "/" + key) : fallback;
+}
+
+// The bytes of image `index` when it has them here: a buffer view, a data:
+// URI, or an external file that load_resource can read (else a warning, and
+// the image keeps only its uri).
+static ImageSource read_image_source(Document& doc, uint64_t index, const std::string& referrer, Diagnostics& diag) {
+    const std::string where = fmt::format("/images/{}", index);
+    const json& image = element(doc, "images", index, referrer);
+    ImageSource source;
+    source.mime_type = get_string(doc, image, "mimeType", where).value_or("");
+    std::optional<std::string> uri = get_string(doc, image, "uri", where);
+    if (member(image, "bufferView")) {
+        if (uri) fail(doc.options, "an image has either a uri or a bufferView, not both", where);
+        if (source.mime_type.empty()) fail(doc.options, "an image in a bufferView needs a mimeType", where);
+        source.bytes = buffer_view(doc, get_uint(doc, image, "bufferView", where), where).bytes;
+    } else if (!uri) {
+        fail(doc.options, "an image needs a uri or a bufferView", where);
+    } else if (uri->rfind("data:", 0) == 0) {
+        source.bytes = load_uri(doc, *uri, where);
+        if (source.mime_type.empty()) source.mime_type = uri->substr(5, uri->find_first_of(";,") - 5);
+    } else {
+        std::optional<std::string> path = decode_percent(*uri);
+        if (!path) fail(doc.options, fmt::format("invalid %-escape in URI '{}'", *uri), where + "/uri");
+        source.uri = *path;
+        if (doc.options.load_resource) {
+            try {
+                source.bytes = doc.options.load_resource(*path);
+            } catch (const Error& e) {
+                diag.warn(fmt::format("image '{}' ({}) cannot be read: {}; the texture keeps its name only", *path,
+                                      where, e.what()));
+            }
+        }
+    }
+    if (source.mime_type.empty()) source.mime_type = image_mime_type(source.bytes);
+    return source;
+}
+
+static TextureWrap read_wrap(const Document& doc, const json& sampler, const char* key, const std::string& where) {
+    const uint64_t value = get_uint(doc, sampler, key, where, 10497);
+    for (TextureWrap wrap : {TextureWrap::Repeat, TextureWrap::ClampToEdge, TextureWrap::MirroredRepeat})
+        if (value == uint64_t(wrap)) return wrap;
+    fail(doc.options, fmt::format("unknown wrap mode {}", value), where + "/" + key);
+}
+
+static TextureFilter read_filter(const Document& doc, const json& sampler, const char* key, const std::string& where,
+                                 bool mipmaps) {
+    const uint64_t value = get_uint(doc, sampler, key, where, 0);
+    if (value == 0) return TextureFilter::Unset;
+    if (value == 9728 || value == 9729 || (mipmaps && value >= 9984 && value <= 9987)) return TextureFilter(value);
+    fail(doc.options, fmt::format("{} {} is not a glTF filter", key, value), where + "/" + key);
+}
+
+static TextureSampler read_sampler(const Document& doc, uint64_t index, const std::string& referrer) {
+    const std::string where = fmt::format("/samplers/{}", index);
+    const json& sampler = element(doc, "samplers", index, referrer);
+    return {read_wrap(doc, sampler, "wrapS", where), read_wrap(doc, sampler, "wrapT", where),
+            read_filter(doc, sampler, "magFilter", where, false), read_filter(doc, sampler, "minFilter", where, true)};
+}
+
+// The textureInfo `key` of `owner` (spec 5.22), with its scale or strength
+// in `amount` when the info has `amount_key`. Textures without a source
+// (images only in an extension, as KHR_texture_basisu) are dropped with a
+// warning.
+static std::optional<TextureRef> read_texture_info(Document& doc, const json& owner, const char* key,
+                                                   const std::string& owner_where, Diagnostics& diag,
+                                                   const char* amount_key = nullptr, double* amount = nullptr) {
+    const json* info = member(owner, key);
+    if (!info) return std::nullopt;
+    const std::string where = owner_where + "/" + key;
+    if (!info->is_object()) fail(doc.options, "must be an object", where);
+    const uint64_t index = get_uint(doc, *info, "index", where);
+    const std::string texture_where = fmt::format("/textures/{}", index);
+    const json& texture = element(doc, "textures", index, where + "/index");
+    if (amount_key) *amount = get_double(doc, *info, amount_key, where, 1);
+    if (!member(texture, "source")) {
+        diag.warn(fmt::format("{} has no image meshtex reads (only an extension's): the binding at {} is dropped",
+                              texture_where, where));
+        return std::nullopt;
+    }
+    TextureRef ref;
+    const uint64_t uv_set = get_uint(doc, *info, "texCoord", where, 0);
+    if (uv_set > 31) fail(doc.options, fmt::format("texCoord {} is out of range", uv_set), where + "/texCoord");
+    ref.uv_set = uint32_t(uv_set);
+    ref.image = read_image_source(doc, get_uint(doc, texture, "source", texture_where), texture_where + "/source", diag);
+    if (member(texture, "sampler"))
+        ref.sampler = read_sampler(doc, get_uint(doc, texture, "sampler", texture_where), texture_where + "/sampler");
+    return ref;
+}
+
+static Material read_material(Document& doc, uint64_t index, Diagnostics& diag) {
+    const std::string where = fmt::format("/materials/{}", index);
+    const json& json_material = element(doc, "materials", index, where);
+    Material m;
+    m.name = get_string(doc, json_material, "name", where).value_or("");
+    if (const json* pbr = member(json_material, "pbrMetallicRoughness")) {
+        const std::string at = where + "/pbrMetallicRoughness";
+        if (!pbr->is_object()) fail(doc.options, "must be an object", at);
+        get_numbers(doc, *pbr, "baseColorFactor", at, m.base_color_factor.data(), 4);
+        m.base_color_texture = read_texture_info(doc, *pbr, "baseColorTexture", at, diag);
+        m.metallic_factor = get_double(doc, *pbr, "metallicFactor", at, 1);
+        m.roughness_factor = get_double(doc, *pbr, "roughnessFactor", at, 1);
+        m.metallic_roughness_texture = read_texture_info(doc, *pbr, "metallicRoughnessTexture", at, diag);
+    }
+    m.normal_texture = read_texture_info(doc, json_material, "normalTexture", where, diag, "scale", &m.normal_scale);
+    m.occlusion_texture =
+        read_texture_info(doc, json_material, "occlusionTexture", where, diag, "strength", &m.occlusion_strength);
+    m.emissive_texture = read_texture_info(doc, json_material, "emissiveTexture", where, diag);
+    get_numbers(doc, json_material, "emissiveFactor", where, m.emissive_factor.data(), 3);
+    if (const json* extensions = member(json_material, "extensions"))
+        if (const json* strength = member(*extensions, "KHR_materials_emissive_strength"))
+            m.emissive_strength = get_double(doc, *strength, "emissiveStrength",
+                                             where + "/extensions/KHR_materials_emissive_strength", 1);
+    const std::string alpha = get_string(doc, json_material, "alphaMode", where).value_or("OPAQUE");
+    if (alpha == "MASK") m.alpha_mode = AlphaMode::Mask;
+    else if (alpha == "BLEND") m.alpha_mode = AlphaMode::Blend;
+    else if (alpha != "OPAQUE") fail(doc.options, fmt::format("unknown alphaMode '{}'", alpha), where + "/alphaMode");
+    m.alpha_cutoff = get_double(doc, json_material, "alphaCutoff", where, 0.5);
+    if (const json* sided = member(json_material, "doubleSided")) {
+        if (!sided->is_boolean()) fail(doc.options, "must be a boolean", where + "/doubleSided");
+        m.double_sided = sided->get<bool>();
+    }
+    return m;
+}
+
+// The document's materials and each face's, from the primitives' material
+// indices (parts in merge order, `part_triangles` triangles each); a
+// primitive without one gets glTF's default material, appended. A document
+// whose primitives name no material gives a mesh without materials.
+static void assign_materials(Document& doc, Mesh& mesh, const std::vector<std::optional<uint64_t>>& part_materials,
+                             const std::vector<size_t>& part_triangles, Diagnostics& diag) {
+    if (std::none_of(part_materials.begin(), part_materials.end(), [](const auto& m) { return m.has_value(); }))
+        return;
+    for (uint64_t m = 0; m < array_size(doc, "materials"); ++m) mesh.materials.push_back(read_material(doc, m, diag));
+    const bool needs_default =
+        std::any_of(part_materials.begin(), part_materials.end(), [](const auto& m) { return !m.has_value(); });
+    if (needs_default) mesh.materials.emplace_back();
+    mesh.face_material.reserve(mesh.face_count());
+    for (size_t p = 0; p < part_materials.size(); ++p)
+        mesh.face_material.insert(mesh.face_material.end(), part_triangles[p],
+                                  uint32_t(part_materials[p].value_or(mesh.materials.size() - 1)));
+}
+
+static std::vector<VertexArrays> read_instances(Document& doc, Diagnostics& diag,
+                                                std::vector<std::optional<uint64_t>>& part_materials) {
     std::vector<VertexArrays> parts;
+    size_t instances = 0;
     std::set<std::string> unread;
     bool transformed = false;
     std::map<uint64_t, uint64_t> mesh_size;  // vertices + corners of each mesh's first instance
@@ -713,9 +876,11 @@ static std::vector<VertexArrays> read_instances(Document& doc, Diagnostics& diag
                                     instanced, doc.input_bytes),
                         where);
         uint64_t size = 0;
+        ++instances;
         for (size_t p = 0; p < primitives->size(); ++p) {
-            VertexArrays part =
-                read_primitive(doc, (*primitives)[p], fmt::format("{}/primitives/{}", where, p), unread);
+            const std::string at = fmt::format("{}/primitives/{}", where, p);
+            VertexArrays part = read_primitive(doc, (*primitives)[p], at, unread);
+            part_materials.push_back(primitive_material(doc, (*primitives)[p], at));
             if (instance.world != kIdentity) {
                 transform(part, instance.world, det);
                 transformed = true;
@@ -727,8 +892,9 @@ static std::vector<VertexArrays> read_instances(Document& doc, Diagnostics& diag
         if ((elements += size) > UINT32_MAX)
             unsupported(doc.options, "the merged mesh exceeds 2^32 vertices or corners", where);
     }
-    if (parts.size() > 1)
-        diag.warn_unmodelled(fmt::format("{} primitives merged into one mesh; materials are not kept", parts.size()));
+    if (instances > 1)
+        diag.warn_unmodelled(fmt::format("{} mesh instances merged into one mesh (the node hierarchy is not kept)",
+                                         instances));
     if (transformed) diag.warn("node transforms applied to positions, normals and tangents");
     if (!unread.empty()) {
         std::string names;
@@ -757,8 +923,13 @@ Mesh read_gltf(std::string_view bytes, const MeshReadOptions& options, Diagnosti
         doc.root = parse_json(bytes, 0, options);
     }
     check_asset(doc);
-    std::vector<VertexArrays> parts = read_instances(doc, diag);
-    return weld_vertices(merge(parts, diag));
+    std::vector<std::optional<uint64_t>> part_materials;
+    std::vector<VertexArrays> parts = read_instances(doc, diag, part_materials);
+    std::vector<size_t> part_triangles;
+    for (const VertexArrays& part : parts) part_triangles.push_back(part.triangles.size() / 3);
+    Mesh mesh = weld_vertices(merge(parts, diag));
+    assign_materials(doc, mesh, part_materials, part_triangles, diag);
+    return mesh;
 }
 
 }  // namespace meshtex::io

@@ -1,16 +1,21 @@
 // glTF 2.0 writers: .gltf (JSON with the buffer embedded as one base64
-// data: URI, so the output is one file) and .glb (spec 4.4). One scene, one
-// node, one mesh with one triangle primitive. Each distinct (position, uv,
-// normal, tangent) corner tuple becomes one glTF vertex, numbered in order
-// of first use (split_vertices), so the output is deterministic.
+// data: URI, so the output is one file, or with MeshWriteOptions::external
+// a .bin and image files beside it) and .glb (spec 4.4, images in the BIN
+// chunk). One scene, one node, one mesh with one triangle primitive per
+// material (faces grouped by material, in material order), all sharing one
+// set of vertex attributes. Each distinct (position, uv, normal, tangent)
+// corner tuple becomes one glTF vertex, numbered in order of first use
+// (split_vertices), so the output is deterministic.
 #include "draco_mesh.h"
 #include "gltf_format.h"
+#include "gltf_materials.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 namespace meshtex::io {
 
@@ -35,7 +40,9 @@ static size_t add_buffer_view(Gltf& gltf, const void* bytes, size_t size, int ta
     const size_t offset = gltf.bin.size();
     gltf.bin.append(static_cast<const char*>(bytes), size);
     gltf.bin.resize((gltf.bin.size() + 3) / 4 * 4, '\0');
-    gltf.buffer_views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}, {"target", target}});
+    ordered_json view = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}};
+    if (target) view["target"] = target;   // 0: not vertex data (an image)
+    gltf.buffer_views.push_back(std::move(view));
     return gltf.buffer_views.size() - 1;
 }
 
@@ -112,8 +119,30 @@ static size_t make_unit(std::vector<double>& values, int stride) {
     return changed;
 }
 
-static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag,
-                                  std::string& bin) {
+// The triangles (as vertex indices) of each primitive: one group per
+// material that faces use, in material order, or one group without one.
+struct PrimitiveGroup {
+    std::optional<size_t> material;
+    std::vector<uint32_t> triangles;
+};
+
+static std::vector<PrimitiveGroup> group_by_material(const Mesh& mesh, const std::vector<uint32_t>& triangles) {
+    if (mesh.face_material.empty()) return {{std::nullopt, triangles}};
+    std::vector<PrimitiveGroup> groups(mesh.materials.size());
+    for (size_t m = 0; m < groups.size(); ++m) groups[m].material = m;
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        const uint32_t* t = triangles.data() + 3 * f;
+        groups[mesh.face_material[f]].triangles.insert(groups[mesh.face_material[f]].triangles.end(), t, t + 3);
+    }
+    std::erase_if(groups, [](const PrimitiveGroup& g) { return g.triangles.empty(); });
+    return groups;
+}
+
+// How a container stores the binary data and images.
+enum class Container { Glb, EmbeddedGltf, ExternalGltf };
+
+static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& options, Container container,
+                                  Diagnostics& diag, std::string& bin, std::vector<SideFile>& side_files) {
     ordered_json asset = {{"version", "2.0"}};
     if (!options.generator.empty()) asset["generator"] = options.generator;
     ordered_json doc = {{"asset", asset}, {"scene", 0}};
@@ -133,11 +162,32 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
     if (!v.normals.empty()) attributes["NORMAL"] = add_attribute(gltf, v.normals, 3, "normal", false);
     if (!v.tangents.empty()) attributes["TANGENT"] = add_attribute(gltf, v.tangents, 4, "tangent", false);
     if (!v.uvs.empty()) attributes["TEXCOORD_0"] = add_attribute(gltf, v.uvs, 2, "uv", false);
-    const size_t indices = add_indices(gltf, v.triangles, v.vertex_count());
-    ordered_json primitive = {{"attributes", attributes}, {"indices", indices}, {"mode", 4}};
+    ordered_json primitives = ordered_json::array();
+    for (const PrimitiveGroup& group : group_by_material(mesh, v.triangles)) {
+        ordered_json primitive = {{"attributes", attributes}, {"indices", add_indices(gltf, group.triangles, v.vertex_count())}};
+        if (group.material) primitive["material"] = *group.material;
+        primitive["mode"] = 4;
+        primitives.push_back(std::move(primitive));
+    }
+    const std::string stem = file_stem(options.file_name);
+    ImageFileNames names(stem);
+    GltfImagePlacement placement;
+    if (container == Container::ExternalGltf) {
+        placement.names = &names;
+        placement.files = &side_files;
+    } else {
+        placement.add_buffer_view = [&gltf](std::string_view bytes) {
+            return add_buffer_view(gltf, bytes.data(), bytes.size(), 0);
+        };
+    }
+    GltfMaterials materials = write_gltf_materials(mesh, placement, diag);
+    if (!materials.extensions_used.empty()) doc["extensionsUsed"] = materials.extensions_used;
     doc["scenes"] = ordered_json::array({{{"nodes", ordered_json::array({0})}}});
     doc["nodes"] = ordered_json::array({{{"mesh", 0}}});
-    doc["meshes"] = ordered_json::array({{{"primitives", ordered_json::array({primitive})}}});
+    doc["meshes"] = ordered_json::array({{{"primitives", primitives}}});
+    for (auto [key, array] : {std::pair{"materials", &materials.materials}, {"textures", &materials.textures},
+                              {"samplers", &materials.samplers}, {"images", &materials.images}})
+        if (!array->empty()) doc[key] = std::move(*array);
     doc["accessors"] = std::move(gltf.accessors);
     doc["bufferViews"] = std::move(gltf.buffer_views);
     doc["buffers"] = ordered_json::array({{{"byteLength", gltf.bin.size()}}});
@@ -159,12 +209,33 @@ static std::string encode_base64(std::string_view bytes) {
     return out;
 }
 
-std::string write_gltf(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+MeshFiles write_gltf_files(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+    if (options.external && options.file_name.empty())
+        throw Error(ExitStatus::Usage, "",
+                    "an external glTF buffer needs a file to go beside (MeshWriteOptions::file_name)")
+            .naming({"MeshWriteOptions::file_name"});
+    MeshFiles files;
     std::string bin;
-    ordered_json doc = make_document(mesh, options, diag, bin);
-    if (doc.contains("buffers"))
-        doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(bin);
-    return doc.dump(1) + "\n";
+    const Container container = options.external ? Container::ExternalGltf : Container::EmbeddedGltf;
+    ordered_json doc = make_document(mesh, options, container, diag, bin, files.side_files);
+    if (doc.contains("buffers")) {
+        if (options.external) {
+            const std::string name = file_stem(options.file_name) + ".bin";
+            doc["buffers"][0]["uri"] = escape_uri(name);
+            files.side_files.insert(files.side_files.begin(), {name, std::move(bin)});
+        } else {
+            doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + encode_base64(bin);
+        }
+    }
+    files.bytes = doc.dump(1) + "\n";
+    return files;
+}
+
+std::string write_gltf(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+    MeshWriteOptions embedded = options;
+    embedded.file_name.clear();
+    embedded.external = false;
+    return write_gltf_files(mesh, embedded, diag).bytes;
 }
 
 static void append_u32(std::string& out, uint32_t value) {
@@ -173,9 +244,10 @@ static void append_u32(std::string& out, uint32_t value) {
     out.append(bytes, 4);
 }
 
-std::string write_glb(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+MeshFiles write_glb_files(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
     std::string bin;
-    std::string text = make_document(mesh, options, diag, bin).dump();
+    std::vector<SideFile> none;
+    std::string text = make_document(mesh, options, Container::Glb, diag, bin, none).dump();
     text.resize((text.size() + 3) / 4 * 4, ' ');  // JSON chunk padded with spaces (4.4.3.1)
     const uint64_t total = 12 + 8 + text.size() + (bin.empty() ? 0 : 8 + bin.size());
     if (total > UINT32_MAX)
@@ -193,7 +265,11 @@ std::string write_glb(const Mesh& mesh, const MeshWriteOptions& options, Diagnos
         append_u32(out, kChunkBin);
         out += bin;
     }
-    return out;
+    return {std::move(out), {}};
+}
+
+std::string write_glb(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+    return write_glb_files(mesh, options, diag).bytes;
 }
 
 }  // namespace meshtex::io

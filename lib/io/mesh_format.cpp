@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cctype>
 
 namespace meshtex {
@@ -102,14 +103,28 @@ static void fit_to_format(Mesh& mesh, MeshFormat format, Diagnostics& diag) {
     }
 }
 
-std::string write_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options, Diagnostics& diag) {
+MeshFiles write_mesh_files(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options, Diagnostics& diag) {
+    const io::FormatEntry& entry = io::format_entry(format);
+    auto write = [&](const Mesh& m) {
+        if (entry.write_files) return entry.write_files(m, options, diag);
+        if (!m.materials.empty())
+            diag.warn_unmodelled(fmt::format("{} cannot hold materials: {} dropped", entry.info.name, m.materials.size()));
+        return MeshFiles{entry.write(m, options, diag), {}};
+    };
     // Copy only when the format forces a change: meshes of millions of faces
     // usually need none.
-    const io::MeshWriter write = io::format_entry(format).write;
-    if (!needs_fitting(mesh, mesh_format_capabilities(format))) return write(mesh, options, diag);
+    if (!needs_fitting(mesh, mesh_format_capabilities(format))) return write(mesh);
     Mesh fitted = mesh;
     fit_to_format(fitted, format, diag);
-    return write(fitted, options, diag);
+    return write(fitted);
+}
+
+std::string write_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options, Diagnostics& diag) {
+    MeshWriteOptions one_file = options;
+    one_file.file_name.clear();
+    MeshFiles files = write_mesh_files(mesh, format, one_file, diag);
+    assert(files.side_files.empty());
+    return std::move(files.bytes);
 }
 
 }  // namespace meshtex

@@ -505,3 +505,12 @@ std::string write_obj(const Mesh& mesh, const MeshWriteOptions& options, Diagnos
 }
 
 }   // namespace meshtex::io
+
+namespace meshtex::io {
+
+MeshFiles write_obj_files(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+    if (!mesh.materials.empty()) diag.warn_unmodelled("obj: materials dropped");
+    return {write_obj(mesh, options, diag), {}};
+}
+
+}  // namespace meshtex::io

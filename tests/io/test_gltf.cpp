@@ -257,7 +257,7 @@ TEST(GltfTest, PrimitivesOfAllInstancesAreMergedWithAWarning) {
     EXPECT_EQ(mesh.vertex_count(), 6u);
     EXPECT_EQ(mesh.positions[3], (Vec3{5, 0, 0}));
     ASSERT_EQ(diag.warnings.size(), 2u);
-    EXPECT_NE(diag.warnings[0].find("2 primitives merged"), std::string::npos);
+    EXPECT_NE(diag.warnings[0].find("2 mesh instances merged"), std::string::npos);
 }
 
 TEST(GltfTest, WithoutScenesEveryMeshIsReadUntransformed) {

@@ -156,9 +156,16 @@ public:
     // renamed into place when the run succeeds. Throws Error(OutputFailed).
     void write_file(const std::string& path, std::string bytes);
     // Writes a mesh in the format of --output-format or the path's extension,
-    // printing the writer's warnings. Returns the bytes staged for `path`,
-    // for programs that measure what the format lost.
+    // printing the writer's warnings, and stages the files the format puts
+    // beside it (an OBJ's .mtl and images, a .gltf's .bin with
+    // options.external; write_mesh_files, io.h) in the same directory.
+    // Returns the bytes staged for `path`, for programs that measure what
+    // the format lost.
     std::string_view write_mesh(const std::string& path, const Mesh& mesh, const MeshWriteOptions& options);
+    // The bytes staged for `path` by write_file or write_mesh (the last, if
+    // staged twice), or null: lets a program re-read what it wrote, side
+    // files included, before the run commits it.
+    const std::string* staged_file(const std::string& path) const;
     // The output format for `path`: --output-format, else the extension, else
     // Error(Usage) (standard output has no extension).
     MeshFormat output_format_for(const std::string& path) const;

@@ -78,9 +78,11 @@ std::vector<std::string_view> capability_names(const FormatCapabilities& holds);
 struct MeshReadOptions {
     // Name used in error messages ("-" for standard input).
     std::string name;
-    // Loads a file a mesh refers to (a glTF's external buffer) by its URI,
-    // relative to the mesh; the cli records it for depfiles. Unset: such
-    // references are Error(Unsupported).
+    // Loads a file a mesh refers to (a glTF's external buffer or image, an
+    // OBJ's .mtl and texture images) by its URI, relative to the mesh; the
+    // cli records it for depfiles. Unset: external buffers are
+    // Error(Unsupported), and images and .mtl files are not loaded (images
+    // keep their uri only, an OBJ's materials are dropped with a warning).
     std::function<std::string(const std::string& uri)> load_resource;
 };
 
@@ -103,6 +105,29 @@ struct MeshWriteOptions {
     bool ascii = false;               // PLY and STL: ASCII instead of binary
     DracoOptions draco;
     std::string generator = "meshtex";  // written where a format has a field for it
+    // The output's file name without its directory ("cube.obj"), which names
+    // the files write_mesh_files puts beside it ("cube.mtl", "cube.bin") and
+    // which the mesh file refers to. "" (standard output, or a caller that
+    // wants one file): nothing can go beside it, so OBJ drops its materials
+    // with a warning and glTF embeds everything.
+    std::string file_name;
+    // .gltf: the buffer in a .bin file and the images as files beside the
+    // .gltf, instead of base64 data: URIs. Needs file_name (else
+    // Error(Usage)); ignored by the other formats.
+    bool external = false;
+};
+
+// A file a mesh file refers to, written beside it: an OBJ's .mtl and
+// texture images, a .gltf's .bin and images.
+struct SideFile {
+    std::string name;    // relative to the mesh file's directory, '/'-separated
+    std::string bytes;
+};
+
+// A written mesh: the mesh file's bytes and the files beside it.
+struct MeshFiles {
+    std::string bytes;
+    std::vector<SideFile> side_files;
 };
 
 // Serialises `mesh` (which must satisfy find_mesh_defect() == "") as `format`.
@@ -111,6 +136,16 @@ struct MeshWriteOptions {
 // Deterministic: same mesh and options, same bytes.
 std::string write_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
                        Diagnostics& diag);
+
+// As write_mesh, and the files the mesh file refers to (write_mesh writes
+// as if options.file_name were ""): OBJ writes its materials to an .mtl
+// named for options.file_name and the embedded texture images beside it;
+// .gltf with options.external a .bin and the images. Materials go to OBJ,
+// glTF and GLB; the other formats drop them with a warning. Images with a
+// uri keep its name beside the output (when it is a plain relative path),
+// others are named for the output, material and slot.
+MeshFiles write_mesh_files(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
+                           Diagnostics& diag);
 
 // The largest position and UV differences between two meshes with the same
 // corners in the same order (or, when faces were reordered, matched by
