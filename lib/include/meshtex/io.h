@@ -159,6 +159,38 @@ struct MeshDifference {
 MeshDifference compare_meshes(const Mesh& reference, const Mesh& other);
 
 // ---------------------------------------------------------------------------
+// Packing a finished asset (meshtex-pack): images as glTF holds them, and
+// one material bound to a whole mesh.
+
+// The image file `path` (its `bytes`) for a material texture: PNG and JPEG,
+// glTF's core image types, byte for byte, with uri the file's base name.
+// Other formats are refused with Error(Unsupported, path): converting a
+// float EXR or TIFF to PNG means choosing a transfer function and a bit
+// depth that only the user knows (sRGB for colour, 16 bits for data).
+ImageSource texture_image_from_file(std::string bytes, const std::string& path);
+
+// A normal map baked with green pointing down (DirectX, Y-) turned into
+// glTF's Y+ (OpenGL) orientation: green inverted (g' = 1 - g), re-encoded as
+// PNG at the source's bit depth (8 or 16), uri "<stem>_y-up.png" so the
+// original is never overwritten. Decodes through the image codec; throws
+// its Error(InvalidInput) for undecodable bytes. Cost: O(pixels).
+ImageSource flip_normal_green(const ImageSource& image);
+
+// Checks `material`'s factors against glTF's ranges (colour factors and
+// metallic, roughness in [0, 1], emissive strength >= 0, alpha cutoff >= 0,
+// normal scale finite, occlusion strength in [0, 1]); throws Error(Usage)
+// naming the Material field.
+void check_material(const Material& material);
+
+// Makes `material` the only material of `mesh`, bound to every face. A mesh
+// without UVs cannot show textures: Error(InvalidInput, name) when the
+// material binds one. Tangents only serve a normal map: without one the
+// mesh's tangents are dropped (with a note), so no viewer or validator
+// meets unused tangents. Tangents for a normal map are the caller's
+// (normalmap::mikktspace_tangents). Cost: O(faces).
+void bind_material(Mesh& mesh, const Material& material, const std::string& name, Diagnostics& diag);
+
+// ---------------------------------------------------------------------------
 // Profiles (meshtex-revolve): one "radius height" pair per line, separated by
 // whitespace and/or one comma; '#' starts a comment; blank lines are skipped.
 // Throws Error(InvalidInput, name, what, "line N") for anything else,

@@ -47,6 +47,27 @@ mesh_formats() {
   echo $names
 }
 
+# validate_gltf DESCRIPTION [--forbid CODE]... FILE...: the Khronos
+# glTF-Validator (npm gltf-validator in .oracle/, from scripts/install-deps)
+# must find no error and no warning in each file, nor any message with a
+# forbidden code. Skipped with a message when node or the package is absent.
+VALIDATOR_DIR="$MESHTEX_SOURCE/.oracle"
+have_gltf_validator() {
+  command -v node >/dev/null && [ -f "$VALIDATOR_DIR/node_modules/gltf-validator/package.json" ]
+}
+validate_gltf() {
+  local what=$1; shift
+  if ! have_gltf_validator; then
+    echo "skipped: $what: no node or no gltf-validator in $VALIDATOR_DIR (run scripts/install-deps)"
+    return 0
+  fi
+  if node "$MESHTEX_SOURCE/tests/e2e/lib/gltf_validate.js" "$VALIDATOR_DIR" "$@" >validator.txt 2>&1; then
+    pass "$what: glTF-Validator clean"
+  else
+    fail "$what: glTF-Validator: $(grep -v ' info \| hint ' validator.txt | head -c 800)"
+  fi
+}
+
 finish() {
   if [ "$failures" -ne 0 ]; then echo "$failures expectation(s) failed" >&2; exit 1; fi
   echo "all expectations met"
