@@ -3,6 +3,7 @@
 // a lossy output (Draco quantization, 32-bit floats) changed.
 #include <meshtex/cli.h>
 #include <meshtex/io.h>
+#include <meshtex/normalmap.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -40,6 +41,15 @@ static std::string format_table() {
         table += fmt::format("{:{}} {:{}} {:5} {}\n", f.name, name_width, joined(f.extensions), extensions_width,
                              f.lossy() ? "lossy" : "exact", joined(capability_names(f.holds)));
     return table;
+}
+
+// Whether a material that faces use binds a normal map.
+static bool uses_normal_map(const Mesh& mesh) {
+    std::vector<bool> used(mesh.materials.size(), false);
+    for (uint32_t m : mesh.face_material) used[m] = true;
+    for (size_t m = 0; m < used.size(); ++m)
+        if (used[m] && mesh.materials[m].normal_texture) return true;
+    return false;
 }
 
 int main(int argc, char** argv) {
@@ -85,6 +95,18 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
+        }
+        // A normal map needs tangents, and a glTF viewer left to generate
+        // them does so its own way (the glTF-Validator's
+        // MESH_PRIMITIVE_GENERATED_TANGENT_SPACE): give it MikkTSpace's,
+        // the frames bakers use, as meshtex-pack does (an OBJ has none).
+        if ((format == MeshFormat::Gltf || format == MeshFormat::Glb) && !mesh.tangent.present() &&
+            mesh.uv.present() && uses_normal_map(mesh)) {
+            cli::Stage stage(program, "tangents");
+            triangulate(mesh);
+            if (!mesh.normal.present()) set_smooth_normals(mesh);
+            mesh.tangent = normalmap::mikktspace_tangents(mesh, input);
+            program.note(input, "a material binds a normal map: MikkTSpace tangents computed for it");
         }
         progress.advance();
         std::string_view bytes;

@@ -1,5 +1,7 @@
 // Wavefront OBJ reader and writer (polygonal subset: v, vt, vn, f), with
-// OpenSubdiv's crease and corner tags. The reader makes one pass over the
+// OpenSubdiv's crease and corner tags and materials (mtllib, usemtl; the
+// .mtl files in mtl.cpp, loaded through MeshReadOptions::load_resource and
+// written beside the .obj). The reader makes one pass over the
 // bytes; vt and vn lists become face-varying channels with one index per
 // corner, so UV seams and hard normals survive exactly.
 //
@@ -8,6 +10,7 @@
 // regression/common/shape_utils and far_utils.h (tag lines
 // `t name nInts/nFloats/nStrings ints floats strings`, 0-based vertices).
 #include "formats.h"
+#include "mtl.h"
 #include "text_scanner.h"
 
 #include <fmt/format.h>
@@ -127,6 +130,7 @@ public:
             in_.next_line();
         }
         check_forward_references();
+        finish_materials();
         finish_uvs();
         finish_normals();
         report_skipped();
@@ -158,8 +162,10 @@ private:
         if (keyword == "vn") return read_normal();
         if (keyword == "f") return read_face();
         if (keyword == "t") return read_tag();
+        if (keyword == "mtllib") return read_mtllib();
+        if (keyword == "usemtl") return use_material();
         if (!is_plain_word(keyword)) fail_here("not an OBJ file");
-        count_name(skipped_statements_, keyword);   // o, g, s, usemtl, l, p, curves...
+        count_name(skipped_statements_, keyword);   // o, g, s, l, p, curves...
     }
 
     double number(std::string_view token, const char* what) {
@@ -268,6 +274,75 @@ private:
         }
         if (mesh_.face_vertices.size() >= kMissing) fail_here("too many face corners");
         mesh_.face_offsets.push_back(uint32_t(mesh_.face_vertices.size()));
+        if (!used_materials_.empty()) {
+            face_use_.resize(mesh_.face_count() - 1, kMissing);   // faces before the first usemtl
+            face_use_.push_back(current_use_);
+        }
+    }
+
+    // The rest of the line, tokens joined by single spaces: names and paths
+    // may hold spaces, and exporters write one library per mtllib.
+    std::string rest_of_line() {
+        std::string out;
+        for (std::string_view t = in_.token(); !t.empty(); t = in_.token())
+            out += (out.empty() ? "" : " ") + std::string(t);
+        return out;
+    }
+
+    void read_mtllib() {
+        std::string name = rest_of_line();
+        if (name.empty()) fail_here("'mtllib' without a file name");
+        std::replace(name.begin(), name.end(), '\\', '/');
+        if (!options_.load_resource) {
+            diag_.warn_unmodelled(fmt::format("material library '{}' cannot be loaded here: materials keep their names only", name));
+            return;
+        }
+        std::string text;
+        try {
+            text = options_.load_resource(name);
+        } catch (const Error& e) {
+            diag_.warn(fmt::format("material library '{}' cannot be read ({}): materials keep their names only", name,
+                                   e.what()));
+            return;
+        }
+        const size_t slash = options_.name.find_last_of('/');
+        const std::string file = (slash == std::string::npos || name.front() == '/' ? "" : options_.name.substr(0, slash + 1)) + name;
+        for (auto& [material_name, material] : read_mtl(text, name, file, options_.load_resource, diag_))
+            library_.insert_or_assign(material_name, std::move(material));
+    }
+
+    void use_material() {
+        std::string name = rest_of_line();
+        auto it = std::find(used_materials_.begin(), used_materials_.end(), name);
+        current_use_ = uint32_t(it - used_materials_.begin());
+        if (it == used_materials_.end()) used_materials_.push_back(std::move(name));
+    }
+
+    // The materials faces use, in order of first use, from the libraries
+    // (an unknown name becomes a default material of that name); faces
+    // before the first usemtl get glTF's default material.
+    void finish_materials() {
+        if (used_materials_.empty()) return;
+        for (const std::string& name : used_materials_) {
+            auto it = library_.find(name);
+            if (it != library_.end()) {
+                mesh_.materials.push_back(it->second);
+            } else {
+                if (!library_.empty() || options_.load_resource) unknown_materials_.push_back(name);
+                mesh_.materials.emplace_back().name = name;
+            }
+        }
+        face_use_.resize(mesh_.face_count(), kMissing);
+        if (std::count(face_use_.begin(), face_use_.end(), kMissing)) {
+            for (uint32_t& use : face_use_)
+                if (use == kMissing) use = uint32_t(mesh_.materials.size());
+            mesh_.materials.emplace_back();
+        }
+        mesh_.face_material = std::move(face_use_);
+        if (!unknown_materials_.empty())
+            diag_.warn(fmt::format("{} material{} used but not defined in any .mtl (first: '{}'): default material used",
+                                   unknown_materials_.size(), unknown_materials_.size() == 1 ? "" : "s",
+                                   unknown_materials_[0]));
     }
 
     // t name nInts/nFloats/nStrings ...: only crease and corner are kept.
@@ -407,6 +482,11 @@ private:
     std::vector<double> tag_floats_;
     NameCounts skipped_statements_, skipped_tags_;
     size_t coloured_vertices_ = 0, short_faces_ = 0;
+    std::map<std::string, Material> library_;         // from every mtllib
+    std::vector<std::string> used_materials_;         // by first usemtl
+    std::vector<std::string> unknown_materials_;
+    std::vector<uint32_t> face_use_;                  // per face: index into used_materials_
+    uint32_t current_use_ = kMissing;
 };
 
 std::string one_line(std::string text) {
@@ -447,10 +527,14 @@ void write_values(TextWriter& out, const char* keyword, const Channel& channel) 
                       });
 }
 
-void write_faces(TextWriter& out, const Mesh& mesh) {
+// Faces, with a usemtl line wherever the material changes when
+// `material_names` are given.
+void write_faces(TextWriter& out, const Mesh& mesh, const std::vector<std::string>* material_names) {
     const bool uv = mesh.uv.present(), normal = mesh.normal.present();
     write_in_parallel(out, mesh.face_count(), 4 + 4 * 30, [&](TextWriter& part, size_t first, size_t last) {
         for (size_t f = first; f < last; ++f) {
+            if (material_names && (f == 0 || mesh.face_material[f] != mesh.face_material[f - 1]))
+                part << "usemtl " << std::string_view((*material_names)[mesh.face_material[f]]) << '\n';
             part << 'f';
             for (uint32_t c = mesh.face_begin(f); c < mesh.face_offsets[f + 1]; ++c) {
                 part << ' ' << mesh.face_vertices[c] + 1;
@@ -487,16 +571,32 @@ Mesh read_obj(std::string_view bytes, const MeshReadOptions& options, Diagnostic
     return ObjReader(bytes, options, diag).read();
 }
 
-std::string write_obj(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics&) {
+// Material names as usemtl and newmtl take them: one line, not empty, unique.
+static std::vector<std::string> material_names(const std::vector<Material>& materials) {
+    std::vector<std::string> names;
+    for (size_t i = 0; i < materials.size(); ++i) {
+        std::string name = one_line(materials[i].name);
+        name.erase(0, name.find_first_not_of(" \t"));
+        name.erase(name.find_last_not_of(" \t") + 1);
+        if (name.empty() || std::find(names.begin(), names.end(), name) != names.end())
+            name = fmt::format("material_{}", i);
+        names.push_back(std::move(name));
+    }
+    return names;
+}
+
+static std::string write_obj_text(const Mesh& mesh, const MeshWriteOptions& options, const std::string& mtl_name,
+                                  const std::vector<std::string>* names) {
     // Reserved for typical sizes: shortest doubles of up to ~20 characters, indices of ~8.
     TextWriter out(64 + mesh.vertex_count() * 64 + mesh.uv.values.size() * 21 + mesh.normal.values.size() * 21 +
                    mesh.face_count() * 4 + mesh.corner_count() * 30 +
                    (mesh.creases.size() + mesh.corners.size()) * 48);
     if (!options.generator.empty()) out << "# generated by " << one_line(options.generator) << '\n';
+    if (!mtl_name.empty()) out << "mtllib " << std::string_view(mtl_name) << '\n';
     write_positions(out, mesh.positions);
     write_values(out, "vt", mesh.uv);
     write_values(out, "vn", mesh.normal);
-    write_faces(out, mesh);
+    write_faces(out, mesh, names);
     for (const EdgeCrease& crease : mesh.creases)
         out << "t crease 2/1/0 " << crease.v0 << ' ' << crease.v1 << ' ' << crease.sharpness << '\n';
     for (const VertexCorner& corner : mesh.corners)
@@ -504,13 +604,40 @@ std::string write_obj(const Mesh& mesh, const MeshWriteOptions& options, Diagnos
     return out.finish();
 }
 
-}   // namespace meshtex::io
-
-namespace meshtex::io {
-
 MeshFiles write_obj_files(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
-    if (!mesh.materials.empty()) diag.warn_unmodelled("obj: materials dropped");
-    return {write_obj(mesh, options, diag), {}};
+    MeshFiles files;
+    if (mesh.face_material.empty()) {
+        files.bytes = write_obj_text(mesh, options, "", nullptr);
+        return files;
+    }
+    const std::vector<std::string> names = material_names(mesh.materials);
+    if (options.file_name.empty()) {
+        // usemtl keeps the names and the grouping; only an .mtl could hold more.
+        const bool only_names = std::all_of(mesh.materials.begin(), mesh.materials.end(), [](const Material& m) {
+            Material named;
+            named.name = m.name;
+            return m == named;
+        });
+        if (!only_names)
+            diag.warn_unmodelled(fmt::format("OBJ materials go to an .mtl beside the file, and there is none here: "
+                                             "the properties of {} materials dropped (usemtl names kept)",
+                                             mesh.materials.size()));
+        files.bytes = write_obj_text(mesh, options, "", &names);
+        return files;
+    }
+    const std::string stem = file_stem(options.file_name), mtl_name = stem + ".mtl";
+    files.bytes = write_obj_text(mesh, options, mtl_name, &names);
+    ImageFileNames images(stem);
+    std::vector<SideFile> image_files;
+    files.side_files.push_back({mtl_name, write_mtl(mesh.materials, names, images, image_files, diag)});
+    for (SideFile& image : image_files) files.side_files.push_back(std::move(image));
+    return files;
 }
 
-}  // namespace meshtex::io
+std::string write_obj(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+    MeshWriteOptions one_file = options;
+    one_file.file_name.clear();
+    return write_obj_files(mesh, one_file, diag).bytes;
+}
+
+}   // namespace meshtex::io

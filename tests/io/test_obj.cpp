@@ -166,10 +166,15 @@ TEST(ObjReader, WarnsOncePerSkippedKeywordWithItsCount) {
         "f 1 2 3\ng b\nusemtl red\nl 1 2\nvp 0.5\n",
         diag);
     EXPECT_EQ(mesh.face_count(), 1u);
+    // mtllib and usemtl are read (test_mtl.cpp); without load_resource the
+    // library cannot be, and the materials keep their names.
     EXPECT_THAT(diag.warnings,
-                ElementsAre("skipped 2 'g' statements", "skipped 1 'l' statement", "skipped 1 'mtllib' statement",
-                            "skipped 1 'o' statement", "skipped 1 's' statement", "skipped 3 'usemtl' statements",
-                            "skipped 1 'vp' statement"));
+                ElementsAre("material library 'a.mtl' cannot be loaded here: materials keep their names only",
+                            "skipped 2 'g' statements", "skipped 1 'l' statement", "skipped 1 'o' statement",
+                            "skipped 1 's' statement", "skipped 1 'vp' statement"));
+    ASSERT_EQ(mesh.materials.size(), 2u);
+    EXPECT_EQ(mesh.materials[1].name, "blue");
+    EXPECT_THAT(mesh.face_material, ElementsAre(1));
 }
 
 TEST(ObjReader, WarnsOncePerSkippedTagName) {
