@@ -46,6 +46,9 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "atlas");
             result = uv::make_atlas(mesh, options, input);
         }
+        if (has_bound_textures(mesh))
+            program.warning(input, "the mesh's materials bind textures laid out for its old UVs: they no longer fit "
+                                   "the new ones (bake them again, or rebind with meshtex-pack)");
         cli::JsonObject& report = program.report();
         report.set("/atlas/charts", result.charts);
         report.set("/atlas/resolution", options.resolution);

@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "project");
             result = uv::project(mesh, options, input);
         }
+        if (has_bound_textures(mesh))
+            program.warning(input, "the mesh's materials bind textures laid out for its old UVs: they no longer fit "
+                                   "the new ones (bake them again, or rebind with meshtex-pack)");
         cli::JsonObject& report = program.report();
         report.set("/projection/map", uv::name(options.map));
         report.set("/projection/center", components(result.center));

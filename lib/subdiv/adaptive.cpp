@@ -362,6 +362,8 @@ TessellationResult tessellate_surface(const LimitSurface& surface, const Adaptiv
             continue;
         }
         assembler.add(Index(f), patches[f]);
+        if (options.face_material && !options.face_material->empty())
+            result.mesh.face_material.resize(result.mesh.face_count(), (*options.face_material)[f]);
         result.max_error = std::max(result.max_error, patches[f].error);
         result.met &= need.met;
         result.max_rate = std::max(result.max_rate, need.rate);

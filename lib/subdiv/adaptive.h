@@ -19,6 +19,9 @@ struct AdaptiveOptions {
     int level_offset = 0;
     bool uvs = true;         // write the UV channel (if the surface has one)
     bool normals = true;     // write limit normals
+    // The base faces' material indices (Mesh::face_material), which each
+    // face's facets inherit; null or empty: none.
+    const std::vector<uint32_t>* face_material = nullptr;
 };
 
 // Fills everything but angle_creases.

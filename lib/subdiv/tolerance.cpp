@@ -41,7 +41,9 @@ TessellationResult tessellate_to_tolerance(const Mesh& mesh, const SubdivideOpti
     adaptive.tolerance = tolerance;
     adaptive.uvs = mesh.uv.present();
     adaptive.normals = normals;
+    adaptive.face_material = &base->face_material;   // refined once, the faces carry theirs
     TessellationResult result = tessellate_surface(surface, adaptive, error);
+    if (!result.mesh.face_material.empty()) result.mesh.materials = mesh.materials;
     result.angle_creases = angle_creases;
     return result;
 }

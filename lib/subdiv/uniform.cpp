@@ -212,6 +212,16 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
 
     Mesh& out = result.mesh;
     copy_faces(out_level, out);
+    if (!mesh.face_material.empty()) {
+        // Child faces inherit their parent's material, level by level.
+        out.materials = mesh.materials;
+        out.face_material = mesh.face_material;
+        for (int level = 1; level <= result.levels; ++level) {
+            std::vector<uint32_t> children(size_t(refiner->GetLevel(level).GetNumFaces()));
+            PrimvarRefiner(*refiner).InterpolateFaceUniform(level, out.face_material, children);
+            out.face_material = std::move(children);
+        }
+    }
     out.positions.resize(size_t(out_level.GetNumVertices()));
     if (options.limit) {
         check_limit_masks_fit(refiner->GetLevel(result.limit_levels), name);

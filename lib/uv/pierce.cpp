@@ -77,6 +77,8 @@ size_t split_faces_at_axis(Mesh& mesh, const std::vector<uint32_t>& split, Vec3 
     std::vector<uint32_t> offsets{0}, vertices;
     std::vector<std::vector<uint32_t>> indices(channels.size());
     std::vector<uint8_t> flags;
+    std::vector<uint32_t> materials;   // the split face's material for each of its parts
+    const bool has_materials = !mesh.face_material.empty();
     offsets.reserve(mesh.face_offsets.size() + extra_faces);
     vertices.reserve(mesh.corner_count() + 3 * extra_faces + count);
     for (auto& channel_indices : indices) channel_indices.reserve(vertices.capacity());
@@ -88,6 +90,7 @@ size_t split_faces_at_axis(Mesh& mesh, const std::vector<uint32_t>& split, Vec3 
     auto end_face = [&](size_t f) {
         offsets.push_back(uint32_t(vertices.size()));
         flags.push_back(face_flags[f]);
+        if (has_materials) materials.push_back(mesh.face_material[f]);
     };
     // Faces kept as they are are copied in runs: a million-face mesh with
     // two pierced faces costs a few block copies.
@@ -100,6 +103,8 @@ size_t split_faces_at_axis(Mesh& mesh, const std::vector<uint32_t>& split, Vec3 
             indices[i].insert(indices[i].end(), channels[i]->indices.begin() + from, channels[i]->indices.begin() + to);
         for (size_t f = next + 1; f <= last; ++f) offsets.push_back(mesh.face_offsets[f] + shift);
         flags.insert(flags.end(), face_flags.begin() + next, face_flags.begin() + last);
+        if (has_materials)
+            materials.insert(materials.end(), mesh.face_material.begin() + next, mesh.face_material.begin() + last);
     };
     auto position = [&](uint32_t c) { return mesh.positions[mesh.face_vertices[c]]; };
     for (size_t f = 0; f < mesh.face_count(); ++f) {
@@ -137,6 +142,7 @@ size_t split_faces_at_axis(Mesh& mesh, const std::vector<uint32_t>& split, Vec3 
     copy_faces_until(mesh.face_count());
     mesh.face_offsets = std::move(offsets);
     mesh.face_vertices = std::move(vertices);
+    if (has_materials) mesh.face_material = std::move(materials);
     for (size_t i = 0; i < channels.size(); ++i) channels[i]->indices = std::move(indices[i]);
     face_flags = std::move(flags);
     return count;

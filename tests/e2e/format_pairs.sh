@@ -39,6 +39,12 @@ for a in formats:
 print(f"{len(formats) ** 2 - bad} of {len(formats) ** 2} pairs as expected")
 sys.exit(1 if bad else 0)
 PY
+# Every glTF and GLB written above passes the Khronos glTF-Validator (a mesh
+# without materials leaves its UVs unused: an info, not a warning).
+validate_gltf "glTF and GLB from every format" x.gltf x.glb y.*.gltf y.*.glb
+meshtex-convert -q --external x.glb -o ext.gltf && [ -f ext.bin ] && ! grep -q base64 ext.gltf &&
+  pass "--external writes a .bin beside the .gltf" || fail "--external: $(ls)"
+validate_gltf "external glTF" ext.gltf
 # Creases survive OBJ <-> OM.
 meshtex-convert -q "$SAMPLES/cube.obj" -o c.om && meshtex-convert -q c.om -o c.obj
 [ "$(grep -c '^t crease' c.obj)" = 4 ] && pass "creases through OM" || fail "creases through OM: $(grep -c '^t crease' c.obj)"

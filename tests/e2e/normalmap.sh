@@ -57,6 +57,7 @@ cp "$SAMPLES/cube.obj" "$SAMPLES/bumps.png" .
 expect_status 0 "mesh mode" -- meshtex-normalmap bumps.png --mesh cube.obj --height-range 0.05 -o cube-n.png --write-tangents cube-t.glb --report m.json
 [ "$(json_get m.json 'd["normalmap"]["space"]')" = tangent ] && pass "tangent space by default" || fail "report: $(cat m.json)"
 [ "$(json_get m.json 'd["normalmap"]["covered_texels"]')" -gt 1000 ] && pass "layout covered" || fail "covered: $(cat m.json)"
+validate_gltf "tangents GLB" cube-t.glb
 meshtex-info --json cube-t.glb > t.json
 [ "$(json_get t.json 'd["attributes"]["tangent"]')" = True ] && pass "tangents written" || fail "no tangents: $(cat t.json)"
 expect_status 0 "object space" -- meshtex-normalmap bumps.png --mesh cube.obj --space object -o cube-o.png

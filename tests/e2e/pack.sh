@@ -62,6 +62,17 @@ grep -q '^map_Kd albedo.png' objout/cube.mtl && pass "map_Kd" || fail "mtl: $(ca
 expect_status 0 "OBJ + MTL packs back to GLB" -- meshtex-convert objout/cube.obj -o fromobj.glb
 validate_gltf "GLB from OBJ + MTL" --forbid UNUSED_OBJECT fromobj.glb
 
+# Programs that rebuild faces keep the material; those that replace UVs warn.
+expect_status 0 "subdivide an OBJ + MTL" -- meshtex-subdivide objout/cube.obj --levels 1 -o objout/sub.obj
+[ -f objout/sub.mtl ] && [ "$(grep -c '^usemtl' objout/sub.obj)" = 1 ] && pass "subdivided faces keep the material" ||
+  fail "subdivided: $(ls objout) $(grep -c '^usemtl' objout/sub.obj)"
+expect_status 0 "subdivided OBJ to glTF" -- meshtex-convert objout/sub.obj -o sub.gltf
+json_get sub.gltf 'all(p.get("material") == 0 for p in d["meshes"][0]["primitives"]) and "normalTexture" in d["materials"][0]' |
+  grep -q True && pass "subdivided glTF binds the normal map" || fail "sub.gltf: $(head -c 600 sub.gltf)"
+validate_gltf "subdivided, converted glTF (tangents computed)" --forbid UNUSED_OBJECT --forbid UNUSED_MESH_TANGENT sub.gltf
+expect_status 0 "new UVs on a textured mesh" -- meshtex-uv --map box --replace cube.glb -o box.glb
+grep -q "no longer fit the new ones" err.txt && pass "warns that the textures no longer fit" || fail "no warning: $(cat err.txt)"
+
 # assimp reads the bindings: the materials name the textures.
 if command -v assimp >/dev/null; then
   assimp info cube.glb >ai.txt 2>&1 && grep -q 'BaseColor' ai.txt && grep -q 'Normals' ai.txt &&

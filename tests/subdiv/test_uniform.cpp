@@ -320,3 +320,47 @@ TEST(SubdivideUniform, RegressionShapesSubdivideOrFailCleanly) {
 
 }  // namespace
 }  // namespace meshtex
+
+namespace meshtex {
+namespace {
+
+// Two quads side by side with materials 0 and 1: every child face lies on
+// its parent's side of x = 1 and must carry its parent's material, uniform
+// and adaptive (which refines non-quads once first: the triangle strip).
+Mesh two_materials() {
+    Mesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {1, 1, 0.5}, {2, 1, 0}};
+    m.add_face({0, 1, 4, 3});
+    m.add_face({1, 2, 5});
+    m.add_face({1, 5, 4});
+    m.materials.resize(2);
+    m.materials[1].name = "right";
+    m.face_material = {0, 1, 1};
+    return m;
+}
+
+void expect_materials_by_side(const Mesh& out) {
+    ASSERT_EQ(out.face_material.size(), out.face_count());
+    ASSERT_EQ(out.materials.size(), 2u);
+    EXPECT_EQ(out.materials[1].name, "right");
+    for (size_t f = 0; f < out.face_count(); ++f) {
+        double x = 0;
+        for (uint32_t c = out.face_begin(f); c < out.face_offsets[f + 1]; ++c) x += out.positions[out.face_vertices[c]].x;
+        EXPECT_EQ(out.face_material[f], uint32_t(x / out.face_size(f) > 1)) << "face " << f;
+    }
+}
+
+TEST(Uniform, ChildFacesInheritTheirParentsMaterial) {
+    subdiv::SubdivideOptions options = with_levels(2, subdiv::Scheme::Bilinear);
+    expect_materials_by_side(refine(two_materials(), options).mesh);
+}
+
+TEST(Uniform, AdaptiveFacetsInheritTheirFacesMaterial) {
+    subdiv::SubdivideOptions options;
+    options.scheme = subdiv::Scheme::Bilinear;
+    options.tolerance = 0.01;
+    expect_materials_by_side(refine(two_materials(), options).mesh);
+}
+
+}  // namespace
+}  // namespace meshtex

@@ -548,3 +548,29 @@ TEST(Projection, SharedRealMeshesMapWithoutSpanningFaces) {
         }
     }
 }
+
+namespace meshtex {
+namespace {
+
+// The split faces' parts keep their face's material: materials by the sign
+// of each face's centroid y, checked again on every part after the split.
+TEST(Projection, PiercedFacesKeepTheirMaterials) {
+    Mesh m = face_up_icosahedron();
+    auto centroid_y = [&](size_t f) {
+        double y = 0;
+        for (uint32_t c = m.face_begin(f); c < m.face_offsets[f + 1]; ++c) y += m.positions[m.face_vertices[c]].y;
+        return y / m.face_size(f);
+    };
+    m.materials.resize(2);
+    for (size_t f = 0; f < m.face_count(); ++f) m.face_material.push_back(centroid_y(f) > 0);
+    uv::ProjectionOptions options = map(uv::Projection::Sphere);
+    options.center = Vec3{0, 0, 0};
+    uv::ProjectionResult r = uv::project(m, options, "icosahedron");
+    ASSERT_EQ(r.pierced_faces, 2u);
+    ASSERT_EQ(m.face_material.size(), m.face_count());
+    EXPECT_EQ(find_mesh_defect(m), "");
+    for (size_t f = 0; f < m.face_count(); ++f) EXPECT_EQ(m.face_material[f], uint32_t(centroid_y(f) > 0)) << f;
+}
+
+}  // namespace
+}  // namespace meshtex
