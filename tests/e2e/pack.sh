@@ -73,6 +73,32 @@ validate_gltf "subdivided, converted glTF (tangents computed)" --forbid UNUSED_O
 expect_status 0 "new UVs on a textured mesh" -- meshtex-uv --map box --replace cube.glb -o box.glb
 grep -q "no longer fit the new ones" err.txt && pass "warns that the textures no longer fit" || fail "no warning: $(cat err.txt)"
 
+expect_status 0 "an atlas on a textured OBJ" -- meshtex-atlas --replace objout/cube.obj -o objout/atlas.obj
+grep -q "no longer fit the new ones" err.txt && grep -q '^usemtl' objout/atlas.obj && [ -f objout/atlas.mtl ] &&
+  pass "atlas warns and keeps the material" || fail "atlas: $(cat err.txt)"
+expect_status 0 "displace a textured OBJ" -- meshtex-displace objout/cube.obj --height bumps.png --levels 1 --scale 0.01 -o objout/bumpy.obj
+grep -q '^usemtl' objout/bumpy.obj && pass "displaced faces keep the material" || fail "no usemtl in bumpy.obj"
+
+# Broken material data in a file is exit 3, one line naming the file.
+python3 - emb.gltf <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["meshes"][0]["primitives"][0]["material"] = 9
+json.dump(d, open("badmat.gltf", "w"))
+PY
+expect_status 3 "a primitive naming a missing material" -- meshtex-info badmat.gltf
+grep -q "badmat.gltf: refers to /materials/9" err.txt && pass "names the file and the JSON pointer" || fail "message: $(cat err.txt)"
+expect_one_error_line meshtex-info
+mkdir -p badmtl && cp objout/cube.obj badmtl/ && printf 'newmtl material_0\nKd 0.5 0.5\n' > badmtl/cube.mtl
+expect_status 3 "a truncated .mtl" -- meshtex-info badmtl/cube.obj
+grep -q "badmtl/cube.mtl: 'Kd' has too few values (line 2)" err.txt && pass "names the .mtl and the line" || fail "message: $(cat err.txt)"
+printf '\x89PNG\r\n\x1a\n\x00\x01\xff garbage' > badmtl/cube.mtl
+expect_status 3 "a garbage .mtl" -- meshtex-info badmtl/cube.obj
+grep -q "badmtl/cube.mtl" err.txt && pass "names the garbage .mtl" || fail "message: $(cat err.txt)"
+rm badmtl/cube.mtl
+expect_status 0 "a missing .mtl is a warning" -- meshtex-info badmtl/cube.obj
+grep -q "warning: .*cube.mtl" err.txt && pass "warns about the missing .mtl" || fail "no warning: $(cat err.txt)"
+
 # assimp reads the bindings: the materials name the textures.
 if command -v assimp >/dev/null; then
   assimp info cube.glb >ai.txt 2>&1 && grep -q 'BaseColor' ai.txt && grep -q 'Normals' ai.txt &&

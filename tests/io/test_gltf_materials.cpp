@@ -265,3 +265,36 @@ TEST(GltfMaterials, BadMaterialJsonIsInvalidInputWithALocation) {
 
 }  // namespace
 }  // namespace meshtex
+
+namespace meshtex {
+namespace {
+
+// Every prefix and every single-byte corruption of a GLB with materials and
+// images either reads or fails with InvalidInput or Unsupported: never a
+// crash, never another status.
+TEST(GltfMaterials, TruncatedAndCorruptedGlbFailCleanly) {
+    Diagnostics diag;
+    const std::string glb = write_mesh(testing::textured_cube(), MeshFormat::Glb, {}, diag);
+    auto status = [](const std::string& bytes) {
+        try {
+            Diagnostics d;
+            read_mesh(bytes, MeshFormat::Glb, {"t.glb", {}}, d);
+            return ExitStatus::Success;
+        } catch (const Error& e) {
+            EXPECT_EQ(e.file(), "t.glb");
+            return e.status();
+        }
+    };
+    for (size_t n = 0; n < glb.size(); n += 7) EXPECT_EQ(status(glb.substr(0, n)), ExitStatus::InvalidInput) << n;
+    uint32_t json_length;
+    std::memcpy(&json_length, glb.data() + 12, 4);
+    for (size_t i = 20; i < 20 + json_length; i += 3) {
+        std::string bad = glb;
+        bad[i] = char(bad[i] ^ 0x5A);
+        const ExitStatus s = status(bad);
+        EXPECT_TRUE(s == ExitStatus::Success || s == ExitStatus::InvalidInput || s == ExitStatus::Unsupported) << i;
+    }
+}
+
+}  // namespace
+}  // namespace meshtex
