@@ -3,6 +3,7 @@
 // a lossy output (Draco quantization, 32-bit floats) changed.
 #include <meshtex/cli.h>
 #include <meshtex/io.h>
+#include <meshtex/normalmap.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -42,6 +43,15 @@ static std::string format_table() {
     return table;
 }
 
+// Whether a material that faces use binds a normal map.
+static bool uses_normal_map(const Mesh& mesh) {
+    std::vector<bool> used(mesh.materials.size(), false);
+    for (uint32_t m : mesh.face_material) used[m] = true;
+    for (size_t m = 0; m < used.size(); ++m)
+        if (used[m] && mesh.materials[m].normal_texture) return true;
+    return false;
+}
+
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
     cli::Program program("meshtex-convert", summary());
@@ -55,6 +65,8 @@ int main(int argc, char** argv) {
     app.add_flag("--list-formats", list_formats,
                  "Print every mesh format: name, extensions, lossy or exact, and what it can hold");
     app.add_flag("--ascii", options.ascii, "PLY and STL: write text instead of binary");
+    app.add_flag("--external", options.external,
+                 "glTF: write the buffer to a .bin and the images to files beside the .gltf (default: embedded)");
     app.add_option("--draco-position-bits", options.draco.position_bits, "DRC: position quantization bits (0: lossless)")
         ->check(CLI::Range(0, 30));
     app.add_option("--draco-uv-bits", options.draco.uv_bits, "DRC: UV quantization bits (0: lossless)")
@@ -84,6 +96,18 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
         }
+        // A normal map needs tangents, and a glTF viewer left to generate
+        // them does so its own way (the glTF-Validator's
+        // MESH_PRIMITIVE_GENERATED_TANGENT_SPACE): give it MikkTSpace's,
+        // the frames bakers use, as meshtex-pack does (an OBJ has none).
+        if ((format == MeshFormat::Gltf || format == MeshFormat::Glb) && !mesh.tangent.present() &&
+            mesh.uv.present() && uses_normal_map(mesh)) {
+            cli::Stage stage(program, "tangents");
+            triangulate(mesh);
+            if (!mesh.normal.present()) set_smooth_normals(mesh);
+            mesh.tangent = normalmap::mikktspace_tangents(mesh, input);
+            program.note(input, "a material binds a normal map: MikkTSpace tangents computed for it");
+        }
         progress.advance();
         std::string_view bytes;
         {
@@ -99,7 +123,16 @@ int main(int argc, char** argv) {
         if (measuring) {
             cli::Stage stage(program, "measure");
             Diagnostics ignored;
-            Mesh reread = read_mesh(bytes, format, {output, {}}, ignored);
+            // Resources resolve to the files just staged beside the output
+            // (a .gltf's external .bin), as a reader of the output would.
+            const size_t slash = output.find_last_of('/');
+            const std::string directory = slash == std::string::npos ? "" : output.substr(0, slash + 1);
+            auto staged = [&](const std::string& uri) {
+                const std::string* side = program.staged_file(directory + uri);
+                if (!side) throw Error(ExitStatus::InvalidInput, output, fmt::format("'{}' was not written", uri));
+                return *side;
+            };
+            Mesh reread = read_mesh(bytes, format, {output, staged}, ignored);
             MeshDifference diff = compare_meshes(mesh, reread);
             report.set("/error/max_position", diff.max_position_error);
             report.set("/error/max_uv", diff.max_uv_error);

@@ -78,9 +78,11 @@ std::vector<std::string_view> capability_names(const FormatCapabilities& holds);
 struct MeshReadOptions {
     // Name used in error messages ("-" for standard input).
     std::string name;
-    // Loads a file a mesh refers to (a glTF's external buffer) by its URI,
-    // relative to the mesh; the cli records it for depfiles. Unset: such
-    // references are Error(Unsupported).
+    // Loads a file a mesh refers to (a glTF's external buffer or image, an
+    // OBJ's .mtl and texture images) by its URI, relative to the mesh; the
+    // cli records it for depfiles. Unset: external buffers are
+    // Error(Unsupported), and images and .mtl files are not loaded (images
+    // keep their uri only, an OBJ's materials are dropped with a warning).
     std::function<std::string(const std::string& uri)> load_resource;
 };
 
@@ -103,6 +105,29 @@ struct MeshWriteOptions {
     bool ascii = false;               // PLY and STL: ASCII instead of binary
     DracoOptions draco;
     std::string generator = "meshtex";  // written where a format has a field for it
+    // The output's file name without its directory ("cube.obj"), which names
+    // the files write_mesh_files puts beside it ("cube.mtl", "cube.bin") and
+    // which the mesh file refers to. "" (standard output, or a caller that
+    // wants one file): nothing can go beside it, so OBJ drops its materials
+    // with a warning and glTF embeds everything.
+    std::string file_name;
+    // .gltf: the buffer in a .bin file and the images as files beside the
+    // .gltf, instead of base64 data: URIs. Needs file_name (else
+    // Error(Usage)); ignored by the other formats.
+    bool external = false;
+};
+
+// A file a mesh file refers to, written beside it: an OBJ's .mtl and
+// texture images, a .gltf's .bin and images.
+struct SideFile {
+    std::string name;    // relative to the mesh file's directory, '/'-separated
+    std::string bytes;
+};
+
+// A written mesh: the mesh file's bytes and the files beside it.
+struct MeshFiles {
+    std::string bytes;
+    std::vector<SideFile> side_files;
 };
 
 // Serialises `mesh` (which must satisfy find_mesh_defect() == "") as `format`.
@@ -116,6 +141,16 @@ struct MeshWriteOptions {
 std::string write_mesh(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
                        Diagnostics& diag);
 
+// As write_mesh, and the files the mesh file refers to (write_mesh writes
+// as if options.file_name were ""): OBJ writes its materials to an .mtl
+// named for options.file_name and the embedded texture images beside it;
+// .gltf with options.external a .bin and the images. Materials go to OBJ,
+// glTF and GLB; the other formats drop them with a warning. Images with a
+// uri keep its name beside the output (when it is a plain relative path),
+// others are named for the output, material and slot.
+MeshFiles write_mesh_files(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options,
+                           Diagnostics& diag);
+
 // The largest position and UV differences between two meshes with the same
 // corners in the same order (or, when faces were reordered, matched by
 // nearest corner): used to report Draco's quantization error.
@@ -126,6 +161,38 @@ struct MeshDifference {
     bool topology_matches = false;
 };
 MeshDifference compare_meshes(const Mesh& reference, const Mesh& other);
+
+// ---------------------------------------------------------------------------
+// Packing a finished asset (meshtex-pack): images as glTF holds them, and
+// one material bound to a whole mesh.
+
+// The image file `path` (its `bytes`) for a material texture: PNG and JPEG,
+// glTF's core image types, byte for byte, with uri the file's base name.
+// Other formats are refused with Error(Unsupported, path): converting a
+// float EXR or TIFF to PNG means choosing a transfer function and a bit
+// depth that only the user knows (sRGB for colour, 16 bits for data).
+ImageSource texture_image_from_file(std::string bytes, const std::string& path);
+
+// A normal map baked with green pointing down (DirectX, Y-) turned into
+// glTF's Y+ (OpenGL) orientation: green inverted (g' = 1 - g), re-encoded as
+// PNG at the source's bit depth (8 or 16), uri "<stem>_y-up.png" so the
+// original is never overwritten. Decodes through the image codec; throws
+// its Error(InvalidInput) for undecodable bytes. Cost: O(pixels).
+ImageSource flip_normal_green(const ImageSource& image);
+
+// Checks `material`'s factors against glTF's ranges (colour factors and
+// metallic, roughness in [0, 1], emissive strength >= 0, alpha cutoff >= 0,
+// normal scale finite, occlusion strength in [0, 1]); throws Error(Usage)
+// naming the Material field.
+void check_material(const Material& material);
+
+// Makes `material` the only material of `mesh`, bound to every face. A mesh
+// without UVs cannot show textures: Error(InvalidInput, name) when the
+// material binds one. Tangents only serve a normal map: without one the
+// mesh's tangents are dropped (with a note), so no viewer or validator
+// meets unused tangents. Tangents for a normal map are the caller's
+// (normalmap::mikktspace_tangents). Cost: O(faces).
+void bind_material(Mesh& mesh, const Material& material, const std::string& name, Diagnostics& diag);
 
 // ---------------------------------------------------------------------------
 // Profiles (meshtex-revolve): one "radius height" pair per line, separated by
