@@ -30,6 +30,10 @@ find_package(draco CONFIG REQUIRED)
 set_property(TARGET draco::draco APPEND PROPERTY
   INTERFACE_LINK_LIBRARIES Eigen3::Eigen)
 
+# meshoptimizer 0.18 (libmeshoptimizer-dev): EXT_meshopt_compression in the
+# glTF reader and writer. Its config works as shipped.
+find_package(meshoptimizer CONFIG REQUIRED)
+
 # OpenSubdiv 3.5.0's config references libosdCPU.a / libosdGPU.a, which
 # libosd-dev does not ship, so find_package(OpenSubdiv) is a hard error.
 # Find the header and the shared CPU library directly.

@@ -23,7 +23,7 @@ foreach(module IN LISTS MESHTEX_MODULES)
     PROPERTIES TIMEOUT 120)
 endforeach()
 if(TARGET meshtex-test-io)
-  target_link_libraries(meshtex-test-io PRIVATE OpenMeshCore draco::draco)
+  target_link_libraries(meshtex-test-io PRIVATE OpenMeshCore draco::draco meshoptimizer::meshoptimizer)
 endif()
 if(TARGET meshtex-test-check)
   target_link_libraries(meshtex-test-check PRIVATE meshtex_image)   # check_files decodes images

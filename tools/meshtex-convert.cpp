@@ -67,6 +67,20 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 10));
     app.add_flag("--draco-preserve-order", options.draco.preserve_order,
                  "DRC: sequential encoding, which keeps face order (compresses less)");
+    app.add_flag("--meshopt", options.meshopt.enabled,
+                 "glTF/GLB: EXT_meshopt_compression with KHR_mesh_quantization (both required), as gltfpack -c");
+    app.add_option("--meshopt-position-bits", options.meshopt.position_bits,
+                   "glTF/GLB --meshopt: position quantization bits, as gltfpack -vp")
+        ->check(CLI::Range(1, 16));
+    app.add_option("--meshopt-uv-bits", options.meshopt.uv_bits,
+                   "glTF/GLB --meshopt: UV quantization bits, as gltfpack -vt")
+        ->check(CLI::Range(1, 16));
+    app.add_option("--meshopt-normal-bits", options.meshopt.normal_bits,
+                   "glTF/GLB --meshopt: normal and tangent quantization bits, as gltfpack -vn")
+        ->check(CLI::Range(2, 16));
+    program.bind_parameters({{"MeshoptOptions::position_bits", "--meshopt-position-bits"},
+                             {"MeshoptOptions::uv_bits", "--meshopt-uv-bits"},
+                             {"MeshoptOptions::normal_bits", "--meshopt-normal-bits"}});
     app.add_option("--measure-error", measure,
                    "Re-read the output and report the largest position, UV and normal change: auto (lossy formats), always, never")
         ->check(CLI::IsMember({"auto", "always", "never"}));
@@ -77,6 +91,9 @@ int main(int argc, char** argv) {
             return 0;
         }
         MeshFormat format = program.output_format_for(output);
+        if (options.meshopt.enabled && format != MeshFormat::Gltf && format != MeshFormat::Glb)
+            throw Error(ExitStatus::Usage, "",
+                        fmt::format("--meshopt writes glTF or GLB, not {}", mesh_format_name(format)));
         bool measuring = measure == "always" || (measure == "auto" && mesh_format_info(format).lossy());
         cli::Progress progress(program, "converting", measuring ? 3 : 2);
         Mesh mesh;

@@ -11,7 +11,11 @@
 // positions and keeps the other channels per corner, so seams stay seams.
 // glTF's v axis points down (spec 3.7.2.1), ours up: v is flipped.
 #include "draco_mesh.h"
+#include "gltf_accessor.h"
+#include "gltf_extensions.h"
 #include "gltf_format.h"
+#include "gltf_meshopt.h"
+#include "gltf_texture_transform.h"
 #include "text_scanner.h"
 
 #include <draco/compression/decode.h>
@@ -39,17 +43,16 @@ constexpr uint64_t kMaxInteger = uint64_t(1) << 53;  // exact in a JSON number
 // bytes), so a small file cannot demand a huge allocation.
 constexpr uint64_t kMaxInstancedPerByte = 16;
 
-// Extensions a file may require without changing the geometry we read.
-constexpr const char* kKnownExtensions[] = {
-    "KHR_draco_mesh_compression", "KHR_mesh_quantization", "KHR_texture_transform", "KHR_texture_basisu",
-    "KHR_lights_punctual",        "EXT_texture_webp",      "KHR_materials_variants"};
-
 struct Document {
     const MeshReadOptions& options;
     json root;
     std::optional<std::string_view> glb_bin;
     std::map<uint64_t, std::string> loaded_buffers;  // decoded data: URIs and external files
     uint64_t input_bytes = 0;
+    std::map<uint64_t, std::string> decoded_views;  // EXT_meshopt_compression buffer views
+    uint64_t decoded_bytes = 0;
+    std::set<std::string> uv_transforms;           // textureInfos whose KHR_texture_transform moved the UVs
+    std::set<std::string> uv_transform_conflicts;  // materials whose textures transform TEXCOORD_0 differently
 };
 
 struct BufferView {
@@ -207,19 +210,6 @@ static void check_asset(const Document& doc) {
     if (version->substr(0, version->find('.')) != "2")
         unsupported(doc.options, fmt::format("glTF version {} is not supported (2.x only)", *version),
                     "/asset/version");
-    if (const json* required = member(doc.root, "extensionsRequired")) {
-        if (!required->is_array()) fail(doc.options, "must be an array", "/extensionsRequired");
-        for (const json& name : *required) {
-            if (!name.is_string()) fail(doc.options, "must hold strings", "/extensionsRequired");
-            std::string n = name.get<std::string>();
-            bool known = n.rfind("KHR_materials_", 0) == 0 ||
-                         std::any_of(std::begin(kKnownExtensions), std::end(kKnownExtensions),
-                                     [&](const char* k) { return n == k; });
-            if (!known)
-                unsupported(doc.options, fmt::format("required extension {} is not supported", n),
-                            "/extensionsRequired");
-        }
-    }
 }
 
 // ---------------------------------------------------------------------------
@@ -305,12 +295,51 @@ static std::string_view buffer_bytes(Document& doc, uint64_t index, const std::s
     } else if (std::optional<std::string> uri = get_string(doc, buffer, "uri", where)) {
         data = doc.loaded_buffers[index] = load_uri(doc, *uri, where);
     } else {
-        if (index != 0 || !doc.glb_bin) fail(doc.options, "buffer has no uri and there is no GLB BIN chunk", where);
+        if (index != 0 || !doc.glb_bin) {
+            const json* extensions = member(buffer, "extensions");
+            if (extensions && member(*extensions, "EXT_meshopt_compression"))
+                fail(doc.options, "an EXT_meshopt_compression fallback buffer, which holds no data, is read", referrer);
+            fail(doc.options, "buffer has no uri and there is no GLB BIN chunk", where);
+        }
         data = *doc.glb_bin;
     }
     if (length > data.size())
         fail(doc.options, fmt::format("byteLength {} exceeds the {} bytes of data", length, data.size()), where);
     return data.substr(0, length);
+}
+
+// EXT_meshopt_compression: a view's bytes decoded from the range its
+// extension names (its own buffer may be a fallback that holds no data),
+// once per view. The decoded bytes of all views together are bounded by the
+// codec's best ratio, so views sharing one compressed range cannot
+// multiply the input.
+static std::string_view meshopt_bytes(Document& doc, uint64_t index, const json& extension, uint64_t length,
+                                      const std::string& where) {
+    if (auto found = doc.decoded_views.find(index); found != doc.decoded_views.end()) return found->second;
+    const uint64_t buffer = get_uint(doc, extension, "buffer", where);
+    const uint64_t offset = get_uint(doc, extension, "byteOffset", where, 0);
+    const uint64_t size = get_uint(doc, extension, "byteLength", where);
+    std::string_view data = buffer_bytes(doc, buffer, where);
+    if (offset > data.size() || size > data.size() - offset)
+        fail(doc.options,
+             fmt::format("bytes {}..{} exceed buffer {} of {} bytes", offset, offset + size, buffer, data.size()),
+             where);
+    std::optional<std::string> mode = get_string(doc, extension, "mode", where);
+    if (!mode) fail(doc.options, "\"mode\" is missing", where);
+    const gltf::MeshoptView view{data.substr(offset, size), get_uint(doc, extension, "count", where),
+                                 get_uint(doc, extension, "byteStride", where), *mode,
+                                 get_string(doc, extension, "filter", where).value_or("NONE")};
+    std::string decoded = gltf::decode_meshopt(view, doc.options, where);
+    if (decoded.size() > length)
+        fail(doc.options,
+             fmt::format("decodes to {} bytes, more than the buffer view's byteLength {}", decoded.size(), length),
+             where);
+    if ((doc.decoded_bytes += decoded.size()) > gltf::kMeshoptMaxRatio * doc.input_bytes + 4096)
+        fail(doc.options,
+             fmt::format("the compressed views decode to more than {} bytes from {} input bytes", doc.decoded_bytes,
+                         doc.input_bytes),
+             where);
+    return doc.decoded_views[index] = std::move(decoded);
 }
 
 static BufferView buffer_view(Document& doc, uint64_t index, const std::string& referrer) {
@@ -322,24 +351,16 @@ static BufferView buffer_view(Document& doc, uint64_t index, const std::string& 
     const uint64_t stride = get_uint(doc, view, "byteStride", where, 0);
     if (member(view, "byteStride") && (stride < 4 || stride > 252 || stride % 4))
         fail(doc.options, fmt::format("byteStride {} is not a multiple of 4 in 4..252", stride), where + "/byteStride");
+    const json* extensions = member(view, "extensions");
+    if (const json* meshopt = extensions ? member(*extensions, "EXT_meshopt_compression") : nullptr)
+        return {meshopt_bytes(doc, index, *meshopt, length, where + "/extensions/EXT_meshopt_compression"), stride,
+                offset};
     std::string_view data = buffer_bytes(doc, buffer, where);
     if (offset > data.size() || length > data.size() - offset)
         fail(doc.options,
              fmt::format("bytes {}..{} exceed buffer {} of {} bytes", offset, offset + length, buffer, data.size()),
              where);
     return {data.substr(offset, length), stride, offset};
-}
-
-static int component_size(uint64_t component_type) {
-    switch (component_type) {
-        case kByte:
-        case kUnsignedByte: return 1;  // (unsigned) byte
-        case kShort:
-        case kUnsignedShort: return 2;  // (unsigned) short
-        case kUnsignedInt:
-        case kFloat: return 4;  // unsigned int, float
-        default: return 0;
-    }
 }
 
 static int type_components(const std::string& type) {
@@ -391,33 +412,21 @@ static Accessor locate_accessor(Document& doc, uint64_t index, const std::string
     return a;
 }
 
-static double component_value(const char* p, int component_type, bool normalized) {
-    auto load = [p](auto value) {
-        std::memcpy(&value, p, sizeof value);
-        return value;
-    };
-    // Normalized integers per spec 3.11 (signed: max(c / MAX, -1)).
-    switch (component_type) {
-        case kByte: return normalized ? std::max(load(int8_t()) / 127.0, -1.0) : load(int8_t());
-        case kUnsignedByte: return normalized ? load(uint8_t()) / 255.0 : load(uint8_t());
-        case kShort: return normalized ? std::max(load(int16_t()) / 32767.0, -1.0) : load(int16_t());
-        case kUnsignedShort: return normalized ? load(uint16_t()) / 65535.0 : load(uint16_t());
-        case kUnsignedInt: return load(uint32_t());
-        default: return load(float());
-    }
+static void normalize(double* v) {
+    const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (n > 0)
+        for (int k = 0; k < 3; ++k) v[k] /= n;
 }
 
-// A vertex attribute: float, or where `allow_normalized`, normalized
-// unsigned byte or short (what TEXCOORD_n may be, spec 3.7.2.1).
+// A vertex attribute of a component type attribute_type_allowed accepts
+// for `semantic` (float, or the integers of KHR_mesh_quantization).
 static std::vector<double> read_attribute(Document& doc, uint64_t index, const std::string& referrer,
-                                          const char* semantic, int components, bool allow_normalized) {
+                                          const char* semantic, int components) {
     const Accessor a = locate_accessor(doc, index, referrer, components);
-    const bool normalized_ok =
-        allow_normalized && a.normalized && (a.component_type == 5121 || a.component_type == 5123);
-    if (a.component_type != 5126 && !normalized_ok)
+    if (!attribute_type_allowed(semantic, a.component_type, a.normalized))
         unsupported(doc.options,
-                    fmt::format("{} with componentType {}{} is not supported", semantic, a.component_type,
-                                a.normalized ? " (normalized)" : ""),
+                    fmt::format("{} with componentType {} ({}) is not supported", semantic, a.component_type,
+                                component_type_name(a.component_type, a.normalized)),
                     fmt::format("/accessors/{}", index));
     const int size = component_size(a.component_type);
     std::vector<double> values(a.count * components);
@@ -425,6 +434,9 @@ static std::vector<double> read_attribute(Document& doc, uint64_t index, const s
         for (int k = 0; k < components; ++k)
             values[i * components + k] =
                 component_value(a.bytes.data() + i * a.stride + k * size, a.component_type, a.normalized);
+    // Quantised unit vectors are off unit length by up to the grid step.
+    if (a.component_type != kFloat && (std::strcmp(semantic, "NORMAL") == 0 || std::strcmp(semantic, "TANGENT") == 0))
+        for (size_t i = 0; i < values.size(); i += components) normalize(&values[i]);
     return values;
 }
 
@@ -477,21 +489,20 @@ static VertexArrays read_accessor_primitive(Document& doc, const json& attribute
                                             const std::string& where) {
     const std::string at = where + "/attributes";
     VertexArrays v;
-    v.positions = read_attribute(doc, get_uint(doc, attributes, "POSITION", at), at, "POSITION", 3, false);
+    v.positions = read_attribute(doc, get_uint(doc, attributes, "POSITION", at), at, "POSITION", 3);
     const size_t count = v.vertex_count();
-    auto optional_attribute = [&](const char* semantic, int components, bool allow_normalized) {
+    auto optional_attribute = [&](const char* semantic, int components) {
         std::vector<double> values;
         if (!member(attributes, semantic)) return values;
-        values =
-            read_attribute(doc, get_uint(doc, attributes, semantic, at), at, semantic, components, allow_normalized);
+        values = read_attribute(doc, get_uint(doc, attributes, semantic, at), at, semantic, components);
         if (values.size() != count * components)
             fail(doc.options, fmt::format("{} has {} values, POSITION {}", semantic, values.size() / components, count),
                  at + "/" + semantic);
         return values;
     };
-    v.normals = optional_attribute("NORMAL", 3, false);
-    v.tangents = optional_attribute("TANGENT", 4, false);
-    v.uvs = optional_attribute("TEXCOORD_0", 2, true);
+    v.normals = optional_attribute("NORMAL", 3);
+    v.tangents = optional_attribute("TANGENT", 4);
+    v.uvs = optional_attribute("TEXCOORD_0", 2);
     if (member(primitive, "indices")) {
         v.triangles = read_indices(doc, get_uint(doc, primitive, "indices", where), where);
     } else {
@@ -503,6 +514,20 @@ static VertexArrays read_accessor_primitive(Document& doc, const json& attribute
             fail(doc.options, fmt::format("index {} at {} is out of range ({} vertices)", v.triangles[i], i, count),
                  where + "/indices");
     return v;
+}
+
+// KHR_texture_transform on the material's textures that sample TEXCOORD_0,
+// applied to the UVs (meshtex has no texture transform); reported once per
+// textureInfo by read_gltf.
+static void apply_material_uv_transform(Document& doc, const json& primitive, std::vector<double>& uvs) {
+    std::string where;
+    bool disagree = false;
+    std::optional<TextureTransform> transform = find_texcoord_transform(doc.root, primitive, 0, doc.options, where, disagree);
+    if (transform) {
+        apply_texture_transform(*transform, uvs);
+        doc.uv_transforms.insert(where);
+    }
+    if (disagree) doc.uv_transform_conflicts.insert(where.substr(0, where.find('/', 1)));
 }
 
 static VertexArrays read_primitive(Document& doc, const json& primitive, const std::string& where,
@@ -525,6 +550,7 @@ static VertexArrays read_primitive(Document& doc, const json& primitive, const s
                            : read_accessor_primitive(doc, *attributes, primitive, where);
     if (v.triangles.size() % 3)
         fail(doc.options, fmt::format("{} indices are not whole triangles", v.triangles.size()), where);
+    if (!v.uvs.empty()) apply_material_uv_transform(doc, primitive, v.uvs);
     for (size_t i = 1; i < v.uvs.size(); i += 2) v.uvs[i] = 1.0 - v.uvs[i];
     return v;
 }
@@ -620,12 +646,6 @@ static std::vector<Instance> find_instances(const Document& doc) {
         for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back({*it, world});
     }
     return instances;
-}
-
-static void normalize(double* v) {
-    const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (n > 0)
-        for (int k = 0; k < 3; ++k) v[k] /= n;
 }
 
 // Positions by the matrix, normals by its inverse transpose and tangents by
@@ -748,7 +768,7 @@ bool sniff_gltf(std::string_view bytes) {
 }
 
 Mesh read_gltf(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
-    Document doc{options, {}, std::nullopt, {}, bytes.size()};
+    Document doc{options, {}, std::nullopt, {}, bytes.size(), {}, 0, {}, {}};
     if (bytes.size() >= 4 && load_u32(bytes, 0) == kGlbMagic) {
         GlbChunks chunks = split_glb(bytes, options);
         doc.root = parse_json(chunks.json, chunks.json_offset, options);
@@ -757,7 +777,14 @@ Mesh read_gltf(std::string_view bytes, const MeshReadOptions& options, Diagnosti
         doc.root = parse_json(bytes, 0, options);
     }
     check_asset(doc);
+    check_extensions(doc.root, options, diag);
     std::vector<VertexArrays> parts = read_instances(doc, diag);
+    for (const std::string& where : doc.uv_transforms)
+        diag.warn(fmt::format("KHR_texture_transform of {} applied to TEXCOORD_0 (meshtex has no texture transform)",
+                              where));
+    for (const std::string& material : doc.uv_transform_conflicts)
+        diag.warn(fmt::format("the textures of {} transform TEXCOORD_0 differently: the UVs suit the first only",
+                              material));
     return weld_vertices(merge(parts, diag));
 }
 

@@ -5,6 +5,7 @@
 // of first use (split_vertices), so the output is deterministic.
 #include "draco_mesh.h"
 #include "gltf_format.h"
+#include "gltf_meshopt_writer.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -129,19 +130,32 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
             fmt::format("glTF requires unit normals and tangents: {} vertex normals/tangents normalised", changed));
     for (size_t i = 1; i < v.uvs.size(); i += 2) v.uvs[i] = 1.0 - v.uvs[i];  // glTF's v points down
     Gltf gltf;
-    ordered_json attributes = {{"POSITION", add_attribute(gltf, v.positions, 3, "position", true)}};
-    if (!v.normals.empty()) attributes["NORMAL"] = add_attribute(gltf, v.normals, 3, "normal", false);
-    if (!v.tangents.empty()) attributes["TANGENT"] = add_attribute(gltf, v.tangents, 4, "tangent", false);
-    if (!v.uvs.empty()) attributes["TEXCOORD_0"] = add_attribute(gltf, v.uvs, 2, "uv", false);
-    const size_t indices = add_indices(gltf, v.triangles, v.vertex_count());
+    ordered_json attributes, node = {{"mesh", 0}};
+    size_t indices;
+    uint64_t fallback_bytes = 0;  // EXT_meshopt_compression's decoded views
+    if (options.meshopt.enabled) {
+        MeshoptPrimitive quantised = add_meshopt_primitive(gltf.accessors, gltf.buffer_views, gltf.bin,
+                                                           fallback_bytes, v, options.meshopt, diag);
+        attributes = std::move(quantised.attributes);
+        indices = quantised.indices;
+        node["translation"] = quantised.translation;
+        node["scale"] = {quantised.scale, quantised.scale, quantised.scale};
+    } else {
+        attributes = {{"POSITION", add_attribute(gltf, v.positions, 3, "position", true)}};
+        if (!v.normals.empty()) attributes["NORMAL"] = add_attribute(gltf, v.normals, 3, "normal", false);
+        if (!v.tangents.empty()) attributes["TANGENT"] = add_attribute(gltf, v.tangents, 4, "tangent", false);
+        if (!v.uvs.empty()) attributes["TEXCOORD_0"] = add_attribute(gltf, v.uvs, 2, "uv", false);
+        indices = add_indices(gltf, v.triangles, v.vertex_count());
+        diag.note("glTF stores float32: values rounded");
+    }
     ordered_json primitive = {{"attributes", attributes}, {"indices", indices}, {"mode", 4}};
     doc["scenes"] = ordered_json::array({{{"nodes", ordered_json::array({0})}}});
-    doc["nodes"] = ordered_json::array({{{"mesh", 0}}});
+    doc["nodes"] = ordered_json::array({node});
     doc["meshes"] = ordered_json::array({{{"primitives", ordered_json::array({primitive})}}});
     doc["accessors"] = std::move(gltf.accessors);
     doc["bufferViews"] = std::move(gltf.buffer_views);
     doc["buffers"] = ordered_json::array({{{"byteLength", gltf.bin.size()}}});
-    diag.note("glTF stores float32: values rounded");
+    if (options.meshopt.enabled) finish_meshopt_document(doc, fallback_bytes);
     bin = std::move(gltf.bin);
     return doc;
 }

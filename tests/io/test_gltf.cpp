@@ -498,7 +498,7 @@ TEST(GltfTest, EveryErrorPathReportsStatusAndLocation) {
              d.root["nodes"][0]["matrix"] = {1, 2};
          },
          ExitStatus::InvalidInput, "/nodes/0/matrix"},
-        {"required extension", [](Doc& d) { d.root["extensionsRequired"] = {"EXT_meshopt_compression"}; },
+        {"required extension", [](Doc& d) { d.root["extensionsRequired"] = {"EXT_mesh_gpu_instancing"}; },
          ExitStatus::Unsupported, "/extensionsRequired"},
         {"version 1", [](Doc& d) { d.root["asset"]["version"] = "1.0"; }, ExitStatus::Unsupported, "/asset/version"},
         {"no asset", [](Doc& d) { d.root.erase("asset"); }, ExitStatus::InvalidInput, "/asset"},

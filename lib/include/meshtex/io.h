@@ -99,9 +99,26 @@ struct DracoOptions {
     bool preserve_order = false;      // sequential encoding: keeps face order
 };
 
+// glTF and GLB: EXT_meshopt_compression with KHR_mesh_quantization, as
+// gltfpack -c writes them. Positions become unsigned integers on a uniform
+// grid whose offset and step are the node's translation and scale; normals
+// and tangents octahedral-filtered signed integers; UVs in [0, 1]
+// normalized unsigned integers (others stay float: their dequantisation
+// would need a material's KHR_texture_transform). The files require both
+// extensions: there is no uncompressed fallback, so a reader without
+// EXT_meshopt_compression refuses the file rather than drawing nothing.
+// Bit counts as gltfpack's -vp, -vt, -vn; out of range is Error(Usage).
+struct MeshoptOptions {
+    bool enabled = false;
+    int position_bits = 14;  // 1..16
+    int uv_bits = 12;        // 1..16
+    int normal_bits = 8;     // 2..16, normals and tangents
+};
+
 struct MeshWriteOptions {
     bool ascii = false;               // PLY and STL: ASCII instead of binary
     DracoOptions draco;
+    MeshoptOptions meshopt;           // glTF and GLB only
     std::string generator = "meshtex";  // written where a format has a field for it
 };
 
