@@ -4,7 +4,9 @@ faces and vertices may be reordered (gltfpack reorders both): each vertex of
 OTHER is matched to the nearest vertex of REFERENCE, each face to the
 reference face on the same vertices, and each corner's UV and normal to that
 face's corner at the same vertex. Independent of meshtex's own comparison.
-Prints a JSON object: max_position, max_uv, max_normal, unmatched_faces."""
+Prints a JSON object: max_position, max_uv, max_normal, unmatched_faces, and
+the reference's largest bounding-box side (position_extent) and UV range
+side (uv_extent), from which quantisation bounds follow."""
 import json
 import math
 import sys
@@ -60,7 +62,9 @@ def main():
     rv, rvt, rvn, rf = read_obj(ref_path)
     ov, ovt, ovn, of = read_obj(other_path)
     match = nearest_map(rv, ov, cell)
-    result = {"max_position": 0.0, "max_uv": 0.0, "max_normal": 0.0, "unmatched_faces": 0}
+    result = {"max_position": 0.0, "max_uv": 0.0, "max_normal": 0.0, "unmatched_faces": 0,
+              "position_extent": max(max(p[k] for p in rv) - min(p[k] for p in rv) for k in range(3)),
+              "uv_extent": max(max(t[k] for t in rvt) - min(t[k] for t in rvt) for k in range(2)) if rvt else 0.0}
     if any(m[0] is None for m in match):
         result["unmatched_faces"] = len(of)
         print(json.dumps(result))
