@@ -78,6 +78,8 @@ int main(int argc, char** argv) {
     app.add_option("--meshopt-normal-bits", options.meshopt.normal_bits,
                    "glTF/GLB --meshopt: normal and tangent quantization bits, as gltfpack -vn")
         ->check(CLI::Range(2, 16));
+    app.add_flag("--meshopt-preserve-order", options.meshopt.preserve_order,
+                 "glTF/GLB --meshopt: keep face and corner order (compresses less)");
     program.bind_parameters({{"MeshoptOptions::position_bits", "--meshopt-position-bits"},
                              {"MeshoptOptions::uv_bits", "--meshopt-uv-bits"},
                              {"MeshoptOptions::normal_bits", "--meshopt-normal-bits"}});

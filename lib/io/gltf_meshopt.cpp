@@ -92,4 +92,11 @@ std::string encode_meshopt_triangles(const std::vector<uint32_t>& indices, size_
     return out;
 }
 
+std::string encode_meshopt_sequence(const std::vector<uint32_t>& indices, size_t vertex_count) {
+    std::string out(meshopt_encodeIndexSequenceBound(indices.size(), vertex_count), '\0');
+    out.resize(meshopt_encodeIndexSequence(reinterpret_cast<unsigned char*>(out.data()), out.size(), indices.data(),
+                                           indices.size()));
+    return out;
+}
+
 }  // namespace meshtex::io::gltf

@@ -42,5 +42,7 @@ std::string encode_meshopt_attributes(const void* data, size_t count, size_t str
 // meshopt_encodeIndexBuffer over a triangle list (indices.size() a multiple
 // of 3, every index below vertex_count). Deterministic.
 std::string encode_meshopt_triangles(const std::vector<uint32_t>& indices, size_t vertex_count);
+// meshopt_encodeIndexSequence over any index list, order kept exactly.
+std::string encode_meshopt_sequence(const std::vector<uint32_t>& indices, size_t vertex_count);
 
 }  // namespace meshtex::io::gltf

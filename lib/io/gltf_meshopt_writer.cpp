@@ -3,8 +3,8 @@
 // in its own stream, compressed with libmeshoptimizer's codecs (vertex codec
 // version 0, index codec version 1, as the extension specifies) into buffer
 // 0, and decoded by readers into the fallback buffer 1, which holds no data.
-// Face and vertex order are kept: the codec compresses vertex-cache-ordered
-// triangles better, but meshtex programs keep the order they were given.
+// Triangles are reordered for the vertex cache unless
+// MeshoptOptions::preserve_order asks to keep them (and pay in size).
 #include "gltf_meshopt_writer.h"
 
 #include "gltf_format.h"
@@ -174,27 +174,57 @@ static size_t add_uvs(Output& out, const std::vector<double>& uvs, int bits, Dia
     return add_vertex_stream(out, {count, 4}, data, type, true, "VEC2");
 }
 
-static size_t add_triangles(Output& out, const std::vector<uint32_t>& indices, size_t vertex_count) {
+static size_t add_indices(Output& out, const std::vector<uint32_t>& indices, size_t vertex_count,
+                          bool preserve_order) {
     const bool shorts = vertex_count <= 65535;  // 65535 itself is reserved (spec 3.7.2.1)
-    const Layout layout{indices.size(), size_t(shorts ? 2 : 4), "TRIANGLES", "NONE", kElementArrayBuffer};
-    const size_t view = add_view(out, layout, encode_meshopt_triangles(indices, vertex_count));
+    const Layout layout{indices.size(), size_t(shorts ? 2 : 4), preserve_order ? "INDICES" : "TRIANGLES", "NONE",
+                        kElementArrayBuffer};
+    const size_t view = add_view(out, layout,
+                                 preserve_order ? encode_meshopt_sequence(indices, vertex_count)
+                                                : encode_meshopt_triangles(indices, vertex_count));
     return add_accessor(out, view, shorts ? kUnsignedShort : kUnsignedInt, false, indices.size(), "SCALAR");
 }
 
+// Triangles reordered for the vertex cache and vertices for first use
+// (meshoptimizer's optimizeVertexCache and optimizeVertexFetchRemap), the
+// order the codecs compress best, as gltfpack writes it. Deterministic.
+static VertexArrays reordered_for_compression(const VertexArrays& v) {
+    const size_t vertices = v.vertex_count();
+    VertexArrays r;
+    r.triangles.resize(v.triangles.size());
+    meshopt_optimizeVertexCache(r.triangles.data(), v.triangles.data(), v.triangles.size(), vertices);
+    std::vector<uint32_t> remap(vertices);
+    const size_t used = meshopt_optimizeVertexFetchRemap(remap.data(), r.triangles.data(), r.triangles.size(), vertices);
+    for (uint32_t& index : r.triangles) index = remap[index];
+    auto move_channel = [&](const std::vector<double>& from, std::vector<double>& to, size_t dimension) {
+        if (from.empty()) return;
+        to.resize(used * dimension);
+        for (size_t i = 0; i < vertices; ++i)
+            if (remap[i] != ~0u) std::copy_n(&from[i * dimension], dimension, &to[remap[i] * dimension]);
+    };
+    move_channel(v.positions, r.positions, 3);
+    move_channel(v.uvs, r.uvs, 2);
+    move_channel(v.normals, r.normals, 3);
+    move_channel(v.tangents, r.tangents, 4);
+    return r;
+}
+
 MeshoptPrimitive add_meshopt_primitive(ordered_json& accessors, ordered_json& buffer_views, std::string& bin,
-                                       uint64_t& fallback_bytes, const VertexArrays& v,
+                                       uint64_t& fallback_bytes, const VertexArrays& in,
                                        const MeshoptOptions& options, Diagnostics& diag) {
     check_bits(options.position_bits, 1, "position_bits");
     check_bits(options.uv_bits, 1, "uv_bits");
     check_bits(options.normal_bits, 2, "normal_bits");
     Output out{accessors, buffer_views, bin, fallback_bytes};
+    const VertexArrays reordered = options.preserve_order ? VertexArrays{} : reordered_for_compression(in);
+    const VertexArrays& v = options.preserve_order ? in : reordered;
     MeshoptPrimitive primitive;
     primitive.attributes["POSITION"] = add_positions(out, v.positions, options.position_bits, primitive);
     if (!v.normals.empty()) primitive.attributes["NORMAL"] = add_unit_vectors(out, v.normals, 3, options.normal_bits);
     if (!v.tangents.empty())
         primitive.attributes["TANGENT"] = add_unit_vectors(out, v.tangents, 4, options.normal_bits);
     if (!v.uvs.empty()) primitive.attributes["TEXCOORD_0"] = add_uvs(out, v.uvs, options.uv_bits, diag);
-    primitive.indices = add_triangles(out, v.triangles, v.vertex_count());
+    primitive.indices = add_indices(out, v.triangles, v.vertex_count(), options.preserve_order);
     diag.note(fmt::format("EXT_meshopt_compression: positions quantised to {} bits, UVs {}, normals and tangents {}",
                           options.position_bits, options.uv_bits, options.normal_bits));
     return primitive;

@@ -322,9 +322,10 @@ std::vector<uint8_t> decode_view(const Glb& g, size_t index) {
     return out;
 }
 
-MeshWriteOptions meshopt_options(int position_bits = 14, int uv_bits = 12, int normal_bits = 8) {
+MeshWriteOptions meshopt_options(int position_bits = 14, int uv_bits = 12, int normal_bits = 8,
+                                 bool preserve_order = false) {
     MeshWriteOptions options;
-    options.meshopt = {true, position_bits, uv_bits, normal_bits};
+    options.meshopt = {true, position_bits, uv_bits, normal_bits, preserve_order};
     return options;
 }
 
@@ -407,9 +408,22 @@ TEST(GltfMeshoptTest, WriterIsDeterministicForGlbAndGltf) {
     EXPECT_LT(d.max_position_error, 1e-3);
 }
 
+TEST(GltfMeshoptTest, PreserveOrderKeepsEveryCornerInPlace) {
+    const Mesh mesh = testing::seamed_triangle_cube();
+    Diagnostics diag;
+    const std::string glb = write_mesh(mesh, MeshFormat::Glb, meshopt_options(14, 12, 8, true), diag);
+    const Glb g = split(glb);
+    const size_t indices = g.doc["meshes"][0]["primitives"][0]["indices"];
+    const size_t view = g.doc["accessors"][indices]["bufferView"];
+    EXPECT_EQ(g.doc["bufferViews"][view]["extensions"]["EXT_meshopt_compression"]["mode"], "INDICES");
+    const MeshDifference d = compare_meshes(mesh, read_mesh(glb, MeshFormat::Glb, {"test.glb", {}}, diag));
+    EXPECT_TRUE(d.topology_matches);
+    EXPECT_LT(d.max_position_error, 1e-3);
+}
+
 TEST(GltfMeshoptTest, UvsOutsideTheUnitSquareStayFloatWithAWarning) {
     Mesh mesh = testing::seamed_triangle_cube();
-    for (double& u : mesh.uv.values) u = u * 4 - 1.5;
+    for (double& u : mesh.uv.values) u = u * 4 - 2.5;  // outside [-1, 1]
     Diagnostics diag;
     const std::string glb = write_mesh(mesh, MeshFormat::Glb, meshopt_options(), diag);
     bool warned = false;

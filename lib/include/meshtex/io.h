@@ -113,6 +113,10 @@ struct MeshoptOptions {
     int position_bits = 14;  // 1..16
     int uv_bits = 12;        // 1..16
     int normal_bits = 8;     // 2..16, normals and tangents
+    // Keep face and corner order (the INDICES codec) instead of reordering
+    // triangles for the vertex cache and compressing them as TRIANGLES,
+    // which also rotates corners; as DracoOptions::preserve_order.
+    bool preserve_order = false;
 };
 
 struct MeshWriteOptions {
