@@ -67,6 +67,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 10));
     app.add_flag("--draco-preserve-order", options.draco.preserve_order,
                  "DRC: sequential encoding, which keeps face order (compresses less)");
+    app.add_flag("--draco", options.draco.gltf_extension,
+                 "glTF/GLB: KHR_draco_mesh_compression (required) with the --draco-* settings");
     app.add_flag("--meshopt", options.meshopt.enabled,
                  "glTF/GLB: EXT_meshopt_compression with KHR_mesh_quantization (both required), as gltfpack -c");
     app.add_option("--meshopt-position-bits", options.meshopt.position_bits,
@@ -93,9 +95,15 @@ int main(int argc, char** argv) {
             return 0;
         }
         MeshFormat format = program.output_format_for(output);
-        if (options.meshopt.enabled && format != MeshFormat::Gltf && format != MeshFormat::Glb)
+        const bool gltf = format == MeshFormat::Gltf || format == MeshFormat::Glb;
+        if (options.meshopt.enabled && !gltf)
             throw Error(ExitStatus::Usage, "",
                         fmt::format("--meshopt writes glTF or GLB, not {}", mesh_format_name(format)));
+        if (options.draco.gltf_extension && !gltf && format != MeshFormat::Drc)
+            throw Error(ExitStatus::Usage, "",
+                        fmt::format("--draco writes glTF, GLB or DRC, not {}", mesh_format_name(format)));
+        if (options.draco.gltf_extension && options.meshopt.enabled)
+            throw Error(ExitStatus::Usage, "", "--draco and --meshopt exclude each other");
         bool measuring = measure == "always" || (measure == "auto" && mesh_format_info(format).lossy());
         cli::Progress progress(program, "converting", measuring ? 3 : 2);
         Mesh mesh;

@@ -65,6 +65,13 @@ struct DracoAttributes {
 VertexArrays vertex_arrays_from_draco(const draco::Mesh& mesh, const DracoAttributes& attributes,
                                       const MeshReadOptions& options, const std::string& where);
 
+// Encodes a Draco mesh with `options` (quantization bits, compression
+// level, sequential encoding when preserve_order), as write_drc does.
+// `encoded_points`, when given, receives the number of points a decoder
+// will produce (what glTF's accessors must count). Error(Usage) for options
+// out of range, Error(OutputFailed) when Draco fails. Deterministic.
+std::string encode_draco(const draco::Mesh& mesh, const DracoOptions& options, size_t* encoded_points);
+
 // Draco has no tangent semantic (TANGENT exists only in transcoder builds and
 // older decoders do not know it): tangents travel as a 4-component GENERIC
 // attribute whose metadata entry "name" holds this value.

@@ -135,13 +135,8 @@ static std::unique_ptr<draco::Mesh> to_draco_mesh(const Mesh& mesh) {
     return draco_mesh;
 }
 
-std::string write_drc(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
-    const DracoOptions& draco_options = options.draco;
+std::string encode_draco(const draco::Mesh& draco_mesh, const DracoOptions& draco_options, size_t* encoded_points) {
     check_options(draco_options);
-    if (size_t isolated = count_isolated_vertices(mesh))
-        diag.warn(fmt::format("drc keeps only vertices of faces: {} isolated vertices dropped", isolated));
-    std::unique_ptr<draco::Mesh> draco_mesh = to_draco_mesh(mesh);
-
     draco::Encoder encoder;
     // As draco_encoder's -cl: encoding and decoding speed 10 - level.
     const int speed = 10 - draco_options.compression_level;
@@ -154,12 +149,21 @@ std::string write_drc(const Mesh& mesh, const MeshWriteOptions& options, Diagnos
         if (value > 0) encoder.SetAttributeQuantization(type, value);
     // Edgebreaker reorders faces and corners; only sequential encoding keeps them.
     if (draco_options.preserve_order) encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);
+    encoder.SetTrackEncodedProperties(encoded_points != nullptr);
 
     draco::EncoderBuffer buffer;
-    draco::Status status = encoder.EncodeMeshToBuffer(*draco_mesh, &buffer);
+    draco::Status status = encoder.EncodeMeshToBuffer(draco_mesh, &buffer);
     if (!status.ok()) throw Error(ExitStatus::OutputFailed, "", "Draco encoder: " + status.error_msg_string());
-    diag.note("Draco stores positions as float32");
+    if (encoded_points) *encoded_points = encoder.num_encoded_points();
     return std::string(buffer.data(), buffer.size());
+}
+
+std::string write_drc(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
+    if (size_t isolated = count_isolated_vertices(mesh))
+        diag.warn(fmt::format("drc keeps only vertices of faces: {} isolated vertices dropped", isolated));
+    std::string bytes = encode_draco(*to_draco_mesh(mesh), options.draco, nullptr);
+    diag.note("Draco stores positions as float32");
+    return bytes;
 }
 
 }  // namespace meshtex::io

@@ -4,6 +4,7 @@
 // normal, tangent) corner tuple becomes one glTF vertex, numbered in order
 // of first use (split_vertices), so the output is deterministic.
 #include "draco_mesh.h"
+#include "gltf_draco_writer.h"
 #include "gltf_format.h"
 #include "gltf_meshopt_writer.h"
 
@@ -130,10 +131,13 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
             fmt::format("glTF requires unit normals and tangents: {} vertex normals/tangents normalised", changed));
     for (size_t i = 1; i < v.uvs.size(); i += 2) v.uvs[i] = 1.0 - v.uvs[i];  // glTF's v points down
     Gltf gltf;
-    ordered_json attributes, node = {{"mesh", 0}};
-    size_t indices;
+    ordered_json attributes, node = {{"mesh", 0}}, primitive;
+    size_t indices = 0;
     uint64_t fallback_bytes = 0;  // EXT_meshopt_compression's decoded views
-    if (options.meshopt.enabled) {
+    if (options.draco.gltf_extension) {
+        primitive = add_draco_primitive(gltf.accessors, gltf.buffer_views, gltf.bin, v, options.draco);
+        diag.note("Draco stores positions as float32");
+    } else if (options.meshopt.enabled) {
         MeshoptPrimitive quantised = add_meshopt_primitive(gltf.accessors, gltf.buffer_views, gltf.bin,
                                                            fallback_bytes, v, options.meshopt, diag);
         attributes = std::move(quantised.attributes);
@@ -148,14 +152,17 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
         indices = add_indices(gltf, v.triangles, v.vertex_count());
         diag.note("glTF stores float32: values rounded");
     }
-    ordered_json primitive = {{"attributes", attributes}, {"indices", indices}, {"mode", 4}};
+    if (primitive.is_null()) primitive = {{"attributes", attributes}, {"indices", indices}, {"mode", 4}};
     doc["scenes"] = ordered_json::array({{{"nodes", ordered_json::array({0})}}});
     doc["nodes"] = ordered_json::array({node});
     doc["meshes"] = ordered_json::array({{{"primitives", ordered_json::array({primitive})}}});
     doc["accessors"] = std::move(gltf.accessors);
     doc["bufferViews"] = std::move(gltf.buffer_views);
     doc["buffers"] = ordered_json::array({{{"byteLength", gltf.bin.size()}}});
-    if (options.meshopt.enabled) finish_meshopt_document(doc, fallback_bytes);
+    if (options.draco.gltf_extension)
+        finish_draco_document(doc);
+    else if (options.meshopt.enabled)
+        finish_meshopt_document(doc, fallback_bytes);
     bin = std::move(gltf.bin);
     return doc;
 }

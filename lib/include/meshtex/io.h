@@ -97,6 +97,9 @@ struct DracoOptions {
     int position_bits = 11, uv_bits = 10, normal_bits = 8, tangent_bits = 8;
     int compression_level = 7;        // 0..10, as draco_encoder's -cl
     bool preserve_order = false;      // sequential encoding: keeps face order
+    // glTF and GLB outputs: compress the primitive with
+    // KHR_draco_mesh_compression (required: no uncompressed fallback).
+    bool gltf_extension = false;
 };
 
 // glTF and GLB: EXT_meshopt_compression with KHR_mesh_quantization, as
