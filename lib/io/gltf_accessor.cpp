@@ -40,8 +40,8 @@ double component_value(const char* p, int component_type, bool normalized) {
 
 bool attribute_type_allowed(std::string_view semantic, int component_type, bool normalized) {
     if (component_type == kFloat) return !normalized;
-    const bool small_integer = component_type == kByte || component_type == kUnsignedByte ||
-                               component_type == kShort || component_type == kUnsignedShort;
+    const bool small_integer = component_type == kByte || component_type == kUnsignedByte || component_type == kShort ||
+                               component_type == kUnsignedShort;
     if (semantic == "POSITION" || semantic.starts_with("TEXCOORD_")) return small_integer;
     if (semantic == "NORMAL" || semantic == "TANGENT")
         return normalized && (component_type == kByte || component_type == kShort);

@@ -28,9 +28,9 @@ static uint32_t add_attribute(draco::Mesh& mesh, GeometryAttribute::Type type, i
         for (int k = 0; k < dim; ++k) {
             value[k] = float(values[size_t(p) * dim + k]);
             if (!std::isfinite(value[k]))
-                throw Error(ExitStatus::Unsupported, "",
-                            fmt::format("Draco stores float32: value {} ({}) is out of range", p,
-                                        values[size_t(p) * dim + k]));
+                throw Error(
+                    ExitStatus::Unsupported, "",
+                    fmt::format("Draco stores float32: value {} ({}) is out of range", p, values[size_t(p) * dim + k]));
         }
         attribute->SetAttributeValue(draco::AttributeValueIndex(p), value);
     }

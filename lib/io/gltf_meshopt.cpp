@@ -21,8 +21,7 @@ static void check_layout(const MeshoptView& view, const MeshReadOptions& options
                  where + "/byteStride");
     } else if (view.mode == "TRIANGLES" || view.mode == "INDICES") {
         if (view.stride != 2 && view.stride != 4)
-            fail(options, fmt::format("{} byteStride {} is not 2 or 4", view.mode, view.stride),
-                 where + "/byteStride");
+            fail(options, fmt::format("{} byteStride {} is not 2 or 4", view.mode, view.stride), where + "/byteStride");
         if (view.mode == "TRIANGLES" && view.count % 3)
             fail(options, fmt::format("TRIANGLES count {} is not a multiple of 3", view.count), where + "/count");
     } else {
@@ -80,8 +79,8 @@ std::string decode_meshopt(const MeshoptView& view, const MeshReadOptions& optio
 
 std::string encode_meshopt_attributes(const void* data, size_t count, size_t stride) {
     std::string out(meshopt_encodeVertexBufferBound(count, stride), '\0');
-    out.resize(meshopt_encodeVertexBuffer(reinterpret_cast<unsigned char*>(out.data()), out.size(), data, count,
-                                          stride));
+    out.resize(
+        meshopt_encodeVertexBuffer(reinterpret_cast<unsigned char*>(out.data()), out.size(), data, count, stride));
     return out;
 }
 

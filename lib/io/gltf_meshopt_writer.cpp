@@ -45,8 +45,7 @@ struct Layout {
 static void check_bits(int value, int low, const char* field) {
     if (value < low || value > 16) {
         const std::string name = fmt::format("MeshoptOptions::{}", field);
-        throw Error(ExitStatus::Usage, "", fmt::format("{} must be {} to 16, got {}", name, low, value))
-            .naming({name});
+        throw Error(ExitStatus::Usage, "", fmt::format("{} must be {} to 16, got {}", name, low, value)).naming({name});
     }
 }
 
@@ -61,12 +60,9 @@ static size_t add_view(Output& out, const Layout& layout, const std::string& com
     const size_t offset = out.bin.size();
     out.bin += compressed;
     out.bin.resize((out.bin.size() + 3) / 4 * 4, '\0');
-    ordered_json extension = {{"buffer", 0},
-                              {"byteOffset", offset},
-                              {"byteLength", compressed.size()},
-                              {"byteStride", layout.stride},
-                              {"mode", layout.mode},
-                              {"count", layout.count}};
+    ordered_json extension = {
+        {"buffer", 0},         {"byteOffset", offset}, {"byteLength", compressed.size()}, {"byteStride", layout.stride},
+        {"mode", layout.mode}, {"count", layout.count}};
     if (std::strcmp(layout.filter, "NONE") != 0) extension["filter"] = layout.filter;
     const uint64_t length = layout.count * layout.stride;
     ordered_json view = {{"buffer", 1}, {"byteOffset", out.fallback_bytes}, {"byteLength", length}};
@@ -88,8 +84,8 @@ static size_t add_accessor(Output& out, size_t view, int component_type, bool no
     return out.accessors.size() - 1;
 }
 
-static size_t add_vertex_stream(Output& out, const Layout& layout, const std::vector<uint8_t>& data,
-                                int component_type, bool normalized, const char* type) {
+static size_t add_vertex_stream(Output& out, const Layout& layout, const std::vector<uint8_t>& data, int component_type,
+                                bool normalized, const char* type) {
     const size_t view = add_view(out, layout, encode_meshopt_attributes(data.data(), layout.count, layout.stride));
     return add_accessor(out, view, component_type, normalized, layout.count, type);
 }
@@ -119,8 +115,7 @@ static size_t add_positions(Output& out, const std::vector<double>& p, int bits,
         }
     primitive.translation = {lo[0], lo[1], lo[2]};
     primitive.scale = step;
-    const size_t accessor =
-        add_vertex_stream(out, layout, data, bytes ? kUnsignedByte : kUnsignedShort, false, "VEC3");
+    const size_t accessor = add_vertex_stream(out, layout, data, bytes ? kUnsignedByte : kUnsignedShort, false, "VEC3");
     // Required for POSITION (spec 3.7.2.1), integers like the components.
     out.accessors[accessor]["min"] = {uint32_t(qmin[0]), uint32_t(qmin[1]), uint32_t(qmin[2])};
     out.accessors[accessor]["max"] = {uint32_t(qmax[0]), uint32_t(qmax[1]), uint32_t(qmax[2])};
@@ -151,9 +146,10 @@ static size_t add_uvs(Output& out, const std::vector<double>& uvs, int bits, Dia
     const auto [lo, hi] = std::minmax_element(uvs.begin(), uvs.end());
     const bool is_signed = *lo < 0;
     if (*lo < -1 || *hi > 1) {
-        diag.warn("UVs outside [-1, 1]: TEXCOORD_0 is written as float, not quantised to "
-                  "MeshoptOptions::uv_bits (that would need a material's KHR_texture_transform)",
-                  {"MeshoptOptions::uv_bits"});
+        diag.warn(
+            "UVs outside [-1, 1]: TEXCOORD_0 is written as float, not quantised to "
+            "MeshoptOptions::uv_bits (that would need a material's KHR_texture_transform)",
+            {"MeshoptOptions::uv_bits"});
         std::vector<uint8_t> data(count * 8);
         for (size_t i = 0; i < uvs.size(); ++i) store(data, i * 4, float(uvs[i]));
         return add_vertex_stream(out, {count, 8}, data, kFloat, false, "VEC2");
@@ -174,8 +170,7 @@ static size_t add_uvs(Output& out, const std::vector<double>& uvs, int bits, Dia
     return add_vertex_stream(out, {count, 4}, data, type, true, "VEC2");
 }
 
-static size_t add_indices(Output& out, const std::vector<uint32_t>& indices, size_t vertex_count,
-                          bool preserve_order) {
+static size_t add_indices(Output& out, const std::vector<uint32_t>& indices, size_t vertex_count, bool preserve_order) {
     const bool shorts = vertex_count <= 65535;  // 65535 itself is reserved (spec 3.7.2.1)
     const Layout layout{indices.size(), size_t(shorts ? 2 : 4), preserve_order ? "INDICES" : "TRIANGLES", "NONE",
                         kElementArrayBuffer};
@@ -194,7 +189,8 @@ static VertexArrays reordered_for_compression(const VertexArrays& v) {
     r.triangles.resize(v.triangles.size());
     meshopt_optimizeVertexCache(r.triangles.data(), v.triangles.data(), v.triangles.size(), vertices);
     std::vector<uint32_t> remap(vertices);
-    const size_t used = meshopt_optimizeVertexFetchRemap(remap.data(), r.triangles.data(), r.triangles.size(), vertices);
+    const size_t used =
+        meshopt_optimizeVertexFetchRemap(remap.data(), r.triangles.data(), r.triangles.size(), vertices);
     for (uint32_t& index : r.triangles) index = remap[index];
     auto move_channel = [&](const std::vector<double>& from, std::vector<double>& to, size_t dimension) {
         if (from.empty()) return;
@@ -210,8 +206,8 @@ static VertexArrays reordered_for_compression(const VertexArrays& v) {
 }
 
 MeshoptPrimitive add_meshopt_primitive(ordered_json& accessors, ordered_json& buffer_views, std::string& bin,
-                                       uint64_t& fallback_bytes, const VertexArrays& in,
-                                       const MeshoptOptions& options, Diagnostics& diag) {
+                                       uint64_t& fallback_bytes, const VertexArrays& in, const MeshoptOptions& options,
+                                       Diagnostics& diag) {
     check_bits(options.position_bits, 1, "position_bits");
     check_bits(options.uv_bits, 1, "uv_bits");
     check_bits(options.normal_bits, 2, "normal_bits");

@@ -16,9 +16,9 @@ namespace meshtex::io::gltf {
 
 // What the primitive and its node need.
 struct MeshoptPrimitive {
-    nlohmann::ordered_json attributes;      // semantic -> accessor index
-    size_t indices = 0;                     // accessor index
-    std::array<double, 3> translation{};   // the node's dequantisation: p = translation + scale * q
+    nlohmann::ordered_json attributes;    // semantic -> accessor index
+    size_t indices = 0;                   // accessor index
+    std::array<double, 3> translation{};  // the node's dequantisation: p = translation + scale * q
     double scale = 1;
 };
 

@@ -522,7 +522,8 @@ static VertexArrays read_accessor_primitive(Document& doc, const json& attribute
 static void apply_material_uv_transform(Document& doc, const json& primitive, std::vector<double>& uvs) {
     std::string where;
     bool disagree = false;
-    std::optional<TextureTransform> transform = find_texcoord_transform(doc.root, primitive, 0, doc.options, where, disagree);
+    std::optional<TextureTransform> transform =
+        find_texcoord_transform(doc.root, primitive, 0, doc.options, where, disagree);
     if (transform) {
         apply_texture_transform(*transform, uvs);
         doc.uv_transforms.insert(where);

@@ -78,8 +78,8 @@ std::optional<TextureTransform> find_texcoord_transform(const json& root, const 
     disagree = false;
     auto index = primitive.find("material");
     auto materials = root.find("materials");
-    if (index == primitive.end() || !index->is_number_unsigned() || materials == root.end() ||
-        !materials->is_array() || index->get<uint64_t>() >= materials->size())
+    if (index == primitive.end() || !index->is_number_unsigned() || materials == root.end() || !materials->is_array() ||
+        index->get<uint64_t>() >= materials->size())
         return std::nullopt;
     const json& material = (*materials)[index->get<uint64_t>()];
     if (!material.is_object()) return std::nullopt;

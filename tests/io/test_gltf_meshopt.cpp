@@ -43,8 +43,9 @@ struct Compressed {
 
 size_t add_compressed_view(GltfBuilder& b, const Compressed& c, uint64_t& fallback_offset) {
     const size_t offset = b.append(c.bytes.data(), c.bytes.size());
-    json extension = {{"buffer", 0},         {"byteOffset", offset}, {"byteLength", c.bytes.size()},
-                      {"byteStride", c.stride}, {"mode", c.mode},     {"count", c.count}};
+    json extension = {
+        {"buffer", 0},    {"byteOffset", offset}, {"byteLength", c.bytes.size()}, {"byteStride", c.stride},
+        {"mode", c.mode}, {"count", c.count}};
     if (std::string(c.filter) != "NONE") extension["filter"] = c.filter;
     json view = {{"buffer", 1}, {"byteOffset", fallback_offset}, {"byteLength", c.count * c.stride}};
     if (std::string(c.mode) == "ATTRIBUTES") view["byteStride"] = c.stride;
@@ -54,7 +55,8 @@ size_t add_compressed_view(GltfBuilder& b, const Compressed& c, uint64_t& fallba
 }
 
 void finish(GltfBuilder& b, uint64_t fallback_bytes) {
-    b.root["buffers"] = {{{"byteLength", fallback_bytes}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}};
+    b.root["buffers"] = {
+        {{"byteLength", fallback_bytes}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}};
     b.root["extensionsUsed"] = {"EXT_meshopt_compression"};
     b.root["extensionsRequired"] = {"EXT_meshopt_compression"};
 }
@@ -63,19 +65,22 @@ template <class T>
 std::string encode_vertices(const std::vector<T>& data, size_t count) {
     const size_t stride = data.size() * sizeof(T) / count;
     std::string out(meshopt_encodeVertexBufferBound(count, stride), '\0');
-    out.resize(meshopt_encodeVertexBuffer(reinterpret_cast<unsigned char*>(out.data()), out.size(), data.data(), count, stride));
+    out.resize(meshopt_encodeVertexBuffer(reinterpret_cast<unsigned char*>(out.data()), out.size(), data.data(), count,
+                                          stride));
     return out;
 }
 
 std::string encode_triangles(const std::vector<uint32_t>& indices, size_t vertices) {
     std::string out(meshopt_encodeIndexBufferBound(indices.size(), vertices), '\0');
-    out.resize(meshopt_encodeIndexBuffer(reinterpret_cast<unsigned char*>(out.data()), out.size(), indices.data(), indices.size()));
+    out.resize(meshopt_encodeIndexBuffer(reinterpret_cast<unsigned char*>(out.data()), out.size(), indices.data(),
+                                         indices.size()));
     return out;
 }
 
 std::string encode_sequence(const std::vector<uint32_t>& indices, size_t vertices) {
     std::string out(meshopt_encodeIndexSequenceBound(indices.size(), vertices), '\0');
-    out.resize(meshopt_encodeIndexSequence(reinterpret_cast<unsigned char*>(out.data()), out.size(), indices.data(), indices.size()));
+    out.resize(meshopt_encodeIndexSequence(reinterpret_cast<unsigned char*>(out.data()), out.size(), indices.data(),
+                                           indices.size()));
     return out;
 }
 
@@ -100,13 +105,14 @@ const std::vector<uint32_t> kGridTriangles = [] {
 // before they are added.
 std::string grid_glb(const char* index_mode, std::function<void(std::vector<Compressed>&)> edit = {}) {
     GltfBuilder b;
-    std::vector<Compressed> views = {
-        {encode_vertices(kGrid, 16), 16, 12, "ATTRIBUTES"},
-        {std::string(index_mode) == "TRIANGLES" ? encode_triangles(kGridTriangles, 16) : encode_sequence(kGridTriangles, 16),
-         kGridTriangles.size(), 4, index_mode}};
+    std::vector<Compressed> views = {{encode_vertices(kGrid, 16), 16, 12, "ATTRIBUTES"},
+                                     {std::string(index_mode) == "TRIANGLES" ? encode_triangles(kGridTriangles, 16)
+                                                                             : encode_sequence(kGridTriangles, 16),
+                                      kGridTriangles.size(), 4, index_mode}};
     if (edit) edit(views);
     uint64_t fallback = 0;
-    const size_t positions = add_compressed_view(b, views[0], fallback), indices = add_compressed_view(b, views[1], fallback);
+    const size_t positions = add_compressed_view(b, views[0], fallback),
+                 indices = add_compressed_view(b, views[1], fallback);
     b.primitive()["attributes"]["POSITION"] = b.add_accessor(positions, kFloat, 16, "VEC3");
     b.primitive()["indices"] = b.add_accessor(indices, kUnsignedInt, kGridTriangles.size(), "SCALAR");
     finish(b, fallback);
@@ -148,7 +154,8 @@ TEST(GltfMeshoptTest, ShortIndicesDecode) {
     GltfBuilder b;
     uint64_t fallback = 0;
     const size_t positions = add_compressed_view(b, {encode_vertices(kGrid, 16), 16, 12, "ATTRIBUTES"}, fallback);
-    const size_t indices = add_compressed_view(b, {encode_triangles(kGridTriangles, 16), kGridTriangles.size(), 2, "TRIANGLES"}, fallback);
+    const size_t indices =
+        add_compressed_view(b, {encode_triangles(kGridTriangles, 16), kGridTriangles.size(), 2, "TRIANGLES"}, fallback);
     b.primitive()["attributes"]["POSITION"] = b.add_accessor(positions, kFloat, 16, "VEC3");
     b.primitive()["indices"] = b.add_accessor(indices, kUnsignedShort, kGridTriangles.size(), "SCALAR");
     finish(b, fallback);
@@ -162,7 +169,8 @@ Mesh read_with_stream(const char* semantic, const Compressed& stream, int type, 
     uint64_t fallback = 0;
     const size_t positions = add_compressed_view(b, {encode_vertices(kGrid, 16), 16, 12, "ATTRIBUTES"}, fallback);
     const size_t extra = add_compressed_view(b, stream, fallback);
-    const size_t indices = add_compressed_view(b, {encode_triangles(kGridTriangles, 16), kGridTriangles.size(), 4, "TRIANGLES"}, fallback);
+    const size_t indices =
+        add_compressed_view(b, {encode_triangles(kGridTriangles, 16), kGridTriangles.size(), 4, "TRIANGLES"}, fallback);
     b.primitive()["attributes"]["POSITION"] = b.add_accessor(positions, kFloat, 16, "VEC3");
     b.primitive()["attributes"][semantic] = b.add_accessor(extra, type, 16, accessor_type, type != kFloat);
     b.primitive()["indices"] = b.add_accessor(indices, kUnsignedInt, kGridTriangles.size(), "SCALAR");
@@ -175,7 +183,8 @@ std::vector<float> sphere_normals() {
     std::vector<float> n;
     for (int i = 0; i < 16; ++i) {
         const double theta = 0.3 + i * 0.37, phi = -1.2 + i * 0.15;
-        n.insert(n.end(), {float(std::cos(phi) * std::cos(theta)), float(std::cos(phi) * std::sin(theta)), float(std::sin(phi)), 0.0f});
+        n.insert(n.end(), {float(std::cos(phi) * std::cos(theta)), float(std::cos(phi) * std::sin(theta)),
+                           float(std::sin(phi)), 0.0f});
     }
     return n;
 }
@@ -186,8 +195,9 @@ TEST(GltfMeshoptTest, OctahedralFilterDecodesNormalsWithinItsPrecision) {
         const size_t stride = bits <= 8 ? 4 : 8;
         std::vector<uint8_t> encoded(16 * stride);
         meshopt_encodeFilterOct(encoded.data(), 16, stride, bits, normals.data());
-        const Mesh mesh = read_with_stream("NORMAL", {encode_vertices(encoded, 16), 16, stride, "ATTRIBUTES", "OCTAHEDRAL"},
-                                           stride == 4 ? kByte : kShort, "VEC3");
+        const Mesh mesh =
+            read_with_stream("NORMAL", {encode_vertices(encoded, 16), 16, stride, "ATTRIBUTES", "OCTAHEDRAL"},
+                             stride == 4 ? kByte : kShort, "VEC3");
         ASSERT_TRUE(mesh.normal.present());
         // Octahedral step 1 / (2^(bits-1) - 1), stretched at most sqrt(3) onto the sphere, plus the output's rounding.
         const double bound = 2.0 / ((1 << (bits - 1)) - 1);
@@ -209,7 +219,8 @@ TEST(GltfMeshoptTest, QuaternionFilterDecodes) {
     }
     std::vector<uint8_t> encoded(16 * 8);
     meshopt_encodeFilterQuat(encoded.data(), 16, 8, 12, quaternions.data());
-    const Mesh mesh = read_with_stream("TEXCOORD_0", {encode_vertices(encoded, 16), 16, 8, "ATTRIBUTES", "QUATERNION"}, kShort, "VEC2");
+    const Mesh mesh = read_with_stream("TEXCOORD_0", {encode_vertices(encoded, 16), 16, 8, "ATTRIBUTES", "QUATERNION"},
+                                       kShort, "VEC2");
     ASSERT_TRUE(mesh.uv.present());
     for (size_t c = 0; c < kGridTriangles.size(); ++c) {
         const double* uv = mesh.uv.value(mesh.uv.indices[c]);
@@ -226,7 +237,8 @@ TEST(GltfMeshoptTest, ExponentialFilterDecodesFloats) {
     for (int i = 0; i < 16; ++i) uvs.insert(uvs.end(), {float(i) / 7.0f - 1.0f, 1000.0f / float(i + 1)});
     std::vector<uint32_t> encoded(32);
     meshopt_encodeFilterExp(encoded.data(), 32, 4, 16, uvs.data());
-    const Mesh mesh = read_with_stream("TEXCOORD_0", {encode_vertices(encoded, 16), 16, 8, "ATTRIBUTES", "EXPONENTIAL"}, kFloat, "VEC2");
+    const Mesh mesh = read_with_stream("TEXCOORD_0", {encode_vertices(encoded, 16), 16, 8, "ATTRIBUTES", "EXPONENTIAL"},
+                                       kFloat, "VEC2");
     for (size_t c = 0; c < kGridTriangles.size(); ++c) {
         const double* uv = mesh.uv.value(mesh.uv.indices[c]);
         const float* e = &uvs[grid_vertex(mesh, c) * 2];
@@ -281,7 +293,8 @@ TEST(GltfMeshoptTest, ReadingTheEmptyFallbackWithoutTheExtensionIsInvalidInput) 
 
 TEST(GltfMeshoptTest, CorruptedCompressedBytesNeverCrash) {
     const std::string glb = grid_glb("TRIANGLES");
-    const size_t bin = glb.size() - (encode_vertices(kGrid, 16).size() + encode_triangles(kGridTriangles, 16).size() + 8);
+    const size_t bin =
+        glb.size() - (encode_vertices(kGrid, 16).size() + encode_triangles(kGridTriangles, 16).size() + 8);
     std::mt19937 random(15);
     for (int trial = 0; trial < 400; ++trial) {
         std::string bytes = glb;
@@ -340,7 +353,9 @@ TEST(GltfMeshoptTest, WriterOutputDecodedByLibmeshoptimizerMatchesTheMesh) {
         EXPECT_EQ(g.doc["buffers"][1]["extensions"]["EXT_meshopt_compression"]["fallback"], true);
         const json& primitive = g.doc["meshes"][0]["primitives"][0];
         const json& node = g.doc["nodes"][0];
-        auto accessor = [&](const char* semantic) { return g.doc["accessors"][size_t(primitive["attributes"][semantic])]; };
+        auto accessor = [&](const char* semantic) {
+            return g.doc["accessors"][size_t(primitive["attributes"][semantic])];
+        };
         // Positions: unsigned integers, p = translation + scale * q (KHR_mesh_quantization through the node).
         const json pa = accessor("POSITION");
         EXPECT_EQ(pa["componentType"], bits <= 8 ? 5121 : kUnsignedShort);

@@ -60,7 +60,8 @@ std::vector<double> positions_of(const T (&c)[9], int component_type, bool norma
     add_vec3(b, c, component_type, normalized, "POSITION");
     const Mesh mesh = read(b.glb());
     std::vector<double> out;
-    for (uint32_t v : mesh.face_vertices) out.insert(out.end(), {mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z});
+    for (uint32_t v : mesh.face_vertices)
+        out.insert(out.end(), {mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z});
     return out;
 }
 
@@ -80,7 +81,8 @@ TEST(GltfQuantizationTest, SignedBytePositionsNormalizedAndNot) {
 
 TEST(GltfQuantizationTest, UnsignedBytePositionsNormalizedAndNot) {
     const uint8_t c[9] = {0, 1, 128, 255, 7, 9, 200, 3, 4};
-    const std::vector<double> normalized = positions_of(c, kUnsignedByte, true), plain = positions_of(c, kUnsignedByte, false);
+    const std::vector<double> normalized = positions_of(c, kUnsignedByte, true),
+                              plain = positions_of(c, kUnsignedByte, false);
     for (int i = 0; i < 9; ++i) {
         EXPECT_DOUBLE_EQ(normalized[i], c[i] / 255.0) << i;
         EXPECT_EQ(plain[i], c[i]) << i;
@@ -147,7 +149,7 @@ TEST(GltfQuantizationTest, TexcoordsOfEveryIntegerType) {
     struct Case {
         int type;
         bool normalized;
-        double scale;  // u = c * scale
+        double scale;                // u = c * scale
         std::vector<uint8_t> bytes;  // three VEC2, 4 bytes each
     };
     auto shorts = [](std::initializer_list<int> v) {
@@ -169,7 +171,8 @@ TEST(GltfQuantizationTest, TexcoordsOfEveryIntegerType) {
     for (const Case& c : cases) {
         GltfBuilder b;
         add_float_positions(b);
-        b.primitive()["attributes"]["TEXCOORD_0"] = b.add_accessor(b.add_plain_view(c.bytes, 4), c.type, 3, "VEC2", c.normalized);
+        b.primitive()["attributes"]["TEXCOORD_0"] =
+            b.add_accessor(b.add_plain_view(c.bytes, 4), c.type, 3, "VEC2", c.normalized);
         const Mesh mesh = read(b.glb());
         ASSERT_TRUE(mesh.uv.present());
         const int size = c.type == kByte || c.type == kUnsignedByte ? 1 : 2;
@@ -196,16 +199,18 @@ TEST(GltfQuantizationTest, TypesTheExtensionDoesNotAllowAreUnsupported) {
         int type;
         bool normalized;
     };
-    const Case cases[] = {{"NORMAL", kByte, false},          {"NORMAL", kUnsignedByte, true},
-                          {"TANGENT", kUnsignedShort, true}, {"POSITION", 5125, false},
-                          {"POSITION", kFloat, true},        {"TEXCOORD_0", 5125, false}};
+    const Case cases[] = {{"NORMAL", kByte, false},  {"NORMAL", kUnsignedByte, true}, {"TANGENT", kUnsignedShort, true},
+                          {"POSITION", 5125, false}, {"POSITION", kFloat, true},      {"TEXCOORD_0", 5125, false}};
     for (const Case& c : cases) {
         GltfBuilder b;
         add_float_positions(b);
         const bool vec4 = std::string(c.semantic) == "TANGENT", vec2 = std::string(c.semantic) == "TEXCOORD_0";
         std::vector<uint8_t> bytes(3 * 16, 0);
-        b.primitive()["attributes"][c.semantic] =
-            b.add_accessor(b.add_plain_view(bytes, 16), c.type, 3, vec4 ? "VEC4" : vec2 ? "VEC2" : "VEC3", c.normalized);
+        b.primitive()["attributes"][c.semantic] = b.add_accessor(b.add_plain_view(bytes, 16), c.type, 3,
+                                                                 vec4   ? "VEC4"
+                                                                 : vec2 ? "VEC2"
+                                                                        : "VEC3",
+                                                                 c.normalized);
         const Error e = read_error(b.glb());
         EXPECT_EQ(e.status(), ExitStatus::Unsupported) << c.semantic << " " << c.type << ": " << e.what();
         EXPECT_NE(std::string(e.what()).find(c.semantic), std::string::npos) << e.what();
@@ -256,10 +261,13 @@ TEST(GltfQuantizationTest, TextureTransformOfAnotherUvSetLeavesTexcoord0) {
 }
 
 TEST(GltfQuantizationTest, MalformedTextureTransformIsInvalidInput) {
-    for (json bad : {json{{"offset", {1}}}, json{{"scale", "big"}}, json{{"rotation", {1, 2}}}, json{{"texCoord", -1}}}) {
+    for (json bad :
+         {json{{"offset", {1}}}, json{{"scale", "big"}}, json{{"rotation", {1, 2}}}, json{{"texCoord", -1}}}) {
         const Error e = read_error(textured_triangle(bad).glb());
         EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << bad.dump() << ": " << e.what();
-        EXPECT_EQ(e.where().rfind("/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform", 0), 0u)
+        EXPECT_EQ(
+            e.where().rfind("/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform", 0),
+            0u)
             << e.where();
     }
 }
@@ -293,7 +301,7 @@ TEST(GltfQuantizationTest, UnsupportedOptionalExtensionWarns) {
 TEST(GltfQuantizationTest, ExtensionsTheReaderReadsMayBeRequired) {
     GltfBuilder b;
     add_float_positions(b);
-    const json names = {"KHR_mesh_quantization", "EXT_meshopt_compression", "KHR_draco_mesh_compression",
+    const json names = {"KHR_mesh_quantization", "EXT_meshopt_compression",         "KHR_draco_mesh_compression",
                         "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_texture_basisu"};
     b.root["extensionsUsed"] = names;
     b.root["extensionsRequired"] = names;
