@@ -7,8 +7,10 @@
 // corner tuple becomes one glTF vertex, numbered in order of first use
 // (split_vertices), so the output is deterministic.
 #include "draco_mesh.h"
+#include "gltf_draco_writer.h"
 #include "gltf_format.h"
 #include "gltf_materials.h"
+#include "gltf_meshopt_writer.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -158,16 +160,43 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
             fmt::format("glTF requires unit normals and tangents: {} vertex normals/tangents normalised", changed));
     for (size_t i = 1; i < v.uvs.size(); i += 2) v.uvs[i] = 1.0 - v.uvs[i];  // glTF's v points down
     Gltf gltf;
-    ordered_json attributes = {{"POSITION", add_attribute(gltf, v.positions, 3, "position", true)}};
-    if (!v.normals.empty()) attributes["NORMAL"] = add_attribute(gltf, v.normals, 3, "normal", false);
-    if (!v.tangents.empty()) attributes["TANGENT"] = add_attribute(gltf, v.tangents, 4, "tangent", false);
-    if (!v.uvs.empty()) attributes["TEXCOORD_0"] = add_attribute(gltf, v.uvs, 2, "uv", false);
+    ordered_json node = {{"mesh", 0}};
+    uint64_t fallback_bytes = 0;  // EXT_meshopt_compression's decoded views
+    const std::vector<PrimitiveGroup> groups = group_by_material(mesh, v.triangles);
     ordered_json primitives = ordered_json::array();
-    for (const PrimitiveGroup& group : group_by_material(mesh, v.triangles)) {
-        ordered_json primitive = {{"attributes", attributes}, {"indices", add_indices(gltf, group.triangles, v.vertex_count())}};
-        if (group.material) primitive["material"] = *group.material;
-        primitive["mode"] = 4;
+    if (options.draco.gltf_extension || options.meshopt.enabled) {
+        // A compressed primitive encodes its attributes and indices together:
+        // one primitive over every triangle.
+        ordered_json primitive;
+        if (options.draco.gltf_extension) {
+            primitive = add_draco_primitive(gltf.accessors, gltf.buffer_views, gltf.bin, v, options.draco);
+            diag.note("Draco stores positions as float32");
+        } else {
+            MeshoptPrimitive quantised = add_meshopt_primitive(gltf.accessors, gltf.buffer_views, gltf.bin,
+                                                               fallback_bytes, v, options.meshopt, diag);
+            node["translation"] = quantised.translation;
+            node["scale"] = {quantised.scale, quantised.scale, quantised.scale};
+            primitive = {{"attributes", std::move(quantised.attributes)}, {"indices", quantised.indices}, {"mode", 4}};
+        }
+        if (groups.size() > 1)
+            diag.warn(fmt::format("a compressed glTF mesh is written as one primitive: the faces of all {} "
+                                  "materials get the first's",
+                                  groups.size()));
+        if (groups.front().material) primitive["material"] = *groups.front().material;
         primitives.push_back(std::move(primitive));
+    } else {
+        ordered_json attributes = {{"POSITION", add_attribute(gltf, v.positions, 3, "position", true)}};
+        if (!v.normals.empty()) attributes["NORMAL"] = add_attribute(gltf, v.normals, 3, "normal", false);
+        if (!v.tangents.empty()) attributes["TANGENT"] = add_attribute(gltf, v.tangents, 4, "tangent", false);
+        if (!v.uvs.empty()) attributes["TEXCOORD_0"] = add_attribute(gltf, v.uvs, 2, "uv", false);
+        for (const PrimitiveGroup& group : groups) {
+            ordered_json primitive = {{"attributes", attributes},
+                                      {"indices", add_indices(gltf, group.triangles, v.vertex_count())}};
+            if (group.material) primitive["material"] = *group.material;
+            primitive["mode"] = 4;
+            primitives.push_back(std::move(primitive));
+        }
+        diag.note("glTF stores float32: values rounded");
     }
     const std::string stem = file_stem(options.file_name);
     ImageFileNames names(stem);
@@ -183,7 +212,7 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
     GltfMaterials materials = write_gltf_materials(mesh, placement, diag);
     if (!materials.extensions_used.empty()) doc["extensionsUsed"] = materials.extensions_used;
     doc["scenes"] = ordered_json::array({{{"nodes", ordered_json::array({0})}}});
-    doc["nodes"] = ordered_json::array({{{"mesh", 0}}});
+    doc["nodes"] = ordered_json::array({node});
     doc["meshes"] = ordered_json::array({{{"primitives", primitives}}});
     for (auto [key, array] : {std::pair{"materials", &materials.materials}, {"textures", &materials.textures},
                               {"samplers", &materials.samplers}, {"images", &materials.images}})
@@ -191,7 +220,10 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
     doc["accessors"] = std::move(gltf.accessors);
     doc["bufferViews"] = std::move(gltf.buffer_views);
     doc["buffers"] = ordered_json::array({{{"byteLength", gltf.bin.size()}}});
-    diag.note("glTF stores float32: values rounded");
+    if (options.draco.gltf_extension)
+        finish_draco_document(doc);
+    else if (options.meshopt.enabled)
+        finish_meshopt_document(doc, fallback_bytes);
     bin = std::move(gltf.bin);
     return doc;
 }

@@ -99,11 +99,35 @@ struct DracoOptions {
     int position_bits = 11, uv_bits = 10, normal_bits = 8, tangent_bits = 8;
     int compression_level = 7;        // 0..10, as draco_encoder's -cl
     bool preserve_order = false;      // sequential encoding: keeps face order
+    // glTF and GLB outputs: compress the primitive with
+    // KHR_draco_mesh_compression (required: no uncompressed fallback).
+    bool gltf_extension = false;
+};
+
+// glTF and GLB: EXT_meshopt_compression with KHR_mesh_quantization, as
+// gltfpack -c writes them. Positions become unsigned integers on a uniform
+// grid whose offset and step are the node's translation and scale; normals
+// and tangents octahedral-filtered signed integers; UVs in [0, 1]
+// normalized unsigned integers (others stay float: their dequantisation
+// would need a material's KHR_texture_transform). The files require both
+// extensions: there is no uncompressed fallback, so a reader without
+// EXT_meshopt_compression refuses the file rather than drawing nothing.
+// Bit counts as gltfpack's -vp, -vt, -vn; out of range is Error(Usage).
+struct MeshoptOptions {
+    bool enabled = false;
+    int position_bits = 14;  // 1..16
+    int uv_bits = 12;        // 1..16
+    int normal_bits = 8;     // 2..16, normals and tangents
+    // Keep face and corner order (the INDICES codec) instead of reordering
+    // triangles for the vertex cache and compressing them as TRIANGLES,
+    // which also rotates corners; as DracoOptions::preserve_order.
+    bool preserve_order = false;
 };
 
 struct MeshWriteOptions {
     bool ascii = false;               // PLY and STL: ASCII instead of binary
     DracoOptions draco;
+    MeshoptOptions meshopt;           // glTF and GLB only
     std::string generator = "meshtex";  // written where a format has a field for it
     // The output's file name without its directory ("cube.obj"), which names
     // the files write_mesh_files puts beside it ("cube.mtl", "cube.bin") and
