@@ -15,7 +15,7 @@ const FormatEntry kRegistry[] = {
     //                                        poly   uv     normal tangent crease uvseam nseam  isol   float64
     {{MeshFormat::Obj, "obj", {"obj"}, "OBJ", {true, true, true, false, true, true, true, true, true}},
      SniffPass::Text, sniff_obj, read_obj, write_obj},
-    {{MeshFormat::Ply, "ply", {"ply"}, "PLY", {true, true, true, false, false, true, false, true, true}},
+    {{MeshFormat::Ply, "ply", {"ply"}, "PLY", {true, true, true, false, false, false, false, true, true}},
      SniffPass::Magic, sniff_ply, read_ply, write_ply},
     {{MeshFormat::Off, "off", {"off"}, "OFF", {true, false, false, false, false, false, false, true, true}},
      SniffPass::Text, sniff_off, read_off, write_off},

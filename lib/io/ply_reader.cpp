@@ -7,6 +7,13 @@
 // `texture_s texture_t`), or a per-face list `texcoord` holding u v for each
 // corner of the face ("wedge" UVs, which keep seams).
 //
+// Vertices meshtex's writer split at UV and normal seams carry
+// `meshtex_vertex`, the vertex each was copied from; the reader welds them
+// back into that vertex (after checking that the copy has the same position
+// and names a vertex that is no copy itself), so a PLY round trip keeps the
+// mesh's vertices and every corner's values exactly. Vertices are never
+// welded by position alone: coincident vertices may be apart on purpose.
+//
 // The reader never trusts a count: every element count is checked against
 // the body's size before anything is reserved, and every list count against
 // the bytes that remain.
@@ -425,12 +432,12 @@ private:
     std::set<std::string> seen_;
 };
 
-enum VertexRole : uint8_t { X, Y, Z, NX, NY, NZ, U, V, Unused };
+enum VertexRole : uint8_t { X, Y, Z, NX, NY, NZ, U, V, SourceVertex, Unused };
 
 // Which vertex property feeds which role; normals and UVs only as complete sets.
 struct VertexLayout {
     std::vector<VertexRole> roles;     // per property
-    bool has_position = false, has_normal = false, has_uv = false;
+    bool has_position = false, has_normal = false, has_uv = false, has_source = false;
 };
 
 VertexLayout vertex_layout(const Element& e, DropWarnings& drops) {
@@ -452,6 +459,11 @@ VertexLayout vertex_layout(const Element& e, DropWarnings& drops) {
     layout.has_normal = assign({"nx", "ny", "nz"}, NX);
     layout.has_uv = assign({"u", "v"}, U) || assign({"s", "t"}, U) || assign({"texture_u", "texture_v"}, U) ||
                     assign({"texture_s", "texture_t"}, U);
+    size_t source = find("meshtex_vertex");
+    if (source < e.properties.size() && is_integer(e.properties[source].type)) {
+        layout.roles[source] = SourceVertex;
+        layout.has_source = true;
+    }
     for (size_t i = 0; i < layout.roles.size(); ++i)
         if (layout.roles[i] == Unused) drops.property(e, e.properties[i]);
     return layout;
@@ -461,6 +473,7 @@ VertexLayout vertex_layout(const Element& e, DropWarnings& drops) {
 struct PlyData {
     Mesh mesh;
     std::vector<double> vertex_uv, vertex_normal;
+    std::vector<int64_t> source;       // meshtex_vertex, when the file has it
     bool has_vertex_uv = false, has_vertex_normal = false, has_face_texcoord = false;
     uint64_t vertex_count = 0;         // declared by the header; faces may come first
     size_t short_faces = 0;
@@ -475,6 +488,7 @@ void read_vertices(const Element& e, Source& src, PlyData& data, DropWarnings& d
     data.mesh.positions.reserve(e.count);
     if (layout.has_normal) data.vertex_normal.reserve(3 * e.count);
     if (layout.has_uv) data.vertex_uv.reserve(2 * e.count);
+    if (layout.has_source) data.source.reserve(e.count);
     src.at.element = "vertex";
     double value[Unused + 1] = {};
     for (src.at.record = 0; src.at.record < e.count; ++src.at.record) {
@@ -489,6 +503,7 @@ void read_vertices(const Element& e, Source& src, PlyData& data, DropWarnings& d
         data.mesh.positions.push_back({value[X], value[Y], value[Z]});
         if (layout.has_normal) data.vertex_normal.insert(data.vertex_normal.end(), {value[NX], value[NY], value[NZ]});
         if (layout.has_uv) data.vertex_uv.insert(data.vertex_uv.end(), {value[U], value[V]});
+        if (layout.has_source) data.source.push_back(int64_t(value[SourceVertex]));   // exact: an integer type
     }
 }
 
@@ -575,7 +590,44 @@ void read_faces(const Element& e, Source& src, PlyData& data, DropWarnings& drop
     }
 }
 
-// Turns per-vertex values and per-face texcoords into the mesh's channels.
+bool same_position(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The first vertex whose meshtex_vertex does not name a vertex that is its
+// own source and sits at the same position, or nullopt when all do.
+std::optional<size_t> bad_source(const std::vector<int64_t>& source, const std::vector<Vec3>& positions) {
+    for (size_t v = 0; v < source.size(); ++v) {
+        int64_t s = source[v];
+        if (s < 0 || uint64_t(s) >= source.size() || source[size_t(s)] != s ||
+            !same_position(positions[v], positions[size_t(s)]))
+            return v;
+    }
+    return std::nullopt;
+}
+
+// Merges each copy into the vertex its meshtex_vertex names: vertices that
+// are their own source keep their order, copies take their source's new
+// index. Channels keep their values, indexed per corner as before. A file
+// whose sources do not hold (edited by another program) keeps its vertices,
+// with a warning. Cost O(vertices + corners).
+void weld_copies(PlyData& data, Diagnostics& diag) {
+    Mesh& mesh = data.mesh;
+    if (auto v = bad_source(data.source, mesh.positions)) {
+        diag.warn(fmt::format("ply: meshtex_vertex of vertex {} names no vertex at its position: "
+                              "vertices kept as the file has them",
+                              *v));
+        return;
+    }
+    std::vector<uint32_t> index(data.source.size());
+    size_t kept = 0;
+    for (size_t v = 0; v < data.source.size(); ++v)
+        if (data.source[v] == int64_t(v)) mesh.positions[kept] = mesh.positions[v], index[v] = uint32_t(kept++);
+    for (size_t v = 0; v < data.source.size(); ++v) index[v] = index[size_t(data.source[v])];
+    mesh.positions.resize(kept);
+    for (uint32_t& w : mesh.face_vertices) w = index[w];
+}
+
+// Turns per-vertex values and per-face texcoords into the mesh's channels,
+// then welds split vertices.
 Mesh assemble(PlyData&& data, Diagnostics& diag) {
     Mesh& mesh = data.mesh;
     if (data.short_faces) diag.warn(fmt::format("ply: {} faces with fewer than 3 corners skipped", data.short_faces));
@@ -591,6 +643,7 @@ Mesh assemble(PlyData&& data, Diagnostics& diag) {
         mesh.normal.values = std::move(data.vertex_normal);
         mesh.normal.indices = mesh.face_vertices;
     }
+    if (!data.source.empty()) weld_copies(data, diag);
     return std::move(mesh);
 }
 

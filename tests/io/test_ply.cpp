@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstring>
 #include <random>
+#include <sstream>
 
 namespace meshtex {
 namespace {
@@ -23,10 +24,15 @@ using namespace std::literals;
 
 Mesh read_ply(std::string_view bytes, Diagnostics& diag) { return testing::read_bytes(bytes, MeshFormat::Ply, diag); }
 Mesh read_ply(std::string_view bytes) { return testing::read_bytes(bytes, MeshFormat::Ply); }
-std::string write_ply(const Mesh& mesh, bool ascii, Diagnostics& diag) {
+std::string write_ply(const Mesh& mesh, bool ascii, Diagnostics& diag, bool face_uvs = false) {
     MeshWriteOptions options;
     options.ascii = ascii;
+    options.ply_face_uvs = face_uvs;
     return write_mesh(mesh, MeshFormat::Ply, options, diag);
+}
+std::string write_ply_face_uvs(const Mesh& mesh, bool ascii) {
+    Diagnostics diag;
+    return write_ply(mesh, ascii, diag, true);
 }
 std::string write_ply(const Mesh& mesh, bool ascii) {
     Diagnostics diag;
@@ -167,25 +173,12 @@ TEST(PlyRoundTrip, VertexUVsStayOnVertices) {
     mesh.uv.indices = mesh.face_vertices;
     for (bool ascii : {false, true}) {
         std::string bytes = write_ply(mesh, ascii);
-        EXPECT_THAT(bytes, HasSubstr("property double u\nproperty double v\n"));
+        EXPECT_THAT(bytes, HasSubstr("property double s\nproperty double t\nelement face"));
         EXPECT_THAT(bytes, Not(HasSubstr("texcoord")));
+        EXPECT_THAT(bytes, Not(HasSubstr("meshtex_vertex")));   // nothing split
         Mesh back = read_ply(bytes);
         EXPECT_EQ(back.uv.value_count(), 8u);
         EXPECT_EQ(back.uv.indices, back.face_vertices);
-        expect_same_corners(mesh, back);
-    }
-}
-
-TEST(PlyRoundTrip, UVSeamsBecomeFaceTexcoords) {
-    Mesh mesh = cube_with_seams();
-    for (bool ascii : {false, true}) {
-        std::string bytes = write_ply(mesh, ascii);
-        EXPECT_THAT(bytes, HasSubstr("element face 6\nproperty list uchar int vertex_indices\n"
-                                     "property list uchar double texcoord\n"));
-        EXPECT_THAT(bytes, Not(HasSubstr("property double u")));
-        Mesh back = read_ply(bytes);
-        EXPECT_EQ(back.vertex_count(), 8u);
-        EXPECT_EQ(back.uv.value_count(), 24u);   // one per corner
         expect_same_corners(mesh, back);
     }
 }
@@ -207,14 +200,182 @@ TEST(PlyRoundTrip, VertexNormalsAreExact) {
     expect_same_corners(mesh, back);
 }
 
-TEST(PlyRoundTrip, NormalSeamsSplitVertices) {
+// The property values of an ASCII file's vertex records: column `k` of the
+// first `n` lines after the header.
+std::vector<std::string> vertex_column(const std::string& text, size_t n, size_t k) {
+    std::vector<std::string> column;
+    size_t pos = text.find("end_header\n") + 11;
+    for (size_t v = 0; v < n; ++v) {
+        size_t eol = text.find('\n', pos);
+        std::istringstream line(text.substr(pos, eol - pos));
+        std::string word;
+        for (size_t i = 0; i <= k; ++i) line >> word;
+        column.push_back(word);
+        pos = eol + 1;
+    }
+    return column;
+}
+
+TEST(PlySplit, UVSeamsSplitVerticesInCornerOrder) {
+    // The shared cube's 24 corners carry 14 distinct (vertex, UV) pairs:
+    // vertices 0 and 3 have three UVs each, 1 and 2 two each.
+    Mesh mesh = testing::seamed_quad_cube();
+    mesh.normal = Channel{3, {}, {}};
+    for (bool ascii : {false, true}) {
+        Diagnostics diag;
+        std::string bytes = write_ply(mesh, ascii, diag);
+        EXPECT_THAT(bytes, HasSubstr("element vertex 14\nproperty double x\nproperty double y\nproperty double z\n"
+                                     "property double s\nproperty double t\nproperty int meshtex_vertex\n"
+                                     "element face 6\nproperty list uchar int vertex_indices\nend_header\n"));
+        EXPECT_THAT(diag.warnings, ElementsAre("ply stores one UV per vertex: 4 vertices split at UV seams (14 written; "
+                                               "meshtex welds them back on reading, other programs see the seams as cuts)"));
+        if (ascii) {
+            // Copies follow the mesh's vertices in the order their corners come.
+            EXPECT_THAT(vertex_column(bytes, 14, 5),
+                        ElementsAre("0", "1", "2", "3", "4", "5", "6", "7", "0", "1", "2", "3", "3", "0"));
+            EXPECT_THAT(vertex_column(bytes, 14, 3),   // s of each vertex: the first UV its corners meet
+                        ElementsAre("0", "0.1875", "0.125", "0.0625", "0.25", "0.3125", "0.375", "0.4375", "0.1875",
+                                    "0.5", "0.5625", "0.625", "0.6875", "0.75"));
+        }
+        Mesh back = read_ply(bytes);
+        EXPECT_EQ(back.vertex_count(), 8u);
+        EXPECT_EQ(back.face_vertices, mesh.face_vertices);
+        expect_same_corners(mesh, back);
+    }
+}
+
+TEST(PlySplit, UVAndNormalSeamsGiveOneVertexPerCorner) {
+    // One normal per face: the 24 corners of the cube are 24 distinct pairs.
+    Mesh mesh = testing::seamed_quad_cube();
+    for (bool ascii : {false, true}) {
+        Diagnostics diag;
+        std::string bytes = write_ply(mesh, ascii, diag);
+        EXPECT_THAT(bytes, HasSubstr("element vertex 24\n"));
+        EXPECT_THAT(bytes, HasSubstr("property double nx\nproperty double ny\nproperty double nz\n"
+                                     "property double s\nproperty double t\nproperty int meshtex_vertex\n"));
+        EXPECT_THAT(diag.warnings, ElementsAre(HasSubstr("one UV and normal per vertex: 8 vertices split at UV and "
+                                                         "normal seams (24 written;")));
+        Mesh back = read_ply(bytes);
+        EXPECT_EQ(back.vertex_count(), 8u);
+        EXPECT_EQ(back.face_vertices, mesh.face_vertices);
+        expect_same_corners(mesh, back);
+    }
+}
+
+TEST(PlySplit, RoundTripIsExactAndStable) {
+    // Positions and values that need every bit, an isolated vertex, polygons.
+    Mesh mesh = cube_with_face_normals();
+    mesh.uv = cube_with_seams().uv;
+    mesh.positions.push_back({1.0 / 7, -0.0, 1e-310});
+    for (bool ascii : {false, true}) {
+        std::string bytes = write_ply(mesh, ascii);
+        Mesh back = read_ply(bytes);
+        EXPECT_EQ(back.positions.size(), mesh.positions.size());
+        for (size_t v = 0; v < mesh.vertex_count(); ++v)
+            expect_same_bits(back.positions[v].x, mesh.positions[v].x), expect_same_bits(back.positions[v].y, mesh.positions[v].y),
+                expect_same_bits(back.positions[v].z, mesh.positions[v].z);
+        EXPECT_EQ(back.face_vertices, mesh.face_vertices);
+        expect_same_corners(mesh, back);
+        EXPECT_EQ(write_ply(back, ascii), bytes);   // write-read-write gives the same bytes
+    }
+}
+
+TEST(PlySplit, BitwiseEqualValuesShareACopy) {
+    // Two UV values with the same bits are one UV; -0 and 0 are two.
+    Mesh mesh;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+    mesh.add_face({0, 1, 2});
+    mesh.add_face({2, 1, 3});
+    mesh.uv.values = {0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 1, 1, -0.0, 1};
+    mesh.uv.indices = {0, 1, 2, 6, 3, 5};   // vertex 2: (-0, 1) then (0, 1); vertex 1: two indices, one value
+    std::string text = write_ply(mesh, true);
+    EXPECT_THAT(text, HasSubstr("element vertex 5\n"));
+    EXPECT_THAT(vertex_column(text, 5, 5), ElementsAre("0", "1", "2", "3", "2"));
+    expect_same_corners(mesh, read_ply(text));
+}
+
+TEST(PlySplit, NormalSeamsSplitVertices) {
     Mesh mesh = cube_with_face_normals();
     for (bool ascii : {false, true}) {
         Diagnostics diag;
         std::string bytes = write_ply(mesh, ascii, diag);
-        EXPECT_THAT(diag.warnings, ElementsAre(HasSubstr("8 vertices split at normal seams (24 written)")));
+        EXPECT_THAT(diag.warnings, ElementsAre(HasSubstr("one normal per vertex: 8 vertices split at normal seams (24 written;")));
+        EXPECT_THAT(bytes, HasSubstr("element vertex 24\n"));
         Mesh back = read_ply(bytes);
-        EXPECT_EQ(back.vertex_count(), 24u);
+        EXPECT_EQ(back.vertex_count(), 8u);
+        expect_same_corners(mesh, back);
+    }
+}
+
+TEST(PlySplit, WithoutMeshtexVertexCopiesStaySplit) {
+    // Another program's file (or ours with the property removed): vertices
+    // at the same position are not welded, as they may be apart on purpose.
+    std::string text = write_ply(testing::seamed_quad_cube(), true);
+    std::string renamed = text;
+    renamed.replace(renamed.find("property int meshtex_vertex"), 27, "property int other_property");
+    Diagnostics diag;
+    Mesh back = read_ply(renamed, diag);
+    EXPECT_EQ(back.vertex_count(), 24u);
+    expect_same_corners(testing::seamed_quad_cube(), back);
+    EXPECT_THAT(diag.warnings, ElementsAre("ply: vertex property 'other_property' dropped"));
+}
+
+TEST(PlySplit, SourcesThatDoNotHoldKeepTheVerticesWithAWarning) {
+    const std::string header =
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+        "property int meshtex_vertex\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+    const std::string faces = "3 0 1 2\n3 3 2 1\n";
+    // Vertex 3 copies vertex 0, but not its position; names vertex 9; names a copy.
+    for (auto [vertices, bad] : {std::pair{"0 0 0 0\n1 0 0 1\n0 1 0 2\n1 1 0 0\n", 3},
+                                 {"0 0 0 0\n1 0 0 1\n0 1 0 2\n1 1 0 9\n", 3},
+                                 {"0 0 0 0\n0 0 0 0\n0 0 0 1\n1 1 0 3\n", 2},
+                                 {"0 0 0 -1\n1 0 0 1\n0 1 0 2\n1 1 0 3\n", 0}}) {
+        Diagnostics diag;
+        Mesh mesh = read_ply(header + vertices + faces, diag);
+        EXPECT_EQ(mesh.vertex_count(), 4u) << vertices;
+        EXPECT_THAT(diag.warnings, ElementsAre(fmt::format("ply: meshtex_vertex of vertex {} names no vertex at its "
+                                                           "position: vertices kept as the file has them",
+                                                           bad)));
+    }
+    // Copies that hold are welded; a float meshtex_vertex is not ours and is dropped.
+    Mesh mesh = read_ply(header + "0 0 0 0\n1 0 0 1\n0 1 0 2\n1 0 0 1\n" + faces);
+    EXPECT_EQ(mesh.face_vertices, (std::vector<uint32_t>{0, 1, 2, 1, 2, 1}));
+    std::string as_float = header;
+    as_float.replace(as_float.find("int meshtex"), 3, "float");
+    Diagnostics diag;
+    mesh = read_ply(as_float + "0 0 0 0\n1 0 0 1\n0 1 0 2\n1 0 0 1\n" + faces, diag);
+    EXPECT_EQ(mesh.vertex_count(), 4u);
+    EXPECT_THAT(diag.warnings, ElementsAre("ply: vertex property 'meshtex_vertex' dropped"));
+}
+
+TEST(PlyFaceUVs, OptionWritesTexcoordListsAndReadsThemBack) {
+    Mesh mesh = cube_with_seams();
+    for (bool ascii : {false, true}) {
+        std::string bytes = write_ply_face_uvs(mesh, ascii);
+        EXPECT_THAT(bytes, HasSubstr("element vertex 8\nproperty double x\nproperty double y\nproperty double z\n"
+                                     "element face 6\nproperty list uchar int vertex_indices\n"
+                                     "property list uchar double texcoord\nend_header\n"));
+        Mesh back = read_ply(bytes);
+        EXPECT_EQ(back.vertex_count(), 8u);
+        EXPECT_EQ(back.uv.value_count(), 24u);   // one per corner
+        expect_same_corners(mesh, back);
+    }
+}
+
+TEST(PlyFaceUVs, EvenWithoutSeamsAndWithNormalSplits) {
+    // Per-vertex UVs still go into the lists; hard normals still split
+    // vertices, which are welded back.
+    Mesh mesh = cube_with_face_normals();
+    for (int v = 0; v < 8; ++v) mesh.uv.values.insert(mesh.uv.values.end(), {v * 0.1, 1.0 / (v + 3)});
+    mesh.uv.indices = mesh.face_vertices;
+    for (bool ascii : {false, true}) {
+        std::string bytes = write_ply_face_uvs(mesh, ascii);
+        EXPECT_THAT(bytes, HasSubstr("element vertex 24\n"));
+        EXPECT_THAT(bytes, HasSubstr("property double nz\nproperty int meshtex_vertex\nelement face 6\n"
+                                     "property list uchar int vertex_indices\nproperty list uchar double texcoord\n"));
+        EXPECT_THAT(bytes, Not(HasSubstr("property double s")));
+        Mesh back = read_ply(bytes);
+        EXPECT_EQ(back.vertex_count(), 8u);
         expect_same_corners(mesh, back);
     }
 }
@@ -223,7 +384,7 @@ TEST(PlyRoundTrip, NormalAndUVSeamsTogether) {
     Mesh mesh = cube_with_face_normals();
     mesh.uv = cube_with_seams().uv;
     Mesh back = read_ply(write_ply(mesh, false));
-    EXPECT_EQ(back.vertex_count(), 24u);
+    EXPECT_EQ(back.vertex_count(), 8u);
     expect_same_corners(mesh, back);
 }
 
@@ -536,7 +697,9 @@ TEST(PlyErrors, Elements) {
 
 std::vector<std::string> corpus() {
     return {write_ply(cube_with_seams(), true), write_ply(cube_with_seams(), false),
-            write_ply(cube_with_face_normals(), false), typed_triangle("ushort", "binary_big_endian"),
+            write_ply(cube_with_face_normals(), false), write_ply(testing::seamed_quad_cube(), true),
+            write_ply_face_uvs(cube_with_seams(), false), write_ply_face_uvs(cube_with_face_normals(), true),
+            typed_triangle("ushort", "binary_big_endian"),
             typed_triangle("uint8", "ascii")};
 }
 
