@@ -56,9 +56,12 @@ void Program::add_mesh_format_flags(bool input, bool output) {
     if (input)
         app_->add_option("--input-format", input_format_name_,
                          "Input mesh format when it cannot be told from content or name (" + format_names() + ")");
-    if (output)
+    if (output) {
         app_->add_option("--output-format", output_format_name_,
                          "Output mesh format, needed for standard output (" + format_names() + ")");
+        app_->add_flag("--ply-face-uvs", ply_face_uvs_,
+                       "PLY: UVs in per-face texcoord lists (MeshLab's form) instead of vertices split at UV seams");
+    }
 }
 
 std::optional<MeshFormat> Program::input_format() const { return parse_format(input_format_name_); }
@@ -126,6 +129,7 @@ std::string_view Program::write_mesh(const std::string& path, const Mesh& mesh, 
     MeshFormat format = output_format_for(path);
     MeshWriteOptions with_generator = options;
     with_generator.generator = fmt::format("{} {}", name_, MESHTEX_VERSION_STRING);
+    with_generator.ply_face_uvs |= ply_face_uvs_;
     Diagnostics diag;
     std::string bytes = meshtex::write_mesh(mesh, format, with_generator, diag);
     print(diag, path);

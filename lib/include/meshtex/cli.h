@@ -122,7 +122,9 @@ public:
     // as the start of a longer one (..::tolerance in ..::tolerance_relative).
     std::string user_message(std::string_view message, const std::vector<std::string>& parameters) const;
 
-    // Adds --input-format and/or --output-format (mesh format names).
+    // Adds --input-format and/or --output-format (mesh format names); with
+    // the output, --ply-face-uvs, which write_mesh applies
+    // (MeshWriteOptions::ply_face_uvs).
     void add_mesh_format_flags(bool input, bool output);
     std::optional<MeshFormat> input_format() const;
     std::optional<MeshFormat> output_format() const;
@@ -156,8 +158,9 @@ public:
     // renamed into place when the run succeeds. Throws Error(OutputFailed).
     void write_file(const std::string& path, std::string bytes);
     // Writes a mesh in the format of --output-format or the path's extension,
-    // printing the writer's warnings. Returns the bytes staged for `path`,
-    // for programs that measure what the format lost.
+    // with --ply-face-uvs if given, printing the writer's warnings. Returns
+    // the bytes staged for `path`, for programs that measure what the format
+    // lost.
     std::string_view write_mesh(const std::string& path, const Mesh& mesh, const MeshWriteOptions& options);
     // The output format for `path`: --output-format, else the extension, else
     // Error(Usage) (standard output has no extension).
@@ -186,6 +189,7 @@ private:
     std::unique_ptr<CLI::App> app_;
     Verbosity verbosity_ = Verbosity::Normal;
     bool progress_ = false;
+    bool ply_face_uvs_ = false;
     int threads_ = 0;
     std::string report_path_, depfile_path_;
     std::string input_format_name_, output_format_name_;
