@@ -1,7 +1,7 @@
 # Conversions between every pair of formats keep what both can hold: the
 # face and vertex counts always, UVs where both hold UVs, creases where both
-# hold creases, and PLY splits vertices at normal seams. (Value-by-value
-# round trips are in the io unit tests.)
+# hold creases, and PLY's vertices split at seams are welded back on reading.
+# (Value-by-value round trips are in the io unit tests.)
 source "$(dirname "$0")/lib/common.bash"
 formats=$(mesh_formats) || exit 1
 uv=$(mesh_formats uv) && polygons=$(mesh_formats polygons) || exit 1
@@ -22,11 +22,9 @@ bad = 0
 for a in formats:
     for b in formats:
         d = json.load(open(f"y.{a}.{b}.json"))
-        # PLY holds one normal per vertex: the cube's hard edges split its
-        # vertices, which stay split unless the last reader welds positions
-        # (STL, DRC and glTF do).
-        vertices = 24 if (a in uv and b == "ply") or (a == "ply" and b in polygons) else 8
-        want = {"vertices": vertices, "faces": 6 if a in polygons and b in polygons else 12,
+        # PLY holds one UV and normal per vertex: the cube's seams split its
+        # vertices in the file, and meshtex's reader welds them back.
+        want = {"vertices": 8, "faces": 6 if a in polygons and b in polygons else 12,
                 "bounds": [0.0, 0.0, 0.0, 1.0, 1.0, 1.0]}
         got = {"vertices": d["counts"]["vertices"], "faces": d["counts"]["faces"],
                "bounds": d["bounds"]["min"] + d["bounds"]["max"]}
