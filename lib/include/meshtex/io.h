@@ -102,9 +102,9 @@ struct DracoOptions {
 struct MeshWriteOptions {
     bool ascii = false;               // PLY and STL: ASCII instead of binary
     // PLY: UVs in MeshLab's per-face `texcoord` lists, corner by corner,
-    // instead of per vertex (`s t`) with vertices split at UV seams. Blender,
-    // assimp and OpenMesh 9 do not read those lists (OpenMesh 9 drops faces
-    // on them); meshtex, MeshLab and OpenMesh 10 do.
+    // instead of per vertex (`s t`) with vertices split at UV seams. meshtex
+    // reads them back; Blender 3.4 and assimp do not read them per corner,
+    // and OpenMesh 9 drops faces on them.
     bool ply_face_uvs = false;
     DracoOptions draco;
     std::string generator = "meshtex";  // written where a format has a field for it
