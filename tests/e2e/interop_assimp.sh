@@ -11,49 +11,7 @@
 source "$(dirname "$0")/lib/common.bash"
 command -v assimp >/dev/null || { echo "assimp not installed (assimp-utils): skipped"; exit 77; }
 
-# compare.py REF.obj GOT.obj TOLERANCE [normals]: same faces and corners, and
-# each corner's position, UV (and normal) within TOLERANCE, relative to the
-# value's size above 1. compare.py combos REF.obj: the number of distinct
-# (vertex, UV, normal) triples among the corners, the vertices a PLY needs.
-cat > compare.py <<'PY'
-import sys
-def parse(path):
-    v, vt, vn, faces = [], [], [], []
-    pick = lambda arr, s: arr[int(s) - 1] if s else None
-    for line in open(path):
-        w = line.split()
-        if not w: continue
-        if w[0] == "v": v.append(tuple(map(float, w[1:4])))
-        elif w[0] == "vt": vt.append(tuple(map(float, w[1:3])))
-        elif w[0] == "vn": vn.append(tuple(map(float, w[1:4])))
-        elif w[0] == "f":
-            corners = []
-            for c in w[1:]:
-                p = (c.split("/") + ["", ""])[:3]
-                corners.append((int(p[0]), pick(v, p[0]), pick(vt, p[1]), pick(vn, p[2])))
-            faces.append(corners)
-    return faces
-if sys.argv[1] == "combos":
-    print(len({(c[0], c[2], c[3]) for f in parse(sys.argv[2]) for c in f}))
-    sys.exit(0)
-ref, got, tol = parse(sys.argv[1]), parse(sys.argv[2]), float(sys.argv[3])
-normals = len(sys.argv) > 4
-if len(ref) != len(got) or any(len(a) != len(b) for a, b in zip(ref, got)):
-    print(f"faces differ: {len(ref)} vs {len(got)}"); sys.exit(1)
-bad, worst = 0, 0.0
-for fa, fb in zip(ref, got):
-    for a, b in zip(fa, fb):
-        pairs = [(a[1], b[1]), (a[2], b[2])] + ([(a[3], b[3])] if normals else [])
-        for x, y in pairs:
-            if x is None or y is None:
-                bad += 1; continue
-            d = max(abs(p - q) / max(1.0, abs(p)) for p, q in zip(x, y))
-            worst = max(worst, d)
-            bad += d > tol
-corners = sum(len(f) for f in ref)
-print(f"{corners - bad} of {corners} corners agree (largest difference {worst:.3g})")
-sys.exit(1 if bad else 0)
-PY
+corners_py="$MESHTEX_SOURCE/tests/e2e/lib/obj_corners.py"
 
 assimp_count() {  # assimp_count FILE Vertices|Faces: what assimp read, without post-processing
   assimp info "$1" -r 2>/dev/null | awk -v key="$2:" '$1 == key {print $2}'
@@ -78,7 +36,7 @@ for mesh in $meshes; do
   meshtex-convert -q $mesh.obj -o ref.obj   # the corners as meshtex writes them, and the reference
   faces=$(info_count ref.obj faces) corners=$(info_count ref.obj corners) triangles=$((corners - 2 * faces))
   normals=$([ "$(grep -c '^vn ' ref.obj)" -gt 0 ] && echo normals)
-  split=$(python3 compare.py combos ref.obj)
+  split=$(python3 "$corners_py" combos ref.obj)
 
   # PLY, binary and ASCII: one vertex per distinct (vertex, UV, normal), polygons kept.
   for form in binary ascii; do
@@ -88,7 +46,7 @@ for mesh in $meshes; do
     [ "$got" = "$split $faces" ] && pass "$mesh $form PLY: assimp reads $split vertices, $faces faces" ||
       fail "$mesh $form PLY: assimp reads vertices and faces '$got', want '$split $faces'"
     assimp export $mesh.$form.ply $mesh.$form.assimp.obj >/dev/null 2>&1 &&
-      python3 compare.py ref.obj $mesh.$form.assimp.obj 1e-6 $normals > cmp.txt &&
+      python3 "$corners_py" ref.obj $mesh.$form.assimp.obj 1e-6 $normals > cmp.txt &&
       pass "$mesh $form PLY: assimp's UVs${normals:+ and normals} per corner: $(cat cmp.txt)" ||
       fail "$mesh $form PLY: assimp's corners: $(cat cmp.txt)"
   done
@@ -98,7 +56,7 @@ for mesh in $meshes; do
   [ "$got" = "$corners $faces" ] && pass "$mesh OBJ: assimp reads $corners vertices, $faces faces" ||
     fail "$mesh OBJ: assimp reads '$got', want '$corners $faces'"
   assimp export ref.obj $mesh.obj.assimp.obj >/dev/null 2>&1 &&
-    python3 compare.py ref.obj $mesh.obj.assimp.obj 1e-6 $normals > cmp.txt &&
+    python3 "$corners_py" ref.obj $mesh.obj.assimp.obj 1e-6 $normals > cmp.txt &&
     pass "$mesh OBJ: assimp's UVs${normals:+ and normals} per corner: $(cat cmp.txt)" ||
     fail "$mesh OBJ: assimp's corners: $(cat cmp.txt)"
 
@@ -117,7 +75,7 @@ for mesh in $meshes; do
   for form in binary ascii; do
     meshtex-convert -q $mesh.$form.ply -o back.obj
     [ "$(info_count back.obj vertices)" = "$vertices" ] || fail "$mesh $form PLY read back with $(info_count back.obj vertices) vertices, want $vertices"
-    python3 compare.py ref.obj back.obj 0 $normals > cmp.txt && pass "$mesh $form PLY round trip: $(cat cmp.txt)" ||
+    python3 "$corners_py" ref.obj back.obj 0 $normals > cmp.txt && pass "$mesh $form PLY round trip: $(cat cmp.txt)" ||
       fail "$mesh $form PLY round trip: $(cat cmp.txt)"
   done
 done
@@ -126,7 +84,7 @@ done
 meshtex-convert -q --ply-face-uvs sphere.obj -o faceuv.ply && meshtex-convert -q sphere.obj -o ref.obj
 grep -aq "^property list uchar double texcoord$" faceuv.ply && ! grep -aq "^property double s$" faceuv.ply &&
   pass "--ply-face-uvs writes texcoord lists" || fail "--ply-face-uvs header: $(grep -a property faceuv.ply)"
-meshtex-convert -q faceuv.ply -o back.obj && python3 compare.py ref.obj back.obj 0 > cmp.txt &&
+meshtex-convert -q faceuv.ply -o back.obj && python3 "$corners_py" ref.obj back.obj 0 > cmp.txt &&
   pass "--ply-face-uvs round trip: $(cat cmp.txt)" || fail "--ply-face-uvs round trip: $(cat cmp.txt)"
 meshtex-uv -q --map sphere --replace --ply-face-uvs smooth.om -o uv.ply && grep -aq "texcoord" uv.ply &&
   pass "meshtex-uv --ply-face-uvs" || fail "meshtex-uv --ply-face-uvs"
