@@ -129,18 +129,18 @@ Layout plan_layout(const Mesh& mesh, const MeshWriteOptions& options, Diagnostic
     layout.corner_vertex = mesh.face_vertices.data();
     layout.corner_count = mesh.corner_count();
     layout.face_texcoords = mesh.uv.present() && options.ply_face_uvs;
+    const Channel* uv_channel = mesh.uv.present() && !layout.face_texcoords ? &mesh.uv : nullptr;
+    const Channel* normal_channel = mesh.normal.present() ? &mesh.normal : nullptr;
     std::optional<std::vector<uint32_t>> uv, normal;
-    if (mesh.uv.present() && !layout.face_texcoords) uv = per_vertex_values(mesh, mesh.uv);
-    if (mesh.normal.present()) normal = per_vertex_values(mesh, mesh.normal);
-    bool uv_seams = mesh.uv.present() && !layout.face_texcoords && !uv;
-    bool normal_seams = mesh.normal.present() && !normal;
+    if (uv_channel) uv = per_vertex_values(mesh, *uv_channel);
+    if (normal_channel) normal = per_vertex_values(mesh, *normal_channel);
+    bool uv_seams = uv_channel && !uv, normal_seams = normal_channel && !normal;
     if (uv_seams || normal_seams) {
-        size_t split = split_at_seams(mesh, mesh.uv.present() && !layout.face_texcoords ? &mesh.uv : nullptr,
-                                      mesh.normal.present() ? &mesh.normal : nullptr, layout);
+        size_t split = split_at_seams(mesh, uv_channel, normal_channel, layout);
         diag.warn(fmt::format("ply stores one {} per vertex: {} vertices split at {} seams ({} written; meshtex "
                               "welds them back on reading, other programs see the seams as cuts)",
-                              seam_kinds(mesh.uv.present() && !layout.face_texcoords, mesh.normal.present()), split,
-                              seam_kinds(uv_seams, normal_seams), layout.vertex_count()));
+                              seam_kinds(uv_channel, normal_channel), split, seam_kinds(uv_seams, normal_seams),
+                              layout.vertex_count()));
     } else {
         if (uv) layout.vertex_uv = std::move(*uv);
         if (normal) layout.vertex_normal = std::move(*normal);
