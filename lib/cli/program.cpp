@@ -56,9 +56,12 @@ void Program::add_mesh_format_flags(bool input, bool output) {
     if (input)
         app_->add_option("--input-format", input_format_name_,
                          "Input mesh format when it cannot be told from content or name (" + format_names() + ")");
-    if (output)
+    if (output) {
         app_->add_option("--output-format", output_format_name_,
                          "Output mesh format, needed for standard output (" + format_names() + ")");
+        app_->add_flag("--ply-face-uvs", ply_face_uvs_,
+                       "PLY: UVs in per-face texcoord lists (MeshLab's form) instead of vertices split at UV seams");
+    }
 }
 
 std::optional<MeshFormat> Program::input_format() const { return parse_format(input_format_name_); }
@@ -141,6 +144,7 @@ std::string_view Program::write_mesh(const std::string& path, const Mesh& mesh, 
     const size_t slash = path.find_last_of('/');
     with_generator.file_name = path == "-" ? "" : path.substr(slash == std::string::npos ? 0 : slash + 1);
     const std::string directory = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+    with_generator.ply_face_uvs |= ply_face_uvs_;
     Diagnostics diag;
     MeshFiles files;
     try {
