@@ -17,7 +17,8 @@ using json = nlohmann::json;
 // Read: the geometry they encode (or, KHR_texture_transform, the UVs they
 // move) reaches the Mesh.
 constexpr const char* kReadExtensions[] = {"KHR_draco_mesh_compression", "KHR_mesh_quantization",
-                                           "EXT_meshopt_compression", "KHR_texture_transform"};
+                                           "EXT_meshopt_compression", "KHR_texture_transform",
+                                           "KHR_materials_emissive_strength"};
 
 // Skippable: they only add data meshtex does not model.
 constexpr const char* kSkippableExtensions[] = {"KHR_texture_basisu", "EXT_texture_webp", "KHR_lights_punctual",

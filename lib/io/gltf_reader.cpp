@@ -744,7 +744,9 @@ static ImageSource read_image_source(Document& doc, uint64_t index, const std::s
         if (source.mime_type.empty()) fail(doc.options, "an image in a bufferView needs a mimeType", where);
         source.bytes = buffer_view(doc, get_uint(doc, image, "bufferView", where), where).bytes;
     } else if (!uri) {
-        fail(doc.options, "an image needs a uri or a bufferView", where);
+        // Invalid, but gltfpack writes it for an image it could not read:
+        // the texture keeps its sampler and UV set, without an image.
+        diag.warn(fmt::format("an image ({}) has neither a uri nor a bufferView: its textures have no image", where));
     } else if (uri->rfind("data:", 0) == 0) {
         source.bytes = load_uri(doc, *uri, where);
         if (source.mime_type.empty()) source.mime_type = uri->substr(5, uri->find_first_of(";,") - 5);

@@ -223,6 +223,18 @@ struct BadMaterial {
     const char* where;
 };
 
+// gltfpack writes an empty image object for an image it could not read:
+// invalid, but the rest of the asset is fine, so it is a warning.
+TEST(GltfMaterials, ImageWithoutDataWarns) {
+    json doc = hand_written();
+    doc["images"][0].erase("bufferView");
+    Diagnostics diag;
+    const Mesh mesh = read(doc.dump(), MeshFormat::Gltf, diag);
+    ASSERT_FALSE(mesh.materials.empty());
+    ASSERT_FALSE(diag.warnings.empty());
+    EXPECT_THAT(diag.warnings.back(), HasSubstr("(/images/0) has neither a uri nor a bufferView"));
+}
+
 TEST(GltfMaterials, BadMaterialJsonIsInvalidInputWithALocation) {
     const BadMaterial cases[] = {
         {"material index", [](json& d) { d["meshes"][0]["primitives"][0]["material"] = 7; },
@@ -242,7 +254,6 @@ TEST(GltfMaterials, BadMaterialJsonIsInvalidInputWithALocation) {
         {"factor type", [](json& d) { d["materials"][0]["pbrMetallicRoughness"]["metallicFactor"] = "x"; },
          "/materials/0/pbrMetallicRoughness/metallicFactor"},
         {"double sided", [](json& d) { d["materials"][0]["doubleSided"] = 1; }, "/materials/0/doubleSided"},
-        {"image without data", [](json& d) { d["images"][0].erase("bufferView"); }, "/images/0"},
         {"image without type", [](json& d) { d["images"][0].erase("mimeType"); }, "/images/0"},
         {"image view", [](json& d) { d["images"][0]["bufferView"] = 99; }, "/images/0"},
         {"materials not array", [](json& d) { d["materials"] = 5; }, "/meshes/0/primitives/0/material"},

@@ -138,7 +138,9 @@ TEST(Mtl, GltfToObjToGltfKeepsEveryBinding) {
         for (size_t s = 0; s < std::size(kTextureSlots); ++s) {
             const auto &w = want.*kTextureSlots[s], &g = got.*kTextureSlots[s];
             ASSERT_EQ(bool(g), bool(w)) << "material " << m << " " << kTextureSlotNames[s];
-            if (w) EXPECT_EQ(g->image.bytes, w->image.bytes) << "material " << m << " " << kTextureSlotNames[s];
+            if (w) {
+                EXPECT_EQ(g->image.bytes, w->image.bytes) << "material " << m << " " << kTextureSlotNames[s];
+            }
         }
         for (int k = 0; k < 4; ++k) EXPECT_DOUBLE_EQ(got.base_color_factor[k], want.base_color_factor[k]);
         EXPECT_DOUBLE_EQ(got.metallic_factor, want.metallic_factor);
