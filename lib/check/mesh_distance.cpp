@@ -9,6 +9,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -73,6 +74,24 @@ double common_unit(const Mesh& a, const Mesh& b) {
     return largest > 0 && std::isfinite(largest) ? std::ldexp(1.0, std::ilogb(largest)) : 1;
 }
 
+// Distances are squared inside CGAL: in units of the common scale, a mesh
+// smaller than this (a unit cube beside a vertex at 1e300) has squared
+// distances that underflow, and CGAL's bounds cross. Such a pair is input
+// double precision cannot compare.
+constexpr double kSmallestScaledExtent = 0x1p-480;   // squares stay above 1e-289
+
+void check_dynamic_range(const Mesh& a, const Mesh& b, double unit, const std::string& name_a,
+                         const std::string& name_b) {
+    const double extent_a = diagonal_length(bounding_box(a.positions)) / unit;
+    const double extent_b = diagonal_length(bounding_box(b.positions)) / unit;
+    const double smaller = std::min(extent_a, extent_b);
+    if (smaller > 0 && smaller < kSmallestScaledExtent)
+        throw Error(ExitStatus::InvalidInput, extent_a > extent_b ? name_a : name_b,
+                    fmt::format("the meshes' sizes differ by a factor of {:.3g} (over 1e144): their squared distances "
+                                "underflow double precision",
+                                std::max(extent_a, extent_b) / smaller));
+}
+
 void scale_points(CgalMesh& mesh, double factor) {
     for (auto v : mesh.vertices()) {
         const auto& p = mesh.point(v);
@@ -88,6 +107,7 @@ MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, 
         throw Error(ExitStatus::Usage, "", "the Hausdorff error bound must be a finite positive number");
     CgalMesh sa = triangulated_surface(a, name_a, diag), sb = triangulated_surface(b, name_b, diag);
     const double unit = common_unit(a, b);
+    check_dynamic_range(a, b, unit, name_a, name_b);
     if (unit != 1) {
         scale_points(sa, 1 / unit);
         scale_points(sb, 1 / unit);

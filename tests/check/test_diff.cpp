@@ -114,3 +114,22 @@ TEST(MeshDistance, BoundIsRelativeForFarSurfaces) {
     EXPECT_NEAR(d.error_bound, 1e-4 * exact, 1e-4 * exact * 0.2);
     EXPECT_NEAR(d.b_to_a, 0, 1e-5);
 }
+
+// A unit cube against a mesh reaching 1e300: in any common unit one of them
+// has squared distances below double's range (CGAL's bounds then cross),
+// so the pair is invalid input, named by the mesh that is out of scale.
+TEST(MeshDistance, SizesTooFarApartAreInvalidInput) {
+    Mesh cube = meshtex::testing::seamed_quad_cube(), huge = cube;
+    huge.positions[0] = {1e300, 0, 0};
+    Diagnostics diag;
+    for (bool huge_first : {true, false}) {
+        try {
+            huge_first ? diff::compare_surfaces(huge, cube, 1e-5, "huge.obj", "cube.obj", diag)
+                       : diff::compare_surfaces(cube, huge, 1e-5, "cube.obj", "huge.obj", diag);
+            ADD_FAILURE() << "compared";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.status(), ExitStatus::InvalidInput);
+            EXPECT_EQ(e.file(), "huge.obj");
+        }
+    }
+}
