@@ -12,8 +12,11 @@ SUBDIV := $(OUT)/cube-smooth.obj $(OUT)/cube-limit.glb $(OUT)/cube-bumpy.obj $(O
 MAPS := $(OUT)/bumps-normal.png
 ATLAS := $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png
 RENDERS := $(OUT)/cube-render.png $(OUT)/cube-marble-render.png $(OUT)/cube-sheet.png
+ASSET := $(OUT)/cube-atlas-normal.png $(OUT)/cube-asset.glb
+# The Khronos glTF-Validator, installed by scripts/install-deps (optional).
+VALIDATOR ?= ../.oracle
 
-all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV) $(MAPS) $(ATLAS) $(RENDERS)
+all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV) $(MAPS) $(ATLAS) $(RENDERS) $(ASSET)
 	@echo "sample outputs are in $(abspath $(OUT))"
 
 $(OUT):
@@ -90,6 +93,15 @@ $(OUT)/cube-marble-render.png: $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png
 $(OUT)/cube-sheet.png: $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png
 	$(BIN)/meshtex-render -q $< --albedo $(OUT)/cube-marble.png --shadows --show-seams --views 4 --size 192x192 -o $@ --report $@.report.json --depfile $@.d
 
+# The finished asset: the height map baked into a normal map over the
+# atlas, and the marble and normal maps bound to the atlas mesh as one glTF
+# PBR material (MikkTSpace tangents written with the normal map).
+$(OUT)/cube-atlas-normal.png: bumps.png $(OUT)/cube-atlas.obj
+	$(BIN)/meshtex-normalmap -q $< --mesh $(OUT)/cube-atlas.obj --height-range 0.05 -o $@ --report $@.report.json --depfile $@.d
+
+$(OUT)/cube-asset.glb: $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png $(OUT)/cube-atlas-normal.png
+	$(BIN)/meshtex-pack -q $< --base-color $(OUT)/cube-marble.png --normal $(OUT)/cube-atlas-normal.png --roughness 0.5 -o $@ --report $@.report.json --depfile $@.d
+
 # A preview: the cube with the height map as its albedo, framed
 # automatically, trilinear filtering, 2 x 2 supersampling.
 $(OUT)/cube-render.png: cube.obj bumps.png | $(OUT)
@@ -97,16 +109,21 @@ $(OUT)/cube-render.png: cube.obj bumps.png | $(OUT)
 
 # The CI recipe: the outputs validated by meshtex-check (closed meshes,
 # unit normals, a normal map with no texel off unit length; a JUnit report
-# for the CI system to show; exit 1 on errors), then compared with references
+# for the CI system to show; exit 1 on errors), the finished asset also by
+# the Khronos glTF-Validator where installed, then compared with references
 # committed in golden/, with tolerances rather than bytes, so a change of the
 # last bits passes and a real regression fails (meshtex-diff exits 1).
 check: all
 	$(BIN)/meshtex-check -q --closed --format junit -o $(OUT)/check.xml \
 	  $(OUT)/cube-smooth.obj $(OUT)/cube-bumpy.obj $(OUT)/cube-fine.obj $(OUT)/cube-atlas.obj \
-	  $(OUT)/bumps-normal.png
+	  $(OUT)/bumps-normal.png $(OUT)/cube-asset.glb
+	@if command -v node >/dev/null && [ -f $(VALIDATOR)/node_modules/gltf-validator/package.json ]; then \
+	  node ../scripts/gltf-validate.js $(VALIDATOR) --forbid UNUSED_OBJECT --forbid UNUSED_MESH_TANGENT \
+	    $(OUT)/cube-asset.glb; \
+	else echo "glTF-Validator not installed (scripts/install-deps): cube-asset.glb not validated"; fi
 	$(BIN)/meshtex-diff -q golden/bumps-normal.png $(OUT)/bumps-normal.png --fail 0.004
 	$(BIN)/meshtex-diff -q golden/cube-render.png $(OUT)/cube-render.png --fail 0.02 --fail-percent 0.5
-	$(BIN)/meshtex-diff -q golden/cube-smooth.obj $(OUT)/cube-smooth.obj --max-distance 1e-9 --relative
+	$(BIN)/meshtex-diff -q golden/cube-smooth.obj $(OUT)/cube-smooth.obj --max-distance 1e-9 --hausdorff-error 1e-10 --relative
 
 -include $(wildcard $(OUT)/*.d)
 

@@ -5,7 +5,7 @@ make -s -C "$SAMPLES" BIN="$MESHTEX_BIN" OUT="$SCRATCH/out" > make.txt 2>&1 || f
 grep -q "sample outputs are in $SCRATCH/out" make.txt && pass "pipeline ran" || fail "no output line: $(cat make.txt)"
 for f in cube.ply cube.off cube.stl cube.om cube.drc cube.glb cube.gltf cube-from-glb.obj cube.info.json \
          vase.obj vase.info.txt vase-cylinder.obj cube-sphere.glb cube-box.obj cube-smooth.obj cube-limit.glb cube-bumpy.obj \
-         cube-fine.obj cube-bumpy-fine.obj bumps-normal.png cube-render.png; do
+         cube-fine.obj cube-bumpy-fine.obj bumps-normal.png cube-render.png cube-atlas-normal.png cube-asset.glb; do
   [ -s "out/$f" ] && pass "$f" || fail "missing $f"
 done
 # The CI recipe: outputs against the committed references, with tolerances.

@@ -61,7 +61,7 @@ validate_gltf() {
     echo "skipped: $what: no node or no gltf-validator in $VALIDATOR_DIR (run scripts/install-deps)"
     return 0
   fi
-  if node "$MESHTEX_SOURCE/tests/e2e/lib/gltf_validate.js" "$VALIDATOR_DIR" "$@" >validator.txt 2>&1; then
+  if node "$MESHTEX_SOURCE/scripts/gltf-validate.js" "$VALIDATOR_DIR" "$@" >validator.txt 2>&1; then
     pass "$what: glTF-Validator clean"
   else
     fail "$what: glTF-Validator: $(grep -v ' info \| hint ' validator.txt | head -c 800)"

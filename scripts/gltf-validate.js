@@ -5,7 +5,7 @@
 // no errors and no warnings, 1 otherwise, 2 on a file that cannot be read.
 // --forbid CODE (repeatable) also fails on any message with that code, of
 // whatever severity (UNUSED_OBJECT, UNUSED_MESH_TANGENT are infos).
-// Usage: node gltf_validate.js VALIDATOR_DIR [--forbid CODE]... FILE...
+// Usage: node scripts/gltf-validate.js VALIDATOR_DIR [--forbid CODE]... FILE...
 'use strict';
 const fs = require('fs');
 const path = require('path');
