@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
     // hausdorff_error 0: the default, 1e-5 of the reference's diagonal.
     double max_distance = 0, hausdorff_error = 0, fail = 1e-6, warn = -1, fail_percent = 0, scale = 1;
     bool relative = false;
+    double max_uv_distance = 0.5;
+    int resolution = 1024;
     app.add_option("REFERENCE", a, "The reference mesh or image")->required();
     app.add_option("OTHER", b, "The mesh or image to compare with it")->required();
     app.add_option("--max-distance", max_distance, "Meshes: the largest Hausdorff distance that passes")
@@ -35,6 +37,14 @@ int main(int argc, char** argv) {
                    "Meshes: the error bound of the Hausdorff distance (default 1e-5 of the reference's diagonal; "
                    "1e-4 of the distance where larger)")
         ->check(CLI::PositiveNumber);
+    app.add_option("--max-uv-distance", max_uv_distance,
+                   "Meshes: the largest UV difference at the same surface point that passes, in texels at "
+                   "--resolution (beyond what --max-distance explains)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app.add_option("--resolution", resolution, "Meshes: the texture size --max-uv-distance counts texels of")
+        ->check(CLI::Range(1, 1 << 16))
+        ->capture_default_str();
     app.add_option("--fail", fail, "Images: a texel fails when a channel differs by more than this")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
@@ -105,11 +115,18 @@ int main(int argc, char** argv) {
             diff::MeshDistance d = diff::compare_surfaces(ma, mb, bound > 0 ? bound : 1e-9, a, b, diag);
             program.print(diag, b);
             double allowed = max_distance * unit;
-            passed = d.hausdorff <= allowed + d.error_bound;
+            const diff::UvDistance uv = diff::compare_uvs(ma, mb, max_uv_distance / resolution, allowed);
+            passed = d.hausdorff <= allowed + d.error_bound && uv.over == 0;
+            if (!uv.measured && (ma.uv.present() || mb.uv.present()))
+                program.warning(ma.uv.present() ? b : a, "has no UVs: the UVs are not compared");
             std::printf("%s: hausdorff %.9g (reference to other %.9g, other to reference %.9g, within %.3g), mean "
-                        "%.9g, diagonal %.9g, allowed %.9g: %s\n",
-                        b.c_str(), d.hausdorff, d.a_to_b, d.b_to_a, d.error_bound, d.mean, d.diagonal, allowed,
-                        passed ? "PASS" : "FAIL");
+                        "%.9g, diagonal %.9g, allowed %.9g",
+                        b.c_str(), d.hausdorff, d.a_to_b, d.b_to_a, d.error_bound, d.mean, d.diagonal, allowed);
+            if (uv.measured)
+                std::printf("; uv mean %.4g, max %.4g texels at face %zu, %zu of %zu corners over %.3g",
+                            uv.mean * resolution, uv.max * resolution, uv.worst_face, uv.over, uv.corners,
+                            max_uv_distance);
+            std::printf(": %s\n", passed ? "PASS" : "FAIL");
             report.set("/diff/kind", "mesh");
             report.set("/diff/hausdorff", d.hausdorff);
             report.set("/diff/reference_to_other", d.a_to_b);
@@ -122,6 +139,14 @@ int main(int argc, char** argv) {
                 report.set("/diff/max_position_difference", d.attributes.max_position_error);
                 report.set("/diff/max_uv_difference", d.attributes.max_uv_error);
                 report.set("/diff/max_normal_difference", d.attributes.max_normal_error);
+            }
+            report.set("/diff/uv/measured", uv.measured);
+            if (uv.measured) {
+                report.set("/diff/uv/mean", uv.mean);
+                report.set("/diff/uv/max", uv.max);
+                report.set("/diff/uv/worst_face", uv.worst_face);
+                report.set("/diff/uv/corners_over", uv.over);
+                report.set("/diff/uv/resolution", resolution);
             }
             report.set("/counts/vertices", std::vector<double>{double(d.vertices_a), double(d.vertices_b)});
             report.set("/counts/faces", std::vector<double>{double(d.faces_a), double(d.faces_b)});

@@ -133,3 +133,63 @@ TEST(MeshDistance, SizesTooFarApartAreInvalidInput) {
         }
     }
 }
+
+// UVs are compared at the same surface point whatever the topology: the
+// cube unwrapped as a cross against itself with every triangle split in
+// three (other corners, other faces) agrees; a face whose corner took the
+// UV from the far side of a seam (as a reader collapsing seams does) fails.
+TEST(UvDistance, SameSurfacePointAcrossTopologies) {
+    const Mesh quads = meshtex::testing::seamed_triangle_cube();
+    Mesh split;
+    split.positions = quads.positions;
+    split.uv = Channel{2, quads.uv.values, {}};
+    for (size_t f = 0; f < quads.face_count(); ++f) {
+        const uint32_t c = quads.face_begin(f);
+        const uint32_t v[3] = {quads.face_vertices[c], quads.face_vertices[c + 1], quads.face_vertices[c + 2]};
+        const double* t[3] = {quads.uv.value(quads.uv.indices[c]), quads.uv.value(quads.uv.indices[c + 1]),
+                              quads.uv.value(quads.uv.indices[c + 2])};
+        const uint32_t centre = uint32_t(split.positions.size()), centre_uv = uint32_t(split.uv.value_count());
+        split.positions.push_back((split.positions[v[0]] + split.positions[v[1]] + split.positions[v[2]]) * (1.0 / 3));
+        for (int k = 0; k < 2; ++k) split.uv.values.push_back((t[0][k] + t[1][k] + t[2][k]) / 3);
+        for (int k = 0; k < 3; ++k) {
+            split.add_face({v[k], v[(k + 1) % 3], centre});
+            split.uv.indices.insert(split.uv.indices.end(),
+                                    {quads.uv.indices[c + k], quads.uv.indices[c + (k + 1) % 3], centre_uv});
+        }
+    }
+    diff::UvDistance same = diff::compare_uvs(quads, split, 1e-6, 0);
+    ASSERT_TRUE(same.measured);
+    EXPECT_EQ(same.corners, split.corner_count());
+    EXPECT_LT(same.max, 1e-12);
+    EXPECT_EQ(same.over, 0u);
+
+    // Give one corner of face 0 another face's UV for the same vertex,
+    // where that vertex sits on a seam: wrong for face 0's chart.
+    Mesh ruined = quads;
+    const uint32_t corner = ruined.face_begin(0), vertex = ruined.face_vertices[corner];
+    const double* own = ruined.uv.value(ruined.uv.indices[corner]);
+    for (uint32_t c = 0; c < ruined.corner_count(); ++c) {
+        if (ruined.face_vertices[c] != vertex) continue;
+        const double* other = ruined.uv.value(ruined.uv.indices[c]);
+        if (std::hypot(other[0] - own[0], other[1] - own[1]) > 0.1) {
+            ruined.uv.indices[corner] = ruined.uv.indices[c];
+            break;
+        }
+    }
+    ASSERT_NE(ruined.uv.indices[corner], quads.uv.indices[corner]) << "the fixture has no seam at that vertex";
+    diff::UvDistance bad = diff::compare_uvs(quads, ruined, 1e-6, 0);
+    EXPECT_GT(bad.max, 0.1);
+    EXPECT_EQ(bad.over, 1u);
+    EXPECT_EQ(bad.worst_face, 0u);
+
+    // A mesh moved along a face slides its UVs by the move times the UV
+    // stretch: within the allowed distance that passes, without it fails.
+    Mesh moved = quads;
+    for (Vec3& p : moved.positions) p.x += 1e-3;
+    EXPECT_GT(diff::compare_uvs(quads, moved, 1e-9, 0).over, 0u);
+    EXPECT_EQ(diff::compare_uvs(quads, moved, 1e-9, 1.01e-3).over, 0u);
+
+    Mesh no_uv = quads;
+    no_uv.uv = Channel{2, {}, {}};
+    EXPECT_FALSE(diff::compare_uvs(quads, no_uv, 1e-6, 0).measured);
+}

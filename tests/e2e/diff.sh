@@ -29,4 +29,27 @@ grep -q "small.png" err.txt && pass "names the image" || fail "no name in: $(cat
 expect_status 2 "image against mesh" -- meshtex-diff bumps.png cube.obj
 expect_status 3 "missing file" -- meshtex-diff cube.obj no-such.obj
 expect_status 2 "one input" -- meshtex-diff cube.obj
+
+# UVs at the same surface point, whatever the topology. A sphere-mapped,
+# subdivided cube (a seam, pole fans) through assimp: from the per-face
+# texcoord PLY, assimp keeps one UV per vertex and faces on the seam take
+# the far side's (they must fail); from the default PLY (vertices split at
+# seams) every corner keeps its UV (it passes, to float32 rounding).
+meshtex-uv -q --map sphere --replace cube.obj -o sphere.obj && meshtex-subdivide -q --levels 2 sphere.obj -o smooth.obj
+meshtex-convert -q smooth.obj -o smooth.glb
+expect_status 0 "UVs against a triangulated copy (other topology)" -- meshtex-diff smooth.obj smooth.glb --report uv.json
+python3 - uv.json <<'PY' && pass "UV distance measured and zero" || fail "report: $(cat uv.json)"
+import json, sys
+d = json.load(open(sys.argv[1]))["diff"]
+assert not d["topology_matches"] and d["uv"]["measured"] and d["uv"]["max"] < 1e-6 and d["uv"]["corners_over"] == 0, d
+PY
+if command -v assimp >/dev/null; then
+  meshtex-convert -q smooth.obj --ply-face-uvs -o face-uvs.ply && assimp export face-uvs.ply face-uvs.obj >/dev/null
+  expect_status 1 "UVs ruined by assimp's reading of per-face texcoords fail" -- meshtex-diff smooth.obj face-uvs.obj
+  grep -q "corners over 0.5: FAIL" out.txt && pass "UV corners over reported" || fail "$(cat out.txt)"
+  meshtex-convert -q smooth.obj -o split.ply && assimp export split.ply split.obj >/dev/null
+  expect_status 0 "the seam-split PLY through assimp keeps its UVs" -- meshtex-diff smooth.obj split.obj
+else
+  echo "skipped: assimp (assimp-utils) is not installed"
+fi
 finish

@@ -37,6 +37,33 @@ struct MeshDistance {
     size_t vertices_a = 0, vertices_b = 0, faces_a = 0, faces_b = 0;
 };
 
+// UVs compared at the same surface point, whatever the two meshes' topology
+// (compare_uvs).
+struct UvDistance {
+    bool measured = false;       // both meshes have UVs
+    size_t corners = 0;          // OTHER's corners compared
+    double mean = 0, max = 0;    // UV distance (unit square) over those corners
+    size_t worst_face = 0;       // OTHER's face holding the largest
+    // Corners whose distance exceeds `tolerance` plus what the geometric
+    // allowance explains there (the allowed distance times the reference
+    // triangle's largest UV stretch): a mesh moved within its allowed
+    // distance slides its UVs along the surface by that much.
+    size_t over = 0;
+};
+
+// For each corner of `other`, the distance between its UV and `reference`'s
+// UV interpolated at the closest point of the reference surface. Every
+// reference triangle within 1e-6 of the diagonal (float32 rounding) plus
+// `allowed` of the closest distance is a candidate (an edge or vertex on a
+// UV seam has several); the one whose UV there is nearest to the UV map of
+// the reference triangle under the face's centroid, extended to the corner,
+// counts. So a corner matches the chart its face lies on, and a face whose
+// corners took UVs from both sides of a seam fails.
+// tolerance: in the unit square; allowed: the geometric distance that
+// passes (as compare_surfaces' caller allows). Not measured when either mesh
+// has no UVs. Cost O((corners + triangles) log triangles).
+UvDistance compare_uvs(const Mesh& reference, const Mesh& other, double tolerance, double allowed);
+
 // Surfaces are triangulated first; faces CGAL's Surface_mesh cannot hold
 // (non-manifold) are left out with a warning in diag. error_bound: absolute,
 // > 0 (CGAL's bounded-error Hausdorff distance, Polygon Mesh Processing);
