@@ -116,7 +116,9 @@ int main(int argc, char** argv) {
             program.print(diag, b);
             double allowed = max_distance * unit;
             const diff::UvDistance uv = diff::compare_uvs(ma, mb, max_uv_distance / resolution, allowed);
-            passed = d.hausdorff <= allowed + d.error_bound && uv.over == 0;
+            const std::vector<std::string> materials = diff::material_differences(ma, mb);
+            for (const std::string& difference : materials) std::printf("%s: %s\n", b.c_str(), difference.c_str());
+            passed = d.hausdorff <= allowed + d.error_bound && uv.over == 0 && materials.empty();
             if (!uv.measured && (ma.uv.present() || mb.uv.present()))
                 program.warning(ma.uv.present() ? b : a, "has no UVs: the UVs are not compared");
             std::printf("%s: hausdorff %.9g (reference to other %.9g, other to reference %.9g, within %.3g), mean "
@@ -140,6 +142,7 @@ int main(int argc, char** argv) {
                 report.set("/diff/max_uv_difference", d.attributes.max_uv_error);
                 report.set("/diff/max_normal_difference", d.attributes.max_normal_error);
             }
+            report.set("/diff/material_differences", materials);
             report.set("/diff/uv/measured", uv.measured);
             if (uv.measured) {
                 report.set("/diff/uv/mean", uv.mean);

@@ -193,3 +193,29 @@ TEST(UvDistance, SameSurfacePointAcrossTopologies) {
     no_uv.uv = Channel{2, {}, {}};
     EXPECT_FALSE(diff::compare_uvs(quads, no_uv, 1e-6, 0).measured);
 }
+
+// Materials compared as data: a texture dropped, a factor changed, a
+// material missing are each one line; float32 rounding of a factor and an
+// invented name for an unnamed material are not differences.
+TEST(MaterialDifferences, SlotsFactorsAndCounts) {
+    Mesh a = meshtex::testing::seamed_triangle_cube();
+    Material m;
+    m.name = "marble";
+    m.roughness_factor = 0.5;
+    m.normal_texture = TextureRef{ImageSource{"bumps.png", "PNG bytes", "image/png"}, {}, 0};
+    a.materials = {m, Material{}};
+    Mesh b = a;
+    EXPECT_TRUE(diff::material_differences(a, b).empty());
+    b.materials[0].roughness_factor = double(float(0.5 + 1e-9));
+    b.materials[1].name = "material_1";
+    EXPECT_TRUE(diff::material_differences(a, b).empty());
+
+    b.materials[0].normal_texture.reset();
+    b.materials[0].metallic_factor = 0.25;
+    b.materials.pop_back();
+    const std::vector<std::string> d = diff::material_differences(a, b);
+    ASSERT_EQ(d.size(), 3u);
+    EXPECT_EQ(d[0], "material 0 (marble): normal texture missing (bumps.png)");
+    EXPECT_EQ(d[1], "material 0 (marble): metallic factor 1 -> 0.25");
+    EXPECT_EQ(d[2], "material 1 missing");
+}

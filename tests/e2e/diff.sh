@@ -43,11 +43,25 @@ import json, sys
 d = json.load(open(sys.argv[1]))["diff"]
 assert not d["topology_matches"] and d["uv"]["measured"] and d["uv"]["max"] < 1e-6 and d["uv"]["corners_over"] == 0, d
 PY
+# Materials: a packed asset against itself converted to OBJ + MTL agrees
+# (the binding survives); against a pack without its normal map it fails,
+# naming the slot.
+meshtex-pack -q smooth.obj --base-color bumps.png --normal bumps.png --roughness 0.5 -o packed.glb
+meshtex-pack -q smooth.obj --base-color bumps.png --roughness 0.5 -o no-normal.glb
+meshtex-convert -q packed.glb -o packed.obj
+expect_status 0 "materials kept through OBJ + MTL" -- meshtex-diff packed.glb packed.obj
+expect_status 1 "a dropped normal map fails" -- meshtex-diff packed.glb no-normal.glb --report m.json
+grep -q "^no-normal.glb: material 0: normal texture missing" out.txt && pass "names the slot" || fail "$(cat out.txt)"
+json_get m.json 'd["diff"]["material_differences"]' | grep -q "normal texture missing" && pass "reported" ||
+  fail "report: $(cat m.json)"
 if command -v assimp >/dev/null; then
+  # assimp's OBJ names a default material: dropped, so the UVs alone are compared.
   meshtex-convert -q smooth.obj --ply-face-uvs -o face-uvs.ply && assimp export face-uvs.ply face-uvs.obj >/dev/null
+  sed -i '/^mtllib\|^usemtl/d' face-uvs.obj
   expect_status 1 "UVs ruined by assimp's reading of per-face texcoords fail" -- meshtex-diff smooth.obj face-uvs.obj
   grep -q "corners over 0.5: FAIL" out.txt && pass "UV corners over reported" || fail "$(cat out.txt)"
   meshtex-convert -q smooth.obj -o split.ply && assimp export split.ply split.obj >/dev/null
+  sed -i '/^mtllib\|^usemtl/d' split.obj
   expect_status 0 "the seam-split PLY through assimp keeps its UVs" -- meshtex-diff smooth.obj split.obj
 else
   echo "skipped: assimp (assimp-utils) is not installed"

@@ -9,6 +9,7 @@
 #include <meshtex/io.h>
 
 #include <string>
+#include <vector>
 
 namespace meshtex::diff {
 
@@ -63,6 +64,14 @@ struct UvDistance {
 // passes (as compare_surfaces' caller allows). Not measured when either mesh
 // has no UVs. Cost O((corners + triangles) log triangles).
 UvDistance compare_uvs(const Mesh& reference, const Mesh& other, double tolerance, double allowed);
+
+// What differs between the two meshes' materials, one line each, by index
+// ("material 0 (marble): normal texture missing (bumps.png)", "material 1:
+// roughness factor 0.5 -> 0.8", "material 2 (trim) missing"); empty when
+// they agree. Factors agree within 1e-6 (float32 formats round them);
+// images by their bytes when both were loaded, else by file name.
+// Cost O(materials + image bytes).
+std::vector<std::string> material_differences(const Mesh& reference, const Mesh& other);
 
 // Surfaces are triangulated first; faces CGAL's Surface_mesh cannot hold
 // (non-manifold) are left out with a warning in diag. error_bound: absolute,
