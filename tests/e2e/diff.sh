@@ -49,6 +49,7 @@ PY
 meshtex-pack -q smooth.obj --base-color bumps.png --normal bumps.png --roughness 0.5 -o packed.glb
 meshtex-pack -q smooth.obj --base-color bumps.png --roughness 0.5 -o no-normal.glb
 meshtex-convert -q packed.glb -o packed.obj
+validate_gltf "diff's GLBs" smooth.glb packed.glb no-normal.glb
 expect_status 0 "materials kept through OBJ + MTL" -- meshtex-diff packed.glb packed.obj
 expect_status 1 "a dropped normal map fails" -- meshtex-diff packed.glb no-normal.glb --report m.json
 grep -q "^no-normal.glb: material 0: normal texture missing" out.txt && pass "names the slot" || fail "$(cat out.txt)"

@@ -30,6 +30,7 @@ for format in $formats; do
 done
 expect_status 0 "deterministic" -- meshtex-revolve sphere.profile -o again.glb --triangulate
 cmp -s again.glb sphere.glb && pass "same bytes twice" || fail "two runs differ"
+validate_gltf "revolved sphere GLB" sphere.glb
 
 expect_status 0 "report and depfile" -- \
   meshtex-revolve "$SAMPLES/vase.profile" --smooth catmull-rom --tolerance 0.001 -o vase.ply --report r.json --depfile vase.d

@@ -8,6 +8,8 @@ for f in cube.ply cube.off cube.stl cube.om cube.drc cube.glb cube.gltf cube-fro
          cube-fine.obj cube-bumpy-fine.obj bumps-normal.png cube-render.png cube-atlas-normal.png cube-asset.glb; do
   [ -s "out/$f" ] && pass "$f" || fail "missing $f"
 done
+validate_gltf "the pipeline's glTF outputs" out/cube.glb out/cube.gltf out/cube-sphere.glb out/cube-limit.glb
+validate_gltf "the finished asset" --forbid UNUSED_OBJECT --forbid UNUSED_MESH_TANGENT out/cube-asset.glb
 # The CI recipe: outputs against the committed references, with tolerances.
 make -s -C "$SAMPLES" BIN="$MESHTEX_BIN" OUT="$SCRATCH/out" check > check.txt 2>&1 && pass "make check" ||
   fail "make check: $(tail -5 check.txt)"
