@@ -72,10 +72,7 @@ constexpr double kRelativeErrorBound = 1e-4;
 // and since the scale is a power of two every coordinate and distance is
 // the unscaled one exactly, times it.
 double common_unit(const Mesh& a, const Mesh& b) {
-    double largest = 0;
-    for (const Mesh* mesh : {&a, &b})
-        for (Vec3 p : mesh->positions) largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    return largest > 0 && std::isfinite(largest) ? std::ldexp(1.0, std::ilogb(largest)) : 1;
+    return power_of_two_unit(std::max(largest_coordinate(a.positions), largest_coordinate(b.positions)));
 }
 
 // Distances are squared inside CGAL: in units of the common scale, a mesh

@@ -98,6 +98,13 @@ void Program::print(const Diagnostics& diag, const std::string& file) {
 // ---------------------------------------------------------------------------
 // Meshes
 
+// Inside a handler for `e`: rethrows it, naming `file` when the library
+// named none, so every error line names its file.
+[[noreturn]] static void rethrow_naming(const Error& e, const std::string& file) {
+    if (!e.file().empty()) throw;
+    throw Error(e.status(), file, e.what(), e.where()).naming(e.parameters());
+}
+
 Mesh Program::read_mesh(const std::string& path) {
     std::string bytes = read_file(path);
     MeshFormat format = detect_mesh_format(bytes, path, input_format());
@@ -115,8 +122,7 @@ Mesh Program::read_mesh(const std::string& path) {
     try {
         mesh = meshtex::read_mesh(bytes, format, options, diag);
     } catch (const Error& e) {
-        if (!e.file().empty()) throw;
-        throw Error(e.status(), path, e.what(), e.where()).naming(e.parameters());
+        rethrow_naming(e, path);
     }
     print(diag, path);
     report_.set("/input_format", mesh_format_name(format));
@@ -150,8 +156,7 @@ std::string_view Program::write_mesh(const std::string& path, const Mesh& mesh, 
     try {
         files = meshtex::write_mesh_files(mesh, format, with_generator, diag);
     } catch (const Error& e) {
-        if (!e.file().empty()) throw;
-        throw Error(e.status(), output_name(path), e.what(), e.where()).naming(e.parameters());
+        rethrow_naming(e, output_name(path));
     }
     print(diag, output_name(path));
     for (SideFile& side : files.side_files) write_file(directory + side.name, std::move(side.bytes));

@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace meshtex {
 
 void Mesh::add_face(std::initializer_list<uint32_t> vertices) {
@@ -137,6 +140,16 @@ double diagonal_length(const Box3& box) {
     // argument (it divides by the largest), so an overflowed side is +inf here.
     if (!std::isfinite(size.x) || !std::isfinite(size.y) || !std::isfinite(size.z)) return HUGE_VAL;
     return std::hypot(size.x, size.y, size.z);
+}
+
+double largest_coordinate(const std::vector<Vec3>& points) {
+    double largest = 0;
+    for (Vec3 p : points) largest = std::max({largest, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    return largest;
+}
+
+double power_of_two_unit(double magnitude) {
+    return magnitude > 0 && std::isfinite(magnitude) ? std::ldexp(1.0, std::ilogb(magnitude)) : 1;
 }
 
 }  // namespace meshtex

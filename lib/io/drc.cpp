@@ -11,6 +11,7 @@
 #include <draco/compression/encode.h>
 #include <fmt/format.h>
 
+#include <cassert>
 #include <cmath>
 #include <optional>
 
@@ -74,11 +75,10 @@ static void check_options(const DracoOptions& options) {
                     fmt::format("Draco compression level must be 0 to 10, got {}", options.compression_level));
 }
 
-static float to_float32(double value, const char* name, size_t index) {
-    float f = float(value);
-    if (!std::isfinite(f))
-        throw Error(ExitStatus::Unsupported, "",
-                    fmt::format("Draco stores float32: {} value {} ({}) is out of range", name, index, value));
+// write_mesh_files refused values beyond float32's range before any writer.
+static float to_float32(double value) {
+    const float f = float(value);
+    assert(std::isfinite(f));
     return f;
 }
 
@@ -102,9 +102,9 @@ static int add_attribute(draco::Mesh& draco_mesh, GeometryAttribute::Type type, 
 }
 
 static void add_channel(draco::Mesh& draco_mesh, const Channel& channel, GeometryAttribute::Type type,
-                        const CornerPoints& points, int slot, const char* name) {
+                        const CornerPoints& points, int slot) {
     add_attribute(draco_mesh, type, channel.dimension, channel.value_count(), points, slot, [&](size_t i, float* out) {
-        for (int k = 0; k < channel.dimension; ++k) out[k] = to_float32(channel.value(i)[k], name, i);
+        for (int k = 0; k < channel.dimension; ++k) out[k] = to_float32(channel.value(i)[k]);
     });
 }
 
@@ -115,14 +115,14 @@ static std::unique_ptr<draco::Mesh> to_draco_mesh(const Mesh& mesh) {
     add_attribute(*draco_mesh, GeometryAttribute::POSITION, 3, mesh.vertex_count(), points, 0,
                   [&](size_t i, float* out) {
                       const Vec3& p = mesh.positions[i];
-                      out[0] = to_float32(p.x, "position", i);
-                      out[1] = to_float32(p.y, "position", i);
-                      out[2] = to_float32(p.z, "position", i);
+                      out[0] = to_float32(p.x);
+                      out[1] = to_float32(p.y);
+                      out[2] = to_float32(p.z);
                   });
-    if (mesh.uv.present()) add_channel(*draco_mesh, mesh.uv, GeometryAttribute::TEX_COORD, points, 1, "uv");
-    if (mesh.normal.present()) add_channel(*draco_mesh, mesh.normal, GeometryAttribute::NORMAL, points, 2, "normal");
+    if (mesh.uv.present()) add_channel(*draco_mesh, mesh.uv, GeometryAttribute::TEX_COORD, points, 1);
+    if (mesh.normal.present()) add_channel(*draco_mesh, mesh.normal, GeometryAttribute::NORMAL, points, 2);
     if (mesh.tangent.present()) {
-        add_channel(*draco_mesh, mesh.tangent, GeometryAttribute::GENERIC, points, 3, "tangent");
+        add_channel(*draco_mesh, mesh.tangent, GeometryAttribute::GENERIC, points, 3);
         auto metadata = std::make_unique<draco::AttributeMetadata>();
         metadata->AddEntryString("name", kDracoTangentName);
         draco_mesh->AddAttributeMetadata(draco_mesh->num_attributes() - 1, std::move(metadata));

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cassert>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -48,22 +49,20 @@ static size_t add_buffer_view(Gltf& gltf, const void* bytes, size_t size, int ta
     return gltf.buffer_views.size() - 1;
 }
 
-static std::vector<float> to_float32(const std::vector<double>& values, const char* name) {
+// write_mesh_files refused values beyond float32's range before any writer.
+static std::vector<float> to_float32(const std::vector<double>& values) {
     std::vector<float> out(values.size());
     for (size_t i = 0; i < values.size(); ++i) {
         out[i] = float(values[i]);
-        if (!std::isfinite(out[i]))
-            throw Error(ExitStatus::Unsupported, "",
-                        fmt::format("glTF stores float32: {} component {} ({}) is out of range", name, i, values[i]));
+        assert(std::isfinite(out[i]));
     }
     return out;
 }
 
 // A FLOAT vertex attribute accessor; POSITION carries min and max, which
 // the spec requires (3.7.2.1). Returns the accessor index.
-static size_t add_attribute(Gltf& gltf, const std::vector<double>& values, int components, const char* name,
-                            bool bounds) {
-    const std::vector<float> data = to_float32(values, name);
+static size_t add_attribute(Gltf& gltf, const std::vector<double>& values, int components, bool bounds) {
+    const std::vector<float> data = to_float32(values);
     const size_t count = data.size() / components;
     static const char* types[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
     ordered_json accessor = {{"bufferView", add_buffer_view(gltf, data.data(), data.size() * 4, kArrayBuffer)},
@@ -185,10 +184,10 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
         if (groups.front().material) primitive["material"] = *groups.front().material;
         primitives.push_back(std::move(primitive));
     } else {
-        ordered_json attributes = {{"POSITION", add_attribute(gltf, v.positions, 3, "position", true)}};
-        if (!v.normals.empty()) attributes["NORMAL"] = add_attribute(gltf, v.normals, 3, "normal", false);
-        if (!v.tangents.empty()) attributes["TANGENT"] = add_attribute(gltf, v.tangents, 4, "tangent", false);
-        if (!v.uvs.empty()) attributes["TEXCOORD_0"] = add_attribute(gltf, v.uvs, 2, "uv", false);
+        ordered_json attributes = {{"POSITION", add_attribute(gltf, v.positions, 3, true)}};
+        if (!v.normals.empty()) attributes["NORMAL"] = add_attribute(gltf, v.normals, 3, false);
+        if (!v.tangents.empty()) attributes["TANGENT"] = add_attribute(gltf, v.tangents, 4, false);
+        if (!v.uvs.empty()) attributes["TEXCOORD_0"] = add_attribute(gltf, v.uvs, 2, false);
         for (const PrimitiveGroup& group : groups) {
             ordered_json primitive = {{"attributes", attributes},
                                       {"indices", add_indices(gltf, group.triangles, v.vertex_count())}};

@@ -9,21 +9,13 @@
 
 namespace meshtex::uv::detail {
 
-// The largest coordinate magnitude among the points and the centre (0 for
-// none): the covariance is computed in units of the power of two nearest
-// it, so coordinates near the top of double's range (1e200) do not overflow
-// when squared, and every product is the unscaled one times an exact power
-// of two (the same eigenvectors, digit for digit).
-static double coordinate_scale(const std::vector<Vec3>& positions, Vec3 center) {
-    auto largest = [](Vec3 p) { return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}); };
-    double scale = largest(center);
-    for (Vec3 p : positions) scale = std::max(scale, largest(p));
-    return scale;
-}
-
 Vec3 principal_axis(const std::vector<Vec3>& positions, Vec3 center) {
-    const double scale = coordinate_scale(positions, center);
-    const double unit = scale > 0 && std::isfinite(scale) ? std::ldexp(1.0, -std::ilogb(scale)) : 1;
+    // In units of a power of two near the largest coordinate (the centre's
+    // too), so coordinates near 1e200 do not overflow when squared, and every
+    // product is the unscaled one times an exact power of two (the same
+    // eigenvectors, digit for digit).
+    const double unit =
+        1 / power_of_two_unit(std::max(largest_coordinate(positions), largest_coordinate({center})));
     auto relative = [&](Vec3 p) {
         return Eigen::Vector3d(p.x * unit - center.x * unit, p.y * unit - center.y * unit, p.z * unit - center.z * unit);
     };

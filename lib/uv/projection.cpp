@@ -27,7 +27,7 @@ static bool has_area(const Mesh& mesh, size_t f) {
         largest = std::max({largest, std::abs(d.x), std::abs(d.y), std::abs(d.z)});
     }
     if (!(largest > 0)) return false;
-    const double unit = std::ldexp(1.0, -std::ilogb(largest));
+    const double unit = 1 / power_of_two_unit(largest);
     Vec3 twice;
     double reach = 0;
     for (uint32_t c = begin + 1; c < end; ++c) {

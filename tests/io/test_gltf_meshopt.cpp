@@ -21,16 +21,7 @@ namespace {
 using json = nlohmann::json;
 using testing::GltfBuilder;
 
-constexpr int kByte = 5120, kShort = 5122, kUnsignedShort = 5123, kUnsignedInt = 5125, kFloat = 5126;
-
-Mesh read(const std::string& bytes, Diagnostics* diag_out = nullptr) {
-    Diagnostics diag;
-    Mesh mesh = read_mesh(bytes, MeshFormat::Glb, {"test.glb", {}}, diag);
-    if (diag_out) *diag_out = diag;
-    return mesh;
-}
-
-Error read_error(const std::string& bytes) { return testing::read_error(bytes, MeshFormat::Glb, {"test.glb", {}}); }
+using namespace testing::component_types;
 
 // A compressed view: its bytes in buffer 0, its decoded place in the
 // fallback buffer 1 (which holds no data).
@@ -146,9 +137,9 @@ void expect_grid(const Mesh& mesh) {
 // ---------------------------------------------------------------------------
 // Reading
 
-TEST(GltfMeshoptTest, AttributesAndTrianglesDecodeExactly) { expect_grid(read(grid_glb("TRIANGLES"))); }
+TEST(GltfMeshoptTest, AttributesAndTrianglesDecodeExactly) { expect_grid(testing::read_glb(grid_glb("TRIANGLES"))); }
 
-TEST(GltfMeshoptTest, IndexSequenceDecodesExactly) { expect_grid(read(grid_glb("INDICES"))); }
+TEST(GltfMeshoptTest, IndexSequenceDecodesExactly) { expect_grid(testing::read_glb(grid_glb("INDICES"))); }
 
 TEST(GltfMeshoptTest, ShortIndicesDecode) {
     GltfBuilder b;
@@ -159,7 +150,7 @@ TEST(GltfMeshoptTest, ShortIndicesDecode) {
     b.primitive()["attributes"]["POSITION"] = b.add_accessor(positions, kFloat, 16, "VEC3");
     b.primitive()["indices"] = b.add_accessor(indices, kUnsignedShort, kGridTriangles.size(), "SCALAR");
     finish(b, fallback);
-    expect_grid(read(b.glb()));
+    expect_grid(testing::read_glb(b.glb()));
 }
 
 // The grid's positions with one extra stream, the primitive's normals or
@@ -175,7 +166,7 @@ Mesh read_with_stream(const char* semantic, const Compressed& stream, int type, 
     b.primitive()["attributes"][semantic] = b.add_accessor(extra, type, 16, accessor_type, type != kFloat);
     b.primitive()["indices"] = b.add_accessor(indices, kUnsignedInt, kGridTriangles.size(), "SCALAR");
     finish(b, fallback);
-    return read(b.glb());
+    return testing::read_glb(b.glb());
 }
 
 // Unit normals of a sphere, one per grid vertex.
@@ -264,7 +255,7 @@ TEST(GltfMeshoptTest, BadCompressedDataIsInvalidInputNamingTheFile) {
         {"octahedral stride 12", [](auto& v) { v[0].filter = "OCTAHEDRAL"; }},
     };
     for (const auto& [name, edit] : cases) {
-        const Error e = read_error(grid_glb("TRIANGLES", edit));
+        const Error e = testing::glb_read_error(grid_glb("TRIANGLES", edit));
         EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << name << ": " << e.what();
         EXPECT_EQ(e.file(), "test.glb") << name;
         EXPECT_EQ(e.where().rfind("/bufferViews/", 0), 0u) << name << ": " << e.where();
@@ -275,7 +266,7 @@ TEST(GltfMeshoptTest, BadCompressedDataIsInvalidInputNamingTheFile) {
 TEST(GltfMeshoptTest, UnknownModeOrFilterIsUnsupported) {
     for (auto edit : {std::function<void(std::vector<Compressed>&)>([](auto& v) { v[0].mode = "SPARSE"; }),
                       std::function<void(std::vector<Compressed>&)>([](auto& v) { v[0].filter = "WAVELET"; })}) {
-        const Error e = read_error(grid_glb("TRIANGLES", edit));
+        const Error e = testing::glb_read_error(grid_glb("TRIANGLES", edit));
         EXPECT_EQ(e.status(), ExitStatus::Unsupported) << e.what();
     }
 }
@@ -286,7 +277,7 @@ TEST(GltfMeshoptTest, ReadingTheEmptyFallbackWithoutTheExtensionIsInvalidInput) 
     const size_t at = glb.find("\"EXT_meshopt_compression\":{\"buffer\"");
     ASSERT_NE(at, std::string::npos);
     glb.replace(at + 1, 23, "EXT_meshopt_compressioX");
-    const Error e = read_error(glb);
+    const Error e = testing::glb_read_error(glb);
     EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << e.what();
     EXPECT_NE(std::string(e.what()).find("fallback"), std::string::npos) << e.what();
 }
@@ -299,7 +290,7 @@ TEST(GltfMeshoptTest, CorruptedCompressedBytesNeverCrash) {
     for (int trial = 0; trial < 400; ++trial) {
         std::string bytes = glb;
         for (int k = 0; k < 3; ++k) bytes[bin + random() % (bytes.size() - bin)] ^= char(1 + random() % 255);
-        const Error e = read_error(bytes);
+        const Error e = testing::glb_read_error(bytes);
         EXPECT_TRUE(e.status() == ExitStatus::Success || e.status() == ExitStatus::InvalidInput) << e.what();
     }
 }

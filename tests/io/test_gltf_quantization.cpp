@@ -18,16 +18,7 @@ namespace {
 using json = nlohmann::json;
 using testing::GltfBuilder;
 
-constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123, kFloat = 5126;
-
-Mesh read(const std::string& bytes, Diagnostics* diag_out = nullptr) {
-    Diagnostics diag;
-    Mesh mesh = read_mesh(bytes, MeshFormat::Glb, {"test.glb", {}}, diag);
-    if (diag_out) *diag_out = diag;
-    return mesh;
-}
-
-Error read_error(const std::string& bytes) { return testing::read_error(bytes, MeshFormat::Glb, {"test.glb", {}}); }
+using namespace testing::component_types;
 
 bool has_warning(const Diagnostics& diag, const std::string& text) {
     for (const std::string& w : diag.warnings)
@@ -58,7 +49,7 @@ template <class T>
 std::vector<double> positions_of(const T (&c)[9], int component_type, bool normalized) {
     GltfBuilder b;
     add_vec3(b, c, component_type, normalized, "POSITION");
-    const Mesh mesh = read(b.glb());
+    const Mesh mesh = testing::read_glb(b.glb());
     std::vector<double> out;
     for (uint32_t v : mesh.face_vertices)
         out.insert(out.end(), {mesh.positions[v].x, mesh.positions[v].y, mesh.positions[v].z});
@@ -115,7 +106,7 @@ TEST(GltfQuantizationTest, NodeTranslationAndScaleDequantisePositions) {
     const uint16_t q[9] = {0, 0, 0, 16383, 0, 0, 0, 16383, 3};
     add_vec3(b, q, kUnsignedShort, false, "POSITION");
     Diagnostics diag;
-    const Mesh mesh = read(b.glb(), &diag);
+    const Mesh mesh = testing::read_glb(b.glb(), &diag);
     ASSERT_EQ(mesh.positions.size(), 3u);
     EXPECT_EQ(mesh.positions[0], (Vec3{-1.5, 2, 0.25}));
     EXPECT_EQ(mesh.positions[1], (Vec3{-1.5 + 0.5 * 16383, 2, 0.25}));
@@ -133,7 +124,7 @@ TEST(GltfQuantizationTest, NormalizedSignedNormalsAreDequantisedAndMadeUnit) {
             const int16_t n[9] = {32767, 0, 0, -32768, 0, 0, 0, 9000, 9000};
             add_vec3(b, n, kShort, true, "NORMAL");
         }
-        const Mesh mesh = read(b.glb());
+        const Mesh mesh = testing::read_glb(b.glb());
         ASSERT_TRUE(mesh.normal.present());
         const Vec3 expected[3] = {{1, 0, 0}, {-1, 0, 0}, {0, std::sqrt(0.5), std::sqrt(0.5)}};
         for (int c = 0; c < 3; ++c) {
@@ -173,7 +164,7 @@ TEST(GltfQuantizationTest, TexcoordsOfEveryIntegerType) {
         add_float_positions(b);
         b.primitive()["attributes"]["TEXCOORD_0"] =
             b.add_accessor(b.add_plain_view(c.bytes, 4), c.type, 3, "VEC2", c.normalized);
-        const Mesh mesh = read(b.glb());
+        const Mesh mesh = testing::read_glb(b.glb());
         ASSERT_TRUE(mesh.uv.present());
         const int size = c.type == kByte || c.type == kUnsignedByte ? 1 : 2;
         for (int corner = 0; corner < 3; ++corner) {
@@ -211,7 +202,7 @@ TEST(GltfQuantizationTest, TypesTheExtensionDoesNotAllowAreUnsupported) {
                                                                  : vec2 ? "VEC2"
                                                                         : "VEC3",
                                                                  c.normalized);
-        const Error e = read_error(b.glb());
+        const Error e = testing::glb_read_error(b.glb());
         EXPECT_EQ(e.status(), ExitStatus::Unsupported) << c.semantic << " " << c.type << ": " << e.what();
         EXPECT_NE(std::string(e.what()).find(c.semantic), std::string::npos) << e.what();
     }
@@ -239,7 +230,7 @@ TEST(GltfQuantizationTest, TextureTransformIsAppliedToTexcoord0WithAWarning) {
     const double ox = 0.5, oy = 0.25, sx = 2, sy = 3, r = std::numbers::pi / 2;
     GltfBuilder b = textured_triangle({{"offset", {ox, oy}}, {"scale", {sx, sy}}, {"rotation", r}});
     Diagnostics diag;
-    const Mesh mesh = read(b.glb(), &diag);
+    const Mesh mesh = testing::read_glb(b.glb(), &diag);
     const double uv[3][2] = {{0, 0}, {1, 0}, {0.5, 0.25}};
     for (int c = 0; c < 3; ++c) {
         // The extension's T * R * S with R = [[cos, sin], [-sin, cos]], in glTF's v-down space.
@@ -255,7 +246,7 @@ TEST(GltfQuantizationTest, TextureTransformIsAppliedToTexcoord0WithAWarning) {
 TEST(GltfQuantizationTest, TextureTransformOfAnotherUvSetLeavesTexcoord0) {
     GltfBuilder b = textured_triangle({{"offset", {0.5, 0.5}}, {"texCoord", 1}});
     Diagnostics diag;
-    const Mesh mesh = read(b.glb(), &diag);
+    const Mesh mesh = testing::read_glb(b.glb(), &diag);
     EXPECT_DOUBLE_EQ(mesh.uv.value(mesh.uv.indices[1])[0], 1.0);
     EXPECT_FALSE(has_warning(diag, "KHR_texture_transform of"));
 }
@@ -263,7 +254,7 @@ TEST(GltfQuantizationTest, TextureTransformOfAnotherUvSetLeavesTexcoord0) {
 TEST(GltfQuantizationTest, MalformedTextureTransformIsInvalidInput) {
     for (json bad :
          {json{{"offset", {1}}}, json{{"scale", "big"}}, json{{"rotation", {1, 2}}}, json{{"texCoord", -1}}}) {
-        const Error e = read_error(textured_triangle(bad).glb());
+        const Error e = testing::glb_read_error(textured_triangle(bad).glb());
         EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << bad.dump() << ": " << e.what();
         EXPECT_EQ(
             e.where().rfind("/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/KHR_texture_transform", 0),
@@ -280,7 +271,7 @@ TEST(GltfQuantizationTest, UnsupportedRequiredExtensionExitsFiveNamingIt) {
     add_float_positions(b);
     b.root["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
     b.root["extensionsRequired"] = {"EXT_mesh_gpu_instancing"};
-    const Error e = read_error(b.glb());
+    const Error e = testing::glb_read_error(b.glb());
     EXPECT_EQ(e.status(), ExitStatus::Unsupported);
     EXPECT_NE(std::string(e.what()).find("EXT_mesh_gpu_instancing"), std::string::npos) << e.what();
     EXPECT_EQ(e.where(), "/extensionsRequired");
@@ -292,7 +283,7 @@ TEST(GltfQuantizationTest, UnsupportedOptionalExtensionWarns) {
     add_float_positions(b);
     b.root["extensionsUsed"] = {"EXT_mesh_gpu_instancing", "KHR_lights_punctual", "KHR_mesh_quantization"};
     Diagnostics diag;
-    EXPECT_EQ(read(b.glb(), &diag).face_count(), 1u);
+    EXPECT_EQ(testing::read_glb(b.glb(), &diag).face_count(), 1u);
     EXPECT_TRUE(has_warning(diag, "EXT_mesh_gpu_instancing"));
     EXPECT_TRUE(has_warning(diag, "KHR_lights_punctual"));
     EXPECT_FALSE(has_warning(diag, "KHR_mesh_quantization"));
@@ -306,7 +297,7 @@ TEST(GltfQuantizationTest, ExtensionsTheReaderReadsMayBeRequired) {
     b.root["extensionsUsed"] = names;
     b.root["extensionsRequired"] = names;
     Diagnostics diag;
-    EXPECT_EQ(read(b.glb(), &diag).face_count(), 1u);
+    EXPECT_EQ(testing::read_glb(b.glb(), &diag).face_count(), 1u);
 }
 
 TEST(GltfQuantizationTest, MalformedExtensionListsAreInvalidInput) {
@@ -315,7 +306,7 @@ TEST(GltfQuantizationTest, MalformedExtensionListsAreInvalidInput) {
             GltfBuilder b;
             add_float_positions(b);
             b.root[key] = bad;
-            const Error e = read_error(b.glb());
+            const Error e = testing::glb_read_error(b.glb());
             EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << key << " " << bad.dump();
             EXPECT_EQ(e.where(), std::string("/") + key);
         }

@@ -164,6 +164,13 @@ Box3 bounding_box(const std::vector<Vec3>& points);
 // -1e308 to 1e308), which callers report as input they cannot handle.
 double diagonal_length(const Box3& box);
 
+// The largest |coordinate| among `points` (0 for none).
+double largest_coordinate(const std::vector<Vec3>& points);
+// The power of two 2^floor(log2 magnitude), 1 for 0 or a non-finite value:
+// computing in units of it keeps squares of coordinates up to `magnitude`
+// from overflowing, and, being a power of two, changes no digit.
+double power_of_two_unit(double magnitude);
+
 // ---------------------------------------------------------------------------
 // Image: float data for data maps (height, normal, masks), any channel
 // count, rows from the top, channels interleaved. No colour space is implied;
