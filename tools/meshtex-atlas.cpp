@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
     app.add_option("--cone", options.cone_degrees, "Largest angle in degrees of a face normal to its chart's mean normal")
         ->capture_default_str();
     app.add_flag("--replace", options.replace, "Overwrite UVs the mesh already has");
+    uint32_t uv_set = 0;
+    cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Write);
     program.bind_parameters({{"uv::AtlasOptions::resolution", "--resolution"},
                              {"uv::AtlasOptions::padding", "--padding"},
                              {"uv::AtlasOptions::texel_density", "--texel-density"},
@@ -41,16 +43,22 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
         }
+        const bool rebinds = has_bound_textures(mesh, uv_set);
+        cli::select_uv_set(mesh, uv_set, cli::UvSetUse::Write, input);
         uv::AtlasResult result;
         {
             cli::Stage stage(program, "atlas");
             result = uv::make_atlas(mesh, options, input);
         }
-        if (has_bound_textures(mesh))
-            program.warning(input, "the mesh's materials bind textures laid out for its old UVs: they no longer fit "
-                                   "the new ones (bake them again, or rebind with meshtex-pack)");
+        cli::restore_uv_sets(mesh, uv_set);
+        if (rebinds)
+            program.warning(input, fmt::format("the mesh's materials bind textures laid out for its old UV set {}: "
+                                               "they no longer fit the new one (bake them again, or rebind with "
+                                               "meshtex-pack)",
+                                               uv_set));
         cli::JsonObject& report = program.report();
         report.set("/atlas/charts", result.charts);
+        report.set("/atlas/uv_set", size_t(uv_set));
         report.set("/atlas/resolution", options.resolution);
         report.set("/atlas/padding", options.padding);
         report.set("/atlas/texel_density", result.texel_density);

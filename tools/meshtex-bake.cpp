@@ -21,9 +21,11 @@ int main(int argc, char** argv) {
     texture::Space space = texture::Space::Object;
     int bits = 0;
     app.add_option("MESH", input, "Mesh with UVs (- for standard input)");
+    uint32_t uv_set = 0;
     app.add_option("-o,--output", output, "Baked image (- for standard output, with --image-format)");
     app.add_option("--image-format", image_format, "Output format when it cannot come from the name: png, exr, tif");
     app.add_option("--size", size, "Output resolution W or WxH in texels")->capture_default_str();
+    cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Read);
     app.add_option("--texture", texture_text,
                    "Built-in (stripes, marble, wood, granite, checker-3d) or an expression, e.g. 'marble(p*3)'")
         ->capture_default_str();
@@ -76,6 +78,7 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
+            cli::select_uv_set(mesh, uv_set, cli::UvSetUse::Read, input);
             load_image_support();   // on the main thread, before the bake's parallel loops
         }
         const texture::SolidTexture texture(texture_text, ramp, space, bounding_box(mesh.positions));

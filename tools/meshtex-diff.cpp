@@ -42,6 +42,11 @@ int main(int argc, char** argv) {
                    "--resolution (beyond what --max-distance explains)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    uint32_t uv_set = 0;
+    CLI::Option* uv_set_flag =
+        cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Read)
+            ->description("Meshes: compare this UV set only (both must have it); without it, meshes whose counts of "
+                          "UV sets differ fail and set 0 is compared");
     app.add_option("--resolution", resolution, "Meshes: the texture size --max-uv-distance counts texels of")
         ->check(CLI::Range(1, 1 << 16))
         ->capture_default_str();
@@ -101,6 +106,9 @@ int main(int argc, char** argv) {
                 ma = program.read_mesh(a);
                 mb = program.read_mesh(b);
             }
+            const size_t sets_a = uv_set_count(ma), sets_b = uv_set_count(mb);
+            cli::select_uv_set(ma, uv_set, cli::UvSetUse::Read, a);
+            cli::select_uv_set(mb, uv_set, cli::UvSetUse::Read, b);
             const double diagonal = diagonal_length(bounding_box(ma.positions));
             double unit = relative ? diagonal : 1;
             // The refinement's cost grows as diagonal / bound on surfaces that
@@ -117,8 +125,11 @@ int main(int argc, char** argv) {
             double allowed = max_distance * unit;
             const diff::UvDistance uv = diff::compare_uvs(ma, mb, max_uv_distance / resolution, allowed);
             const std::vector<std::string> materials = diff::material_differences(ma, mb);
-            for (const std::string& difference : materials) std::printf("%s: %s\n", b.c_str(), difference.c_str());
-            passed = d.hausdorff <= allowed + d.error_bound && uv.over == 0 && materials.empty();
+            std::vector<std::string> differences = materials;
+            if (sets_a != sets_b && uv_set_flag->count() == 0)
+                differences.push_back(fmt::format("{} UV set{}, the reference {}", sets_b, sets_b == 1 ? "" : "s", sets_a));
+            for (const std::string& difference : differences) std::printf("%s: %s\n", b.c_str(), difference.c_str());
+            passed = d.hausdorff <= allowed + d.error_bound && uv.over == 0 && differences.empty();
             if (!uv.measured && (ma.uv.present() || mb.uv.present()))
                 program.warning(ma.uv.present() ? b : a, "has no UVs: the UVs are not compared");
             std::printf("%s: hausdorff %.9g (reference to other %.9g, other to reference %.9g, within %.3g), mean "
@@ -143,6 +154,7 @@ int main(int argc, char** argv) {
                 report.set("/diff/max_normal_difference", d.attributes.max_normal_error);
             }
             report.set("/diff/material_differences", materials);
+            report.set("/counts/uv_sets", std::vector<double>{double(sets_a), double(sets_b)});
             report.set("/diff/uv/measured", uv.measured);
             if (uv.measured) {
                 report.set("/diff/uv/mean", uv.mean);
@@ -150,6 +162,7 @@ int main(int argc, char** argv) {
                 report.set("/diff/uv/worst_face", uv.worst_face);
                 report.set("/diff/uv/corners_over", uv.over);
                 report.set("/diff/uv/resolution", resolution);
+                report.set("/diff/uv/set", size_t(uv_set));
             }
             report.set("/counts/vertices", std::vector<double>{double(d.vertices_a), double(d.vertices_b)});
             report.set("/counts/faces", std::vector<double>{double(d.faces_a), double(d.faces_b)});

@@ -40,6 +40,8 @@ int main(int argc, char** argv) {
                  "Read --tolerance as a fraction of the bounding-box diagonal");
     cli::add_choice(app, "--scheme", options.subdivision.scheme, subdiv::kSchemeNames,
                     "Subdivision scheme with --levels or --tolerance: catmull-clark, loop, bilinear");
+    uint32_t uv_set = 0;
+    cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Read);
     program.bind_parameters({{"displace::DisplaceOptions::scale", "--scale"},
                              {"displace::DisplaceOptions::midlevel", "--midlevel"},
                              {"displace::DisplaceOptions::levels", "--levels"},
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
             if (stored.bits <= 8 && !stored.floating)
                 program.warning(height_path, "an 8-bit height map bands when displaced; use 16 bits or float");
         }
+        cli::select_uv_set(mesh, uv_set, cli::UvSetUse::Read, input);
         displace::DisplaceResult result;
         {
             cli::Stage stage(program, "displace");
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
             result = displace::displace(mesh, height, options, input, height_path, diag);
             program.print(diag, input);
         }
+        cli::restore_uv_sets(result.mesh, uv_set);
         {
             cli::Stage stage(program, "write");
             program.write_mesh(output, result.mesh, {});

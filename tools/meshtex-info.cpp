@@ -77,7 +77,7 @@ static void distortion_text(const uv::DistortionMetrics& m, std::string& t) {
 }
 
 static std::string statistics_text(const std::string& path, const MeshStatistics& s, const Mesh& mesh,
-                                   const std::optional<uv::DistortionMetrics>& distortion) {
+                                   const std::optional<uv::DistortionMetrics>& distortion, uint32_t uv_set) {
     std::string attributes;
     for (auto [present, name] : {std::pair{mesh.uv.present(), "uv"}, {mesh.normal.present(), "normal"},
                                  {mesh.tangent.present(), "tangent"},
@@ -91,6 +91,8 @@ static std::string statistics_text(const std::string& path, const MeshStatistics
     line("corners", fmt::format("{}", s.corners));
     line("edges", fmt::format("{}", s.edges));
     line("attributes", attributes.empty() ? "none" : attributes);
+    line("uv sets", uv_set_count(mesh) > 1 ? fmt::format("{} (statistics of set {})", uv_set_count(mesh), uv_set)
+                                            : fmt::format("{}", uv_set_count(mesh)));
     line("uv values", fmt::format("{}", s.uv_values));
     line("normal values", fmt::format("{}", s.normal_values));
     line("tangent values", fmt::format("{}", s.tangent_values));
@@ -128,6 +130,9 @@ int main(int argc, char** argv) {
         .add_option("--overlap-resolution", distortion_options.overlap_resolution,
                     "Texels per side of the UV overlap test (0 skips it)")
         ->check(CLI::Range(0, 16384));
+    uint32_t uv_set = 0;
+    cli::add_uv_set_flag(program.app(), uv_set, cli::UvSetUse::Read)
+        ->description("UV set the UV statistics are of: 0 is the first, 1 the second, ...");
     program.add_mesh_format_flags(true, false);
     return program.run(argc, argv, [&] {
         Mesh mesh;
@@ -135,6 +140,8 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
         }
+        const size_t uv_sets = uv_set_count(mesh);
+        cli::select_uv_set(mesh, uv_set, cli::UvSetUse::Read, input);
         MeshStatistics stats;
         {
             cli::Stage stage(program, "analyse");
@@ -147,8 +154,10 @@ int main(int argc, char** argv) {
         }
         cli::JsonObject summary =
             statistics_json(input, stats, distortion, mesh.normal.present(), mesh.tangent.present());
+        summary.set("/counts/uv_sets", uv_sets);
+        if (uv_sets > 0) summary.set("/uv/set", size_t(uv_set));
         program.report().append("/meshes", summary);
-        program.write_file("-", json ? summary.dump() : statistics_text(input, stats, mesh, distortion));
+        program.write_file("-", json ? summary.dump() : statistics_text(input, stats, mesh, distortion, uv_set));
         return 0;
     });
 }

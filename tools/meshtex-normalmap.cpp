@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     std::vector<double> size, texel_size;
     int bits = 0;
     bool y_down = false;
+    uint32_t uv_set = 0;
     app.add_option("HEIGHT", input, "Height map, data in [0, 1] (- for standard input)");
     app.add_option("-o,--output", output, "Normal map (- for standard output, with --image-format)");
     app.add_option("--image-format", image_format, "Output format when it cannot come from the name: png, exr, tif");
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
                                   ->expected(1, 2)
                                   ->excludes(size_flag);
     app.add_option("--strength", options.strength, "Plain multiplier on the slopes")->capture_default_str();
+    cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Read)
+        ->description("With --mesh: the UV set the map is baked over (tangents follow it)");
     cli::add_choice(app, "--filter", options.filter, normalmap::kFilterNames,
                     "Derivative: central4 (fourth order, most accurate), central, scharr, sobel, forward");
     cli::add_choice(app, "--wrap", options.wrap, normalmap::kWrapNames,
@@ -84,7 +87,10 @@ int main(int argc, char** argv) {
         ImageSourceFormat stored;
         {
             cli::Stage stage(program, "read");
-            if (!mesh_path.empty()) mesh = program.read_mesh(mesh_path);
+            if (!mesh_path.empty()) {
+                mesh = program.read_mesh(mesh_path);
+                cli::select_uv_set(mesh, uv_set, cli::UvSetUse::Read, mesh_path);
+            }
             height = read_image(program.read_file(input), input, &stored);
             if (stored.bits <= 8 && !stored.floating)
                 program.warning(input, "an 8-bit height map terraces the normals; use 16 bits or float");
@@ -118,7 +124,10 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "write");
             program.write_file(output, write_image(map, "normals." + encoding.format, encoding.write));
-            if (!tangents_path.empty()) program.write_mesh(tangents_path, baked.mesh, {});
+            if (!tangents_path.empty()) {
+                cli::restore_uv_sets(baked.mesh, uv_set);
+                program.write_mesh(tangents_path, baked.mesh, {});
+            }
         }
         auto& report = program.report();
         if (!mesh_path.empty()) {

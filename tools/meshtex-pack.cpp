@@ -50,6 +50,13 @@ int main(int argc, char** argv) {
     app.add_option("--material-name", material.name, "Name of the material");
     app.add_flag("--external", options.external,
                  "With a .gltf output: the buffer in a .bin and the images as files beside it (default: embedded)");
+    uint32_t uv_set = 0, occlusion_uv_set = 0;
+    cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Read)->description("UV set every map is bound to (glTF texCoord)");
+    CLI::Option* occlusion_uv_flag =
+        app.add_option("--occlusion-uv-set", occlusion_uv_set,
+                       "UV set of the occlusion map alone, e.g. 1 for an AO map baked on a lightmap set (default: "
+                       "--uv-set)")
+            ->check(CLI::Range(0u, 31u));
     app.add_flag("--normal-y-down", normal_y_down,
                  "The normal map was baked with green down (DirectX, meshtex-normalmap --y-down): "
                  "flip its green channel to glTF's up");
@@ -77,14 +84,19 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
-            auto texture = [&](const std::string& path, std::optional<TextureRef>& slot) {
-                if (!path.empty()) slot = TextureRef{texture_image_from_file(program.read_file(path), path), {}, 0};
+            auto texture = [&](const std::string& path, std::optional<TextureRef>& slot, uint32_t set) {
+                if (path.empty()) return;
+                if (set > 0 && set >= uv_set_count(mesh))
+                    throw Error(ExitStatus::InvalidInput, input,
+                                fmt::format("has {} UV sets: {} cannot be bound to UV set {}", uv_set_count(mesh), path,
+                                            set));
+                slot = TextureRef{texture_image_from_file(program.read_file(path), path), {}, set};
             };
-            texture(base_color, material.base_color_texture);
-            texture(normal, material.normal_texture);
-            texture(occlusion, material.occlusion_texture);
-            texture(metallic_roughness, material.metallic_roughness_texture);
-            texture(emissive, material.emissive_texture);
+            texture(base_color, material.base_color_texture, uv_set);
+            texture(normal, material.normal_texture, uv_set);
+            texture(occlusion, material.occlusion_texture, occlusion_uv_flag->count() ? occlusion_uv_set : uv_set);
+            texture(metallic_roughness, material.metallic_roughness_texture, uv_set);
+            texture(emissive, material.emissive_texture, uv_set);
         }
         if (normal_y_down) {
             cli::Stage stage(program, "flip normal map");
@@ -104,7 +116,10 @@ int main(int argc, char** argv) {
                 set_smooth_normals(mesh);
                 program.note(input, "no normals: smooth vertex normals computed for the tangent frames");
             }
+            // MikkTSpace frames follow the UV set the normal map is bound to.
+            swap_uv_sets(mesh, uv_set);
             mesh.tangent = normalmap::mikktspace_tangents(mesh, input);
+            swap_uv_sets(mesh, uv_set);
         }
         {
             cli::Stage stage(program, "write");

@@ -90,6 +90,7 @@ struct Flags {
     texture::Space solid_space = texture::Space::Object;
     CLI::Option *checker_flag = nullptr, *views_flag = nullptr, *reflect_flag = nullptr, *refract_flag = nullptr;
     CLI::Option* environment_flag = nullptr;
+    uint32_t uv_set = 0;
 
     void add_to(CLI::App& app);
     // The flags that are not options yet, into `options`; Error(Usage) for
@@ -117,6 +118,7 @@ void Flags::add_to(CLI::App& app) {
                    "Background colour R,G,B (sRGB, 0-255), or environment: the environment seen through each pixel")
         ->capture_default_str();
     CLI::Option* albedo_flag = app.add_option("--albedo", albedo_path, "Albedo texture (sRGB colour) through the UVs");
+    cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Read);
     cli::add_choice(app, "--sampler", options.sampler.filter, texture::kMipFilterNames,
                     "Albedo filter: nearest, bilinear (level 0), trilinear (mipmapped) or anisotropic (16 probes)");
     cli::add_choice(app, "--wrap", wrap, texture::kWrapNames, "Albedo outside [0, 1]: repeat, clamp or mirror");
@@ -210,6 +212,7 @@ struct Inputs {
 void read_inputs(cli::Program& program, const Flags& flags, const texture::Ramp& ramp, Inputs& in,
                  render::RenderOptions& options) {
     in.mesh = program.read_mesh(flags.input);
+    cli::select_uv_set(in.mesh, flags.uv_set, cli::UvSetUse::Read, flags.input);
     if (!flags.solid_text.empty()) {
         in.solid = std::make_unique<texture::SolidTexture>(flags.solid_text, ramp, flags.solid_space,
                                                            bounding_box(in.mesh.positions));

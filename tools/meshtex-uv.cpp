@@ -64,6 +64,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 89.999))
         ->capture_default_str();
     app.add_flag("--replace", options.replace, "Overwrite UVs the mesh already has");
+    uint32_t uv_set = 0;
+    cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Write);
     program.bind_parameters({{"uv::ProjectionOptions::replace", "--replace"}});
     program.add_mesh_format_flags(true, true);
     return program.run(argc, argv, [&] {
@@ -79,14 +81,18 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
         }
+        const bool rebinds = has_bound_textures(mesh, uv_set);
+        cli::select_uv_set(mesh, uv_set, cli::UvSetUse::Write, input);
         uv::ProjectionResult result;
         {
             cli::Stage stage(program, "project");
             result = uv::project(mesh, options, input);
         }
-        if (has_bound_textures(mesh))
-            program.warning(input, "the mesh's materials bind textures laid out for its old UVs: they no longer fit "
-                                   "the new ones (bake them again, or rebind with meshtex-pack)");
+        if (rebinds)
+            program.warning(input, fmt::format("the mesh's materials bind textures laid out for its old UV set {}: "
+                                               "they no longer fit the new one (bake them again, or rebind with "
+                                               "meshtex-pack)",
+                                               uv_set));
         cli::JsonObject& report = program.report();
         report.set("/projection/map", uv::name(options.map));
         report.set("/projection/center", components(result.center));
@@ -104,6 +110,8 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "measure");
             add_distortion(report, "/uv", uv::measure_distortion(mesh));
         }
+        report.set("/projection/uv_set", size_t(uv_set));
+        cli::restore_uv_sets(mesh, uv_set);
         {
             cli::Stage stage(program, "write");
             program.write_mesh(output, mesh, {});

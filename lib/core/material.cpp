@@ -15,11 +15,16 @@ bool has_textures(const Material& material) {
     return false;
 }
 
-bool has_bound_textures(const Mesh& mesh) {
+bool has_bound_textures(const Mesh& mesh, std::optional<uint32_t> uv_set) {
     std::vector<bool> used(mesh.materials.size(), false);
     for (uint32_t m : mesh.face_material) used[m] = true;
-    for (size_t m = 0; m < mesh.materials.size(); ++m)
-        if (used[m] && has_textures(mesh.materials[m])) return true;
+    for (size_t m = 0; m < mesh.materials.size(); ++m) {
+        if (!used[m]) continue;
+        for (auto slot : kTextureSlots) {
+            const std::optional<TextureRef>& texture = mesh.materials[m].*slot;
+            if (texture && (!uv_set || texture->uv_set == *uv_set)) return true;
+        }
+    }
     return false;
 }
 

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace meshtex {
@@ -52,6 +53,13 @@ std::string find_mesh_defect(const Mesh& mesh) {
             return fmt::format("vertex index {} out of range at corner {}", mesh.face_vertices[c], c);
     for (auto [channel, name] : {std::pair{&mesh.uv, "uv"}, {&mesh.normal, "normal"}, {&mesh.tangent, "tangent"}})
         if (auto defect = find_channel_defect(mesh, *channel, name); !defect.empty()) return defect;
+    if (!mesh.extra_uvs.empty() && !mesh.uv.present()) return "extra UV sets without UV set 0";
+    for (size_t n = 1; n <= mesh.extra_uvs.size(); ++n) {
+        const Channel& set = mesh.extra_uvs[n - 1];
+        const std::string name = fmt::format("UV set {}", n);
+        if (set.dimension != 2 || !set.present()) return name + " is not a present 2-D channel";
+        if (auto defect = find_channel_defect(mesh, set, name.c_str()); !defect.empty()) return defect;
+    }
     for (const auto& crease : mesh.creases)
         if (crease.v0 >= mesh.positions.size() || crease.v1 >= mesh.positions.size() || !(crease.sharpness >= 0))
             return fmt::format("invalid crease {} {}", crease.v0, crease.v1);
@@ -65,6 +73,34 @@ std::string find_mesh_defect(const Mesh& mesh) {
             return fmt::format("material index {} out of range at face {} ({} materials)", mesh.face_material[f], f,
                                mesh.materials.size());
     return {};
+}
+
+std::vector<Channel*> corner_channels(Mesh& mesh) {
+    std::vector<Channel*> channels{&mesh.uv, &mesh.normal, &mesh.tangent};
+    for (Channel& set : mesh.extra_uvs) channels.push_back(&set);
+    return channels;
+}
+
+std::vector<const Channel*> corner_channels(const Mesh& mesh) {
+    std::vector<const Channel*> channels{&mesh.uv, &mesh.normal, &mesh.tangent};
+    for (const Channel& set : mesh.extra_uvs) channels.push_back(&set);
+    return channels;
+}
+
+size_t uv_set_count(const Mesh& mesh) {
+    return mesh.uv.present() ? 1 + mesh.extra_uvs.size() : 0;
+}
+
+const Channel& uv_set(const Mesh& mesh, size_t n) {
+    assert(n == 0 || n < uv_set_count(mesh));
+    return n == 0 ? mesh.uv : mesh.extra_uvs[n - 1];
+}
+
+void swap_uv_sets(Mesh& mesh, size_t n) {
+    assert(n <= uv_set_count(mesh));
+    if (n == 0) return;
+    if (n > mesh.extra_uvs.size()) mesh.extra_uvs.push_back(Channel{2, {}, {}});
+    std::swap(mesh.uv, mesh.extra_uvs[n - 1]);
 }
 
 size_t triangulate(Mesh& mesh) {
@@ -92,9 +128,7 @@ size_t triangulate(Mesh& mesh) {
         return result;
     };
     mesh.face_vertices = remap(mesh.face_vertices);
-    mesh.uv.indices = remap(mesh.uv.indices);
-    mesh.normal.indices = remap(mesh.normal.indices);
-    mesh.tangent.indices = remap(mesh.tangent.indices);
+    for (Channel* channel : corner_channels(mesh)) channel->indices = remap(channel->indices);
     mesh.face_offsets = std::move(out.face_offsets);
     mesh.face_material = std::move(face_material);
     return split;

@@ -32,7 +32,31 @@ static HalfedgeHandle corner_halfedge(const PolyMesh& pm, FaceHandle fh, VertexH
     return h;
 }
 
-static void copy_corner_values(const Mesh& mesh, size_t f, HalfedgeHandle h, PolyMesh& pm) {
+std::string openmesh_uv_set_property(size_t n) {
+    std::string name = "meshtex:uv";
+    name += std::to_string(n);
+    return name;
+}
+
+// The handles of the halfedge properties of UV sets 1, 2, ...
+using UvSetProperties = std::vector<OpenMesh::HPropHandleT<OpenMesh::Vec2d>>;
+
+static UvSetProperties add_uv_set_properties(const Mesh& mesh, PolyMesh& pm) {
+    UvSetProperties properties(mesh.extra_uvs.size());
+    for (size_t n = 1; n <= properties.size(); ++n) pm.add_property(properties[n - 1], openmesh_uv_set_property(n));
+    return properties;
+}
+
+static UvSetProperties find_uv_set_properties(const PolyMesh& pm) {
+    UvSetProperties properties;
+    for (OpenMesh::HPropHandleT<OpenMesh::Vec2d> handle;
+         pm.get_property_handle(handle, openmesh_uv_set_property(properties.size() + 1));)
+        properties.push_back(handle);
+    return properties;
+}
+
+static void copy_corner_values(const Mesh& mesh, size_t f, HalfedgeHandle h, const UvSetProperties& uv_sets,
+                               PolyMesh& pm) {
     for (uint32_t c = mesh.face_begin(f); c < mesh.face_offsets[f + 1]; ++c) {
         if (mesh.uv.present()) {
             const double* uv = mesh.uv.value(mesh.uv.indices[c]);
@@ -42,6 +66,11 @@ static void copy_corner_values(const Mesh& mesh, size_t f, HalfedgeHandle h, Pol
             const double* n = mesh.normal.value(mesh.normal.indices[c]);
             pm.set_normal(h, {n[0], n[1], n[2]});
         }
+        for (size_t k = 0; k < uv_sets.size(); ++k) {
+            const Channel& set = mesh.extra_uvs[k];
+            const double* uv = set.value(set.indices[c]);
+            pm.property(uv_sets[k], h) = {uv[0], uv[1]};
+        }
         h = pm.next_halfedge_handle(h);
     }
 }
@@ -49,11 +78,12 @@ static void copy_corner_values(const Mesh& mesh, size_t f, HalfedgeHandle h, Pol
 // Boundary halfedges belong to no corner; their texcoords and normals
 // would otherwise be uninitialised memory (VectorT's default constructor
 // leaves them so), which OM output would then carry.
-static void zero_boundary_values(PolyMesh& pm) {
+static void zero_boundary_values(PolyMesh& pm, const UvSetProperties& uv_sets) {
     for (auto h : pm.halfedges()) {
         if (!pm.is_boundary(h)) continue;
         if (pm.has_halfedge_texcoords2D()) pm.set_texcoord2D(h, {0, 0});
         if (pm.has_halfedge_normals()) pm.set_normal(h, {0, 0, 0});
+        for (auto handle : uv_sets) pm.property(handle, h) = {0, 0};
     }
 }
 
@@ -89,6 +119,7 @@ PolyMesh to_openmesh(const Mesh& mesh, Diagnostics& diag) {
     pm.reserve(mesh.vertex_count(), mesh.corner_count(), mesh.face_count());
     if (mesh.uv.present()) pm.request_halfedge_texcoords2D();
     if (mesh.normal.present()) pm.request_halfedge_normals();
+    const UvSetProperties uv_sets = add_uv_set_properties(mesh, pm);
     for (const Vec3& p : mesh.positions) pm.add_vertex({p.x, p.y, p.z});
     std::vector<uint32_t> source(mesh.vertex_count());
     std::iota(source.begin(), source.end(), 0u);
@@ -109,9 +140,9 @@ PolyMesh to_openmesh(const Mesh& mesh, Diagnostics& diag) {
             fh = pm.add_face(handles);
             ++duplicated;
         }
-        copy_corner_values(mesh, f, corner_halfedge(pm, fh, handles[0]), pm);
+        copy_corner_values(mesh, f, corner_halfedge(pm, fh, handles[0]), uv_sets, pm);
     }
-    zero_boundary_values(pm);
+    zero_boundary_values(pm, uv_sets);
     if (duplicated)
         diag.warn(fmt::format("{} non-manifold faces added on duplicated vertices", duplicated));
     add_creases(mesh, pm, diag);
@@ -155,6 +186,9 @@ Mesh from_openmesh(const PolyMesh& pm) {
     const bool has_normal = pm.has_halfedge_normals() || pm.has_vertex_normals();
     ValueIndex<2> uv_index;
     ValueIndex<3> normal_index;
+    const UvSetProperties uv_sets = has_uv ? find_uv_set_properties(pm) : UvSetProperties{};
+    std::vector<ValueIndex<2>> uv_set_index(uv_sets.size());
+    mesh.extra_uvs.assign(uv_sets.size(), Channel{2, {}, {}});
     mesh.face_offsets.reserve(pm.n_faces() + 1);
     mesh.face_vertices.reserve(pm.n_halfedges());
     for (auto f : pm.faces()) {
@@ -163,6 +197,10 @@ Mesh from_openmesh(const PolyMesh& pm) {
             mesh.face_vertices.push_back(uint32_t(pm.to_vertex_handle(h).idx()));
             if (has_uv) append_corner_value(mesh.uv, uv_index, uv_of(pm, h));
             if (has_normal) append_corner_value(mesh.normal, normal_index, normal_of(pm, h));
+            for (size_t k = 0; k < uv_sets.size(); ++k) {
+                const OpenMesh::Vec2d& uv = pm.property(uv_sets[k], h);
+                append_corner_value(mesh.extra_uvs[k], uv_set_index[k], {uv[0], uv[1]});
+            }
             h = pm.next_halfedge_handle(h);
         } while (h != start);
         mesh.face_offsets.push_back(uint32_t(mesh.face_vertices.size()));

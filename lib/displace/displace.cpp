@@ -167,6 +167,10 @@ DisplaceResult displace(const Mesh& input, const Image& height, const DisplaceOp
     result.displacement_bound = std::abs(options.scale) * height_range(height, options, image_name);
     if (options.tolerance > 0) {
         result.mesh = tessellate_for_tolerance(input, height, options, mesh_name, result);
+        if (!input.extra_uvs.empty())
+            diag.warn(fmt::format("the adaptive tessellation carries UV set 0 only: UV sets 1 to {} dropped "
+                                  "(displace by --levels to keep them)",
+                                  input.extra_uvs.size()));
         if (!result.tolerance_met)
             diag.warn(fmt::format("the tolerance {:g} was not met everywhere: the estimate stays at {:.3g} "
                                   "(at most 128 segments per base edge; refine the mesh first for a finer result)",

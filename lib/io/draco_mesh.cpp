@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace meshtex::io {
@@ -12,24 +13,27 @@ namespace meshtex::io {
 static constexpr uint32_t kNone = UINT32_MAX;
 
 CornerPoints find_corner_points(const Mesh& mesh) {
-    using Tuple = std::array<uint32_t, 4>;
-    auto index = [](const Channel& channel, size_t c) { return channel.present() ? channel.indices[c] : 0u; };
+    const std::vector<const Channel*> channels = corner_channels(mesh);
     CornerPoints result;
+    result.width = 1 + channels.size();
     result.point_of_corner.resize(mesh.corner_count());
-    result.tuples.reserve(mesh.vertex_count() + mesh.vertex_count() / 4);
+    result.tuples.reserve((mesh.vertex_count() + mesh.vertex_count() / 4) * result.width);
     // The points of each vertex are chained: most vertices have one (no
     // seam), so a corner finds its point in a comparison or two, without
     // hashing, and points are numbered in order of first use.
     std::vector<uint32_t> first_point(mesh.vertex_count(), kNone), next_point;
-    next_point.reserve(result.tuples.capacity());
+    next_point.reserve(result.tuples.capacity() / result.width);
+    std::vector<uint32_t> tuple(result.width);
     for (size_t c = 0; c < mesh.corner_count(); ++c) {
-        uint32_t v = mesh.face_vertices[c];
-        Tuple tuple{v, index(mesh.uv, c), index(mesh.normal, c), index(mesh.tangent, c)};
+        const uint32_t v = mesh.face_vertices[c];
+        tuple[0] = v;
+        for (size_t k = 0; k < channels.size(); ++k) tuple[k + 1] = channels[k]->present() ? channels[k]->indices[c] : 0;
         uint32_t p = first_point[v];
-        while (p != kNone && result.tuples[p] != tuple) p = next_point[p];
+        while (p != kNone && !std::equal(tuple.begin(), tuple.end(), result.tuples.begin() + p * result.width))
+            p = next_point[p];
         if (p == kNone) {
-            p = uint32_t(result.tuples.size());
-            result.tuples.push_back(tuple);
+            p = uint32_t(result.point_count());
+            result.tuples.insert(result.tuples.end(), tuple.begin(), tuple.end());
             next_point.push_back(first_point[v]);
             first_point[v] = p;
         }
@@ -39,11 +43,11 @@ CornerPoints find_corner_points(const Mesh& mesh) {
 }
 
 // Appends the `slot` value of every point's tuple from `channel`.
-static void gather_channel(const Channel& channel, const CornerPoints& points, int slot, std::vector<double>& out) {
+static void gather_channel(const Channel& channel, const CornerPoints& points, size_t slot, std::vector<double>& out) {
     if (!channel.present()) return;
-    out.reserve(points.tuples.size() * channel.dimension);
-    for (const auto& tuple : points.tuples) {
-        const double* v = channel.value(tuple[slot]);
+    out.reserve(points.point_count() * channel.dimension);
+    for (size_t p = 0; p < points.point_count(); ++p) {
+        const double* v = channel.value(points.index(p, slot));
         out.insert(out.end(), v, v + channel.dimension);
     }
 }
@@ -51,14 +55,16 @@ static void gather_channel(const Channel& channel, const CornerPoints& points, i
 VertexArrays split_vertices(const Mesh& mesh) {
     CornerPoints points = find_corner_points(mesh);
     VertexArrays out;
-    out.positions.reserve(points.tuples.size() * 3);
-    for (const auto& tuple : points.tuples) {
-        const Vec3& p = mesh.positions[tuple[0]];
-        out.positions.insert(out.positions.end(), {p.x, p.y, p.z});
+    out.positions.reserve(points.point_count() * 3);
+    for (size_t p = 0; p < points.point_count(); ++p) {
+        const Vec3& position = mesh.positions[points.index(p, 0)];
+        out.positions.insert(out.positions.end(), {position.x, position.y, position.z});
     }
     gather_channel(mesh.uv, points, 1, out.uvs);
     gather_channel(mesh.normal, points, 2, out.normals);
     gather_channel(mesh.tangent, points, 3, out.tangents);
+    out.extra_uvs.resize(mesh.extra_uvs.size());
+    for (size_t n = 0; n < mesh.extra_uvs.size(); ++n) gather_channel(mesh.extra_uvs[n], points, 4 + n, out.extra_uvs[n]);
     out.triangles = std::move(points.point_of_corner);
     return out;
 }
@@ -106,6 +112,11 @@ Mesh weld_vertices(const VertexArrays& arrays) {
         weld_channel(arrays.normals, 3, arrays.triangles, mesh.normal.values, mesh.normal.indices);
     if (!arrays.tangents.empty())
         weld_channel(arrays.tangents, 4, arrays.triangles, mesh.tangent.values, mesh.tangent.indices);
+    if (!arrays.uvs.empty())
+        for (const std::vector<double>& set : arrays.extra_uvs) {
+            Channel& channel = mesh.extra_uvs.emplace_back(Channel{2, {}, {}});
+            weld_channel(set, 2, arrays.triangles, channel.values, channel.indices);
+        }
     return mesh;
 }
 
@@ -151,6 +162,9 @@ VertexArrays vertex_arrays_from_draco(const draco::Mesh& mesh, const DracoAttrib
     read_draco_attribute(mesh, attributes.uv, 2, "TEX_COORD", out.uvs, options, where);
     read_draco_attribute(mesh, attributes.normal, 3, "NORMAL", out.normals, options, where);
     read_draco_attribute(mesh, attributes.tangent, 4, kDracoTangentName, out.tangents, options, where);
+    if (attributes.uv)
+        for (const draco::PointAttribute* set : attributes.extra_uvs)
+            read_draco_attribute(mesh, set, 2, "TEX_COORD", out.extra_uvs.emplace_back(), options, where);
     const uint32_t points = mesh.num_points();
     out.triangles.resize(size_t(mesh.num_faces()) * 3);
     for (uint32_t f = 0; f < mesh.num_faces(); ++f) {

@@ -22,17 +22,29 @@ struct VertexArrays {
     std::vector<double> uvs;          // 2 per vertex, or empty
     std::vector<double> normals;      // 3 per vertex, or empty
     std::vector<double> tangents;     // 4 per vertex, or empty
+    std::vector<std::vector<double>> extra_uvs;  // UV sets 1, 2, ...: 2 per vertex each
     std::vector<uint32_t> triangles;  // 3 vertex indices per triangle
 
     size_t vertex_count() const { return positions.size() / 3; }
+    // Every UV set, set 0 (uvs) first.
+    std::vector<std::vector<double>*> uv_sets() {
+        std::vector<std::vector<double>*> sets{&uvs};
+        for (std::vector<double>& set : extra_uvs) sets.push_back(&set);
+        return sets;
+    }
 };
 
-// The distinct (position, uv, normal, tangent) index tuples of a mesh's
-// corners, numbered in order of first use: what glTF calls vertices and
-// Draco points. A channel the mesh lacks has index 0 in every tuple.
+// The distinct (position, uv, normal, tangent, extra UV sets...) index
+// tuples of a mesh's corners, numbered in order of first use: what glTF
+// calls vertices and Draco points. A channel the mesh lacks has index 0 in
+// every tuple. Slot 0 is the position, then corner_channels' order.
 struct CornerPoints {
-    std::vector<uint32_t> point_of_corner;        // one per corner
-    std::vector<std::array<uint32_t, 4>> tuples;  // one per point
+    std::vector<uint32_t> point_of_corner;  // one per corner
+    size_t width = 4;                       // slots per tuple: 4 + extra UV sets
+    std::vector<uint32_t> tuples;           // `width` per point
+
+    size_t point_count() const { return tuples.size() / width; }
+    uint32_t index(size_t point, size_t slot) const { return tuples[point * width + slot]; }
 };
 CornerPoints find_corner_points(const Mesh& mesh);
 
@@ -56,6 +68,7 @@ struct DracoAttributes {
     const draco::PointAttribute* uv = nullptr;
     const draco::PointAttribute* normal = nullptr;
     const draco::PointAttribute* tangent = nullptr;
+    std::vector<const draco::PointAttribute*> extra_uvs;  // UV sets 1, 2, ...; read only beside uv
 };
 
 // The points and faces of a decoded Draco mesh as vertex arrays, values

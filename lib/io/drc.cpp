@@ -1,6 +1,6 @@
 // Draco (.drc) reader and writer through draco::Decoder and draco::Encoder.
 //
-// Writing, every distinct (position, uv, normal, tangent) corner tuple is a
+// Writing, every distinct (position, uv, normal, tangent, UV set n) corner tuple is a
 // Draco point whose attributes map explicitly to our value arrays, so seams
 // are native and positions stay shared (Draco builds its connectivity from
 // the position values). Reading, Draco's points are welded back by
@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include <cassert>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -34,7 +35,8 @@ static int find_tangent_attribute(const draco::Mesh& mesh) {
 static void warn_unread_attributes(const draco::Mesh& mesh, const DracoAttributes& read, Diagnostics& diag) {
     for (int id = 0; id < mesh.num_attributes(); ++id) {
         const draco::PointAttribute* attribute = mesh.attribute(id);
-        if (attribute == read.position || attribute == read.uv || attribute == read.normal || attribute == read.tangent)
+        if (attribute == read.position || attribute == read.uv || attribute == read.normal || attribute == read.tangent ||
+            std::find(read.extra_uvs.begin(), read.extra_uvs.end(), attribute) != read.extra_uvs.end())
             continue;
         diag.warn_unmodelled(fmt::format("Draco attribute {} ({}) is not read: dropped", id,
                               GeometryAttribute::TypeToString(attribute->attribute_type())));
@@ -54,7 +56,9 @@ Mesh read_drc(std::string_view bytes, const MeshReadOptions& options, Diagnostic
     DracoAttributes attributes{draco_mesh.GetNamedAttribute(GeometryAttribute::POSITION),
                                draco_mesh.GetNamedAttribute(GeometryAttribute::TEX_COORD),
                                draco_mesh.GetNamedAttribute(GeometryAttribute::NORMAL),
-                               tangent >= 0 ? draco_mesh.attribute(tangent) : nullptr};
+                               tangent >= 0 ? draco_mesh.attribute(tangent) : nullptr, {}};
+    for (int n = 1; n < draco_mesh.NumNamedAttributes(GeometryAttribute::TEX_COORD); ++n)
+        attributes.extra_uvs.push_back(draco_mesh.GetNamedAttribute(GeometryAttribute::TEX_COORD, n));
     warn_unread_attributes(draco_mesh, attributes, diag);
     Mesh mesh = weld_vertices(vertex_arrays_from_draco(draco_mesh, attributes, options, ""));
     diag.note("Draco stores positions as float32");
@@ -96,8 +100,8 @@ static int add_attribute(draco::Mesh& draco_mesh, GeometryAttribute::Type type, 
         get(i, value);
         attribute->SetAttributeValue(draco::AttributeValueIndex(uint32_t(i)), value);
     }
-    for (size_t p = 0; p < points.tuples.size(); ++p)
-        attribute->SetPointMapEntry(draco::PointIndex(uint32_t(p)), draco::AttributeValueIndex(points.tuples[p][slot]));
+    for (size_t p = 0; p < points.point_count(); ++p)
+        attribute->SetPointMapEntry(draco::PointIndex(uint32_t(p)), draco::AttributeValueIndex(points.index(p, slot)));
     return id;
 }
 
@@ -111,7 +115,7 @@ static void add_channel(draco::Mesh& draco_mesh, const Channel& channel, Geometr
 static std::unique_ptr<draco::Mesh> to_draco_mesh(const Mesh& mesh) {
     const CornerPoints points = find_corner_points(mesh);
     auto draco_mesh = std::make_unique<draco::Mesh>();
-    draco_mesh->set_num_points(uint32_t(points.tuples.size()));
+    draco_mesh->set_num_points(uint32_t(points.point_count()));
     add_attribute(*draco_mesh, GeometryAttribute::POSITION, 3, mesh.vertex_count(), points, 0,
                   [&](size_t i, float* out) {
                       const Vec3& p = mesh.positions[i];
@@ -120,6 +124,8 @@ static std::unique_ptr<draco::Mesh> to_draco_mesh(const Mesh& mesh) {
                       out[2] = to_float32(p.z);
                   });
     if (mesh.uv.present()) add_channel(*draco_mesh, mesh.uv, GeometryAttribute::TEX_COORD, points, 1);
+    for (size_t n = 0; n < mesh.extra_uvs.size(); ++n)   // TEX_COORD attributes 1, 2, ... in set order
+        add_channel(*draco_mesh, mesh.extra_uvs[n], GeometryAttribute::TEX_COORD, points, 4 + int(n));
     if (mesh.normal.present()) add_channel(*draco_mesh, mesh.normal, GeometryAttribute::NORMAL, points, 2);
     if (mesh.tangent.present()) {
         add_channel(*draco_mesh, mesh.tangent, GeometryAttribute::GENERIC, points, 3);
@@ -149,13 +155,17 @@ static bool repeats_a_position(const Mesh& mesh, size_t f) {
 static Mesh select_faces(const Mesh& mesh, const std::vector<size_t>& kept) {
     Mesh out;
     out.positions = mesh.positions;
-    Channel* out_channels[] = {&out.uv, &out.normal, &out.tangent};
-    const Channel* channels[] = {&mesh.uv, &mesh.normal, &mesh.tangent};
-    for (int k = 0; k < 3; ++k) out_channels[k]->values = channels[k]->values;
+    out.extra_uvs.resize(mesh.extra_uvs.size());
+    const std::vector<Channel*> out_channels = corner_channels(out);
+    const std::vector<const Channel*> channels = corner_channels(mesh);
+    for (size_t k = 0; k < channels.size(); ++k) {
+        out_channels[k]->dimension = channels[k]->dimension;
+        out_channels[k]->values = channels[k]->values;
+    }
     for (size_t f : kept) {
         for (uint32_t c = mesh.face_begin(f); c < mesh.face_begin(f + 1); ++c) {
             out.face_vertices.push_back(mesh.face_vertices[c]);
-            for (int k = 0; k < 3; ++k)
+            for (size_t k = 0; k < channels.size(); ++k)
                 if (channels[k]->present()) out_channels[k]->indices.push_back(channels[k]->indices[c]);
         }
         out.face_offsets.push_back(uint32_t(out.face_vertices.size()));

@@ -12,24 +12,24 @@ namespace meshtex::io {
 namespace {
 
 const FormatEntry kRegistry[] = {
-    //                                        poly   uv     normal tangent crease uvseam nseam  isol   float64
-    {{MeshFormat::Obj, "obj", {"obj"}, "OBJ", {true, true, true, false, true, true, true, true, true}},
+    //                                        poly   uv     normal tangent crease uvseam nseam  isol   float64 uvsets
+    {{MeshFormat::Obj, "obj", {"obj"}, "OBJ", {true, true, true, false, true, true, true, true, true, false}},
      SniffPass::Text, sniff_obj, read_obj, write_obj, write_obj_files},
-    {{MeshFormat::Ply, "ply", {"ply"}, "PLY", {true, true, true, false, false, false, false, true, true}},
+    {{MeshFormat::Ply, "ply", {"ply"}, "PLY", {true, true, true, false, false, false, false, true, true, true}},
      SniffPass::Magic, sniff_ply, read_ply, write_ply},
-    {{MeshFormat::Off, "off", {"off"}, "OFF", {true, false, false, false, false, false, false, true, true}},
+    {{MeshFormat::Off, "off", {"off"}, "OFF", {true, false, false, false, false, false, false, true, true, false}},
      SniffPass::Text, sniff_off, read_off, write_off},
     {{MeshFormat::Stl, "stl", {"stl", "stla", "stlb"}, "STL",
-      {false, false, false, false, false, false, false, false, false}},
+      {false, false, false, false, false, false, false, false, false, false}},
      SniffPass::Size, sniff_stl, read_stl, write_stl},
-    {{MeshFormat::Om, "om", {"om"}, "OM", {true, true, true, false, true, true, true, true, true}},
+    {{MeshFormat::Om, "om", {"om"}, "OM", {true, true, true, false, true, true, true, true, true, true}},
      SniffPass::Magic, sniff_om, read_om, write_om},
     {{MeshFormat::Drc, "drc", {"drc", "draco"}, "DRC (Draco)",
-      {false, true, true, true, false, true, true, false, false}},
+      {false, true, true, true, false, true, true, false, false, true}},
      SniffPass::Magic, sniff_drc, read_drc, write_drc},
-    {{MeshFormat::Gltf, "gltf", {"gltf"}, "glTF", {false, true, true, true, false, false, false, false, false}},
+    {{MeshFormat::Gltf, "gltf", {"gltf"}, "glTF", {false, true, true, true, false, false, false, false, false, true}},
      SniffPass::Text, sniff_gltf, read_gltf, write_gltf, write_gltf_files},
-    {{MeshFormat::Glb, "glb", {"glb"}, "GLB", {false, true, true, true, false, false, false, false, false}},
+    {{MeshFormat::Glb, "glb", {"glb"}, "GLB", {false, true, true, true, false, false, false, false, false, true}},
      SniffPass::Magic, sniff_glb, read_gltf, write_glb, write_glb_files},
 };
 
@@ -69,6 +69,7 @@ std::vector<std::string_view> capability_names(const FormatCapabilities& holds) 
         {"normal-seams", &FormatCapabilities::normal_seams},
         {"isolated-vertices", &FormatCapabilities::isolated_vertices},
         {"float64", &FormatCapabilities::float64},
+        {"uv-sets", &FormatCapabilities::uv_sets},
     };
     std::vector<std::string_view> names;
     for (const auto& [name, member] : kNames)

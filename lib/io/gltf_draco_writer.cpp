@@ -51,6 +51,8 @@ ordered_json add_draco_primitive(ordered_json& accessors, ordered_json& buffer_v
     if (!v.normals.empty()) ids["NORMAL"] = add_attribute(mesh, GeometryAttribute::NORMAL, 3, v.normals);
     if (!v.tangents.empty()) ids["TANGENT"] = add_attribute(mesh, GeometryAttribute::GENERIC, 4, v.tangents);
     if (!v.uvs.empty()) ids["TEXCOORD_0"] = add_attribute(mesh, GeometryAttribute::TEX_COORD, 2, v.uvs);
+    for (size_t n = 1; n <= v.extra_uvs.size(); ++n)
+        ids[texcoord_name(n)] = add_attribute(mesh, GeometryAttribute::TEX_COORD, 2, v.extra_uvs[n - 1]);
     mesh.SetNumFaces(v.triangles.size() / 3);
     for (size_t f = 0; f < v.triangles.size() / 3; ++f) {
         const uint32_t* t = &v.triangles[f * 3];
@@ -76,7 +78,8 @@ ordered_json add_draco_primitive(ordered_json& accessors, ordered_json& buffer_v
     attributes["POSITION"] = position;
     if (ids.contains("NORMAL")) attributes["NORMAL"] = add_accessor(accessors, kFloat, points, "VEC3");
     if (ids.contains("TANGENT")) attributes["TANGENT"] = add_accessor(accessors, kFloat, points, "VEC4");
-    if (ids.contains("TEXCOORD_0")) attributes["TEXCOORD_0"] = add_accessor(accessors, kFloat, points, "VEC2");
+    for (size_t n = 0; ids.contains(texcoord_name(n)); ++n)
+        attributes[texcoord_name(n)] = add_accessor(accessors, kFloat, points, "VEC2");
     const size_t indices =
         add_accessor(accessors, points <= 65535 ? kUnsignedShort : kUnsignedInt, v.triangles.size(), "SCALAR");
     return {{"attributes", attributes},

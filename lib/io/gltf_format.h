@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 namespace meshtex::io::gltf {
 
@@ -17,5 +18,12 @@ constexpr int kUnsignedInt = 5125, kFloat = 5126;
 
 // bufferView.target (section 5.11).
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+// The attribute semantic of UV set n: "TEXCOORD_n" (section 3.7.2.1).
+inline std::string texcoord_name(size_t n) {
+    std::string name = "TEXCOORD_";
+    name += std::to_string(n);
+    return name;
+}
 
 }  // namespace meshtex::io::gltf

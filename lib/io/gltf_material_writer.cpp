@@ -78,10 +78,12 @@ private:
                                    texture->image.uri.empty() ? mime : texture->image.uri));
             return false;
         }
-        if (texture->uv_set != 0)
-            diag_.warn(fmt::format("glTF output holds one UV set: {} moved from TEXCOORD_{} to TEXCOORD_0", what,
-                                   texture->uv_set));
         owner[key] = {{"index", texture_index(*texture, fmt::format("{}_{}", material, slot))}};
+        if (texture->uv_set >= uv_set_count(mesh_))
+            diag_.warn(fmt::format("the mesh has {} UV set{}: {} moved from TEXCOORD_{} to TEXCOORD_0",
+                                   uv_set_count(mesh_), uv_set_count(mesh_) == 1 ? "" : "s", what, texture->uv_set));
+        else if (texture->uv_set != 0)
+            owner[key]["texCoord"] = texture->uv_set;
         return true;
     }
 

@@ -37,7 +37,7 @@ struct GltfImagePlacement {
 // images shared where equal. Textures the glTF cannot hold are dropped with
 // a warning each: all of them when the mesh has no UVs, those of images that
 // are neither PNG nor JPEG (glTF's core image types); a texture on a UV set
-// other than 0 is bound to TEXCOORD_0, the only set written, with a warning.
+// the mesh lacks is bound to TEXCOORD_0, with a warning.
 GltfMaterials write_gltf_materials(const Mesh& mesh, const GltfImagePlacement& placement, Diagnostics& diag);
 
 }  // namespace meshtex::io

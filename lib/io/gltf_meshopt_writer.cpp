@@ -141,15 +141,15 @@ static size_t add_unit_vectors(Output& out, const std::vector<double>& values, i
 // finer than the container's own step is rounded to it); float otherwise,
 // since the dequantisation of a wider range would need a material's
 // KHR_texture_transform.
-static size_t add_uvs(Output& out, const std::vector<double>& uvs, int bits, Diagnostics& diag) {
+static size_t add_uvs(Output& out, const std::vector<double>& uvs, size_t set, int bits, Diagnostics& diag) {
     const size_t count = uvs.size() / 2;
     const auto [lo, hi] = std::minmax_element(uvs.begin(), uvs.end());
     const bool is_signed = *lo < 0;
     if (*lo < -1 || *hi > 1) {
-        diag.warn(
-            "UVs outside [-1, 1]: TEXCOORD_0 is written as float, not quantised to "
-            "MeshoptOptions::uv_bits (that would need a material's KHR_texture_transform)",
-            {"MeshoptOptions::uv_bits"});
+        diag.warn(fmt::format("UVs outside [-1, 1]: {} is written as float, not quantised to "
+                              "MeshoptOptions::uv_bits (that would need a material's KHR_texture_transform)",
+                              texcoord_name(set)),
+                  {"MeshoptOptions::uv_bits"});
         std::vector<uint8_t> data(count * 8);
         for (size_t i = 0; i < uvs.size(); ++i) store(data, i * 4, float(uvs[i]));
         return add_vertex_stream(out, {count, 8}, data, kFloat, false, "VEC2");
@@ -202,6 +202,8 @@ static VertexArrays reordered_for_compression(const VertexArrays& v) {
     move_channel(v.uvs, r.uvs, 2);
     move_channel(v.normals, r.normals, 3);
     move_channel(v.tangents, r.tangents, 4);
+    r.extra_uvs.resize(v.extra_uvs.size());
+    for (size_t n = 0; n < v.extra_uvs.size(); ++n) move_channel(v.extra_uvs[n], r.extra_uvs[n], 2);
     return r;
 }
 
@@ -219,7 +221,9 @@ MeshoptPrimitive add_meshopt_primitive(ordered_json& accessors, ordered_json& bu
     if (!v.normals.empty()) primitive.attributes["NORMAL"] = add_unit_vectors(out, v.normals, 3, options.normal_bits);
     if (!v.tangents.empty())
         primitive.attributes["TANGENT"] = add_unit_vectors(out, v.tangents, 4, options.normal_bits);
-    if (!v.uvs.empty()) primitive.attributes["TEXCOORD_0"] = add_uvs(out, v.uvs, options.uv_bits, diag);
+    if (!v.uvs.empty()) primitive.attributes["TEXCOORD_0"] = add_uvs(out, v.uvs, 0, options.uv_bits, diag);
+    for (size_t n = 1; n <= v.extra_uvs.size(); ++n)
+        primitive.attributes[texcoord_name(n)] = add_uvs(out, v.extra_uvs[n - 1], n, options.uv_bits, diag);
     primitive.indices = add_indices(out, v.triangles, v.vertex_count(), options.preserve_order);
     diag.note(fmt::format("EXT_meshopt_compression: positions quantised to {} bits, UVs {}, normals and tangents {}",
                           options.position_bits, options.uv_bits, options.normal_bits));

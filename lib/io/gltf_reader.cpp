@@ -461,6 +461,20 @@ static const char* mode_name(uint64_t mode) {
     return mode < 7 ? names[mode] : "unknown";
 }
 
+// The UV sets a primitive's attributes hold: TEXCOORD_0, 1, ... up to the
+// first missing one (a later set without its predecessors is not read).
+static size_t primitive_uv_sets(const json& attributes) {
+    size_t n = 0;
+    while (member(attributes, texcoord_name(n).c_str())) ++n;
+    return n;
+}
+
+static bool is_read_uv_set(const json& attributes, const std::string& semantic) {
+    for (size_t n = 0, count = primitive_uv_sets(attributes); n < count; ++n)
+        if (semantic == texcoord_name(n)) return true;
+    return false;
+}
+
 // KHR_draco_mesh_compression: the primitive's data is one Draco mesh in a
 // buffer view, its attributes named by unique id in the extension.
 static VertexArrays read_draco_primitive(Document& doc, const json& extension, const std::string& where) {
@@ -481,7 +495,8 @@ static VertexArrays read_draco_primitive(Document& doc, const json& extension, c
         return found;
     };
     DracoAttributes attributes{attribute("POSITION"), attribute("TEXCOORD_0"), attribute("NORMAL"),
-                               attribute("TANGENT")};
+                               attribute("TANGENT"), {}};
+    for (size_t n = 1; n < primitive_uv_sets(*ids); ++n) attributes.extra_uvs.push_back(attribute(texcoord_name(n).c_str()));
     return vertex_arrays_from_draco(mesh, attributes, doc.options, where);
 }
 
@@ -503,6 +518,7 @@ static VertexArrays read_accessor_primitive(Document& doc, const json& attribute
     v.normals = optional_attribute("NORMAL", 3);
     v.tangents = optional_attribute("TANGENT", 4);
     v.uvs = optional_attribute("TEXCOORD_0", 2);
+    for (size_t n = 1; n < primitive_uv_sets(attributes); ++n) v.extra_uvs.push_back(optional_attribute(texcoord_name(n).c_str(), 2));
     if (member(primitive, "indices")) {
         v.triangles = read_indices(doc, get_uint(doc, primitive, "indices", where), where);
     } else {
@@ -516,14 +532,14 @@ static VertexArrays read_accessor_primitive(Document& doc, const json& attribute
     return v;
 }
 
-// KHR_texture_transform on the material's textures that sample TEXCOORD_0,
+// KHR_texture_transform on the material's textures that sample TEXCOORD_`set`,
 // applied to the UVs (meshtex has no texture transform); reported once per
 // textureInfo by read_gltf.
-static void apply_material_uv_transform(Document& doc, const json& primitive, std::vector<double>& uvs) {
+static void apply_material_uv_transform(Document& doc, const json& primitive, size_t set, std::vector<double>& uvs) {
     std::string where;
     bool disagree = false;
     std::optional<TextureTransform> transform =
-        find_texcoord_transform(doc.root, primitive, 0, doc.options, where, disagree);
+        find_texcoord_transform(doc.root, primitive, set, doc.options, where, disagree);
     if (transform) {
         apply_texture_transform(*transform, uvs);
         doc.uv_transforms.insert(where);
@@ -542,7 +558,7 @@ static VertexArrays read_primitive(Document& doc, const json& primitive, const s
     if (!attributes || !attributes->is_object()) fail(doc.options, "\"attributes\" must be an object", where);
     if (!member(*attributes, "POSITION")) fail(doc.options, "primitive has no POSITION", where + "/attributes");
     for (const auto& item : attributes->items())
-        if (item.key() != "POSITION" && item.key() != "NORMAL" && item.key() != "TANGENT" && item.key() != "TEXCOORD_0")
+        if (item.key() != "POSITION" && item.key() != "NORMAL" && item.key() != "TANGENT" && !is_read_uv_set(*attributes, item.key()))
             unread.insert(item.key());
     if (member(primitive, "targets")) unread.insert("morph targets");
     const json* extensions = member(primitive, "extensions");
@@ -551,8 +567,10 @@ static VertexArrays read_primitive(Document& doc, const json& primitive, const s
                            : read_accessor_primitive(doc, *attributes, primitive, where);
     if (v.triangles.size() % 3)
         fail(doc.options, fmt::format("{} indices are not whole triangles", v.triangles.size()), where);
-    if (!v.uvs.empty()) apply_material_uv_transform(doc, primitive, v.uvs);
-    for (size_t i = 1; i < v.uvs.size(); i += 2) v.uvs[i] = 1.0 - v.uvs[i];
+    if (!v.uvs.empty()) apply_material_uv_transform(doc, primitive, 0, v.uvs);
+    for (size_t n = 1; n <= v.extra_uvs.size(); ++n) apply_material_uv_transform(doc, primitive, n, v.extra_uvs[n - 1]);
+    for (std::vector<double>* set : v.uv_sets())
+        for (size_t i = 1; i < set->size(); i += 2) (*set)[i] = 1.0 - (*set)[i];
     return v;
 }
 
@@ -683,6 +701,22 @@ static double determinant3(const Matrix& m) {
     return dot(Vec3{m[0], m[1], m[2]}, cross(Vec3{m[4], m[5], m[6]}, Vec3{m[8], m[9], m[10]}));
 }
 
+// The UV sets after the first that every part has (none when TEXCOORD_0
+// does not survive), warning about the sets dropped.
+static size_t shared_extra_uv_sets(const std::vector<VertexArrays>& parts, bool uvs, Diagnostics& diag) {
+    if (parts.empty()) return 0;
+    size_t fewest = SIZE_MAX, most = 0;
+    for (const VertexArrays& part : parts) {
+        fewest = std::min(fewest, part.extra_uvs.size());
+        most = std::max(most, part.extra_uvs.size());
+    }
+    const size_t kept = uvs ? fewest : 0;
+    if (most > kept)
+        diag.warn(fmt::format("only some primitives have TEXCOORD_{}{}: dropped", kept + 1,
+                              most > kept + 1 ? fmt::format(" to TEXCOORD_{}", most) : std::string()));
+    return kept;
+}
+
 // Concatenates the parts; a channel survives only if every part has it.
 static VertexArrays merge(std::vector<VertexArrays>& parts, Diagnostics& diag) {
     VertexArrays merged;
@@ -697,8 +731,12 @@ static VertexArrays merge(std::vector<VertexArrays>& parts, Diagnostics& diag) {
     const bool uvs = all_have(&VertexArrays::uvs, "TEXCOORD_0");
     const bool normals = all_have(&VertexArrays::normals, "NORMAL");
     const bool tangents = all_have(&VertexArrays::tangents, "TANGENT");
+    const size_t extra_sets = shared_extra_uv_sets(parts, uvs, diag);
+    merged.extra_uvs.resize(extra_sets);
     for (VertexArrays& part : parts) {
         const uint32_t base = uint32_t(merged.vertex_count());
+        for (size_t n = 0; n < extra_sets; ++n)
+            merged.extra_uvs[n].insert(merged.extra_uvs[n].end(), part.extra_uvs[n].begin(), part.extra_uvs[n].end());
         merged.positions.insert(merged.positions.end(), part.positions.begin(), part.positions.end());
         if (uvs) merged.uvs.insert(merged.uvs.end(), part.uvs.begin(), part.uvs.end());
         if (normals) merged.normals.insert(merged.normals.end(), part.normals.begin(), part.normals.end());

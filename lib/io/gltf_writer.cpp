@@ -157,7 +157,8 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
     if (size_t changed = make_unit(v.normals, 3) + make_unit(v.tangents, 4))
         diag.warn(
             fmt::format("glTF requires unit normals and tangents: {} vertex normals/tangents normalised", changed));
-    for (size_t i = 1; i < v.uvs.size(); i += 2) v.uvs[i] = 1.0 - v.uvs[i];  // glTF's v points down
+    for (std::vector<double>* set : v.uv_sets())
+        for (size_t i = 1; i < set->size(); i += 2) (*set)[i] = 1.0 - (*set)[i];  // glTF's v points down
     Gltf gltf;
     ordered_json node = {{"mesh", 0}};
     uint64_t fallback_bytes = 0;  // EXT_meshopt_compression's decoded views
@@ -188,6 +189,8 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
         if (!v.normals.empty()) attributes["NORMAL"] = add_attribute(gltf, v.normals, 3, false);
         if (!v.tangents.empty()) attributes["TANGENT"] = add_attribute(gltf, v.tangents, 4, false);
         if (!v.uvs.empty()) attributes["TEXCOORD_0"] = add_attribute(gltf, v.uvs, 2, false);
+        for (size_t n = 1; n <= v.extra_uvs.size(); ++n)
+            attributes[texcoord_name(n)] = add_attribute(gltf, v.extra_uvs[n - 1], 2, false);
         for (const PrimitiveGroup& group : groups) {
             ordered_json primitive = {{"attributes", attributes},
                                       {"indices", add_indices(gltf, group.triangles, v.vertex_count())}};

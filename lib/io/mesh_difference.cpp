@@ -163,12 +163,13 @@ bool same_topology(const Mesh& a, const Mesh& b) {
 MeshDifference compare_corners(const Mesh& reference, const Mesh& other) {
     MeshDifference d;
     d.topology_matches = true;
-    const bool uv = reference.uv.present() && other.uv.present();
+    const size_t uv_sets = std::min(uv_set_count(reference), uv_set_count(other));
     const bool normal = reference.normal.present() && other.normal.present();
     for (size_t c = 0; c < reference.corner_count(); ++c) {
         const uint32_t v = reference.face_vertices[c];
         d.max_position_error = std::max(d.max_position_error, length(reference.positions[v] - other.positions[v]));
-        if (uv) d.max_uv_error = std::max(d.max_uv_error, channel_distance(reference.uv, c, other.uv, c));
+        for (size_t n = 0; n < uv_sets; ++n)
+            d.max_uv_error = std::max(d.max_uv_error, channel_distance(uv_set(reference, n), c, uv_set(other, n), c));
         if (normal)
             d.max_normal_error = std::max(d.max_normal_error, channel_distance(reference.normal, c, other.normal, c));
     }
@@ -204,8 +205,9 @@ MeshDifference compare_matched(const Mesh& reference, const Mesh& other) {
         d.max_position_error = std::max(d.max_position_error, length(oth.positions[i] - ref.positions[to_ref[i]]));
     for (size_t i = 0; i < to_other.size(); ++i)
         d.max_position_error = std::max(d.max_position_error, length(ref.positions[i] - oth.positions[to_other[i]]));
-    if (reference.uv.present() && other.uv.present())
-        d.max_uv_error = matched_channel_error(ref, reference.uv, other, oth, other.uv, to_ref);
+    for (size_t n = 0, sets = std::min(uv_set_count(reference), uv_set_count(other)); n < sets; ++n)
+        d.max_uv_error = std::max(d.max_uv_error, matched_channel_error(ref, uv_set(reference, n), other, oth,
+                                                                        uv_set(other, n), to_ref));
     if (reference.normal.present() && other.normal.present())
         d.max_normal_error = matched_channel_error(ref, reference.normal, other, oth, other.normal, to_ref);
     return d;

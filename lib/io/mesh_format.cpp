@@ -74,7 +74,7 @@ Mesh read_mesh(std::string_view bytes, MeshFormat format, const MeshReadOptions&
 
 // Whether `mesh` holds anything `format` cannot, so write_mesh must adapt a copy.
 static bool needs_fitting(const Mesh& mesh, const FormatCapabilities& caps) {
-    return (mesh.uv.present() && !caps.uv) || (mesh.normal.present() && !caps.normals) ||
+    return (mesh.uv.present() && !caps.uv) || (!mesh.extra_uvs.empty() && !caps.uv_sets) || (mesh.normal.present() && !caps.normals) ||
            (mesh.tangent.present() && !caps.tangents) ||
            (!caps.creases && (!mesh.creases.empty() || !mesh.corners.empty())) ||
            (!caps.polygons && !mesh.is_triangle_mesh());
@@ -90,6 +90,11 @@ static void fit_to_format(Mesh& mesh, MeshFormat format, Diagnostics& diag) {
             diag.warn(fmt::format("{} cannot hold {}: dropped", name, what));
         }
     };
+    if (!mesh.extra_uvs.empty() && (!caps.uv_sets || !caps.uv)) {
+        diag.warn(fmt::format("{} holds {} UV set: UV sets 1 to {} dropped", name, caps.uv ? "one" : "no",
+                              mesh.extra_uvs.size()));
+        mesh.extra_uvs.clear();
+    }
     drop(mesh.uv, caps.uv, "UVs");
     drop(mesh.normal, caps.normals, "normals");
     drop(mesh.tangent, caps.tangents, "tangents");
@@ -119,9 +124,11 @@ static void check_float32_range(const Mesh& mesh, MeshFormat format) {
             if (double x = (&mesh.positions[v].x)[k]; !fits_float32(x))
                 throw Error(ExitStatus::Unsupported, "",
                             fmt::format("{} stores float32, which cannot hold vertex {}'s {} = {}", title, v, kAxis[k], x));
-    const std::pair<const Channel*, const char*> channels[] = {
+    std::vector<std::pair<const Channel*, std::string>> channels = {
         {&mesh.uv, "UV"}, {&mesh.normal, "normal"}, {&mesh.tangent, "tangent"}};
-    for (auto [channel, name] : channels) {
+    for (size_t n = 1; n <= mesh.extra_uvs.size(); ++n)
+        channels.emplace_back(&mesh.extra_uvs[n - 1], fmt::format("UV set {}", n));
+    for (const auto& [channel, name] : channels) {
         if (!channel->present()) continue;
         for (size_t i = 0; i < channel->values.size(); ++i)
             if (!fits_float32(channel->values[i]))

@@ -139,7 +139,10 @@ private:
     // paths may hold spaces).
     std::string rest_of_line() {
         std::string out;
-        for (std::string_view t = in_.token(); !t.empty(); t = in_.token()) out += (out.empty() ? "" : " ") + std::string(t);
+        for (std::string_view t = in_.token(); !t.empty(); t = in_.token()) {
+            if (!out.empty()) out += ' ';
+            out += t;
+        }
         return out;
     }
 
@@ -150,7 +153,8 @@ private:
         std::string path;
         for (std::string_view t = in_.token(); !t.empty(); t = in_.token()) {
             if (!path.empty() || t.size() < 2 || t[0] != '-' || !std::isalpha(static_cast<unsigned char>(t[1]))) {
-                path += (path.empty() ? "" : " ") + std::string(t);
+                if (!path.empty()) path += ' ';
+                path += t;
                 continue;
             }
             option(t, ref, bump_scale);

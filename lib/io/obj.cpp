@@ -284,8 +284,10 @@ private:
     // may hold spaces, and exporters write one library per mtllib.
     std::string rest_of_line() {
         std::string out;
-        for (std::string_view t = in_.token(); !t.empty(); t = in_.token())
-            out += (out.empty() ? "" : " ") + std::string(t);
+        for (std::string_view t = in_.token(); !t.empty(); t = in_.token()) {
+            if (!out.empty()) out += ' ';
+            out += t;
+        }
         return out;
     }
 

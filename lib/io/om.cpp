@@ -15,7 +15,8 @@
 // The OM writer stores texcoords only per vertex and as floats, and skips
 // the standard halfedge properties, so UVs and normals travel as persistent
 // custom halfedge properties "meshtex:uv" (Vec2d) and "meshtex:normal"
-// (Vec3d), and creases as "meshtex:crease" / "meshtex:corner" (double).
+// (Vec3d), UV sets after the first as "meshtex:uv1", "meshtex:uv2", ...
+// (Vec2d), and creases as "meshtex:crease" / "meshtex:corner" (double).
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include "formats.h"
@@ -25,6 +26,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -147,7 +149,7 @@ ChunkHeader read_chunk_header(Cursor& in) {
 
 // Bytes per element of the properties meshtex writes, 0 for any other.
 size_t meshtex_value_size(const std::string& name) {
-    if (name == kUvProperty) return 16;
+    if (name == kUvProperty || (name.starts_with(kUvProperty) && name.size() > std::strlen(kUvProperty))) return 16;
     if (name == kNormalProperty) return 24;
     if (name == kOpenMeshCreaseProperty || name == kOpenMeshCornerProperty) return 8;
     return 0;
@@ -339,7 +341,11 @@ struct CustomProperties {
     OpenMesh::EPropHandleT<double> crease;
     OpenMesh::VPropHandleT<double> corner;
 
-    explicit CustomProperties(PolyMesh& pm) {
+    std::vector<OpenMesh::HPropHandleT<OpenMesh::Vec2d>> uv_sets;   // UV sets 1, 2, ... the file holds
+
+    CustomProperties(PolyMesh& pm, const OmContents& contents) {
+        for (size_t n = 1; contents.custom.count({kHalfedge, openmesh_uv_set_property(n)}); ++n)
+            pm.add_property(uv_sets.emplace_back(), openmesh_uv_set_property(n));
         pm.add_property(uv, kUvProperty);
         pm.add_property(normal, kNormalProperty);
         pm.add_property(crease, kOpenMeshCreaseProperty);
@@ -400,7 +406,7 @@ Mesh read_om(std::string_view bytes, const MeshReadOptions& options, Diagnostics
     PolyMesh pm;
     pm.request_vertex_normals();
     pm.request_vertex_texcoords2D();
-    const CustomProperties custom(pm);
+    const CustomProperties custom(pm, contents);
 
     OpenMesh::IO::Options found = OpenMesh::IO::Options::Binary | OpenMesh::IO::Options::VertexNormal |
                                   OpenMesh::IO::Options::VertexTexCoord | OpenMesh::IO::Options::Custom;
@@ -419,6 +425,8 @@ std::string write_om(const Mesh& mesh, const MeshWriteOptions&, Diagnostics& dia
     PolyMesh pm = to_openmesh(mesh, diag);
     if (pm.has_halfedge_texcoords2D()) add_persistent_copy(pm, kUvProperty, pm.halfedge_texcoords2D_pph());
     if (pm.has_halfedge_normals()) add_persistent_copy(pm, kNormalProperty, pm.halfedge_normals_pph());
+    for (size_t n = 1; n <= mesh.extra_uvs.size(); ++n)
+        make_persistent<OpenMesh::HPropHandleT<OpenMesh::Vec2d>>(pm, openmesh_uv_set_property(n).c_str());
     make_persistent<OpenMesh::EPropHandleT<double>>(pm, kOpenMeshCreaseProperty);
     make_persistent<OpenMesh::VPropHandleT<double>>(pm, kOpenMeshCornerProperty);
 

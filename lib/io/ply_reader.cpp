@@ -5,7 +5,8 @@
 // binary (either byte order). Texture coordinates follow the conventions of
 // MeshLab/vcglib: per vertex `u v` (or `s t`, `texture_u texture_v`,
 // `texture_s texture_t`), or a per-face list `texcoord` holding u v for each
-// corner of the face ("wedge" UVs, which keep seams).
+// corner of the face ("wedge" UVs, which keep seams). UV sets after the
+// first are per-vertex `s1 t1`, `s2 t2`, ... as meshtex's writer names them.
 //
 // Vertices meshtex's writer split at UV and normal seams carry
 // `meshtex_vertex`, the vertex each was copied from; the reader welds them
@@ -432,11 +433,13 @@ private:
     std::set<std::string> seen_;
 };
 
-enum VertexRole : uint8_t { X, Y, Z, NX, NY, NZ, U, V, SourceVertex, Unused };
+enum VertexRole : uint8_t { X, Y, Z, NX, NY, NZ, U, V, SourceVertex, ExtraUv, Unused };
 
 // Which vertex property feeds which role; normals and UVs only as complete sets.
 struct VertexLayout {
     std::vector<VertexRole> roles;     // per property
+    std::vector<uint32_t> extra_slot;  // per ExtraUv property: 2 * (set - 1) + component
+    size_t extra_uv_sets = 0;          // UV sets 1, 2, ... as `s1 t1`, `s2 t2`, ...
     bool has_position = false, has_normal = false, has_uv = false, has_source = false;
 };
 
@@ -459,6 +462,16 @@ VertexLayout vertex_layout(const Element& e, DropWarnings& drops) {
     layout.has_normal = assign({"nx", "ny", "nz"}, NX);
     layout.has_uv = assign({"u", "v"}, U) || assign({"s", "t"}, U) || assign({"texture_u", "texture_v"}, U) ||
                     assign({"texture_s", "texture_t"}, U);
+    layout.extra_slot.assign(e.properties.size(), 0);
+    for (;;) {   // UV sets after the first, in order up to the first missing one
+        const size_t set = layout.extra_uv_sets + 1;
+        const size_t s = find(fmt::format("s{}", set)), t = find(fmt::format("t{}", set));
+        if (s == e.properties.size() || t == e.properties.size()) break;
+        layout.roles[s] = layout.roles[t] = ExtraUv;
+        layout.extra_slot[s] = uint32_t(2 * (set - 1));
+        layout.extra_slot[t] = uint32_t(2 * (set - 1) + 1);
+        layout.extra_uv_sets = set;
+    }
     size_t source = find("meshtex_vertex");
     if (source < e.properties.size() && is_integer(e.properties[source].type)) {
         layout.roles[source] = SourceVertex;
@@ -473,6 +486,7 @@ VertexLayout vertex_layout(const Element& e, DropWarnings& drops) {
 struct PlyData {
     Mesh mesh;
     std::vector<double> vertex_uv, vertex_normal;
+    std::vector<std::vector<double>> vertex_extra_uvs;   // UV sets 1, 2, ...: 2 per vertex each
     std::vector<int64_t> source;       // meshtex_vertex, when the file has it
     bool has_vertex_uv = false, has_vertex_normal = false, has_face_texcoord = false;
     uint64_t vertex_count = 0;         // declared by the header; faces may come first
@@ -489,17 +503,24 @@ void read_vertices(const Element& e, Source& src, PlyData& data, DropWarnings& d
     if (layout.has_normal) data.vertex_normal.reserve(3 * e.count);
     if (layout.has_uv) data.vertex_uv.reserve(2 * e.count);
     if (layout.has_source) data.source.reserve(e.count);
+    data.vertex_extra_uvs.resize(layout.extra_uv_sets);
+    for (std::vector<double>& set : data.vertex_extra_uvs) set.reserve(2 * e.count);
     src.at.element = "vertex";
     double value[Unused + 1] = {};
+    std::vector<double> extra(2 * layout.extra_uv_sets);
     for (src.at.record = 0; src.at.record < e.count; ++src.at.record) {
         for (size_t i = 0; i < layout.roles.size(); ++i) {
             if (e.properties[i].list) src.skip(e.properties[i]);
+            else if (layout.roles[i] == ExtraUv) extra[layout.extra_slot[i]] = src.number(e.properties[i].type);
             else value[layout.roles[i]] = src.number(e.properties[i].type);
         }
         // Roles that are absent stay 0, so one check covers all.
-        if (!std::all_of(value, value + Unused, [](double x) { return std::isfinite(x); }))
+        if (!std::all_of(value, value + ExtraUv, [](double x) { return std::isfinite(x); }) ||
+            !std::all_of(extra.begin(), extra.end(), [](double x) { return std::isfinite(x); }))
             fail(options, fmt::format("non-finite value in vertex {}", src.at.record),
                  fmt::format("vertex {}", src.at.record));
+        for (size_t n = 0; n < layout.extra_uv_sets; ++n)
+            data.vertex_extra_uvs[n].insert(data.vertex_extra_uvs[n].end(), {extra[2 * n], extra[2 * n + 1]});
         data.mesh.positions.push_back({value[X], value[Y], value[Z]});
         if (layout.has_normal) data.vertex_normal.insert(data.vertex_normal.end(), {value[NX], value[NY], value[NZ]});
         if (layout.has_uv) data.vertex_uv.insert(data.vertex_uv.end(), {value[U], value[V]});
@@ -643,6 +664,9 @@ Mesh assemble(PlyData&& data, Diagnostics& diag) {
         mesh.normal.values = std::move(data.vertex_normal);
         mesh.normal.indices = mesh.face_vertices;
     }
+    if (mesh.uv.present())
+        for (std::vector<double>& set : data.vertex_extra_uvs)
+            mesh.extra_uvs.push_back(Channel{2, std::move(set), mesh.face_vertices});
     if (!data.source.empty()) weld_copies(data, diag);
     return std::move(mesh);
 }

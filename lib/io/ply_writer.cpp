@@ -14,20 +14,23 @@
 // back, exactly and without guessing from positions. Readers that do not know
 // it skip it, as they skip any scalar property they do not use.
 //
-// With MeshWriteOptions::ply_face_uvs, UVs go into MeshLab's per-face
-// `texcoord` lists instead (corner by corner, no splits for UV seams), and
-// only normal seams split vertices.
+// UV sets after the first are further vertex properties `s1 t1`, `s2 t2`,
+// ..., split on like the first. With MeshWriteOptions::ply_face_uvs, UV set 0
+// goes into MeshLab's per-face `texcoord` lists instead (corner by corner, no
+// splits for its seams), and only normal and further UV seams split vertices.
 #include "flat_index.h"
 #include "formats.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <bit>
 #include <cassert>
 #include <charconv>
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <string>
 #include <type_traits>
 
 namespace meshtex::io {
@@ -40,24 +43,35 @@ bool same_value(const Channel& channel, uint32_t a, uint32_t b) {
     return a == b || std::memcmp(channel.value(a), channel.value(b), channel.dimension * sizeof(double)) == 0;
 }
 
+// A channel written per output vertex, and the value each vertex takes.
+struct VertexChannel {
+    const Channel* channel;
+    std::vector<std::string> names;   // one property per component
+    std::vector<uint32_t> value;      // output vertex -> value index, kNone: unreferenced
+};
+
 // What the file holds: the mesh's vertices followed by the copies split off
 // at seams, one output vertex per corner, and per output vertex at most one
-// normal and one UV. Without splits the mesh's own arrays are used, so the
-// common case copies nothing.
+// value of each channel written per vertex. Without splits the mesh's own
+// arrays are used, so the common case copies nothing.
 struct Layout {
     size_t mesh_vertices = 0;
     std::vector<uint32_t> copies;              // output vertex mesh_vertices + i copies vertex copies[i]
     std::vector<uint32_t> split_corners;       // corner -> output vertex, only after splitting
     const uint32_t* corner_vertex = nullptr;   // split_corners or the mesh's face_vertices
     size_t corner_count = 0;
-    std::vector<uint32_t> vertex_normal;       // output vertex -> normal value, kNone: unreferenced; empty: no normals
-    std::vector<uint32_t> vertex_uv;           // likewise for UVs; empty with face_texcoords
-    bool face_texcoords = false;               // UVs per corner in a face list
+    std::vector<VertexChannel> vertex_channels;  // normal, then the UV sets written per vertex, in file order
+    bool face_texcoords = false;               // UV set 0 per corner in a face list
     bool wide_counts = false;                  // a list longer than 255: int list counts
 
     size_t vertex_count() const { return mesh_vertices + copies.size(); }
     uint32_t source(size_t v) const { return v < mesh_vertices ? uint32_t(v) : copies[v - mesh_vertices]; }
     bool split() const { return !copies.empty(); }
+    size_t doubles_per_vertex() const {
+        size_t n = 3;
+        for (const VertexChannel& c : vertex_channels) n += size_t(c.channel->dimension);
+        return n;
+    }
 };
 
 // The channel's value of each mesh vertex, or nullopt when two corners of
@@ -72,48 +86,59 @@ std::optional<std::vector<uint32_t>> per_vertex_values(const Mesh& mesh, const C
     return value;
 }
 
-// The bits of a corner's value in `channel`, or nothing when it is not split on.
-void put_bits(const Channel* channel, size_t corner, uint64_t* out) {
-    if (!channel) return;
-    const double* value = channel->value(channel->indices[corner]);
-    for (int k = 0; k < channel->dimension; ++k) out[k] = std::bit_cast<uint64_t>(value[k]);
+// One id per value index of `channel`, equal for bit-identical values, so
+// corners compare by id. Cost: one hash insert per value.
+std::vector<uint32_t> value_ids(const Channel& channel) {
+    FlatIndex<uint64_t, 4> index(channel.value_count());
+    std::vector<uint32_t> ids(channel.value_count());
+    for (size_t i = 0; i < ids.size(); ++i) {
+        FlatIndex<uint64_t, 4>::Key key{};
+        std::memcpy(key.data(), channel.value(i), sizeof(double) * size_t(channel.dimension));
+        ids[i] = index.insert(key).first;
+    }
+    return ids;
 }
 
-// Gives each distinct (uv, normal) pair among a vertex's corners its own copy
-// of the vertex (bit-identical values are one pair). The first pair met, in
-// corner order, keeps the vertex's index; further copies are appended in the
-// order they are met, so the layout depends on the mesh alone. `uv` and
-// `normal` are the channels to split on (null: not split on). Cost: one hash
-// insert per corner. Returns how many mesh vertices were split.
-size_t split_at_seams(const Mesh& mesh, const Channel* uv, const Channel* normal, Layout& layout) {
+// Gives each distinct tuple of values (bit-identical values are one) of the
+// per-vertex channels among a vertex's corners its own copy of the vertex.
+// The first tuple met, in corner order, keeps the vertex's index; further
+// copies are appended in the order they are met, so the layout depends on
+// the mesh alone. A vertex's copies are chained, so a corner finds its copy
+// in a comparison or two. Returns how many mesh vertices were split.
+size_t split_at_seams(const Mesh& mesh, Layout& layout) {
+    const size_t width = layout.vertex_channels.size();
+    std::vector<std::vector<uint32_t>> ids;
+    for (VertexChannel& vc : layout.vertex_channels) {
+        ids.push_back(value_ids(*vc.channel));
+        vc.value.assign(layout.mesh_vertices, kNone);
+    }
     layout.split_corners.resize(layout.corner_count);
     layout.corner_vertex = layout.split_corners.data();
-    if (uv) layout.vertex_uv.assign(layout.mesh_vertices, kNone);
-    if (normal) layout.vertex_normal.assign(layout.mesh_vertices, kNone);
-    std::vector<bool> claimed(layout.mesh_vertices, false), copied(layout.mesh_vertices, false);
-    FlatIndex<uint64_t, 6> pairs(layout.mesh_vertices + layout.mesh_vertices / 4);   // key: vertex, u, v, nx, ny, nz
-    std::vector<uint32_t> output_of_pair;
+    std::vector<uint32_t> first_copy(layout.mesh_vertices, kNone), next_copy(layout.mesh_vertices, kNone);
+    std::vector<uint32_t> copy_key(layout.mesh_vertices * width), key(width);
+    std::vector<bool> copied(layout.mesh_vertices, false);
     for (size_t c = 0; c < layout.corner_count; ++c) {
-        uint32_t w = mesh.face_vertices[c];
-        FlatIndex<uint64_t, 6>::Key key{w, 0, 0, 0, 0, 0};
-        put_bits(uv, c, &key[1]);
-        put_bits(normal, c, &key[3]);
-        auto [pair, inserted] = pairs.insert(key);
-        if (inserted) {
-            uint32_t out = w;
-            if (claimed[w]) {
+        const uint32_t w = mesh.face_vertices[c];
+        for (size_t k = 0; k < width; ++k) key[k] = ids[k][layout.vertex_channels[k].channel->indices[c]];
+        uint32_t out = first_copy[w];
+        while (out != kNone && !std::equal(key.begin(), key.end(), copy_key.begin() + size_t(out) * width))
+            out = next_copy[out];
+        if (out == kNone) {
+            out = w;
+            if (first_copy[w] != kNone) {
                 out = uint32_t(layout.vertex_count());
                 layout.copies.push_back(w);
                 copied[w] = true;
-                if (uv) layout.vertex_uv.push_back(kNone);
-                if (normal) layout.vertex_normal.push_back(kNone);
+                next_copy.push_back(kNone);
+                copy_key.resize(copy_key.size() + width);
+                for (VertexChannel& vc : layout.vertex_channels) vc.value.push_back(kNone);
             }
-            claimed[w] = true;
-            if (uv) layout.vertex_uv[out] = uv->indices[c];
-            if (normal) layout.vertex_normal[out] = normal->indices[c];
-            output_of_pair.push_back(out);
+            next_copy[out] = first_copy[w];
+            first_copy[w] = out;
+            std::copy(key.begin(), key.end(), copy_key.begin() + size_t(out) * width);
+            for (VertexChannel& vc : layout.vertex_channels) vc.value[out] = vc.channel->indices[c];
         }
-        layout.split_corners[c] = output_of_pair[pair];
+        layout.split_corners[c] = out;
     }
     return size_t(std::count(copied.begin(), copied.end(), true));
 }
@@ -123,27 +148,37 @@ std::string seam_kinds(bool uv, bool normal) {
     return uv && normal ? "UV and normal" : uv ? "UV" : "normal";
 }
 
+// The channels written per vertex: the normal, UV set 0 unless it goes to
+// face lists, and the further UV sets (`s1 t1`, `s2 t2`, ...).
+std::vector<VertexChannel> vertex_channels(const Mesh& mesh, bool face_texcoords) {
+    std::vector<VertexChannel> channels;
+    if (mesh.normal.present()) channels.push_back({&mesh.normal, {"nx", "ny", "nz"}, {}});
+    if (mesh.uv.present() && !face_texcoords) channels.push_back({&mesh.uv, {"s", "t"}, {}});
+    for (size_t n = 1; n <= mesh.extra_uvs.size(); ++n)
+        channels.push_back({&mesh.extra_uvs[n - 1], {fmt::format("s{}", n), fmt::format("t{}", n)}, {}});
+    return channels;
+}
+
 Layout plan_layout(const Mesh& mesh, const MeshWriteOptions& options, Diagnostics& diag) {
     Layout layout;
     layout.mesh_vertices = mesh.vertex_count();
     layout.corner_vertex = mesh.face_vertices.data();
     layout.corner_count = mesh.corner_count();
     layout.face_texcoords = mesh.uv.present() && options.ply_face_uvs;
-    const Channel* uv_channel = mesh.uv.present() && !layout.face_texcoords ? &mesh.uv : nullptr;
-    const Channel* normal_channel = mesh.normal.present() ? &mesh.normal : nullptr;
-    std::optional<std::vector<uint32_t>> uv, normal;
-    if (uv_channel) uv = per_vertex_values(mesh, *uv_channel);
-    if (normal_channel) normal = per_vertex_values(mesh, *normal_channel);
-    bool uv_seams = uv_channel && !uv, normal_seams = normal_channel && !normal;
+    layout.vertex_channels = vertex_channels(mesh, layout.face_texcoords);
+    bool uv_seams = false, normal_seams = false, split_uvs = false;
+    for (VertexChannel& vc : layout.vertex_channels) {
+        const bool normal = vc.channel == &mesh.normal;
+        split_uvs |= !normal;
+        if (auto values = per_vertex_values(mesh, *vc.channel)) vc.value = std::move(*values);
+        else (normal ? normal_seams : uv_seams) = true;
+    }
     if (uv_seams || normal_seams) {
-        size_t split = split_at_seams(mesh, uv_channel, normal_channel, layout);
+        size_t split = split_at_seams(mesh, layout);
         diag.warn(fmt::format("ply stores one {} per vertex: {} vertices split at {} seams ({} written; meshtex "
                               "welds them back on reading, other programs see the seams as cuts)",
-                              seam_kinds(uv_channel, normal_channel), split, seam_kinds(uv_seams, normal_seams),
+                              seam_kinds(split_uvs, mesh.normal.present()), split, seam_kinds(uv_seams, normal_seams),
                               layout.vertex_count()));
-    } else {
-        if (uv) layout.vertex_uv = std::move(*uv);
-        if (normal) layout.vertex_normal = std::move(*normal);
     }
     // uchar list counts hold 255: the corners, or twice the corners for texcoords.
     uint32_t widest = layout.face_texcoords ? 127 : 255;
@@ -160,8 +195,8 @@ std::string write_header(const Mesh& mesh, const Layout& layout, const MeshWrite
         h += "comment meshtex_vertex: the vertex a copy split off at a seam was copied from\n";
     h += fmt::format("element vertex {}\nproperty double x\nproperty double y\nproperty double z\n",
                      layout.vertex_count());
-    if (!layout.vertex_normal.empty()) h += "property double nx\nproperty double ny\nproperty double nz\n";
-    if (!layout.vertex_uv.empty()) h += "property double s\nproperty double t\n";
+    for (const VertexChannel& vc : layout.vertex_channels)
+        for (const std::string& name : vc.names) h += fmt::format("property double {}\n", name);
     if (layout.split()) h += "property int meshtex_vertex\n";
     const char* count = layout.wide_counts ? "int" : "uchar";
     h += fmt::format("element face {}\nproperty list {} int vertex_indices\n", mesh.face_count(), count);
@@ -183,10 +218,8 @@ template <class Emit, class EmitIndex>
 void emit_vertex(const Mesh& mesh, const Layout& layout, size_t v, Emit&& emit, EmitIndex&& emit_index) {
     const Vec3& p = mesh.positions[layout.source(v)];
     emit(p.x), emit(p.y), emit(p.z);
-    if (!layout.vertex_normal.empty())
-        for (int k = 0; k < 3; ++k) emit(component(mesh.normal, layout.vertex_normal[v], k));
-    if (!layout.vertex_uv.empty())
-        for (int k = 0; k < 2; ++k) emit(component(mesh.uv, layout.vertex_uv[v], k));
+    for (const VertexChannel& vc : layout.vertex_channels)
+        for (int k = 0; k < vc.channel->dimension; ++k) emit(component(*vc.channel, vc.value[v], k));
     if (layout.split()) emit_index(layout.source(v));
 }
 
@@ -216,8 +249,7 @@ private:
 };
 
 std::string write_binary(const Mesh& mesh, const Layout& layout, std::string out) {
-    size_t doubles_per_vertex = 3 + (layout.vertex_normal.empty() ? 0 : 3) + (layout.vertex_uv.empty() ? 0 : 2);
-    size_t vertex_size = doubles_per_vertex * 8 + (layout.split() ? 4 : 0);
+    size_t vertex_size = layout.doubles_per_vertex() * 8 + (layout.split() ? 4 : 0);
     size_t count_size = layout.wide_counts ? 4 : 1;
     size_t lists = layout.face_texcoords ? 2 : 1;
     size_t header_size = out.size();

@@ -61,6 +61,10 @@ SubdivideResult subdivide_to_tolerance(const Mesh& mesh, const SubdivideOptions&
         mesh.normal.present() || options.limit_normals, name);
 
     result.mesh = std::move(tessellation.mesh);
+    if (!mesh.extra_uvs.empty())
+        diag.warn(fmt::format("the adaptive tessellation carries UV set 0 only: UV sets 1 to {} dropped (subdivide "
+                              "by --levels to keep them)",
+                              mesh.extra_uvs.size()));
     result.angle_creases = tessellation.angle_creases;
     result.max_distance = tessellation.max_error;
     result.tolerance_met = tessellation.met;

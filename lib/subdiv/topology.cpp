@@ -135,6 +135,13 @@ Topology describe_topology(const Mesh& mesh, const SubdivideOptions& options, co
         t.normal_channel = int(t.channels.size());
         t.channels.push_back(fvar_channel(mesh.normal, t.normal_indices));
     }
+    // Each set's indices are a vector of their own, which keeps its buffer
+    // (that the channel points at) when the outer vector grows.
+    t.extra_uv_indices.resize(mesh.extra_uvs.size());
+    for (size_t n = 0; n < mesh.extra_uvs.size(); ++n) {
+        t.extra_uv_channels.push_back(int(t.channels.size()));
+        t.channels.push_back(fvar_channel(mesh.extra_uvs[n], t.extra_uv_indices[n]));
+    }
 
     Far::TopologyDescriptor& d = t.descriptor;
     d.numVertices = int(mesh.vertex_count());

@@ -30,6 +30,8 @@ struct Topology {
     std::vector<Far::Index> uv_indices, normal_indices;
     std::vector<Far::TopologyDescriptor::FVarChannel> channels;
     int uv_channel = -1, normal_channel = -1;   // face-varying channel numbers, -1 absent
+    std::vector<std::vector<Far::Index>> extra_uv_indices;   // UV sets 1, 2, ... (Mesh::extra_uvs)
+    std::vector<int> extra_uv_channels;                       // their face-varying channel numbers
     double max_finite_sharpness = 0;            // largest crease or corner value below infinite
     Far::TopologyDescriptor descriptor;
 };

@@ -255,6 +255,12 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
                                    topology.uv_channel).second;
         copy_channel(out_level, topology.uv_channel, uv, out.uv);
     }
+    out.extra_uvs.assign(mesh.extra_uvs.size(), Channel{2, {}, {}});
+    for (size_t n = 0; n < mesh.extra_uvs.size(); ++n) {
+        auto uv = refine_values<2>(*refiner, result.levels, result.levels, channel_values<2>(mesh.extra_uvs[n]),
+                                   topology.extra_uv_channels[n]).second;
+        copy_channel(out_level, topology.extra_uv_channels[n], uv, out.extra_uvs[n]);
+    }
     if (topology.normal_channel >= 0 && !options.limit_normals) {
         auto normals = refine_values<3>(*refiner, result.levels, result.levels, channel_values<3>(mesh.normal),
                                         topology.normal_channel).second;

@@ -71,7 +71,7 @@ size_t split_faces_at_axis(Mesh& mesh, const std::vector<uint32_t>& split, Vec3 
         }
     if (count == 0) return 0;
     std::vector<Channel*> channels;
-    for (Channel* channel : {&mesh.uv, &mesh.normal, &mesh.tangent})
+    for (Channel* channel : corner_channels(mesh))
         if (channel->present()) channels.push_back(channel);
 
     std::vector<uint32_t> offsets{0}, vertices;

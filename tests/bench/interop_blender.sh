@@ -7,8 +7,12 @@
 # OBJ and STL, imports each with `blender -b --factory-startup --python
 # blender_import.py`, and compares Blender's polygons, UV layers and the UV
 # of every corner with what meshtex wrote (tests/e2e/lib/obj_corners.py).
-# Prints a Markdown table; exits 1 if Blender misreads a default PLY or an
-# OBJ, 0 (with a message) when blender is not on PATH. The --ply-face-uvs
+# Then it packs finished assets (GLB, external glTF, OBJ + MTL, and a GLB
+# with a lightmap UV set carrying the occlusion map) and imports each with
+# blender_asset.py: the images must reach the Principled BSDF, decoded, and
+# the lightmap asset must have two UV layers with the occlusion on the
+# second. Prints Markdown tables; exits 1 if Blender misreads a default PLY,
+# an OBJ or an asset, 0 (with a message) when blender is not on PATH. The --ply-face-uvs
 # row is information: Blender does not read per-face texcoord lists.
 # Usage: tests/bench/interop_blender.sh [BUILD_DIR] [SHARED_DATA_DIR]
 set -uo pipefail
@@ -58,5 +62,48 @@ for mesh in $meshes; do
     [[ $polygons == "$want" ]] || { [[ $file == *.face-uvs.ply ]] || failed=1; }
     echo "| $file | $polygons ($want) | $vertices | $layers | $agree |"
   done
+done
+
+# Finished assets: a packed GLB, an external glTF, OBJ + MTL, and a GLB with
+# a lightmap set whose occlusion map is bound to it. Blender must connect
+# the base colour and normal images (decoded, at their size) and, for the
+# lightmap asset, read two UV layers with the occlusion on the second.
+"$bin/meshtex-atlas" -q --replace cube.obj -o atlas.obj
+"$bin/meshtex-bake" -q atlas.obj --texture marble --ramp marble --size 128 -o marble.png
+"$bin/meshtex-normalmap" -q "$source_dir/samples/bumps.png" --mesh atlas.obj --height-range 0.05 -o normal.png
+mkdir -p external objasset
+"$bin/meshtex-pack" -q atlas.obj --base-color marble.png --normal normal.png -o asset.glb
+"$bin/meshtex-pack" -q atlas.obj --base-color marble.png --normal normal.png --external -o external/asset.gltf
+"$bin/meshtex-pack" -q atlas.obj --base-color marble.png --normal normal.png -o objasset/asset.obj
+"$bin/meshtex-atlas" -q asset.glb --uv-set 1 --resolution 256 -o lightmapped.glb
+"$bin/meshtex-pack" -q lightmapped.glb --base-color marble.png --occlusion marble.png --occlusion-uv-set 1 -o ao.glb
+echo
+echo "| asset | polygons | UV layers | base colour image | normal image | occlusion image (UV layer) |"
+echo "|---|---|---|---|---|---|"
+for file in asset.glb external/asset.gltf objasset/asset.obj ao.glb; do
+  line=$("$blender" -b --factory-startup --python "$here/blender_asset.py" -- "$file" 2>/dev/null | grep '^ASSET ') ||
+    { echo "| $file | import failed | | | | |"; failed=1; continue; }
+  python3 - "$file" "${line#ASSET }" <<'PY' || failed=1
+import json, sys
+file, report = sys.argv[1], json.loads(sys.argv[2])
+slots = {}
+for material in report["materials"].values():
+    slots.update(material)
+def cell(name, layer=False):
+    s = slots.get(name)
+    if not s:
+        return "-"
+    text = f'{s["image"]} {s["size"][0]}x{s["size"][1]} {s["colorspace"]}'
+    return text + (f' ({s["uv"] or "default"})' if layer else "")
+print(f'| {file} | {report["polygons"]} | {", ".join(report["uv_layers"])} | {cell("Base Color")} | '
+      f'{cell("Normal")} | {cell("Occlusion", True)} |')
+ok = report["polygons"] > 0 and slots.get("Base Color", {}).get("size") == [128, 128]
+if file != "ao.glb":
+    ok = ok and "Normal" in slots and len(report["uv_layers"]) == 1
+else:
+    occlusion = slots.get("Occlusion", {})
+    ok = ok and len(report["uv_layers"]) == 2 and occlusion.get("uv") == report["uv_layers"][1]
+sys.exit(0 if ok else 1)
+PY
 done
 exit $failed

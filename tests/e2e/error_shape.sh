@@ -32,10 +32,11 @@ oiiotool --pattern constant:color=0.5 8x8 1 -o height.png 2>/dev/null || cp "$SA
 # a space-separated list of the files that an error may name.
 check_run() {
   local program=$1 names=$2; shift 3
+  rm -f out.glb
   timeout 30 "$@" >out.txt 2>err.txt
   local status=$? label="$program ${*:2}"
   case $status in
-    0|1) ;;
+    0|1) [ -f out.glb ] && cp out.glb "written/$checked.glb" ;;
     2) fail "$label: exit 2 (usage) for a problem of the input: $(head -c 300 err.txt)"; return ;;
     3|4|5)
       if [ "$program" = meshtex-check ]; then
@@ -60,6 +61,7 @@ check_run() {
 }
 
 checked=0
+mkdir -p written   # every GLB a run wrote, for the glTF-Validator at the end
 for input in $corpus; do
   for output in obj ply stl glb drc; do
     check_run meshtex-convert "$input out.$output" -- meshtex-convert "$input" -o out.$output
@@ -89,6 +91,9 @@ for profile in profile.txt empty.obj garbage.obj missing.obj; do
   check_run meshtex-revolve "$profile out.obj" -- meshtex-revolve "$profile" -o out.obj
 done
 [ "$checked" -gt 180 ] && pass "$checked runs over the corpus keep the contract" || fail "only $checked runs checked"
+written=$(ls written)
+[ -n "$written" ] && validate_gltf "the $(echo $written | wc -w) GLBs the corpus runs wrote" written/*.glb ||
+  fail "no run wrote a GLB"
 
 # The specific outcomes of the cases the sweep found.
 expect_status 0 "cylinder on coordinates whose squares overflow" -- meshtex-uv squares-overflow.obj --map cylinder -o out.obj

@@ -14,6 +14,7 @@ mesh="$SAMPLES/cube.obj"
   echo "skip: $DATA/meshes/punctured-torus.obj is absent, using the sample cube"
 
 meshtex-convert -q "$mesh" -o ref.glb && meshtex-convert -q ref.glb -o ref.obj || fail "reference"
+validate_gltf "the plain reference GLB" ref.glb
 for ext in glb gltf; do
   expect_status 0 "--draco writes $ext" -- meshtex-convert ref.glb -o d.$ext --draco --report r.$ext.json
   expect_status 0 "meshtex-info reads the Draco $ext" -- meshtex-info d.$ext
@@ -39,6 +40,7 @@ if [ -d "$VALIDATOR" ] && command -v node >/dev/null; then
       process.exit(r.issues.numErrors + r.issues.numWarnings ? 1 : 0);
     });' "$VALIDATOR" d.glb >val.txt 2>&1 && pass "validator: $(cat val.txt)" || fail "validator: $(cat val.txt)"
 else echo "skip: no glTF-Validator in .oracle"; fi
+validate_gltf "the --draco .gltf" d.gltf
 expect_status 2 "--draco with an OBJ output" -- meshtex-convert "$SAMPLES/cube.obj" -o x.obj --draco
 expect_status 2 "--draco with --meshopt" -- meshtex-convert "$SAMPLES/cube.obj" -o x.glb --draco --meshopt
 finish

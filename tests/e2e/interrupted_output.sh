@@ -59,6 +59,7 @@ if start_held_run; then
     meshtex-normalmap height.png --mesh "$SAMPLES/cube.obj" --write-tangents tangents.glb -o normals.png -q
   [ -z "$(temporaries)" ] && pass "the next run removed the killed run's temporary" ||
     fail "still there: $(temporaries)"
+  validate_gltf "the tangent GLB after a killed run" tangents.glb
 else
   fail "SIGKILL: no temporary appeared"; kill -KILL "$held" 2>/dev/null
 fi

@@ -71,10 +71,10 @@ json_get sub.gltf 'all(p.get("material") == 0 for p in d["meshes"][0]["primitive
   grep -q True && pass "subdivided glTF binds the normal map" || fail "sub.gltf: $(head -c 600 sub.gltf)"
 validate_gltf "subdivided, converted glTF (tangents computed)" --forbid UNUSED_OBJECT --forbid UNUSED_MESH_TANGENT sub.gltf
 expect_status 0 "new UVs on a textured mesh" -- meshtex-uv --map box --replace cube.glb -o box.glb
-grep -q "no longer fit the new ones" err.txt && pass "warns that the textures no longer fit" || fail "no warning: $(cat err.txt)"
+grep -q "no longer fit the new one" err.txt && pass "warns that the textures no longer fit" || fail "no warning: $(cat err.txt)"
 
 expect_status 0 "an atlas on a textured OBJ" -- meshtex-atlas --replace objout/cube.obj -o objout/atlas.obj
-grep -q "no longer fit the new ones" err.txt && grep -q '^usemtl' objout/atlas.obj && [ -f objout/atlas.mtl ] &&
+grep -q "no longer fit the new one" err.txt && grep -q '^usemtl' objout/atlas.obj && [ -f objout/atlas.mtl ] &&
   pass "atlas warns and keeps the material" || fail "atlas: $(cat err.txt)"
 expect_status 0 "displace a textured OBJ" -- meshtex-displace objout/cube.obj --height bumps.png --levels 1 --scale 0.01 -o objout/bumpy.obj
 grep -q '^usemtl' objout/bumpy.obj && pass "displaced faces keep the material" || fail "no usemtl in bumpy.obj"

@@ -362,5 +362,44 @@ TEST(Uniform, AdaptiveFacetsInheritTheirFacesMaterial) {
     expect_materials_by_side(refine(two_materials(), options).mesh);
 }
 
+// A second UV set refines by the same face-varying rules as the first: a
+// copy of set 0 shifted by a constant and with its values numbered in
+// reverse (other indices, the same seams) comes out as set 0 shifted, at
+// every corner of every level.
+TEST(SubdivideUniform, FurtherUvSetsRefineLikeTheFirst) {
+    Mesh cube = seamed_quad_cube();
+    Channel shifted = cube.uv;
+    const size_t n = shifted.value_count();
+    for (size_t i = 0; i < n; ++i)
+        for (int k = 0; k < 2; ++k) shifted.values[2 * (n - 1 - i) + k] = cube.uv.values[2 * i + k] + 0.25;
+    for (uint32_t& index : shifted.indices) index = uint32_t(n - 1 - index);
+    cube.extra_uvs = {shifted};
+    for (int levels : {1, 3}) {
+        const Mesh out = refine(cube, with_levels(levels)).mesh;
+        ASSERT_EQ(out.extra_uvs.size(), 1u);
+        EXPECT_EQ(find_mesh_defect(out), "");
+        const std::vector<double> set0 = testing::corner_values(out, out.uv);
+        const std::vector<double> set1 = testing::corner_values(out, out.extra_uvs[0]);
+        ASSERT_EQ(set1.size(), set0.size());
+        for (size_t i = 0; i < set0.size(); ++i) EXPECT_NEAR(set1[i], set0[i] + 0.25, 1e-12) << "level " << levels;
+        EXPECT_EQ(out.extra_uvs[0].value_count(), out.uv.value_count());
+    }
+}
+
+// The adaptive tessellation keeps UV set 0 only, and says so.
+TEST(SubdivideUniform, ToleranceDropsFurtherUvSetsWithAWarning) {
+    Mesh cube = seamed_quad_cube();
+    cube.extra_uvs = {cube.uv};
+    subdiv::SubdivideOptions options;
+    options.tolerance = 0.01;
+    Diagnostics diag;
+    const Mesh out = subdiv::subdivide(cube, options, "cube.obj", diag).mesh;
+    EXPECT_TRUE(out.extra_uvs.empty());
+    EXPECT_TRUE(out.uv.present());
+    bool warned = false;
+    for (const std::string& w : diag.warnings) warned |= w.find("UV sets 1 to 1 dropped") != std::string::npos;
+    EXPECT_TRUE(warned);
+}
+
 }  // namespace
 }  // namespace meshtex

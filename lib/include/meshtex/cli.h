@@ -228,6 +228,32 @@ CLI::Option* add_choice(CLI::App& app, const std::string& flag, T& value,
 }
 
 // ===========================================================================
+// --uv-set N (lib/cli/uv_set_flag.cpp): which of a mesh's UV sets a program
+// reads, or writes (meshtex-atlas, meshtex-uv). The program swaps the set in
+// as the mesh's `uv` after reading and back before writing, so the library
+// works on `uv` alone and the file keeps its set order.
+
+// What the chosen set is for.
+enum class UvSetUse {
+    Read,    // the set must exist
+    Write,   // the set may also be one past the last: a new set is added
+};
+
+// Adds --uv-set N (default 0) to `app`, for `use`.
+CLI::Option* add_uv_set_flag(CLI::App& app, uint32_t& set, UvSetUse use);
+
+// Swaps UV set `set` of `mesh` (read from `file`) into mesh.uv
+// (swap_uv_sets). Error(InvalidInput, file) when the mesh lacks the set:
+// "has 1 UV set: --uv-set 2 names none (0 to 0)"; with UvSetUse::Write
+// one past the last is allowed, except on a mesh without UVs (set 0 first).
+void select_uv_set(Mesh& mesh, uint32_t set, UvSetUse use, const std::string& file);
+
+// Undoes select_uv_set before the mesh is written (a second swap); nothing
+// when the program's result no longer has the set's slot (an adaptive
+// tessellation keeps UV set 0 only, and says so).
+void restore_uv_sets(Mesh& mesh, uint32_t set);
+
+// ===========================================================================
 // Output image flags (lib/cli/output_image_flags.cpp): --size, and the
 // encoding that --image-format, --bits and the image's content choose, as
 // the image-writing programs (render, bake, normalmap) read them.

@@ -101,6 +101,9 @@ struct Mesh {
     Channel uv{2, {}, {}};          // UV origin bottom left (OBJ convention)
     Channel normal{3, {}, {}};
     Channel tangent{4, {}, {}};     // xyz + handedness sign (MikkTSpace)
+    // UV sets after the first (`uv` is set 0): glTF's TEXCOORD_1, 2, ..., a
+    // lightmap set. Each is a present 2-D channel; see uv_set().
+    std::vector<Channel> extra_uvs;
 
     std::vector<EdgeCrease> creases;
     std::vector<VertexCorner> corners;
@@ -124,9 +127,28 @@ struct Mesh {
     bool is_triangle_mesh() const;
 };
 
+// The mesh's per-corner channels: uv, normal, tangent, then the extra UV
+// sets. Code that rebuilds corners (fans, splits, face selections) carries
+// every one of them through this list, so a new channel cannot be missed.
+std::vector<Channel*> corner_channels(Mesh& mesh);
+std::vector<const Channel*> corner_channels(const Mesh& mesh);
+
+// The number of UV sets: 0 without UVs, else 1 + extra_uvs.size().
+size_t uv_set_count(const Mesh& mesh);
+// UV set n: set 0 is mesh.uv, set n > 0 is extra_uvs[n - 1]. Precondition:
+// n < uv_set_count(mesh) (or n == 0).
+const Channel& uv_set(const Mesh& mesh, size_t n);
+// Makes UV set n the mesh's `uv` by exchanging it with set 0, so code that
+// reads or writes `uv` works on set n; a second call with the same n
+// restores the order. n == uv_set_count(mesh) (and n > 0) first appends an
+// empty set, so a program can write a new set n there and swap it into
+// place (meshtex-atlas --uv-set 1). Precondition: n <= uv_set_count(mesh).
+void swap_uv_sets(Mesh& mesh, size_t n);
+
 // Checks the structural invariants every reader must establish: offsets
 // monotonic from 0, faces of 3 or more corners, indices in range, channel
-// index arrays empty or one per corner, values finite, crease and corner
+// index arrays empty or one per corner, extra UV sets 2-D, present and only
+// beside a present uv, values finite, crease and corner
 // vertices in range, face_material empty or one index per face below
 // materials.size(). Returns an empty string when valid, else what is wrong
 // (with the first offending element) for the caller to put in an Error.
@@ -138,8 +160,9 @@ std::string find_mesh_defect(const Mesh& mesh);
 // Cost O(corners). Returns how many faces were split.
 size_t triangulate(Mesh& mesh);
 
-// Whether a material the mesh's faces use has a texture bound.
-bool has_bound_textures(const Mesh& mesh);
+// Whether a material the mesh's faces use has a texture bound (to UV set
+// `uv_set` when given).
+bool has_bound_textures(const Mesh& mesh, std::optional<uint32_t> uv_set = std::nullopt);
 
 // Unit area-weighted vertex normals: each face adds its vector area
 // (Newell's method, so non-planar polygons count fairly) to its vertices.

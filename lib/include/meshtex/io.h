@@ -30,6 +30,7 @@ struct FormatCapabilities {
     bool normal_seams;       // normals per corner: a hard edge costs no vertex split
     bool isolated_vertices;  // vertices no face uses are kept
     bool float64;            // values stored as doubles, so round trips are exact
+    bool uv_sets;            // UV sets after the first (Mesh::extra_uvs)
 };
 
 // One entry of the mesh format registry (lib/io/format_registry.cpp), which
@@ -182,7 +183,8 @@ MeshFiles write_mesh_files(const Mesh& mesh, MeshFormat format, const MeshWriteO
 
 // The largest position and UV differences between two meshes with the same
 // corners in the same order (or, when faces were reordered, matched by
-// nearest corner): used to report Draco's quantization error.
+// nearest corner): used to report Draco's quantization error. The UV
+// difference is the largest over the UV sets both meshes have.
 struct MeshDifference {
     double max_position_error = 0;
     double max_uv_error = 0;

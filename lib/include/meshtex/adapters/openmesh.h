@@ -27,6 +27,10 @@ using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<OpenMeshTraits>;
 inline constexpr const char* kOpenMeshCreaseProperty = "meshtex:crease";
 inline constexpr const char* kOpenMeshCornerProperty = "meshtex:corner";
 
+// The name of the halfedge property (OpenMesh::Vec2d) that carries UV set n
+// for n >= 1 (Mesh::extra_uvs[n - 1]): "meshtex:uv1", "meshtex:uv2", ...
+std::string openmesh_uv_set_property(size_t n);
+
 // Builds the OpenMesh view of `mesh`. Vertex i and face f of the result are
 // vertex i and face f of `mesh`. UVs and normals become halfedge texcoords
 // and halfedge normals (the halfedge pointing at a corner's vertex inside
@@ -41,7 +45,8 @@ PolyMesh to_openmesh(const Mesh& mesh, Diagnostics& diag);
 
 // Converts back: positions, faces in order, halfedge (else vertex)
 // texcoords and normals as face-varying channels with identical values
-// shared, creases from the properties above. Vertices duplicated by
+// shared, creases and UV sets 1, 2, ... (up to the first missing) from the
+// properties above. Vertices duplicated by
 // to_openmesh stay duplicated. Preconditions: consistent halfedge loops and
 // no deleted elements (garbage_collection() done).
 Mesh from_openmesh(const PolyMesh& polymesh);
