@@ -35,14 +35,10 @@ set_property(TARGET draco::draco APPEND PROPERTY
 find_package(meshoptimizer CONFIG REQUIRED)
 
 # OpenSubdiv 3.5.0's config references libosdCPU.a / libosdGPU.a, which
-# libosd-dev does not ship, so find_package(OpenSubdiv) is a hard error.
-# Find the header and the shared CPU library directly.
-find_path(OSD_INCLUDE_DIR opensubdiv/version.h REQUIRED)
-find_library(OSD_CPU_LIBRARY osdCPU REQUIRED)
-add_library(meshtex_opensubdiv INTERFACE)
-target_include_directories(meshtex_opensubdiv SYSTEM INTERFACE ${OSD_INCLUDE_DIR})
-target_link_libraries(meshtex_opensubdiv INTERFACE ${OSD_CPU_LIBRARY})
-add_library(OpenSubdiv::osdCPU ALIAS meshtex_opensubdiv)
+# libosd-dev does not ship, so find_package(OpenSubdiv) is a hard error:
+# FindMeshtexOpenSubdiv.cmake finds the header and the shared CPU library
+# directly (installed with meshtex, for meshtexConfig.cmake).
+find_package(MeshtexOpenSubdiv REQUIRED)
 
 # CGAL is header-only; keep it to the few translation units that need it.
 find_package(CGAL REQUIRED)
