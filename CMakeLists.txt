@@ -4,15 +4,28 @@ project(meshtex VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(MESHTEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(MESHTEX_TESTS "Build the tests" ON)
-option(MESHTEX_BENCHMARKS "Build the benchmarks" ON)
+# As a subproject (add_subdirectory, FetchContent) meshtex builds only the
+# library and the programs, and installs nothing unless asked.
+option(MESHTEX_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(MESHTEX_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(MESHTEX_INSTALL "Install the programs, library, headers and CMake package" ${PROJECT_IS_TOP_LEVEL})
+# The shared libmeshtex.so is built from the static library's objects, which
+# then need -fPIC; the package build turns it on (docs/library.md).
+option(MESHTEX_SHARED "Also build libmeshtex as a shared library (meshtex::meshtex)" OFF)
 
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The programs and the image codec they load from beside them; a parent
+# project that puts its executables elsewhere gets the codec there too.
+if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
+include(GNUInstallDirs)
+# The image codec's directory once installed (lib/CMakeLists.txt, MeshtexInstall.cmake).
+set(MESHTEX_INSTALL_CODECDIR ${CMAKE_INSTALL_LIBDIR}/meshtex)
 
 if(MESHTEX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -25,7 +38,7 @@ add_compile_options(-Wall -Wextra)
 # most of its start-up time (Debian's linker does not default to this).
 add_link_options(-Wl,--as-needed)
 
-list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(MeshtexDependencies)
 
 # The modules of libmeshtex in dependency order (docs/architecture.md, "Modules"):
@@ -34,6 +47,10 @@ set(MESHTEX_MODULES core imageops io uv texture raster render bake subdiv displa
 
 add_subdirectory(lib)
 add_subdirectory(tools)
+if(MESHTEX_INSTALL)
+  include(MeshtexInstall)
+  include(MeshtexPackage)
+endif()
 if(MESHTEX_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,6 +1,9 @@
 // read_image and write_image (io.h) through the image codec module
-// (image_codec.h), loaded once, on first use, from beside the executable:
-// MESHTEX_IMAGE_CODEC names another file for an installed layout.
+// (image_codec.h), loaded once, on first use: the file MESHTEX_IMAGE_CODEC
+// names, else beside the executable (the build tree), else where an install
+// puts it (lib/CMakeLists.txt defines MESHTEX_CODEC_*): relative to the
+// program, beside the shared libmeshtex holding this code, and the
+// configured install prefix, for programs linking the static library.
 #include "image_codec.h"
 
 #include <fmt/format.h>
@@ -15,12 +18,22 @@ namespace meshtex {
 
 namespace {
 
+std::string directory_of(const std::string& path) { return path.substr(0, path.rfind('/')); }
+
 std::string executable_directory() {
     char path[4096];
     const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
     if (n <= 0) return ".";
     std::string p(path, size_t(n));
-    return p.substr(0, p.rfind('/'));
+    return directory_of(p);
+}
+
+// The directory of the file this code was loaded from: libmeshtex.so, or
+// the executable when linked statically.
+std::string library_directory() {
+    Dl_info info;
+    if (!dladdr(reinterpret_cast<void*>(&library_directory), &info) || !info.dli_fname) return ".";
+    return directory_of(info.dli_fname);
 }
 
 const io::ImageCodec* load_codec(std::string& error) {
@@ -29,6 +42,11 @@ const io::ImageCodec* load_codec(std::string& error) {
     const std::string dir = executable_directory();
     candidates.push_back(dir + "/meshtex-image-codec.so");
     candidates.push_back(dir + "/../lib/meshtex/meshtex-image-codec.so");
+#ifdef MESHTEX_CODEC_FROM_BINDIR
+    candidates.push_back(dir + "/" MESHTEX_CODEC_FROM_BINDIR "/meshtex-image-codec.so");
+    candidates.push_back(library_directory() + "/meshtex/meshtex-image-codec.so");
+    candidates.push_back(MESHTEX_CODEC_INSTALLED "/meshtex-image-codec.so");
+#endif
     for (const std::string& path : candidates) {
         void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!module) {
