@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # The public test data lives beside the project (../shared/data); tests that
 # use it skip with a message where it is absent, as in a user's clone.
-set(MESHTEX_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data")
+set(MESHTEX_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 
 # One GoogleTest binary per module: tests/<module>/*.cpp -> meshtex-test-<module>.
 # Each links meshtex_image, whose image codec loads only on first use.
@@ -17,7 +17,7 @@ foreach(module IN LISTS MESHTEX_MODULES)
   target_link_libraries(meshtex-test-${module} PRIVATE meshtex meshtex_image GTest::gtest_main GTest::gmock)
   target_compile_definitions(meshtex-test-${module} PRIVATE
     MESHTEX_SHARED_DATA="${MESHTEX_SHARED_DATA}"
-    MESHTEX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    MESHTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MESHTEX_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   gtest_discover_tests(meshtex-test-${module} DISCOVERY_TIMEOUT 60
     PROPERTIES TIMEOUT 120)
@@ -37,9 +37,24 @@ foreach(script IN LISTS _e2e)
   add_test(NAME e2e.${name} COMMAND bash ${script})
   set_tests_properties(e2e.${name} PROPERTIES
     TIMEOUT 300
-    ENVIRONMENT "MESHTEX_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};MESHTEX_SHARED_DATA=${MESHTEX_SHARED_DATA};MESHTEX_SOURCE=${CMAKE_SOURCE_DIR}"
+    ENVIRONMENT "MESHTEX_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};MESHTEX_SHARED_DATA=${MESHTEX_SHARED_DATA};MESHTEX_SOURCE=${PROJECT_SOURCE_DIR}"
     SKIP_RETURN_CODE 77)
 endforeach()
+
+# The installed library and CMake package, and the source tree as a
+# subproject, used by a project as a user's would (tests/consumer/).
+if(MESHTEX_INSTALL)
+  set(_consumer_flags "")
+  if(MESHTEX_SANITIZE)
+    set(_consumer_flags "-fsanitize=address,undefined")
+  endif()
+  foreach(mode find_package pkg_config subdirectory)
+    add_test(NAME consumer.${mode}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.sh ${mode} ${PROJECT_BINARY_DIR})
+    set_tests_properties(consumer.${mode} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77
+      ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER};MESHTEX_CONSUMER_FLAGS=${_consumer_flags}")
+  endforeach()
+endif()
 
 if(MESHTEX_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,128 @@
+#!/usr/bin/env bash
+# Uses meshtex as a user's project would (tests/consumer/, docs/library.md):
+#   check.sh find_package BUILD   install BUILD into a temporary prefix, build
+#                                 the consumer there with find_package, run it
+#   check.sh pkg_config BUILD     the same install, the consumer compiled with
+#                                 the flags of `pkg-config --cflags --libs meshtex`
+#   check.sh subdirectory BUILD   configure the consumer with meshtex's source
+#                                 tree as a subproject, compile its source and
+#                                 check its link line (building the library a
+#                                 second time would take minutes)
+# The consumer's output must equal the installed meshtex-uv's, so a consumer
+# linked against a broken library fails as well as one that does not build.
+# MESHTEX_CONSUMER_FLAGS: compiler and linker flags the library was built with
+# that its users need too (the sanitizers).
+set -euo pipefail
+mode=$1
+build=$(cd "$2" && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
+source_dir=$(cd "$here/../.." && pwd)
+cxx=${CXX:-c++}
+flags=${MESHTEX_CONSUMER_FLAGS:-}
+cube=$source_dir/samples/cube.obj
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+install_prefix() {
+    prefix=$work/prefix
+    cmake --install "$build" --prefix "$prefix" > "$work/install.log" || { cat "$work/install.log"; fail "cmake --install"; }
+    for page in "$source_dir"/man/*.[17]; do
+        name=$(basename "$page")
+        [ -f "$prefix/share/man/man${name##*.}/$name" ] || fail "manual $name not installed"
+    done
+    "$prefix/bin/meshtex-info" --version > /dev/null || fail "installed meshtex-info --version"
+    # The installed programs find the installed image codec (not the build's).
+    env -u MESHTEX_IMAGE_CODEC "$prefix/bin/meshtex-diff" "$source_dir/samples/bumps.png" \
+        "$source_dir/samples/bumps.png" > /dev/null || fail "installed meshtex-diff on a PNG"
+}
+
+# Runs the consumer binary $1 on the sample cube and compares its mesh with
+# meshtex-uv's (after the generator comment), then on garbage input.
+check_consumer() {
+    local program=$1
+    "$program" "$cube" "$work/consumer.obj" > "$work/consumer.out" || fail "$program on cube.obj"
+    grep -q "^12 faces" "$work/consumer.out" || fail "$program printed: $(cat "$work/consumer.out")"
+    "$prefix/bin/meshtex-uv" --map sphere --replace "$cube" -o "$work/reference.obj"
+    cmp <(tail -n +2 "$work/consumer.obj") <(tail -n +2 "$work/reference.obj") ||
+        fail "the consumer's sphere UVs differ from meshtex-uv's"
+    printf 'ply\nformat ascii 1.0\nelement vertex 9\n' > "$work/garbage.ply"
+    local status=0
+    "$program" "$work/garbage.ply" "$work/garbage.obj" 2> "$work/garbage.err" || status=$?
+    [ "$status" -eq 3 ] || fail "garbage input: exit $status, expected 3"
+    grep -q "^sphere-uv: error: $work/garbage.ply: " "$work/garbage.err" ||
+        fail "garbage input: $(cat "$work/garbage.err")"
+}
+
+# The version file accepts 0.1 and 0.1.0 only.
+check_version_file() {
+    local file=$prefix/lib/cmake/meshtex/meshtexConfigVersion.cmake
+    [ -f "$file" ] || file=$(find "$prefix" -name meshtexConfigVersion.cmake)
+    for want in 0.1:TRUE 0.1.0:TRUE 0.2:FALSE 1.0:FALSE; do
+        cat > "$work/version.cmake" <<EOF
+set(PACKAGE_FIND_VERSION ${want%:*})
+string(REPLACE "." ";" _parts \${PACKAGE_FIND_VERSION})
+list(GET _parts 0 PACKAGE_FIND_VERSION_MAJOR)
+list(GET _parts 1 PACKAGE_FIND_VERSION_MINOR)
+set(PACKAGE_FIND_VERSION_COUNT 2)
+set(CMAKE_SIZEOF_VOID_P 8)
+include($file)
+if(NOT "\${PACKAGE_VERSION_COMPATIBLE}" STREQUAL "${want#*:}")
+  message(FATAL_ERROR "find_package(meshtex ${want%:*}): compatible = \${PACKAGE_VERSION_COMPATIBLE}")
+endif()
+EOF
+        cmake -P "$work/version.cmake" || fail "version file"
+    done
+}
+
+case $mode in
+find_package)
+    install_prefix
+    check_version_file
+    cmake -S "$here" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
+        -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+        -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" > "$work/configure.log" ||
+        { cat "$work/configure.log"; fail "configure against the installed package"; }
+    cmake --build "$work/build" || fail "build against the installed package"
+    # The headers came from the install, not from the source tree.
+    ! grep -q "$source_dir/lib/include" "$work/build/compile_commands.json" || fail "compiled with the source tree's headers"
+    check_consumer "$work/build/sphere-uv"
+    ;;
+pkg_config)
+    command -v pkg-config > /dev/null || { echo "skipped: no pkg-config (run scripts/install-deps)"; exit 77; }
+    install_prefix
+    pc=$(find "$prefix" -name meshtex.pc)
+    [ -n "$pc" ] || fail "meshtex.pc not installed"
+    export PKG_CONFIG_PATH=$(dirname "$pc")
+    [ "$(pkg-config --modversion meshtex)" = "$(sed -n 's/.*VERSION_STRING "\(.*\)"/\1/p' "$prefix/include/meshtex/version.h")" ] ||
+        fail "meshtex.pc's version is not version.h's"
+    # shellcheck disable=SC2046,SC2086
+    "$cxx" -std=c++20 -O1 $flags "$here/sphere_uv.cpp" $(pkg-config --cflags --libs meshtex) -o "$work/sphere-uv" ||
+        fail "compile and link with pkg-config --cflags --libs meshtex"
+    check_consumer "$work/sphere-uv"
+    ;;
+subdirectory)
+    cmake -S "$here" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
+        -DMESHTEX_SOURCE_DIR="$source_dir" > "$work/configure.log" ||
+        { cat "$work/configure.log"; fail "configure with meshtex as a subproject"; }
+    for option in MESHTEX_TESTS MESHTEX_BENCHMARKS MESHTEX_INSTALL; do
+        grep -q "^$option:BOOL=OFF$" "$work/build/CMakeCache.txt" || fail "$option is not OFF in a subproject"
+    done
+    ! ninja -C "$work/build" -t targets all | grep -q "meshtex-test" || fail "a subproject builds meshtex's tests"
+    ninja -C "$work/build" CMakeFiles/sphere-uv.dir/sphere_uv.cpp.o > "$work/compile.log" ||
+        { cat "$work/compile.log"; fail "compile the consumer with meshtex as a subproject"; }
+    link=$(ninja -C "$work/build" -t commands sphere-uv | tail -n 1)
+    for library in meshtex/lib/libmeshtex.a libosdCPU libtbb libdraco libOpenMeshCore libmeshoptimizer libtomlplusplus libfmt; do
+        [[ $link == *"$library"* ]] || fail "the consumer's link line lacks $library: $link"
+    done
+    # The image codec is built with the consumer, beside the programs.
+    ninja -C "$work/build" -t query sphere-uv | grep -q "meshtex-image-codec.so" ||
+        fail "the consumer does not depend on the image codec"
+    ;;
+*)
+    fail "unknown mode $mode"
+    ;;
+esac
+echo "ok: consumer $mode"
