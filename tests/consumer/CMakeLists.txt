@@ -13,3 +13,12 @@ endif()
 
 add_executable(sphere-uv sphere_uv.cpp)
 target_link_libraries(sphere-uv PRIVATE meshtex::meshtex)
+
+# For tests/consumer/check.sh: every object of the static libmeshtex linked
+# in, so a library missing from its link interface fails to link even where
+# sphere-uv itself needs nothing from it.
+option(CONSUMER_WHOLE_ARCHIVE "Also link sphere-uv-whole with all of libmeshtex.a" OFF)
+if(CONSUMER_WHOLE_ARCHIVE)
+  add_executable(sphere-uv-whole sphere_uv.cpp)
+  target_link_libraries(sphere-uv-whole PRIVATE $<LINK_LIBRARY:WHOLE_ARCHIVE,meshtex::meshtex>)
+endif()

@@ -4,6 +4,8 @@
 #                                 the consumer there with find_package, run it
 #   check.sh pkg_config BUILD     the same install, the consumer compiled with
 #                                 the flags of `pkg-config --cflags --libs meshtex`
+#   (both also link all of libmeshtex.a, so a dependency missing from the
+#   package fails even where the consumer does not use it)
 #   check.sh subdirectory BUILD   configure the consumer with meshtex's source
 #                                 tree as a subproject, compile its source and
 #                                 check its link line (building the library a
@@ -89,6 +91,9 @@ find_package)
     # The headers came from the install, not from the source tree.
     ! grep -q "$source_dir/lib/include" "$work/build/compile_commands.json" || fail "compiled with the source tree's headers"
     check_consumer "$work/build/sphere-uv"
+    cmake -S "$here" -B "$work/build" -DCONSUMER_WHOLE_ARCHIVE=ON > /dev/null &&
+        cmake --build "$work/build" --target sphere-uv-whole > "$work/whole.log" ||
+        { cat "$work/whole.log"; fail "link all of libmeshtex.a through meshtex::meshtex's link interface"; }
     ;;
 pkg_config)
     command -v pkg-config > /dev/null || { echo "skipped: no pkg-config (run scripts/install-deps)"; exit 77; }
@@ -102,6 +107,11 @@ pkg_config)
     "$cxx" -std=c++20 -O1 $flags "$here/sphere_uv.cpp" $(pkg-config --cflags --libs meshtex) -o "$work/sphere-uv" ||
         fail "compile and link with pkg-config --cflags --libs meshtex"
     check_consumer "$work/sphere-uv"
+    # Every object of libmeshtex.a links with the libraries meshtex.pc names.
+    # shellcheck disable=SC2046,SC2086
+    "$cxx" -std=c++20 -O1 $flags "$here/sphere_uv.cpp" -o "$work/sphere-uv-whole" $(pkg-config --cflags meshtex) \
+        -Wl,--whole-archive "$(pkg-config --variable=libdir meshtex)/libmeshtex.a" -Wl,--no-whole-archive \
+        $(pkg-config --libs --static meshtex) || fail "link all of libmeshtex.a with pkg-config --libs --static meshtex"
     ;;
 subdirectory)
     cmake -S "$here" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
@@ -110,7 +120,8 @@ subdirectory)
     for option in MESHTEX_TESTS MESHTEX_BENCHMARKS MESHTEX_INSTALL; do
         grep -q "^$option:BOOL=OFF$" "$work/build/CMakeCache.txt" || fail "$option is not OFF in a subproject"
     done
-    ! ninja -C "$work/build" -t targets all | grep -q "meshtex-test" || fail "a subproject builds meshtex's tests"
+    targets=$(ninja -C "$work/build" -t targets all)
+    [[ $targets != *meshtex-test* ]] || fail "a subproject builds meshtex's tests"
     ninja -C "$work/build" CMakeFiles/sphere-uv.dir/sphere_uv.cpp.o > "$work/compile.log" ||
         { cat "$work/compile.log"; fail "compile the consumer with meshtex as a subproject"; }
     link=$(ninja -C "$work/build" -t commands sphere-uv | tail -n 1)
@@ -118,8 +129,8 @@ subdirectory)
         [[ $link == *"$library"* ]] || fail "the consumer's link line lacks $library: $link"
     done
     # The image codec is built with the consumer, beside the programs.
-    ninja -C "$work/build" -t query sphere-uv | grep -q "meshtex-image-codec.so" ||
-        fail "the consumer does not depend on the image codec"
+    inputs=$(ninja -C "$work/build" -t query sphere-uv)
+    [[ $inputs == *meshtex/bin/meshtex-image-codec.so* ]] || fail "the consumer does not depend on the image codec"
     ;;
 *)
     fail "unknown mode $mode"
