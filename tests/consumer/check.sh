@@ -10,6 +10,8 @@
 #                                 tree as a subproject, compile its source and
 #                                 check its link line (building the library a
 #                                 second time would take minutes)
+#   check.sh deb BUILD            cpack -G DEB, the packages' Depends, and the
+#                                 consumer built against them unpacked (dpkg -x)
 # The consumer's output must equal the installed meshtex-uv's, so a consumer
 # linked against a broken library fails as well as one that does not build.
 # MESHTEX_CONSUMER_FLAGS: compiler and linker flags the library was built with
@@ -31,6 +33,11 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 install_prefix() {
     prefix=$work/prefix
     cmake --install "$build" --prefix "$prefix" > "$work/install.log" || { cat "$work/install.log"; fail "cmake --install"; }
+    check_installed_tree
+}
+
+# The programs, manuals and image codec under $prefix.
+check_installed_tree() {
     for page in "$source_dir"/man/*.[17]; do
         name=$(basename "$page")
         [ -f "$prefix/share/man/man${name##*.}/$name" ] || fail "manual $name not installed"
@@ -39,6 +46,17 @@ install_prefix() {
     # The installed programs find the installed image codec (not the build's).
     env -u MESHTEX_IMAGE_CODEC "$prefix/bin/meshtex-diff" "$source_dir/samples/bumps.png" \
         "$source_dir/samples/bumps.png" > /dev/null || fail "installed meshtex-diff on a PNG"
+}
+
+# Builds the consumer with find_package against $prefix.
+build_with_find_package() {
+    cmake -S "$here" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
+        -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+        -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" > "$work/configure.log" ||
+        { cat "$work/configure.log"; fail "configure against the installed package"; }
+    cmake --build "$work/build" || fail "build against the installed package"
+    # The headers came from the install, not from the source tree.
+    ! grep -q "$source_dir/lib/include" "$work/build/compile_commands.json" || fail "compiled with the source tree's headers"
 }
 
 # Runs the consumer binary $1 on the sample cube and compares its mesh with
@@ -83,13 +101,7 @@ case $mode in
 find_package)
     install_prefix
     check_version_file
-    cmake -S "$here" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
-        -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
-        -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" > "$work/configure.log" ||
-        { cat "$work/configure.log"; fail "configure against the installed package"; }
-    cmake --build "$work/build" || fail "build against the installed package"
-    # The headers came from the install, not from the source tree.
-    ! grep -q "$source_dir/lib/include" "$work/build/compile_commands.json" || fail "compiled with the source tree's headers"
+    build_with_find_package
     check_consumer "$work/build/sphere-uv"
     cmake -S "$here" -B "$work/build" -DCONSUMER_WHOLE_ARCHIVE=ON > /dev/null &&
         cmake --build "$work/build" --target sphere-uv-whole > "$work/whole.log" ||
@@ -131,6 +143,34 @@ subdirectory)
     # The image codec is built with the consumer, beside the programs.
     inputs=$(ninja -C "$work/build" -t query sphere-uv)
     [[ $inputs == *meshtex/bin/meshtex-image-codec.so* ]] || fail "the consumer does not depend on the image codec"
+    ;;
+deb)
+    command -v dpkg-shlibdeps > /dev/null || { echo "skipped: no dpkg-shlibdeps (dpkg-dev; run scripts/install-deps)"; exit 77; }
+    (cd "$work" && cpack -G DEB -B "$work/packages" --config "$build/CPackConfig.cmake" > "$work/cpack.log") ||
+        { cat "$work/cpack.log"; fail "cpack -G DEB"; }
+    runtime=$(echo "$work"/packages/meshtex_*.deb)
+    dev=$(echo "$work"/packages/meshtex-dev_*.deb)
+    [ -f "$runtime" ] && [ -f "$dev" ] || fail "cpack made $(ls "$work/packages")"
+    # Depends: the runtime libraries dpkg-shlibdeps found, every one installable.
+    depends=$(dpkg-deb -f "$runtime" Depends)
+    for package in libopenimageio2.4 libosdcpu3.5.0 libdraco7 libtbb12 libopenmesh1 libmeshoptimizer2d libtomlplusplus3; do
+        [[ $depends == *"$package "* ]] || fail "meshtex's Depends lack $package: $depends"
+    done
+    for package in $(echo "$depends" | sed 's/([^)]*)//g; s/,/ /g'); do
+        dpkg-query -W "$package" > /dev/null 2>&1 || fail "meshtex depends on $package, which is not a package here"
+    done
+    [[ $(dpkg-deb -f "$dev" Depends) == "meshtex (= "* ]] || fail "meshtex-dev does not depend on meshtex"
+    # Unpacked into a root of its own: programs, manuals and the library.
+    dpkg -x "$runtime" "$work/root"
+    dpkg -x "$dev" "$work/root"
+    prefix=$work/root/usr
+    [ -x "$prefix/bin/meshtex-info" ] || fail "the package does not hold /usr/bin/meshtex-info"
+    check_installed_tree
+    if command -v mandoc > /dev/null; then
+        mandoc -T lint -W error "$prefix/share/man/man1/meshtex-uv.1" || fail "mandoc -T lint meshtex-uv.1"
+    fi
+    build_with_find_package
+    check_consumer "$work/build/sphere-uv"
     ;;
 *)
     fail "unknown mode $mode"
