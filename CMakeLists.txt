@@ -16,7 +16,7 @@ option(MESHTEX_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(MESHTEX_INSTALL "Install the programs, library, headers and CMake package" ${PROJECT_IS_TOP_LEVEL})
 # The shared libmeshtex.so is built from the static library's objects, which
 # then need -fPIC; the package build turns it on (docs/library.md).
-option(MESHTEX_SHARED "Also build libmeshtex as a shared library (meshtex::meshtex)" OFF)
+option(MESHTEX_SHARED "Also build libmeshtex as a shared library (meshtex::meshtex)" ${BUILD_SHARED_LIBS})
 
 # The programs and the image codec they load from beside them; a parent
 # project that puts its executables elsewhere gets the codec there too.

@@ -99,6 +99,9 @@ EOF
 
 case $mode in
 find_package)
+    # docs/library.md shows the consumer's program as it is.
+    sed -n '/^```cpp$/,/^```$/p' "$source_dir/docs/library.md" | sed '1d;$d' | cmp - "$here/sphere_uv.cpp" ||
+        fail "docs/library.md's example is not tests/consumer/sphere_uv.cpp"
     install_prefix
     check_version_file
     build_with_find_package
