@@ -19,6 +19,10 @@ target_link_libraries(sphere-uv PRIVATE meshtex::meshtex)
 # sphere-uv itself needs nothing from it.
 option(CONSUMER_WHOLE_ARCHIVE "Also link sphere-uv-whole with all of libmeshtex.a" OFF)
 if(CONSUMER_WHOLE_ARCHIVE)
+  set(_static meshtex::meshtex)
+  if(TARGET meshtex::meshtex_static)   # meshtex::meshtex is the shared library
+    set(_static meshtex::meshtex_static)
+  endif()
   add_executable(sphere-uv-whole sphere_uv.cpp)
-  target_link_libraries(sphere-uv-whole PRIVATE $<LINK_LIBRARY:WHOLE_ARCHIVE,meshtex::meshtex>)
+  target_link_libraries(sphere-uv-whole PRIVATE $<LINK_LIBRARY:WHOLE_ARCHIVE,${_static}>)
 endif()

@@ -116,6 +116,8 @@ pkg_config)
     pc=$(find "$prefix" -name meshtex.pc)
     [ -n "$pc" ] || fail "meshtex.pc not installed"
     export PKG_CONFIG_PATH=$(dirname "$pc")
+    LD_LIBRARY_PATH=$(pkg-config --variable=libdir meshtex)${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}   # a shared libmeshtex
+    export LD_LIBRARY_PATH
     [ "$(pkg-config --modversion meshtex)" = "$(sed -n 's/.*VERSION_STRING "\(.*\)"/\1/p' "$prefix/include/meshtex/version.h")" ] ||
         fail "meshtex.pc's version is not version.h's"
     # shellcheck disable=SC2046,SC2086
