@@ -1,12 +1,13 @@
 # A project using meshtex as a user's would (docs/library.md): the installed
 # package by default, or meshtex's source tree as a subproject with
-# -DMESHTEX_SOURCE_DIR=PATH (add_subdirectory; FetchContent does the same).
+# -DMESHTEX_SOURCE_DIR=PATH (add_subdirectory EXCLUDE_FROM_ALL: only what
+# sphere-uv links is built; FetchContent does the same).
 cmake_minimum_required(VERSION 3.25)
 project(meshtex-consumer LANGUAGES CXX)
 
 set(MESHTEX_SOURCE_DIR "" CACHE PATH "meshtex's source tree, built as a subproject instead of find_package")
 if(MESHTEX_SOURCE_DIR)
-  add_subdirectory(${MESHTEX_SOURCE_DIR} meshtex)
+  add_subdirectory(${MESHTEX_SOURCE_DIR} meshtex EXCLUDE_FROM_ALL)
 else()
   find_package(meshtex 0.1 CONFIG REQUIRED)
 endif()

@@ -146,6 +146,8 @@ subdirectory)
         [[ $link == *"$library"* ]] || fail "the consumer's link line lacks $library: $link"
     done
     # The image codec is built with the consumer, beside the programs.
+    all=$(ninja -C "$work/build" -t query all)
+    [[ $all != *meshtex/all* ]] || fail "EXCLUDE_FROM_ALL: the consumer's all builds meshtex's programs"
     inputs=$(ninja -C "$work/build" -t query sphere-uv)
     [[ $inputs == *meshtex/bin/meshtex-image-codec.so* ]] || fail "the consumer does not depend on the image codec"
     ;;
