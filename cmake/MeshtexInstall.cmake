@@ -21,6 +21,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/man/ DESTINATION ${CMAKE_INSTALL_MANDIR}
 set(_libraries meshtex)
 if(MESHTEX_SHARED)
   set_target_properties(meshtex PROPERTIES EXPORT_NAME meshtex_static)
+  set_target_properties(meshtex_shared PROPERTIES EXPORT_NAME meshtex)
   list(APPEND _libraries meshtex_shared)
 endif()
 install(TARGETS ${_libraries} EXPORT meshtexTargets

@@ -23,7 +23,9 @@ set(CPACK_COMPONENTS_ALL runtime development)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)   # shlibs and the ldconfig trigger for libmeshtex.so
+if(MESHTEX_SHARED)   # shlibs and the ldconfig trigger for libmeshtex.so.X.Y
+  set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+endif()
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME meshtex)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME meshtex-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
