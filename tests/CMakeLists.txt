@@ -48,7 +48,7 @@ if(MESHTEX_INSTALL)
   if(MESHTEX_SANITIZE)
     set(_consumer_flags "-fsanitize=address,undefined")
   endif()
-  foreach(mode find_package pkg_config subdirectory deb)
+  foreach(mode find_package pkg_config subdirectory shared_config deb)
     add_test(NAME consumer.${mode}
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.sh ${mode} ${PROJECT_BINARY_DIR})
     set_tests_properties(consumer.${mode} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77

@@ -10,6 +10,8 @@
 #                                 tree as a subproject, compile its source and
 #                                 check its link line (building the library a
 #                                 second time would take minutes)
+#   check.sh shared_config BUILD  configure with MESHTEX_SHARED=ON: the exported
+#                                 targets, the SONAME and meshtex.pc
 #   check.sh deb BUILD            cpack -G DEB, the packages' Depends, and the
 #                                 consumer built against them unpacked (dpkg -x)
 # The consumer's output must equal the installed meshtex-uv's, so a consumer
@@ -150,6 +152,21 @@ subdirectory)
     [[ $all != *meshtex/all* ]] || fail "EXCLUDE_FROM_ALL: the consumer's all builds meshtex's programs"
     inputs=$(ninja -C "$work/build" -t query sphere-uv)
     [[ $inputs == *meshtex/bin/meshtex-image-codec.so* ]] || fail "the consumer does not depend on the image codec"
+    ;;
+shared_config)
+    # Configure only: the suite builds the static library, and a shared one
+    # would compile everything again with -fPIC.
+    cmake -S "$source_dir" -B "$work/shared" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
+        -DMESHTEX_SHARED=ON -DMESHTEX_TESTS=OFF > "$work/configure.log" ||
+        { cat "$work/configure.log"; fail "configure with MESHTEX_SHARED=ON"; }
+    targets=$(cat "$work"/shared/CMakeFiles/Export/*/meshtexTargets.cmake)
+    [[ $targets == *"add_library(meshtex::meshtex SHARED IMPORTED)"* ]] || fail "meshtex::meshtex is not the shared library"
+    [[ $targets == *"add_library(meshtex::meshtex_static STATIC IMPORTED)"* ]] || fail "no meshtex::meshtex_static"
+    commands=$(ninja -C "$work/shared" -t commands meshtex_shared)
+    [[ $commands == *"-soname,libmeshtex.so.0.1 "* ]] || fail "libmeshtex.so's SONAME is not libmeshtex.so.0.1"
+    pc=$(cat "$work/shared/meshtex.pc")
+    [[ $pc == *"Libs.private: -lOpenMeshCore"* && $pc == *"Requires.private: tbb"* ]] ||
+        fail "meshtex.pc of a shared library: $pc"
     ;;
 deb)
     command -v dpkg-shlibdeps > /dev/null || { echo "skipped: no dpkg-shlibdeps (dpkg-dev; run scripts/install-deps)"; exit 77; }
