@@ -1,5 +1,6 @@
-# libmeshtex: one static library, one source directory per module
-# (MESHTEX_MODULES, listed in the top-level CMakeLists.txt).
+# libmeshtex: one static library (and with MESHTEX_SHARED a shared one from
+# the same objects), one source directory per module (MESHTEX_MODULES,
+# listed in the top-level CMakeLists.txt).
 set(_sources)
 foreach(module IN LISTS MESHTEX_MODULES)
   file(GLOB _module_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
