@@ -62,12 +62,6 @@ add_dependencies(meshtex_image meshtex-image-codec)
 if(MESHTEX_SHARED)
   set_target_properties(meshtex PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(meshtex PRIVATE -fno-semantic-interposition)
-  # GCC 12.2 with -fPIC: a false -Wrestrict in libstdc++'s `"..." + string`
-  # (GCC bug 105329, fixed in 12.3) in the OBJ and MTL readers.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
-    set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/io/obj.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/mtl.cpp
-      APPEND PROPERTY COMPILE_OPTIONS -Wno-restrict)
-  endif()
   add_library(meshtex_shared SHARED $<TARGET_OBJECTS:meshtex>)
   meshtex_public_interface(meshtex_shared)
   set_target_properties(meshtex_shared PROPERTIES OUTPUT_NAME meshtex
