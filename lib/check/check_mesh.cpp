@@ -1,5 +1,6 @@
 // Checking one mesh: reading it (read errors and import changes become
 // findings), then the rule passes in the order of the rule table.
+#include "gltf_document.h"
 #include "mesh_rules.h"
 
 #include <meshtex/io.h>
@@ -52,21 +53,35 @@ FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::st
     return report;
 }
 
+// The glTF rules, on the document itself, added to the mesh's report.
+static void check_gltf_document(std::string_view bytes, bool glb, const LoadResource& load_resource,
+                                const Settings& settings, FileReport& report) {
+    report.gltf = true;
+    FindingSink sink(report, settings);
+    check_gltf_file(bytes, glb, load_resource, sink);
+    sink.finish();
+}
+
 FileReport check_mesh_file(std::string_view bytes, const std::string& name, const Settings& settings,
                            const std::function<std::string(const std::string&)>& load_resource) {
     Mesh mesh;
     Diagnostics import;
+    std::optional<MeshFormat> format;
+    FileReport report;
     try {
         MeshReadOptions options;
         options.name = name;
         options.load_resource = load_resource;
-        mesh = read_mesh(bytes, detect_mesh_format(bytes, name, std::nullopt), options, import);
+        format = detect_mesh_format(bytes, name, std::nullopt);
+        mesh = read_mesh(bytes, *format, options, import);
     } catch (const Error& error) {
-        FileReport report = unreadable_file(name, error, Subject::Mesh, settings);
+        report = unreadable_file(name, error, Subject::Mesh, settings);
         report.kind = "mesh";
-        return report;
     }
-    return check_mesh(mesh, import, name, settings);
+    if (!report.unreadable_status) report = check_mesh(mesh, import, name, settings);
+    if (format == MeshFormat::Gltf || format == MeshFormat::Glb)
+        check_gltf_document(bytes, format == MeshFormat::Glb, load_resource, settings, report);
+    return report;
 }
 
 }  // namespace meshtex::check

@@ -71,11 +71,12 @@ void validate_settings(const Settings& settings) {
     validate_thresholds(settings.thresholds);
 }
 
-std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings) {
+std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings, bool gltf) {
     std::vector<const Rule*> out;
     for (const Rule& r : rules()) {
         const bool image = r.subject == Subject::Image;
         if (image != (kind == "image")) continue;
+        if (r.subject == Subject::Gltf && !gltf) continue;
         if (settings.ignore.count(r.code) || (!settings.only.empty() && !settings.only.count(r.code))) continue;
         const std::string_view code = r.code;
         if (code == "MESH_BOUNDARY_EDGE" && !settings.thresholds.closed) continue;

@@ -51,6 +51,13 @@ public:
                                     fmt::format(fmt::runtime(rules()[rule].message), args...),
                                     to_string(pointer)});
     }
+    // One finding of `rule` at a JSON pointer into the file itself (the glTF
+    // rules: "/accessors/0/max/1"), with the named fields of its message.
+    template <class... Args>
+    void add_json(int rule, std::string pointer, const Args&... args) {
+        if (!enabled_[rule]) return;
+        add_message(rule, fmt::format(fmt::runtime(rules()[rule].message), args...), std::move(pointer));
+    }
     // A finding whose message is given whole (reader errors and warnings),
     // naming `parameters` (Error::parameters).
     void add_message(int rule, std::string message, std::string pointer, std::vector<std::string> parameters = {});

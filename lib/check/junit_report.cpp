@@ -58,19 +58,20 @@ std::string junit_report(const std::vector<FileReport>& files, const Settings& s
                                 "    </testcase>\n",
                                 escape(r.file), f.code, f.code, escape(f.message));
             tests = errors = 1;
-        } else {
-            for (const Rule* rule : active_rules(r.kind, settings)) {
-                auto found = by_code.find(rule->code);
-                static const std::vector<const Finding*> none;
-                const auto& findings = found == by_code.end() ? none : found->second;
-                ++tests;
-                for (const Finding* f : findings)
-                    if (int(f->severity) <= int(settings.fail_on)) {
-                        ++failures;
-                        break;
-                    }
-                cases += testcase(r, *rule, findings, settings.fail_on);
-            }
+        }
+        // The glTF rules run on a document the mesh reader refused, too.
+        for (const Rule* rule : active_rules(r.kind, settings, r.gltf)) {
+            if (r.unreadable_status && rule->subject != Subject::Gltf) continue;
+            auto found = by_code.find(rule->code);
+            static const std::vector<const Finding*> none;
+            const auto& findings = found == by_code.end() ? none : found->second;
+            ++tests;
+            for (const Finding* f : findings)
+                if (int(f->severity) <= int(settings.fail_on)) {
+                    ++failures;
+                    break;
+                }
+            cases += testcase(r, *rule, findings, settings.fail_on);
         }
         suites += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"0\">\n{}"
                               "  </testsuite>\n",

@@ -109,6 +109,39 @@ const std::vector<Rule> kRules = {
      "{count} gutter texels within {padding} of the UV layout are background, the first at ({x}, {y})",
      "Runs with --mesh: texels just outside the mesh's UV charts hold the background value, so filtering "
      "and mip levels bleed it into the charts."},
+    // glTF documents: the Khronos glTF-Validator's codes and severities (its
+    // docs/ISSUES.md), at JSON pointers into the file --------------------
+    {"IO_ERROR", S::Error, T::Gltf, "{reason}",
+     "glTF-Validator's code: a buffer or image file the asset names cannot be read."},
+    {"INVALID_URI", S::Error, T::Gltf, "the data: URI declares {declared} but holds {found}",
+     "glTF-Validator's code, for an image data: URI whose media type does not match its content."},
+    {"UNRESOLVED_REFERENCE", S::Error, T::Gltf, "unresolved reference: /{array}/{index} does not exist",
+     "glTF-Validator's code: an index (a primitive's material or accessors, a texture, its image or sampler, "
+     "a buffer view, a node ...) past the end of its array."},
+    {"ACCESSOR_MIN_MISMATCH", S::Error, T::Gltf,
+     "declared minimum {declared} of component {component} is not the actual minimum {actual}",
+     "glTF-Validator's code: accessor.min differs from the data's minimum (float components compared in float32)."},
+    {"ACCESSOR_MAX_MISMATCH", S::Error, T::Gltf,
+     "declared maximum {declared} of component {component} is not the actual maximum {actual}",
+     "glTF-Validator's code: accessor.max differs from the data's maximum (float components compared in float32)."},
+    {"ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND", S::Error, T::Gltf,
+     "{count} element(s) are below the declared minimum {declared} of component {component}",
+     "glTF-Validator's code: data below accessor.min (engines cull and quantise by the bounds)."},
+    {"ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND", S::Error, T::Gltf,
+     "{count} element(s) are above the declared maximum {declared} of component {component}",
+     "glTF-Validator's code: data above accessor.max."},
+    {"MESH_PRIMITIVE_TOO_FEW_TEXCOORDS", S::Error, T::Gltf,
+     "texture binding {binding} needs TEXCOORD_{set}, which the primitive does not have",
+     "glTF-Validator's code: a material's texture samples a UV set (texCoord) its primitive lacks."},
+    {"IMAGE_MIME_TYPE_INVALID", S::Error, T::Gltf, "the image is {found}, declared {declared}",
+     "glTF-Validator's code: an image in a buffer view whose mimeType is not its format."},
+    {"IMAGE_UNRECOGNIZED_FORMAT", S::Warning, T::Gltf, "the image is not PNG, JPEG, WebP or KTX2",
+     "glTF-Validator's code: image bytes in no format glTF knows."},
+    {"IMAGE_UNEXPECTED_EOS", S::Error, T::Gltf, "the {type} image ends inside its header",
+     "glTF-Validator's code: an image truncated before its size is known."},
+    {"GLTF_IMAGE_UNDECODABLE", S::Error, T::Gltf, "{reason}",
+     "A PNG or JPEG image whose header is sound but which does not decode (a broken or truncated data stream): "
+     "the validator reads headers only, and viewers show no texture."},
 };
 
 }  // namespace

@@ -9,7 +9,9 @@
 // data model of core.h: /vertices/V, /faces/F, /faces/F/corners/K (the K-th
 // corner of face F), /faces/F/edges/K (the side from corner K to the next),
 // /uv/I, /normals/I, /tangents/I, /texels/X/Y (X from the left, Y from the
-// top); "" for the whole file.
+// top); "" for the whole file. The glTF rules (Subject::Gltf), which use the
+// Khronos glTF-Validator's codes, point as it does, into the file's JSON:
+// /accessors/0/max/1, /meshes/0/primitives/0/material, /images/2.
 #pragma once
 
 #include <meshtex/core.h>
@@ -58,7 +60,9 @@ private:
     std::array<size_t, std::size(kSeverities)> counts_{};
 };
 
-enum class Subject { Mesh, Uv, Normal, Tangent, Image };
+// Gltf: rules on a .gltf or .glb document itself, which run on those files
+// only, beside the mesh rules.
+enum class Subject { Mesh, Uv, Normal, Tangent, Image, Gltf };
 
 struct Rule {
     const char* code;          // MESH_NON_MANIFOLD_EDGE
@@ -194,6 +198,7 @@ struct FileReport {
     std::vector<Finding> findings;      // in rule order, then element order; at most max_issues
     SeverityCounts counts;              // every finding by severity, listed or not
     bool truncated = false;             // findings were left out of the list
+    bool gltf = false;                  // a .gltf or .glb: the glTF rules ran on it
     // Nonzero when the file could not be checked: its ExitStatus (3 unreadable, 5 unsupported).
     int unreadable_status = 0;
     // A few figures for the report: vertices, faces, width, height, ...
@@ -206,7 +211,9 @@ struct FileReport {
 // Checks a mesh file's bytes: read errors become MESH_UNREADABLE (or
 // MESH_NON_FINITE for non-finite values, which no reader admits), faces the
 // reader changed MESH_IMPORT_CHANGED, then every mesh, UV, normal and
-// tangent rule. Cost O(corners log corners) plus the overlap raster test,
+// tangent rule. A .gltf or .glb is also parsed on its own, whether the mesh
+// reader accepts it or not, for the glTF rules; their images are decoded
+// (GLTF_IMAGE_UNDECODABLE) when image support loads. Cost O(corners log corners) plus the overlap raster test,
 // O(resolution^2 + covered texels). Single-threaded (files run in parallel).
 // `load_resource` loads files the mesh refers to (glTF buffers), as in
 // MeshReadOptions.
@@ -259,7 +266,8 @@ std::string json_report(const std::vector<FileReport>& files, const Settings& se
 std::string junit_report(const std::vector<FileReport>& files, const Settings& settings);
 
 // The codes of the rules that apply to a file of `kind` ("mesh", "image")
-// under `settings` (ignore/only applied; conditional rules only when enabled).
-std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings);
+// under `settings` (ignore/only applied; conditional rules only when enabled);
+// with `gltf`, the glTF rules too.
+std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings, bool gltf = false);
 
 }  // namespace meshtex::check
