@@ -37,5 +37,7 @@ void check_uvs(const MeshContext& mesh, FindingSink& sink);
 void check_uv_overlap(const MeshContext& mesh, FindingSink& sink);
 // NORMAL_* and TANGENT_* (vector_rules.cpp).
 void check_vectors(const MeshContext& mesh, FindingSink& sink);
+// TANGENT_NOT_MIKKTSPACE (tangent_space_rules.cpp); needs tangents, normals and UVs.
+void check_tangent_space(const MeshContext& mesh, FindingSink& sink);
 
 }  // namespace meshtex::check

@@ -86,6 +86,11 @@ const std::vector<Rule> kRules = {
     {"TANGENT_HANDEDNESS_MIXED", S::Warning, T::Tangent,
      "face {face} has handedness {w:+g} against the rest of its chart {chart}",
      "A face whose tangent handedness differs from the majority of its UV chart."},
+    {"TANGENT_NOT_MIKKTSPACE", S::Warning, T::Tangent,
+     "{count} corner(s) differ from MikkTSpace by more than {limit:.3g} degrees, the most {angle:.3g} degrees at face {face}",
+     "On faces whose material binds a normal map: the stored tangent frames differ from the MikkTSpace frames "
+     "recomputed from the mesh by more than --tangent-angle (opposite handedness counts as 180), so the map, "
+     "baked in MikkTSpace, shades wrongly there. Reported once, at the face of the largest angle."},
     // Images ---------------------------------------------------------------
     {"IMAGE_UNREADABLE", S::Error, T::Image, "{reason}",
      "The file could not be read as an image: missing, truncated or not an image format."},

@@ -25,6 +25,7 @@ const ThresholdSpec kThresholds[] = {
     {"max-density-ratio", "max_density_ratio", &T::max_density_ratio, {1}, "UV_TEXEL_DENSITY_VARIATION beyond this factor"},
     {"vector-tolerance", "vector_tolerance", &T::vector_tolerance, {0, 1, true, true}, "NORMAL_NOT_UNIT, TANGENT_NOT_UNIT: allowed | |v| - 1 |"},
     {"orthogonality", "orthogonality", &T::orthogonality, {0, 1, true, true}, "TANGENT_NOT_ORTHOGONAL above this |cos|"},
+    {"tangent-angle", "tangent_angle", &T::tangent_angle, {0, 180, true, false}, "TANGENT_NOT_MIKKTSPACE beyond this angle in degrees"},
     {"max-image-size", "max_image_size", &T::max_image_size, {1, 1 << 20}, "IMAGE_TOO_LARGE above this width or height"},
     {"normal-map-tolerance", "normal_map_tolerance", &T::normal_map_tolerance, {0, 1, true, true}, "IMAGE_NORMAL_NOT_UNIT: allowed | |n| - 1 |"},
     {"padding", "padding", &T::padding, {0, 64}, "IMAGE_UNPADDED: gutter texels that must be filled"},

@@ -111,6 +111,7 @@ struct Thresholds {
     double max_density_ratio = 8;     // UV_TEXEL_DENSITY_VARIATION: factor from the area-weighted median
     double vector_tolerance = 1e-3;   // NORMAL_NOT_UNIT, TANGENT_NOT_UNIT: | |n| - 1 |
     double orthogonality = 1e-2;      // TANGENT_NOT_ORTHOGONAL: |cos| of the tangent-normal angle
+    double tangent_angle = 1;         // TANGENT_NOT_MIKKTSPACE: degrees from the recomputed frame
     int max_image_size = 8192;        // IMAGE_TOO_LARGE: largest width or height
     double normal_map_tolerance = 0.1;   // IMAGE_NORMAL_NOT_UNIT: | |n| - 1 | of a decoded texel
     int padding = 2;                  // IMAGE_UNPADDED: gutter texels around each chart that must be filled
