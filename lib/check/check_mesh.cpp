@@ -49,6 +49,7 @@ FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::st
     check_topology(context, sink);
     check_uvs(context, sink);
     check_vectors(context, sink);
+    check_normal_map_convention(context, sink);
     sink.finish();
     return report;
 }

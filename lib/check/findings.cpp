@@ -18,6 +18,7 @@ std::string to_string(Pointer p) {
         case Pointer::Normal: return fmt::format("/normals/{}", p.a);
         case Pointer::Tangent: return fmt::format("/tangents/{}", p.a);
         case Pointer::Texel: return fmt::format("/texels/{}/{}", p.a, p.b);
+        case Pointer::MaterialNormal: return fmt::format("/materials/{}/normalTexture", p.a);
     }
     return "";
 }

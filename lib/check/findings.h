@@ -15,7 +15,7 @@ namespace meshtex::check {
 
 // A JSON pointer into the data model (check.h), formatted when listed.
 struct Pointer {
-    enum Kind : uint8_t { File, Vertex, Face, Corner, Edge, Uv, Normal, Tangent, Texel } kind = File;
+    enum Kind : uint8_t { File, Vertex, Face, Corner, Edge, Uv, Normal, Tangent, Texel, MaterialNormal } kind = File;
     uint32_t a = 0, b = 0;
     static Pointer vertex(uint32_t v) { return {Vertex, v, 0}; }
     static Pointer face(uint32_t f) { return {Face, f, 0}; }
@@ -25,6 +25,7 @@ struct Pointer {
     static Pointer normal(uint32_t i) { return {Normal, i, 0}; }
     static Pointer tangent(uint32_t i) { return {Tangent, i, 0}; }
     static Pointer texel(int x, int y) { return {Texel, uint32_t(x), uint32_t(y)}; }
+    static Pointer material_normal(uint32_t m) { return {MaterialNormal, m, 0}; }
 };
 std::string to_string(Pointer pointer);
 

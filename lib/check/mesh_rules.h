@@ -39,5 +39,11 @@ void check_uv_overlap(const MeshContext& mesh, FindingSink& sink);
 void check_vectors(const MeshContext& mesh, FindingSink& sink);
 // TANGENT_NOT_MIKKTSPACE (tangent_space_rules.cpp); needs tangents, normals and UVs.
 void check_tangent_space(const MeshContext& mesh, FindingSink& sink);
+// NORMAL_MAP_GREEN_FLIPPED (normal_map_convention.cpp): decodes the bound normal maps.
+void check_normal_map_convention(const MeshContext& mesh, FindingSink& sink);
+// The correlation of a tangent-space normal map's two cross derivatives
+// (normal_map_convention.cpp): +1 for a gradient field with green up, -1
+// with green down, near 0 where the map does not tell. Cost O(texels).
+double green_curl_correlation(const Image& map);
 
 }  // namespace meshtex::check

@@ -91,6 +91,14 @@ const std::vector<Rule> kRules = {
      "On faces whose material binds a normal map: the stored tangent frames differ from the MikkTSpace frames "
      "recomputed from the mesh by more than --tangent-angle (opposite handedness counts as 180), so the map, "
      "baked in MikkTSpace, shades wrongly there. Reported once, at the face of the largest angle."},
+    {"NORMAL_MAP_GREEN_FLIPPED", S::Warning, T::Normal,
+     "the normal map of material {material} is a height field's gradient with green down, not up "
+     "(curl correlation {correlation:.2f})",
+     "A bound normal map whose green channel points down (DirectX) where glTF and meshtex mean up (OpenGL): "
+     "read with green flipped, the map is integrable (curl-free) and as stored it is not: the correlation of "
+     "its cross derivatives, +1 for a height field's gradient, is -(--green-correlation) or lower. Flat, "
+     "noisy and other maps that do not tell stay silent. Repack with meshtex-pack --normal-y-down, which "
+     "flips it."},
     // Images ---------------------------------------------------------------
     {"IMAGE_UNREADABLE", S::Error, T::Image, "{reason}",
      "The file could not be read as an image: missing, truncated or not an image format."},

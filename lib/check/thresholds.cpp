@@ -28,6 +28,7 @@ const ThresholdSpec kThresholds[] = {
     {"tangent-angle", "tangent_angle", &T::tangent_angle, {0, 180, true, false}, "TANGENT_NOT_MIKKTSPACE beyond this angle in degrees"},
     {"max-image-size", "max_image_size", &T::max_image_size, {1, 1 << 20}, "IMAGE_TOO_LARGE above this width or height"},
     {"normal-map-tolerance", "normal_map_tolerance", &T::normal_map_tolerance, {0, 1, true, true}, "IMAGE_NORMAL_NOT_UNIT: allowed | |n| - 1 |"},
+    {"green-correlation", "green_correlation", &T::green_correlation, {0, 1, true, false}, "NORMAL_MAP_GREEN_FLIPPED at this curl correlation towards green down"},
     {"padding", "padding", &T::padding, {0, 64}, "IMAGE_UNPADDED: gutter texels that must be filled"},
 };
 

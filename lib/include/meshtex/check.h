@@ -114,6 +114,7 @@ struct Thresholds {
     double tangent_angle = 1;         // TANGENT_NOT_MIKKTSPACE: degrees from the recomputed frame
     int max_image_size = 8192;        // IMAGE_TOO_LARGE: largest width or height
     double normal_map_tolerance = 0.1;   // IMAGE_NORMAL_NOT_UNIT: | |n| - 1 | of a decoded texel
+    double green_correlation = 0.4;      // NORMAL_MAP_GREEN_FLIPPED: curl correlation towards green down
     int padding = 2;                  // IMAGE_UNPADDED: gutter texels around each chart that must be filled
 };
 
