@@ -61,7 +61,12 @@ std::vector<std::string> expand_assets(const std::vector<std::string>& inputs, b
 
 std::vector<FileReport> check_files(const std::vector<std::string>& paths, const Settings& settings,
                                     const Mesh* layout, const std::function<std::string(const std::string&)>& read_file) {
-    if (std::any_of(paths.begin(), paths.end(), [](const std::string& p) { return is_image_path(p); })) {
+    // glTF assets embed images, which the glTF rules and NORMAL_MAP_GREEN_FLIPPED decode.
+    auto decodes_images = [](const std::string& p) {
+        const std::optional<MeshFormat> format = mesh_format_from_path(p);
+        return is_image_path(p) || format == MeshFormat::Gltf || format == MeshFormat::Glb;
+    };
+    if (std::any_of(paths.begin(), paths.end(), decodes_images)) {
         try {
             load_image_support();   // on this thread, before the parallel loop
         } catch (const Error&) {

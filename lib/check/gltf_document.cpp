@@ -90,7 +90,8 @@ std::optional<std::string> buffer_bytes(const Json& buffer, size_t index, const 
     try {
         return doc.load_resource(*path);
     } catch (const Error& e) {
-        sink.add_json(sink.rule("IO_ERROR"), fmt::format("/buffers/{}/uri", index), fmt::arg("reason", e.what()));
+        sink.add_json(sink.rule("IO_ERROR"), fmt::format("/buffers/{}/uri", index), fmt::arg("uri", *path),
+                      fmt::arg("reason", e.what()));
         return std::nullopt;
     }
 }

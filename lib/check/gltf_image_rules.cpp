@@ -88,7 +88,7 @@ std::optional<ImageBytes> image_bytes(const GltfDocument& doc, const Json& image
     try {
         out.bytes = doc.load_resource(*path);
     } catch (const Error& e) {
-        sink.add_json(sink.rule("IO_ERROR"), where + "/uri", fmt::arg("reason", e.what()));
+        sink.add_json(sink.rule("IO_ERROR"), where + "/uri", fmt::arg("uri", *path), fmt::arg("reason", e.what()));
         return std::nullopt;
     }
     return out;

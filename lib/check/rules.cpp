@@ -124,7 +124,7 @@ const std::vector<Rule> kRules = {
      "and mip levels bleed it into the charts."},
     // glTF documents: the Khronos glTF-Validator's codes and severities (its
     // docs/ISSUES.md), at JSON pointers into the file --------------------
-    {"IO_ERROR", S::Error, T::Gltf, "{reason}",
+    {"IO_ERROR", S::Error, T::Gltf, "cannot read {uri}: {reason}",
      "glTF-Validator's code: a buffer or image file the asset names cannot be read."},
     {"INVALID_URI", S::Error, T::Gltf, "the data: URI declares {declared} but holds {found}",
      "glTF-Validator's code, for an image data: URI whose media type does not match its content."},

@@ -215,7 +215,9 @@ struct FileReport {
 // reader changed MESH_IMPORT_CHANGED, then every mesh, UV, normal and
 // tangent rule. A .gltf or .glb is also parsed on its own, whether the mesh
 // reader accepts it or not, for the glTF rules; their images are decoded
-// (GLTF_IMAGE_UNDECODABLE) when image support loads. Cost O(corners log corners) plus the overlap raster test,
+// (GLTF_IMAGE_UNDECODABLE) when image support loads, as are the normal maps
+// bound to a mesh's faces (NORMAL_MAP_GREEN_FLIPPED, also in check_mesh):
+// O(texels) each. Cost O(corners log corners) plus the overlap raster test,
 // O(resolution^2 + covered texels). Single-threaded (files run in parallel).
 // `load_resource` loads files the mesh refers to (glTF buffers), as in
 // MeshReadOptions.
@@ -249,7 +251,8 @@ std::vector<std::string> expand_assets(const std::vector<std::string>& inputs, b
 // count. `read_file` returns a file's bytes (a mesh's resources too) or
 // throws Error; it is called under a lock, one call at a time, so it may
 // record what was read. Loads image support first, on the calling thread,
-// when a path names an image; a program calling this links meshtex_image.
+// when a path names an image or a .gltf/.glb; a program calling this links
+// meshtex_image.
 std::vector<FileReport> check_files(const std::vector<std::string>& paths, const Settings& settings,
                                     const Mesh* layout,
                                     const std::function<std::string(const std::string&)>& read_file);

@@ -96,6 +96,7 @@ def variants():
     yield "truncated-image-file", edit(lambda d: d["images"][0].update(uri="truncated.png"))
     yield "corrupt-image-data", edit(lambda d: d["images"][0].update(uri="corrupt.png"))
     yield "missing-image-file", edit(lambda d: d["images"][0].update(uri="no-such.png"))
+    yield "missing-buffer-file", edit(lambda d: d["buffers"][0].update(uri="no-such.bin"))
 
 
 def corrupt_png():
