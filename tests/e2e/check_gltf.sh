@@ -65,6 +65,10 @@ PY
 (cd assets && node "$MESHTEX_SOURCE/scripts/gltf-validate.js" "$VALIDATOR_DIR" $files >../validator.txt 2>&1)
 [ $? -le 1 ] || fail "validator: $(head -c 600 validator.txt)"
 (cd assets && meshtex-check --format json -o ../ours.json $files)
+python3 - "$MESHTEX_SOURCE/schemas/check-report.schema.json" ours.json <<'PY' && pass "JSON report valid against the schema" || fail "schema"
+import json, sys, jsonschema
+jsonschema.validate(json.load(open(sys.argv[2])), json.load(open(sys.argv[1])), cls=jsonschema.Draft202012Validator)
+PY
 python3 - covered.txt validator.txt ours.json <<'PY' && pass "same (code, pointer) as the validator on every asset" || fail "differences above"
 import json, sys
 covered = set(open(sys.argv[1]).read().split())

@@ -85,6 +85,11 @@ def variants():
     yield "index-max", edit(lambda d: d["accessors"][3].update(min=[0], max=[2]))
     yield "texcoord-1", edit(lambda d: d["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"].update(texCoord=1))
     yield "normal-texcoord-2", edit(lambda d: d["materials"][0].update(normalTexture={"index": 0, "texCoord": 2}))
+    yield "missing-accessors", edit(lambda d: prim(d).update(indices=7) or prim(d)["attributes"].update(TEXCOORD_0=9))
+    yield "missing-view-and-buffer", edit(lambda d: (d["accessors"][1].update(bufferView=8),
+                                                     d["bufferViews"][2].update(buffer=1)))
+    yield "missing-mesh-and-node", edit(lambda d: (d["nodes"].append({"mesh": 4, "children": [6]}),
+                                                   d["scenes"][0]["nodes"].append(1), d.update(scene=0)))
     yield "missing-texture", edit(lambda d: d["materials"][0].update(emissiveTexture={"index": 4}))
     yield "missing-image-and-sampler", edit(lambda d: d["textures"][0].update(source=2, sampler=1))
     yield "garbage-image", edit(lambda d: d["images"][0].update(uri=data_uri("image/png", b"not an image at all!")))
