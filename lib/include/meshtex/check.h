@@ -9,7 +9,8 @@
 // data model of core.h: /vertices/V, /faces/F, /faces/F/corners/K (the K-th
 // corner of face F), /faces/F/edges/K (the side from corner K to the next),
 // /uv/I, /normals/I, /tangents/I, /texels/X/Y (X from the left, Y from the
-// top); "" for the whole file. The glTF rules (Subject::Gltf), which use the
+// top), /materials/M/normalTexture (a material's normal map, as glTF spells
+// it); "" for the whole file. The glTF rules (Subject::Gltf), which use the
 // Khronos glTF-Validator's codes, point as it does, into the file's JSON:
 // /accessors/0/max/1, /meshes/0/primitives/0/material, /images/2.
 #pragma once
