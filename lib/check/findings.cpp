@@ -18,6 +18,7 @@ std::string to_string(Pointer p) {
         case Pointer::Normal: return fmt::format("/normals/{}", p.a);
         case Pointer::Tangent: return fmt::format("/tangents/{}", p.a);
         case Pointer::Texel: return fmt::format("/texels/{}/{}", p.a, p.b);
+        case Pointer::MaterialNormal: return fmt::format("/materials/{}/normalTexture", p.a);
     }
     return "";
 }
@@ -71,11 +72,12 @@ void validate_settings(const Settings& settings) {
     validate_thresholds(settings.thresholds);
 }
 
-std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings) {
+std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings, bool gltf) {
     std::vector<const Rule*> out;
     for (const Rule& r : rules()) {
         const bool image = r.subject == Subject::Image;
         if (image != (kind == "image")) continue;
+        if (r.subject == Subject::Gltf && !gltf) continue;
         if (settings.ignore.count(r.code) || (!settings.only.empty() && !settings.only.count(r.code))) continue;
         const std::string_view code = r.code;
         if (code == "MESH_BOUNDARY_EDGE" && !settings.thresholds.closed) continue;

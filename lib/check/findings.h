@@ -15,7 +15,7 @@ namespace meshtex::check {
 
 // A JSON pointer into the data model (check.h), formatted when listed.
 struct Pointer {
-    enum Kind : uint8_t { File, Vertex, Face, Corner, Edge, Uv, Normal, Tangent, Texel } kind = File;
+    enum Kind : uint8_t { File, Vertex, Face, Corner, Edge, Uv, Normal, Tangent, Texel, MaterialNormal } kind = File;
     uint32_t a = 0, b = 0;
     static Pointer vertex(uint32_t v) { return {Vertex, v, 0}; }
     static Pointer face(uint32_t f) { return {Face, f, 0}; }
@@ -25,6 +25,7 @@ struct Pointer {
     static Pointer normal(uint32_t i) { return {Normal, i, 0}; }
     static Pointer tangent(uint32_t i) { return {Tangent, i, 0}; }
     static Pointer texel(int x, int y) { return {Texel, uint32_t(x), uint32_t(y)}; }
+    static Pointer material_normal(uint32_t m) { return {MaterialNormal, m, 0}; }
 };
 std::string to_string(Pointer pointer);
 
@@ -50,6 +51,13 @@ public:
         report_.findings.push_back({rules()[rule].code, severity_[rule],
                                     fmt::format(fmt::runtime(rules()[rule].message), args...),
                                     to_string(pointer)});
+    }
+    // One finding of `rule` at a JSON pointer into the file itself (the glTF
+    // rules: "/accessors/0/max/1"), with the named fields of its message.
+    template <class... Args>
+    void add_json(int rule, std::string pointer, const Args&... args) {
+        if (!enabled_[rule]) return;
+        add_message(rule, fmt::format(fmt::runtime(rules()[rule].message), args...), std::move(pointer));
     }
     // A finding whose message is given whole (reader errors and warnings),
     // naming `parameters` (Error::parameters).

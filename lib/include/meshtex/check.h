@@ -9,7 +9,10 @@
 // data model of core.h: /vertices/V, /faces/F, /faces/F/corners/K (the K-th
 // corner of face F), /faces/F/edges/K (the side from corner K to the next),
 // /uv/I, /normals/I, /tangents/I, /texels/X/Y (X from the left, Y from the
-// top); "" for the whole file.
+// top), /materials/M/normalTexture (a material's normal map, as glTF spells
+// it); "" for the whole file. The glTF rules (Subject::Gltf), which use the
+// Khronos glTF-Validator's codes, point as it does, into the file's JSON:
+// /accessors/0/max/1, /meshes/0/primitives/0/material, /images/2.
 #pragma once
 
 #include <meshtex/core.h>
@@ -58,7 +61,9 @@ private:
     std::array<size_t, std::size(kSeverities)> counts_{};
 };
 
-enum class Subject { Mesh, Uv, Normal, Tangent, Image };
+// Gltf: rules on a .gltf or .glb document itself, which run on those files
+// only, beside the mesh rules.
+enum class Subject { Mesh, Uv, Normal, Tangent, Image, Gltf };
 
 struct Rule {
     const char* code;          // MESH_NON_MANIFOLD_EDGE
@@ -107,8 +112,10 @@ struct Thresholds {
     double max_density_ratio = 8;     // UV_TEXEL_DENSITY_VARIATION: factor from the area-weighted median
     double vector_tolerance = 1e-3;   // NORMAL_NOT_UNIT, TANGENT_NOT_UNIT: | |n| - 1 |
     double orthogonality = 1e-2;      // TANGENT_NOT_ORTHOGONAL: |cos| of the tangent-normal angle
+    double tangent_angle = 1;         // TANGENT_NOT_MIKKTSPACE: degrees from the recomputed frame
     int max_image_size = 8192;        // IMAGE_TOO_LARGE: largest width or height
     double normal_map_tolerance = 0.1;   // IMAGE_NORMAL_NOT_UNIT: | |n| - 1 | of a decoded texel
+    double green_correlation = 0.4;      // NORMAL_MAP_GREEN_FLIPPED: curl correlation towards green down
     int padding = 2;                  // IMAGE_UNPADDED: gutter texels around each chart that must be filled
 };
 
@@ -194,6 +201,7 @@ struct FileReport {
     std::vector<Finding> findings;      // in rule order, then element order; at most max_issues
     SeverityCounts counts;              // every finding by severity, listed or not
     bool truncated = false;             // findings were left out of the list
+    bool gltf = false;                  // a .gltf or .glb: the glTF rules ran on it
     // Nonzero when the file could not be checked: its ExitStatus (3 unreadable, 5 unsupported).
     int unreadable_status = 0;
     // A few figures for the report: vertices, faces, width, height, ...
@@ -206,7 +214,11 @@ struct FileReport {
 // Checks a mesh file's bytes: read errors become MESH_UNREADABLE (or
 // MESH_NON_FINITE for non-finite values, which no reader admits), faces the
 // reader changed MESH_IMPORT_CHANGED, then every mesh, UV, normal and
-// tangent rule. Cost O(corners log corners) plus the overlap raster test,
+// tangent rule. A .gltf or .glb is also parsed on its own, whether the mesh
+// reader accepts it or not, for the glTF rules; their images are decoded
+// (GLTF_IMAGE_UNDECODABLE) when image support loads, as are the normal maps
+// bound to a mesh's faces (NORMAL_MAP_GREEN_FLIPPED, also in check_mesh):
+// O(texels) each. Cost O(corners log corners) plus the overlap raster test,
 // O(resolution^2 + covered texels). Single-threaded (files run in parallel).
 // `load_resource` loads files the mesh refers to (glTF buffers), as in
 // MeshReadOptions.
@@ -240,7 +252,8 @@ std::vector<std::string> expand_assets(const std::vector<std::string>& inputs, b
 // count. `read_file` returns a file's bytes (a mesh's resources too) or
 // throws Error; it is called under a lock, one call at a time, so it may
 // record what was read. Loads image support first, on the calling thread,
-// when a path names an image; a program calling this links meshtex_image.
+// when a path names an image or a .gltf/.glb; a program calling this links
+// meshtex_image.
 std::vector<FileReport> check_files(const std::vector<std::string>& paths, const Settings& settings,
                                     const Mesh* layout,
                                     const std::function<std::string(const std::string&)>& read_file);
@@ -259,7 +272,8 @@ std::string json_report(const std::vector<FileReport>& files, const Settings& se
 std::string junit_report(const std::vector<FileReport>& files, const Settings& settings);
 
 // The codes of the rules that apply to a file of `kind` ("mesh", "image")
-// under `settings` (ignore/only applied; conditional rules only when enabled).
-std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings);
+// under `settings` (ignore/only applied; conditional rules only when enabled);
+// with `gltf`, the glTF rules too.
+std::vector<const Rule*> active_rules(const std::string& kind, const Settings& settings, bool gltf = false);
 
 }  // namespace meshtex::check
