@@ -20,6 +20,7 @@ struct Overrides {
     size_t max_issues = 1000;
     check::Severity fail_on = check::Severity::Error;
     check::ImageRole image_role = check::ImageRole::Auto;
+    uint32_t uv_set = 0;
     check::Thresholds t;
     std::map<std::string, std::string> intervals;   // MIN:MAX as given, by threshold key
 };
@@ -49,6 +50,7 @@ void apply_selection_flags(const CLI::App& app, const Overrides& o, check::Setti
     if (given("--max-issues")) s.max_issues = o.max_issues;
     if (given("--fail-on")) s.fail_on = o.fail_on;
     if (given("--image-role")) s.image_role = o.image_role;
+    if (given("--uv-set")) s.uv_set = o.uv_set;
 }
 
 // A threshold's flag value from `o` into `t`: switches, integers and
@@ -144,6 +146,8 @@ void add_flags(CLI::App& app, Flags& f) {
     app.add_option("--mesh", f.layout_path, "Images: the mesh whose UV layout they map by (IMAGE_UNPADDED)");
     cli::add_choice(app, "--image-role", f.o.image_role, check::kImageRoleNames,
                     "What the images hold (auto: from their names)");
+    cli::add_uv_set_flag(app, f.o.uv_set, cli::UvSetUse::Read)
+        ->description("Meshes: the UV set the UV rules check (0: the first); a mesh without it is UV_MISSING");
     add_threshold_flags(app, f.o);
 }
 

@@ -47,7 +47,14 @@ FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::st
     }
     const MeshContext context(mesh, settings);
     check_topology(context, sink);
-    check_uvs(context, sink);
+    if (settings.uv_set == 0) {
+        check_uvs(context, sink);
+    } else {   // the UV rules over set N, swapped into a copy; a mesh without set N is UV_MISSING
+        Mesh swapped = mesh;
+        if (settings.uv_set < uv_set_count(swapped)) swap_uv_sets(swapped, settings.uv_set);
+        else swapped.uv = Channel{2, {}, {}};
+        check_uvs(MeshContext(swapped, settings), sink);
+    }
     check_vectors(context, sink);
     check_normal_map_convention(context, sink);
     sink.finish();

@@ -8,6 +8,7 @@
 
 #include <meshtex/normalmap.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace meshtex::check {
@@ -16,21 +17,32 @@ namespace {
 
 constexpr double kDegrees = 57.29577951308232;
 
-// The faces whose material binds a normal map on UV set 0, the set the
-// MikkTSpace frames are computed from; empty when none does.
-std::vector<bool> normal_mapped_faces(const Mesh& mesh) {
-    std::vector<bool> mapped;
-    if (mesh.face_material.size() != mesh.face_count()) return mapped;
+constexpr uint32_t kNotMapped = UINT32_MAX;
+
+// For each face, the UV set its material's normal map samples (the set the
+// MikkTSpace frames are computed over), or kNotMapped; empty when no face
+// has a normal map on a set the mesh holds.
+std::vector<uint32_t> normal_map_sets(const Mesh& mesh) {
+    std::vector<uint32_t> sets;
+    if (mesh.face_material.size() != mesh.face_count()) return sets;
     bool any = false;
-    mapped.assign(mesh.face_count(), false);
+    sets.assign(mesh.face_count(), kNotMapped);
     for (uint32_t f = 0; f < mesh.face_count(); ++f) {
         const uint32_t m = mesh.face_material[f];
         const auto& texture = m < mesh.materials.size() ? mesh.materials[m].normal_texture : std::nullopt;
-        mapped[f] = texture && texture->uv_set == 0;
-        any = any || mapped[f];
+        if (texture && texture->uv_set < uv_set_count(mesh)) sets[f] = texture->uv_set;
+        any = any || sets[f] != kNotMapped;
     }
-    if (!any) mapped.clear();
-    return mapped;
+    if (!any) sets.clear();
+    return sets;
+}
+
+// MikkTSpace tangents over UV set `set`.
+Channel mikktspace_over(const Mesh& mesh, uint32_t set) {
+    if (set == 0) return normalmap::mikktspace_tangents(mesh, "");
+    Mesh swapped = mesh;
+    swap_uv_sets(swapped, set);
+    return normalmap::mikktspace_tangents(swapped, "");
 }
 
 // Degrees between two frames: 180 for opposite handedness (the bitangent
@@ -49,26 +61,29 @@ void check_tangent_space(const MeshContext& m, FindingSink& sink) {
     const Mesh& mesh = m.mesh;
     const int rule = sink.rule("TANGENT_NOT_MIKKTSPACE");
     if (!sink.enabled(rule)) return;
-    const std::vector<bool> mapped = normal_mapped_faces(mesh);
-    if (mapped.empty()) return;
-    Channel reference;
-    try {
-        reference = normalmap::mikktspace_tangents(mesh, "");
-    } catch (const Error&) {
-        return;   // not all triangles: MikkTSpace as engines run it needs a triangulation they choose
-    }
+    const std::vector<uint32_t> sets = normal_map_sets(mesh);
+    if (sets.empty()) return;
     const double limit = m.settings.thresholds.tangent_angle;
     size_t count = 0;
     double worst = 0;
     uint32_t worst_face = 0;
-    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
-        if (!mapped[f]) continue;
-        for (uint32_t c = mesh.face_begin(f); c < mesh.face_offsets[f + 1]; ++c) {
-            const double angle =
-                frame_angle(mesh.tangent.value(mesh.tangent.indices[c]), reference.value(reference.indices[c]));
-            if (angle <= limit) continue;
-            ++count;
-            if (angle > worst) worst = angle, worst_face = f;
+    for (uint32_t set = 0; set < uv_set_count(mesh); ++set) {
+        if (std::find(sets.begin(), sets.end(), set) == sets.end()) continue;
+        Channel reference;
+        try {
+            reference = mikktspace_over(mesh, set);
+        } catch (const Error&) {
+            return;   // not all triangles: MikkTSpace as engines run it needs a triangulation they choose
+        }
+        for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+            if (sets[f] != set) continue;
+            for (uint32_t c = mesh.face_begin(f); c < mesh.face_offsets[f + 1]; ++c) {
+                const double angle =
+                    frame_angle(mesh.tangent.value(mesh.tangent.indices[c]), reference.value(reference.indices[c]));
+                if (angle <= limit) continue;
+                ++count;
+                if (angle > worst) worst = angle, worst_face = f;
+            }
         }
     }
     if (count)

@@ -12,6 +12,13 @@ import sys
 
 import bpy
 
+try:   # Blender 3.4's glTF importer uses numpy.bool, gone since NumPy 1.24 (Debian 12 has 1.24.2)
+    import numpy
+    if "bool" not in numpy.__dict__:
+        numpy.bool = bool
+except ImportError:
+    pass   # the glTF importer then fails to load: Debian's python3-numpy is needed
+
 
 def import_file(path):
     ext = os.path.splitext(path)[1].lower()

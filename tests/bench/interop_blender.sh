@@ -14,6 +14,8 @@
 # second. Prints Markdown tables; exits 1 if Blender misreads a default PLY,
 # an OBJ or an asset, 0 (with a message) when blender is not on PATH. The --ply-face-uvs
 # row is information: Blender does not read per-face texcoord lists.
+# Blender's glTF importer needs Debian's python3-numpy (blender_asset.py works around
+# its use of numpy.bool, which NumPy 1.24 removed).
 # Usage: tests/bench/interop_blender.sh [BUILD_DIR] [SHARED_DATA_DIR]
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)

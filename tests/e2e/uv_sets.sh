@@ -67,6 +67,36 @@ else
   echo "gltfpack not installed: skipped"
 fi
 
+# A normal map on the lightmap set: meshtex-pack computes the MikkTSpace
+# frames over set 1, which meshtex-check recomputes over the set the map
+# samples; the same tangents bound to set 0 are not MikkTSpace frames there.
+meshtex-normalmap "$SAMPLES/bumps.png" --mesh two.glb --uv-set 1 --height-range 0.05 -o n1.png -q ||
+  fail "normal map over set 1"
+expect_status 0 "pack a normal map on set 1" -- meshtex-pack two.glb --normal n1.png --uv-set 1 -o n1.glb
+[ "$(json_get_glb n1.glb 'd["materials"][0]["normalTexture"].get("texCoord")')" = 1 ] &&
+  pass "normal map on TEXCOORD_1" || fail "texCoord: $(json_get_glb n1.glb 'd["materials"]')"
+meshtex-check n1.glb --only TANGENT_NOT_MIKKTSPACE --format json -o c1.json
+[ "$(json_get c1.json 'len(d["files"][0]["issues"]["messages"])')" = 0 ] && pass "its tangents are MikkTSpace over set 1" ||
+  fail "findings: $(cat c1.json)"
+python3 - <<'PY'
+import json, struct
+b = bytearray(open('n1.glb', 'rb').read())
+n = struct.unpack('<I', b[12:16])[0]
+d = json.loads(b[20:20 + n])
+del d['materials'][0]['normalTexture']['texCoord']   # the same tangents, the map on set 0
+text = json.dumps(d, separators=(',', ':')).encode()
+text += b' ' * (n - len(text))                       # same length: the BIN chunk stays in place
+assert len(text) == n
+open('n0.glb', 'wb').write(bytes(b[:20]) + text + bytes(b[20 + n:]))
+PY
+meshtex-check n0.glb --only TANGENT_NOT_MIKKTSPACE --format json -o c0.json
+[ "$(json_get c0.json 'len(d["files"][0]["issues"]["messages"])')" = 1 ] && pass "set 1's frames bound to set 0 are flagged" ||
+  fail "findings: $(cat c0.json)"
+meshtex-check two.glb --uv-set 1 --only UV_MISSING --format json -o u1.json
+meshtex-check sphere.obj --uv-set 1 --only UV_MISSING --format json -o u2.json
+[ "$(json_get u1.json 'len(d["files"][0]["issues"]["messages"])')" = 0 ] && [ "$(json_get u2.json 'len(d["files"][0]["issues"]["messages"])')" = 1 ] &&
+  pass "meshtex-check --uv-set 1: UV_MISSING only where set 1 is missing" || fail "UV_MISSING: $(cat u1.json u2.json)"
+
 # Formats that hold one set say what they drop; PLY and OM keep both.
 meshtex-convert two.glb -o two.obj 2>err.txt || fail "convert to OBJ"
 grep -q "obj holds one UV set: UV sets 1 to 1 dropped" err.txt && pass "OBJ warns" || fail "OBJ: $(cat err.txt)"

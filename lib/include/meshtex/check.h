@@ -171,6 +171,7 @@ struct Settings {
     Severity fail_on = Severity::Error;           // findings this severe or more fail the run
     ImageRole image_role = ImageRole::Auto;
     Thresholds thresholds;
+    uint32_t uv_set = 0;                          // the UV set the UV rules check (0: the first)
 };
 
 // Reads a config file into `settings` (keys it does not name keep their
