@@ -7,6 +7,9 @@
 #include "projection_internal.h"
 
 #include <algorithm>
+#include <map>
+#include <optional>
+#include <utility>
 
 namespace meshtex::uv::detail {
 
@@ -23,18 +26,50 @@ Vec3 newell_normal(const Mesh& mesh, size_t f) {
     return normal;
 }
 
-// Where the axis line center + t * axis meets the plane through the face's
-// centroid with its Newell normal; the centroid's foot on the axis when the
-// face is (nearly) parallel to it.
-static Vec3 pierce_point(const Mesh& mesh, size_t f, Vec3 center, Vec3 axis) {
+// Where the axis (unit `axis` through `center`) crosses the inside of edge
+// (va, vb), when it does within rounding, or nullopt. Both faces of the
+// edge are split there, so the point is computed from the endpoints in
+// vertex order: the same point bit for bit from either face, on the edge
+// within rounding, so the fan triangle on that edge has no area and both
+// fans close up along it. (The plane of a non-planar face meets the axis
+// off the edge: its fan triangle there would be a sliver, folded back onto
+// the neighbour's.)
+static std::optional<Vec3> axis_on_edge(const Mesh& mesh, uint32_t va, uint32_t vb, Vec3 center, Vec3 axis) {
+    if (va > vb) std::swap(va, vb);
+    const Vec3 a = mesh.positions[va] - center, d = mesh.positions[vb] - mesh.positions[va];
+    // Across the axis: in the plane normal to it the axis is the origin.
+    const Vec3 a_across = a - axis * dot(a, axis), d_across = d - axis * dot(d, axis);
+    const double dd = dot(d_across, d_across);
+    if (!(dd > 0)) return std::nullopt;
+    const double s = -dot(a_across, d_across) / dd;
+    if (!(s > 0 && s < 1)) return std::nullopt;   // at an endpoint: the pole-corner case
+    if (length(a_across + d_across * s) > 1e-9 * std::sqrt(dd)) return std::nullopt;
+    return mesh.positions[va] + d * s;
+}
+
+// Where the axis line center + t * axis meets the face, and the edge it is
+// on, if any.
+struct PiercePoint {
+    Vec3 point;
+    std::optional<std::pair<uint32_t, uint32_t>> edge;   // (smaller, larger vertex): shared by the edge's faces
+};
+
+// The point on an edge the axis crosses (axis_on_edge), else where the axis
+// meets the plane through the face's centroid with its Newell normal, or
+// the centroid's foot on the axis when the face is (nearly) parallel to it.
+static PiercePoint pierce_point(const Mesh& mesh, size_t f, Vec3 center, Vec3 axis) {
     const uint32_t begin = mesh.face_begin(f), n = mesh.face_size(f);
+    for (uint32_t k = 0; k < n; ++k) {
+        const uint32_t a = mesh.face_vertices[begin + k], b = mesh.face_vertices[begin + (k + 1) % n];
+        if (auto p = axis_on_edge(mesh, a, b, center, axis)) return {*p, std::pair{std::min(a, b), std::max(a, b)}};
+    }
     Vec3 centroid;
     for (uint32_t c = begin; c < begin + n; ++c) centroid = centroid + (mesh.positions[mesh.face_vertices[c]] - center);
     centroid = centroid * (1.0 / n);
     const Vec3 normal = newell_normal(mesh, f);
     const double along = dot(axis, normal);
     const double t = std::abs(along) > 1e-12 * length(normal) ? dot(centroid, normal) / along : dot(centroid, axis);
-    return center + axis * t;
+    return {center + axis * t, std::nullopt};
 }
 
 // The new corner's value in a face-varying channel: the mean of the face's
@@ -107,15 +142,19 @@ size_t split_faces_at_axis(Mesh& mesh, const std::vector<uint32_t>& split, Vec3 
             materials.insert(materials.end(), mesh.face_material.begin() + next, mesh.face_material.begin() + last);
     };
     auto position = [&](uint32_t c) { return mesh.positions[mesh.face_vertices[c]]; };
+    std::map<std::pair<uint32_t, uint32_t>, uint32_t> edge_poles;   // edge -> its pierce point's vertex
     for (size_t f = 0; f < mesh.face_count(); ++f) {
         if (split[f] == no_split) continue;
         copy_faces_until(f);
         next = f + 1;
         const uint32_t begin = mesh.face_begin(f), n = mesh.face_size(f);
         if (split[f] == split_at_pierce_point) {
-            const Vec3 p = pierce_point(mesh, f, center, axis);
-            const uint32_t pole = uint32_t(mesh.positions.size());
-            mesh.positions.push_back(p);
+            const PiercePoint pierce = pierce_point(mesh, f, center, axis);
+            const Vec3 p = pierce.point;
+            // A point on an edge is one vertex for both of the edge's faces.
+            uint32_t pole = uint32_t(mesh.positions.size());
+            if (!pierce.edge || edge_poles.try_emplace(*pierce.edge, pole).second) mesh.positions.push_back(p);
+            else pole = edge_poles.at(*pierce.edge);
             std::vector<uint32_t> pole_indices;
             for (Channel* channel : channels) pole_indices.push_back(append_mean_value(*channel, mesh, f));
             for (uint32_t k = 0; k < n; ++k) {

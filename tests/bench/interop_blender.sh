@@ -78,7 +78,7 @@ mkdir -p external objasset
 "$bin/meshtex-pack" -q atlas.obj --base-color marble.png --normal normal.png --external -o external/asset.gltf
 "$bin/meshtex-pack" -q atlas.obj --base-color marble.png --normal normal.png -o objasset/asset.obj
 "$bin/meshtex-atlas" -q asset.glb --uv-set 1 --resolution 256 -o lightmapped.glb
-"$bin/meshtex-pack" -q lightmapped.glb --base-color marble.png --occlusion marble.png --occlusion-uv-set 1 -o ao.glb
+"$bin/meshtex-pack" -q lightmapped.glb --base-color marble.png --occlusion normal.png --occlusion-uv-set 1 -o ao.glb
 echo
 echo "| asset | polygons | UV layers | base colour image | normal image | occlusion image (UV layer) |"
 echo "|---|---|---|---|---|---|"

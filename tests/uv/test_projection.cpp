@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -275,6 +278,55 @@ TEST(Projection, TriangleWithAnEdgeThroughTheAxisIsSplitIntoTwo) {
             for (size_t f = 0; f < 2; ++f) EXPECT_GT(uv_signed_area(copy, f), 0);
         }
     }
+}
+
+// Two non-planar quads whose shared edge the axis crosses (found by
+// Blender's STL import of a sphere-mapped subdivided cube, which merged a
+// pair of sliver triangles folded onto each other): both are split at the
+// same point on the edge, so neither fan has a triangle on it and the two
+// fans close up along the axis.
+TEST(Projection, NonPlanarQuadsWithAnEdgeThroughTheAxisGetNoSlivers) {
+    Mesh m;
+    m.positions = {{0, 0, -1}, {0, 0, 1}, {1, 0.3, 1}, {1, 0, -1}, {-1, 0, -1}, {-1, 0.2, 1}};
+    m.add_face({0, 1, 2, 3});   // edge 0-1 (x = 0) is shared, in opposite directions
+    m.add_face({1, 0, 4, 5});
+    uv::ProjectionOptions options = map(uv::Projection::Sphere);
+    options.center = Vec3{0, 2, 0.25};
+    options.axis = Vec3{0, 1, 0};
+    uv::ProjectionResult r = uv::project(m, options, "roof");
+    EXPECT_EQ(r.pierced_faces, 2u);
+    std::set<std::vector<uint32_t>> vertex_sets;
+    double area = 0;
+    for (size_t f = 0; f < m.face_count(); ++f) {
+        std::vector<uint32_t> corners(m.face_vertices.begin() + m.face_begin(f),
+                                      m.face_vertices.begin() + m.face_begin(f + 1));
+        const Vec3 a = m.positions[corners[0]], b = m.positions[corners[1]], c = m.positions[corners[2]];
+        const double face_area = 0.5 * length(cross(b - a, c - a));
+        EXPECT_GT(face_area, 0.01) << "face " << f << " is a sliver";
+        area += face_area;
+        std::sort(corners.begin(), corners.end());
+        EXPECT_TRUE(vertex_sets.insert(corners).second) << "face " << f << " repeats another's corners";
+    }
+    // The pierce point is on the edge: the fans share it, edge 0-1 is gone,
+    // the six spokes from the point are used twice (no crack, no fold) and
+    // the outline's six edges once.
+    EXPECT_EQ(m.vertex_count(), 7u);
+    EXPECT_NEAR(m.positions[6].x, 0, 1e-15);
+    EXPECT_NEAR(m.positions[6].z, 0.25, 1e-15);
+    std::map<std::pair<uint32_t, uint32_t>, int> uses;
+    for (size_t f = 0; f < m.face_count(); ++f)
+        for (uint32_t k = 0; k < m.face_size(f); ++k) {
+            uint32_t a = m.face_vertices[m.face_begin(f) + k], b = m.face_vertices[m.face_begin(f) + (k + 1) % m.face_size(f)];
+            ++uses[{std::min(a, b), std::max(a, b)}];
+        }
+    size_t interior = 0;
+    for (const auto& [edge, count] : uses) {
+        EXPECT_LE(count, 2);
+        interior += count == 2;
+    }
+    EXPECT_EQ(m.face_count(), 6u);
+    EXPECT_EQ(interior, 6u);
+    EXPECT_EQ(uses.size(), 12u);
 }
 
 TEST(Projection, TriangleWithACornerOnTheAxisIsNotSplit) {
