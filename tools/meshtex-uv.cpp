@@ -40,6 +40,19 @@ static std::optional<Vec3> parse_vector(const std::string& flag, const std::stri
 
 static std::vector<double> components(Vec3 v) { return {v.x, v.y, v.z}; }
 
+// A projection overlaps and stretches by design; say so at the default
+// verbosity when it matters for baking, with the program that avoids it.
+static void warn_about_layout(cli::Program& program, const std::string& input, const uv::DistortionMetrics& m) {
+    if (m.overlap_fraction > 0.001)
+        program.warning(input, fmt::format("{:.3g}% of the covered texels at {}x{} lie under overlapping faces: "
+                                           "fine for tiling textures, but a bake needs an atlas (meshtex-atlas)",
+                                           100 * m.overlap_fraction, m.overlap_resolution, m.overlap_resolution));
+    if (m.l2_stretch > 1.5)
+        program.warning(input, fmt::format("the projection stretches textures (L2 stretch {:.3g}, 1 is none; "
+                                           "meshtex-atlas flattens with less)",
+                                           m.l2_stretch));
+}
+
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
     cli::Program program("meshtex-uv", "Give a mesh UVs by a sphere, cylinder, planar or box projection.");
@@ -108,7 +121,9 @@ int main(int argc, char** argv) {
         report.set("/counts/faces", mesh.face_count());
         {
             cli::Stage stage(program, "measure");
-            add_distortion(report, "/uv", uv::measure_distortion(mesh));
+            const uv::DistortionMetrics distortion = uv::measure_distortion(mesh);
+            add_distortion(report, "/uv", distortion);
+            warn_about_layout(program, input, distortion);
         }
         report.set("/projection/uv_set", size_t(uv_set));
         cli::restore_uv_sets(mesh, uv_set);

@@ -100,7 +100,7 @@ BakeResult bake_solid(const Mesh& input, const texture::SolidTexture& texture, c
     if (input.face_count() == 0) throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no faces");
     if (!input.uv.present())
         throw Error(ExitStatus::InvalidInput, mesh_name,
-                    "mesh has no UV coordinates to bake into (assign them with meshtex-uv)");
+                    "mesh has no UV coordinates to bake into (make an atlas with meshtex-atlas: a bake needs UVs that do not overlap)");
     Mesh mesh = input;
     triangulate(mesh);
     const int w = options.width, h = options.height;

@@ -2,6 +2,7 @@
 // public header carries no JSON library.
 #include <meshtex/cli.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -46,5 +47,43 @@ void JsonObject::append(const std::string& p, const JsonObject& object) {
 }
 
 std::string JsonObject::dump() const { return impl_->value.dump(2) + "\n"; }
+
+// Appends "key value" for every scalar leaf below `value`, keys joined by dots.
+static void append_leaves(const nlohmann::ordered_json& value, const std::string& key, std::string& line) {
+    auto add = [&](const std::string& text) {
+        if (!line.empty()) line += ", ";
+        line += key;
+        line += ' ';
+        line += text;
+    };
+    if (value.is_object()) {
+        for (const auto& [k, v] : value.items()) append_leaves(v, key.empty() ? k : key + "." + k, line);
+    } else if (value.is_array()) {
+        std::string items;
+        for (const auto& item : value) {
+            if (!item.is_number()) return;   // lists of names or objects are for the report file
+            if (!items.empty()) items += ',';
+            items += item.is_number_float() ? fmt::format("{:.6g}", item.get<double>()) : item.dump();
+        }
+        add(items);
+    } else if (value.is_string()) {
+        add(value.get<std::string>());
+    } else if (value.is_number_float()) {
+        add(fmt::format("{:.6g}", value.get<double>()));
+    } else {
+        add(value.dump());
+    }
+}
+
+std::vector<std::string> JsonObject::summary_lines() const {
+    std::vector<std::string> lines;
+    for (const auto& [name, member] : impl_->value.items()) {
+        if (!member.is_object()) continue;
+        std::string line;
+        append_leaves(member, "", line);
+        if (!line.empty()) lines.push_back(name + ": " + line);
+    }
+    return lines;
+}
 
 }  // namespace meshtex::cli

@@ -27,9 +27,16 @@ ImageSize parse_size(std::string_view text, SizeSyntax syntax) {
     throw Error(ExitStatus::Usage, "", fmt::format("--size '{}': expected W or WxH, e.g. 1024 or 2048x1024", text));
 }
 
-static void require_format(const std::string& format) {
-    if (format.empty())
-        throw Error(ExitStatus::Usage, "", "the output format cannot come from the name: give --image-format");
+// The output's format must come from --image-format or its name: say which
+// of the two is missing.
+static void require_format(const std::string& output, const std::string& format) {
+    if (!format.empty()) return;
+    if (output == "-" || output.empty())
+        throw Error(ExitStatus::Usage, "",
+                    "standard output has no name to take the image format from: give -o FILE.png (or .exr, .tif) "
+                    "or --image-format png");
+    throw Error(ExitStatus::Usage, "",
+                fmt::format("'{}' has no image extension: name it .png, .exr or .tif, or give --image-format", output));
 }
 
 ImageEncoding image_encoding(const std::string& output, const std::string& image_format, int bits,
@@ -37,7 +44,7 @@ ImageEncoding image_encoding(const std::string& output, const std::string& image
     ImageEncoding encoding;
     encoding.format = image_format.empty() ? image_extension(output) : image_format;
     if (encoding.format == "tiff") encoding.format = "tif";
-    require_format(encoding.format);
+    require_format(output, encoding.format);
     encoding.bits = bits != 0 ? bits : encoding.format == "exr" ? 16 : 8;
     encoding.write.type = pixel_type_for_bits(encoding.format, encoding.bits, what);
     const bool linear_file = encoding.format == "exr" || encoding.bits == 32;
@@ -49,7 +56,7 @@ ImageEncoding image_encoding(const std::string& output, const std::string& image
 ImageEncoding preview_encoding(const std::string& output, const std::string& image_format) {
     ImageEncoding encoding;
     encoding.format = image_extension(image_format.empty() ? output : "x." + image_format);
-    require_format(encoding.format);
+    require_format(output, encoding.format);
     const bool linear_file = encoding.format == "exr" || encoding.format == "hdr" || encoding.format == "pfm";
     encoding.bits = encoding.format == "exr" ? 16 : linear_file ? 32 : 8;
     encoding.write.type = encoding.format == "exr" ? PixelType::Half

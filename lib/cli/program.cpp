@@ -107,6 +107,10 @@ void Program::print(const Diagnostics& diag, const std::string& file) {
 
 Mesh Program::read_mesh(const std::string& path) {
     std::string bytes = read_file(path);
+    // Before detection, which would call an empty input an unknown format.
+    if (bytes.empty())
+        throw Error(ExitStatus::InvalidInput, path,
+                    path == "-" ? "standard input is empty (pipe a mesh in, or give MESH as a file)" : "file is empty");
     MeshFormat format = detect_mesh_format(bytes, path, input_format());
     MeshReadOptions options;
     options.name = path;
@@ -200,6 +204,8 @@ int Program::run(int argc, char** argv, const std::function<int()>& body) {
             throw Error(ExitStatus::Usage, "", "--depfile needs an output file (not standard output)");
         commit_outputs();
         if (!depfile_path_.empty()) write_depfile();
+        if (verbosity_ >= Verbosity::Verbose)   // the figures the report holds, for a reader of the terminal
+            for (const std::string& line : report_.summary_lines()) note(inputs_.empty() ? "" : inputs_.front(), line);
     } catch (const Error& e) {
         error = diagnostic_line(name_, "error", e.file(), user_message(e.what(), e.parameters()), e.where());
         status = status_code(e.status());

@@ -106,7 +106,7 @@ static void check_inputs(const Mesh& mesh, const Image& height, const DisplaceOp
                                 height.channels == 1 ? "" : "s"));
     if (!mesh.uv.present())
         throw Error(ExitStatus::InvalidInput, mesh_name,
-                    "mesh has no UV coordinates to sample the height map at (assign them with meshtex-uv)");
+                    "mesh has no UV coordinates to sample the height map at (assign them with meshtex-uv or meshtex-atlas)");
     if (options.normals == NormalSource::Mesh && !mesh.normal.present())
         throw Error(ExitStatus::InvalidInput, mesh_name,
                     fmt::format("mesh has no normals to displace along (use {})", kSmoothNormals))

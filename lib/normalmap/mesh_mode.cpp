@@ -65,7 +65,7 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
                                       const std::string& image_name, const std::string& mesh_name) {
     check_mesh_options(options);
     if (!input.uv.present())
-        throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no UV coordinates to bake into (assign them with meshtex-uv)");
+        throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no UV coordinates to bake into (make an atlas with meshtex-atlas: a bake needs UVs that do not overlap)");
     if (input.face_count() == 0) throw Error(ExitStatus::InvalidInput, mesh_name, "mesh has no faces");
     Mesh mesh = input;
     triangulate(mesh);

@@ -64,11 +64,14 @@ TEST(ImageEncoding, FormatFromTheFlagElseTheName) {
     EXPECT_EQ(cli::image_encoding("out.TIFF", "", 0, ImageContent::Data, "a map").format, "tif");
     EXPECT_EQ(cli::image_encoding("-", "tiff", 0, ImageContent::Data, "a map").format, "tif");
     EXPECT_EQ(cli::image_encoding("out.png", "exr", 0, ImageContent::Data, "a map").format, "exr");
-    const std::string no_format = "the output format cannot come from the name: give --image-format";
+    const std::string to_stdout = "standard output has no name to take the image format from: give -o FILE.png "
+                                  "(or .exr, .tif) or --image-format png";
     EXPECT_EQ(error_of([] { cli::image_encoding("-", "", 0, ImageContent::Data, "a map"); }),
-              std::make_pair(ExitStatus::Usage, no_format));
+              std::make_pair(ExitStatus::Usage, to_stdout));
     EXPECT_EQ(error_of([] { cli::image_encoding("out", "", 8, ImageContent::Colour, "a map"); }),
-              std::make_pair(ExitStatus::Usage, no_format));
+              std::make_pair(ExitStatus::Usage,
+                             std::string("'out' has no image extension: name it .png, .exr or .tif, or give "
+                                         "--image-format")));
 }
 
 TEST(ImageEncoding, DefaultDepthIsHalfForExrAndEightBitsElsewhere) {
@@ -139,9 +142,8 @@ TEST(PreviewEncoding, ImageFormatIsReadAsAnExtension) {
     EXPECT_EQ(cli::preview_encoding("-", "EXR").format, "exr");
     EXPECT_EQ(cli::preview_encoding("-", "tiff").format, "tif");
     EXPECT_EQ(cli::preview_encoding("a.exr", "png").format, "png");
-    EXPECT_EQ(error_of([] { cli::preview_encoding("-", ""); }),
-              std::make_pair(ExitStatus::Usage,
-                             std::string("the output format cannot come from the name: give --image-format")));
+    EXPECT_EQ(error_of([] { cli::preview_encoding("-", ""); }).second.substr(0, 40),
+              "standard output has no name to take the ");
 }
 
 }  // namespace

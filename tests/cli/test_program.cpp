@@ -136,6 +136,21 @@ TEST(Program, MissingInputIsInvalidInput) {
     EXPECT_EQ(err, "meshtex-test: error: /no/such/file.obj: cannot open: No such file or directory\n");
 }
 
+TEST(JsonObject, SummaryLinesFlattenEachSectionsFigures) {
+    cli::JsonObject j;
+    j.set("/tool", "meshtex-test");   // not a section: no line
+    j.set("/atlas/charts", size_t(49));
+    j.set("/atlas/stretch/l2", 1.0000000000000002);
+    j.set("/atlas/kind", "lscm");
+    j.set("/atlas/valid", true);
+    j.set("/atlas/box", std::vector<double>{0.25, 1});
+    j.set("/atlas/names", std::vector<std::string>{"a", "b"});   // names stay in the report file
+    j.set("/counts/faces", size_t(12));
+    EXPECT_EQ(j.summary_lines(), (std::vector<std::string>{
+                                     "atlas: charts 49, stretch.l2 1, kind lscm, valid true, box 0.25,1",
+                                     "counts: faces 12"}));
+}
+
 TEST(JsonObject, NonFiniteNumbersBecomeNull) {
     cli::JsonObject j;
     j.set("/a", std::nan(""));

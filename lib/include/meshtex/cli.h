@@ -55,6 +55,10 @@ public:
     // Pretty-printed with two-space indents and a final newline. Non-finite
     // numbers are written as null (JSON has no NaN).
     std::string dump() const;
+    // One line per top-level member that is an object: "name: key value,
+    // sub.key value, ..." over its numbers, strings and booleans (arrays of
+    // numbers as a,b,c), in insertion order: what -v prints of a report.
+    std::vector<std::string> summary_lines() const;
 
 private:
     struct Impl;
