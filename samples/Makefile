@@ -75,7 +75,7 @@ $(OUT)/cube-bumpy-fine.obj: cube.obj bumps.png | $(OUT)
 # The height map as a tangent-space normal map: the texture spans one unit
 # and its full range is 0.05 units high, as displaced above.
 $(OUT)/bumps-normal.png: bumps.png | $(OUT)
-	$(BIN)/meshtex-normalmap -q $< --height-range 0.05 --size 1 -o $@ --report $@.report.json --depfile $@.d
+	$(BIN)/meshtex-normalmap -q $< --height-range 0.05 --extent 1 -o $@ --report $@.report.json --depfile $@.d
 
 # Solid texturing: the cube given a new atlas of its own (its UVs
 # replaced), Perlin's marble baked into it with seam-exact gutters, and the
@@ -87,7 +87,7 @@ $(OUT)/cube-marble.png: $(OUT)/cube-atlas.obj
 	$(BIN)/meshtex-bake -q $< --texture marble --ramp marble --size 256 -o $@ --report $@.report.json --depfile $@.d
 
 $(OUT)/cube-marble-render.png: $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png
-	$(BIN)/meshtex-render -q $< --albedo $(OUT)/cube-marble.png --size 256x256 --aa 4 -o $@ --report $@.report.json --depfile $@.d
+	$(BIN)/meshtex-render -q $< --albedo $(OUT)/cube-marble.png --size 256x256 --samples 2 -o $@ --report $@.report.json --depfile $@.d
 
 # Four views with shadows and the UV seams drawn, on one sheet.
 $(OUT)/cube-sheet.png: $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png
@@ -105,7 +105,7 @@ $(OUT)/cube-asset.glb: $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png $(OUT)/cube-
 # A preview: the cube with the height map as its albedo, framed
 # automatically, trilinear filtering, 2 x 2 supersampling.
 $(OUT)/cube-render.png: cube.obj bumps.png | $(OUT)
-	$(BIN)/meshtex-render -q $< --albedo bumps.png --size 256x256 --aa 4 -o $@ --report $@.report.json --depfile $@.d
+	$(BIN)/meshtex-render -q $< --albedo bumps.png --size 256x256 --samples 2 -o $@ --report $@.report.json --depfile $@.d
 
 # The CI recipe: the outputs validated by meshtex-check (closed meshes,
 # unit normals, a normal map with no texel off unit length; a JUnit report

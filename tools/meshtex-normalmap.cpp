@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--height-range", options.height_range, "World units a height of 1 stands for")
         ->capture_default_str();
-    CLI::Option* size_flag = app.add_option("--size", size, "World size W[,H] the whole texture covers")
+    CLI::Option* size_flag = app.add_option("--extent", size, "World size W[,H] the whole texture covers")
                                  ->delimiter(',')
                                  ->expected(1, 2);
     CLI::Option* texel_flag = app.add_option("--texel-size", texel_size, "World size S[,T] of one texel (default 1)")
@@ -69,6 +69,8 @@ int main(int argc, char** argv) {
                              {"normalmap::ImageOptions::bits", "--bits"},
                              {"normalmap::MeshOptions::padding", "--padding"}});
 
+    // --size was world units here but texels or pixels elsewhere (meshtex(7)).
+    program.add_deprecated_spelling({"--size", "--extent", nullptr, nullptr});
     return program.run(argc, argv, [&] {
         const cli::ImageEncoding encoding =
             cli::image_encoding(output, image_format, bits, cli::ImageContent::Data, "a normal map");

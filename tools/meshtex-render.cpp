@@ -84,6 +84,7 @@ struct Flags {
     render::RenderOptions options;
     std::vector<double> view{options.framing.azimuth, options.framing.elevation};
     int checker = 0;
+    int samples = 1;   // per side of the pixel's grid: RenderOptions::samples is its square
     bool normals = false;
     texture::Wrap wrap = texture::Wrap::Repeat;
     std::string solid_text, solid_ramp;
@@ -113,7 +114,7 @@ void Flags::add_to(CLI::App& app) {
     app.add_option("--fov", options.framing.fov_y, "Vertical field of view, degrees")->capture_default_str();
     app.add_option("--distance", options.framing.distance, "Camera distance, a multiple of the fitting distance")
         ->capture_default_str();
-    app.add_option("--size", size, "Image size WxH in pixels")->capture_default_str();
+    app.add_option("--size", size, "Image size WxH (or N for N x N) in pixels")->capture_default_str();
     app.add_option("--background", background,
                    "Background colour R,G,B (sRGB, 0-255), or environment: the environment seen through each pixel")
         ->capture_default_str();
@@ -122,9 +123,9 @@ void Flags::add_to(CLI::App& app) {
     cli::add_choice(app, "--sampler", options.sampler.filter, texture::kMipFilterNames,
                     "Albedo filter: nearest, bilinear (level 0), trilinear (mipmapped) or anisotropic (16 probes)");
     cli::add_choice(app, "--wrap", wrap, texture::kWrapNames, "Albedo outside [0, 1]: repeat, clamp or mirror");
-    checker_flag =
-        app.add_option("--uv-checker", checker, "Debug view: a checkerboard of N squares per UV unit, shaded")
-            ->excludes(albedo_flag);
+    checker_flag = app.add_flag("--uv-checker{8}", checker,
+                                "Debug view: a checkerboard of 8 squares per UV unit, shaded (--uv-checker=N: N squares)")
+                       ->excludes(albedo_flag);
     app.add_flag("--normals", normals, "Debug view: shading normals as colours, n * 0.5 + 0.5, unlit")
         ->excludes(albedo_flag)
         ->excludes(checker_flag);
@@ -170,12 +171,15 @@ void Flags::add_to(CLI::App& app) {
     app.add_option("--gutter", sheet.gutter, "Pixels between the contact sheet's cells, 0-256")
         ->capture_default_str()
         ->needs(views_flag);
-    app.add_option("--aa", options.samples, "Samples per pixel: 1, 4 (2 x 2) or 16 (4 x 4), averaged in linear light")
+    app.add_option("--samples", samples, "N: an N x N grid of samples per pixel (1, 2 or 4), averaged in linear light")
         ->capture_default_str();
 }
 
 void Flags::apply() {
-    const cli::ImageSize pixels = cli::parse_size(size, cli::SizeSyntax::WidthByHeight);
+    const cli::ImageSize pixels = cli::parse_size(size, cli::SizeSyntax::SideOrWidthByHeight);
+    if (samples != 1 && samples != 2 && samples != 4)
+        throw Error(ExitStatus::Usage, "", fmt::format("--samples {}: 1, 2 or 4 (an N x N grid per pixel)", samples));
+    options.samples = samples * samples;
     options.width = pixels.width;
     options.height = pixels.height;
     options.framing.azimuth = view[0];
@@ -258,6 +262,16 @@ void report_render(cli::JsonObject& report, const render::RenderResult& result, 
 
 }  // namespace
 
+// Spellings of the release before the one flag vocabulary (meshtex(7)).
+static void add_old_spellings(cli::Program& program) {
+    program.add_deprecated_spelling({"--aa", "--samples", [](std::string_view total) {
+                                         return std::string(total == "4" ? "2" : total == "16" ? "4" : total);
+                                     }, nullptr});
+    program.add_deprecated_spelling({"--uv-checker", "--uv-checker", nullptr, [](std::string_view next) {
+                                         return !next.empty() && next.find_first_not_of("0123456789") == next.npos;
+                                     }});
+}
+
 // The render options by the flags that set them, as typed; the solid
 // texture's by meshtex-render's own --solid flags.
 static void bind_parameters(cli::Program& program) {
@@ -265,7 +279,7 @@ static void bind_parameters(cli::Program& program) {
                              {"render::RenderOptions::framing.{azimuth,elevation}", "--view"},
                              {"render::RenderOptions::framing.fov_y", "--fov"},
                              {"render::RenderOptions::framing.distance", "--distance"},
-                             {"render::RenderOptions::samples", "--aa"},
+                             {"render::RenderOptions::samples", "--samples"},
                              {"render::RenderOptions::checker_squares", "--uv-checker"},
                              {"render::RenderOptions::reflectance", "--reflect"},
                              {"render::RenderOptions::ior", "--refract"},
@@ -283,6 +297,7 @@ int main(int argc, char** argv) {
     Flags flags;
     flags.add_to(program.app());
     bind_parameters(program);
+    add_old_spellings(program);
 
     return program.run(argc, argv, [&] {
         // Every flag is checked before any input is read.

@@ -175,8 +175,11 @@ std::string_view Program::write_mesh(const std::string& path, const Mesh& mesh, 
 static int status_code(ExitStatus s) { return static_cast<int>(s); }
 
 int Program::run(int argc, char** argv, const std::function<int()>& body) {
+    const std::vector<std::string> arguments = rewrite_deprecated(argc, argv);
+    std::vector<const char*> pointers;
+    for (const std::string& a : arguments) pointers.push_back(a.c_str());
     try {
-        app_->parse(argc, argv);
+        app_->parse(int(pointers.size()), pointers.data());
     } catch (const CLI::CallForHelp&) {
         std::fputs(app_->help().c_str(), stdout);
         return 0;
@@ -190,6 +193,7 @@ int Program::run(int argc, char** argv, const std::function<int()>& body) {
         std::fprintf(stderr, "%s: error: %s (see --help)\n", name_.c_str(), e.what());
         return status_code(ExitStatus::Usage);
     }
+    for (const std::string& w : deprecation_warnings_) warning("", w);
     set_thread_count(threads_);
     report_.set("/tool", name_);
     report_.set("/version", std::string(MESHTEX_VERSION_STRING));

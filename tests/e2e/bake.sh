@@ -46,8 +46,8 @@ info preview.png | grep -q "512 x  512, 3 channel" && pass "512x512 preview" || 
 
 # The bake rendered as an albedo against the texture evaluated per pixel.
 meshtex-bake cube.obj --ramp marble --texture 'marble(p, 1, 4, 2, 3)' -o cube-m.png &&
-  meshtex-render cube.obj --albedo cube-m.png --aa 16 --sampler anisotropic --size 256x256 -o via-bake.png &&
-  meshtex-render cube.obj --solid 'marble(p, 1, 4, 2, 3)' --solid-ramp marble --aa 16 --size 256x256 -o direct.png &&
+  meshtex-render cube.obj --albedo cube-m.png --samples 4 --sampler anisotropic --size 256x256 -o via-bake.png &&
+  meshtex-render cube.obj --solid 'marble(p, 1, 4, 2, 3)' --solid-ramp marble --samples 4 --size 256x256 -o direct.png &&
   meshtex-diff via-bake.png direct.png --report diff.json >/dev/null 2>&1
 psnr=$(json_get diff.json 'd["diff"]["psnr"]')
 python3 -c "import sys; sys.exit(0 if float('$psnr') > 35 else 1)" && pass "render of the bake vs --solid: $psnr dB" ||

@@ -124,7 +124,7 @@ expect_flag() {  # expect_flag FLAG-AND-VALUE -- COMMAND...
   expect_status 2 "$typed" -- "$@"
   grep -q "error: $typed: " err.txt && pass "spelled '$typed'" || fail "$typed: $(cat err.txt)"
 }
-expect_flag "--aa 2" -- meshtex-render "$SAMPLES/cube.obj" --aa 2 -o out.png
+expect_flag "--samples 3" -- meshtex-render "$SAMPLES/cube.obj" --samples 3 -o out.png
 expect_flag "--fov 0" -- meshtex-render "$SAMPLES/cube.obj" --fov 0 -o out.png
 expect_flag "--size 0x8" -- meshtex-render "$SAMPLES/cube.obj" --size 0x8 -o out.png
 expect_flag "--views 0" -- meshtex-render "$SAMPLES/cube.obj" --views 0 -o out.png

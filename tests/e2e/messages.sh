@@ -41,6 +41,21 @@ grep -q "^meshtex-uv: warning: nested.obj: [0-9.]*% of the covered texels at 102
 expect_status 0 "sphere map of one cube" -- meshtex-uv --map sphere --replace cube.obj -o cube-uv.obj
 grep -q "overlapping" err.txt && fail "a cube's sphere map has no overlap: $(cat err.txt)" || pass "no overlap, no warning"
 
+# One flag vocabulary; the old spellings still work for a release, with a
+# warning, and give the same output.
+meshtex-render cube.obj --samples 2 --size 64 -o new.png -q || fail "--samples 2"
+expect_status 0 "old --aa 4" -- meshtex-render cube.obj --aa 4 --size 64x64 -o old.png
+grep -qx "meshtex-render: warning: '--aa 4' is deprecated: use --samples=2 (read as such)" err.txt &&
+  cmp -s new.png old.png && pass "--aa 4 is --samples 2, with a warning" || fail "--aa: $(cat err.txt)"
+expect_status 0 "--uv-checker without a value before the mesh" -- meshtex-render --uv-checker cube.obj --size 32 -o c8.png
+expect_status 0 "old --uv-checker 8" -- meshtex-render cube.obj --uv-checker 8 --size 32 -o c8-old.png
+grep -q "use --uv-checker=8" err.txt && cmp -s c8.png c8-old.png && pass "--uv-checker 8 still reads, with a warning" ||
+  fail "--uv-checker 8: $(cat err.txt)"
+meshtex-normalmap bumps.png --extent 2 -o extent.png -q || fail "--extent"
+expect_status 0 "old normalmap --size" -- meshtex-normalmap bumps.png --size 2 -o size.png
+grep -q "'--size 2' is deprecated: use --extent=2" err.txt && cmp -s extent.png size.png &&
+  pass "normalmap --size is --extent, with a warning" || fail "normalmap --size: $(cat err.txt)"
+
 # -v prints the figures of the report for every program.
 meshtex-atlas --replace cube.obj -o atlas.obj -q
 check_figures() {   # check_figures SECTION COMMAND...: a "note: ...: SECTION: key value" line with -v

@@ -82,7 +82,7 @@ expect_one_error_line meshtex-normalmap
 expect_status 2 "8 bits in EXR" -- meshtex-normalmap waves.pfm -o x.exr --bits 8
 expect_one_error_line meshtex-normalmap
 expect_status 2 "float in PNG" -- meshtex-normalmap waves.pfm -o x.png --bits 32
-expect_status 2 "size and texel size" -- meshtex-normalmap waves.pfm -o x.png --size 2 --texel-size 1
+expect_status 2 "size and texel size" -- meshtex-normalmap waves.pfm -o x.png --extent 2 --texel-size 1
 expect_status 2 "zero texel size" -- meshtex-normalmap waves.pfm -o x.png --texel-size 0
 expect_status 2 "standard output without a format" -- meshtex-normalmap waves.pfm
 expect_status 2 "unknown filter" -- meshtex-normalmap waves.pfm -o x.png --filter laplace

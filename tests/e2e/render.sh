@@ -8,7 +8,7 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > nouv.obj
 stats() { oiiotool "$1" --printstats 2>/dev/null | grep "Stats $2:" | sed 's/.*: //; s/ (of.*//'; }
 pixel() { oiiotool "$1" --cut "1x1+$2+$3" -d uint8 -o px.png 2>/dev/null && stats px.png Min; }  # pixel FILE X Y: "R G B"
 
-expect_status 0 "textured cube" -- meshtex-render cube.obj --albedo bumps.png --size 256x256 --aa 4 -o cube.png --report r.json --depfile r.d
+expect_status 0 "textured cube" -- meshtex-render cube.obj --albedo bumps.png --size 256x256 --samples 2 -o cube.png --report r.json --depfile r.d
 oiiotool --info cube.png | grep -q "256 x  256, 3 channel, uint8 png" && pass "256x256 RGB 8-bit PNG" || fail "$(oiiotool --info cube.png)"
 [ "$(json_get r.json 'd["render"]["triangles"]')" = 12 ] && pass "12 triangles" || fail "report: $(cat r.json)"
 [ "$(json_get r.json 'd["render"]["fragments"]')" -gt 5000 ] && pass "fragments counted" || fail "report: $(cat r.json)"
@@ -25,7 +25,7 @@ expect_status 0 "background colour" -- meshtex-render cube.obj --size 64x48 --ba
 # change fails.
 meshtex-diff -q "$SAMPLES/golden/cube-render.png" cube.png --fail 0.02 --fail-percent 0.5 && pass "matches the golden image" ||
   fail "differs from samples/golden/cube-render.png"
-expect_status 0 "another view" -- meshtex-render cube.obj --albedo bumps.png --size 256x256 --aa 4 --view 120,40 -o turned.png
+expect_status 0 "another view" -- meshtex-render cube.obj --albedo bumps.png --size 256x256 --samples 2 --view 120,40 -o turned.png
 meshtex-diff -q "$SAMPLES/golden/cube-render.png" turned.png --fail 0.02 --fail-percent 0.5 >/dev/null 2>&1 &&
   fail "a different view matched the golden image" || pass "a different view fails the comparison"
 
@@ -33,7 +33,7 @@ for sampler in nearest bilinear trilinear anisotropic; do
   expect_status 0 "sampler $sampler" -- meshtex-render cube.obj --albedo bumps.png --size 128x128 --sampler $sampler --wrap mirror -o s-$sampler.png
 done
 cmp -s s-nearest.png s-trilinear.png && fail "nearest equals trilinear" || pass "samplers differ"
-expect_status 0 "uv checker" -- meshtex-render cube.obj --uv-checker 8 --size 128x128 -o checker.png
+expect_status 0 "uv checker" -- meshtex-render cube.obj --uv-checker=8 --size 128x128 -o checker.png
 expect_status 0 "normals" -- meshtex-render cube.obj --normals --size 128x128 --view 0,0 -o normals.png
 # Looking straight at the +z face: its normal (0, 0, 1) is (128, 128, 255).
 [ "$(pixel normals.png 64 64)" = "128 128 255" ] &&
@@ -42,8 +42,8 @@ expect_status 0 "wireframe" -- meshtex-render cube.obj --wireframe --size 128x12
 expect_status 0 "plain" -- meshtex-render cube.obj --size 128x128 -o plain.png
 [ "$(stats wire.png Min | cut -d' ' -f1)" -lt "$(stats plain.png Min | cut -d' ' -f1)" ] && pass "wireframe draws dark lines" ||
   fail "wire min $(stats wire.png Min), plain $(stats plain.png Min)"
-expect_status 0 "supersampled" -- meshtex-render cube.obj --aa 4 --size 128x128 -o aa.png
-cmp -s aa.png plain.png && fail "--aa 4 changed nothing" || pass "--aa 4 smooths the edges"
+expect_status 0 "supersampled" -- meshtex-render cube.obj --samples 2 --size 128x128 -o aa.png
+cmp -s aa.png plain.png && fail "--samples 2 changed nothing" || pass "--samples 2 smooths the edges"
 expect_status 0 "EXR in linear light" -- meshtex-render cube.obj --size 32x32 -o lin.exr
 oiiotool --info lin.exr | grep -q "half" && pass "half EXR" || fail "$(oiiotool --info lin.exr)"
 cat cube.obj | meshtex-render --size 64x64 --image-format png > piped.png && cmp -s piped.png <(meshtex-render cube.obj --size 64x64 -o - --image-format png) &&
@@ -107,19 +107,19 @@ expect_one_error_line meshtex-render
 expect_status 3 "seams on a mesh without UVs" -- meshtex-render nouv.obj --show-seams -o x.png
 expect_one_error_line meshtex-render
 
-for view in "--albedo bumps.png --sampler anisotropic" "--uv-checker 4 --wireframe --aa 4" \
-            "--shadows --specular bumps.png --show-seams --aa 4" "--refract 1.3 --background environment"; do
+for view in "--albedo bumps.png --sampler anisotropic" "--uv-checker=4 --wireframe --samples 2" \
+            "--shadows --specular bumps.png --show-seams --samples 2" "--refract 1.3 --background environment"; do
   meshtex-render --threads 1 cube.obj $view --size 200x150 -o t1.png && meshtex-render --threads 2 cube.obj $view --size 200x150 -o t2.png
   cmp -s t1.png t2.png && pass "identical for 1 and 2 threads ($view)" || fail "thread count changed the output ($view)"
 done
 
 # Bad flags: exit 2 with one error line, before any input is read (the mesh
 # here does not exist).
-for flags in "--size 0x10" "--size 12" "--size 10x10x" "--view 10" "--view 0,91" "--fov 0" "--fov 180" "--distance 0" \
-             "--background 1,2" "--background 0,0,256" "--sampler cubic" "--wrap border" "--uv-checker 0" "--aa 2" \
-             "--normals --uv-checker 4" "--albedo bumps.png --normals" "--no-such-flag" \
+for flags in "--size 0x10" "--size 12y" "--size 10x10x" "--view 10" "--view 0,91" "--fov 0" "--fov 180" "--distance 0" \
+             "--background 1,2" "--background 0,0,256" "--sampler cubic" "--wrap border" "--uv-checker=0" "--samples 3" \
+             "--normals --uv-checker=4" "--albedo bumps.png --normals" "--no-such-flag" \
              "--bump bumps.png --normal-map bumps.png" "--y-down" "--bump-scale 2" "--environment env.png" \
-             "--reflect 1.5" "--reflect -1" "--size 16384x100 --aa 16" "--refract 0" "--refract 11" \
+             "--reflect 1.5" "--reflect -1" "--size 16384x100 --samples 4" "--refract 0" "--refract 11" \
              "--reflect 0.5 --refract 1.5" "--shadows --shadow-size 8" "--shadow-size 512" "--views 0" "--views 65" \
              "--gutter 3" "--views 4 --gutter -1" "--background environment,1" "--background 1,2,3,4" \
              "--views 64 --size 8192x8192"; do

@@ -127,6 +127,19 @@ public:
     // as the start of a longer one (..::tolerance in ..::tolerance_relative).
     std::string user_message(std::string_view message, const std::vector<std::string>& parameters) const;
 
+    // An old spelling of a flag, kept for one release (meshtex(7), "FLAG
+    // VOCABULARY"): run() reads `old_flag VALUE` or `old_flag=VALUE` as
+    // `new_flag=rewrite(VALUE)` and warns with the new spelling. When
+    // old_flag is new_flag (a value that became optional), only a value in
+    // the next argument that `takes` accepts is rewritten, to the `=` form
+    // CLI11 reads unambiguously; the flag alone is left as it is.
+    struct DeprecatedSpelling {
+        std::string old_flag, new_flag;
+        std::function<std::string(std::string_view value)> rewrite;   // null: the value as given
+        std::function<bool(std::string_view next)> takes;             // null: any next argument
+    };
+    void add_deprecated_spelling(DeprecatedSpelling spelling);
+
     // Adds --input-format and/or --output-format (mesh format names); with
     // the output, --ply-face-uvs, which write_mesh applies
     // (MeshWriteOptions::ply_face_uvs).
@@ -208,6 +221,9 @@ private:
     std::vector<StagedOutput> outputs_;
     std::vector<std::string> warnings_;
     std::map<std::string, std::string, std::less<>> parameter_names_;
+    std::vector<DeprecatedSpelling> deprecated_;
+    std::vector<std::string> deprecation_warnings_;
+    std::vector<std::string> rewrite_deprecated(int argc, char** argv);
     JsonObject report_;
 };
 
