@@ -24,6 +24,14 @@ list(FILTER _oiio_inc EXCLUDE REGEX "opencv4")
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc}")
 
+# PNG's own path (lib/io/png_*.cpp): libspng decodes, libdeflate deflates,
+# zlib joins the bands. Neither libspng 0.7.3 nor libdeflate 1.14 ships a
+# CMake config; both ship pkg-config files.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+find_package(ZLIB REQUIRED)
+
 # Draco 1.5.5 is built with transcoder support: some of its headers include
 # <Eigen/Geometry> without depending on Eigen. Add Eigen to its interface.
 find_package(draco CONFIG REQUIRED)

@@ -23,7 +23,8 @@ target_include_directories(meshtex PUBLIC
 target_link_libraries(meshtex
   PUBLIC fmt::fmt Threads::Threads
   PRIVATE TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json
-          OpenMeshCore draco::draco meshoptimizer::meshoptimizer OpenSubdiv::osdCPU tomlplusplus::tomlplusplus)
+          OpenMeshCore draco::draco meshoptimizer::meshoptimizer OpenSubdiv::osdCPU tomlplusplus::tomlplusplus
+          PkgConfig::SPNG PkgConfig::LIBDEFLATE ZLIB::ZLIB)
 
 add_library(meshtex-image-codec MODULE io/image.cpp)
 set_target_properties(meshtex-image-codec PROPERTIES PREFIX ""

@@ -6,6 +6,7 @@
 #include <meshtex/io.h>
 
 #include "image_codec.h"
+#include "png_chunks.h"
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
@@ -177,30 +178,6 @@ void read_pixels(OIIO::ImageInput& in, Image& image, const std::string& name) {
     if (std::string error = in.geterror(); !error.empty()) invalid(name, error);
 }
 
-// Whether a PNG declares its samples sRGB-encoded: an sRGB chunk, an ICC
-// profile, or a gAMA chunk other than linear. OpenImageIO cannot tell: it
-// reports "sRGB" for a PNG with no colour chunk at all, the usual way data
-// maps are stored, so the chunks before the image data are read here.
-bool png_declares_srgb(std::string_view bytes) {
-    constexpr std::string_view signature("\x89PNG\r\n\x1a\n", 8);
-    if (bytes.substr(0, 8) != signature) return false;
-    auto be32 = [&](size_t at) {
-        uint32_t v = 0;
-        for (size_t k = 0; k < 4; ++k) v = v << 8 | uint8_t(bytes[at + k]);
-        return v;
-    };
-    for (size_t at = 8; at + 8 <= bytes.size();) {
-        const uint32_t size = be32(at);
-        const std::string_view type = bytes.substr(at + 4, 4);
-        if (type == "IDAT" || size > bytes.size() - at - 8) break;
-        if (type == "sRGB" || type == "iCCP") return true;
-        // gAMA stores 100000 / gamma: 100000 is linear, 45455 the sRGB curve.
-        if (type == "gAMA" && size == 4 && at + 12 <= bytes.size()) return be32(at + 8) < 90000;
-        at += size_t(size) + 12;
-    }
-    return false;
-}
-
 Image decode_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
     if (bytes.empty()) invalid(name, "file is empty");
     OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
@@ -212,7 +189,7 @@ Image decode_image(std::string_view bytes, const std::string& name, ImageSourceF
         source->floating = spec.format.is_floating_point();
         source->color_space = spec.get_string_attribute("oiio:ColorSpace");
         source->srgb_tagged = std::string_view(in->format_name()) == "png"
-                                  ? png_declares_srgb(bytes)
+                                  ? io::png_declares_srgb(bytes)
                                   : OIIO::Strutil::iequals(source->color_space, "sRGB");
     }
     Image image(spec.width, spec.height, spec.nchannels);

@@ -13,7 +13,7 @@ namespace meshtex::io {
 
 // Bumped whenever ImageCodec or the types it passes change layout, so a
 // stale module is refused rather than called.
-inline constexpr int kImageCodecVersion = 1;
+inline constexpr int kImageCodecVersion = 2;
 
 struct ImageCodec {
     int version;

@@ -1,7 +1,9 @@
-// read_image and write_image (io.h) through the image codec module
-// (image_codec.h), loaded once, on first use, from beside the executable:
+// read_image and write_image (io.h): PNG through meshtex's own codec
+// (png_codec.h), the rest through the image codec module (image_codec.h),
+// loaded once, on first use, from beside the executable:
 // MESHTEX_IMAGE_CODEC names another file for an installed layout.
 #include "image_codec.h"
+#include "png_codec.h"
 
 #include <fmt/format.h>
 
@@ -57,10 +59,13 @@ const io::ImageCodec& codec(const std::string& name) {
 void load_image_support() { codec(""); }
 
 Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
+    if (io::is_png(bytes))
+        if (std::optional<Image> image = io::read_png(bytes, name, source)) return std::move(*image);
     return codec(name).read(bytes, name, source);
 }
 
 std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {
+    if (image_extension(name) == "png" && io::png_writable(image, options)) return io::write_png(image, name, options);
     return codec(name).write(image, name, options);
 }
 

@@ -260,8 +260,10 @@ std::string image_extension(std::string_view path);
 // Error(Unsupported) when the module cannot be loaded.
 void load_image_support();
 
-// Reads an image held in memory. `name` carries the extension hint and is used
-// in errors. `source`, when given, receives the stored sample format (so a
+// Reads an image held in memory; the content decides the format. PNG of 8
+// or 16 bits without palette or tRNS is decoded by libspng, without
+// loading OpenImageIO; the rest by OpenImageIO. `name` carries the
+// extension hint and is used in errors. `source`, when given, receives the stored sample format (so a
 // program can warn that an 8-bit height map bands). Throws
 // Error(InvalidInput) for unreadable data.
 Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source = nullptr);
@@ -273,16 +275,26 @@ enum class PixelType { UInt8, UInt16, Half, Float };
 // ("a normal map") when the format is none of these.
 PixelType pixel_type_for_bits(const std::string& format, int bits, std::string_view what);
 
+// The PNG deflate level programs write at unless told (--png-level):
+// libdeflate's level 2, chosen from tests/bench/png.sh's size/time table.
+inline constexpr int kDefaultPngLevel = 2;
+
 struct ImageWriteOptions {
     PixelType type = PixelType::UInt8;
     // Tag written as oiio:ColorSpace; data maps should say "Raw"/"linear".
     std::string color_space;
+    // PNG only: libdeflate's level, 0 (stored) to 12 (smallest, slowest).
+    int png_level = kDefaultPngLevel;
 };
 
 // Encodes `image` in the format `name`'s extension names (png, exr, tif,
 // ...). Values are clamped to [0, 1] for integer types and rounded to
-// nearest. No timestamps or software tags: same image, same bytes. Throws
-// Error(Unsupported) for a format/type combination OpenImageIO cannot write.
+// nearest. No timestamps or software tags: same image, same bytes, for any
+// thread count. PNG of 1-4 channels goes through meshtex's own encoder
+// (rows filtered per row, deflated with libdeflate in fixed bands on all
+// cores); everything else through OpenImageIO. Throws Error(Usage) naming
+// ImageWriteOptions::png_level outside 0-12, Error(Unsupported) for a
+// format/type combination that cannot be written.
 std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options);
 
 }  // namespace meshtex

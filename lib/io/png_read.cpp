@@ -1,0 +1,132 @@
+// meshtex's PNG decoder (png_codec.h): libspng checks and inflates the
+// file, samples become k / (2^bits - 1) on all cores, and the colour
+// metadata is read from the chunks as OpenImageIO reports it.
+#include "png_codec.h"
+#include "png_chunks.h"
+
+#include <spng.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace meshtex::io {
+
+namespace {
+
+// 2^31 samples (8 GiB of floats), as the OpenImageIO path allows.
+constexpr uint64_t kMaxImageValues = uint64_t(1) << 31;
+
+struct ContextDeleter {
+    void operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
+};
+
+[[noreturn]] void corrupt(const std::string& name, int status) {
+    throw Error(ExitStatus::InvalidInput, name, fmt::format("not a valid PNG: {}", spng_strerror(status)));
+}
+
+struct HeaderChunks {
+    bool transparency = false;   // tRNS: OpenImageIO's reader expands it to alpha
+    std::string color_space;     // as OpenImageIO's oiio:ColorSpace
+};
+
+// OpenImageIO's reading of the colour chunks: its own tEXt first, then an
+// sRGB chunk, then gAMA as "linear" or "GammaG" (G to two digits), and
+// "sRGB" for a PNG that says nothing.
+HeaderChunks header_chunks(std::string_view bytes) {
+    HeaderChunks chunks;
+    std::string text, from_chunks;
+    visit_png_header_chunks(bytes, [&](std::string_view type, std::string_view data) {
+        if (type == "tRNS") chunks.transparency = true;
+        if (type == "sRGB") from_chunks = "sRGB";
+        if (type == "gAMA" && data.size() == 4 && from_chunks.empty()) {
+            uint32_t g = 0;
+            for (char c : data) g = g << 8 | uint8_t(c);
+            const double gamma = g ? std::round(100.0 * 100000.0 / g) / 100.0 : 0.0;
+            if (gamma > 0) from_chunks = gamma == 1.0 ? "linear" : fmt::format("Gamma{:.2g}", gamma);
+        }
+        constexpr std::string_view key("oiio:ColorSpace\0", 16);
+        if (type == "tEXt" && data.substr(0, key.size()) == key) text = data.substr(key.size());
+        return true;
+    });
+    chunks.color_space = !text.empty() ? text : !from_chunks.empty() ? from_chunks : "sRGB";
+    return chunks;
+}
+
+// Whether every IDAT chunk, CRC included, lies inside the file.
+bool idat_whole(std::string_view bytes) {
+    bool in_idat = false;
+    for (size_t at = 8; at + 8 <= bytes.size();) {
+        uint32_t size = 0;
+        for (size_t k = 0; k < 4; ++k) size = size << 8 | uint8_t(bytes[at + k]);
+        const bool idat = bytes.substr(at + 4, 4) == "IDAT";
+        if (in_idat && !idat) return true;
+        in_idat = idat;
+        if (size_t(size) + 12 > bytes.size() - at) return !idat;
+        at += size_t(size) + 12;
+    }
+    return true;
+}
+
+int channels_of(uint8_t colour_type) {
+    switch (colour_type) {
+        case SPNG_COLOR_TYPE_GRAYSCALE: return 1;
+        case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA: return 2;
+        case SPNG_COLOR_TYPE_TRUECOLOR: return 3;
+        case SPNG_COLOR_TYPE_TRUECOLOR_ALPHA: return 4;
+        default: return 0;   // palette
+    }
+}
+
+// Host-endian samples to k / (2^bits - 1), correctly rounded, as the
+// OpenImageIO path converts them.
+template <class T>
+void to_float(const std::vector<uint8_t>& raw, Image& image) {
+    constexpr double scale = double(std::numeric_limits<T>::max());
+    const T* samples = reinterpret_cast<const T*>(raw.data());
+    parallel_for(image.pixels.size(), size_t(1) << 16, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) image.pixels[i] = float(double(samples[i]) / scale);
+    });
+}
+
+}  // namespace
+
+bool is_png(std::string_view bytes) { return bytes.substr(0, 8) == kPngSignature; }
+
+std::optional<Image> read_png(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
+    std::unique_ptr<spng_ctx, ContextDeleter> ctx(spng_ctx_new(0));
+    if (!ctx) throw std::bad_alloc();
+    if (int status = spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size())) corrupt(name, status);
+    spng_ihdr ihdr{};
+    if (int status = spng_get_ihdr(ctx.get(), &ihdr)) corrupt(name, status);
+    const int channels = channels_of(ihdr.color_type);
+    const HeaderChunks chunks = header_chunks(bytes);
+    if (channels == 0 || ihdr.bit_depth < 8 || chunks.transparency) return std::nullopt;
+    if (uint64_t(ihdr.width) * ihdr.height * uint64_t(channels) > kMaxImageValues)
+        throw Error(ExitStatus::InvalidInput, name,
+                    fmt::format("image of {} x {} x {} channels is too large", ihdr.width, ihdr.height, channels));
+
+    size_t size = 0;
+    if (int status = spng_decoded_image_size(ctx.get(), SPNG_FMT_PNG, &size)) corrupt(name, status);
+    std::vector<uint8_t> raw(size);
+    if (int status = spng_decode_image(ctx.get(), raw.data(), raw.size(), SPNG_FMT_PNG, 0)) corrupt(name, status);
+    // libspng stops reading where the zlib stream ends; the chunks after it
+    // hold the last IDAT's CRC. A file cut inside its IEND trailer still
+    // holds every pixel, and libpng (OpenImageIO's reader) accepts it too.
+    if (int status = spng_decode_chunks(ctx.get()); status && !(status == SPNG_IO_EOF && idat_whole(bytes)))
+        corrupt(name, status);
+    Image image(int(ihdr.width), int(ihdr.height), channels);
+    ihdr.bit_depth == 8 ? to_float<uint8_t>(raw, image) : to_float<uint16_t>(raw, image);
+    if (source) {
+        source->bits = ihdr.bit_depth;
+        source->floating = false;
+        source->color_space = chunks.color_space;
+        source->srgb_tagged = png_declares_srgb(bytes);
+    }
+    return image;
+}
+
+}  // namespace meshtex::io
