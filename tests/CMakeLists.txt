@@ -23,7 +23,8 @@ foreach(module IN LISTS MESHTEX_MODULES)
     PROPERTIES TIMEOUT 120)
 endforeach()
 if(TARGET meshtex-test-io)
-  target_link_libraries(meshtex-test-io PRIVATE OpenMeshCore draco::draco meshoptimizer::meshoptimizer)
+  target_link_libraries(meshtex-test-io PRIVATE OpenMeshCore draco::draco meshoptimizer::meshoptimizer
+    ZLIB::ZLIB ${CMAKE_DL_LIBS})   # test_png.cpp: zlib and the codec module as independent decoders
 endif()
 if(TARGET meshtex-test-check)
   target_link_libraries(meshtex-test-check PRIVATE meshtex_image)   # check_files decodes images

@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     cli::add_choice(app, "--gutter", options.gutter, bake::kGutterNames,
                     "Past a UV seam: extend the triangle's plane, or fold onto the adjacent face");
+    int png_level = kDefaultPngLevel;
+    cli::add_png_level(app, png_level);
     app.add_option("--bits", bits, "Output depth: 8 or 16 (png, tif), 16 = half or 32 = float (exr, tif)")
         ->check(CLI::IsMember({8, 16, 32}))
         ->default_str("8; exr: 16");
@@ -61,10 +63,11 @@ int main(int argc, char** argv) {
         options.height = texels.height;
         bake::check_bake_options(options);
         // Colour is sRGB in integer files and linear in float ones; a scalar is data.
-        const cli::ImageEncoding encoding =
+        cli::ImageEncoding encoding =
             cli::image_encoding(output, image_format, bits,
                                 ramp_text.empty() ? cli::ImageContent::Data : cli::ImageContent::Colour,
                                 "a baked texture");
+        encoding.write.png_level = png_level;
         const bool linear_file = !encoding.srgb;   // or data, which is never encoded
         const texture::Ramp ramp = ramp_text.empty() ? texture::Ramp{} : texture::parse_ramp(ramp_text);
         if (!preview.empty() && image_extension(preview) != "png")
@@ -101,6 +104,7 @@ int main(int argc, char** argv) {
                 const render::RenderResult shown = render::render(mesh, view, input);
                 ImageWriteOptions png;
                 png.color_space = "sRGB";
+                png.png_level = png_level;
                 program.write_file(preview, write_image(imageops::encode_srgb(shown.image), "preview.png", png));
             }
         }

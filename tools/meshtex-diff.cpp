@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
     app.add_option("--diff-scale", scale, "Images: amplification of the difference image")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    int png_level = kDefaultPngLevel;
+    cli::add_png_level(app, png_level);
 
     return program.run(argc, argv, [&]() -> int {
         if (is_image_path(a) != is_image_path(b))
@@ -91,6 +93,7 @@ int main(int argc, char** argv) {
                 cli::Stage stage(program, "write");
                 ImageWriteOptions options;
                 options.color_space = "Raw";
+                options.png_level = png_level;
                 program.write_file(difference_path, write_image(imageops::difference_image(ia, ib, scale),
                                                                 difference_path, options));
             }

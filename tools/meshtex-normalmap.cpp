@@ -61,14 +61,17 @@ int main(int argc, char** argv) {
     app.add_option("--bits", bits, "Output depth: 8 or 16 (png, tif), 16 = half or 32 = float (exr, tif)")
         ->check(CLI::IsMember({8, 16, 32}))
         ->default_str("8; exr: 16");
+    int png_level = kDefaultPngLevel;
+    cli::add_png_level(app, png_level);
     program.bind_parameters({{"pixel_type_for_bits(format)", "--image-format"},
                              {"pixel_type_for_bits(bits)", "--bits"},
                              {"normalmap::ImageOptions::bits", "--bits"},
                              {"normalmap::MeshOptions::padding", "--padding"}});
 
     return program.run(argc, argv, [&] {
-        const cli::ImageEncoding encoding =
+        cli::ImageEncoding encoding =
             cli::image_encoding(output, image_format, bits, cli::ImageContent::Data, "a normal map");
+        encoding.write.png_level = png_level;
         // Half is rounded by the writer; integer depths are rounded here.
         options.bits = encoding.write.type == PixelType::Half ? 32 : encoding.bits;
         options.y = y_down ? normalmap::YAxis::Down : normalmap::YAxis::Up;

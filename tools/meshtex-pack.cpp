@@ -53,6 +53,8 @@ int main(int argc, char** argv) {
     app.add_flag("--normal-y-down", normal_y_down,
                  "The normal map was baked with green down (DirectX, meshtex-normalmap --y-down): "
                  "flip its green channel to glTF's up");
+    int png_level = kDefaultPngLevel;
+    cli::add_png_level(app, png_level);
     program.bind_parameters({{"Material::base_color_factor", "--base-color-factor"},
                              {"Material::metallic_factor", "--metallic"},
                              {"Material::roughness_factor", "--roughness"},
@@ -88,7 +90,7 @@ int main(int argc, char** argv) {
         }
         if (normal_y_down) {
             cli::Stage stage(program, "flip normal map");
-            material.normal_texture->image = flip_normal_green(material.normal_texture->image);
+            material.normal_texture->image = flip_normal_green(material.normal_texture->image, png_level);
             program.note(normal, "green channel flipped to glTF's Y+ orientation");
         }
         if (!mesh.materials.empty())

@@ -78,6 +78,7 @@ texture::MipMap read_data_map(cli::Program& program, const std::string& path, co
 // The flags, and the options they set directly.
 struct Flags {
     std::string input = "-", output = "-", image_format, albedo_path, normal_map_path, bump_path, environment_path;
+    int png_level = kDefaultPngLevel;
     std::string specular_path, shininess_path;
     std::string size = "512x512", background = "128,128,128";
     render::ContactSheetOptions sheet;
@@ -105,6 +106,7 @@ void Flags::add_to(CLI::App& app) {
     app.add_option("MESH", input, "Mesh to render (- for standard input)");
     app.add_option("-o,--output", output, "Image (- for standard output, with --image-format)");
     app.add_option("--image-format", image_format, "Output format when it cannot come from the name: png, exr, tif ...");
+    cli::add_png_level(app, png_level);
     app.add_option("--view", view, "Camera direction AZIMUTH,ELEVATION in degrees (azimuth 0 on +z, 90 on +x)")
         ->delimiter(',')
         ->expected(2)
@@ -286,7 +288,8 @@ int main(int argc, char** argv) {
         flags.apply();
         render::RenderOptions& options = flags.options;
         const std::string& input = flags.input;
-        const cli::ImageEncoding encoding = cli::preview_encoding(flags.output, flags.image_format);
+        cli::ImageEncoding encoding = cli::preview_encoding(flags.output, flags.image_format);
+        encoding.write.png_level = flags.png_level;
         const bool linear_output = !encoding.srgb;
         const texture::Ramp ramp = flags.solid_ramp.empty() ? texture::Ramp{} : texture::parse_ramp(flags.solid_ramp);
         if (!flags.solid_text.empty()) texture::check_solid_texture(flags.solid_text);

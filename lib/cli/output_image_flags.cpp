@@ -1,8 +1,10 @@
-// The flags that describe an output image (cli.h): --size, and the format,
-// depth and colour handling from --image-format and --bits. One reading for
-// every program that writes an image, so they agree on syntax and messages.
+// The flags that describe an output image (cli.h): --size, the format,
+// depth and colour handling from --image-format and --bits, and the PNG
+// compression from --png-level. One reading for every program that writes
+// an image, so they agree on syntax and messages.
 #include <meshtex/cli.h>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include <charconv>
@@ -58,6 +60,12 @@ ImageEncoding preview_encoding(const std::string& output, const std::string& ima
     encoding.srgb = !linear_file;
     encoding.write.color_space = linear_file ? "linear" : "sRGB";
     return encoding;
+}
+
+CLI::Option* add_png_level(CLI::App& app, int& level) {
+    return app.add_option("--png-level", level, "PNG compression: 0 (stored), 1 (fastest) to 12 (smallest)")
+        ->check(CLI::Range(0, 12))
+        ->capture_default_str();
 }
 
 }  // namespace meshtex::cli

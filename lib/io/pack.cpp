@@ -26,7 +26,7 @@ ImageSource texture_image_from_file(std::string bytes, const std::string& path) 
     return {base_name(path), std::move(bytes), std::move(mime)};
 }
 
-ImageSource flip_normal_green(const ImageSource& image) {
+ImageSource flip_normal_green(const ImageSource& image, int png_level) {
     const std::string name = image.uri.empty() ? "normal.png" : image.uri;
     ImageSourceFormat format;
     Image pixels = read_image(image.bytes, name, &format);
@@ -38,6 +38,7 @@ ImageSource flip_normal_green(const ImageSource& image) {
     ImageWriteOptions options;
     options.type = format.bits > 8 ? PixelType::UInt16 : PixelType::UInt8;
     options.color_space = "Raw";
+    options.png_level = png_level;
     const std::string uri = io::file_stem(name) + "_y-up.png";
     std::string bytes = write_image(pixels, uri, options);
     return {uri, std::move(bytes), "image/png"};

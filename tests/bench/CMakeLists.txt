@@ -30,6 +30,12 @@ if(NVTT_LIBRARY AND NVTT_INCLUDE_DIR)
   target_link_libraries(meshtex-bench-normalmap PRIVATE ${NVTT_LIBRARY})
 endif()
 
+# PNG reading and writing at every --png-level beside OpenImageIO's PNG
+# (tests/bench/png.sh), which it calls through the codec module directly.
+add_executable(meshtex-bench-png png_io.cpp)
+target_link_libraries(meshtex-bench-png PRIVATE meshtex meshtex_image ${CMAKE_DL_LIBS})
+target_compile_definitions(meshtex-bench-png PRIVATE MESHTEX_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+
 # meshtex-render's scene drawn by Mesa's llvmpipe through EGL's surfaceless
 # platform (tests/bench/render.sh); built only when the GL and EGL
 # development files are there (libgl-dev, libegl-dev: libglvnd).

@@ -228,9 +228,10 @@ CLI::Option* add_choice(CLI::App& app, const std::string& flag, T& value,
 }
 
 // ===========================================================================
-// Output image flags (lib/cli/output_image_flags.cpp): --size, and the
-// encoding that --image-format, --bits and the image's content choose, as
-// the image-writing programs (render, bake, normalmap) read them.
+// Output image flags (lib/cli/output_image_flags.cpp): --size, the
+// encoding that --image-format, --bits and the image's content choose, and
+// --png-level, as the image-writing programs (render, bake, normalmap, and
+// for --png-level also diff and pack) read them.
 
 // The forms a program's --size accepts.
 enum class SizeSyntax {
@@ -282,6 +283,12 @@ ImageEncoding image_encoding(const std::string& output, const std::string& image
 // linear half, hdr and pfm as linear float, everything else as 8-bit sRGB.
 // Throws the same Error(Usage) as image_encoding when no format is named.
 ImageEncoding preview_encoding(const std::string& output, const std::string& image_format);
+
+// Adds --png-level N to `app`, stored in `level` (start it at
+// kDefaultPngLevel, io.h): libdeflate's level for the PNG the program
+// writes, 0 (stored) to 12 (smallest); CLI11 refuses anything else as a
+// usage error. Returns the option.
+CLI::Option* add_png_level(CLI::App& app, int& level);
 
 // Re-executes the program once with glibc's huge-page tunable set (when the
 // kernel runs transparent huge pages in madvise mode), so the large arrays

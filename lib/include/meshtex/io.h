@@ -204,10 +204,11 @@ ImageSource texture_image_from_file(std::string bytes, const std::string& path);
 
 // A normal map baked with green pointing down (DirectX, Y-) turned into
 // glTF's Y+ (OpenGL) orientation: green inverted (g' = 1 - g), re-encoded as
-// PNG at the source's bit depth (8 or 16), uri "<stem>_y-up.png" so the
-// original is never overwritten. Decodes through the image codec; throws
-// its Error(InvalidInput) for undecodable bytes. Cost: O(pixels).
-ImageSource flip_normal_green(const ImageSource& image);
+// PNG at the source's bit depth (8 or 16) and deflate level `png_level`
+// (ImageWriteOptions::png_level), uri "<stem>_y-up.png" so the original is
+// never overwritten. Decodes through the image codec; throws its
+// Error(InvalidInput) for undecodable bytes. Cost: O(pixels).
+ImageSource flip_normal_green(const ImageSource& image, int png_level);
 
 // Checks `material`'s factors against glTF's ranges (colour factors and
 // metallic, roughness in [0, 1], emissive strength >= 0, alpha cutoff >= 0,
