@@ -5,8 +5,8 @@
 // sizes; with --write-height FILE also writes the 16-bit height PNG the
 // script's whole-process comparison reads.
 //
-// Usage: meshtex-bench-png [SIZE [RUNS]] [--write-height FILE]
-//        (default 4096 5)
+// Usage: meshtex-bench-png [SIZE [RUNS]] [--max-level L] [--write-height FILE]
+//        (default 4096 5, every level 0-12)
 //
 // Content: a height field of smooth hills with fine ridges and +-16 counts
 // of 16-bit noise (a scanned or sculpted height map, not a synthetic ramp),
@@ -91,9 +91,12 @@ const io::ImageCodec& libpng_codec() {
 int main(int argc, char** argv) {
     std::vector<std::string> positional;
     std::string height_path;
+    int max_level = 12;
     for (int i = 1; i < argc; ++i) {
         if (std::string(argv[i]) == "--write-height" && i + 1 < argc)
             height_path = argv[++i];
+        else if (std::string(argv[i]) == "--max-level" && i + 1 < argc)
+            max_level = std::atoi(argv[++i]);
         else
             positional.push_back(argv[i]);
     }
@@ -120,7 +123,7 @@ int main(int argc, char** argv) {
     const Timing oiio = median_time(runs, [&] { theirs = libpng_codec().write(normals, "n.png", rgb8); });
     std::printf("| OpenImageIO (libpng) | default (6) | %.2f | 1.000 | %.3f | %.3f |\n", theirs.size() / 1e6, oiio.wall,
                 oiio.cpu);
-    for (int level = 0; level <= 12; ++level) {
+    for (int level = 0; level <= max_level; ++level) {
         ImageWriteOptions o = rgb8;
         o.png_level = level;
         std::string ours;
