@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <limits>
 #include <memory>
 #include <vector>
 
@@ -81,14 +80,17 @@ int channels_of(uint8_t colour_type) {
     }
 }
 
-// Host-endian samples to k / (2^bits - 1), correctly rounded, as the
-// OpenImageIO path converts them.
-template <class T>
+// Big-endian samples (as stored) to k / (2^bits - 1), correctly rounded,
+// as the OpenImageIO path converts them. libspng's own conversion to host
+// order runs on one thread inside its row loop; this runs on all cores.
+template <int Bytes>
 void to_float(const std::vector<uint8_t>& raw, Image& image) {
-    constexpr double scale = double(std::numeric_limits<T>::max());
-    const T* samples = reinterpret_cast<const T*>(raw.data());
+    constexpr double scale = Bytes == 1 ? 255.0 : 65535.0;
     parallel_for(image.pixels.size(), size_t(1) << 16, [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) image.pixels[i] = float(double(samples[i]) / scale);
+        for (size_t i = begin; i < end; ++i) {
+            const unsigned k = Bytes == 1 ? raw[i] : unsigned(raw[2 * i]) << 8 | raw[2 * i + 1];
+            image.pixels[i] = float(double(k) / scale);
+        }
     });
 }
 
@@ -110,16 +112,16 @@ std::optional<Image> read_png(std::string_view bytes, const std::string& name, I
                     fmt::format("image of {} x {} x {} channels is too large", ihdr.width, ihdr.height, channels));
 
     size_t size = 0;
-    if (int status = spng_decoded_image_size(ctx.get(), SPNG_FMT_PNG, &size)) corrupt(name, status);
+    if (int status = spng_decoded_image_size(ctx.get(), SPNG_FMT_RAW, &size)) corrupt(name, status);
     std::vector<uint8_t> raw(size);
-    if (int status = spng_decode_image(ctx.get(), raw.data(), raw.size(), SPNG_FMT_PNG, 0)) corrupt(name, status);
+    if (int status = spng_decode_image(ctx.get(), raw.data(), raw.size(), SPNG_FMT_RAW, 0)) corrupt(name, status);
     // libspng stops reading where the zlib stream ends; the chunks after it
     // hold the last IDAT's CRC. A file cut inside its IEND trailer still
     // holds every pixel, and libpng (OpenImageIO's reader) accepts it too.
     if (int status = spng_decode_chunks(ctx.get()); status && !(status == SPNG_IO_EOF && idat_whole(bytes)))
         corrupt(name, status);
     Image image(int(ihdr.width), int(ihdr.height), channels);
-    ihdr.bit_depth == 8 ? to_float<uint8_t>(raw, image) : to_float<uint16_t>(raw, image);
+    ihdr.bit_depth == 8 ? to_float<1>(raw, image) : to_float<2>(raw, image);
     if (source) {
         source->bits = ihdr.bit_depth;
         source->floating = false;
