@@ -24,7 +24,8 @@ foreach(module IN LISTS MESHTEX_MODULES)
 endforeach()
 if(TARGET meshtex-test-io)
   target_link_libraries(meshtex-test-io PRIVATE OpenMeshCore draco::draco meshoptimizer::meshoptimizer
-    ZLIB::ZLIB ${CMAKE_DL_LIBS})   # test_png.cpp: zlib and the codec module as independent decoders
+    ZLIB::ZLIB PkgConfig::LIBDEFLATE ${CMAKE_DL_LIBS})   # test_png.cpp, test_deflate_blocks.cpp: zlib and
+    # the codec module as independent decoders
 endif()
 if(TARGET meshtex-test-check)
   target_link_libraries(meshtex-test-check PRIVATE meshtex_image)   # check_files decodes images

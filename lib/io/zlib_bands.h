@@ -18,8 +18,9 @@ inline constexpr int kMaxDeflateLevel = 12;
 
 // Deflates `size` bytes at `level` (0-12) into raw deflate data that ends
 // with the final block when `last`, else byte-aligned and open for the next
-// band. Cost: libdeflate's compression plus one zlib inflate of the result
-// to find its last block header (libdeflate does not report it).
+// band. Cost: libdeflate's compression plus a walk over the result's
+// Huffman codes to find its last block header (libdeflate does not report
+// it).
 std::string deflate_band(const uint8_t* data, size_t size, int level, bool last);
 
 // The two-byte zlib header of a stream deflated at libdeflate `level`: a
