@@ -23,9 +23,10 @@ namespace meshtex::io {
 namespace {
 
 // Uncompressed bytes per band: large enough that the 32 KiB window each band
-// starts without and its block headers cost little (under 0.5 % at 1 MiB),
-// small enough that a 1k image still gives both cores work. A constant, so
-// the bytes never depend on the thread count.
+// starts without and its block headers cost little (0.1 % of the size of a
+// 4096 x 4096 map against one stream), small enough that a 1k image still
+// gives both cores work. A constant, so the bytes never depend on the
+// thread count.
 constexpr size_t kBandBytes = size_t(1) << 19;
 
 std::string be32(uint32_t v) {

@@ -86,12 +86,15 @@ expect_status 0 "two threads" -- meshtex-check -r assets --format json -o two.js
 cmp -s one.json two.json && pass "identical for 1 and 2 threads" || fail "reports differ by thread count"
 
 # Without the image codec module beside it, a program still checks meshes
-# and fails on images with exit 5 and one line; MESHTEX_IMAGE_CODEC finds it.
+# and 8- and 16-bit PNGs (meshtex's own codec), and fails on other images
+# with exit 5 and one line; MESHTEX_IMAGE_CODEC finds it.
 mkdir -p alone && cp "$MESHTEX_BIN/meshtex-check" alone/
+meshtex-normalmap bumps.png -o bumps-n.exr
 expect_status 0 "meshes need no image codec" -- alone/meshtex-check cube.obj
-expect_status 5 "images do" -- alone/meshtex-check bumps.png
+expect_status 0 "nor do PNGs" -- alone/meshtex-check bumps.png
+expect_status 5 "other images do" -- alone/meshtex-check bumps-n.exr
 grep -q "IMAGE_UNREADABLE.*image support is not available" out.txt && pass "says why" || fail "text: $(cat out.txt)"
-expect_status 0 "MESHTEX_IMAGE_CODEC" -- env MESHTEX_IMAGE_CODEC="$MESHTEX_BIN/meshtex-image-codec.so" alone/meshtex-check bumps.png
+expect_status 0 "MESHTEX_IMAGE_CODEC" -- env MESHTEX_IMAGE_CODEC="$MESHTEX_BIN/meshtex-image-codec.so" alone/meshtex-check bumps-n.exr
 
 # --list-rules names every code the man page documents, and the reverse.
 expect_status 0 "list rules" -- meshtex-check --list-rules
