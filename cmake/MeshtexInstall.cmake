@@ -53,7 +53,7 @@ install(FILES ${PROJECT_BINARY_DIR}/meshtexConfig.cmake ${PROJECT_BINARY_DIR}/me
 file(RELATIVE_PATH MESHTEX_PC_TO_PREFIX ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig
   ${CMAKE_INSTALL_PREFIX})
 string(REGEX REPLACE "/$" "" MESHTEX_PC_TO_PREFIX "${MESHTEX_PC_TO_PREFIX}")
-set(_pc_requires "tbb draco tomlplusplus")
+set(_pc_requires "tbb draco tomlplusplus spng libdeflate zlib")
 set(_pc_libs "-lOpenMeshCore -lmeshoptimizer -losdCPU -pthread")
 if(MESHTEX_SHARED)
   set(MESHTEX_PC_REQUIRES "fmt")

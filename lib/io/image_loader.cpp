@@ -1,10 +1,12 @@
-// read_image and write_image (io.h) through the image codec module
-// (image_codec.h), loaded once, on first use: the file MESHTEX_IMAGE_CODEC
-// names, else beside the executable (the build tree), else where an install
-// puts it (lib/CMakeLists.txt defines MESHTEX_CODEC_*): relative to the
-// program, beside the shared libmeshtex holding this code, and the
-// configured install prefix, for programs linking the static library.
+// read_image and write_image (io.h): PNG through meshtex's own codec
+// (png_codec.h), the rest through the image codec module (image_codec.h),
+// loaded once, on first use: the file MESHTEX_IMAGE_CODEC names, else
+// beside the executable (the build tree), else where an install puts it
+// (lib/CMakeLists.txt defines MESHTEX_CODEC_*): relative to the program,
+// beside the shared libmeshtex holding this code, and the configured install
+// prefix, for programs linking the static library.
 #include "image_codec.h"
+#include "png_codec.h"
 
 #include <fmt/format.h>
 
@@ -75,10 +77,13 @@ const io::ImageCodec& codec(const std::string& name) {
 void load_image_support() { codec(""); }
 
 Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
+    if (io::is_png(bytes))
+        if (std::optional<Image> image = io::read_png(bytes, name, source)) return std::move(*image);
     return codec(name).read(bytes, name, source);
 }
 
 std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {
+    if (image_extension(name) == "png" && io::png_writable(image, options)) return io::write_png(image, name, options);
     return codec(name).write(image, name, options);
 }
 

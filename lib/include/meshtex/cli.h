@@ -273,11 +273,7 @@ void select_uv_set(Mesh& mesh, uint32_t set, UvSetUse use, const std::string& fi
 // tessellation keeps UV set 0 only, and says so).
 void restore_uv_sets(Mesh& mesh, uint32_t set);
 
-// ===========================================================================
-// Output image flags (lib/cli/output_image_flags.cpp): --size, and the
-// encoding that --image-format, --bits and the image's content choose, as
-// the image-writing programs (render, bake, normalmap) read them.
-
+// ====================================================================
 // The forms a program's --size accepts.
 enum class SizeSyntax {
     WidthByHeight,         // "WxH" (x or X): meshtex-render
@@ -328,6 +324,12 @@ ImageEncoding image_encoding(const std::string& output, const std::string& image
 // linear half, hdr and pfm as linear float, everything else as 8-bit sRGB.
 // Throws the same Error(Usage) as image_encoding when no format is named.
 ImageEncoding preview_encoding(const std::string& output, const std::string& image_format);
+
+// Adds --png-level N to `app`, stored in `level` (start it at
+// kDefaultPngLevel, io.h): libdeflate's level for the PNG the program
+// writes, 0 (stored) to 12 (smallest); CLI11 refuses anything else as a
+// usage error. Returns the option.
+CLI::Option* add_png_level(CLI::App& app, int& level);
 
 // Re-executes the program once with glibc's huge-page tunable set (when the
 // kernel runs transparent huge pages in madvise mode), so the large arrays
