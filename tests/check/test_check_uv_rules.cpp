@@ -97,7 +97,9 @@ TEST(CheckUv, OverlapNamesTheLaterFaceAndCountsTexels) {
     // coordinates, centre i at x = i): i + j <= 510 over i, j >= 0.
     const size_t inside = 511 * 512 / 2;
     for (const check::Finding& f : r.findings)
-        if (f.code == "UV_OVERLAP") EXPECT_NE(f.message.find(fmt::format("({} texels", inside)), std::string::npos) << f.message;
+        if (f.code == "UV_OVERLAP") {
+            EXPECT_NE(f.message.find(fmt::format("({} texels", inside)), std::string::npos) << f.message;
+        }
     // Side by side, and the grid's shared edges, overlap nowhere.
     Mesh apart = triangles({kRight, kRight}, {{{{0, 0}, {0.5, 0}, {0, 0.5}}}, {{{0.5, 0.5}, {1, 0.5}, {0.5, 1}}}});
     EXPECT_EQ(pointers(run(apart), "UV_OVERLAP"), Pointers{});
@@ -112,7 +114,9 @@ TEST(CheckUv, StretchAndDensityVariation) {
     const check::FileReport r = run(mesh);
     EXPECT_EQ(pointers(r, "UV_STRETCH"), Pointers{"/faces/1"});
     for (const check::Finding& f : r.findings)
-        if (f.code == "UV_STRETCH") EXPECT_NE(f.message.find("stretch 10.3"), std::string::npos) << f.message;
+        if (f.code == "UV_STRETCH") {
+            EXPECT_NE(f.message.find("stretch 10.3"), std::string::npos) << f.message;
+        }
     check::Settings loose;
     loose.thresholds.max_stretch = 11;
     EXPECT_EQ(pointers(run(mesh, loose), "UV_STRETCH"), Pointers{});

@@ -51,7 +51,9 @@ void atlas_every_file(const char* folder, bool degenerate_allowed, const char* n
         try {
             const uv::AtlasResult r = uv::make_atlas(m, {.resolution = 512, .replace = true}, path.string());
             expect_valid_atlas(m, r);
-            if (!degenerate_allowed) EXPECT_EQ(r.degenerate_faces, 0u);
+            if (!degenerate_allowed) {
+                EXPECT_EQ(r.degenerate_faces, 0u);
+            }
             ++tested;
         } catch (const Error& e) {
             // Only a mesh of nothing but zero-area faces may be refused.
