@@ -3,7 +3,8 @@
 // failed run leaves no partial file and an existing output is never damaged.
 // rename() within one directory is atomic on POSIX file systems. The
 // temporaries are also removed when a signal ends the run, and swept up by
-// the next run when a SIGKILL left them (temporary_files.h).
+// the next run when a SIGKILL left them (temporary_files.h). A device, FIFO
+// or socket (-o /dev/null) is written to directly instead.
 #include <meshtex/cli.h>
 
 #include "temporary_files.h"
@@ -54,6 +55,27 @@ static std::string write_temp_beside(const std::string& path, const std::string&
     return temp;
 }
 
+// Whether `path` exists as something other than a file or directory: a
+// device (/dev/null), a FIFO or a socket. Such a target is written to
+// directly at commit: renaming a temporary over it would replace the device
+// node with a regular file (as root, /dev/null itself).
+static bool is_special_file(const std::string& path) {
+    struct stat target{};
+    return ::stat(path.c_str(), &target) == 0 && !S_ISREG(target.st_mode) && !S_ISDIR(target.st_mode);
+}
+
+static void write_directly(const std::string& path, const std::string& bytes) {
+    int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot open: {}", std::strerror(errno)));
+    try {
+        write_all(fd, bytes, path);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    ::close(fd);
+}
+
 static void rename_into_place(const std::string& temp, const std::string& path) {
     if (commit_temporary(temp, path) != 0) {
         int error = errno;
@@ -75,6 +97,10 @@ void Program::write_file(const std::string& path, std::string bytes) {
     struct stat target{};
     if (::stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
         throw Error(ExitStatus::OutputFailed, path, "is a directory");
+    if (is_special_file(path)) {
+        outputs_.push_back({path, "", std::move(bytes)});
+        return;
+    }
     if (int swept = sweep_stale_temporaries(path))
         note(path, fmt::format("removed {} temporary file{} that a killed run left", swept, swept == 1 ? "" : "s"));
     std::string temp = write_temp_beside(path, bytes);
@@ -92,6 +118,8 @@ void Program::commit_outputs() {
         if (staged.committed) continue;
         if (staged.path == "-")
             write_all(STDOUT_FILENO, staged.bytes, "standard output");
+        else if (staged.temp.empty())
+            write_directly(staged.path, staged.bytes);
         else
             rename_into_place(staged.temp, staged.path);
         staged.committed = true;
@@ -134,6 +162,7 @@ void Program::write_depfile() {
         rule += make_escape(input);
     }
     rule += "\n";
+    if (is_special_file(depfile_path_)) return write_directly(depfile_path_, rule);
     sweep_stale_temporaries(depfile_path_);
     rename_into_place(write_temp_beside(depfile_path_, rule), depfile_path_);
 }

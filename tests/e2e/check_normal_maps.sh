@@ -64,4 +64,5 @@ open('flat.png', 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('
 PY
 meshtex-normalmap -q flat.png --y-down -o flat-down.png && meshtex-pack -q cube.obj --normal flat-down.png -o flat.glb || fail "flat"
 expect_status 0 "a flat map does not tell: silent" -- meshtex-check "${only_green[@]}" flat.glb
+validate_gltf "the packed normal-mapped assets" --forbid UNUSED_MESH_TANGENT $(ls *.glb | grep -v "^turned\|^first-face")
 finish

@@ -76,4 +76,5 @@ check_figures diff meshtex-diff cube.obj c.ply
 check_figures revolve meshtex-revolve "$SAMPLES/vase.profile" -o v.obj
 check_figures pack meshtex-pack atlas.obj --base-color b.png -o p.glb
 
+validate_gltf "the packed asset" p.glb
 finish

@@ -135,4 +135,5 @@ expect_status 3 "texture on a mesh without UVs" -- meshtex-render nouv.obj --alb
 grep -q "nouv.obj" err.txt && pass "names the mesh" || fail "no mesh name in: $(cat err.txt)"
 expect_status 0 "no UVs needed without a texture" -- meshtex-render nouv.obj --size 32x32 -o nouv.png
 [ ! -e x.png ] && pass "no partial output" || fail "x.png written"
+validate_gltf "the tangent GLB" cube-t.glb
 finish

@@ -106,4 +106,5 @@ for format in ply om drc; do
 done
 grep -a -q "property double s1" two.ply && pass "PLY names set 1 s1 t1" || fail "no s1 in the PLY"
 
+validate_gltf "the atlas GLB and the normal map on set 1" one.glb n1.glb
 finish

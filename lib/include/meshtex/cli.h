@@ -204,7 +204,7 @@ private:
 
     struct StagedOutput {
         std::string path;      // target, or "-"
-        std::string temp;      // temporary file beside it ("" for stdout)
+        std::string temp;      // temporary file beside it ("" for stdout and devices, written directly)
         std::string bytes;     // kept until committed
         bool committed = false;
     };
