@@ -15,6 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -135,7 +136,8 @@ void Program::discard_outputs() {
     outputs_.clear();
 }
 
-// Make syntax: spaces and '#' escaped with a backslash, '$' doubled.
+// GNU Make syntax for a target or prerequisite: a space and '#' escaped with
+// a backslash, '$' doubled.
 static std::string make_escape(const std::string& path) {
     std::string out;
     for (char c : path) {
@@ -146,25 +148,49 @@ static std::string make_escape(const std::string& path) {
     return out;
 }
 
-void Program::write_depfile() {
-    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + std::string.
-    std::string targets;
-    for (const auto& staged : outputs_) {
-        if (staged.path == "-") continue;
-        if (!targets.empty()) targets += ' ';
-        targets += make_escape(staged.path);
+// The depfile in the form GCC's -MD -MP writes: the rule, then an empty
+// rule for every prerequisite, so Make treats one that was deleted or
+// renamed as out of date instead of stopping with "No rule to make target".
+std::string depfile_text(const std::vector<std::string>& targets, const std::vector<std::string>& prerequisites) {
+    std::string rule;
+    for (const auto& target : targets) {
+        if (!rule.empty()) rule += ' ';
+        rule += make_escape(target);
     }
-    if (targets.empty()) throw Error(ExitStatus::Usage, depfile_path_, "--depfile needs an output file (not standard output)");
-    std::string rule = targets + ":";
-    for (const auto& input : inputs_) {
-        if (input == "-") continue;
+    rule += ':';
+    std::vector<std::string> named;
+    for (const auto& input : prerequisites) {
+        if (input == "-" || std::find(named.begin(), named.end(), input) != named.end()) continue;
+        named.push_back(input);
+        // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + std::string.
         rule += ' ';
         rule += make_escape(input);
     }
-    rule += "\n";
-    if (is_special_file(depfile_path_)) return write_directly(depfile_path_, rule);
+    rule += '\n';
+    for (const auto& input : named) {
+        rule += '\n';
+        rule += make_escape(input);
+        rule += ":\n";
+    }
+    return rule;
+}
+
+// The targets the depfile names: --depfile-target, else every output file.
+std::vector<std::string> Program::depfile_targets() const {
+    if (!depfile_target_.empty()) return {depfile_target_};
+    std::vector<std::string> targets;
+    for (const auto& staged : outputs_)
+        if (staged.path != "-") targets.push_back(staged.path);
+    return targets;
+}
+
+void Program::write_depfile() {
+    std::vector<std::string> targets = depfile_targets();
+    if (targets.empty()) throw Error(ExitStatus::Usage, depfile_path_, kDepfileNeedsTarget);
+    std::string text = depfile_text(targets, inputs_);
+    if (is_special_file(depfile_path_)) return write_directly(depfile_path_, text);
     sweep_stale_temporaries(depfile_path_);
-    rename_into_place(write_temp_beside(depfile_path_, rule), depfile_path_);
+    rename_into_place(write_temp_beside(depfile_path_, text), depfile_path_);
 }
 
 }  // namespace meshtex::cli

@@ -27,6 +27,8 @@ Program::Program(std::string name, std::string summary)
         ->check(CLI::NonNegativeNumber);
     app.add_option("--report", report_path_, "Write a JSON report of counts, timings and measured errors");
     app.add_option("--depfile", depfile_path_, "Write a Make rule naming every file read");
+    app.add_option("--depfile-target", depfile_target_,
+                   "The target the --depfile rule names (needed when the output is standard output)");
     if (::isatty(STDERR_FILENO)) progress_ = true;
     // read_mesh passes --input-format as this argument (programs without the
     // flag have always named it too).
@@ -203,9 +205,7 @@ int Program::run(int argc, char** argv, const std::function<int()>& body) {
     std::string error;
     try {
         status = body();
-        if (!depfile_path_.empty() &&
-            std::none_of(outputs_.begin(), outputs_.end(), [](const StagedOutput& o) { return o.path != "-"; }))
-            throw Error(ExitStatus::Usage, "", "--depfile needs an output file (not standard output)");
+        if (!depfile_path_.empty() && depfile_targets().empty()) throw Error(ExitStatus::Usage, "", kDepfileNeedsTarget);
         commit_outputs();
         if (!depfile_path_.empty()) write_depfile();
         if (verbosity_ >= Verbosity::Verbose)   // the figures the report holds, for a reader of the terminal

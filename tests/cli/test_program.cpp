@@ -103,7 +103,39 @@ TEST(Program, DepfileNamesOutputsAndInputs) {
               0);
     std::string escaped = input;
     escaped.replace(escaped.find(' '), 1, "\\ ");
-    EXPECT_EQ(slurp(depfile), output + ": " + escaped + "\n");
+    EXPECT_EQ(slurp(depfile), output + ": " + escaped + "\n\n" + escaped + ":\n");
+}
+
+TEST(Program, DepfileTargetNamesStandardOutput) {
+    ScratchDir dir;
+    std::string input = dir / "in.obj", depfile = dir / "info.d";
+    std::ofstream(input) << "v 0 0 0\n";
+    cli::Program program("meshtex-test", "test");
+    ASSERT_EQ(run(program, {"meshtex-test", "-q", "--depfile", depfile, "--depfile-target", "info.txt"}, [&] {
+                  program.read_file(input);
+                  program.write_file("-", "");
+                  return 0;
+              }),
+              0);
+    EXPECT_EQ(slurp(depfile), "info.txt: " + input + "\n\n" + input + ":\n");
+}
+
+TEST(Program, DepfileWithoutTargetIsUsageError) {
+    ScratchDir dir;
+    std::string depfile = dir / "info.d";
+    cli::Program program("meshtex-test", "test");
+    EXPECT_EQ(run(program, {"meshtex-test", "-q", "--depfile", depfile}, [&] {
+                  program.write_file("-", "");
+                  return 0;
+              }),
+              2);
+    EXPECT_FALSE(std::filesystem::exists(depfile));
+}
+
+TEST(DepfileText, EscapesForMakeAndAddsPhonyRules) {
+    EXPECT_EQ(cli::depfile_text({"out dir/a.ply"}, {"my $x#1.obj", "-", "t.png", "my $x#1.obj"}),
+              "out\\ dir/a.ply: my\\ $$x\\#1.obj t.png\n\nmy\\ $$x\\#1.obj:\n\nt.png:\n");
+    EXPECT_EQ(cli::depfile_text({"a", "b"}, {}), "a b:\n");
 }
 
 TEST(Program, ReportHasStatusStagesAndFigures) {

@@ -39,7 +39,7 @@ cmp -s a.png b.png && pass "identical for 1 and 2 threads" || fail "thread count
 cat cube.obj | meshtex-bake --size 64 --image-format png > piped.png && meshtex-bake cube.obj --size 64 -o file.png &&
   cmp -s piped.png file.png && pass "pipe in and out" || fail "pipe"
 expect_status 0 "depfile" -- meshtex-bake cube.obj --size 32 -o d.png --depfile d.d
-[ "$(cat d.d)" = "d.png: cube.obj" ] && pass "depfile names the mesh" || fail "depfile: $(cat d.d)"
+[ "$(head -n1 d.d)" = "d.png: cube.obj" ] && pass "depfile names the mesh" || fail "depfile: $(cat d.d)"
 
 expect_status 0 "preview" -- meshtex-bake cube.obj --size 128 --ramp marble -o pm.png --also-render preview.png
 info preview.png | grep -q "512 x  512, 3 channel" && pass "512x512 preview" || fail "$(info preview.png | head -2)"

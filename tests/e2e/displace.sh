@@ -66,7 +66,7 @@ expect_status 2 "tolerance with mesh normals" -- meshtex-displace --tolerance 0.
 expect_status 2 "relative without a tolerance" -- meshtex-displace --tolerance-relative cube.obj --height ramp.pfm -o x.obj
 
 expect_status 0 "depfile" -- meshtex-displace square.obj --height ramp.png -o d.obj --depfile d.d
-[ "$(cat d.d)" = "d.obj: square.obj ramp.png" ] && pass "depfile names the mesh and the image" || fail "depfile: $(cat d.d)"
+[ "$(head -n1 d.d)" = "d.obj: square.obj ramp.png" ] && pass "depfile names the mesh and the image" || fail "depfile: $(cat d.d)"
 cat square.obj | meshtex-displace --height ramp.png --output-format ply > piped.ply && [ -s piped.ply ] && pass "pipe" || fail "pipe"
 meshtex-displace --threads 1 cube.obj --height ramp.png -o a.obj && meshtex-displace --threads 2 cube.obj --height ramp.png -o b.obj
 cmp -s a.obj b.obj && pass "identical for 1 and 2 threads" || fail "thread count changed the output"

@@ -49,7 +49,7 @@ cat waves.pfm | meshtex-normalmap --image-format png > piped.png && cmp -s piped
 meshtex-normalmap --threads 1 waves.pfm -o a.png && meshtex-normalmap --threads 2 waves.pfm -o b.png
 cmp -s a.png b.png && pass "identical for 1 and 2 threads" || fail "thread count changed the output"
 expect_status 0 "depfile" -- meshtex-normalmap waves.pfm -o d.png --depfile d.d
-[ "$(cat d.d)" = "d.png: waves.pfm" ] && pass "depfile names the height map" || fail "depfile: $(cat d.d)"
+[ "$(head -n1 d.d)" = "d.png: waves.pfm" ] && pass "depfile names the height map" || fail "depfile: $(cat d.d)"
 
 # Mesh mode on the sample cube (UVs with seams): a map, the tangents it was
 # baked in, and the documented refusals.

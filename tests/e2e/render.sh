@@ -13,7 +13,7 @@ oiiotool --info cube.png | grep -q "256 x  256, 3 channel, uint8 png" && pass "2
 [ "$(json_get r.json 'd["render"]["triangles"]')" = 12 ] && pass "12 triangles" || fail "report: $(cat r.json)"
 [ "$(json_get r.json 'd["render"]["fragments"]')" -gt 5000 ] && pass "fragments counted" || fail "report: $(cat r.json)"
 json_get r.json '"render" in d["stages"] and "mipmap" in d["stages"]' | grep -q True && pass "stages timed" || fail "stages: $(cat r.json)"
-[ "$(cat r.d)" = "cube.png: cube.obj bumps.png" ] && pass "depfile names mesh and texture" || fail "depfile: $(cat r.d)"
+[ "$(head -n1 r.d)" = "cube.png: cube.obj bumps.png" ] && pass "depfile names mesh and texture" || fail "depfile: $(cat r.d)"
 # The corners are background: neutral grey 128 by default, or as asked.
 [ "$(pixel cube.png 0 0)" = "128 128 128" ] &&
   pass "grey background" || fail "corner: $(pixel cube.png 0 0)"

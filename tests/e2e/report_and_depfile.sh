@@ -11,7 +11,7 @@ python3 -m json.tool r.json >/dev/null && pass "report is JSON" || fail "report 
 json_get r.json 'd["stages"]["read"]["wall_seconds"] >= 0' | grep -q True || fail "report stage time"
 json_get r.json 'd["error"]["max_position"] < 1e-3 and d["error"]["max_uv"] < 1e-2' | grep -q True \
   && pass "report gives quantization error" || fail "report error figures: $(cat r.json)"
-[ "$(cat cube.d)" = 'cube.drc: my\ cube.obj' ] && pass "depfile rule" || fail "depfile: $(cat cube.d)"
+[ "$(cat cube.d)" = "$(printf 'cube.drc: my\\ cube.obj\n\nmy\\ cube.obj:')" ] && pass "depfile rule" || fail "depfile: $(cat cube.d)"
 expect_status 3 "failed run still reports" -- meshtex-info no-such.obj --report bad.json
 [ "$(json_get bad.json 'd["exit_status"]')" = 3 ] && pass "failure report" || fail "failure report: $(cat bad.json)"
 expect_status 2 "depfile needs an output file" -- meshtex-info "my cube.obj" --depfile x.d

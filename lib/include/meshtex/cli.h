@@ -201,6 +201,7 @@ private:
     void discard_outputs();
     void write_report(int status, const std::string& error);
     void write_depfile();
+    std::vector<std::string> depfile_targets() const;
 
     struct StagedOutput {
         std::string path;      // target, or "-"
@@ -215,7 +216,7 @@ private:
     bool progress_ = false;
     bool ply_face_uvs_ = false;
     int threads_ = 0;
-    std::string report_path_, depfile_path_;
+    std::string report_path_, depfile_path_, depfile_target_;
     std::string input_format_name_, output_format_name_;
     std::vector<std::string> inputs_;
     std::vector<StagedOutput> outputs_;
@@ -226,6 +227,18 @@ private:
     std::vector<std::string> rewrite_deprecated(int argc, char** argv);
     JsonObject report_;
 };
+
+// The text of a depfile (--depfile) in the form GCC's -MD -MP writes:
+// "T1 T2: P1 P2\n", then "\nP:\n" for each prerequisite, so Make treats a
+// deleted or renamed prerequisite as out of date rather than stopping with
+// "No rule to make target". Prerequisites "-" (standard input) and repeats
+// are left out; spaces and '#' are escaped with a backslash and '$' doubled,
+// as GNU Make reads them.
+std::string depfile_text(const std::vector<std::string>& targets, const std::vector<std::string>& prerequisites);
+
+// The usage error of --depfile without a target to name.
+inline constexpr const char* kDepfileNeedsTarget =
+    "--depfile needs an output file, or --depfile-target NAME when the output is standard output";
 
 // A flag that takes one of the names of a table of NamedValue (core.h; the
 // enums' tables sit beside them, e.g. texture::kFilterNames) and stores the
