@@ -160,10 +160,12 @@ check::Settings settings_from(cli::Program& program, const Flags& f) {
     return settings;
 }
 
+// The text lists five findings of a code per file, -v all of them.
 std::string report_text(const std::string& format, const std::vector<check::FileReport>& reports,
-                        const check::Settings& settings) {
+                        const check::Settings& settings, cli::Verbosity verbosity) {
     if (format == "json") return check::json_report(reports, settings, cli::version_string("meshtex-check"));
-    return format == "junit" ? check::junit_report(reports, settings) : check::text_report(reports, settings);
+    if (format == "junit") return check::junit_report(reports, settings);
+    return check::text_report(reports, settings, verbosity >= cli::Verbosity::Verbose ? 0 : 5);
 }
 
 void add_counts(cli::JsonObject& report, const std::vector<check::FileReport>& reports) {
@@ -210,7 +212,7 @@ int main(int argc, char** argv) {
             reports = check::check_files(files, settings, layout ? &*layout : nullptr,
                                          [&](const std::string& path) { return program.read_file(path); });
         }
-        program.write_file(f.output, report_text(f.format, reports, settings));
+        program.write_file(f.output, report_text(f.format, reports, settings, program.verbosity()));
         add_counts(program.report(), reports);
         return check::exit_status(reports, settings);
     });

@@ -30,7 +30,8 @@ static size_t rule_index(std::string_view code) {
 }
 
 FindingSink::FindingSink(FileReport& report, const Settings& settings)
-    : report_(report), settings_(settings), enabled_(rules().size()), severity_(rules().size()) {
+    : report_(report), settings_(settings), enabled_(rules().size()), severity_(rules().size()),
+      by_rule_(rules().size()) {
     for (size_t i = 0; i < rules().size(); ++i) {
         const Rule& r = rules()[i];
         enabled_[i] = !settings.ignore.count(r.code) && (settings.only.empty() || settings.only.count(r.code));
@@ -39,11 +40,25 @@ FindingSink::FindingSink(FileReport& report, const Settings& settings)
     }
 }
 
+FindingSink::~FindingSink() {
+    // Several sinks may fill one report (the mesh rules, then the glTF rules).
+    std::vector<CodeCount>& counts = report_.code_counts;
+    for (size_t i = 0; i < by_rule_.size(); ++i) {
+        if (!by_rule_[i]) continue;
+        auto it = std::find_if(counts.begin(), counts.end(), [&](const CodeCount& c) { return c.code == rules()[i].code; });
+        if (it == counts.end()) counts.push_back({rules()[i].code, severity_[i], by_rule_[i]});
+        else it->count += by_rule_[i];
+    }
+    std::stable_sort(counts.begin(), counts.end(),
+                     [](const CodeCount& a, const CodeCount& b) { return rule_index(a.code) < rule_index(b.code); });
+}
+
 int FindingSink::rule(const char* code) const { return int(rule_index(code)); }
 
 void FindingSink::add_message(int rule, std::string message, std::string pointer, std::vector<std::string> parameters) {
     if (!enabled_[rule]) return;
     ++report_.counts[severity_[rule]];
+    ++by_rule_[rule];
     if (listing_full()) {
         report_.truncated = true;
         return;

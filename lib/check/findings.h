@@ -32,6 +32,10 @@ std::string to_string(Pointer pointer);
 class FindingSink {
 public:
     FindingSink(FileReport& report, const Settings& settings);
+    // Adds this sink's counts by code to the report's code_counts.
+    ~FindingSink();
+    FindingSink(const FindingSink&) = delete;
+    FindingSink& operator=(const FindingSink&) = delete;
 
     // The table index of `code` (which must exist), for add().
     int rule(const char* code) const;
@@ -44,6 +48,7 @@ public:
     void add(int rule, Pointer pointer, const Args&... args) {
         if (!enabled_[rule]) return;
         ++report_.counts[severity_[rule]];
+        ++by_rule_[rule];
         if (listing_full()) {
             report_.truncated = true;
             return;
@@ -74,6 +79,7 @@ private:
     const Settings& settings_;
     std::vector<uint8_t> enabled_;
     std::vector<Severity> severity_;
+    std::vector<size_t> by_rule_;   // findings per rule index, listed or not
 };
 
 }  // namespace meshtex::check

@@ -193,3 +193,36 @@ TEST(CheckThresholds, RangesSayWhatTheyAllow) {
         EXPECT_EQ(e.parameters(), std::vector<std::string>{"check::Thresholds::tiny_component"});
     }
 }
+
+TEST(CheckReports, TextGroupsACodeAndEndsWithASummaryByCode) {
+    check::Settings s;
+    s.thresholds.closed = true;   // the bow tie's six open edges
+    auto boundary_edges = [](const check::FileReport& report) {
+        for (const check::CodeCount& c : report.code_counts)
+            if (c.code == "MESH_BOUNDARY_EDGE") return c.count;
+        return size_t(0);
+    };
+    const check::FileReport r = run(s);
+    EXPECT_EQ(boundary_edges(r), 6u);
+    const std::string text = check::text_report({r, check::check_mesh(octahedron(), {}, "oct.obj", s)}, s, 2);
+    auto count = [&](const std::string& what) {
+        size_t n = 0;
+        for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+        return n;
+    };
+    EXPECT_EQ(count("  error MESH_BOUNDARY_EDGE "), 2u) << text;
+    EXPECT_NE(text.find("  ... and 4 more MESH_BOUNDARY_EDGE\n"), std::string::npos) << text;
+    const size_t last = text.rfind('\n', text.size() - 2);
+    const std::string summary = text.substr(last + 1);
+    EXPECT_TRUE(summary.starts_with(std::to_string(r.code_counts.size()) + " codes: MESH_BOUNDARY_EDGE error x6, "))
+        << summary;
+    EXPECT_EQ(check::text_report({r}, s, 0).find("more MESH_BOUNDARY_EDGE"), std::string::npos);   // 0: all listed
+
+    // Past max-issues the counts stay complete and the rest is counted.
+    s.max_issues = 3;
+    const check::FileReport capped = run(s);
+    EXPECT_EQ(boundary_edges(capped), 6u);
+    const std::string capped_text = check::text_report({capped}, s, 5);
+    EXPECT_NE(capped_text.find("  ... and 3 more MESH_BOUNDARY_EDGE\n"), std::string::npos) << capped_text;
+    EXPECT_NE(check::text_report({}, s).find("no findings\n"), std::string::npos);
+}

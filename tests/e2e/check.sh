@@ -102,4 +102,15 @@ grep -E '^[A-Z]' out.txt | awk '{print $1}' | sort > listed.txt
 grep -oE '^\.B [A-Z][A-Z_]+$' "$MESHTEX_SOURCE/man/meshtex-check.1" | awk '{print $2}' | sort > documented.txt
 [ -s listed.txt ] && cmp -s listed.txt documented.txt && pass "man page lists every rule ($(wc -l < listed.txt))" ||
   fail "rules and man page differ: $(diff listed.txt documented.txt | head -5 | tr '\n' ' ')"
+# The text groups a code's findings and ends with a summary by code and
+# severity; -v lists them all, and the json report keeps every one.
+expect_status 1 "text report" -- meshtex-check --closed tie.obj
+[ "$(grep -c '^  error MESH_BOUNDARY_EDGE' out.txt)" = 5 ] && grep -q '^  \.\.\. and 1 more MESH_BOUNDARY_EDGE$' out.txt &&
+  pass "five of a code listed, the rest counted" || fail "text: $(cat out.txt)"
+tail -n1 out.txt | grep -qE '^[0-9]+ codes: MESH_BOUNDARY_EDGE error x6, ' && pass "summary by code: $(tail -n1 out.txt)" ||
+  fail "summary: $(tail -n1 out.txt)"
+expect_status 1 "text report, -v" -- meshtex-check -v --closed tie.obj
+[ "$(grep -c '^  error MESH_BOUNDARY_EDGE' out.txt)" = 6 ] && pass "-v lists every finding" || fail "-v text: $(cat out.txt)"
+expect_status 1 "json report" -- meshtex-check --closed --format json tie.obj
+[ "$(grep -c '"code": "MESH_BOUNDARY_EDGE"' out.txt)" = 6 ] && pass "json keeps every finding" || fail "json: $(head -c 600 out.txt)"
 finish

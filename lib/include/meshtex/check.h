@@ -196,11 +196,19 @@ struct Finding {
     std::vector<std::string> parameters{};
 };
 
+// How many findings one code has in a file, listed or not.
+struct CodeCount {
+    std::string code;
+    Severity severity;
+    size_t count = 0;
+};
+
 struct FileReport {
     std::string file;
     std::string kind;                   // "mesh", "image" or "" (unreadable, unknown)
     std::vector<Finding> findings;      // in rule order, then element order; at most max_issues
     SeverityCounts counts;              // every finding by severity, listed or not
+    std::vector<CodeCount> code_counts; // every finding by code, listed or not, in rule order
     bool truncated = false;             // findings were left out of the list
     bool gltf = false;                  // a .gltf or .glb: the glTF rules ran on it
     // Nonzero when the file could not be checked: its ExitStatus (3 unreadable, 5 unsupported).
@@ -268,7 +276,10 @@ SeverityCounts total_counts(const std::vector<FileReport>& reports);
 // Report writers. Text: grouped by file, one line per finding. JSON: the
 // glTF-Validator's issue object per file (schemas/check-report.schema.json).
 // JUnit: one testsuite per file, one testcase per rule that ran.
-std::string text_report(const std::vector<FileReport>& files, const Settings& settings);
+// The text lists at most `per_code` findings of one code in one file (0: all),
+// then "... and K more CODE", and ends with a summary by code and severity
+// over all files: "2 codes: MESH_BOUNDARY_EDGE error x6, UV_OVERLAP warning x1".
+std::string text_report(const std::vector<FileReport>& files, const Settings& settings, size_t per_code = 5);
 std::string json_report(const std::vector<FileReport>& files, const Settings& settings, const std::string& tool);
 std::string junit_report(const std::vector<FileReport>& files, const Settings& settings);
 
