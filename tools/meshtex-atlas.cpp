@@ -48,7 +48,10 @@ int main(int argc, char** argv) {
         uv::AtlasResult result;
         {
             cli::Stage stage(program, "atlas");
+            cli::Progress progress(program, "atlas");
+            options.progress = progress.sink();
             result = uv::make_atlas(mesh, options, input);
+            options.progress = nullptr;
         }
         cli::restore_uv_sets(mesh, uv_set);
         if (rebinds)

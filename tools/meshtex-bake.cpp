@@ -88,7 +88,10 @@ int main(int argc, char** argv) {
         bake::BakeResult baked;
         {
             cli::Stage stage(program, "bake");
+            cli::Progress progress(program, "bake");
+            options.progress = progress.sink();
             baked = bake::bake_solid(mesh, texture, options, input);
+            options.progress = nullptr;
         }
         if (baked.overlapping_texels > 0)
             program.warning(input, fmt::format("{} texels lie under overlapping UV triangles; the first triangle wins",

@@ -209,8 +209,10 @@ int main(int argc, char** argv) {
         std::vector<check::FileReport> reports;
         {
             cli::Stage stage(program, "check");
+            cli::Progress progress(program, "check");
             reports = check::check_files(files, settings, layout ? &*layout : nullptr,
-                                         [&](const std::string& path) { return program.read_file(path); });
+                                         [&](const std::string& path) { return program.read_file(path); },
+                                         progress.sink());
         }
         program.write_file(f.output, report_text(f.format, reports, settings, program.verbosity()));
         add_counts(program.report(), reports);

@@ -117,7 +117,6 @@ int main(int argc, char** argv) {
         if (options.draco.gltf_extension && options.meshopt.enabled)
             throw Error(ExitStatus::Usage, "", "--draco and --meshopt exclude each other");
         bool measuring = measure == "always" || (measure == "auto" && mesh_format_info(format).lossy());
-        cli::Progress progress(program, "converting", measuring ? 3 : 2);
         Mesh mesh;
         {
             cli::Stage stage(program, "read");
@@ -135,13 +134,11 @@ int main(int argc, char** argv) {
             mesh.tangent = normalmap::mikktspace_tangents(mesh, input);
             program.note(input, "a material binds a normal map: MikkTSpace tangents computed for it");
         }
-        progress.advance();
         std::string_view bytes;
         {
             cli::Stage stage(program, "write");
             bytes = program.write_mesh(output, mesh, options);
         }
-        progress.advance();
         auto& report = program.report();
         report.set("/counts/vertices", mesh.vertex_count());
         report.set("/counts/faces", mesh.face_count());
@@ -167,7 +164,6 @@ int main(int argc, char** argv) {
             report.set("/error/order_preserved", diff.topology_matches);
             program.note(output, fmt::format("largest change: position {:.3g}, uv {:.3g}, normal {:.3g}",
                                              diff.max_position_error, diff.max_uv_error, diff.max_normal_error));
-            progress.advance();
         }
         return 0;
     });

@@ -123,7 +123,11 @@ int main(int argc, char** argv) {
                             "the mesh's extent overflows double precision (its diagonal is over 1.8e308), "
                             "so no error bound can be relative to it");
             Diagnostics diag;
-            diff::MeshDistance d = diff::compare_surfaces(ma, mb, bound > 0 ? bound : 1e-9, a, b, diag);
+            diff::MeshDistance d;
+            {
+                cli::Progress progress(program, "distance");
+                d = diff::compare_surfaces(ma, mb, bound > 0 ? bound : 1e-9, a, b, diag, progress.sink());
+            }
             program.print(diag, b);
             double allowed = max_distance * unit;
             const diff::UvDistance uv = diff::compare_uvs(ma, mb, max_uv_distance / resolution, allowed);

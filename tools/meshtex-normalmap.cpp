@@ -111,10 +111,15 @@ int main(int argc, char** argv) {
         normalmap::MeshBakeResult baked;
         {
             cli::Stage stage(program, "bake");
+            cli::Progress progress(program, "normalmap");
             if (mesh_path.empty()) {
+                options.progress = progress.sink();
                 map = normalmap::normal_map_from_height(height, options, input);
+                options.progress = nullptr;
             } else {
+                mesh_options.image.progress = progress.sink();
                 baked = normalmap::normal_map_from_height(height, mesh, mesh_options, input, mesh_path);
+                mesh_options.image.progress = nullptr;
                 map = std::move(baked.map);
                 if (baked.overlapping_texels > 0)
                     program.warning(mesh_path, fmt::format("{} texels lie under overlapping UV triangles; the first "

@@ -319,8 +319,11 @@ int main(int argc, char** argv) {
         render::RenderResult result;
         {
             cli::Stage stage(program, "render");
+            cli::Progress progress(program, "render");
+            options.progress = progress.sink();
             result = flags.contact_sheet() ? render::render_contact_sheet(in.mesh, options, flags.sheet, input)
                                            : render::render(in.mesh, options, input);
+            options.progress = nullptr;
         }
         {
             cli::Stage stage(program, "write");

@@ -58,8 +58,11 @@ int main(int argc, char** argv) {
         subdiv::SubdivideResult result;
         {
             cli::Stage stage(program, "subdivide");
+            cli::Progress progress(program, "subdivide");
+            options.progress = progress.sink();
             Diagnostics diag;
             result = subdiv::subdivide(mesh, options, input, diag);
+            options.progress = nullptr;
             program.print(diag, input);
         }
         {

@@ -142,6 +142,7 @@ BakeResult bake_solid(const Mesh& input, const texture::SolidTexture& texture, c
     result.image = Image(w, h, channels);
     std::vector<uint8_t> filled(coverage.texels.size(), 0);
     std::vector<size_t> folded_rows(size_t(h), 0), shaded_rows(size_t(h), 0);
+    ProgressCounter progress(options.progress, size_t(h));
     parallel_for(size_t(h), 4, [&](size_t begin, size_t end) {
         for (size_t y = begin; y < end; ++y)
             for (int x = 0; x < w; ++x) {
@@ -160,7 +161,7 @@ BakeResult bake_solid(const Mesh& input, const texture::SolidTexture& texture, c
                 filled[t] = 1;
                 ++shaded_rows[y];
             }
-    });
+    }, progress);
     size_t shaded = 0;
     for (size_t y = 0; y < size_t(h); ++y) result.folded_samples += folded_rows[y], shaded += shaded_rows[y];
     result.gutter_texels = shaded - result.covered_texels;

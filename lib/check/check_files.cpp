@@ -60,7 +60,8 @@ std::vector<std::string> expand_assets(const std::vector<std::string>& inputs, b
 }
 
 std::vector<FileReport> check_files(const std::vector<std::string>& paths, const Settings& settings,
-                                    const Mesh* layout, const std::function<std::string(const std::string&)>& read_file) {
+                                    const Mesh* layout, const std::function<std::string(const std::string&)>& read_file,
+                                    const ProgressSink& progress) {
     // glTF assets embed images, which the glTF rules and NORMAL_MAP_GREEN_FLIPPED decode.
     auto decodes_images = [](const std::string& p) {
         const std::optional<MeshFormat> format = mesh_format_from_path(p);
@@ -79,9 +80,10 @@ std::vector<FileReport> check_files(const std::vector<std::string>& paths, const
         return read_file(path);
     };
     std::vector<FileReport> reports(paths.size());
+    ProgressCounter counter(progress, paths.size());
     parallel_for(paths.size(), 1, [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) reports[i] = check_file(paths[i], settings, layout, read);
-    });
+    }, counter);
     return reports;
 }
 

@@ -46,15 +46,18 @@ struct VertexDistances {
 
 // The distances of `from`'s vertices to the surface `to`: their sum (for the
 // mean) and their largest, a lower bound on the one-sided Hausdorff distance.
-VertexDistances vertex_distances(const CgalMesh& from, const CgalMesh& to) {
+VertexDistances vertex_distances(const CgalMesh& from, const CgalMesh& to, ProgressCounter& progress) {
     Tree tree(faces(to).first, faces(to).second, to);
     tree.accelerate_distance_queries();
     VertexDistances d;
+    size_t measured = 0;
     for (auto v : from.vertices()) {
         const double distance = std::sqrt(tree.squared_distance(from.point(v)));
         d.sum += distance;
         d.max = std::max(d.max, distance);
+        if (++measured % 1024 == 0) progress.add(1024);
     }
+    progress.add(measured % 1024);
     return d;
 }
 
@@ -103,7 +106,7 @@ void scale_points(CgalMesh& mesh, double factor) {
 }  // namespace
 
 MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, const std::string& name_a,
-                              const std::string& name_b, Diagnostics& diag) {
+                              const std::string& name_b, Diagnostics& diag, const ProgressSink& progress_sink) {
     if (!(error_bound > 0 && std::isfinite(error_bound)))
         throw Error(ExitStatus::Usage, "", "the Hausdorff error bound must be a finite positive number");
     CgalMesh sa = triangulated_surface(a, name_a, diag), sb = triangulated_surface(b, name_b, diag);
@@ -113,7 +116,9 @@ MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, 
         scale_points(sa, 1 / unit);
         scale_points(sb, 1 / unit);
     }
-    const VertexDistances from_a = vertex_distances(sa, sb), from_b = vertex_distances(sb, sa);
+    const size_t hausdorff_a = 10 * sa.number_of_faces(), hausdorff_b = 10 * sb.number_of_faces();
+    ProgressCounter progress(progress_sink, sa.number_of_vertices() + sb.number_of_vertices() + hausdorff_a + hausdorff_b);
+    const VertexDistances from_a = vertex_distances(sa, sb, progress), from_b = vertex_distances(sb, sa, progress);
     // Each direction's bound from its own lower bound, so a surface close to
     // the other keeps the bound asked for even when the other is far away.
     const double bound_a = std::max(error_bound / unit, kRelativeErrorBound * from_a.max);
@@ -121,7 +126,9 @@ MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, 
     MeshDistance d;
     d.error_bound = unit * std::max(bound_a, bound_b);
     d.a_to_b = unit * PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(sa, sb, bound_a);
+    progress.add(hausdorff_a);
     d.b_to_a = unit * PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(sb, sa, bound_b);
+    progress.add(hausdorff_b);
     d.hausdorff = std::max(d.a_to_b, d.b_to_a);
     double vertices = double(sa.number_of_vertices() + sb.number_of_vertices());
     d.mean = unit * ((from_a.sum + from_b.sum) / vertices);

@@ -14,7 +14,8 @@
 
 namespace meshtex::cli {
 
-static std::string read_descriptor(int fd, const std::string& path, size_t size_hint) {
+// `progress` counts the bytes read (its total is the file's size, 0 for a pipe).
+static std::string read_descriptor(int fd, const std::string& path, size_t size_hint, Progress& progress) {
     std::string bytes;
     bytes.reserve(size_hint);
     char chunk[1 << 16];
@@ -24,13 +25,17 @@ static std::string read_descriptor(int fd, const std::string& path, size_t size_
         if (n < 0) throw Error(ExitStatus::InvalidInput, path, fmt::format("cannot read: {}", std::strerror(errno)));
         if (n == 0) break;
         bytes.append(chunk, size_t(n));
+        progress.set(bytes.size());
     }
     return bytes;
 }
 
 std::string Program::read_file(const std::string& path) {
     inputs_.push_back(path);
-    if (path == "-") return read_descriptor(STDIN_FILENO, path, 1 << 20);
+    if (path == "-") {
+        Progress progress(*this, "read", 0, "<stdin>");
+        return read_descriptor(STDIN_FILENO, path, 1 << 20, progress);
+    }
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw Error(ExitStatus::InvalidInput, path, fmt::format("cannot open: {}", std::strerror(errno)));
     struct stat info{};
@@ -40,7 +45,9 @@ std::string Program::read_file(const std::string& path) {
         throw Error(ExitStatus::InvalidInput, path, "is a directory");
     }
     try {
-        std::string bytes = read_descriptor(fd, path, S_ISREG(info.st_mode) ? size_t(info.st_size) : 0);
+        const size_t size = S_ISREG(info.st_mode) ? size_t(info.st_size) : 0;
+        Progress progress(*this, "read", size, path);
+        std::string bytes = read_descriptor(fd, path, size, progress);
         ::close(fd);
         return bytes;
     } catch (...) {

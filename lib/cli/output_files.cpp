@@ -22,19 +22,23 @@
 
 namespace meshtex::cli {
 
-static void write_all(int fd, const std::string& bytes, const std::string& path) {
+// Writes in pieces of at most 4 MiB, so `progress` (null: none) moves on a
+// slow disk or pipe.
+static void write_all(int fd, const std::string& bytes, const std::string& path, Progress* progress = nullptr) {
+    constexpr size_t kPiece = size_t(4) << 20;
     size_t done = 0;
     while (done < bytes.size()) {
-        ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        ssize_t n = ::write(fd, bytes.data() + done, std::min(kPiece, bytes.size() - done));
         if (n < 0 && errno == EINTR) continue;
         if (n <= 0) throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot write: {}", std::strerror(errno)));
         done += size_t(n);
+        if (progress) progress->set(done);
     }
 }
 
 // Writes `bytes` to a new temporary file in `path`'s directory and returns
 // its name; on failure nothing is left behind.
-static std::string write_temp_beside(const std::string& path, const std::string& bytes) {
+static std::string write_temp_beside(const std::string& path, const std::string& bytes, Progress* progress = nullptr) {
     std::string temp;
     int fd = create_temporary(path, temp);
     if (fd < 0) throw Error(ExitStatus::OutputFailed, path, fmt::format("cannot create: {}", std::strerror(errno)));
@@ -43,7 +47,7 @@ static std::string write_temp_beside(const std::string& path, const std::string&
     ::umask(mask);
     ::fchmod(fd, 0666 & ~mask);
     try {
-        write_all(fd, bytes, path);
+        write_all(fd, bytes, path, progress);
     } catch (...) {
         ::close(fd);
         remove_temporary(temp);
@@ -104,7 +108,11 @@ void Program::write_file(const std::string& path, std::string bytes) {
     }
     if (int swept = sweep_stale_temporaries(path))
         note(path, fmt::format("removed {} temporary file{} that a killed run left", swept, swept == 1 ? "" : "s"));
-    std::string temp = write_temp_beside(path, bytes);
+    std::string temp;
+    {
+        Progress progress(*this, "write", bytes.size(), path);
+        temp = write_temp_beside(path, bytes, &progress);
+    }
     outputs_.push_back({path, std::move(temp), std::move(bytes)});
 }
 
@@ -117,12 +125,14 @@ const std::string* Program::staged_file(const std::string& path) const {
 void Program::commit_outputs() {
     for (auto& staged : outputs_) {
         if (staged.committed) continue;
-        if (staged.path == "-")
-            write_all(STDOUT_FILENO, staged.bytes, "standard output");
-        else if (staged.temp.empty())
+        if (staged.path == "-") {
+            Progress progress(*this, "write", staged.bytes.size(), "<stdout>");
+            write_all(STDOUT_FILENO, staged.bytes, "standard output", &progress);
+        } else if (staged.temp.empty()) {
             write_directly(staged.path, staged.bytes);
-        else
+        } else {
             rename_into_place(staged.temp, staged.path);
+        }
         staged.committed = true;
         staged.temp.clear();
         staged.bytes.clear();

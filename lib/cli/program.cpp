@@ -22,14 +22,16 @@ Program::Program(std::string name, std::string summary)
                           "Print errors only");
     app.add_flag_function("-v,--verbose", [this](int64_t n) { verbosity_ = n > 1 ? Verbosity::Debug : Verbosity::Verbose; },
                           "Print notes too (-vv: also each stage's wall and CPU time)");
-    app.add_flag("--progress", progress_, "Show a progress bar even when standard error is not a terminal");
+    app.add_flag("--progress{bar}", progress_flag_,
+                 "Show a progress bar on long stages even when standard error is not a terminal; "
+                 "--progress=json: one JSON object per update and line instead (meshtex(7))")
+        ->check(CLI::IsMember({"bar", "json"}));
     app.add_option("--threads", threads_, "Worker threads (0: all cores); results do not depend on it")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--report", report_path_, "Write a JSON report of counts, timings and measured errors");
     app.add_option("--depfile", depfile_path_, "Write a Make rule naming every file read");
     app.add_option("--depfile-target", depfile_target_,
                    "The target the --depfile rule names (needed when the output is standard output)");
-    if (::isatty(STDERR_FILENO)) progress_ = true;
     // read_mesh passes --input-format as this argument (programs without the
     // flag have always named it too).
     bind_parameters({{"detect_mesh_format(declared)", "--input-format"}});
@@ -84,12 +86,11 @@ static std::string diagnostic_line(const std::string& program, const char* kind,
 void Program::warning(const std::string& file, const std::string& message) {
     std::string line = diagnostic_line(name_, "warning", file, message);
     warnings_.push_back(line.substr(name_.size() + 2));
-    if (verbosity_ >= Verbosity::Normal) std::fprintf(stderr, "%s\n", line.c_str());
+    if (verbosity_ >= Verbosity::Normal) print_line(line);
 }
 
 void Program::note(const std::string& file, const std::string& message) {
-    if (verbosity_ >= Verbosity::Verbose)
-        std::fprintf(stderr, "%s\n", diagnostic_line(name_, "note", file, message).c_str());
+    if (verbosity_ >= Verbosity::Verbose) print_line(diagnostic_line(name_, "note", file, message));
 }
 
 void Program::print(const Diagnostics& diag, const std::string& file) {
@@ -126,6 +127,8 @@ Mesh Program::read_mesh(const std::string& path) {
     Diagnostics diag;
     Mesh mesh;
     try {
+        Progress progress(*this, "parse", bytes.size(), path == "-" ? "<stdin>" : path);
+        options.progress = progress.sink();
         mesh = meshtex::read_mesh(bytes, format, options, diag);
     } catch (const Error& e) {
         rethrow_naming(e, path);
@@ -160,6 +163,8 @@ std::string_view Program::write_mesh(const std::string& path, const Mesh& mesh, 
     Diagnostics diag;
     MeshFiles files;
     try {
+        Progress progress(*this, "encode", 0, output_name(path));
+        with_generator.progress = progress.sink();
         files = meshtex::write_mesh_files(mesh, format, with_generator, diag);
     } catch (const Error& e) {
         rethrow_naming(e, output_name(path));
@@ -195,6 +200,9 @@ int Program::run(int argc, char** argv, const std::function<int()>& body) {
         std::fprintf(stderr, "%s: error: %s (see --help)\n", name_.c_str(), e.what());
         return status_code(ExitStatus::Usage);
     }
+    progress_mode_ = progress_flag_ == "json"                          ? ProgressMode::Json
+                     : progress_flag_ == "bar" || ::isatty(STDERR_FILENO) ? ProgressMode::Bar
+                                                                          : ProgressMode::Off;
     for (const std::string& w : deprecation_warnings_) warning("", w);
     set_thread_count(threads_);
     report_.set("/tool", name_);
@@ -222,7 +230,7 @@ int Program::run(int argc, char** argv, const std::function<int()>& body) {
     }
     if (!error.empty()) {
         discard_outputs();
-        std::fprintf(stderr, "%s\n", error.c_str());
+        print_line(error);
     }
     if (!report_path_.empty()) write_report(status, error);
     return status;
@@ -245,7 +253,7 @@ void Program::write_report(int status, const std::string& error) {
         write_file(report_path_, std::move(text));
         commit_outputs();
     } catch (const Error& e) {
-        std::fprintf(stderr, "%s\n", diagnostic_line(name_, "error", e.file(), e.what()).c_str());
+        print_line(diagnostic_line(name_, "error", e.file(), e.what()));
     }
 }
 

@@ -39,4 +39,12 @@ void parallel_for(size_t count, size_t grain, const std::function<void(size_t, s
     });
 }
 
+void parallel_for(size_t count, size_t grain, const std::function<void(size_t, size_t)>& body,
+                  ProgressCounter& progress) {
+    parallel_for(count, grain, [&](size_t begin, size_t end) {
+        body(begin, end);
+        progress.add(end - begin);
+    });
+}
+
 }  // namespace meshtex

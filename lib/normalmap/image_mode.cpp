@@ -67,6 +67,7 @@ Image normal_map_from_height(const Image& height, const ImageOptions& options, c
     const float levels = quantisation_levels(options.bits);
 
     Image out(width, rows, 3, Image::Unfilled{});
+    ProgressCounter progress(options.progress, size_t(rows));
     parallel_for(size_t(rows), 16, [&](size_t begin, size_t end) {
         std::vector<float> gx(static_cast<size_t>(width)), gy(static_cast<size_t>(width)), gz(static_cast<size_t>(width));
         for (size_t y = begin; y < end; ++y) {
@@ -102,7 +103,7 @@ Image normal_map_from_height(const Image& height, const ImageOptions& options, c
                 pixel[3 * x + 2] = gz[size_t(x)];
             }
         }
-    });
+    }, progress);
     return out;
 }
 

@@ -97,6 +97,7 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
     Image normals(w, h, 3);
     std::vector<uint8_t> filled(size_t(w) * size_t(h), 0);
     const double k = options.image.strength * options.image.height_range;
+    ProgressCounter progress(options.image.progress, size_t(h));
     parallel_for(size_t(h), 8, [&](size_t begin, size_t end) {
         for (size_t y = begin; y < end; ++y)
             for (int x = 0; x < w; ++x) {
@@ -140,7 +141,7 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
                 p[0] = float(out.x), p[1] = float(out.y), p[2] = float(out.z);
                 filled[y * size_t(w) + size_t(x)] = 1;
             }
-    });
+    }, progress);
     for (uint8_t f : filled) result.covered_texels += f;
     imageops::dilate(normals, filled, options.padding);
     const Vec3 flat{0, 0, 1};

@@ -60,6 +60,12 @@ RenderResult render_contact_sheet(const Mesh& mesh, const RenderOptions& options
     for (int k = 0; k < sheet.views; ++k) {
         RenderOptions view = options;
         view.framing.azimuth = options.framing.azimuth + k * 360.0 / sheet.views;
+        if (options.progress) {   // view k is the k-th of `views` equal parts
+            constexpr size_t kPart = 1000;
+            view.progress = [&options, k, views = size_t(sheet.views)](size_t done, size_t total) {
+                options.progress(size_t(k) * kPart + (total ? done * kPart / total : 0), views * kPart);
+            };
+        }
         const RenderResult cell = render(mesh, view, mesh_name);
         const int x0 = (k % grid.columns) * (cell_w + sheet.gutter), y0 = (k / grid.columns) * (cell_h + sheet.gutter);
         for (int y = 0; y < cell_h; ++y)

@@ -119,6 +119,7 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     raster::DrawOptions draw_options;
     draw_options.near_w = cam.near;
     draw_options.cull_back_faces = options.cull_back_faces;
+    draw_options.progress = options.progress;
     result.stats = raster::draw(frame, scene.clip, scene.indices, draw_options, shading);
     result.image = factor == 1 ? std::move(frame.colour) : imageops::downsample_box(frame.colour, factor);
     return result;

@@ -320,9 +320,12 @@ TessellationResult tessellate_surface(const LimitSurface& surface, const Adaptiv
     const Far::TopologyLevel& base = surface.base();
     const size_t face_count = size_t(base.GetNumFaces());
     std::vector<FaceNeed> needs(face_count);
+    // Measuring each face's need, then the first tessellation round, are
+    // nearly all the time; later rounds redo a few faces.
+    ProgressCounter progress(options.progress, 2 * face_count);
     parallel_for(face_count, 16, [&](size_t begin, size_t end) {
         for (size_t f = begin; f < end; ++f) needs[f] = find_need(surface, Index(f), options, measure);
-    });
+    }, progress);
 
     // Tessellate with the shared edge rates. A face whose slivers between a
     // finer edge and its coarser inside exceed the tolerance takes its finest
@@ -332,6 +335,7 @@ TessellationResult tessellate_surface(const LimitSurface& surface, const Adaptiv
     for (int round = 0; round < 8; ++round) {
         std::vector<int> rates = edge_rates(base, needs);
         std::vector<char> redo(face_count, 0);
+        ProgressCounter none(ProgressSink{}, 0);
         parallel_for(face_count, 16, [&](size_t begin, size_t end) {
             LimitSurface::Face face;
             for (size_t f = begin; f < end; ++f) {
@@ -348,7 +352,7 @@ TessellationResult tessellate_surface(const LimitSurface& surface, const Adaptiv
                     redo[f] = 1;
                 }
             }
-        });
+        }, round == 0 ? progress : none);
         if (std::find(redo.begin(), redo.end(), 1) == redo.end()) break;
     }
 

@@ -19,6 +19,8 @@ struct AdaptiveOptions {
     int level_offset = 0;
     bool uvs = true;         // write the UV channel (if the surface has one)
     bool normals = true;     // write limit normals
+    // Progress in base faces measured and tessellated (may be empty).
+    ProgressSink progress;
     // The base faces' material indices (Mesh::face_material), which each
     // face's facets inherit; null or empty: none.
     const std::vector<uint32_t>* face_material = nullptr;

@@ -27,6 +27,7 @@ TessellationResult tessellate_to_tolerance(const Mesh& mesh, const SubdivideOpti
     if (options.scheme != Scheme::Loop && has_non_quads(mesh)) {
         SubdivideOptions once = surface_options;
         once.levels = 1;
+        once.progress = nullptr;   // a small part of the work
         Diagnostics quiet;
         SubdivideResult first = subdivide(mesh, once, name, quiet);
         angle_creases = first.angle_creases;
@@ -41,6 +42,7 @@ TessellationResult tessellate_to_tolerance(const Mesh& mesh, const SubdivideOpti
     adaptive.tolerance = tolerance;
     adaptive.uvs = mesh.uv.present();
     adaptive.normals = normals;
+    adaptive.progress = options.progress;
     adaptive.face_material = &base->face_material;   // refined once, the faces carry theirs
     TessellationResult result = tessellate_surface(surface, adaptive, error);
     if (!result.mesh.face_material.empty()) result.mesh.materials = mesh.materials;

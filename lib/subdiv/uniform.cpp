@@ -200,15 +200,22 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
         ? std::min(10, std::max({options.levels, mask_level, int(std::ceil(topology.max_finite_sharpness))}))
         : options.levels;
     check_limit_budget(mesh, result, name);
+    // OpenSubdiv's refinement calls are single steps: the topology, the
+    // positions, each further channel, then copying out.
+    const size_t steps = 3 + (topology.uv_channel >= 0) + mesh.extra_uvs.size() +
+                         (topology.normal_channel >= 0 && !options.limit_normals);
+    ProgressCounter progress(options.progress, steps);
     Refiner::UniformOptions uniform(result.limit_levels);
     // Edges of the last level are needed for Limit() and to copy creases.
     uniform.fullTopologyInLastLevel = options.limit || !mesh.creases.empty() || !mesh.corners.empty() ||
                                       result.angle_creases > 0;
     refiner->RefineUniform(uniform);
+    progress.add(1);
 
     auto [positions, limit_positions] =
         refine_values<3>(*refiner, result.levels, result.limit_levels, position_values(mesh.positions), -1);
     const Far::TopologyLevel& out_level = refiner->GetLevel(result.levels);
+    progress.add(1);
 
     Mesh& out = result.mesh;
     copy_faces(out_level, out);
@@ -254,12 +261,14 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
         auto uv = refine_values<2>(*refiner, result.levels, result.levels, channel_values<2>(mesh.uv),
                                    topology.uv_channel).second;
         copy_channel(out_level, topology.uv_channel, uv, out.uv);
+        progress.add(1);
     }
     out.extra_uvs.assign(mesh.extra_uvs.size(), Channel{2, {}, {}});
     for (size_t n = 0; n < mesh.extra_uvs.size(); ++n) {
         auto uv = refine_values<2>(*refiner, result.levels, result.levels, channel_values<2>(mesh.extra_uvs[n]),
                                    topology.extra_uv_channels[n]).second;
         copy_channel(out_level, topology.extra_uv_channels[n], uv, out.extra_uvs[n]);
+        progress.add(1);
     }
     if (topology.normal_channel >= 0 && !options.limit_normals) {
         auto normals = refine_values<3>(*refiner, result.levels, result.levels, channel_values<3>(mesh.normal),
@@ -269,6 +278,7 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
             n = {{u.x, u.y, u.z}};
         }
         copy_channel(out_level, topology.normal_channel, normals, out.normal);
+        progress.add(1);
     }
     if (mesh.tangent.present())
         diag.warn("tangents were dropped: they do not fit the subdivided surface (recompute them)");

@@ -96,7 +96,7 @@ Flattening flatten(const AtlasSurface& s, AtlasChart chart, double max_stretch) 
 // Rounds of parallel flattening; rejected charts are split and retried.
 // Results are gathered in chart order, so the thread count changes nothing.
 std::vector<AtlasChart> flatten_all(const AtlasSurface& s, std::vector<AtlasChart> pending, double max_stretch,
-                                    AtlasResult& result) {
+                                    AtlasResult& result, const std::function<void(size_t faces)>& accepted) {
     std::vector<AtlasChart> done;
     while (!pending.empty()) {
         std::vector<Flattening> out(pending.size());
@@ -106,6 +106,7 @@ std::vector<AtlasChart> flatten_all(const AtlasSurface& s, std::vector<AtlasChar
         pending.clear();
         for (Flattening& f : out) {
             if (f.outcome == Outcome::Accepted) {
+                accepted(f.chart.faces.size());
                 done.push_back(std::move(f.chart));
                 continue;
             }
@@ -168,12 +169,20 @@ AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::strin
         result.stage_seconds.emplace_back(stage, std::chrono::duration<double>(now - start).count());
         start = now;
     };
+    const size_t faces = mesh.face_count();
+    ProgressCounter progress(options.progress, 10 * faces);
     const AtlasSurface s = make_atlas_surface(mesh, name);
     std::vector<uint32_t> all(mesh.face_count());
     for (uint32_t f = 0; f < all.size(); ++f) all[f] = f;
     std::vector<AtlasChart> grown = grow_charts(s, all, std::cos(options.cone_degrees * std::numbers::pi / 180));
     lap("segment");
-    std::vector<AtlasChart> charts = flatten_all(s, std::move(grown), options.max_stretch, result);
+    progress.add(faces);
+    size_t flattened = 0;
+    std::vector<AtlasChart> charts = flatten_all(s, std::move(grown), options.max_stretch, result, [&](size_t n) {
+        flattened += n;
+        progress.add(6 * n);
+    });
+    progress.add(6 * (faces - std::min(faces, flattened)));   // degenerate faces
     for (uint32_t f = 0; f < mesh.face_count(); ++f)
         if (s.degenerate[f]) charts.push_back(degenerate_chart(mesh, f)), ++result.degenerate_faces;
     lap("flatten");
@@ -183,6 +192,7 @@ AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::strin
     result.charts = charts.size();
     write_uvs(s, charts, mesh);
     lap("pack");
+    progress.add(2 * faces);
     const OverlapTexelCounts coverage = measure_overlap(mesh, options.resolution);
     result.covered_texels = coverage.covered;
     result.overlapping_texels = coverage.overlapped;

@@ -49,6 +49,8 @@ struct BakeOptions {
     // mip level L stays seamless with at least 2^L. 0 .. 4096.
     int padding = 16;
     Gutter gutter = Gutter::Extend;
+    // Progress of the bake, in image rows shaded. Does not change the result.
+    ProgressSink progress{};
 };
 
 // Throws Error(Usage) naming the first option out of range.

@@ -262,10 +262,11 @@ std::vector<std::string> expand_assets(const std::vector<std::string>& inputs, b
 // throws Error; it is called under a lock, one call at a time, so it may
 // record what was read. Loads image support first, on the calling thread,
 // when a path names an image or a .gltf/.glb; a program calling this links
-// meshtex_image.
+// meshtex_image. `progress` counts the files checked.
 std::vector<FileReport> check_files(const std::vector<std::string>& paths, const Settings& settings,
                                     const Mesh* layout,
-                                    const std::function<std::string(const std::string&)>& read_file);
+                                    const std::function<std::string(const std::string&)>& read_file,
+                                    const ProgressSink& progress = {});
 
 // The run's exit status: the first unreadable file's unreadable_status,
 // else 1 (ExitStatus::ProblemsFound) when a file fails settings.fail_on, else 0.

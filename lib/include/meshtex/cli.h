@@ -15,6 +15,7 @@
 #include <initializer_list>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
@@ -69,25 +70,67 @@ enum class Verbosity { Quiet = 0, Normal = 1, Verbose = 2, Debug = 3 };
 
 class Program;
 
-// A progress bar on standard error, shown only when it is a terminal or
-// with --progress, only once the work has taken half a second, and redrawn
-// at most ten times a second, so short runs and logs stay clean.
+// How a program shows progress (meshtex(7), --progress).
+enum class ProgressMode {
+    Off,    // standard error is not a terminal, and no --progress
+    Bar,    // a bar on standard error: a terminal, or --progress
+    Json,   // --progress=json: one JSON object per line on standard error
+};
+
+// The progress of one stage ("subdivide", "read"), in units the stage
+// chooses (faces, texels, bytes; total 0 while unknown), reported in the
+// program's ProgressMode: a bar, drawn once the stage has taken half a
+// second and redrawn at most ten times a second, with the stage, the
+// percentage and an estimate of the time left, cleared when the stage ends;
+// or JSON lines, at the start, at most ten a second, and at the end with
+// fraction 1. Only the outermost Progress alive reports (a file read inside
+// meshtex-check's "check" stage does not). Diagnostics the Program prints
+// meanwhile clear the bar, print their line and redraw it. All members are
+// thread-safe.
 class Progress {
 public:
-    Progress(const Program& program, std::string label, size_t total);
+    Progress(Program& program, std::string stage, size_t total = 0, std::string file = {});
+    // The end: done = total.
     ~Progress();
+    Progress(const Progress&) = delete;
+    Progress& operator=(const Progress&) = delete;
     void advance(size_t amount = 1);
     void set(size_t done);
+    void set(size_t done, size_t total);
+    // A sink for one library call (the options' `progress`), reporting into
+    // this stage; it must not outlive the Progress.
+    ProgressSink sink();
 
 private:
-    void draw(bool final);
-    bool enabled_;
-    std::string label_;
+    friend class Program;
+    void update_locked(bool final);
+    void draw_locked();
+    void clear_locked();
+    Program& program_;
+    bool reporting_ = false;
+    std::string stage_, file_;
     size_t total_, done_ = 0;
     bool drawn_ = false;
-    std::chrono::steady_clock::time_point start_, last_draw_;
-    std::string prefix_;
+    bool printed_ = false;                     // a JSON line was written, for these:
+    size_t printed_done_ = 0, printed_total_ = 0;
+    std::chrono::steady_clock::time_point start_, last_;
+    Progress* outer_ = nullptr;
 };
+
+// The bar's line for a terminal `width` columns wide, without "\r":
+// "meshtex-subdivide: subdivide [##########          ]  42% ETA 3s",
+// shortened to fit in width - 1 columns (the bar first, then the stage);
+// with total 0 (unknown) the count of units done in place of the bar.
+// The estimate appears once a hundredth of the work is done.
+std::string progress_bar_line(std::string_view program, std::string_view stage, size_t done, size_t total,
+                              double elapsed_seconds, int width);
+
+// One --progress=json line, with its newline: {"program": .., "stage": ..,
+// "done": .., "total": .., "fraction": .., "elapsed_seconds": ..}, plus
+// "file" when `file` is not empty. fraction is done / total (0 while total
+// is 0).
+std::string progress_json_line(std::string_view program, std::string_view stage, std::string_view file, size_t done,
+                               size_t total, double elapsed_seconds);
 
 // Times a stage (wall and process CPU) into the report's /stages object.
 class Stage {
@@ -156,7 +199,8 @@ public:
 
     const std::string& name() const { return name_; }
     Verbosity verbosity() const { return verbosity_; }
-    bool progress_enabled() const { return progress_; }
+    ProgressMode progress_mode() const { return progress_mode_; }
+    bool progress_enabled() const { return progress_mode_ != ProgressMode::Off; }
 
     // Diagnostics on standard error in the contract's format:
     // "meshtex-VERB: warning: FILE: message". Also collected in the report.
@@ -195,8 +239,14 @@ public:
     // counts and error figures.
     JsonObject& report() { return report_; }
 
+    // Prints one diagnostic line on standard error (a newline is added):
+    // the one place the Program's messages pass, so a progress bar is
+    // cleared before the line and redrawn after it.
+    void print_line(const std::string& line);
+
 private:
     friend class Stage;
+    friend class Progress;
     void commit_outputs();
     void discard_outputs();
     void write_report(int status, const std::string& error);
@@ -213,7 +263,10 @@ private:
     std::string name_, summary_;
     std::unique_ptr<CLI::App> app_;
     Verbosity verbosity_ = Verbosity::Normal;
-    bool progress_ = false;
+    std::string progress_flag_;
+    ProgressMode progress_mode_ = ProgressMode::Off;
+    std::mutex output_mutex_;          // standard error, and the progress below
+    Progress* progress_ = nullptr;     // the outermost Progress alive
     bool ply_face_uvs_ = false;
     int threads_ = 0;
     std::string report_path_, depfile_path_, depfile_target_;

@@ -6,12 +6,14 @@
 #include <meshtex/material.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <stdexcept>
@@ -317,6 +319,43 @@ int thread_count();
 // Calls body(begin, end) for consecutive chunks of [0, count), possibly on
 // several threads at once.
 void parallel_for(size_t count, size_t grain, const std::function<void(size_t, size_t)>& body);
+
+// Progress of one long library call (meshtex(7), --progress): called with
+// the work done so far and the work in all, in units the call chooses
+// (texels, faces, bytes). Calls never overlap and `done` never decreases;
+// the last call has done == total. A program connects it to its progress
+// bar; an empty sink costs nothing. Progress never changes a result.
+using ProgressSink = std::function<void(size_t done, size_t total)>;
+
+// Counts the finished work of one call for a ProgressSink from any thread,
+// and calls the sink at a bounded rate: when another thousandth of `total`
+// is done, and at finish(). Meant for per-chunk updates (one atomic add per
+// chunk), never per element.
+class ProgressCounter {
+public:
+    ProgressCounter(const ProgressSink& sink, size_t total);
+    ~ProgressCounter();   // finish()
+    ProgressCounter(const ProgressCounter&) = delete;
+    ProgressCounter& operator=(const ProgressCounter&) = delete;
+    // Thread-safe.
+    void add(size_t amount);
+    // Reports done == total, once.
+    void finish();
+
+private:
+    void report(size_t done);
+    const ProgressSink* sink_;
+    size_t total_;
+    std::atomic<size_t> done_{0}, step_{0};
+    std::mutex mutex_;
+    size_t reported_ = 0;
+    bool finished_ = false;
+};
+
+// parallel_for that adds each chunk's item count to `progress` when the
+// chunk is done; chunking, and so the results, are those of parallel_for.
+void parallel_for(size_t count, size_t grain, const std::function<void(size_t, size_t)>& body,
+                  ProgressCounter& progress);
 
 // Reduces chunk results in chunk order: result = combine(...combine(combine(
 // identity, chunk0), chunk1)..., chunkN).

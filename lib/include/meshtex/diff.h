@@ -83,8 +83,10 @@ std::vector<std::string> material_differences(const Mesh& reference, const Mesh&
 // grows as diagonal / bound, so bounds below about 1e-6 of the diagonal can
 // take minutes. Coordinates of any finite magnitude are compared without
 // overflow (in units of a power of two).
-// Error(InvalidInput, name) for a mesh without faces.
+// Error(InvalidInput, name) for a mesh without faces. `progress` counts
+// vertices measured, then ten units per face for each direction's
+// Hausdorff distance (one CGAL call each, so it moves by those steps).
 MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, const std::string& name_a,
-                              const std::string& name_b, Diagnostics& diag);
+                              const std::string& name_b, Diagnostics& diag, const ProgressSink& progress = {});
 
 }  // namespace meshtex::diff

@@ -85,6 +85,8 @@ struct MeshReadOptions {
     // Error(Unsupported), and images and .mtl files are not loaded (images
     // keep their uri only, an OBJ's materials are dropped with a warning).
     std::function<std::string(const std::string& uri)> load_resource;
+    // Progress in bytes parsed (OBJ; other readers report the end only).
+    ProgressSink progress{};
 };
 
 // Parses `bytes` as `format`. Throws Error(InvalidInput) on any defect, with
@@ -145,6 +147,9 @@ struct MeshWriteOptions {
     // .gltf, instead of base64 data: URIs. Needs file_name (else
     // Error(Usage)); ignored by the other formats.
     bool external = false;
+    // Progress in elements written (OBJ: vertices, UVs, normals and faces;
+    // other writers report the end only).
+    ProgressSink progress{};
 };
 
 // A file a mesh file refers to, written beside it: an OBJ's .mtl and

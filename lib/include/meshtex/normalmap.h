@@ -58,6 +58,9 @@ struct ImageOptions {
     // 2^bits - 1 levels (so the writer's conversion is exact); 32 keeps
     // full float precision (half EXR rounds it in the writer).
     int bits = 8;
+    // Progress of either normal_map_from_height, in image rows done. Does
+    // not change the result.
+    ProgressSink progress{};
 };
 
 // Throws Error(Usage) for options normal_map_from_height would reject.

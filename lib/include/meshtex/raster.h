@@ -95,6 +95,9 @@ struct DrawOptions {
     DepthTest depth_test = DepthTest::Less;
     bool cull_back_faces = false;   // drop triangles clockwise in NDC (on their snapped area)
     double near_w = 1e-5;           // the near plane (> 0): only points with w >= near_w are drawn
+    // Progress of draw(), in binned triangle entries (plus one per tile)
+    // drawn. Does not change the result.
+    ProgressSink progress{};
 };
 
 // Colour and depth of one frame. Colour is an Image (any channel count, rows
@@ -304,9 +307,12 @@ DrawStats draw(Framebuffer& target, std::span<const ClipPosition> positions, std
     detail::Binning binning = detail::bin_triangles(target.width(), target.height(), positions, indices, options);
     // Per-tile counts summed in tile order keep the statistics deterministic.
     std::vector<size_t> shaded(binning.tile_count(), 0);
+    ProgressCounter progress(options.progress, binning.entries.size() + binning.tile_count());
     parallel_for(binning.tile_count(), 1, [&](size_t begin, size_t end) {
-        for (size_t t = begin; t < end; ++t)
+        for (size_t t = begin; t < end; ++t) {
             shaded[t] = detail::draw_tile(binning, t, target, options.depth_test, shader);
+            progress.add(binning.bin_begin[t + 1] - binning.bin_begin[t] + 1);
+        }
     });
     DrawStats stats = binning.stats;
     for (size_t n : shaded) stats.fragments += n;

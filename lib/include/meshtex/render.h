@@ -202,6 +202,9 @@ struct RenderOptions {
     bool show_seams = false;
     int samples = 1;                 // per pixel: 1, 4 (2 x 2) or 16 (4 x 4), box filtered
     bool cull_back_faces = false;    // else back faces are shaded with the normal flipped
+    // Progress of render(), in triangle-tile pairs drawn (a contact sheet: in
+    // views, each split the same way). Does not change the result.
+    ProgressSink progress{};
 };
 
 // Throws Error(Usage) naming the first option out of range: size, framing

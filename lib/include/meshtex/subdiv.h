@@ -73,6 +73,10 @@ struct SubdivideOptions {
     // tolerance_relative a fraction of the bounding-box diagonal.
     double tolerance = 0;
     bool tolerance_relative = false;
+    // Progress of subdivide(): uniformly, in refinement steps (the topology,
+    // then each channel's values); with a tolerance, in base faces measured
+    // and tessellated. Does not change the result.
+    ProgressSink progress{};
 };
 
 struct SubdivideResult {

@@ -219,6 +219,9 @@ struct AtlasOptions {
     double max_stretch = 1.25;         // per-chart L2 stretch bound, >= 1
     double cone_degrees = 60;          // normal cone half-angle of a chart, (0, 90]
     bool replace = false;              // overwrite existing UVs (otherwise Error(Usage))
+    // Progress of make_atlas, in faces weighted by stage (segmenting 1,
+    // flattening 6, packing 2, validating 1). Does not change the result.
+    ProgressSink progress{};
 };
 
 struct AtlasResult {
