@@ -22,10 +22,16 @@ Program::Program(std::string name, std::string summary)
                           "Print errors only");
     app.add_flag_function("-v,--verbose", [this](int64_t n) { verbosity_ = n > 1 ? Verbosity::Debug : Verbosity::Verbose; },
                           "Print notes too (-vv: also each stage's wall and CPU time)");
-    app.add_flag("--progress{bar}", progress_flag_,
+    // A flag, so the value can only follow '=' and `--progress FILE` keeps FILE.
+    app.add_flag("--progress", progress_flag_,
                  "Show a progress bar on long stages even when standard error is not a terminal; "
                  "--progress=json: one JSON object per update and line instead (meshtex(7))")
-        ->check(CLI::IsMember({"bar", "json"}));
+        ->check(CLI::Validator(
+            [](const std::string& value) {
+                return value == "true" || value == "bar" || value == "json" ? std::string()
+                                                                            : "must be --progress, =bar or =json";
+            },
+            "[=bar|=json]"));
     app.add_option("--threads", threads_, "Worker threads (0: all cores); results do not depend on it")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--report", report_path_, "Write a JSON report of counts, timings and measured errors");
@@ -201,7 +207,7 @@ int Program::run(int argc, char** argv, const std::function<int()>& body) {
         return status_code(ExitStatus::Usage);
     }
     progress_mode_ = progress_flag_ == "json"                          ? ProgressMode::Json
-                     : progress_flag_ == "bar" || ::isatty(STDERR_FILENO) ? ProgressMode::Bar
+                     : !progress_flag_.empty() || ::isatty(STDERR_FILENO) ? ProgressMode::Bar
                                                                           : ProgressMode::Off;
     for (const std::string& w : deprecation_warnings_) warning("", w);
     set_thread_count(threads_);

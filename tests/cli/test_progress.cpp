@@ -2,6 +2,7 @@
 // line, and what a Progress prints in each mode (standard error captured).
 #include <meshtex/cli.h>
 
+#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -139,4 +140,26 @@ TEST(Progress, WarningsClearTheBarAndRedrawIt) {
                   "meshtex-test: warning: a.obj: something was dropped");
     }
     EXPECT_EQ(text.substr(text.size() - 4), "\r\033[K");   // cleared at the end
+}
+
+TEST(Progress, FlagTakesItsValueOnlyAfterEquals) {
+    std::vector<std::string> inputs;
+    auto parse = [&](std::vector<std::string> args) {
+        cli::Program program("meshtex-test", "test");
+        inputs.clear();
+        program.app().add_option("INPUT", inputs);
+        std::vector<char*> argv;
+        for (std::string& a : args) argv.push_back(a.data());
+        cli::ProgressMode mode = cli::ProgressMode::Off;
+        const int status = program.run(int(argv.size()), argv.data(), [&] {
+            mode = program.progress_mode();
+            return 0;
+        });
+        return std::make_pair(status, mode);
+    };
+    EXPECT_EQ(parse({"meshtex-test", "--progress", "json"}), std::make_pair(0, cli::ProgressMode::Bar));
+    EXPECT_EQ(inputs, std::vector<std::string>{"json"});   // a file named json, not the mode
+    EXPECT_EQ(parse({"meshtex-test", "--progress=json"}), std::make_pair(0, cli::ProgressMode::Json));
+    EXPECT_EQ(parse({"meshtex-test", "--progress=bar"}), std::make_pair(0, cli::ProgressMode::Bar));
+    EXPECT_EQ(parse({"meshtex-test", "--progress=loud"}).first, 2);
 }
