@@ -38,7 +38,9 @@ open('ao.png', 'wb').write(b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>I
                            + chunk(b'IDAT', zlib.compress(rows)) + chunk(b'IEND', b''))
 PY
 expect_status 0 "pack AO on set 1" -- meshtex-pack two.glb --base-color ao.png --occlusion ao.png --occlusion-uv-set 1 -o asset.glb
-json_get_glb() { python3 -c "import json,struct,sys; b=open('$1','rb').read(); n=struct.unpack('<I',b[12:16])[0]; d=json.loads(b[20:20+n]); print($2)"; }
+json_get_glb() {  # json_get_glb GLB EXPRESSION: json_get on the GLB's JSON chunk
+  python3 "$MESHTEX_SOURCE/tests/e2e/lib/glb_json.py" "$1" > "$1.json" && json_get "$1.json" "$2"
+}
 [ "$(json_get_glb asset.glb 'd["materials"][0]["occlusionTexture"].get("texCoord")')" = 1 ] &&
   [ "$(json_get_glb asset.glb 'd["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"].get("texCoord", 0)')" = 0 ] &&
   pass "occlusion on TEXCOORD_1, base colour on TEXCOORD_0" || fail "texCoords: $(json_get_glb asset.glb 'd["materials"]')"
