@@ -11,10 +11,36 @@ set(MESHTEX_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/meshtex)
 install(TARGETS ${MESHTEX_PROGRAMS} RUNTIME COMPONENT runtime)
 # Programs look for the codec relative to themselves (lib/io/image_loader.cpp).
 install(TARGETS meshtex-image-codec LIBRARY DESTINATION ${MESHTEX_INSTALL_CODECDIR} COMPONENT runtime)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1
-  COMPONENT runtime FILES_MATCHING PATTERN "*.1")
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/man/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man7
-  COMPONENT runtime FILES_MATCHING PATTERN "*.7")
+# Manuals gzipped as Debian policy asks (man reads them either way); -n
+# leaves out the name and time, so the same page gives the same bytes.
+file(GLOB _manuals CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/man/*.[17])
+set(_gzipped_manuals)
+foreach(page IN LISTS _manuals)
+  get_filename_component(_name ${page} NAME)
+  set(_gzipped ${PROJECT_BINARY_DIR}/man/${_name}.gz)
+  add_custom_command(OUTPUT ${_gzipped}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man
+    COMMAND gzip -9n -c ${page} > ${_gzipped}
+    DEPENDS ${page} VERBATIM)
+  string(REGEX REPLACE ".*\\.([17])$" "\\1" _section ${_name})
+  install(FILES ${_gzipped} DESTINATION ${CMAKE_INSTALL_MANDIR}/man${_section} COMPONENT runtime)
+  list(APPEND _gzipped_manuals ${_gzipped})
+endforeach()
+add_custom_target(meshtex-manuals ALL DEPENDS ${_gzipped_manuals})
+# The Debian copyright file (machine-readable format) and changelog, gzipped
+# like the manuals, in each package's documentation directory.
+set(_changelog ${PROJECT_BINARY_DIR}/changelog.gz)
+add_custom_command(OUTPUT ${_changelog}
+  COMMAND gzip -9n -c ${PROJECT_SOURCE_DIR}/cmake/changelog > ${_changelog}
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/changelog VERBATIM)
+add_custom_target(meshtex-changelog ALL DEPENDS ${_changelog})
+foreach(_component runtime development)
+  set(_docdir ${CMAKE_INSTALL_DATAROOTDIR}/doc/meshtex)
+  if(_component STREQUAL development)
+    set(_docdir ${_docdir}-dev)
+  endif()
+  install(FILES ${PROJECT_SOURCE_DIR}/cmake/copyright ${_changelog} DESTINATION ${_docdir} COMPONENT ${_component})
+endforeach()
 
 # meshtex::meshtex is the shared library where one is built, and then the
 # static one is meshtex::meshtex_static; otherwise it is the static one.

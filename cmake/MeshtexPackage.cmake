@@ -10,8 +10,19 @@
 # location (lib/io/image_loader.cpp) holds in the package too.
 set(CPACK_PACKAGE_NAME meshtex)
 set(CPACK_PACKAGE_VENDOR meshtex)
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
-  "texture-mapping stage of 3D asset pipelines: UVs, subdivision, displacement, baking, preview, validation")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "texture-mapping tools for 3D asset pipelines")
+# Debian's description: the synopsis (at most 80 characters: cpack puts the
+# summary above first), then the extended text.
+set(_about "meshtex does the texture-mapping stage of 3D asset pipelines as small
+command-line programs over one library: UV assignment (projections, surfaces
+of revolution, atlases), subdivision and displacement, normal-map and
+solid-texture baking, a software preview renderer, asset validation for CI,
+and glTF or OBJ output with the maps bound.")
+set(CPACK_DEBIAN_RUNTIME_DESCRIPTION "${_about}
+This package holds the programs, their manuals and the shared library.")
+set(CPACK_DEBIAN_DEVELOPMENT_DESCRIPTION "${_about}
+This package holds the headers, the static library, the CMake package and
+meshtex.pc.")
 set(MESHTEX_PACKAGE_CONTACT "meshtex maintainers <maintainers@meshtex.invalid>"
   CACHE STRING "Maintainer field of the Debian packages")
 set(CPACK_PACKAGE_CONTACT "${MESHTEX_PACKAGE_CONTACT}")

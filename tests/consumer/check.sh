@@ -42,8 +42,14 @@ install_prefix() {
 check_installed_tree() {
     for page in "$source_dir"/man/*.[17]; do
         name=$(basename "$page")
-        [ -f "$prefix/share/man/man${name##*.}/$name" ] || fail "manual $name not installed"
+        installed=$prefix/share/man/man${name##*.}/$name.gz
+        [ -f "$installed" ] || fail "manual $name.gz not installed"
+        # gzip -9n: the page itself, and no name or time stamped in it.
+        cmp <(gzip -dc "$installed") "$page" || fail "$installed is not man/$name"
+        [ "$(od -An -tu4 -j4 -N4 "$installed" | tr -d ' ')" = 0 ] || fail "$installed carries a time stamp"
     done
+    grep -q "^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/" \
+        "$prefix/share/doc/meshtex/copyright" || fail "no machine-readable copyright file in share/doc/meshtex"
     "$prefix/bin/meshtex-info" --version > /dev/null || fail "installed meshtex-info --version"
     # The installed programs find the installed image codec (not the build's).
     env -u MESHTEX_IMAGE_CODEC "$prefix/bin/meshtex-diff" "$source_dir/samples/bumps.png" \
@@ -61,10 +67,18 @@ build_with_find_package() {
     ! grep -q "$source_dir/lib/include" "$work/build/compile_commands.json" || fail "compiled with the source tree's headers"
 }
 
+# With a shared libmeshtex (MESHTEX_SHARED, as CI's sanitizer build makes
+# it), the consumer $1 must load it rather than link the static archive.
+check_linkage() {
+    grep -q '^MESHTEX_SHARED:BOOL=ON$' "$build/CMakeCache.txt" || return 0
+    readelf -d "$1" | grep -q 'NEEDED.*\[libmeshtex\.so\.0\.1\]' || fail "$1 does not load libmeshtex.so.0.1"
+}
+
 # Runs the consumer binary $1 on the sample cube and compares its mesh with
 # meshtex-uv's (after the generator comment), then on garbage input.
 check_consumer() {
     local program=$1
+    check_linkage "$program"
     "$program" "$cube" "$work/consumer.obj" > "$work/consumer.out" || fail "$program on cube.obj"
     grep -q "^12 faces" "$work/consumer.out" || fail "$program printed: $(cat "$work/consumer.out")"
     "$prefix/bin/meshtex-uv" --map sphere --replace "$cube" -o "$work/reference.obj"
@@ -154,8 +168,10 @@ subdirectory)
     [[ $inputs == *meshtex/bin/meshtex-image-codec.so* ]] || fail "the consumer does not depend on the image codec"
     ;;
 shared_config)
-    # Configure only: the suite builds the static library, and a shared one
-    # would compile everything again with -fPIC.
+    # Configure only: the README's build makes the static library, and a
+    # shared one would compile everything again with -fPIC. CI's sanitizer
+    # build makes the shared one, and find_package, pkg_config and deb run
+    # the consumer against it there (check_linkage).
     cmake -S "$source_dir" -B "$work/shared" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$cxx" \
         -DMESHTEX_SHARED=ON -DMESHTEX_TESTS=OFF > "$work/configure.log" ||
         { cat "$work/configure.log"; fail "configure with MESHTEX_SHARED=ON"; }
@@ -184,6 +200,13 @@ deb)
         dpkg-query -W "$package" > /dev/null 2>&1 || fail "meshtex depends on $package, which is not a package here"
     done
     [[ $(dpkg-deb -f "$dev" Depends) == "meshtex (= "* ]] || fail "meshtex-dev does not depend on meshtex"
+    # Debian policy as lintian reads it: no errors (its warnings are printed;
+    # a test build's relocated /usr/lib/pkgconfig is one of them).
+    if command -v lintian > /dev/null; then
+        lintian --tag-display-limit 0 "$runtime" "$dev" > "$work/lintian.log" 2>&1 || true
+        cat "$work/lintian.log"
+        ! grep -q "^E: " "$work/lintian.log" || fail "lintian reports errors"
+    fi
     # Unpacked into a root of its own: programs, manuals and the library.
     dpkg -x "$runtime" "$work/root"
     dpkg -x "$dev" "$work/root"
@@ -191,7 +214,7 @@ deb)
     [ -x "$prefix/bin/meshtex-info" ] || fail "the package does not hold /usr/bin/meshtex-info"
     check_installed_tree
     if command -v mandoc > /dev/null; then
-        mandoc -T lint -W error "$prefix/share/man/man1/meshtex-uv.1" || fail "mandoc -T lint meshtex-uv.1"
+        mandoc -T lint -W error "$prefix/share/man/man1/meshtex-uv.1.gz" || fail "mandoc -T lint meshtex-uv.1.gz"
     fi
     build_with_find_package
     check_consumer "$work/build/sphere-uv"
