@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "write");
             const Image& image = ramp.empty() || linear_file ? baked.image : imageops::encode_srgb(baked.image);
-            program.write_file(output, write_image(image, "bake." + encoding.format, encoding.write));
+            program.write_image(output, image, encoding.format, encoding.write);
             if (!preview.empty()) {
                 texture::MipMap albedo = texture::build_mipmap(baked.image);   // linear already
                 render::RenderOptions view;
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
                 ImageWriteOptions png;
                 png.color_space = "sRGB";
                 png.png_level = png_level;
-                program.write_file(preview, write_image(imageops::encode_srgb(shown.image), "preview.png", png));
+                program.write_image(preview, imageops::encode_srgb(shown.image), "png", png);
             }
         }
         auto& report = program.report();

@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
             Image ia, ib;
             {
                 cli::Stage stage(program, "read");
-                ia = read_image(program.read_file(a), a);
-                ib = read_image(program.read_file(b), b);
+                ia = program.read_image(a);
+                ib = program.read_image(b);
             }
             diff::ImageDifference d = diff::compare_images(ia, ib, fail, a, b);
             passed = fail_percent > 0 ? d.percent_over <= fail_percent : d.over_threshold == 0;
@@ -99,8 +99,8 @@ int main(int argc, char** argv) {
                 ImageWriteOptions options;
                 options.color_space = "Raw";
                 options.png_level = png_level;
-                program.write_file(difference_path, write_image(imageops::difference_image(ia, ib, scale),
-                                                                difference_path, options));
+                program.write_image(difference_path, imageops::difference_image(ia, ib, scale),
+                                    image_extension(difference_path), options);
             }
         } else {
             Mesh ma, mb;

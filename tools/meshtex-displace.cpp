@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
             ImageSourceFormat stored;
-            height = read_image(program.read_file(height_path), height_path, &stored);
+            height = program.read_image(height_path, &stored);
             // 256 levels step visibly once scaled into geometry.
             if (stored.bits <= 8 && !stored.floating)
                 program.warning(height_path, "an 8-bit height map bands when displaced; use 16 bits or float");

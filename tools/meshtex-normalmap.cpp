@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
                 mesh = program.read_mesh(mesh_path);
                 cli::select_uv_set(mesh, uv_set, cli::UvSetUse::Read, mesh_path);
             }
-            height = read_image(program.read_file(input), input, &stored);
+            height = program.read_image(input, &stored);
             if (stored.bits <= 8 && !stored.floating)
                 program.warning(input, "an 8-bit height map terraces the normals; use 16 bits or float");
         }
@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
         }
         {
             cli::Stage stage(program, "write");
-            program.write_file(output, write_image(map, "normals." + encoding.format, encoding.write));
+            program.write_image(output, map, encoding.format, encoding.write);
             if (!tangents_path.empty()) {
                 cli::restore_uv_sets(baked.mesh, uv_set);
                 program.write_mesh(tangents_path, baked.mesh, {});

@@ -22,7 +22,7 @@ namespace {
 std::unique_ptr<texture::Environment> read_environment(cli::Program& program, const std::string& path) {
     if (path.empty()) return std::make_unique<texture::SkyEnvironment>();
     ImageSourceFormat stored;
-    Image image = read_image(program.read_file(path), path, &stored);
+    Image image = program.read_image(path, &stored);
     return texture::environment_from_image(image, {.srgb = !stored.floating}, path);
 }
 
@@ -50,7 +50,7 @@ void parse_background(const std::string& text, render::RenderOptions& options) {
 
 // An sRGB colour map of 1 to 4 channels (albedo, specular), mipmapped in linear light.
 texture::MipMap read_colour_map(cli::Program& program, const std::string& path, const char* what) {
-    Image image = read_image(program.read_file(path), path);
+    Image image = program.read_image(path);
     if (image.empty()) throw Error(ExitStatus::InvalidInput, path, fmt::format("the {} image is empty", what));
     if (image.channels > 4)
         throw Error(ExitStatus::Unsupported, path, fmt::format("{} channels: the {} needs 1 to 4", image.channels, what));
@@ -60,7 +60,7 @@ texture::MipMap read_colour_map(cli::Program& program, const std::string& path, 
 
 // A tangent-space normal map (data) of 3 or 4 channels.
 texture::MipMap read_normal_map(cli::Program& program, const std::string& path) {
-    Image image = read_image(program.read_file(path), path);
+    Image image = program.read_image(path);
     if (image.channels < 3 || image.channels > 4)
         throw Error(ExitStatus::InvalidInput, path, fmt::format("{} channels: a normal map has 3 (or 4)", image.channels));
     cli::Stage mip(program, "mipmap");
@@ -69,7 +69,7 @@ texture::MipMap read_normal_map(cli::Program& program, const std::string& path) 
 
 // A data map (bump, shininess): no colour decoding.
 texture::MipMap read_data_map(cli::Program& program, const std::string& path, const char* what) {
-    Image image = read_image(program.read_file(path), path);
+    Image image = program.read_image(path);
     if (image.empty()) throw Error(ExitStatus::InvalidInput, path, fmt::format("the {} is empty", what));
     cli::Stage mip(program, "mipmap");
     return texture::build_mipmap(image);
@@ -328,7 +328,7 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "write");
             const Image& image = linear_output ? result.image : imageops::encode_srgb(result.image);
-            program.write_file(flags.output, write_image(image, "render." + encoding.format, encoding.write));
+            program.write_image(flags.output, image, encoding.format, encoding.write);
         }
         report_render(program.report(), result, flags.contact_sheet() ? flags.sheet.views : 1, options.samples);
         return 0;

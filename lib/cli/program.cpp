@@ -183,6 +183,29 @@ std::string_view Program::write_mesh(const std::string& path, const Mesh& mesh, 
 }
 
 // ---------------------------------------------------------------------------
+// Images
+
+Image Program::read_image(const std::string& path, ImageSourceFormat* source) {
+    const std::string bytes = read_file(path);
+    Progress progress(*this, "decode", 0, path == "-" ? "<stdin>" : path);
+    return meshtex::read_image(bytes, path, source, progress.sink());
+}
+
+void Program::write_image(const std::string& path, const Image& image, const std::string& format,
+                          ImageWriteOptions options) {
+    std::string bytes;
+    try {
+        Progress progress(*this, "encode", 0, output_name(path));
+        options.progress = progress.sink();
+        bytes = meshtex::write_image(image, "image." + format, options);
+    } catch (const Error& e) {
+        // The library named the image by its format only.
+        throw Error(e.status(), output_name(path), e.what(), e.where()).naming(e.parameters());
+    }
+    write_file(path, std::move(bytes));
+}
+
+// ---------------------------------------------------------------------------
 // The run
 
 static int status_code(ExitStatus s) { return static_cast<int>(s); }

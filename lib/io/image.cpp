@@ -96,13 +96,43 @@ OIIO::ImageSpec output_spec(const Image& image, const ImageWriteOptions& options
     return spec;
 }
 
-bool write_pixels(OIIO::ImageOutput& out, const Image& image, PixelType type) {
+// Rows per read_scanlines / write_scanlines call: about a MiB of floats, a
+// multiple of OpenEXR's 16-row chunks, so reading and writing in bands costs
+// nothing over whole images and lets progress count rows (OpenImageIO's own
+// progress callbacks report only the end for most formats).
+size_t band_rows(const Image& image) {
+    const size_t row_values = size_t(image.width) * size_t(image.channels);
+    return std::max<size_t>(16, (size_t(1) << 18) / std::max<size_t>(row_values, 1) / 16 * 16);
+}
+
+// The module links none of libmeshtex (ProgressCounter included): bands are
+// few, so the sink is called once per band.
+void report(const ProgressSink& sink, size_t done, size_t total) {
+    if (sink) sink(done, total);
+}
+
+template <class Values>
+bool write_rows(OIIO::ImageOutput& out, const Image& image, OIIO::TypeDesc format, const Values& data,
+                const ProgressSink& sink) {
+    const size_t rows = size_t(image.height), band = band_rows(image);
+    const size_t row_values = size_t(image.width) * size_t(image.channels);
+    report(sink, 0, rows);
+    for (size_t y = 0; y < rows; y += band) {
+        const size_t end = std::min(rows, y + band);
+        if (!out.write_scanlines(int(y), int(end), 0, format, data.data() + y * row_values)) return false;
+        report(sink, end, rows);
+    }
+    return true;
+}
+
+bool write_pixels(OIIO::ImageOutput& out, const Image& image, PixelType type, const ProgressSink& progress) {
     switch (type) {
-        case PixelType::UInt8: return out.write_image(OIIO::TypeDesc::UINT8, quantize<uint8_t>(image.pixels).data());
+        case PixelType::UInt8:
+            return write_rows(out, image, OIIO::TypeDesc::UINT8, quantize<uint8_t>(image.pixels), progress);
         case PixelType::UInt16:
-            return out.write_image(OIIO::TypeDesc::UINT16, quantize<uint16_t>(image.pixels).data());
+            return write_rows(out, image, OIIO::TypeDesc::UINT16, quantize<uint16_t>(image.pixels), progress);
         case PixelType::Half:
-        case PixelType::Float: return out.write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+        case PixelType::Float: return write_rows(out, image, OIIO::TypeDesc::FLOAT, image.pixels, progress);
     }
     return false;
 }
@@ -153,32 +183,51 @@ std::unique_ptr<OIIO::ImageInput> open_input(OIIO::Filesystem::IOMemReader& prox
     invalid(name, hinted_error.empty() ? "not an image format OpenImageIO reads" : hinted_error);
 }
 
+// Reads the channels of every row as `format` into `data`, in bands.
+template <class Values>
+bool read_rows(OIIO::ImageInput& in, const Image& image, OIIO::TypeDesc format, Values& data,
+               const ProgressSink& sink) {
+    const OIIO::ImageSpec& spec = in.spec();
+    const size_t rows = size_t(image.height), band = band_rows(image);
+    const size_t row_values = size_t(image.width) * size_t(image.channels);
+    report(sink, 0, rows);
+    for (size_t y = 0; y < rows; y += band) {
+        const size_t end = std::min(rows, y + band);
+        if (!in.read_scanlines(0, 0, spec.y + int(y), spec.y + int(end), spec.z, 0, image.channels, format,
+                               data.data() + y * row_values))
+            return false;
+        report(sink, end, rows);
+    }
+    return true;
+}
+
 // Integer data becomes k / (2^bits - 1), correctly rounded, so integer
 // values written by write_image come back bit for bit; anything else is
 // converted by OpenImageIO.
 template <class T>
-void read_integers(OIIO::ImageInput& in, Image& image, const std::string& name) {
+void read_integers(OIIO::ImageInput& in, Image& image, const std::string& name, const ProgressSink& progress) {
     std::vector<T> raw(image.pixels.size());
-    if (!in.read_image(0, 0, 0, image.channels, OIIO::TypeDesc(OIIO::BaseTypeFromC<T>::value), raw.data()))
+    if (!read_rows(in, image, OIIO::TypeDesc(OIIO::BaseTypeFromC<T>::value), raw, progress))
         invalid(name, in.geterror());
     constexpr double scale = double(std::numeric_limits<T>::max());
     for (size_t i = 0; i < raw.size(); ++i) image.pixels[i] = float(double(raw[i]) / scale);
 }
 
-void read_pixels(OIIO::ImageInput& in, Image& image, const std::string& name) {
+void read_pixels(OIIO::ImageInput& in, Image& image, const std::string& name, const ProgressSink& progress) {
     const OIIO::ImageSpec& spec = in.spec();
     const bool uniform = spec.channelformats.empty();
     if (uniform && spec.format == OIIO::TypeDesc::UINT8)
-        read_integers<uint8_t>(in, image, name);
+        read_integers<uint8_t>(in, image, name, progress);
     else if (uniform && spec.format == OIIO::TypeDesc::UINT16)
-        read_integers<uint16_t>(in, image, name);
-    else if (!in.read_image(0, 0, 0, image.channels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
+        read_integers<uint16_t>(in, image, name, progress);
+    else if (!read_rows(in, image, OIIO::TypeDesc::FLOAT, image.pixels, progress))
         invalid(name, in.geterror());
     // Some readers (TIFF) report a short strip but still return true.
     if (std::string error = in.geterror(); !error.empty()) invalid(name, error);
 }
 
-Image decode_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
+Image decode_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
+                   const ProgressSink& progress) {
     if (bytes.empty()) invalid(name, "file is empty");
     OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
     auto in = open_input(proxy, name);
@@ -193,7 +242,7 @@ Image decode_image(std::string_view bytes, const std::string& name, ImageSourceF
                                   : OIIO::Strutil::iequals(source->color_space, "sRGB");
     }
     Image image(spec.width, spec.height, spec.nchannels);
-    read_pixels(*in, image, name);
+    read_pixels(*in, image, name, progress);
     return image;
 }
 
@@ -209,7 +258,7 @@ std::string encode_image(const Image& image, const std::string& name, const Imag
     // Writers quietly substitute a type they can store (PNG: 8 or 16 bits).
     if (out->spec().format != spec.format)
         unsupported(name, fmt::format("{} cannot hold {} pixels", out->format_name(), type_name(options.type)));
-    if (!write_pixels(*out, image, options.type) || !out->close())
+    if (!write_pixels(*out, image, options.type, options.progress) || !out->close())
         throw Error(ExitStatus::OutputFailed, name, one_line(out->geterror()));
     const auto& buffer = proxy.buffer();
     return std::string(buffer.begin(), buffer.end());

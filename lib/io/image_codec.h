@@ -13,11 +13,12 @@ namespace meshtex::io {
 
 // Bumped whenever ImageCodec or the types it passes change layout, so a
 // stale module is refused rather than called.
-inline constexpr int kImageCodecVersion = 2;
+inline constexpr int kImageCodecVersion = 3;
 
 struct ImageCodec {
     int version;
-    Image (*read)(std::string_view bytes, const std::string& name, ImageSourceFormat* source);
+    Image (*read)(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
+                  const ProgressSink& progress);
     std::string (*write)(const Image& image, const std::string& name, const ImageWriteOptions& options);
 };
 

@@ -76,10 +76,11 @@ const io::ImageCodec& codec(const std::string& name) {
 
 void load_image_support() { codec(""); }
 
-Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
+Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
+                 const ProgressSink& progress) {
     if (io::is_png(bytes))
-        if (std::optional<Image> image = io::read_png(bytes, name, source)) return std::move(*image);
-    return codec(name).read(bytes, name, source);
+        if (std::optional<Image> image = io::read_png(bytes, name, source, progress)) return std::move(*image);
+    return codec(name).read(bytes, name, source, progress);
 }
 
 std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {

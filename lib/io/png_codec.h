@@ -20,9 +20,11 @@ bool is_png(std::string_view bytes);
 // Decodes a PNG of 8 or 16 bits per sample, grey, grey-alpha, RGB or RGBA,
 // without a tRNS chunk, as read_image does (k / (2^bits - 1) per sample,
 // alpha as stored). Returns nullopt for the other layouts (palette, 1-4 bit
-// grey, tRNS), which OpenImageIO's reader expands. Throws
+// grey, tRNS), which OpenImageIO's reader expands. `progress` counts rows
+// inflated (an interlaced file reports once, at the end). Throws
 // Error(InvalidInput) naming `name` for truncated or corrupt data.
-std::optional<Image> read_png(std::string_view bytes, const std::string& name, ImageSourceFormat* source);
+std::optional<Image> read_png(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
+                              const ProgressSink& progress);
 
 // Whether write_png encodes this image: 1 to 4 channels, 8 or 16 bits.
 bool png_writable(const Image& image, const ImageWriteOptions& options);
@@ -30,8 +32,8 @@ bool png_writable(const Image& image, const ImageWriteOptions& options);
 // Encodes `image` as PNG (clamped to [0, 1], rounded to nearest), with the
 // colour-space chunks OpenImageIO writes for options.color_space (sRGB:
 // gAMA, sRGB, cHRM; linear and GammaG: gAMA) and its oiio:ColorSpace tEXt,
-// rows deflated at options.png_level. The bytes do not depend on the thread
-// count. Throws Error(Usage) for a level outside 0-12. Precondition:
+// rows deflated at options.png_level, options.progress counting rows. The
+// bytes do not depend on the thread count. Throws Error(Usage) for a level outside 0-12. Precondition:
 // png_writable(image, options).
 std::string write_png(const Image& image, const std::string& name, const ImageWriteOptions& options);
 

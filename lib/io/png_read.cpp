@@ -94,11 +94,35 @@ void to_float(const std::vector<uint8_t>& raw, Image& image) {
     });
 }
 
+// Inflates the image row by row (libspng's progressive decoding), counting
+// rows into `progress`; an interlaced file, whose rows come pass by pass, in
+// one call.
+void decode_rows(spng_ctx* ctx, const spng_ihdr& ihdr, std::vector<uint8_t>& raw, const std::string& name,
+                 const ProgressSink& progress) {
+    if (!progress || ihdr.interlace_method != SPNG_INTERLACE_NONE) {
+        if (int status = spng_decode_image(ctx, raw.data(), raw.size(), SPNG_FMT_RAW, 0)) corrupt(name, status);
+        if (progress) progress(ihdr.height, ihdr.height);
+        return;
+    }
+    if (int status = spng_decode_image(ctx, nullptr, 0, SPNG_FMT_RAW, SPNG_DECODE_PROGRESSIVE)) corrupt(name, status);
+    const size_t row_bytes = raw.size() / ihdr.height;
+    ProgressCounter counter(progress, ihdr.height);
+    for (;;) {
+        spng_row_info row{};
+        if (int status = spng_get_row_info(ctx, &row)) corrupt(name, status);
+        const int status = spng_decode_row(ctx, raw.data() + size_t(row.row_num) * row_bytes, row_bytes);
+        if (status != 0 && status != SPNG_EOI) corrupt(name, status);
+        counter.add(1);
+        if (status == SPNG_EOI) return;
+    }
+}
+
 }  // namespace
 
 bool is_png(std::string_view bytes) { return bytes.substr(0, 8) == kPngSignature; }
 
-std::optional<Image> read_png(std::string_view bytes, const std::string& name, ImageSourceFormat* source) {
+std::optional<Image> read_png(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
+                              const ProgressSink& progress) {
     std::unique_ptr<spng_ctx, ContextDeleter> ctx(spng_ctx_new(0));
     if (!ctx) throw std::bad_alloc();
     if (int status = spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size())) corrupt(name, status);
@@ -114,7 +138,7 @@ std::optional<Image> read_png(std::string_view bytes, const std::string& name, I
     size_t size = 0;
     if (int status = spng_decoded_image_size(ctx.get(), SPNG_FMT_RAW, &size)) corrupt(name, status);
     std::vector<uint8_t> raw(size);
-    if (int status = spng_decode_image(ctx.get(), raw.data(), raw.size(), SPNG_FMT_RAW, 0)) corrupt(name, status);
+    decode_rows(ctx.get(), ihdr, raw, name, progress);
     // libspng stops reading where the zlib stream ends; the chunks after it
     // hold the last IDAT's CRC. A file cut inside its IEND trailer still
     // holds every pixel, and libpng (OpenImageIO's reader) accepts it too.

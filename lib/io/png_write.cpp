@@ -162,13 +162,15 @@ std::string write_png(const Image& image, const std::string& name, const ImageWr
     const size_t height = size_t(image.height);
     const size_t band_count = (height + rows_per_band - 1) / rows_per_band;
     std::vector<Band> bands(band_count);
+    ProgressCounter progress(options.progress, height);
     parallel_for(band_count, 1, [&](size_t begin, size_t end) {
         for (size_t b = begin; b < end; ++b) {
-            const size_t first = b * rows_per_band;
-            bands[b] = encode_band(image, layout, first, std::min(rows_per_band, height - first), level,
-                                   b + 1 == band_count);
+            const size_t first = b * rows_per_band, rows = std::min(rows_per_band, height - first);
+            bands[b] = encode_band(image, layout, first, rows, level, b + 1 == band_count);
+            progress.add(rows);
         }
     });
+    progress.finish();
 
     size_t size = 256 + 12 * band_count;
     for (const Band& band : bands) size += band.deflated.size();

@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
     const std::string theirs16 = libpng_codec().write(height, "h.png", grey16);
     for (const auto& [writer, bytes] : {std::pair{"meshtex", &ours16}, {"OpenImageIO", &theirs16}}) {
         const Timing t_ours = median_time(runs, [&] { read_image(*bytes, "h.png"); });
-        const Timing t_oiio = median_time(runs, [&] { libpng_codec().read(*bytes, "h.png", nullptr); });
+        const Timing t_oiio = median_time(runs, [&] { libpng_codec().read(*bytes, "h.png", nullptr, {}); });
         std::printf("| %s | %.2f | meshtex (libspng) | %.3f | %.3f |\n", writer, bytes->size() / 1e6, t_ours.wall,
                     t_ours.cpu);
         std::printf("| %s | %.2f | OpenImageIO (libpng) | %.3f | %.3f |\n", writer, bytes->size() / 1e6, t_oiio.wall,

@@ -58,6 +58,11 @@ run_case "atlas" atlas.obj "atlas" -- meshtex-atlas --replace --resolution 256 f
 run_case "bake" bake.png "bake" -- meshtex-bake atlas.obj --texture marble --ramp marble --size 256
 run_case "normalmap" n.png "normalmap" -- meshtex-normalmap bumps.png
 run_case "normalmap --mesh" nm.png "normalmap" -- meshtex-normalmap bumps.png --mesh atlas.obj
+# Images decode and encode by rows: PNG through libspng and our encoder,
+# EXR and TIFF through OpenImageIO.
+run_case "normalmap png" n2.png "read decode normalmap encode write" -- meshtex-normalmap bumps.png
+run_case "normalmap exr" n.exr "decode normalmap encode" -- meshtex-normalmap bumps.png
+run_case "bake tif" bake.tif "bake encode" -- meshtex-bake atlas.obj --texture marble --size 128 --bits 16
 run_case "render" r.png "render" -- meshtex-render fine.obj --size 128x128
 run_case "render --views" rv.png "render" -- meshtex-render fine.obj --size 64x64 --views 4
 run_case "check" check.txt "check" -- meshtex-check fine.obj other.obj atlas.obj cube.obj bumps.png
@@ -66,6 +71,8 @@ run_case "convert" conv.obj "read parse encode write" -- meshtex-convert fine.ob
 # meshtex-diff writes its report to standard output.
 meshtex-diff fine.obj other.obj --progress=json >/dev/null 2>progress.json
 result=$(check_json progress.json distance) && pass "diff: $result" || fail "diff: $result"
+meshtex-diff p-n2.png p-n.exr --progress=json >/dev/null 2>progress.json
+result=$(check_json progress.json decode) && pass "diff of images: $result" || fail "diff of images: $result"
 meshtex-diff fine.obj other.obj 2>quiet.txt >/dev/null
 [ -s quiet.txt ] && fail "diff printed without --progress: $(head -c 300 quiet.txt)" || pass "diff: quiet without --progress"
 

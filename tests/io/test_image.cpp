@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace meshtex {
 namespace {
@@ -233,6 +235,65 @@ TEST(ImageIo, SrgbTagComesFromThePngsOwnChunks) {
     linear.type = PixelType::Half;
     read_image(write_image(exr, "a.exr", linear), "a.exr", &source);
     EXPECT_FALSE(source.srgb_tagged);
+}
+
+// What a ProgressSink saw: the calls in order.
+struct ProgressLog {
+    std::vector<std::pair<size_t, size_t>> calls;
+    ProgressSink sink() {
+        return [this](size_t done, size_t total) { calls.emplace_back(done, total); };
+    }
+    // The contract of ProgressSink (core.h) for `rows` rows: one total,
+    // done never falling, the last call done == total; and `min_steps`
+    // distinct values of done strictly between 0 and the total.
+    void expect_rows(size_t rows, size_t min_steps, const std::string& what) const {
+        ASSERT_FALSE(calls.empty()) << what;
+        size_t previous = 0, steps = 0;
+        for (auto [done, total] : calls) {
+            EXPECT_EQ(total, rows) << what;
+            EXPECT_GE(done, previous) << what;
+            if (done > previous && done < rows) ++steps;
+            previous = done;
+        }
+        EXPECT_EQ(calls.back().first, rows) << what;
+        EXPECT_GE(steps, min_steps) << what;
+    }
+};
+
+TEST(ImageIo, ProgressCountsRowsAndChangesNoByte) {
+    const Image img = pattern(64, 600, 3);
+    // PNG (our encoder and libspng), EXR and TIFF (OpenImageIO's writers
+    // and readers, through their progress callbacks).
+    for (const char* name : {"p.png", "p.exr", "p.tif"}) {
+        ImageWriteOptions options = as(std::string_view(name) == "p.exr" ? PixelType::Half : PixelType::UInt16);
+        const std::string plain = write_image(img, name, options);
+        ProgressLog written;
+        options.progress = written.sink();
+        EXPECT_EQ(write_image(img, name, options), plain) << name;
+        // A PNG band holds 512 KiB of rows, so 600 rows of 384 bytes make
+        // one; OpenImageIO is called with bands of 1024 rows here (2^18
+        // values), and libspng row by row.
+        const bool png = std::string_view(name) == "p.png";
+        written.expect_rows(600, 0, std::string("write ") + name);
+        ProgressLog read;
+        expect_same(read_image(plain, name, nullptr, read.sink()), read_image(plain, name));
+        read.expect_rows(600, png ? 100 : 0, std::string("read ") + name);
+    }
+}
+
+TEST(ImageIo, WriteAndReadProgressFollowTheirBands) {
+    // 1024 rows of 3072 values: PNG bands of 170 rows (six and a rest),
+    // OpenImageIO bands of 80 rows (2^18 values, in 16-row steps).
+    const Image img = pattern(1024, 1024, 3);
+    for (const char* name : {"big.png", "big.exr"}) {
+        ProgressLog written, read;
+        ImageWriteOptions options = as(std::string_view(name) == "big.exr" ? PixelType::Half : PixelType::UInt8);
+        options.progress = written.sink();
+        const std::string bytes = write_image(img, name, options);
+        written.expect_rows(1024, 5, std::string("write ") + name);
+        read_image(bytes, name, nullptr, read.sink());
+        read.expect_rows(1024, 5, std::string("read ") + name);
+    }
 }
 
 }  // namespace meshtex

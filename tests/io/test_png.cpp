@@ -112,7 +112,7 @@ TEST(PngCodec, EveryLayoutDepthAndLevelRoundTripsExactly) {
                                                      type == PixelType::UInt8 ? 8 : 16, level);
                 const std::string png = write_image(img, "p.png", png_options(type, level));
                 expect_same(read_image(png, "p.png"), img, what + " (ours)");
-                expect_same(libpng_codec().read(png, "p.png", nullptr), img, what + " (libpng)");
+                expect_same(libpng_codec().read(png, "p.png", nullptr, {}), img, what + " (libpng)");
                 const Chunks chunks = split_chunks(png);
                 const size_t rows = size_t(img.height) * (1 + size_t(img.width) * c * (type == PixelType::UInt8 ? 1 : 2));
                 EXPECT_EQ(inflate_zlib(chunks.idat, rows).size(), rows) << what;
@@ -130,7 +130,7 @@ TEST(PngCodec, ManyBandsJoinIntoOneValidZlibStream) {
         const std::string rows = inflate_zlib(chunks.idat, 400 * 8401);
         ASSERT_EQ(rows.size(), 400u * 8401) << "level " << level;
         for (size_t y = 0; y < 400; ++y) EXPECT_LE(uint8_t(rows[y * 8401]), 4) << "filter type of row " << y;
-        expect_same(libpng_codec().read(png, "big.png", nullptr), img, fmt::format("level {} (libpng)", level));
+        expect_same(libpng_codec().read(png, "big.png", nullptr, {}), img, fmt::format("level {} (libpng)", level));
         expect_same(read_image(png, "big.png"), img, fmt::format("level {} (ours)", level));
         // A damaged Adler-32 (the stream's last four bytes, CRC repaired) is caught.
         std::string bad = png;
@@ -186,7 +186,7 @@ TEST(PngCodec, ColourChunksAreOpenImageIOs) {
         const std::string png = write_image(img, "c.png", o);
         ImageSourceFormat ours, theirs;
         read_image(png, "c.png", &ours);
-        libpng_codec().read(png, "c.png", &theirs);
+        libpng_codec().read(png, "c.png", &theirs, {});
         EXPECT_EQ(ours.color_space, theirs.color_space) << space;
         EXPECT_EQ(ours.srgb_tagged, theirs.srgb_tagged) << space;
         EXPECT_EQ(ours.bits, 8);

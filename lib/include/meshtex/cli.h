@@ -226,6 +226,14 @@ public:
     // same directory. Returns the bytes staged for `path`, for programs that
     // measure what the format lost.
     std::string_view write_mesh(const std::string& path, const Mesh& mesh, const MeshWriteOptions& options);
+    // Reads an image file (read_file) and decodes it (read_image, io.h),
+    // showing the decoding as the stage "decode".
+    Image read_image(const std::string& path, ImageSourceFormat* source = nullptr);
+    // Encodes `image` in `format` (an image_extension: "png", "exr" ...) with
+    // `options`, showing it as the stage "encode", and stages it for `path`
+    // (write_file). Errors name `path`.
+    void write_image(const std::string& path, const Image& image, const std::string& format,
+                     ImageWriteOptions options);
     // The bytes staged for `path` by write_file or write_mesh (the last, if
     // staged twice), or null: lets a program re-read what it wrote, side
     // files included, before the run commits it.

@@ -272,9 +272,11 @@ void load_image_support();
 // or 16 bits without palette or tRNS is decoded by libspng, without
 // loading OpenImageIO; the rest by OpenImageIO. `name` carries the
 // extension hint and is used in errors. `source`, when given, receives the stored sample format (so a
-// program can warn that an 8-bit height map bands). Throws
-// Error(InvalidInput) for unreadable data.
-Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source = nullptr);
+// program can warn that an 8-bit height map bands). `progress` counts
+// decoded rows (as OpenImageIO's readers report them for other formats).
+// Throws Error(InvalidInput) for unreadable data.
+Image read_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source = nullptr,
+                 const ProgressSink& progress = {});
 
 enum class PixelType { UInt8, UInt16, Half, Float };
 // The pixel type a `bits`-deep file of `format` (an image_extension) is
@@ -293,6 +295,8 @@ struct ImageWriteOptions {
     std::string color_space;
     // PNG only: libdeflate's level, 0 (stored) to 12 (smallest, slowest).
     int png_level = kDefaultPngLevel;
+    // Encoded rows (as OpenImageIO's writers report them for other formats).
+    ProgressSink progress{};
 };
 
 // Encodes `image` in the format `name`'s extension names (png, exr, tif,
