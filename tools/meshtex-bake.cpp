@@ -82,7 +82,6 @@ int main(int argc, char** argv) {
             cli::Stage stage(program, "read");
             mesh = program.read_mesh(input);
             cli::select_uv_set(mesh, uv_set, cli::UvSetUse::Read, input);
-            load_image_support();   // on the main thread, before the bake's parallel loops
         }
         const texture::SolidTexture texture(texture_text, ramp, space, bounding_box(mesh.positions));
         bake::BakeResult baked;

@@ -46,17 +46,29 @@ FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::st
         return report;
     }
     const MeshContext context(mesh, settings);
-    check_topology(context, sink);
-    if (settings.uv_set == 0) {
-        check_uvs(context, sink);
-    } else {   // the UV rules over set N, swapped into a copy; a mesh without set N is UV_MISSING
-        Mesh swapped = mesh;
-        if (settings.uv_set < uv_set_count(swapped)) swap_uv_sets(swapped, settings.uv_set);
-        else swapped.uv = Channel{2, {}, {}};
-        check_uvs(MeshContext(swapped, settings), sink);
-    }
-    check_vectors(context, sink);
-    check_normal_map_convention(context, sink);
+    // Three groups of rules at once, each into a report of its own, merged
+    // in the order they would run one after the other: the merged report is
+    // that of a single thread whatever the thread count.
+    FileReport parts[3];
+    parallel_for(3, 1, [&](size_t begin, size_t end) {
+        for (size_t group = begin; group < end; ++group) {
+            FindingSink part(parts[group], settings);
+            if (group == 0) {
+                check_topology(context, part);
+            } else if (group == 1 && settings.uv_set == 0) {
+                check_uvs(context, part);
+            } else if (group == 1) {   // the UV rules over set N, swapped into a copy; a mesh without set N is UV_MISSING
+                Mesh swapped = mesh;
+                if (settings.uv_set < uv_set_count(swapped)) swap_uv_sets(swapped, settings.uv_set);
+                else swapped.uv = Channel{2, {}, {}};
+                check_uvs(MeshContext(swapped, settings), part);
+            } else {
+                check_vectors(context, part);
+                check_normal_map_convention(context, part);
+            }
+        }
+    });
+    for (FileReport& part : parts) sink.merge(std::move(part));
     sink.finish();
     return report;
 }

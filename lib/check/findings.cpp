@@ -67,6 +67,19 @@ void FindingSink::add_message(int rule, std::string message, std::string pointer
         {rules()[rule].code, severity_[rule], std::move(message), std::move(pointer), std::move(parameters)});
 }
 
+void FindingSink::merge(FileReport&& part) {
+    report_.counts += part.counts;
+    for (const CodeCount& c : part.code_counts) by_rule_[rule_index(c.code)] += c.count;
+    for (Finding& finding : part.findings) {
+        if (listing_full()) {
+            report_.truncated = true;
+            break;
+        }
+        report_.findings.push_back(std::move(finding));
+    }
+    report_.truncated = report_.truncated || part.truncated;
+}
+
 void FindingSink::finish() {
     std::stable_sort(report_.findings.begin(), report_.findings.end(),
                      [](const Finding& a, const Finding& b) { return rule_index(a.code) < rule_index(b.code); });

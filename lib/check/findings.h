@@ -68,6 +68,11 @@ public:
     // naming `parameters` (Error::parameters).
     void add_message(int rule, std::string message, std::string pointer, std::vector<std::string> parameters = {});
 
+    // Adds the findings and counts of a report another sink filled (with
+    // the same settings), as if they had been added here after everything
+    // so far: listed while the list has room, counted in every case.
+    void merge(FileReport&& part);
+
     // Sorts the listed findings by rule, keeping each rule's element order.
     void finish();
 

@@ -3,6 +3,7 @@
 // isolated vertices and tiny components. One edge map serves every edge
 // rule; everything else is a pass over faces or vertices.
 #include "mesh_rules.h"
+#include "parallel_sort.h"
 
 #include <meshtex/disjoint_sets.h>
 #include <meshtex/edge_map.h>
@@ -47,14 +48,18 @@ void duplicate_faces(const Mesh& mesh, FindingSink& sink) {
         std::sort(out.begin(), out.end());
     };
     std::vector<std::pair<uint64_t, uint32_t>> keyed(mesh.face_count());
+    parallel_for(mesh.face_count(), 1 << 14, [&](size_t begin, size_t end) {
+        std::vector<uint32_t> sorted;
+        for (size_t f = begin; f < end; ++f) {
+            sorted_vertices(uint32_t(f), sorted);
+            uint64_t h = 1469598103934665603ull;   // FNV-1a over the sorted indices
+            for (uint32_t v : sorted) h = (h ^ v) * 1099511628211ull;
+            keyed[f] = {h, uint32_t(f)};
+        }
+    });
+    // The pairs are distinct (faces are), so their order is unique.
+    parallel_sort(keyed, std::less<>());
     std::vector<uint32_t> vs, ws;
-    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
-        sorted_vertices(f, vs);
-        uint64_t h = 1469598103934665603ull;   // FNV-1a over the sorted indices
-        for (uint32_t v : vs) h = (h ^ v) * 1099511628211ull;
-        keyed[f] = {h, f};
-    }
-    std::sort(keyed.begin(), keyed.end());
     std::vector<std::pair<uint32_t, uint32_t>> duplicates;   // (face, first face like it)
     for (size_t i = 0; i < keyed.size();) {
         size_t j = i + 1;
@@ -186,26 +191,27 @@ double signed_uv_area(const Mesh& mesh, uint32_t f) {
 }  // namespace
 
 MeshContext::MeshContext(const Mesh& mesh_, const Settings& settings_) : mesh(mesh_), settings(settings_) {
-    face_area.resize(mesh.face_count());
-    face_normal.resize(mesh.face_count());
-    for (size_t f = 0; f < mesh.face_count(); ++f) {
-        const Vec3 n = face_area_vector(mesh, f);
-        const double twice = length(n);
-        face_area[f] = 0.5 * twice;
-        face_normal[f] = twice > 0 ? n * (1 / twice) : Vec3{};
-        total_area += face_area[f];
-    }
+    const size_t faces = mesh.face_count();
+    face_area.resize(faces);
+    face_normal.resize(faces);
+    if (mesh.uv.present()) uv_area.resize(faces);
+    parallel_for(faces, 1 << 14, [&](size_t begin, size_t end) {
+        for (size_t f = begin; f < end; ++f) {
+            const Vec3 n = face_area_vector(mesh, f);
+            const double twice = length(n);
+            face_area[f] = 0.5 * twice;
+            face_normal[f] = twice > 0 ? n * (1 / twice) : Vec3{};
+            if (!uv_area.empty()) uv_area[f] = signed_uv_area(mesh, uint32_t(f));
+        }
+    });
+    for (double a : face_area) total_area += a;   // in face order, as the rules always summed it
     const double diagonal = length(bounding_box(mesh.positions).size());
     degenerate_area = 1e-12 * diagonal * diagonal;
     edges = build_edge_map(mesh);
-    if (mesh.uv.present()) {
-        uv_area.resize(mesh.face_count());
-        for (uint32_t f = 0; f < mesh.face_count(); ++f) uv_area[f] = signed_uv_area(mesh, f);
-    }
 }
 
 const uv::Charts& MeshContext::charts() const {
-    if (!charts_) charts_ = uv::find_charts(mesh, edges);
+    std::call_once(charts_once_, [&] { charts_ = uv::find_charts(mesh, edges); });
     return *charts_;
 }
 

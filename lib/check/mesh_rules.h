@@ -7,6 +7,7 @@
 
 #include "findings.h"
 
+#include <mutex>
 #include <optional>
 
 namespace meshtex::check {
@@ -22,10 +23,12 @@ struct MeshContext {
     EdgeMap edges;                     // built once for every edge rule and the UV charts
     std::vector<double> uv_area;       // signed UV area per face (counter-clockwise positive), if UVs
 
-    // The UV charts, found on first use from the edge map.
+    // The UV charts, found on first use from the edge map; thread-safe (the
+    // rule groups run at once).
     const uv::Charts& charts() const;
 
 private:
+    mutable std::once_flag charts_once_;
     mutable std::optional<uv::Charts> charts_;
 };
 

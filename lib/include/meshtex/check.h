@@ -228,7 +228,8 @@ struct FileReport {
 // (GLTF_IMAGE_UNDECODABLE) when image support loads, as are the normal maps
 // bound to a mesh's faces (NORMAL_MAP_GREEN_FLIPPED, also in check_mesh):
 // O(texels) each. Cost O(corners log corners) plus the overlap raster test,
-// O(resolution^2 + covered texels). Single-threaded (files run in parallel).
+// O(resolution^2 + covered texels). The rule groups run in parallel (and files
+// too, in check_files); the report does not depend on the thread count.
 // `load_resource` loads files the mesh refers to (glTF buffers), as in
 // MeshReadOptions.
 FileReport check_mesh_file(std::string_view bytes, const std::string& name, const Settings& settings,
