@@ -35,7 +35,8 @@ struct Value {
 };
 
 // The values at level `keep` and at level `levels` (>= keep), each level
-// refined from the one before; only two levels are alive at a time.
+// refined from the one before; only two levels are alive at a time. When
+// keep == levels the second is empty (the first holds them).
 template <int N>
 std::pair<std::vector<Value<N>>, std::vector<Value<N>>> refine_values(const Refiner& refiner, int keep, int levels,
                                                                       std::vector<Value<N>> base, int fvar_channel) {
@@ -55,8 +56,48 @@ std::pair<std::vector<Value<N>>, std::vector<Value<N>>> refine_values(const Refi
         current = std::move(next);
         if (level == keep && level < levels) kept = current;
     }
-    if (keep == levels) kept = current;
+    if (keep == levels) return {std::move(current), {}};   // one level: no copy (.second empty)
     return {std::move(kept), std::move(current)};
+}
+
+// Positions refined straight from and into Vec3 storage, with no copy
+// into Value<3> on either side: Far indexes these views and calls
+// Clear/AddWithWeight on what they return.
+struct PointRef {
+    Vec3* p;
+    void Clear() { *p = {}; }
+    template <class Source>
+    void AddWithWeight(const Source& s, double weight) {
+        const Vec3& q = s.value();
+        p->x += weight * q.x, p->y += weight * q.y, p->z += weight * q.z;
+    }
+    const Vec3& value() const { return *p; }
+};
+struct ConstPointRef {
+    const Vec3* p;
+    const Vec3& value() const { return *p; }
+};
+struct PointView {
+    Vec3* points;
+    PointRef operator[](Index i) const { return {points + i}; }
+};
+struct ConstPointView {
+    const Vec3* points;
+    ConstPointRef operator[](Index i) const { return {points + i}; }
+};
+
+// The positions at level `levels` (>= 1), each level refined from the one
+// before; only two levels are alive at a time.
+std::vector<Vec3> refine_positions(const Refiner& refiner, int levels, const std::vector<Vec3>& base) {
+    PrimvarRefiner primvars(refiner);
+    std::vector<Vec3> current;
+    for (int level = 1; level <= levels; ++level) {
+        std::vector<Vec3> next(size_t(refiner.GetLevel(level).GetNumVertices()));
+        PointView dst{next.data()};
+        primvars.Interpolate(level, ConstPointView{level == 1 ? base.data() : current.data()}, dst);
+        current = std::move(next);
+    }
+    return current;
 }
 
 template <int N>
@@ -83,12 +124,15 @@ std::vector<Index> descendants(const Refiner& refiner, int from, int to) {
 }
 
 void copy_faces(const Far::TopologyLevel& level, Mesh& out) {
-    out.face_offsets.assign(1, 0);
-    out.face_offsets.reserve(size_t(level.GetNumFaces()) + 1);
-    out.face_vertices.reserve(size_t(level.GetNumFaceVertices()));
-    for (Index f = 0; f < level.GetNumFaces(); ++f) {
-        for (Index v : level.GetFaceVertices(f)) out.face_vertices.push_back(uint32_t(v));
-        out.face_offsets.push_back(uint32_t(out.face_vertices.size()));
+    const size_t faces = size_t(level.GetNumFaces());
+    out.face_offsets.resize(faces + 1);
+    out.face_vertices.resize(size_t(level.GetNumFaceVertices()));
+    uint32_t* to = out.face_vertices.data();
+    out.face_offsets[0] = 0;
+    for (size_t f = 0; f < faces; ++f) {
+        const Far::ConstIndexArray vertices = level.GetFaceVertices(Index(f));
+        for (int k = 0; k < vertices.size(); ++k) *to++ = uint32_t(vertices[k]);
+        out.face_offsets[f + 1] = uint32_t(to - out.face_vertices.data());
     }
 }
 
@@ -212,8 +256,13 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
     refiner->RefineUniform(uniform);
     progress.add(1);
 
-    auto [positions, limit_positions] =
-        refine_values<3>(*refiner, result.levels, result.limit_levels, position_values(mesh.positions), -1);
+    // Without the limit only the output level's positions are needed, refined
+    // straight into the output mesh; with it, that level's and the limit
+    // level's.
+    std::vector<Value<3>> positions, limit_positions;
+    if (options.limit)
+        std::tie(positions, limit_positions) =
+            refine_values<3>(*refiner, result.levels, result.limit_levels, position_values(mesh.positions), -1);
     const Far::TopologyLevel& out_level = refiner->GetLevel(result.levels);
     progress.add(1);
 
@@ -229,10 +278,10 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
             out.face_material = std::move(children);
         }
     }
-    out.positions.resize(size_t(out_level.GetNumVertices()));
     if (options.limit) {
+        out.positions.resize(size_t(out_level.GetNumVertices()));
         check_limit_masks_fit(refiner->GetLevel(result.limit_levels), name);
-        const std::vector<Value<3>>& last = limit_positions;
+        const std::vector<Value<3>>& last = limit_positions.empty() ? positions : limit_positions;
         std::vector<Value<3>> limit(last.size()), du(last.size()), dv(last.size());
         Value<3>* p = limit.data();
         Value<3>* pu = du.data();
@@ -253,26 +302,25 @@ SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, con
             out.normal.indices.assign(out.face_vertices.begin(), out.face_vertices.end());
         }
     } else {
-        const std::vector<Value<3>>& level = positions;
-        for (size_t v = 0; v < out.positions.size(); ++v) out.positions[v] = {level[v].v[0], level[v].v[1], level[v].v[2]};
+        out.positions = result.levels == 0 ? mesh.positions : refine_positions(*refiner, result.levels, mesh.positions);
     }
 
     if (topology.uv_channel >= 0) {
         auto uv = refine_values<2>(*refiner, result.levels, result.levels, channel_values<2>(mesh.uv),
-                                   topology.uv_channel).second;
+                                   topology.uv_channel).first;
         copy_channel(out_level, topology.uv_channel, uv, out.uv);
         progress.add(1);
     }
     out.extra_uvs.assign(mesh.extra_uvs.size(), Channel{2, {}, {}});
     for (size_t n = 0; n < mesh.extra_uvs.size(); ++n) {
         auto uv = refine_values<2>(*refiner, result.levels, result.levels, channel_values<2>(mesh.extra_uvs[n]),
-                                   topology.extra_uv_channels[n]).second;
+                                   topology.extra_uv_channels[n]).first;
         copy_channel(out_level, topology.extra_uv_channels[n], uv, out.extra_uvs[n]);
         progress.add(1);
     }
     if (topology.normal_channel >= 0 && !options.limit_normals) {
         auto normals = refine_values<3>(*refiner, result.levels, result.levels, channel_values<3>(mesh.normal),
-                                        topology.normal_channel).second;
+                                        topology.normal_channel).first;
         for (Value<3>& n : normals) {
             const Vec3 refined{n.v[0], n.v[1], n.v[2]}, u = normalized(refined, refined);
             n = {{u.x, u.y, u.z}};
