@@ -194,13 +194,22 @@ double matched_channel_error(const PositionCorners& ref_groups, const Channel& r
 
 MeshDifference compare_matched(const Mesh& reference, const Mesh& other) {
     MeshDifference d;
-    const PositionCorners ref = group_corners(reference), oth = group_corners(other);
+    // Each side's grouping (a serial hash pass) on a thread of its own.
+    PositionCorners ref, oth;
+    parallel_for(2, 1, [&](size_t begin, size_t end) {
+        for (size_t side = begin; side < end; ++side) (side == 0 ? ref : oth) = group_corners(side == 0 ? reference : other);
+    });
     if (ref.positions.empty() || oth.positions.empty()) {
         d.max_position_error = ref.positions.size() == oth.positions.size() ? 0 : HUGE_VAL;
         return d;
     }
-    const std::vector<uint32_t> to_ref = match_nearest(oth.positions, ref.positions);
-    const std::vector<uint32_t> to_other = match_nearest(ref.positions, oth.positions);
+    // The two directions at once: each builds its tree on one thread.
+    std::vector<uint32_t> to_ref, to_other;
+    parallel_for(2, 1, [&](size_t begin, size_t end) {
+        for (size_t side = begin; side < end; ++side)
+            (side == 0 ? to_ref : to_other) =
+                side == 0 ? match_nearest(oth.positions, ref.positions) : match_nearest(ref.positions, oth.positions);
+    });
     for (size_t i = 0; i < to_ref.size(); ++i)
         d.max_position_error = std::max(d.max_position_error, length(oth.positions[i] - ref.positions[to_ref[i]]));
     for (size_t i = 0; i < to_other.size(); ++i)
