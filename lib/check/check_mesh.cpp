@@ -45,6 +45,18 @@ FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::st
         sink.finish();
         return report;
     }
+    // A normal map that is not a PNG decodes through OpenImageIO: load it
+    // here, on the calling thread, not first on a worker of the groups below.
+    for (const Material& material : mesh.materials)
+        if (material.normal_texture && !material.normal_texture->image.bytes.empty() &&
+            !std::string_view(material.normal_texture->image.bytes).starts_with("\x89PNG")) {
+            try {
+                load_image_support();
+            } catch (const Error&) {
+                // The rule then skips the map, as it does any image it cannot decode.
+            }
+            break;
+        }
     const MeshContext context(mesh, settings);
     // Three groups of rules at once, each into a report of its own, merged
     // in the order they would run one after the other: the merged report is
