@@ -156,8 +156,10 @@ int main(int argc, char** argv) {
                 if (!side) throw Error(ExitStatus::InvalidInput, output, fmt::format("'{}' was not written", uri));
                 return *side;
             };
-            Mesh reread = read_mesh(bytes, format, {output, staged}, ignored);
-            MeshDifference diff = compare_meshes(mesh, reread);
+            cli::Progress progress(program, "measure", 0, output == "-" ? "<stdout>" : output);
+            MeshReadOptions reading{output, staged};
+            Mesh reread = read_mesh(bytes, format, reading, ignored);
+            const MeshDifference diff = compare_meshes(mesh, reread, progress.sink());
             report.set("/error/max_position", diff.max_position_error);
             report.set("/error/max_uv", diff.max_uv_error);
             report.set("/error/max_normal", diff.max_normal_error);

@@ -69,7 +69,12 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "displace");
             Diagnostics diag;
-            result = displace::displace(mesh, height, options, input, height_path, diag);
+            {
+                // Subdivision is the long part; sampling the height follows.
+                cli::Progress progress(program, "subdivide", 0, input);
+                options.subdivision.progress = progress.sink();
+                result = displace::displace(mesh, height, options, input, height_path, diag);
+            }
             program.print(diag, input);
         }
         cli::restore_uv_sets(result.mesh, uv_set);

@@ -34,9 +34,15 @@ Progress::Progress(Program& program, std::string stage, size_t total, std::strin
     reporting_ = true;
     program_.progress_ = this;
     if (mode == ProgressMode::Json) draw_locked();
+    if (mode == ProgressMode::Bar) ticker_ = std::jthread([this](std::stop_token stop) { tick(stop); });
 }
 
 Progress::~Progress() {
+    // Stopped before the end is drawn, so it cannot draw after the clear.
+    if (ticker_.joinable()) {
+        ticker_.request_stop();
+        ticker_.join();
+    }
     std::lock_guard lock(program_.output_mutex_);
     if (!reporting_) return;
     // The end, whatever was counted: fraction 1 (an unknown total becomes
@@ -70,6 +76,15 @@ void Progress::set(size_t done, size_t total) {
 
 ProgressSink Progress::sink() {
     return [this](size_t done, size_t total) { set(done, total); };
+}
+
+// Ten times a second, as update_locked allows: the elapsed time moves on
+// even when the work in progress counts nothing.
+void Progress::tick(std::stop_token stop) {
+    std::unique_lock lock(program_.output_mutex_);
+    while (!tick_.wait_for(lock, stop, std::chrono::milliseconds(100), [] { return false; }) &&
+           !stop.stop_requested())
+        update_locked(false);
 }
 
 void Progress::update_locked(bool final) {

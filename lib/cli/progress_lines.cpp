@@ -22,8 +22,9 @@ std::string progress_bar_line(std::string_view program, std::string_view stage, 
                               double elapsed_seconds, int width) {
     const size_t room = size_t(std::max(width - 1, 10));
     std::string head = fmt::format("{}: {}", program, stage);
-    if (total == 0) {   // unknown total: a count, no bar, no estimate
-        std::string line = fmt::format("{} {} {}", head, done, duration_text(elapsed_seconds));
+    if (total == 0) {   // unknown total: a count (once there is one), no bar, no estimate
+        std::string line = done ? fmt::format("{} {} {}", head, done, duration_text(elapsed_seconds))
+                                : fmt::format("{} {}", head, duration_text(elapsed_seconds));
         return line.substr(0, room);
     }
     const double fraction = std::min(1.0, double(done) / double(total));

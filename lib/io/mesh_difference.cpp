@@ -109,12 +109,17 @@ struct BitsHash {
     }
 };
 
-PositionCorners group_corners(const Mesh& mesh) {
+// Corners between progress reports in the serial loops.
+constexpr size_t kCornersPerReport = size_t(1) << 16;
+
+PositionCorners group_corners(const Mesh& mesh, ProgressCounter& progress) {
     PositionCorners g;
     g.unique_of_vertex.assign(mesh.vertex_count(), kNone);
     std::unordered_map<std::array<uint64_t, 3>, uint32_t, BitsHash> unique_of_bits;
     std::vector<uint32_t> counts;
-    for (uint32_t v : mesh.face_vertices) {
+    for (size_t c = 0; c < mesh.face_vertices.size(); ++c) {
+        if (c % kCornersPerReport == kCornersPerReport - 1) progress.add(kCornersPerReport);
+        const uint32_t v = mesh.face_vertices[c];
         uint32_t& u = g.unique_of_vertex[v];
         if (u == kNone) {
             std::array<uint64_t, 3> bits;
@@ -138,13 +143,17 @@ PositionCorners group_corners(const Mesh& mesh) {
 }
 
 // For each point of `queries`, the index of its nearest point in `targets`.
-std::vector<uint32_t> match_nearest(const std::vector<Vec3>& queries, const std::vector<Vec3>& targets) {
+std::vector<uint32_t> match_nearest(const std::vector<Vec3>& queries, const std::vector<Vec3>& targets,
+                                    ProgressCounter& progress) {
     std::vector<uint32_t> match(queries.size());
     if (targets.empty()) return match;
     PointTree tree(targets);
-    parallel_for(queries.size(), 4096, [&](size_t b, size_t e) {
-        for (size_t i = b; i < e; ++i) match[i] = tree.nearest(queries[i]);
-    });
+    parallel_for(
+        queries.size(), 4096,
+        [&](size_t b, size_t e) {
+            for (size_t i = b; i < e; ++i) match[i] = tree.nearest(queries[i]);
+        },
+        progress);
     return match;
 }
 
@@ -192,12 +201,14 @@ double matched_channel_error(const PositionCorners& ref_groups, const Channel& r
     return worst;
 }
 
-MeshDifference compare_matched(const Mesh& reference, const Mesh& other) {
+// Progress in corners grouped and positions matched, both sides: the
+// matched positions are at most the vertices, and finish() covers the rest.
+MeshDifference compare_matched(const Mesh& reference, const Mesh& other, ProgressCounter& progress) {
     MeshDifference d;
     // Each side's grouping (a serial hash pass) on a thread of its own.
     PositionCorners ref, oth;
     parallel_for(2, 1, [&](size_t begin, size_t end) {
-        for (size_t side = begin; side < end; ++side) (side == 0 ? ref : oth) = group_corners(side == 0 ? reference : other);
+        for (size_t side = begin; side < end; ++side) (side == 0 ? ref : oth) = group_corners(side == 0 ? reference : other, progress);
     });
     if (ref.positions.empty() || oth.positions.empty()) {
         d.max_position_error = ref.positions.size() == oth.positions.size() ? 0 : HUGE_VAL;
@@ -208,7 +219,8 @@ MeshDifference compare_matched(const Mesh& reference, const Mesh& other) {
     parallel_for(2, 1, [&](size_t begin, size_t end) {
         for (size_t side = begin; side < end; ++side)
             (side == 0 ? to_ref : to_other) =
-                side == 0 ? match_nearest(oth.positions, ref.positions) : match_nearest(ref.positions, oth.positions);
+                side == 0 ? match_nearest(oth.positions, ref.positions, progress)
+                          : match_nearest(ref.positions, oth.positions, progress);
     });
     for (size_t i = 0; i < to_ref.size(); ++i)
         d.max_position_error = std::max(d.max_position_error, length(oth.positions[i] - ref.positions[to_ref[i]]));
@@ -224,9 +236,12 @@ MeshDifference compare_matched(const Mesh& reference, const Mesh& other) {
 
 }  // namespace
 
-MeshDifference compare_meshes(const Mesh& reference, const Mesh& other) {
-    MeshDifference d =
-        same_topology(reference, other) ? compare_corners(reference, other) : compare_matched(reference, other);
+MeshDifference compare_meshes(const Mesh& reference, const Mesh& other, const ProgressSink& sink) {
+    const bool same = same_topology(reference, other);
+    ProgressCounter progress(sink, same ? 1 : reference.corner_count() + other.corner_count() +
+                                                  reference.vertex_count() + other.vertex_count());
+    MeshDifference d = same ? compare_corners(reference, other) : compare_matched(reference, other, progress);
+    progress.finish();
     if (reference.uv.present() != other.uv.present()) d.max_uv_error = HUGE_VAL;
     if (reference.normal.present() != other.normal.present()) d.max_normal_error = HUGE_VAL;
     return d;

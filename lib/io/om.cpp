@@ -30,6 +30,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <streambuf>
 
 namespace meshtex::io {
 
@@ -398,6 +399,50 @@ bool sniff_om(std::string_view bytes) {
            (bytes[2] == 'T' || bytes[2] == 'Q' || bytes[2] == 'P');
 }
 
+// The file's bytes as a stream for OpenMesh's reader, without a copy, in
+// windows of 1 MiB: each refill reports how far the reader has got, so a
+// long read shows its progress in bytes.
+class ProgressReadBuffer : public std::streambuf {
+public:
+    ProgressReadBuffer(std::string_view bytes, const ProgressSink& sink)
+        : bytes_(bytes), counter_(sink, bytes.size()) {
+        window_at(0);
+    }
+
+private:
+    static constexpr size_t kWindow = size_t(1) << 20;
+
+    void window_at(size_t position) {
+        char* base = const_cast<char*>(bytes_.data());   // read only: the put area stays empty
+        const size_t end = std::min(bytes_.size(), position + kWindow);
+        setg(base + position, base + position, base + end);
+        if (position > reported_) counter_.add(position - reported_);
+        reported_ = std::max(reported_, position);
+    }
+    size_t position() const { return size_t(gptr() - bytes_.data()); }
+
+    int_type underflow() override {
+        if (position() >= bytes_.size()) return traits_type::eof();
+        window_at(position());
+        return traits_type::to_int_type(*gptr());
+    }
+    pos_type seekoff(off_type offset, std::ios_base::seekdir dir, std::ios_base::openmode which) override {
+        const off_type from = dir == std::ios_base::beg ? 0 : dir == std::ios_base::cur ? off_type(position())
+                                                                                        : off_type(bytes_.size());
+        return seekpos(pos_type(from + offset), which);
+    }
+    pos_type seekpos(pos_type target, std::ios_base::openmode which) override {
+        if (!(which & std::ios_base::in) || off_type(target) < 0 || size_t(off_type(target)) > bytes_.size())
+            return pos_type(off_type(-1));
+        window_at(size_t(off_type(target)));
+        return target;
+    }
+
+    std::string_view bytes_;
+    ProgressCounter counter_;
+    size_t reported_ = 0;
+};
+
 Mesh read_om(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
     const OmContents contents = Validator(bytes, options).run();
     if (contents.trailing_bytes)
@@ -410,7 +455,8 @@ Mesh read_om(std::string_view bytes, const MeshReadOptions& options, Diagnostics
 
     OpenMesh::IO::Options found = OpenMesh::IO::Options::Binary | OpenMesh::IO::Options::VertexNormal |
                                   OpenMesh::IO::Options::VertexTexCoord | OpenMesh::IO::Options::Custom;
-    std::istringstream stream{std::string(bytes)};
+    ProgressReadBuffer buffer(bytes, options.progress);
+    std::istream stream(&buffer);
     OpenMeshMessages messages;
     const bool ok = OpenMesh::IO::read_mesh(pm, stream, ".om", found);
     const std::string text = messages.text();

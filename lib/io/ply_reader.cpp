@@ -297,6 +297,7 @@ public:
 
     // An upper bound on the scalars left, for reserving.
     size_t max_items() const { return bytes_.size() - pos_; }
+    size_t offset() const { return pos_; }
 
     // Checks that a list of `count` items of type `s` fits in what remains.
     void check_list(int64_t count, Scalar s) {
@@ -369,6 +370,7 @@ public:
     }
 
     size_t max_items() const { return (bytes_.size() - pos_ + 1) / 2; }
+    size_t offset() const { return pos_; }
 
     // Each item needs at least a digit and a separator.
     void check_list(int64_t count, Scalar) {
@@ -493,8 +495,26 @@ struct PlyData {
     size_t short_faces = 0;
 };
 
+// The body's bytes parsed so far, for MeshReadOptions::progress: reported
+// every kRecordsPerReport records, so the per-record loops stay tight.
+class BodyProgress {
+public:
+    static constexpr uint64_t kRecordsPerReport = 1 << 16;
+    BodyProgress(const ProgressSink& sink, size_t body_offset, size_t size)
+        : counter_(sink, size - body_offset), counted_(body_offset) {}
+    void at(size_t offset) {
+        counter_.add(offset - counted_);
+        counted_ = offset;
+    }
+
+private:
+    ProgressCounter counter_;
+    size_t counted_;
+};
+
 template <class Source>
-void read_vertices(const Element& e, Source& src, PlyData& data, DropWarnings& drops, const MeshReadOptions& options) {
+void read_vertices(const Element& e, Source& src, PlyData& data, DropWarnings& drops, const MeshReadOptions& options,
+                   BodyProgress& progress) {
     VertexLayout layout = vertex_layout(e, drops);
     if (!layout.has_position) fail(options, "vertex element has no x, y and z properties", fmt::format("line {}", e.line));
     data.has_vertex_normal = layout.has_normal;
@@ -525,6 +545,7 @@ void read_vertices(const Element& e, Source& src, PlyData& data, DropWarnings& d
         if (layout.has_normal) data.vertex_normal.insert(data.vertex_normal.end(), {value[NX], value[NY], value[NZ]});
         if (layout.has_uv) data.vertex_uv.insert(data.vertex_uv.end(), {value[U], value[V]});
         if (layout.has_source) data.source.push_back(int64_t(value[SourceVertex]));   // exact: an integer type
+        if (src.at.record % BodyProgress::kRecordsPerReport == 0) progress.at(src.offset());
     }
 }
 
@@ -581,7 +602,8 @@ void read_texcoords(const Property& p, Source& src, std::vector<double>& out, co
 }
 
 template <class Source>
-void read_faces(const Element& e, Source& src, PlyData& data, DropWarnings& drops, const MeshReadOptions& options) {
+void read_faces(const Element& e, Source& src, PlyData& data, DropWarnings& drops, const MeshReadOptions& options,
+                BodyProgress& progress) {
     std::vector<FaceRole> roles = face_roles(e, drops, options);
     data.has_face_texcoord = std::count(roles.begin(), roles.end(), FaceRole::TexCoord) > 0;
     Mesh& mesh = data.mesh;
@@ -590,6 +612,7 @@ void read_faces(const Element& e, Source& src, PlyData& data, DropWarnings& drop
     std::vector<double> texcoord;
     src.at.element = "face";
     for (src.at.record = 0; src.at.record < e.count; ++src.at.record) {
+        if (src.at.record % BodyProgress::kRecordsPerReport == 0) progress.at(src.offset());
         texcoord.clear();
         size_t begin = mesh.face_vertices.size();
         for (size_t i = 0; i < roles.size(); ++i) {
@@ -672,15 +695,16 @@ Mesh assemble(PlyData&& data, Diagnostics& diag) {
 }
 
 template <class Source>
-Mesh read_body(const Header& header, Source& src, const MeshReadOptions& options, Diagnostics& diag) {
+Mesh read_body(const Header& header, Source& src, size_t size, const MeshReadOptions& options, Diagnostics& diag) {
     PlyData data;
     DropWarnings drops(diag);
+    BodyProgress progress(options.progress, header.body_offset, size);
     for (const Element& e : header.elements)
         if (e.name == "vertex") data.vertex_count = e.count;
     if (data.vertex_count > UINT32_MAX) fail(options, fmt::format("{} vertices are more than meshtex holds", data.vertex_count));
     for (const Element& e : header.elements) {
-        if (e.name == "vertex") read_vertices(e, src, data, drops, options);
-        else if (e.name == "face") read_faces(e, src, data, drops, options);
+        if (e.name == "vertex") read_vertices(e, src, data, drops, options, progress);
+        else if (e.name == "face") read_faces(e, src, data, drops, options, progress);
         else {
             drops.element(e);
             src.skip_records(e);
@@ -698,15 +722,15 @@ Mesh read_ply(std::string_view bytes, const MeshReadOptions& options, Diagnostic
     switch (header.encoding) {
         case Encoding::Ascii: {
             AsciiSource src(bytes, header.body_offset, header.body_line, options);
-            return read_body(header, src, options, diag);
+            return read_body(header, src, bytes.size(), options, diag);
         }
         case Encoding::BinaryLittleEndian: {
             BinarySource<std::endian::native != std::endian::little> src(bytes, header.body_offset, options);
-            return read_body(header, src, options, diag);
+            return read_body(header, src, bytes.size(), options, diag);
         }
         case Encoding::BinaryBigEndian: {
             BinarySource<std::endian::native != std::endian::big> src(bytes, header.body_offset, options);
-            return read_body(header, src, options, diag);
+            return read_body(header, src, bytes.size(), options, diag);
         }
     }
     return {};

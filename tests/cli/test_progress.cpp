@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -43,6 +45,7 @@ TEST(ProgressBarLine, EstimatesInMinutesAndHours) {
 
 TEST(ProgressBarLine, UnknownTotalShowsTheCount) {
     EXPECT_EQ(cli::progress_bar_line("meshtex-info", "read", 65536, 0, 2, 80), "meshtex-info: read 65536 2s");
+    EXPECT_EQ(cli::progress_bar_line("meshtex-convert", "encode", 0, 0, 3, 80), "meshtex-convert: encode 3s");
 }
 
 TEST(ProgressJsonLine, HasTheDocumentedFields) {
@@ -140,6 +143,21 @@ TEST(Progress, WarningsClearTheBarAndRedrawIt) {
                   "meshtex-test: warning: a.obj: something was dropped");
     }
     EXPECT_EQ(text.substr(text.size() - 4), "\r\033[K");   // cleared at the end
+}
+
+TEST(Progress, BarShowsTheTimeOfWorkThatCountsNothing) {
+    // A library call that reports nothing for 1.3 s: the bar appears after
+    // half a second and its time moves on, then it is cleared.
+    const std::string text = stderr_of({"meshtex-test", "--progress"}, [](cli::Program& program) {
+        cli::Progress progress(program, "encode");
+        std::this_thread::sleep_for(std::chrono::milliseconds(1300));
+    });
+    EXPECT_NE(text.find("\rmeshtex-test: encode 1s\033[K"), std::string::npos) << text;
+    // Redrawn about ten times a second from 0.5 s on, with nothing counted.
+    const size_t draws = size_t(std::count(text.begin(), text.end(), '\r')) - 1;   // the last clears
+    EXPECT_GE(draws, 2u) << text;   // (fewer than eight on a loaded machine)
+    EXPECT_LE(draws, 12u) << text;
+    EXPECT_EQ(text.substr(text.size() - 4), "\r\033[K");
 }
 
 TEST(Progress, FlagTakesItsValueOnlyAfterEquals) {

@@ -11,6 +11,7 @@
 #include <meshtex/io.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <functional>
 #include <initializer_list>
 #include <map>
@@ -20,6 +21,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -83,10 +85,12 @@ enum class ProgressMode {
 // second and redrawn at most ten times a second, with the stage, the
 // percentage and an estimate of the time left, cleared when the stage ends;
 // or JSON lines, at the start, at most ten a second, and at the end with
-// fraction 1. Only the outermost Progress alive reports (a file read inside
-// meshtex-check's "check" stage does not). Diagnostics the Program prints
-// meanwhile clear the bar, print their line and redraw it. All members are
-// thread-safe.
+// fraction 1. A bar is also redrawn while nothing is counted, so a stage
+// spent inside a library that reports nothing (Draco's encoder, OpenMesh's
+// reader) still shows its name and the time it has taken. Only the
+// outermost Progress alive reports (a file read inside meshtex-check's
+// "check" stage does not). Diagnostics the Program prints meanwhile clear
+// the bar, print their line and redraw it. All members are thread-safe.
 class Progress {
 public:
     Progress(Program& program, std::string stage, size_t total = 0, std::string file = {});
@@ -103,6 +107,7 @@ public:
 
 private:
     friend class Program;
+    void tick(std::stop_token stop);
     void update_locked(bool final);
     void draw_locked();
     void clear_locked();
@@ -115,6 +120,8 @@ private:
     size_t printed_done_ = 0, printed_total_ = 0;
     std::chrono::steady_clock::time_point start_, last_;
     Progress* outer_ = nullptr;
+    std::condition_variable_any tick_;
+    std::jthread ticker_;   // redraws the bar (Bar mode only)
 };
 
 // The bar's line for a terminal `width` columns wide, without "\r":

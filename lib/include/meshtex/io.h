@@ -85,7 +85,8 @@ struct MeshReadOptions {
     // Error(Unsupported), and images and .mtl files are not loaded (images
     // keep their uri only, an OBJ's materials are dropped with a warning).
     std::function<std::string(const std::string& uri)> load_resource;
-    // Progress in bytes parsed (OBJ; other readers report the end only).
+    // Progress in bytes parsed (OBJ, PLY and OM; the other readers report
+    // the end only, and a program shows their time while they run).
     ProgressSink progress{};
 };
 
@@ -189,14 +190,16 @@ MeshFiles write_mesh_files(const Mesh& mesh, MeshFormat format, const MeshWriteO
 // The largest position and UV differences between two meshes with the same
 // corners in the same order (or, when faces were reordered, matched by
 // nearest corner): used to report Draco's quantization error. The UV
-// difference is the largest over the UV sets both meshes have.
+// difference is the largest over the UV sets both meshes have. `progress`
+// counts corners grouped and positions matched (a few seconds for millions
+// of faces); meshes of the same corners take one step.
 struct MeshDifference {
     double max_position_error = 0;
     double max_uv_error = 0;
     double max_normal_error = 0;
     bool topology_matches = false;
 };
-MeshDifference compare_meshes(const Mesh& reference, const Mesh& other);
+MeshDifference compare_meshes(const Mesh& reference, const Mesh& other, const ProgressSink& progress = {});
 
 // ---------------------------------------------------------------------------
 // Packing a finished asset (meshtex-pack): images as glTF holds them, and
