@@ -30,10 +30,10 @@ inline int find_texel(const uint64_t* row, int x, int width, bool set) {
 struct Footprint {
     int width = 0, height = 0, words = 0;   // words per row
     std::vector<uint64_t> bits;              // row-major, `words` per row
-    // Per row, its longest run of set texels [core_first, core_end): a texel
-    // taken anywhere under it rules out a whole range of placements at once.
+    // Per row, its longest run of set texels [core_first, core_end): a row
+    // of the square with a shorter free run rules the placement out.
     std::vector<int> core_first, core_end;
-    std::vector<int> core_order;             // rows by decreasing core length (ties: lower row)
+    std::vector<int> row_order;              // every row once, spread out (the order placements are tested in)
     // Every run of set texels, row by row: row j's are [row_runs[j], row_runs[j + 1]).
     std::vector<int> run_first, run_end, row_runs;
     size_t texels = 0;                       // set bits
@@ -58,8 +58,9 @@ public:
 
     // The lowest row, then leftmost column, at which `f` lies inside the
     // square without taking a taken texel, with y + f.height <= max_top;
-    // nullopt when there is none. Cost: per candidate row, about one word
-    // operation per run of taken texels it meets.
+    // nullopt when there is none. Cost: per candidate row, the rows of the
+    // footprint tested until one rules out every column (rows spread out,
+    // usually a few), each a few word operations per taken run it meets.
     std::optional<std::pair<int, int>> first_fit(const Footprint& f, int max_top) const;   // (x, y)
 
     // Marks the footprint's texels taken at (x, y); it must fit there.
@@ -69,12 +70,14 @@ public:
 
 private:
     const uint64_t* row(int y) const { return bits_.data() + size_t(y) * size_t(stride_); }
+    void keep_free_run(uint64_t* mask, int lo, int hi, int y, int first, int end) const;
     int size_ = 0, stride_ = 0;   // words per row, one more than the square needs, left 0
     std::vector<uint64_t> bits_;
     size_t free_ = 0;
     // Per row, its longest run of free texels: a row with less than a
     // footprint row's core rules out a placement without a word test.
     std::vector<int> longest_free_;
+    std::vector<std::vector<int>> taken_runs_;   // per row, its runs of taken texels: first, end, first, end, ...
 };
 
 }  // namespace meshtex::uv

@@ -2,25 +2,34 @@
 #include "atlas_bitmap.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace meshtex::uv {
 
 namespace {
 
-// Row span of segment pq clipped to the column slab [x0, x1]: widens [lo, hi].
+// Column span of segment pq clipped to the row slab [y0, y1]: widens [lo, hi].
 // A triangle's part in a slab is convex, so the spans of its three sides
-// bound exactly the rows it touches there.
-void clip_to_slab(Vec2 p, Vec2 q, double x0, double x1, double& lo, double& hi) {
-    if (p.x > q.x) std::swap(p, q);
-    const double a = std::max(p.x, x0), b = std::min(q.x, x1);
+// bound exactly the columns it touches there.
+void clip_to_slab(Vec2 p, Vec2 q, double y0, double y1, double& lo, double& hi) {
+    if (p.y > q.y) std::swap(p, q);
+    const double a = std::max(p.y, y0), b = std::min(q.y, y1);
     if (a > b) return;
-    if (q.x == p.x) {
-        lo = std::min({lo, p.y, q.y}), hi = std::max({hi, p.y, q.y});
+    if (q.y == p.y) {
+        lo = std::min({lo, p.x, q.x}), hi = std::max({hi, p.x, q.x});
         return;
     }
-    const double ya = p.y + (q.y - p.y) * (a - p.x) / (q.x - p.x), yb = p.y + (q.y - p.y) * (b - p.x) / (q.x - p.x);
-    lo = std::min({lo, ya, yb}), hi = std::max({hi, ya, yb});
+    const double xa = p.x + (q.x - p.x) * (a - p.y) / (q.y - p.y), xb = p.x + (q.x - p.x) * (b - p.y) / (q.y - p.y);
+    lo = std::min({lo, xa, xb}), hi = std::max({hi, xa, xb});
+}
+
+// Sets bits [first, last] of a row.
+void set_span(uint64_t* row, int first, int last) {
+    for (int w = first >> 6; w <= last >> 6; ++w) {
+        const int a = std::max(first - 64 * w, 0), b = std::min(last - 64 * w, 63);
+        row[w] |= (b == 63 ? ~uint64_t(0) : (uint64_t(1) << (b + 1)) - 1) & (~uint64_t(0) << a);
+    }
 }
 
 // Row bits shifted by `s` texels towards higher x, ORed into themselves.
@@ -35,7 +44,8 @@ void or_shifted(uint64_t* row, int words, int s) {
 
 // Cell (c, r) is set (at texel (c, r) of the footprint, before dilation)
 // when a triangle meets the closed square [c, c + 1] x [r, r + 1] (a point
-// on a texel line counts for the lower one).
+// on a texel line counts for the left one). Row by row, each row's span set
+// a word at a time: the cost follows the rows and words, not the texels.
 // Not shared with raster's conservative pass: that keeps only squares of positive overlap area.
 void set_touched(Footprint& f, const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int columns,
                  int rows) {
@@ -43,21 +53,18 @@ void set_touched(Footprint& f, const std::vector<Vec2>& q, const std::vector<uin
     for (uint32_t n : face_sizes) {
         for (uint32_t k = 1; k + 1 < n; ++k) {
             const Vec2 t[3] = {q[first], q[first + k], q[first + k + 1]};
-            const int c0 = int(std::floor(std::min({t[0].x, t[1].x, t[2].x})));
-            const int c1 = std::min(columns - 1, int(std::floor(std::max({t[0].x, t[1].x, t[2].x}))));
-            for (int c = std::max(c0, 0); c <= c1; ++c) {
+            const int r0 = int(std::floor(std::min({t[0].y, t[1].y, t[2].y})));
+            const int r1 = std::min(rows - 1, int(std::floor(std::max({t[0].y, t[1].y, t[2].y}))));
+            for (int r = std::max(r0, 0); r <= r1; ++r) {
                 double lo = HUGE_VAL, hi = -HUGE_VAL;
-                if (c0 == c1)   // inside one column, as most triangles of a dense mesh: no clipping
-                    lo = std::min({t[0].y, t[1].y, t[2].y}), hi = std::max({t[0].y, t[1].y, t[2].y});
+                if (r0 == r1)   // inside one row, as most triangles of a dense mesh: no clipping
+                    lo = std::min({t[0].x, t[1].x, t[2].x}), hi = std::max({t[0].x, t[1].x, t[2].x});
                 else
-                    for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], c, c + 1, lo, hi);
+                    for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], r, r + 1, lo, hi);
                 if (lo > hi) continue;
-                const int r0 = std::clamp(int(std::floor(lo)), 0, rows - 1);
-                const int r1 = std::clamp(int(std::ceil(hi)) - 1, r0, rows - 1);
-                for (int r = r0; r <= r1; ++r) {
-                    uint64_t* row = f.bits.data() + size_t(r) * f.words;
-                    row[c >> 6] |= uint64_t(1) << (c & 63);
-                }
+                const int c0 = std::clamp(int(std::floor(lo)), 0, columns - 1);
+                const int c1 = std::clamp(int(std::ceil(hi)) - 1, c0, columns - 1);
+                set_span(f.bits.data() + size_t(r) * f.words, c0, c1);
             }
         }
         first += n;
@@ -109,11 +116,16 @@ Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t
         }
         f.row_runs.push_back(int(f.run_first.size()));
     }
-    f.core_order.resize(f.height);
-    for (int y = 0; y < f.height; ++y) f.core_order[y] = y;
-    std::stable_sort(f.core_order.begin(), f.core_order.end(), [&](int a, int b) {
-        return f.core_end[a] - f.core_first[a] > f.core_end[b] - f.core_first[b];
-    });
+    // Rows spread out: both ends, the middle, the quarters, the eighths, ...
+    // A candidate place that meets taken texels usually meets them in a part
+    // of the footprint, and neighbouring rows tell little more than one.
+    std::vector<bool> listed(f.height, false);
+    auto list = [&](int j) {
+        if (!listed[j]) listed[j] = true, f.row_order.push_back(j);
+    };
+    list(0), list(f.height - 1);
+    for (int step = int(std::bit_floor(unsigned(f.height))); step >= 1; step /= 2)
+        for (int j = 0; j < f.height; j += step) list(j);
     return f;
 }
 
