@@ -91,8 +91,18 @@ ChartCheck check_chart(const AtlasSurface& surface, const AtlasChart& chart, con
 // largest that fits) and places their padded texel footprints on an
 // occupancy bitmap of the resolution square (atlas_bitmap.h).
 // Rewrites chart.uv in [0, 1]^2. Returns the texels per normalised unit
-// used; throws Error(Usage) when a given density does not fit.
+// used; throws Error(Usage) when a given density does not fit. The scale
+// search (texels_per_unit 0) is a bisection of 12 halvings below the bound
+// at which the charts' area fills the square; PackSearch::FromGuess (the
+// default) starts it at 3/4 of the bound, PackSearch::Plain at 1/2 (kept
+// for tests that compare the two). `trials`, when given, receives the work
+// done: the trial scales (each rasterises every chart in 4 turns) and the
+// strategy layouts tried.
+enum class PackSearch { FromGuess, Plain };
+struct PackTrials {
+    size_t scales = 0, placements = 0;
+};
 double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolution, int padding,
-                   double texels_per_unit);
+                   double texels_per_unit, PackSearch search = PackSearch::FromGuess, PackTrials* trials = nullptr);
 
 }  // namespace meshtex::uv

@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
+#include <atomic>
+#include <functional>
 #include <numbers>
 #include <numeric>
 #include <tuple>
@@ -156,9 +158,10 @@ enum class Rest { Top, Bottom };
 // Places the charts in `order`, each at its first fit (lowest, then
 // leftmost) in the quarter turn whose top (or bottom) is lowest (ties:
 // leftmost, then fewest turns). False as soon as one finds no room, or the
-// fewest texels the charts left could take exceed the free ones.
+// fewest texels the charts left could take exceed the free ones, or `stop`
+// says the result is no longer wanted (checked between charts).
 bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order, Rest rest, int resolution,
-               std::vector<Placement>& placed) {
+               std::vector<Placement>& placed, const std::function<bool()>& stop) {
     std::vector<size_t> still_needed(order.size() + 1, 0);
     for (size_t k = order.size(); k-- > 0;) {
         size_t least = SIZE_MAX;
@@ -167,7 +170,7 @@ bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order,
     }
     Occupancy atlas(resolution);
     for (size_t k = 0; k < order.size(); ++k) {
-        if (still_needed[k] > atlas.free_texels()) return false;
+        if (still_needed[k] > atlas.free_texels() || stop()) return false;
         const uint32_t i = order[k];
         Placement best;
         int best_row = INT32_MAX;
@@ -202,12 +205,12 @@ std::vector<uint32_t> decreasing(const std::vector<double>& key) {
     return order;
 }
 
-}  // namespace
-
 constexpr int kBisectionSteps = 12;
 
+}  // namespace
+
 double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolution, int padding,
-                   double texels_per_unit) {
+                   double texels_per_unit, PackSearch search, PackTrials* trials) {
     const size_t n = charts.size();
     std::vector<std::array<std::vector<Vec2>, 4>> turns(n);
     std::vector<std::vector<uint32_t>> sizes(n);
@@ -232,45 +235,88 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
     const std::array<std::vector<uint32_t>, 2> orders{decreasing(box_area), decreasing(box_perimeter)};
     const std::array<std::pair<const std::vector<uint32_t>*, Rest>, 3> strategies{
         {{&orders[0], Rest::Top}, {&orders[1], Rest::Top}, {&orders[0], Rest::Bottom}}};
-    std::vector<Placement> placed(n);
-    auto fits = [&](double scale) {
+    PackTrials count;
+    // The placement of the first strategy (in their order) that fits at
+    // `scale`, or nullopt. The strategies run in parallel, each given up once
+    // an earlier one has fitted; the first that fits is the same whatever
+    // ran beside it, so the thread count changes nothing.
+    auto fits = [&](double scale) -> std::optional<std::vector<Placement>> {
+        ++count.scales;
         const Footprints footprints = footprints_at(scale, charts, turns, sizes, padding, resolution);
-        for (const auto& [order, rest] : strategies)
-            if (place_all(footprints, *order, rest, resolution, placed)) return true;
-        return false;
+        std::array<std::vector<Placement>, 3> placed;
+        std::atomic<size_t> first{strategies.size()};
+        std::atomic<size_t> tried{0};
+        parallel_for(strategies.size(), 1, [&](size_t k, size_t) {
+            if (first.load() < k) return;
+            ++tried;
+            placed[k].resize(n);
+            const auto& [order, rest] = strategies[k];
+            if (place_all(footprints, *order, rest, resolution, placed[k], [&] { return first.load() < k; })) {
+                size_t seen = first.load();
+                while (k < seen && !first.compare_exchange_weak(seen, k)) {}
+            }
+        });
+        count.placements += tried.load();
+        if (first.load() == strategies.size()) return std::nullopt;
+        return std::move(placed[first.load()]);
     };
+    std::optional<std::vector<Placement>> placed;
     double scale = texels_per_unit;
     if (scale > 0) {
-        if (!fits(scale))
+        placed = fits(scale);
+        if (!placed)
             throw Error(ExitStatus::Usage, "",
                         fmt::format("the charts do not fit a {0}x{0} atlas at this uv::AtlasOptions::texel_density",
                                     resolution))
                 .naming({"uv::AtlasOptions::texel_density"});
     } else {
         // Bisection between a scale that fits and one at which the charts'
-        // area alone exceeds the square; 12 steps leave 2^-12 of the scale,
-        // at most 0.05 points of utilisation.
+        // area alone exceeds the square; 12 halvings leave 2^-12 of the
+        // scale, at most 0.05 points of utilisation.
         // The bound is rounded to 1/64 octave so the trial scales, and with
         // them every discrete decision, are the same for a scaled or moved
         // copy of the mesh whose normalised areas differ in the last bits.
         double lo = 0, hi = area > 0 ? resolution / std::sqrt(area) : 1;
         hi = std::exp2(std::ceil(std::log2(hi) * 64) / 64);
-        if (!fits(lo))
-            throw Error(ExitStatus::Usage, "",
-                        fmt::format("{0} charts with {1} texels of padding do not fit a {2}x{2} atlas", n, padding,
-                                    resolution));
-        for (int step = 0; step < kBisectionSteps; ++step) {
-            const double mid = 0.5 * (lo + hi);
-            (fits(mid) ? lo : hi) = mid;
+        int halvings = 0;
+        auto trial = [&](double at) {
+            if (std::optional<std::vector<Placement>> p = fits(at)) {
+                placed = std::move(p), lo = at;
+                return true;
+            }
+            hi = at;
+            return false;
+        };
+        if (search == PackSearch::FromGuess) {
+            // The charts of a mesh pack at 0.7 to 0.85 of the bound (bunny,
+            // kitten, spot, teapot): the first trial is at 3/4, where plain
+            // bisection's second is. When it fits, the interval is the one
+            // two halvings leave when 1/2 fits (always so far) and the trial
+            // at 1/2, as costly as a layout of every chart, is saved; when it
+            // does not, 1/2 is next, as in plain bisection.
+            const double half = 0.5 * (lo + hi), three_quarters = 0.5 * (half + hi);
+            if (trial(three_quarters))
+                halvings = 2;
+            else
+                halvings = trial(half) ? 2 : 1;
+        }
+        for (; halvings < kBisectionSteps; ++halvings) trial(0.5 * (lo + hi));
+        if (!placed) {
+            placed = fits(0);
+            if (!placed)
+                throw Error(ExitStatus::Usage, "",
+                            fmt::format("{0} charts with {1} texels of padding do not fit a {2}x{2} atlas", n,
+                                        padding, resolution));
         }
         scale = lo;
-        fits(scale);
     }
+    if (trials) *trials = count;
     const double r = resolution;
     for (size_t i = 0; i < n; ++i) {
         const double s = charts[i].degenerate ? 1 : scale;
-        charts[i].uv = turns[i][placed[i].turns];
-        for (Vec2& p : charts[i].uv) p = {(placed[i].x + padding + p.x * s) / r, (placed[i].y + padding + p.y * s) / r};
+        const Placement& at = (*placed)[i];
+        charts[i].uv = turns[i][at.turns];
+        for (Vec2& p : charts[i].uv) p = {(at.x + padding + p.x * s) / r, (at.y + padding + p.y * s) / r};
     }
     return scale;
 }
