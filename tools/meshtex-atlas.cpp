@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
         report.set("/atlas/stretch_splits", result.stretch_splits);
         report.set("/atlas/degenerate_faces", result.degenerate_faces);
         for (const auto& [stage, seconds] : result.stage_seconds) report.set("/atlas/seconds/" + stage, seconds);
+        for (const auto& [stage, seconds] : result.stage_cpu_seconds) report.set("/atlas/cpu_seconds/" + stage, seconds);
         report.set("/counts/vertices", mesh.vertex_count());
         report.set("/counts/faces", mesh.face_count());
         if (!result.valid())

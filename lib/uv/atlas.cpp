@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <ctime>
 #include <numbers>
 
 namespace meshtex::uv {
@@ -164,10 +165,14 @@ AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::strin
                     "the mesh already has UVs; pass uv::AtlasOptions::replace to overwrite them")
             .naming({"uv::AtlasOptions::replace"});
     AtlasResult result;
-    auto lap = [&, start = Clock::now()](const char* stage) mutable {
+    // Wall and process CPU time (all threads) per stage: CPU over wall is
+    // the stage's parallel speed-up.
+    auto lap = [&, start = Clock::now(), cpu_start = std::clock()](const char* stage) mutable {
         const auto now = Clock::now();
+        const std::clock_t cpu = std::clock();
         result.stage_seconds.emplace_back(stage, std::chrono::duration<double>(now - start).count());
-        start = now;
+        result.stage_cpu_seconds.emplace_back(stage, double(cpu - cpu_start) / CLOCKS_PER_SEC);
+        start = now, cpu_start = cpu;
     };
     const size_t faces = mesh.face_count();
     ProgressCounter progress(options.progress, 10 * faces);

@@ -238,6 +238,7 @@ struct AtlasResult {
     size_t overlapping_texels = 0;     // raster test at `resolution`
     size_t bad_angle_vertices = 0;     // chart-boundary vertices with UV angle sum over 2 pi
     std::vector<std::pair<std::string, double>> stage_seconds;   // wall time: segment, flatten, pack, validate
+    std::vector<std::pair<std::string, double>> stage_cpu_seconds;   // the same stages' process CPU time
     bool valid() const { return flipped == 0 && overlapping_texels == 0 && bad_angle_vertices == 0; }
 };
 
@@ -251,9 +252,10 @@ struct AtlasResult {
 // does not depend on the thread count. Cost: near-linear in the faces for
 // segmentation; LSCM solves one sparse system (LDLT) per chart and retry;
 // packing rasterizes every chart in 4 turns and, per chart, scans the rows
-// of the square with about one word operation per run of taken texels met,
-// per trial scale and strategy (up to three orders), with 14 trial scales
-// when the density is not given.
+// of the square, every column of a row at once, with a few word operations
+// per run of taken texels met, per trial scale and strategy (up to three
+// orders, run in parallel), with 11 trial scales when the density is not
+// given.
 AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::string& name);
 
 }  // namespace meshtex::uv
