@@ -7,6 +7,7 @@
 #include <meshtex/core.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <optional>
@@ -48,8 +49,13 @@ struct Footprint {
 // (the square's side) has no texels and size limit + 1: it fits nowhere,
 // and a density far too large for the square costs nothing. Cost
 // O(triangles + width * height * log(padding) / 64).
+// `outline`, when not empty, is the chart's boundary as sides (pairs of
+// indices into q) of an embedded chart: one whose triangles do not overlap
+// or flip (a validated multi-face chart), so their union is what the
+// outline encloses. The same cells come from the outline and the crossings
+// of row centre lines with it, in O(outline * rows) instead of O(triangles).
 Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding,
-                          int limit);
+                          int limit, const std::vector<std::array<uint32_t, 2>>& outline = {});
 
 // The taken texels of a `size` square.
 class Occupancy {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <utility>
 
 namespace meshtex::uv {
 
@@ -32,53 +33,114 @@ void set_span(uint64_t* row, int first, int last) {
     }
 }
 
-// Row bits shifted by `s` texels towards higher x, ORed into themselves.
-void or_shifted(uint64_t* row, int words, int s) {
-    const int whole = s >> 6, part = s & 63;
-    for (int k = words - 1; k >= whole; --k) {
-        uint64_t v = row[k - whole] << part;
-        if (part != 0 && k - whole - 1 >= 0) v |= row[k - whole - 1] >> (64 - part);
-        row[k] |= v;
-    }
-}
-
-// Cell (c, r) is set (at texel (c, r) of the footprint, before dilation)
-// when a triangle meets the closed square [c, c + 1] x [r, r + 1] (a point
-// on a texel line counts for the left one). Row by row, each row's span set
-// a word at a time: the cost follows the rows and words, not the texels.
+// The cells of a chart in a footprint: cell (c, r) is set when the chart
+// meets the closed square [c, c + 1] x [r, r + 1] (a point on a texel line
+// counts for the left one). Each row's span is set a word at a time and
+// already widened by 2 * padding to the right (the dilation in x), so the
+// cost follows the rows and words, not the texels.
 // Not shared with raster's conservative pass: that keeps only squares of positive overlap area.
-void set_touched(Footprint& f, const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int columns,
-                 int rows) {
-    uint32_t first = 0;
-    for (uint32_t n : face_sizes) {
-        for (uint32_t k = 1; k + 1 < n; ++k) {
-            const Vec2 t[3] = {q[first], q[first + k], q[first + k + 1]};
-            const int r0 = int(std::floor(std::min({t[0].y, t[1].y, t[2].y})));
-            const int r1 = std::min(rows - 1, int(std::floor(std::max({t[0].y, t[1].y, t[2].y}))));
-            for (int r = std::max(r0, 0); r <= r1; ++r) {
-                double lo = HUGE_VAL, hi = -HUGE_VAL;
-                if (r0 == r1)   // inside one row, as most triangles of a dense mesh: no clipping
-                    lo = std::min({t[0].x, t[1].x, t[2].x}), hi = std::max({t[0].x, t[1].x, t[2].x});
-                else
-                    for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], r, r + 1, lo, hi);
-                if (lo > hi) continue;
-                const int c0 = std::clamp(int(std::floor(lo)), 0, columns - 1);
-                const int c1 = std::clamp(int(std::ceil(hi)) - 1, c0, columns - 1);
-                set_span(f.bits.data() + size_t(r) * f.words, c0, c1);
-            }
+struct Cells {
+    Footprint& f;
+    int columns, rows, spread;   // spread: 2 * padding
+
+    void span(int r, double lo, double hi) {
+        const int c0 = std::clamp(int(std::floor(lo)), 0, columns - 1);
+        const int c1 = std::clamp(int(std::ceil(hi)) - 1, c0, columns - 1);
+        set_span(f.bits.data() + size_t(r) * f.words, c0, c1 + spread);
+    }
+
+    void triangle(const Vec2 (&t)[3]) {
+        const int r0 = int(std::floor(std::min({t[0].y, t[1].y, t[2].y})));
+        const int r1 = std::min(rows - 1, int(std::floor(std::max({t[0].y, t[1].y, t[2].y}))));
+        for (int r = std::max(r0, 0); r <= r1; ++r) {
+            double lo = HUGE_VAL, hi = -HUGE_VAL;
+            if (r0 == r1)   // inside one row, as most triangles of a dense mesh: no clipping
+                lo = std::min({t[0].x, t[1].x, t[2].x}), hi = std::max({t[0].x, t[1].x, t[2].x});
+            else
+                for (int e = 0; e < 3; ++e) clip_to_slab(t[e], t[(e + 1) % 3], r, r + 1, lo, hi);
+            if (lo <= hi) span(r, lo, hi);
         }
-        first += n;
+    }
+
+    // The same cells as the triangle {p, e, e}, with one clip per row.
+    void segment(Vec2 p, Vec2 e) {
+        const int r0 = int(std::floor(std::min(p.y, e.y)));
+        const int r1 = std::min(rows - 1, int(std::floor(std::max(p.y, e.y))));
+        for (int r = std::max(r0, 0); r <= r1; ++r) {
+            double lo = std::min(p.x, e.x), hi = std::max(p.x, e.x);
+            if (r0 != r1) {
+                lo = HUGE_VAL, hi = -HUGE_VAL;
+                clip_to_slab(p, e, r, r + 1, lo, hi);
+                if (e.y >= r && e.y <= r + 1) lo = std::min(lo, e.x), hi = std::max(hi, e.x);
+            }
+            if (lo <= hi) span(r, lo, hi);
+        }
+    }
+
+    // Every fan triangle of every face.
+    void faces(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes) {
+        uint32_t first = 0;
+        for (uint32_t n : face_sizes) {
+            for (uint32_t k = 1; k + 1 < n; ++k) triangle({q[first], q[first + k], q[first + k + 1]});
+            first += n;
+        }
+    }
+
+    // The same cells from the outline of an embedded chart: a cell the
+    // outline does not touch lies wholly inside or wholly outside the
+    // triangles' union, and is inside when its centre line is (even-odd
+    // crossings of the outline with the line y = r + 1/2). Cost O(outline
+    // sides * rows they span), however many triangles lie inside.
+    void outline(const std::vector<Vec2>& q, const std::vector<std::array<uint32_t, 2>>& sides);
+};
+
+void Cells::outline(const std::vector<Vec2>& q, const std::vector<std::array<uint32_t, 2>>& sides) {
+    // Rows whose centre line a side crosses: [first, end), half-open in y
+    // so a vertex on a centre line is counted once.
+    auto crossed = [&](Vec2 p, Vec2 e) {
+        const double lo = std::min(p.y, e.y), hi = std::max(p.y, e.y);
+        const int first = std::max(0, int(std::ceil(lo - 0.5)));
+        const int end = std::min(rows, int(std::ceil(hi - 0.5)));
+        return std::pair{first, p.y == e.y ? first : std::max(first, end)};
+    };
+    // Crossings bucketed by row: counted, then placed (x per row, sorted).
+    std::vector<int> start(rows + 1, 0);
+    for (const auto& [a, b] : sides) {
+        segment(q[a], q[b]);
+        const auto [first, end] = crossed(q[a], q[b]);
+        for (int r = first; r < end; ++r) ++start[r + 1];
+    }
+    for (int r = 0; r < rows; ++r) start[r + 1] += start[r];
+    std::vector<double> x(start[rows]);
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (const auto& [a, b] : sides) {
+        const Vec2 p = q[a], e = q[b];
+        const auto [first, end] = crossed(p, e);
+        for (int r = first; r < end; ++r) x[next[r]++] = p.x + (r + 0.5 - p.y) * (e.x - p.x) / (e.y - p.y);
+    }
+    // A centre-line interval [x0, x1]: the cells under it (the outline's
+    // own cells at its ends are set already).
+    auto fill = [&](int r, double x0, double x1) { span(r, x0, std::max(x0, std::floor(x1) + 1)); };
+    for (int r = 0; r < rows; ++r) {
+        const int k = start[r], end = start[r + 1];
+        if (k == end) continue;
+        std::sort(x.begin() + k, x.begin() + end);
+        // Closed loops cross a line an even number of times (the tests above
+        // are exact); an outline that is not one is filled whole, a superset.
+        if ((end - k) % 2 != 0)
+            fill(r, x[k], x[end - 1]);
+        else
+            for (int i = k; i < end; i += 2) fill(r, x[i], x[i + 1]);
     }
 }
 
-// Dilation: each set texel spreads over the next 2 * padding texels in x,
-// then in y, which centres the cells (c, r) at (c + padding, r + padding)
-// with padding texels on every side. By doubling (steps 1, 2, 4, ..., the
-// last clipped): O(log padding) passes over the words.
-void dilate(Footprint& f, int padding) {
+// Dilation in y (x is done as the cells are set): each row ORed into the
+// next 2 * padding, which centres the cells (c, r) at (c + padding,
+// r + padding) with padding texels on every side. By doubling (steps 1, 2,
+// 4, ..., the last clipped): O(log padding) passes over the words.
+void dilate_rows(Footprint& f, int padding) {
     for (int done = 0; done < 2 * padding;) {
         const int step = std::min(done + 1, 2 * padding - done);
-        for (int y = 0; y < f.height; ++y) or_shifted(f.bits.data() + size_t(y) * f.words, f.words, step);
         for (int y = f.height - 1; y >= step; --y)
             for (int k = 0; k < f.words; ++k) f.bits[size_t(y) * f.words + k] |= f.bits[size_t(y - step) * f.words + k];
         done += step;
@@ -88,7 +150,7 @@ void dilate(Footprint& f, int padding) {
 }  // namespace
 
 Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t>& face_sizes, int padding,
-                          int limit) {
+                          int limit, const std::vector<std::array<uint32_t, 2>>& outline) {
     double max_x = 0, max_y = 0;
     for (Vec2 p : q) max_x = std::max(max_x, p.x), max_y = std::max(max_y, p.y);
     Footprint f;
@@ -101,8 +163,12 @@ Footprint chart_footprint(const std::vector<Vec2>& q, const std::vector<uint32_t
     const int columns = int(std::floor(max_x)) + 1, rows = int(std::floor(max_y)) + 1;
     f.width = columns + 2 * padding, f.height = rows + 2 * padding, f.words = (f.width + 63) / 64;
     f.bits.assign(size_t(f.words) * f.height, 0);
-    set_touched(f, q, face_sizes, columns, rows);
-    dilate(f, padding);
+    Cells cells{f, columns, rows, 2 * padding};
+    if (outline.empty())
+        cells.faces(q, face_sizes);
+    else
+        cells.outline(q, outline);
+    dilate_rows(f, padding);
     f.core_first.assign(f.height, 0), f.core_end.assign(f.height, 0);
     f.row_runs.assign(1, 0);
     for (int y = 0; y < f.height; ++y) {

@@ -131,12 +131,45 @@ double uv_area(const std::vector<Vec2>& uv, const std::vector<uint32_t>& face_si
     return 0.5 * doubled;
 }
 
+// The sides of a chart's faces that no other face of it shares (reversed),
+// as pairs of corner indices into chart.uv: the chart's outline, for
+// chart_footprint. Empty (rasterise the triangles) for single faces, which
+// are laid out without the checks that make a chart embedded, and for
+// charts where a side appears twice the same way (not a manifold disk).
+std::vector<std::array<uint32_t, 2>> chart_outline(const AtlasChart& chart, const Mesh& mesh) {
+    if (chart.degenerate || chart.faces.size() < 2) return {};
+    struct Side {
+        uint32_t from, to, corner, next;   // mesh vertices, corner indices
+    };
+    std::vector<Side> sides;
+    uint32_t corner = 0;
+    for (uint32_t f : chart.faces) {
+        const uint32_t begin = mesh.face_begin(f), n = mesh.face_size(f);
+        for (uint32_t k = 0; k < n; ++k)
+            sides.push_back({mesh.face_vertices[begin + k], mesh.face_vertices[begin + (k + 1) % n], corner + k,
+                             corner + (k + 1) % n});
+        corner += n;
+    }
+    auto key = [](const Side& s) { return std::pair{s.from, s.to}; };
+    std::sort(sides.begin(), sides.end(), [&](const Side& a, const Side& b) { return key(a) < key(b); });
+    std::vector<std::array<uint32_t, 2>> outline;
+    for (size_t i = 0; i < sides.size(); ++i) {
+        if (sides[i].from == sides[i].to || (i + 1 < sides.size() && key(sides[i]) == key(sides[i + 1]))) return {};
+        const std::pair reversed{sides[i].to, sides[i].from};
+        const auto it = std::lower_bound(sides.begin(), sides.end(), reversed,
+                                         [&](const Side& s, const std::pair<uint32_t, uint32_t>& k) { return key(s) < k; });
+        if (it == sides.end() || key(*it) != reversed) outline.push_back({sides[i].corner, sides[i].next});
+    }
+    return outline;
+}
+
 // The charts' footprints at one scale, in their four quarter turns. Each is
 // independent of the others, so any thread count gives the same ones.
 using Footprints = std::vector<std::array<Footprint, 4>>;
 Footprints footprints_at(double scale, const std::vector<AtlasChart>& charts,
                          const std::vector<std::array<std::vector<Vec2>, 4>>& turns,
-                         const std::vector<std::vector<uint32_t>>& sizes, int padding, int resolution) {
+                         const std::vector<std::vector<uint32_t>>& sizes,
+                         const std::vector<std::vector<std::array<uint32_t, 2>>>& outlines, int padding, int resolution) {
     Footprints out(charts.size());
     parallel_for(charts.size() * 4, 1, [&](size_t begin, size_t end) {
         for (size_t k = begin; k < end; ++k) {
@@ -145,7 +178,7 @@ Footprints footprints_at(double scale, const std::vector<AtlasChart>& charts,
             const double s = charts[i].degenerate ? 1 : scale;
             std::vector<Vec2> q = turns[i][t];
             for (Vec2& p : q) p = p * s;
-            out[i][t] = chart_footprint(q, sizes[i], padding, resolution);
+            out[i][t] = chart_footprint(q, sizes[i], padding, resolution, outlines[i]);
         }
     });
     return out;
@@ -215,8 +248,10 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
     std::vector<std::array<std::vector<Vec2>, 4>> turns(n);
     std::vector<std::vector<uint32_t>> sizes(n);
     std::vector<double> box_area(n), box_perimeter(n);
+    std::vector<std::vector<std::array<uint32_t, 2>>> outlines(n);
     double area = 0;
     for (size_t i = 0; i < n; ++i) {
+        outlines[i] = chart_outline(charts[i], mesh);
         const Vec2 size = align_chart(charts[i]);
         if (charts[i].degenerate)
             for (Vec2& p : charts[i].uv) p = p * (1 / std::max({size.x, size.y, 1e-300}));
@@ -242,7 +277,7 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
     // ran beside it, so the thread count changes nothing.
     auto fits = [&](double scale) -> std::optional<std::vector<Placement>> {
         ++count.scales;
-        const Footprints footprints = footprints_at(scale, charts, turns, sizes, padding, resolution);
+        const Footprints footprints = footprints_at(scale, charts, turns, sizes, outlines, padding, resolution);
         std::array<std::vector<Placement>, 3> placed;
         std::atomic<size_t> first{strategies.size()};
         std::atomic<size_t> tried{0};
