@@ -1,12 +1,16 @@
 // The raster packer's bitmaps (lib/uv internals) against brute force on
 // random triangles: footprints cover every point of the chart grown by the
-// padding, and the skipping placement search finds exactly the first free
-// place (lowest row, then leftmost) a texel-by-texel scan finds.
+// padding, a footprint from an embedded chart's outline is the one from its
+// triangles, and the placement search finds exactly the first free place
+// (lowest row, then leftmost) a texel-by-texel scan finds.
 #include "../../lib/uv/atlas_bitmap.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <functional>
+#include <numbers>
 #include <random>
 
 using namespace meshtex;
@@ -82,6 +86,69 @@ TEST(AtlasBitmap, FirstFitIsTheFirstFreePlaceOfABruteForceScan) {
                 for (int i = 0; i < f.width; ++i)
                     if (is_set(f, i, j)) taken[size_t(got->second + j) * size + got->first + i] = 1;
         }
+    }
+}
+
+// A jittered n x m grid of quads (as two triangles each) turned by `angle`,
+// scaled by `cell`, minimum at 0, with cells where `keep` is false left out;
+// kept cells must form a disk or an annulus-free shape for its outline to be
+// the boundary below. Triangles as corner triples; the outline from the grid
+// itself (sides of kept cells whose neighbour is not kept), not from the
+// packer's own chart_outline.
+struct Grid {
+    std::vector<Vec2> q;
+    std::vector<uint32_t> sizes;
+    std::vector<std::array<uint32_t, 2>> outline;
+};
+Grid jittered_grid(std::mt19937& rng, int n, int m, double cell, double angle,
+                   const std::function<bool(int, int)>& keep) {
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+    std::vector<Vec2> point((n + 1) * (m + 1));
+    for (int j = 0; j <= m; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const bool inner = i > 0 && i < n && j > 0 && j < m;
+            const Vec2 p{cell * (i + (inner ? jitter(rng) : 0)), cell * (j + (inner ? jitter(rng) : 0))};
+            point[j * (n + 1) + i] = {p.x * std::cos(angle) - p.y * std::sin(angle), p.x * std::sin(angle) + p.y * std::cos(angle)};
+        }
+    Grid g;
+    auto at = [&](int i, int j) { return point[j * (n + 1) + i]; };
+    auto kept = [&](int i, int j) { return i >= 0 && i < n && j >= 0 && j < m && keep(i, j); };
+    for (int j = 0; j < m; ++j)
+        for (int i = 0; i < n; ++i) {
+            if (!kept(i, j)) continue;
+            const uint32_t c = uint32_t(g.q.size());
+            // Corners: (i, j), (i + 1, j), (i + 1, j + 1) and (i, j), (i + 1, j + 1), (i, j + 1).
+            for (Vec2 p : {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1)}) g.q.push_back(p);
+            g.sizes.insert(g.sizes.end(), {3, 3});
+            if (!kept(i, j - 1)) g.outline.push_back({c, c + 1});
+            if (!kept(i + 1, j)) g.outline.push_back({c + 1, c + 2});
+            if (!kept(i, j + 1)) g.outline.push_back({c + 4, c + 5});
+            if (!kept(i - 1, j)) g.outline.push_back({c + 5, c + 3});
+        }
+    Vec2 lo{HUGE_VAL, HUGE_VAL};
+    for (Vec2 p : g.q) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    for (Vec2& p : g.q) p = p - lo;
+    return g;
+}
+
+TEST(AtlasBitmap, FootprintFromTheOutlineIsTheOneFromTheTriangles) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    const std::vector<std::function<bool(int, int)>> shapes{
+        [](int, int) { return true; },                                  // a square
+        [](int i, int j) { return i < 3 || j < 3; },                    // an L
+        [](int i, int j) { return !(i >= 2 && i < 6 && j >= 2); },      // a U (two runs per row)
+        [](int i, int j) { return (i + j) % 4 != 1 || j == 0; },        // a comb
+    };
+    for (int trial = 0; trial < 40; ++trial) {
+        const Grid g = jittered_grid(rng, 8, 8, 0.5 + 12 * u(rng), 2 * std::numbers::pi * u(rng), shapes[trial % 4]);
+        const int padding = trial % 3 * 2;
+        const Footprint a = chart_footprint(g.q, g.sizes, padding, 4096);
+        const Footprint b = chart_footprint(g.q, g.sizes, padding, 4096, g.outline);
+        ASSERT_EQ(a.width, b.width);
+        ASSERT_EQ(a.height, b.height);
+        EXPECT_EQ(a.bits, b.bits) << "trial " << trial;
+        EXPECT_EQ(a.texels, b.texels);
     }
 }
 
