@@ -67,6 +67,12 @@ run_case "render" r.png "render" -- meshtex-render fine.obj --size 128x128
 run_case "render --views" rv.png "render" -- meshtex-render fine.obj --size 64x64 --views 4
 run_case "check" check.txt "check" -- meshtex-check fine.obj other.obj atlas.obj cube.obj bumps.png
 run_case "convert" conv.obj "read parse encode write" -- meshtex-convert fine.obj
+# Draco output is measured once read back; PLY and OM input parse by bytes.
+run_case "convert --measure" conv.drc "encode measure" -- meshtex-convert fine.obj
+meshtex-convert -q fine.obj -o fine.ply && meshtex-convert -q fine.obj -o fine.om || fail "fixture: fine.ply, fine.om"
+run_case "convert ply" conv2.om "parse" -- meshtex-convert fine.ply
+run_case "convert om" conv3.ply "parse" -- meshtex-convert fine.om
+run_case "displace" disp.obj "decode subdivide" -- meshtex-displace atlas.obj --height bumps.png --levels 1
 
 # meshtex-diff writes its report to standard output.
 meshtex-diff fine.obj other.obj --progress=json >/dev/null 2>progress.json
