@@ -26,7 +26,9 @@
 #include <meshtex/edge_map.h>
 #include <meshtex/statistics.h>
 
+#include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace meshtex {
 
@@ -150,22 +152,65 @@ static bool has_repeated_vertex(const uint32_t* vertices, uint32_t n) {
     return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
-// Newell's method: the vector area of a polygon is half the sum of the cross
-// products of consecutive corners, taken relative to the first corner so that
-// far-from-origin meshes keep their precision.
-static double polygon_area(const Mesh& mesh, uint32_t begin, uint32_t end) {
-    Vec3 origin = mesh.positions[mesh.face_vertices[begin]], sum;
-    for (uint32_t c = begin + 1; c + 1 < end; ++c)
-        sum = sum + cross(mesh.positions[mesh.face_vertices[c]] - origin,
-                          mesh.positions[mesh.face_vertices[c + 1]] - origin);
-    return 0.5 * length(sum);
+// Coordinates in units of 2^e, e the exponent of the largest |value| among
+// them: exact (a power of two changes no digit), and at most 2 in size, so
+// the squares and cross products of far or huge meshes (1e308) do not
+// overflow and those of tiny ones (1e-300, denormals) do not underflow.
+// Applied as two factors, since 2^-e alone overflows for denormal values.
+class ExactScale {
+public:
+    explicit ExactScale(double largest) {
+        exponent_ = largest > 0 && std::isfinite(largest) ? std::ilogb(largest) : 0;
+        first_ = std::ldexp(1.0, std::clamp(-exponent_, -1000, 1000));
+        second_ = std::ldexp(1.0, -exponent_ - std::clamp(-exponent_, -1000, 1000));
+    }
+    Vec3 operator()(Vec3 p) const { return p * first_ * second_; }
+    Vec2 operator()(Vec2 p) const { return p * first_ * second_; }
+    // An area measured in scaled units, in the mesh's own: inf or 0 only
+    // when the area itself is beyond double's range.
+    double area(double scaled) const { return std::ldexp(scaled, 2 * exponent_); }
+
+private:
+    int exponent_ = 0;
+    double first_ = 1, second_ = 1;
+};
+
+// |v| without underflow or overflow in the squares: computed in units of
+// the power of two of its largest component (exact), like std::hypot.
+static double exact_length(Vec3 v) {
+    const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(largest > 0) || !std::isfinite(largest)) return largest;
+    const int e = std::ilogb(largest);
+    const Vec3 u{std::ldexp(v.x, -e), std::ldexp(v.y, -e), std::ldexp(v.z, -e)};
+    return std::ldexp(std::sqrt(dot(u, u)), e);
 }
 
-// Shoelace formula over the face's UV corners, counter-clockwise positive.
-static double uv_signed_area(const Mesh& mesh, uint32_t begin, uint32_t end) {
+// Newell's method: the vector area of a polygon is half the sum of the cross
+// products of consecutive corners, taken relative to one corner so that
+// far-from-origin meshes keep their precision: the first, or for a triangle
+// the one between its two shortest sides, whose cross product loses least
+// (a sliver whose short side is 1 and long ones 1e308 keeps its area). In
+// `scale`'s units.
+static double polygon_area(const Mesh& mesh, uint32_t begin, uint32_t end, const ExactScale& scale) {
+    auto corner = [&](uint32_t c) { return scale(mesh.positions[mesh.face_vertices[c]]); };
+    if (end - begin == 3) {
+        const Vec3 p[3] = {corner(begin), corner(begin + 1), corner(begin + 2)};
+        auto opposite = [&](int k) { const Vec3 d = p[(k + 1) % 3] - p[(k + 2) % 3]; return dot(d, d); };
+        const int k = opposite(0) >= opposite(1) && opposite(0) >= opposite(2) ? 0 : opposite(1) >= opposite(2) ? 1 : 2;
+        return 0.5 * exact_length(cross(p[(k + 1) % 3] - p[k], p[(k + 2) % 3] - p[k]));
+    }
+    const Vec3 origin = corner(begin);
+    Vec3 sum;
+    for (uint32_t c = begin + 1; c + 1 < end; ++c) sum = sum + cross(corner(c) - origin, corner(c + 1) - origin);
+    return 0.5 * exact_length(sum);
+}
+
+// Shoelace formula over the face's UV corners, counter-clockwise positive,
+// in `scale`'s units.
+static double uv_signed_area(const Mesh& mesh, uint32_t begin, uint32_t end, const ExactScale& scale) {
     auto uv = [&](uint32_t c) {
         const double* p = mesh.uv.value(mesh.uv.indices[c]);
-        return Vec2{p[0], p[1]};
+        return scale(Vec2{p[0], p[1]});
     };
     Vec2 origin = uv(begin);
     double sum = 0;
@@ -174,28 +219,30 @@ static double uv_signed_area(const Mesh& mesh, uint32_t begin, uint32_t end) {
 }
 
 struct FaceMeasures {
-    double surface_area = 0, uv_area = 0;
+    double surface_area = 0, uv_area = 0;   // in the scales' units
     size_t degenerate = 0, repeated_vertex = 0, flipped_uv = 0, zero_area_uv = 0;
 };
 
 static void measure_faces(const Mesh& mesh, MeshStatistics& s) {
-    auto squared_diagonal = [](double dx, double dy, double dz) { return dx * dx + dy * dy + dz * dz; };
-    Vec3 size = s.bounds.empty() ? Vec3{} : s.bounds.size();
-    double min_area = relative_area_epsilon * squared_diagonal(size.x, size.y, size.z);
-    bool has_uv = mesh.uv.present();
-    double min_uv_area = has_uv ? relative_area_epsilon * squared_diagonal(s.uv_max.x - s.uv_min.x,
-                                                                           s.uv_max.y - s.uv_min.y, 0)
-                                : 0;
+    auto squared_diagonal = [](Vec3 size) { return size.x * size.x + size.y * size.y + size.z * size.z; };
+    const ExactScale scale(largest_coordinate(mesh.positions));
+    const Vec3 size = s.bounds.empty() ? Vec3{} : scale(s.bounds.max) - scale(s.bounds.min);
+    const double min_area = relative_area_epsilon * squared_diagonal(size);
+    const bool has_uv = mesh.uv.present();
+    const ExactScale uv_scale(std::max({std::abs(s.uv_min.x), std::abs(s.uv_min.y), std::abs(s.uv_max.x),
+                                        std::abs(s.uv_max.y)}));
+    const Vec2 uv_size = uv_scale(s.uv_max) - uv_scale(s.uv_min);
+    const double min_uv_area = has_uv ? relative_area_epsilon * squared_diagonal({uv_size.x, uv_size.y, 0}) : 0;
     auto chunk = [&](size_t first, size_t last) {
         FaceMeasures m;
         for (size_t f = first; f < last; ++f) {
             uint32_t begin = mesh.face_offsets[f], end = mesh.face_offsets[f + 1];
-            double area = polygon_area(mesh, begin, end);
+            double area = polygon_area(mesh, begin, end, scale);
             m.surface_area += area;
             m.degenerate += area <= min_area;
             m.repeated_vertex += has_repeated_vertex(&mesh.face_vertices[begin], end - begin);
             if (!has_uv) continue;
-            double uv_area = uv_signed_area(mesh, begin, end);
+            double uv_area = uv_signed_area(mesh, begin, end, uv_scale);
             m.uv_area += std::abs(uv_area);
             bool zero = std::abs(uv_area) <= min_uv_area;
             m.zero_area_uv += zero;
@@ -210,7 +257,7 @@ static void measure_faces(const Mesh& mesh, MeshStatistics& s) {
         return a;
     };
     FaceMeasures m = parallel_reduce(mesh.face_count(), 1 << 14, FaceMeasures{}, chunk, combine);
-    s.surface_area = m.surface_area, s.uv_area = m.uv_area;
+    s.surface_area = scale.area(m.surface_area), s.uv_area = uv_scale.area(m.uv_area);
     s.degenerate_faces = m.degenerate, s.repeated_vertex_faces = m.repeated_vertex;
     s.flipped_uv_faces = m.flipped_uv, s.zero_area_uv_faces = m.zero_area_uv;
 }

@@ -405,5 +405,41 @@ TEST(Statistics, ResultsDoNotDependOnTheThreadCount) {
     set_thread_count(0);
 }
 
+// Issue 21, numbers at the edge: areas and zero-area counts of the same
+// shapes scaled by powers of two, so the expected values are exact: from
+// 2^-1040 (denormal coordinates) through 1 to 2^500, and a triangle reaching
+// 1e308, whose squared coordinates overflow.
+TEST(Statistics, AreasAndZeroAreaCountsDoNotDependOnScale) {
+    // A unit right triangle, a unit square, and a collinear (zero-area) triangle.
+    const Mesh base = make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 0, 0}, {3, 0, 0}},
+                                {{0, 1, 2}, {1, 3, 2}, {0, 4, 5}, {0, 1, 3, 2}});
+    for (int k : {-1040, -600, -300, 0, 300, 500}) {
+        Mesh mesh = base;
+        for (Vec3& p : mesh.positions) p = {std::ldexp(p.x, k), std::ldexp(p.y, k), std::ldexp(p.z, k)};
+        const MeshStatistics s = compute_statistics(mesh);
+        // 0.5 + 0.5 + 0 + 1, times 4^k (0 once that is below double's range).
+        EXPECT_EQ(s.surface_area, std::ldexp(2.0, 2 * k)) << "2^" << k;
+        EXPECT_EQ(s.degenerate_faces, 1u) << "2^" << k;
+    }
+    // Corners at 0, (1, 0, 0) and (1e308, 1e308, 1e308): area |(0, -1e308,
+    // 1e308)| / 2, finite although every square of a coordinate overflows.
+    const MeshStatistics far = compute_statistics(make_mesh({{0, 0, 0}, {1, 0, 0}, {1e308, 1e308, 1e308}}, {{0, 1, 2}}));
+    EXPECT_DOUBLE_EQ(far.surface_area, 1e308 * std::numbers::sqrt2 / 2);
+    // Relative to its bounding box (diagonal 1.7e308) it is a sliver: its area
+    // is 2e-309 of the diagonal squared, below the 1e-12 of a zero-area face.
+    EXPECT_EQ(far.degenerate_faces, 1u);
+}
+
+TEST(Statistics, UvAreaDoesNotDependOnScale) {
+    for (int k : {-1040, 0, 1000}) {
+        Mesh mesh = make_mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}});
+        set_corner_uvs(mesh, {{0, 0}, {std::ldexp(1.0, k), 0}, {0, std::ldexp(1.0, k)}});
+        const MeshStatistics s = compute_statistics(mesh);
+        EXPECT_EQ(s.uv_area, std::ldexp(0.5, 2 * k)) << "2^" << k;
+        EXPECT_EQ(s.zero_area_uv_faces, 0u) << "2^" << k;
+        EXPECT_EQ(s.flipped_uv_faces, 0u) << "2^" << k;
+    }
+}
+
 }  // namespace
 }  // namespace meshtex
