@@ -51,3 +51,8 @@ endif()
 # xatlas, Blender's Smart UV Project).
 add_executable(meshtex-bench-atlas-metrics atlas_metrics.cpp)
 target_link_libraries(meshtex-bench-atlas-metrics PRIVATE meshtex CLI11::CLI11)
+
+# meshtex-render's frames timed in one process as the llvmpipe peer is
+# (tests/bench/render.sh): cold and warm frames, set-up included.
+add_executable(meshtex-bench-render-frames render_frames.cpp)
+target_link_libraries(meshtex-bench-render-frames PRIVATE meshtex meshtex_image CLI11::CLI11)

@@ -16,20 +16,32 @@
 #   apt-get install libgl-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
 # Without them its columns are skipped with a message.
 #
-# Times: meshtex is the "render" stage of meshtex-render's --report (scene
-# set-up, i.e. fan indices, smooth normals and clip transform, the frame's
-# allocation and clear, plus drawing; not reading or writing), median of
-# RUNS runs (one run at 4096x4096); llvmpipe's framebuffer is allocated
-# before its timing starts, so at 4096x4096 meshtex also pays ~270 MB of
-# first-touch page faults that llvmpipe does not;
-# llvmpipe is glClear + glDrawElements + glFinish with the buffers uploaded
-# and the shaders compiled, median of 5 frames (3 at 4096x4096). CPU times
-# are the whole process's, so they include llvmpipe's threads.
+# Times, the same regions on both sides, medians of RUNS processes at every
+# size (FRAMES warm frames in each):
+#   cold   the first frame from mesh and image in memory, set-up included:
+#          meshtex-render's mipmap + render stages (--report); llvmpipe's
+#          vertex arrays, uploads, glGenerateMipmap, shader compile and
+#          link, framebuffer, glClear + draw + glFinish
+#          (tests/bench/render_llvmpipe.cpp);
+#   warm   a later frame in the same process, set-up included on both sides:
+#          build_mipmap + render::render again (meshtex-bench-render-frames,
+#          tests/bench/render_frames.cpp); llvmpipe re-uploads the buffers
+#          and the texture and rebuilds the pyramid (its compiled shaders
+#          and framebuffer stay);
+#   whole  the whole process: meshtex-render against the llvmpipe program
+#          less its warm-frame loops (both read the PLY and PNG and write
+#          the PNG with meshtex's io; llvmpipe also creates its EGL context);
+#   draw   llvmpipe's glClear + draw + glFinish alone, set-up excluded, for
+#          information (meshtex has no such frame).
+# Ratios are peer time over meshtex time (above 1: meshtex faster).
+# CPU times are the whole process's, so they include llvmpipe's threads.
 # Threads: meshtex --threads N; llvmpipe LP_NUM_THREADS=N, its rasterizer
 # threads (vertex processing and binning stay on the calling thread, so
-# "1 thread" llvmpipe can use a little more than one core). The "set-up"
-# row is meshtex's render stage at 8x8: the per-frame cost that does not
-# depend on the size (clip transform, attributes, binning).
+# "1 thread" llvmpipe can use a little more than one core).
+# Error per sampler (at the first size): PSNR of each renderer's image
+# against a 4 x 4 supersampled meshtex-render trilinear frame
+# (--samples 16, box filtered in linear light), the knob's speed against
+# error.
 # Where the images differ (measured: PSNR 60-65 dB for nearest, bilinear
 # and trilinear, 41-47 dB for anisotropic):
 #   every sampler: the max column is mostly a handful of silhouette pixels
@@ -51,6 +63,8 @@
 # These machines are shared and noisy (single runs at 4096x4096 vary by 2x
 # under load): quote ratios, the CPU ratio first. Takes 10 to 12 minutes on
 # a loaded 2-core machine.
+# Environment: SIZES (default "512x512 1920x1080 4096x4096"), THREADS
+# (default "1 2"), FRAMES (default 3).
 # Usage: tests/bench/render.sh [BUILD_DIR] [RUNS]
 set -euo pipefail
 build=${1:-build}
@@ -63,7 +77,7 @@ if [[ ! -f $spot ]]; then
   echo "$spot not found: render benchmark skipped (set MESHTEX_SHARED_DATA)."
   exit 0
 fi
-for tool in meshtex-render meshtex-subdivide meshtex-convert meshtex-diff; do
+for tool in meshtex-render meshtex-subdivide meshtex-convert meshtex-diff meshtex-bench-render-frames; do
   if [[ ! -x $bin/$tool ]]; then
     echo "$bin/$tool not built: render benchmark skipped."
     exit 0
@@ -116,42 +130,69 @@ if [[ ! -x $peer ]]; then
   peer=""
 fi
 
-python3 - "$bin" "$cache" "$work" "$runs" "$peer" <<'PYTHON'
-import json, os, statistics, subprocess, sys
+python3 - "$bin" "$cache" "$work" "$runs" "$peer" "${SIZES:-512x512 1920x1080 4096x4096}" "${THREADS:-1 2}" \
+  "${FRAMES:-3}" <<'PYTHON'
+import json, os, statistics, subprocess, sys, time
 
 bin, cache, work, runs, peer = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5]
+SIZES = [tuple(int(v) for v in s.split("x")) for s in sys.argv[6].split()]
+THREADS = [int(t) for t in sys.argv[7].split()]
+FRAMES = int(sys.argv[8])
 mesh, texture = f"{cache}/spot4.ply", f"{cache}/texture.png"
-SIZES = [(512, 512), (1920, 1080), (4096, 4096)]
 SAMPLERS = ["nearest", "bilinear", "trilinear", "anisotropic"]
-THREADS = [1, 2]
 
 def run(command, env=None):
+    start = time.perf_counter()
     done = subprocess.run(command, capture_output=True, text=True, env=env)
+    wall = time.perf_counter() - start
     if done.returncode not in (0, 1):
         raise RuntimeError(f"{' '.join(command)}: {done.stderr.strip()}")
-    return done.stdout
+    return done.stdout, wall
 
-def meshtex(width, height, sampler, threads, output, repeats):
-    """Median wall and CPU seconds of the render stage, and the triangle count."""
+def fields(line):
+    f = line.split()
+    return {f[i]: f[i + 1] for i in range(0, len(f) - 1, 2) if f[i].endswith("_ms")}, f
+
+def meshtex_render(width, height, sampler, threads, output, extra=()):
+    """Whole-process wall, cold (mipmap + render stages) wall and CPU, triangles."""
     report = f"{work}/render.json"
-    walls, cpus = [], []
-    for _ in range(repeats):
-        run([f"{bin}/meshtex-render", "-q", mesh, "--albedo", texture, "--sampler", sampler, "--size",
-             f"{width}x{height}", "--threads", str(threads), "-o", output, "--report", report])
-        with open(report) as f:
-            d = json.load(f)
-        walls.append(d["stages"]["render"]["wall_seconds"])
-        cpus.append(d["stages"]["render"]["cpu_seconds"])
-    return statistics.median(walls), statistics.median(cpus), d["render"]["triangles"]
+    _, wall = run([f"{bin}/meshtex-render", "-q", mesh, "--albedo", texture, "--sampler", sampler, "--size",
+                   f"{width}x{height}", "--threads", str(threads), "-o", output, "--report", report, *extra])
+    with open(report) as f:
+        d = json.load(f)
+    stages = [d["stages"][k] for k in ("mipmap", "render") if k in d["stages"]]
+    return (wall, sum(s["wall_seconds"] for s in stages), sum(s["cpu_seconds"] for s in stages),
+            d["render"]["triangles"])
+
+def meshtex(width, height, sampler, threads, output):
+    cold, cold_cpu, whole, warm, warm_cpu = [], [], [], [], []
+    for _ in range(runs):
+        w, c, cc, triangles = meshtex_render(width, height, sampler, threads, output)
+        whole.append(w), cold.append(c), cold_cpu.append(cc)
+        out, _ = run([f"{bin}/meshtex-bench-render-frames", "-q", mesh, texture, "-o", f"{work}/frames.png",
+                      "--size", f"{width}x{height}", "--sampler", sampler, "--threads", str(threads),
+                      "--frames", str(FRAMES)])
+        ms, _ = fields(out)
+        warm.append(float(ms["warm_ms"]) / 1e3), warm_cpu.append(float(ms["warm_cpu_ms"]) / 1e3)
+    m = statistics.median
+    return {"cold": m(cold), "cold_cpu": m(cold_cpu), "warm": m(warm), "warm_cpu": m(warm_cpu),
+            "whole": m(whole), "triangles": triangles}
 
 renderer = None
-def llvmpipe(width, height, sampler, threads, output, frames):
+def llvmpipe(width, height, sampler, threads, output, frames=FRAMES, repeats=None):
     global renderer
     env = dict(os.environ, EGL_PLATFORM="surfaceless", GALLIUM_DRIVER="llvmpipe", LP_NUM_THREADS=str(threads))
-    fields = run([peer, "-q", mesh, texture, "-o", output, "--size", f"{width}x{height}", "--sampler", sampler,
-                  "--frames", str(frames)], env).split()
-    renderer = " ".join(fields[fields.index("renderer") + 1:])
-    return float(fields[fields.index("wall_ms") + 1]) / 1e3, float(fields[fields.index("cpu_ms") + 1]) / 1e3
+    keys = ["cold_ms", "cold_cpu_ms", "warm_ms", "warm_cpu_ms", "draw_ms", "draw_cpu_ms"]
+    samples = {k: [] for k in keys + ["whole"]}
+    for _ in range(repeats or runs):
+        out, wall = run([peer, "-q", mesh, texture, "-o", output, "--size", f"{width}x{height}", "--sampler",
+                         sampler, "--frames", str(frames)], env)
+        ms, f = fields(out)
+        renderer = " ".join(f[f.index("renderer") + 1:])
+        for k in keys:
+            samples[k].append(float(ms[k]) / 1e3)
+        samples["whole"].append(wall - float(ms["loops_ms"]) / 1e3)
+    return {k.replace("_ms", ""): statistics.median(v) for k, v in samples.items()}
 
 def difference(a, b):
     report = f"{work}/diff.json"
@@ -163,44 +204,62 @@ def difference(a, b):
 peer_ok = bool(peer)
 if peer_ok:
     try:
-        llvmpipe(64, 64, "trilinear", 1, f"{work}/probe.png", 1)
+        llvmpipe(64, 64, "trilinear", 1, f"{work}/probe.png", 1, 1)
     except RuntimeError as error:
         print(f"llvmpipe unavailable ({error}): its columns skipped.\n")
         peer_ok = False
 
-_, _, triangles = meshtex(8, 8, "trilinear", 1, f"{work}/probe.png", 1)
+_, _, _, triangles = meshtex_render(8, 8, "trilinear", 1, f"{work}/probe.png")
 print(f"Mesh: spot_quadrangulated.obj subdivided 4 levels, {triangles} triangles; texture 1024x1024 sRGB.")
 if peer_ok:
     print(f"Peer: {renderer} (Mesa, EGL surfaceless, GL 3.3 core).")
-print(f"meshtex: render stage of meshtex-render --report, median of {runs} runs (1 at 4096x4096); "
-      "llvmpipe: glClear + draw + glFinish, median of 5 frames (3 at 4096x4096).")
-print("ratio = meshtex wall / llvmpipe wall, CPU ratio the same for CPU time (above 1: meshtex slower); "
-      "on a loaded machine the CPU ratio is the steadier. Differences in 8-bit sRGB levels.\n")
+print(f"Medians of {runs} processes at every size, {FRAMES} warm frames in each. cold: first frame, set-up "
+      "included (meshtex: mipmap + render stages; llvmpipe: arrays, uploads, mipmaps, shader compile, "
+      "framebuffer, draw, glFinish); warm: a later frame in the same process, set-up redone on both sides "
+      "(llvmpipe keeps its compiled shaders); whole: the whole process (llvmpipe's less its extra frames); "
+      "draw: llvmpipe's draw alone, set-up excluded (information). "
+      "Ratios are llvmpipe time / meshtex time (above 1: meshtex faster). Differences in 8-bit sRGB levels.\n")
 for threads in THREADS:
-    setup, setup_cpu, _ = meshtex(8, 8, "trilinear", threads, f"{work}/probe.png", runs)
-    print(f"meshtex set-up (render stage at 8x8), {threads} thread(s): {setup * 1e3:.0f} ms, CPU {setup_cpu * 1e3:.0f} ms")
+    _, setup, setup_cpu, _ = meshtex_render(8, 8, "trilinear", threads, f"{work}/probe.png")
+    print(f"meshtex set-up (mipmap + render stages at 8x8), {threads} thread(s): {setup * 1e3:.0f} ms, "
+          f"CPU {setup_cpu * 1e3:.0f} ms")
 print()
-print("| size | sampler | threads | meshtex ms | meshtex CPU ms | meshtex MPix/s | llvmpipe ms | llvmpipe CPU ms "
-      "| llvmpipe MPix/s | ratio | CPU ratio | PSNR dB | mean diff | max diff |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("| size | sampler | threads | meshtex cold ms | meshtex warm ms | meshtex warm CPU ms | meshtex whole ms "
+      "| llvmpipe cold ms | llvmpipe warm ms | llvmpipe warm CPU ms | llvmpipe whole ms | llvmpipe draw ms "
+      "| cold ratio | warm ratio | warm CPU ratio | whole ratio | PSNR dB | mean diff | max diff |")
+print("|" + "---|" * 19)
+first = {}
 for width, height in SIZES:
-    big = width * height > 4e6
     for sampler in SAMPLERS:
         for threads in THREADS:
             ours = f"{work}/meshtex-{width}-{sampler}-{threads}.png"
-            wall, cpu, _ = meshtex(width, height, sampler, threads, ours, 1 if big else runs)
-            mpix = width * height / 1e6
-            cells = [f"{width}x{height}", sampler, str(threads), f"{wall * 1e3:.0f}", f"{cpu * 1e3:.0f}",
-                     f"{mpix / wall:.1f}"]
+            m = meshtex(width, height, sampler, threads, ours)
+            cells = [f"{width}x{height}", sampler, str(threads)] + \
+                [f"{m[k] * 1e3:.0f}" for k in ("cold", "warm", "warm_cpu", "whole")]
             if peer_ok:
                 theirs = f"{work}/llvmpipe-{width}-{sampler}-{threads}.png"
-                peer_wall, peer_cpu = llvmpipe(width, height, sampler, threads, theirs, 3 if big else 5)
+                p = llvmpipe(width, height, sampler, threads, theirs)
                 psnr, mean, peak = difference(ours, theirs)
-                cells += [f"{peer_wall * 1e3:.0f}", f"{peer_cpu * 1e3:.0f}", f"{mpix / peer_wall:.1f}",
-                          f"{wall / peer_wall:.2f}", f"{cpu / peer_cpu:.2f}", f"{psnr:.1f}", f"{mean:.2f}",
-                          f"{peak:.0f}"]
+                cells += [f"{p[k] * 1e3:.0f}" for k in ("cold", "warm", "warm_cpu", "whole", "draw")]
+                cells += [f"{p[k] / m[k]:.2f}" for k in ("cold", "warm", "warm_cpu", "whole")]
+                cells += [f"{psnr:.1f}", f"{mean:.2f}", f"{peak:.0f}"]
+                if (width, height) == SIZES[0]:
+                    first[(sampler, threads)] = (ours, theirs, m, p)
             else:
-                cells += ["-"] * 8
+                cells += ["-"] * 12
+            if (width, height) == SIZES[0] and not peer_ok:
+                first[(sampler, threads)] = (ours, None, m, None)
             print("| " + " | ".join(cells) + " |")
             sys.stdout.flush()
+
+width, height = SIZES[0]
+reference = f"{work}/reference.png"
+meshtex_render(width, height, "trilinear", THREADS[-1], reference, ["--samples", "16"])
+print(f"\n### Sampler error against a 4 x 4 supersampled trilinear meshtex-render frame, {width}x{height}\n")
+print("| sampler | threads | meshtex warm ms | meshtex PSNR dB | llvmpipe warm ms | llvmpipe PSNR dB |")
+print("|---|---|---|---|---|---|")
+for (sampler, threads), (ours, theirs, m, p) in first.items():
+    cells = [sampler, str(threads), f"{m['warm'] * 1e3:.1f}", f"{difference(ours, reference)[0]:.2f}"]
+    cells += [f"{p['warm'] * 1e3:.1f}", f"{difference(theirs, reference)[0]:.2f}"] if theirs else ["-", "-"]
+    print("| " + " | ".join(cells) + " |")
 PYTHON

@@ -6,10 +6,23 @@
 //
 // Usage: meshtex-bench-render-llvmpipe MESH ALBEDO.png -o OUT.png
 //          [--size WxH] [--sampler nearest|bilinear|trilinear|anisotropic] [--frames N]
-// Prints one line: "frames N wall_ms MEDIAN cpu_ms MEDIAN renderer NAME...",
-// where a frame is glClear + glDrawElements + glFinish with everything
-// uploaded and compiled (one untimed frame first, which also JIT-compiles
-// llvmpipe's shaders); CPU time is the whole process's (llvmpipe's
+// Prints one line: "frames N cold_ms C cold_cpu_ms C warm_ms W warm_cpu_ms W
+// draw_ms D draw_cpu_ms D loops_ms L renderer NAME...", timed the way meshtex-render's
+// mipmap and render stages are (tests/bench/render_frames.cpp), so that the
+// set-up is included on both sides:
+//   cold  the first frame from the mesh and image in memory: vertex arrays
+//         (smooth normals), framebuffer, buffer uploads, texture upload and
+//         glGenerateMipmap, shader compile and link, then glClear +
+//         glDrawElements + glFinish (which also JIT-compiles llvmpipe's
+//         shaders);
+//   warm  median of N further frames, each redoing the vertex arrays, the
+//         buffer and texture uploads and the mip pyramid before drawing
+//         (the shaders and the framebuffer stay, as meshtex's code and
+//         allocator do);
+//   draw  median of N frames of glClear + glDrawElements + glFinish alone,
+//         everything uploaded (set-up excluded; meshtex has no such frame);
+//   loops the two loops' total, which a whole-process time leaves out.
+// CPU time is the whole process's (llvmpipe's
 // rasterizer threads included). LP_NUM_THREADS sets llvmpipe's rasterizer
 // threads. Exits 3 (Unsupported) when no llvmpipe context can be made.
 //
@@ -265,6 +278,7 @@ double process_cpu_seconds() {
 }
 
 double median(std::vector<double> v) {
+    if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
     return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
 }
@@ -281,7 +295,7 @@ int main(int argc, char** argv) {
     app.add_option("-o,--output", output)->required();
     app.add_option("--size", size);
     app.add_option("--sampler", sampler)->check(CLI::IsMember({"nearest", "bilinear", "trilinear", "anisotropic"}));
-    app.add_option("--frames", frames)->check(CLI::Range(1, 1000));
+    app.add_option("--frames", frames)->check(CLI::Range(0, 1000));
     return program.run(argc, argv, [&] {
         int width = 0, height = 0;
         if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 1 || height < 1 || width > 16384 ||
@@ -291,92 +305,121 @@ int main(int argc, char** argv) {
         if (!mesh.uv.present()) throw Error(ExitStatus::InvalidInput, mesh_path, "the mesh has no UVs");
         const Image albedo = read_image(program.read_file(albedo_path), albedo_path);
         const render::Camera camera = render::frame_camera(bounding_box(mesh.positions), {}, width, height);
-        const VertexData data = vertex_data(mesh);
 
         GlContext gl;
         const std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
         if (renderer.find("llvmpipe") == std::string::npos)
             unsupported(fmt::format("the renderer is '{}', not llvmpipe", renderer));
 
-        GLuint framebuffer, buffers[2];
-        glGenFramebuffers(1, &framebuffer);
-        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-        glGenRenderbuffers(2, buffers);
-        glBindRenderbuffer(GL_RENDERBUFFER, buffers[0]);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, width, height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, buffers[0]);
-        glBindRenderbuffer(GL_RENDERBUFFER, buffers[1]);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, buffers[1]);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            unsupported("the sRGB + depth framebuffer is incomplete");
-        glViewport(0, 0, width, height);
-        glEnable(GL_FRAMEBUFFER_SRGB);
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-
-        GLuint vao, vbo[2];
-        glGenVertexArrays(1, &vao);
-        glBindVertexArray(vao);
-        glGenBuffers(2, vbo);
-        glBindBuffer(GL_ARRAY_BUFFER, vbo[0]);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.vertices.size() * sizeof(float)), data.vertices.data(),
-                     GL_STATIC_DRAW);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, vbo[1]);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(uint32_t)),
-                     data.indices.data(), GL_STATIC_DRAW);
-        for (GLuint k = 0; k < 3; ++k) {
-            glEnableVertexAttribArray(k);
-            const GLint components = k == 2 ? 2 : 3;
-            glVertexAttribPointer(k, components, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
-                                  reinterpret_cast<const void*>(uintptr_t(k * 3 * sizeof(float))));
-        }
-
-        GLuint texture;
-        glGenTextures(1, &texture);
-        glBindTexture(GL_TEXTURE_2D, texture);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        const std::vector<uint8_t> rgba = texture_rows(albedo);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, albedo.width, albedo.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                     rgba.data());
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-        set_filter(sampler);
-
-        const GLuint shaders = link_program();
-        glUseProgram(shaders);
-        const render::RenderOptions defaults;
-        const Vec3 l = camera.right * defaults.light.x + camera.up * defaults.light.y + camera.back * defaults.light.z;
-        const Vec3 light = l * (1 / length(l));
-        const std::array<float, 16> matrix = clip_matrix(camera);
-        glUniformMatrix4fv(glGetUniformLocation(shaders, "clip_from_world"), 1, GL_FALSE, matrix.data());
-        glUniform3f(glGetUniformLocation(shaders, "eye"), float(camera.eye.x), float(camera.eye.y), float(camera.eye.z));
-        glUniform3f(glGetUniformLocation(shaders, "light"), float(light.x), float(light.y), float(light.z));
-        glUniform1f(glGetUniformLocation(shaders, "ambient"), float(defaults.ambient));
-        glUniform1f(glGetUniformLocation(shaders, "diffuse"), float(defaults.diffuse));
-        glUniform1f(glGetUniformLocation(shaders, "specular"), float(defaults.specular));
-        glUniform1f(glGetUniformLocation(shaders, "shininess"), float(defaults.shininess));
-        glUniform1f(glGetUniformLocation(shaders, "specular_norm"),
-                    float((defaults.shininess + 8) / (8 * std::numbers::pi)));
-        glUniform1i(glGetUniformLocation(shaders, "albedo"), 0);
-        // The background in linear light: the sRGB framebuffer encodes it to 128.
-        glClearColor(float(defaults.background.x), float(defaults.background.y), float(defaults.background.z), 1);
-
-        auto frame = [&] {
+        GLuint vbo[2], texture, shaders = 0;
+        // The per-frame set-up meshtex's render() and build_mipmap() redo:
+        // vertex arrays, uploads and the texture's pyramid.
+        auto upload = [&] {
+            const VertexData data = vertex_data(mesh);
+            glBindBuffer(GL_ARRAY_BUFFER, vbo[0]);
+            glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.vertices.size() * sizeof(float)), data.vertices.data(),
+                         GL_STATIC_DRAW);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, vbo[1]);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(uint32_t)),
+                         data.indices.data(), GL_STATIC_DRAW);
+            const std::vector<uint8_t> rgba = texture_rows(albedo);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, albedo.width, albedo.height, 0, GL_RGBA,
+                         GL_UNSIGNED_BYTE, rgba.data());
+            set_filter(sampler);
+            return GLsizei(data.indices.size());
+        };
+        auto frame = [&](GLsizei count) {
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-            glDrawElements(GL_TRIANGLES, GLsizei(data.indices.size()), GL_UNSIGNED_INT, nullptr);
+            glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
             glFinish();
         };
-        frame();   // untimed: first-use JIT and buffer residency
-        std::vector<double> wall, cpu;
+        auto setup = [&] {
+            GLuint framebuffer, buffers[2];
+            glGenFramebuffers(1, &framebuffer);
+            glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+            glGenRenderbuffers(2, buffers);
+            glBindRenderbuffer(GL_RENDERBUFFER, buffers[0]);
+            glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, width, height);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, buffers[0]);
+            glBindRenderbuffer(GL_RENDERBUFFER, buffers[1]);
+            glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, buffers[1]);
+            if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+                unsupported("the sRGB + depth framebuffer is incomplete");
+            glViewport(0, 0, width, height);
+            glEnable(GL_FRAMEBUFFER_SRGB);
+            glEnable(GL_DEPTH_TEST);
+            glDepthFunc(GL_LESS);
+
+            GLuint vao;
+            glGenVertexArrays(1, &vao);
+            glBindVertexArray(vao);
+            glGenBuffers(2, vbo);
+            glGenTextures(1, &texture);
+            glBindTexture(GL_TEXTURE_2D, texture);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+            const GLsizei count = upload();
+            for (GLuint k = 0; k < 3; ++k) {
+                glEnableVertexAttribArray(k);
+                const GLint components = k == 2 ? 2 : 3;
+                glVertexAttribPointer(k, components, GL_FLOAT, GL_FALSE, 8 * sizeof(float),
+                                      reinterpret_cast<const void*>(uintptr_t(k * 3 * sizeof(float))));
+            }
+
+            shaders = link_program();
+            glUseProgram(shaders);
+            const render::RenderOptions defaults;
+            const Vec3 l = camera.right * defaults.light.x + camera.up * defaults.light.y + camera.back * defaults.light.z;
+            const Vec3 light = l * (1 / length(l));
+            const std::array<float, 16> matrix = clip_matrix(camera);
+            glUniformMatrix4fv(glGetUniformLocation(shaders, "clip_from_world"), 1, GL_FALSE, matrix.data());
+            glUniform3f(glGetUniformLocation(shaders, "eye"), float(camera.eye.x), float(camera.eye.y),
+                        float(camera.eye.z));
+            glUniform3f(glGetUniformLocation(shaders, "light"), float(light.x), float(light.y), float(light.z));
+            glUniform1f(glGetUniformLocation(shaders, "ambient"), float(defaults.ambient));
+            glUniform1f(glGetUniformLocation(shaders, "diffuse"), float(defaults.diffuse));
+            glUniform1f(glGetUniformLocation(shaders, "specular"), float(defaults.specular));
+            glUniform1f(glGetUniformLocation(shaders, "shininess"), float(defaults.shininess));
+            glUniform1f(glGetUniformLocation(shaders, "specular_norm"),
+                        float((defaults.shininess + 8) / (8 * std::numbers::pi)));
+            glUniform1i(glGetUniformLocation(shaders, "albedo"), 0);
+            // The background in linear light: the sRGB framebuffer encodes it to 128.
+            glClearColor(float(defaults.background.x), float(defaults.background.y), float(defaults.background.z), 1);
+            return count;
+        };
+
+        struct Timer {
+            std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+            double cpu = process_cpu_seconds();
+            std::pair<double, double> stop() const {
+                return {std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count(),
+                        process_cpu_seconds() - cpu};
+            }
+        };
+        const Timer cold_timer;
+        const GLsizei count = setup();
+        frame(count);
+        const auto [cold_wall, cold_cpu] = cold_timer.stop();
+        std::vector<double> warm_wall, warm_cpu, draw_wall, draw_cpu;
         for (int i = 0; i < frames; ++i) {
-            const auto start = std::chrono::steady_clock::now();
-            const double cpu_start = process_cpu_seconds();
-            frame();
-            cpu.push_back(process_cpu_seconds() - cpu_start);
-            wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            const Timer timer;
+            frame(upload());
+            const auto [wall, cpu] = timer.stop();
+            warm_wall.push_back(wall), warm_cpu.push_back(cpu);
+        }
+        for (int i = 0; i < frames; ++i) {
+            const Timer timer;
+            frame(count);
+            const auto [wall, cpu] = timer.stop();
+            draw_wall.push_back(wall), draw_cpu.push_back(cpu);
         }
         if (glGetError() != GL_NO_ERROR) unsupported("a GL call failed");
+        // The time of the warm and draw loops, which a whole-process figure leaves out.
+        double loops = 0;
+        for (double w : warm_wall) loops += w;
+        for (double w : draw_wall) loops += w;
 
         std::vector<uint8_t> pixels(size_t(width) * size_t(height) * 4);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -388,8 +431,10 @@ int main(int argc, char** argv) {
                     image.pixels[(size_t(y) * size_t(width) + size_t(x)) * 3 + size_t(k)] =
                         pixels[(size_t(height - 1 - y) * size_t(width) + size_t(x)) * 4 + size_t(k)] / 255.0f;
         program.write_file(output, write_image(image, output, {.type = PixelType::UInt8, .color_space = "sRGB"}));
-        fmt::print("frames {} wall_ms {:.3f} cpu_ms {:.3f} renderer {}\n", frames, median(wall) * 1e3,
-                   median(cpu) * 1e3, renderer);
+        fmt::print("frames {} cold_ms {:.3f} cold_cpu_ms {:.3f} warm_ms {:.3f} warm_cpu_ms {:.3f} draw_ms {:.3f} "
+                   "draw_cpu_ms {:.3f} loops_ms {:.3f} renderer {}\n",
+                   frames, cold_wall * 1e3, cold_cpu * 1e3, median(warm_wall) * 1e3, median(warm_cpu) * 1e3,
+                   median(draw_wall) * 1e3, median(draw_cpu) * 1e3, loops * 1e3, renderer);
         return 0;
     });
 }

@@ -12,18 +12,23 @@
 # meshtex-bench-limit-distance for the uniform levels, the report's
 # measured max_distance for --tolerance), with the faces of the uniform
 # level the tolerance would need.
-# Times: meshtex-subdivide is the whole program run (read, subdivide, write
-# OBJ), median of RUNS; meshtex / CGAL / OpenMesh "in process" are the
-# subdivision call alone inside meshtex-bench-subdivide-peers (median of 3);
-# Blender is one run, its modifier apply and its whole
-# import-subdivide-export run timed separately. Ratios compare like with
-# like: in-process and Blender apply against the meshtex library call, whole
-# runs against the whole meshtex-subdivide run. Every tool uses the
-# EDGE_ONLY boundary rule (meshtex --boundary edge, Blender's default
-# boundary_smooth ALL); OpenMesh's Catmull-Clark boundary rule differs
-# ((4V + a + b) / 6, not (6V + a + b) / 8). Blender evaluates the limit surface
-# (use_limit_surface, quality 3), so compare it with the "to limit" column.
+# Times, medians of RUNS runs at every level: meshtex-subdivide is the whole
+# program run (read, subdivide, write OBJ); meshtex / CGAL / OpenMesh "in
+# process" are the subdivision call alone inside
+# meshtex-bench-subdivide-peers (median of 3); Blender's modifier apply
+# (timed inside Blender) and its whole import-subdivide-export process,
+# RUNS processes each. Like is compared with like: plain subdivision with
+# plain (Blender use_limit_surface off), the limit surface with meshtex
+# --limit (Blender use_limit_surface on, quality 3); in-process and Blender
+# apply against the meshtex library call, whole runs against the whole
+# meshtex-subdivide run. Every ratio is peer time / meshtex time (above 1:
+# meshtex faster). Every tool uses the EDGE_ONLY boundary rule (meshtex
+# --boundary edge, Blender's default boundary_smooth ALL); OpenMesh's
+# Catmull-Clark boundary rule differs ((4V + a + b) / 6, not (6V + a + b) /
+# 8). CGAL and OpenMesh have no limit evaluation: limit rows are meshtex and
+# Blender only.
 # Prints Markdown to standard output; takes about 10 minutes on 2 cores.
+# MAX_LEVEL (environment) caps the levels, e.g. MAX_LEVEL=1 for a smoke run.
 # Usage: tests/bench/subdivide.sh [BUILD_DIR] [RUNS]
 set -euo pipefail
 build=${1:-build}
@@ -31,12 +36,16 @@ runs=${2:-3}
 bin=$(cd "$build/bin" && pwd)
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 data=${MESHTEX_SHARED_DATA:-$source_dir/../shared/data}
+if [[ ! -f $data/meshes/bunny.obj ]]; then
+  echo "$data/meshes not found: subdivide benchmark skipped (set MESHTEX_SHARED_DATA)."
+  exit 0
+fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 blender=$(command -v blender || true)
 
 python3 - "$bin" "$data" "$work" "$runs" "$blender" <<'PYTHON'
-import json, statistics, subprocess, sys, time
+import json, os, statistics, subprocess, sys, time
 
 bin, data, work, runs, blender = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5]
 
@@ -47,12 +56,14 @@ cases = [
     ("teapot", f"{data}/meshes/teapot.obj", "catmull-clark", [1, 2, 3, 4]),
     ("cube_creases1", f"{data}/osd-shapes/catmark_cube_creases1.obj", "catmull-clark", [1, 2, 3, 4]),
 ]
+max_level = int(os.environ.get("MAX_LEVEL", "10"))
+cases = [(label, path, scheme, [l for l in levels if l <= max_level]) for label, path, scheme, levels in cases]
 
-# Blender: import, Subdivision Surface (levels N, defaults otherwise), apply,
-# export. Prints "apply S" (the modifier apply alone).
+# Blender: import, Subdivision Surface (levels N, limit surface on or off,
+# defaults otherwise), apply, export. Prints "apply S" (the modifier apply alone).
 BLENDER_SCRIPT = """
 import sys, time, bpy
-source, target, levels = sys.argv[sys.argv.index('--') + 1:]
+source, target, levels, limit = sys.argv[sys.argv.index('--') + 1:]
 bpy.ops.object.select_all(action='SELECT')
 bpy.ops.object.delete()
 bpy.ops.wm.obj_import(filepath=source, forward_axis='Y', up_axis='Z')
@@ -61,6 +72,7 @@ bpy.context.view_layer.objects.active = obj
 mod = obj.modifiers.new('subsurf', 'SUBSURF')
 mod.levels = mod.render_levels = int(levels)
 mod.boundary_smooth = 'ALL'
+mod.use_limit_surface = limit == 'limit'
 start = time.perf_counter()
 bpy.ops.object.modifier_apply(modifier=mod.name)
 print('apply %.6f' % (time.perf_counter() - start))
@@ -88,7 +100,8 @@ def ratio(seconds, reference):
 
 if blender:
     version = subprocess.run([blender, "--version"], capture_output=True, text=True).stdout.split("\n")[0]
-    print(f"{version}: Subdivision Surface modifier, quality 3, limit surface on; one run per level.\n")
+    print(f"{version}: Subdivision Surface modifier, quality 3; limit surface off beside plain subdivision, "
+          f"on beside --limit; {runs} processes per level.\n")
 else:
     print("blender not on PATH: Blender rows skipped.\n")
 
@@ -111,11 +124,21 @@ def tolerance_run(path, scheme, tolerance):
     s = d["subdivide"]
     return d["counts"]["faces"], statistics.median(walls), s["max_distance"] / s["tolerance"] * tolerance, s
 
+def blender_runs(path, level, limit, exported):
+    """Median apply and whole-process seconds over RUNS Blender processes."""
+    applies, wholes = [], []
+    for _ in range(runs):
+        out, whole = run([blender, "-b", "--factory-startup", "--python-expr", BLENDER_SCRIPT, "--", path,
+                          exported, str(level), "limit" if limit else "plain"])
+        applies.append(float(next(l.split()[1] for l in out.splitlines() if l.startswith("apply "))))
+        wholes.append(whole)
+    return statistics.median(applies), statistics.median(wholes)
+
 limit_rows = []
 for label, path, scheme, levels in cases:
     print(f"### {label}, {scheme}\n")
-    print("| tool | levels | faces | seconds | ratio | distance | to limit |")
-    print("|---|---|---|---|---|---|---|")
+    print("| tool | levels | surface | faces | seconds | ratio (peer / meshtex) | distance | to limit |")
+    print("|---|---|---|---|---|---|---|---|")
     for level in levels:
         uniform, limit = f"{work}/uniform.obj", f"{work}/limit.obj"
         walls = []
@@ -127,29 +150,35 @@ for label, path, scheme, levels in cases:
         for _ in range(runs):
             _, wall = subdivide(path, scheme, level, limit, ["--limit"])
             limit_walls.append(wall)
-        limit_rows.append((label, path, scheme, level, faces, whole, statistics.median(limit_walls)))
+        limit_whole = statistics.median(limit_walls)
+        limit_rows.append((label, path, scheme, level, faces, whole, limit_whole))
 
-        others, blender_times = [], None
+        others, blender_times = [], {}
         if blender and scheme == "catmull-clark":
-            exported = f"{work}/blender.obj"
-            out, blender_whole = run([blender, "-b", "--factory-startup", "--python-expr", BLENDER_SCRIPT, "--",
-                                      path, exported, str(level)])
-            apply = float(next(l.split()[1] for l in out.splitlines() if l.startswith("apply ")))
-            blender_times = (apply, blender_whole)
-            others.append(f"Blender={exported}")
+            for surface in ("plain", "limit"):
+                exported = f"{work}/blender-{surface}.obj"
+                blender_times[surface] = blender_runs(path, level, surface == "limit", exported)
+                others.append(f"Blender {surface}={exported}")
         out, _ = run([f"{bin}/meshtex-bench-subdivide-peers", path, str(level), scheme, f"{work}/peers", *others])
-        rows = [line.split("\t") for line in out.splitlines()]
-        library = float(rows[0][1])
-        print(f"| meshtex-subdivide (whole run) | {level} | {faces} | {whole:.3f} | 1.00 | reference | |")
-        for tool, seconds, _, tool_faces, distance, to_limit in rows:
-            if tool == "Blender":
-                apply, blender_whole = blender_times
-                print(f"| Blender apply | {level} | {tool_faces} | {apply:.3f} | {ratio(apply, library)} | "
-                      f"{distance} | {to_limit} |")
-                print(f"| Blender (whole run) | {level} | {tool_faces} | {blender_whole:.3f} | "
-                      f"{ratio(blender_whole, whole)} | | |")
+        rows = {line.split("\t")[0]: line.split("\t") for line in out.splitlines()}
+        library, limit_library = float(rows["meshtex"][1]), float(rows["meshtex --limit"][1])
+        print(f"| meshtex-subdivide (whole run) | {level} | plain | {faces} | {whole:.3f} | 1.00 | reference | |")
+        for tool, (_, seconds, _, tool_faces, distance, to_limit) in rows.items():
+            surface = "limit" if "limit" in tool else "plain"
+            if tool.startswith("Blender"):
+                apply, blender_whole = blender_times[surface]
+                reference, whole_reference = (limit_library, limit_whole) if surface == "limit" else (library, whole)
+                print(f"| Blender apply | {level} | {surface} | {tool_faces} | {apply:.3f} | "
+                      f"{ratio(apply, reference)} | {distance} | {to_limit} |")
+                print(f"| Blender (whole run) | {level} | {surface} | {tool_faces} | {blender_whole:.3f} | "
+                      f"{ratio(blender_whole, whole_reference)} | | |")
+            elif tool == "meshtex --limit":
+                print(f"| meshtex-subdivide --limit (whole run) | {level} | limit | {tool_faces} | "
+                      f"{limit_whole:.3f} | 1.00 | | |")
+                print(f"| meshtex --limit in process | {level} | limit | {tool_faces} | {float(seconds):.3f} | "
+                      f"1.00 | {distance} | {to_limit} |")
             else:
-                print(f"| {tool} in process | {level} | {tool_faces} | {float(seconds):.3f} | "
+                print(f"| {tool} in process | {level} | plain | {tool_faces} | {float(seconds):.3f} | "
                       f"{ratio(float(seconds), library)} | {distance} | {to_limit} |")
         sys.stdout.flush()
     print()

@@ -5,7 +5,8 @@
 // Usage: meshtex-bench-subdivide-peers MESH LEVELS SCHEME OUT_PREFIX [NAME=MESH...]
 //   SCHEME: catmull-clark or loop. Each NAME=MESH is another tool's result
 //   (e.g. Blender's export), read and compared without timing.
-// Prints, and writes to OUT_PREFIX.tsv, one tab-separated line per tool:
+// Prints, and writes to OUT_PREFIX.tsv, one tab-separated line per tool
+// (meshtex, meshtex --limit, CGAL, OpenMesh, then each NAME):
 //   tool seconds vertices faces distance distance_to_limit
 // where distance is the largest distance from a vertex of the tool's result
 // to the nearest vertex of meshtex's uniform result, and distance_to_limit
@@ -171,9 +172,7 @@ static ToolResult run_meshtex(const Mesh& mesh, int levels, subdiv::Scheme schem
     Mesh result;
     ToolResult out;
     out.tool = limit ? "meshtex --limit" : "meshtex";
-    // The limit result is only compared against, so it is computed once.
-    out.seconds = median_seconds([&] { result = subdiv::subdivide(mesh, options, "input", diag).mesh; },
-                                 limit ? 1 : kRuns);
+    out.seconds = median_seconds([&] { result = subdiv::subdivide(mesh, options, "input", diag).mesh; });
     out.vertices = result.positions;
     out.faces = result.face_count();
     return out;
@@ -267,7 +266,7 @@ int main(int argc, char** argv) {
 
         std::vector<ToolResult> results;
         results.push_back(run_meshtex(mesh, levels, scheme, false));
-        ToolResult limit = run_meshtex(mesh, levels, scheme, true);
+        results.push_back(run_meshtex(mesh, levels, scheme, true));
         results.push_back(run_cgal(mesh, levels, scheme));
         results.push_back(run_openmesh(mesh, levels, scheme));
         for (int i = 5; i < argc; ++i) results.push_back(load_result(argv[i]));
@@ -275,7 +274,7 @@ int main(int argc, char** argv) {
         const double diagonal = length(bounding_box(results[0].vertices).size());
         // Cells about one output edge long: the input's mean edge halves per level.
         const double cell = std::max(mean_edge_length(mesh) / std::ldexp(1.0, levels), diagonal * 1e-6);
-        const PointGrid uniform_grid(results[0].vertices, cell), limit_grid(limit.vertices, cell);
+        const PointGrid uniform_grid(results[0].vertices, cell), limit_grid(results[1].vertices, cell);
 
         std::ostringstream table;
         for (const ToolResult& r : results) {
