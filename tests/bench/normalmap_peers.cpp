@@ -3,6 +3,9 @@
 // tests/bench/normalmap.sh. Prints Markdown tables.
 //
 // Usage: meshtex-bench-normalmap [SIZES...]   (default 1024 4096 8192)
+//        meshtex-bench-normalmap --write-height SIZE BITS OUT.png
+//   (the wave of wavelength 16 as a BITS-bit grey PNG of height range 16,
+//   the input of normalmap.sh's whole-process runs)
 //
 // The analytic set: plane waves h = A sin(k (cos 30 X + sin 30 Y)) of
 // wavelength 6, 16 and 64 texels with maximum slope 1, texel = 1 unit.
@@ -15,8 +18,11 @@
 // it is fed the same waves with that height range, reads only 8-bit BGRA,
 // and its x is re-signed before measuring; its gamma is set to 1 (it
 // applies 2.2 by default) and it truncates when encoding. Times are in-process medians of
-// 3 runs (NVTT: 1 run at 4096 and above, where it takes tens of seconds).
+// 3 runs at every size. Beside NVTT, meshtex runs on one thread as NVTT
+// 2.0 does (its library links no thread library), and the ratio is NVTT's
+// time over meshtex's (above 1: meshtex faster).
 #include <meshtex/cli.h>
+#include <meshtex/io.h>
 #include <meshtex/normalmap.h>
 
 #include <algorithm>
@@ -159,6 +165,16 @@ std::vector<unsigned char> nvtt_normals(const Image& height) {
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);   // as the programs do: page faults dominate 200 MB outputs
+    if (argc == 5 && std::string(argv[1]) == "--write-height") {
+        const int n = std::atoi(argv[2]), bits = std::atoi(argv[3]);
+        const Image height = wave_image(Wave{16}, n, 16, bits);
+        ImageWriteOptions options;
+        options.type = bits == 8 ? PixelType::UInt8 : PixelType::UInt16;
+        const std::string bytes = write_image(height, argv[4], options);
+        std::FILE* out = std::fopen(argv[4], "wb");
+        if (!out || std::fwrite(bytes.data(), 1, bytes.size(), out) != bytes.size() || std::fclose(out) != 0) return 4;
+        return 0;
+    }
     std::vector<int> sizes;
     for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
     if (sizes.empty()) sizes = {1024, 4096, 8192};
@@ -204,14 +220,15 @@ int main(int argc, char** argv) {
 
 #ifdef MESHTEX_HAVE_NVTT
     std::printf("\n### Beside NVTT 2.0 (strength 16 per unit height per texel, 8-bit output)\n\n");
-    std::printf("| size | height bits | tool | seconds | megatexels/s | ratio | error at wavelength 16 (mean / max) |\n");
+    std::printf("One thread each; ratio = NVTT seconds / meshtex seconds (above 1: meshtex faster).\n\n");
+    std::printf("| size | height bits | tool | seconds | megatexels/s | ratio (NVTT / meshtex) | error at wavelength 16 (mean / max) |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
     for (int n : sizes) {
         if (n > 4096) continue;   // NVTT needs about a minute at 8192
         const Wave& wave = waves[1];
         Image height8 = wave_image(wave, n, 16, 8), height16 = wave_image(wave, n, 16, 16);
         std::vector<unsigned char> theirs;
-        double nvtt_seconds = median_seconds([&] { theirs = nvtt_normals(height8); }, n >= 4096 ? 1 : 3);
+        double nvtt_seconds = median_seconds([&] { theirs = nvtt_normals(height8); }, 3);
         Errors nvtt_error = measure(wave, n, [&](int i, int j) {
             const unsigned char* p = &theirs[(size_t(j) * size_t(n) + size_t(i)) * 4];
             Vec3 v{-(p[0] / 255.0 * 2 - 1), p[1] / 255.0 * 2 - 1, p[2] / 255.0 * 2 - 1};   // x mirrored
@@ -223,10 +240,12 @@ int main(int argc, char** argv) {
             normalmap::ImageOptions options;
             options.height_range = 16;
             Image ours;
+            set_thread_count(1);
             double s = median_seconds([&] { ours = normalmap::normal_map_from_height(*input, options, "h"); }, 3);
+            set_thread_count(0);
             Errors e = measure(wave, n, [&](int i, int j) { return normalmap::decode_normal(ours, i, j); });
-            std::printf("| %d | %d | meshtex central4 | %.3f | %.0f | %.4f | %.3f / %.3f |\n", n, bits, s,
-                        double(n) * n / s / 1e6, s / nvtt_seconds, e.mean, e.max);
+            std::printf("| %d | %d | meshtex central4 | %.3f | %.0f | %.1f | %.3f / %.3f |\n", n, bits, s,
+                        double(n) * n / s / 1e6, nvtt_seconds / s, e.mean, e.max);
         }
         std::fflush(stdout);
     }

@@ -40,7 +40,7 @@
 # "1 thread" llvmpipe can use a little more than one core).
 # Error per sampler (at the first size): PSNR of each renderer's image
 # against a 4 x 4 supersampled meshtex-render trilinear frame
-# (--samples 16, box filtered in linear light), the knob's speed against
+# (--samples 4, box filtered in linear light), the knob's speed against
 # error.
 # Where the images differ (measured: PSNR 60-65 dB for nearest, bilinear
 # and trilinear, 41-47 dB for anisotropic):
@@ -254,7 +254,7 @@ for width, height in SIZES:
 
 width, height = SIZES[0]
 reference = f"{work}/reference.png"
-meshtex_render(width, height, "trilinear", THREADS[-1], reference, ["--samples", "16"])
+meshtex_render(width, height, "trilinear", THREADS[-1], reference, ["--samples", "4"])
 print(f"\n### Sampler error against a 4 x 4 supersampled trilinear meshtex-render frame, {width}x{height}\n")
 print("| sampler | threads | meshtex warm ms | meshtex PSNR dB | llvmpipe warm ms | llvmpipe PSNR dB |")
 print("|---|---|---|---|---|---|")

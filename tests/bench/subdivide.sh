@@ -28,7 +28,9 @@
 # 8). CGAL and OpenMesh have no limit evaluation: limit rows are meshtex and
 # Blender only.
 # Prints Markdown to standard output; takes about 10 minutes on 2 cores.
-# MAX_LEVEL (environment) caps the levels, e.g. MAX_LEVEL=1 for a smoke run.
+# MAX_LEVEL (environment) caps the levels, e.g. MAX_LEVEL=1 for a smoke run;
+# BLENDER_RUNS (default RUNS) the Blender processes per level (its limit
+# surface takes half a minute a run on a loaded machine).
 # Usage: tests/bench/subdivide.sh [BUILD_DIR] [RUNS]
 set -euo pipefail
 build=${1:-build}
@@ -57,6 +59,7 @@ cases = [
     ("cube_creases1", f"{data}/osd-shapes/catmark_cube_creases1.obj", "catmull-clark", [1, 2, 3, 4]),
 ]
 max_level = int(os.environ.get("MAX_LEVEL", "10"))
+blender_runs_count = int(os.environ.get("BLENDER_RUNS", str(runs)))
 cases = [(label, path, scheme, [l for l in levels if l <= max_level]) for label, path, scheme, levels in cases]
 
 # Blender: import, Subdivision Surface (levels N, limit surface on or off,
@@ -101,7 +104,7 @@ def ratio(seconds, reference):
 if blender:
     version = subprocess.run([blender, "--version"], capture_output=True, text=True).stdout.split("\n")[0]
     print(f"{version}: Subdivision Surface modifier, quality 3; limit surface off beside plain subdivision, "
-          f"on beside --limit; {runs} processes per level.\n")
+          f"on beside --limit; {blender_runs_count} processes per level.\n")
 else:
     print("blender not on PATH: Blender rows skipped.\n")
 
@@ -127,7 +130,7 @@ def tolerance_run(path, scheme, tolerance):
 def blender_runs(path, level, limit, exported):
     """Median apply and whole-process seconds over RUNS Blender processes."""
     applies, wholes = [], []
-    for _ in range(runs):
+    for _ in range(blender_runs_count):
         out, whole = run([blender, "-b", "--factory-startup", "--python-expr", BLENDER_SCRIPT, "--", path,
                           exported, str(level), "limit" if limit else "plain"])
         applies.append(float(next(l.split()[1] for l in out.splitlines() if l.startswith("apply "))))
