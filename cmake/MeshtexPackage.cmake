@@ -36,6 +36,9 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 if(MESHTEX_SHARED)   # shlibs and the ldconfig trigger for libmeshtex.so.X.Y
   set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+  # Debian policy 8.1.1: a package with a shared library in the linker's
+  # path activates the ldconfig trigger (cpack's postinst call alone is not it).
+  set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/cmake/triggers)
 endif()
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME meshtex)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME meshtex-dev)
