@@ -15,6 +15,8 @@
 #include <meshtex/render.h>
 #include <meshtex/texture.h>
 
+#include "frame_timing.h"
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -24,22 +26,8 @@
 #include <ctime>
 
 using namespace meshtex;
-
-namespace {
-
-double process_cpu_seconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
-}
-
-}  // namespace
+using bench::median;
+using bench::process_cpu_seconds;
 
 int main(int argc, char** argv) {
     cli::Program program("meshtex-bench-render-frames", "meshtex-render's frames timed in one process");

@@ -48,6 +48,8 @@
 #include <meshtex/cli.h>
 #include <meshtex/render.h>
 
+#include "frame_timing.h"
+
 #define GL_GLEXT_PROTOTYPES 1
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -68,6 +70,8 @@
 #endif
 
 using namespace meshtex;
+using bench::median;
+using bench::process_cpu_seconds;
 
 namespace {
 
@@ -269,18 +273,6 @@ void set_filter(const std::string& sampler) {
             unsupported("no EXT_texture_filter_anisotropic");
         glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, 16.0f);
     }
-}
-
-double process_cpu_seconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
 }
 
 }  // namespace

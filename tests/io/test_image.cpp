@@ -2,12 +2,13 @@
 // our rounding, deterministic bytes, and clean errors for bad data.
 #include <meshtex/io.h>
 
+#include "fixtures/progress_log.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
 #include <thread>
-#include <utility>
 #include <vector>
 
 namespace meshtex {
@@ -237,33 +238,11 @@ TEST(ImageIo, SrgbTagComesFromThePngsOwnChunks) {
     EXPECT_FALSE(source.srgb_tagged);
 }
 
-// What a ProgressSink saw: the calls in order.
-struct ProgressLog {
-    std::vector<std::pair<size_t, size_t>> calls;
-    ProgressSink sink() {
-        return [this](size_t done, size_t total) { calls.emplace_back(done, total); };
-    }
-    // The contract of ProgressSink (core.h) for `rows` rows: one total,
-    // done never falling, the last call done == total; and `min_steps`
-    // distinct values of done strictly between 0 and the total.
-    void expect_rows(size_t rows, size_t min_steps, const std::string& what) const {
-        ASSERT_FALSE(calls.empty()) << what;
-        size_t previous = 0, steps = 0;
-        for (auto [done, total] : calls) {
-            EXPECT_EQ(total, rows) << what;
-            EXPECT_GE(done, previous) << what;
-            if (done > previous && done < rows) ++steps;
-            previous = done;
-        }
-        EXPECT_EQ(calls.back().first, rows) << what;
-        EXPECT_GE(steps, min_steps) << what;
-    }
-};
+using testing::ProgressLog;
 
 TEST(ImageIo, ProgressCountsRowsAndChangesNoByte) {
     const Image img = pattern(64, 600, 3);
-    // PNG (our encoder and libspng), EXR and TIFF (OpenImageIO's writers
-    // and readers, through their progress callbacks).
+    // PNG (our encoder and libspng), EXR and TIFF (OpenImageIO, in bands).
     for (const char* name : {"p.png", "p.exr", "p.tif"}) {
         ImageWriteOptions options = as(std::string_view(name) == "p.exr" ? PixelType::Half : PixelType::UInt16);
         const std::string plain = write_image(img, name, options);
@@ -274,10 +253,11 @@ TEST(ImageIo, ProgressCountsRowsAndChangesNoByte) {
         // one; OpenImageIO is called with bands of 1024 rows here (2^18
         // values), and libspng row by row.
         const bool png = std::string_view(name) == "p.png";
-        written.expect_rows(600, 0, std::string("write ") + name);
+        written.steps(600, std::string("write ") + name);   // one band: the contract, no steps
         ProgressLog read;
         expect_same(read_image(plain, name, nullptr, read.sink()), read_image(plain, name));
-        read.expect_rows(600, png ? 100 : 0, std::string("read ") + name);
+        const std::string what = std::string("read ") + name;
+        EXPECT_GE(read.steps(600, what), png ? 100u : 0u) << what;
     }
 }
 
@@ -290,9 +270,9 @@ TEST(ImageIo, WriteAndReadProgressFollowTheirBands) {
         ImageWriteOptions options = as(std::string_view(name) == "big.exr" ? PixelType::Half : PixelType::UInt8);
         options.progress = written.sink();
         const std::string bytes = write_image(img, name, options);
-        written.expect_rows(1024, 5, std::string("write ") + name);
+        EXPECT_GE(written.steps(1024, std::string("write ") + name), 5u) << name;
         read_image(bytes, name, nullptr, read.sink());
-        read.expect_rows(1024, 5, std::string("read ") + name);
+        EXPECT_GE(read.steps(1024, std::string("read ") + name), 5u) << name;
     }
 }
 

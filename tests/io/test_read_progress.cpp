@@ -5,37 +5,17 @@
 #include <meshtex/io.h>
 
 #include "fixtures/meshes.h"
+#include "fixtures/progress_log.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace meshtex {
 namespace {
 
-struct ProgressLog {
-    std::vector<std::pair<size_t, size_t>> calls;
-    ProgressSink sink() {
-        return [this](size_t done, size_t total) { calls.emplace_back(done, total); };
-    }
-    // Returns the number of distinct values strictly between 0 and total.
-    size_t steps(size_t total, const std::string& what) const {
-        EXPECT_FALSE(calls.empty()) << what;
-        size_t previous = 0, steps = 0;
-        for (auto [done, seen_total] : calls) {
-            EXPECT_EQ(seen_total, total) << what;
-            EXPECT_GE(done, previous) << what;
-            if (done > previous && done < total) ++steps;
-            previous = done;
-        }
-        if (!calls.empty()) {
-            EXPECT_EQ(calls.back().first, total) << what;
-        }
-        return steps;
-    }
-};
+using testing::ProgressLog;
 
 // 300 x 300 quads as triangles: 90,601 vertices and 180,000 faces, so the
 // per-record loops pass their report interval (65,536 records) a few times
