@@ -43,7 +43,7 @@ include(MeshtexDependencies)
 
 # The modules of libmeshtex in dependency order (docs/architecture.md, "Modules"):
 # each has its sources in lib/<module>/ and its unit tests in tests/<module>/.
-set(MESHTEX_MODULES core imageops io uv texture raster render bake subdiv displace normalmap check cli)
+set(MESHTEX_MODULES core imageops io uv texture raster raycast render subdiv displace normalmap bake check cli)
 
 add_subdirectory(lib)
 add_subdirectory(tools)

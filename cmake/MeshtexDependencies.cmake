@@ -48,5 +48,9 @@ find_package(meshoptimizer CONFIG REQUIRED)
 # directly (installed with meshtex, for meshtexConfig.cmake).
 find_package(MeshtexOpenSubdiv REQUIRED)
 
+# Embree 3.13 (libembree-dev): ray casting for the bakes from a detailed
+# mesh (lib/raycast). Its config works as shipped and finds TBB itself.
+find_package(embree 3 REQUIRED)
+
 # CGAL is header-only; keep it to the few translation units that need it.
 find_package(CGAL REQUIRED)

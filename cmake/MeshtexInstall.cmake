@@ -75,12 +75,12 @@ install(FILES ${PROJECT_BINARY_DIR}/meshtexConfig.cmake ${PROJECT_BINARY_DIR}/me
 # elsewhere (cmake --install --prefix, a Debian package) still works. The
 # libraries a static libmeshtex.a needs are public unless a shared library
 # is installed too (then `pkg-config --static` lists them). OpenMesh,
-# meshoptimizer and OpenSubdiv ship no .pc file on Debian 12: named here.
+# Embree, meshoptimizer and OpenSubdiv ship no .pc file on Debian 12: named here.
 file(RELATIVE_PATH MESHTEX_PC_TO_PREFIX ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig
   ${CMAKE_INSTALL_PREFIX})
 string(REGEX REPLACE "/$" "" MESHTEX_PC_TO_PREFIX "${MESHTEX_PC_TO_PREFIX}")
 set(_pc_requires "tbb draco tomlplusplus spng libdeflate zlib")
-set(_pc_libs "-lOpenMeshCore -lmeshoptimizer -losdCPU -pthread")
+set(_pc_libs "-lOpenMeshCore -lembree3 -lmeshoptimizer -losdCPU -pthread")
 if(MESHTEX_SHARED)
   set(MESHTEX_PC_REQUIRES "fmt")
   set(MESHTEX_PC_REQUIRES_PRIVATE "${_pc_requires}")

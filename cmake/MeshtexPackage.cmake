@@ -44,6 +44,6 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME meshtex)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME meshtex-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-  "meshtex (= ${PROJECT_VERSION}), libfmt-dev, libtbb-dev, libopenmesh-dev, libdraco-dev, libmeshoptimizer-dev, libosd-dev, libtomlplusplus-dev")
+  "meshtex (= ${PROJECT_VERSION}), libfmt-dev, libtbb-dev, libembree-dev, libopenmesh-dev, libdraco-dev, libmeshoptimizer-dev, libosd-dev, libtomlplusplus-dev")
 
 include(CPack)

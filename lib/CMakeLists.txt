@@ -28,7 +28,7 @@ set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/io/image_loader.cpp APPEND PROPE
 # Third-party libraries the library uses privately; the header-only ones are
 # needed to build it only, so an installed static archive does not ask its
 # users for them.
-set(_private_dependencies TBB::tbb OpenMeshCore draco::draco meshoptimizer::meshoptimizer
+set(_private_dependencies TBB::tbb embree OpenMeshCore draco::draco meshoptimizer::meshoptimizer
   OpenSubdiv::osdCPU tomlplusplus::tomlplusplus PkgConfig::SPNG PkgConfig::LIBDEFLATE ZLIB::ZLIB ${CMAKE_DL_LIBS}
   $<BUILD_INTERFACE:CLI11::CLI11> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 

@@ -1,10 +1,14 @@
 // meshtex-bake: a solid (3D procedural) texture baked into a mesh's UV
-// atlas, anti-aliased over each texel's footprint, with seamless gutters.
+// atlas, anti-aliased over each texel's footprint, with seamless gutters;
+// or, with --from, a detailed mesh's normals, heights, occlusion and
+// textures baked into it by casting rays (bake_transfer.h).
 
 #include <meshtex/bake.h>
 #include <meshtex/cli.h>
 #include <meshtex/imageops.h>
 #include <meshtex/render.h>
+
+#include "bake_transfer.h"
 
 #include <CLI/CLI.hpp>
 
@@ -14,41 +18,50 @@ using namespace meshtex;
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
-    cli::Program program("meshtex-bake", "Bake a solid (3D procedural) texture into a mesh's UV atlas.");
+    cli::Program program("meshtex-bake",
+                         "Bake a solid (3D procedural) texture, or a detailed mesh's maps, into a mesh's UV atlas.");
     CLI::App& app = program.app();
-    std::string input = "-", output = "-", image_format, size = "1024", texture_text = "marble", ramp_text, preview;
+    std::vector<std::string> outputs;
+    std::string input = "-", image_format, size = "1024", texture_text = "marble", ramp_text, preview;
     bake::BakeOptions options;
     texture::Space space = texture::Space::Object;
     int bits = 0;
     app.add_option("MESH", input, "Mesh with UVs (- for standard input)");
     uint32_t uv_set = 0;
-    app.add_option("-o,--output", output, "Baked image (- for standard output, with --image-format)");
+    app.add_option("-o,--output", outputs,
+                   "Baked image (- for standard output, with --image-format); with --from one per map, or a pattern "
+                   "with {map}");
     app.add_option("--image-format", image_format, "Output format when it cannot come from the name: png, exr, tif");
     app.add_option("--size", size, "Output resolution W or WxH in texels")->capture_default_str();
     cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Read);
-    app.add_option("--texture", texture_text,
+    tools::TransferFlags transfer;
+    std::vector<CLI::Option*> solid_only;
+    solid_only.push_back(app.add_option("--texture", texture_text,
                    "Built-in (stripes, marble, wood, granite, checker-3d) or an expression, e.g. 'marble(p*3)'")
-        ->capture_default_str();
-    app.add_option("--ramp", ramp_text,
-                   "Colour output through a ramp: grey, marble, wood, granite, or stops POS:RRGGBB,... (sRGB)");
-    cli::add_choice(app, "--space", space, texture::kSpaceNames,
-                    "Texture coordinates: object or world (the positions as read), normalised (bounding box to unit cube)");
+        ->capture_default_str());
+    solid_only.push_back(app.add_option("--ramp", ramp_text,
+                   "Colour output through a ramp: grey, marble, wood, granite, or stops POS:RRGGBB,... (sRGB)"));
+    solid_only.push_back(cli::add_choice(app, "--space", space, texture::kSpaceNames,
+                    "Texture coordinates: object or world (the positions as read), normalised (bounding box to unit cube)"));
     CLI::Option* samples_flag =
-        app.add_option("--samples", options.samples, "N: a regular N x N grid of samples per texel, 1 to 16")
+        app.add_option("--samples", options.samples, "N: a regular N x N grid of samples per texel, 1 to 16 (with --from: default 1)")
             ->capture_default_str();
-    app.add_option("--tolerance", options.tolerance,
+    solid_only.push_back(app.add_option("--tolerance", options.tolerance,
                    "Pick the grid (1 to 16) from this target RMS error per texel instead of --samples")
-        ->excludes(samples_flag);
+        ->excludes(samples_flag));
     app.add_option("--padding", options.padding, "Gutter texels around every chart shaded with the texture itself")
         ->capture_default_str();
-    cli::add_choice(app, "--gutter", options.gutter, bake::kGutterNames,
-                    "Past a UV seam: extend the triangle's plane, or fold onto the adjacent face");
+    solid_only.push_back(cli::add_choice(app, "--gutter", options.gutter, bake::kGutterNames,
+                    "Past a UV seam: extend the triangle's plane, or fold onto the adjacent face"));
     int png_level = kDefaultPngLevel;
     cli::add_png_level(app, png_level);
     app.add_option("--bits", bits, "Output depth: 8 or 16 (png, tif), 16 = half or 32 = float (exr, tif)")
         ->check(CLI::IsMember({8, 16, 32}))
         ->default_str("8; exr: 16");
-    app.add_option("--also-render", preview, "Also write a meshtex-render preview (PNG) with the bake as albedo");
+    solid_only.push_back(
+        app.add_option("--also-render", preview, "Also write a meshtex-render preview (PNG) with the bake as albedo"));
+    transfer.add(app);
+    for (CLI::Option* o : solid_only) o->excludes(transfer.from_flag);
     program.bind_parameters({{"pixel_type_for_bits(format)", "--image-format"},
                              {"pixel_type_for_bits(bits)", "--bits"},
                              {"bake::BakeOptions::{width,height}", "--size"},
@@ -57,9 +70,23 @@ int main(int argc, char** argv) {
                              {"bake::BakeOptions::padding", "--padding"},
                              {"texture::parse_ramp(text)", "--ramp"},
                              {"texture::SolidTexture(texture)", "--texture"},
-                             {"texture::Space::Normalised", "--space normalised"}});
+                             {"texture::Space::Normalised", "--space normalised"},
+                             {"bake::TransferOptions::{width,height}", "--size"},
+                             {"bake::TransferOptions::samples", "--samples"},
+                             {"bake::TransferOptions::padding", "--padding"},
+                             {"bake::TransferOptions::max_distance", "--max-distance"},
+                             {"bake::TransferOptions::ao_rays", "--ao-rays"},
+                             {"bake::TransferOptions::ao_distance", "--ao-distance"}});
 
     return program.run(argc, argv, [&] {
+        if (!transfer.from.empty()) {
+            transfer.options.samples = samples_flag->count() ? options.samples : 1;
+            transfer.options.padding = options.padding;
+            return tools::run_transfer(program, transfer, input, outputs, image_format, bits, png_level, size);
+        }
+        if (outputs.size() > 1)
+            throw Error(ExitStatus::Usage, "", "--output: a solid bake writes one image (several -o need --from)");
+        const std::string output = outputs.empty() ? "-" : outputs[0];
         const cli::ImageSize texels = cli::parse_size(size, cli::SizeSyntax::SideOrWidthByHeight);
         options.width = texels.width;
         options.height = texels.height;

@@ -29,7 +29,7 @@ SurfaceTriangle set_up(const raster::TexelTriangle& t, const Vec3 p[3]) {
     return s;
 }
 
-void weights(const SurfaceTriangle& s, Vec2 q, double b[3]) {
+void plane_weights(const SurfaceTriangle& s, Vec2 q, double b[3]) {
     const Vec2 d = q - s.t[0];
     b[1] = s.db1.x * d.x + s.db1.y * d.y;
     b[2] = s.db2.x * d.x + s.db2.y * d.y;
@@ -108,7 +108,7 @@ SurfaceMap::Continuation SurfaceMap::continuation(Vec2 q, uint32_t id) const {
     // fan around a vertex of degree 8; beyond, the last plane is extended.
     for (int step = 0;; ++step) {
         double b[3];
-        weights(triangles_[id], q, b);
+        plane_weights(triangles_[id], q, b);
         const int k = int(std::min_element(b, b + 3) - b);
         if (b[k] >= 0) return {id, -1};
         const Across& a = across_[3 * id + uint32_t(k)];
@@ -124,10 +124,12 @@ SurfaceMap::Continuation SurfaceMap::continuation(Vec2 q, uint32_t id) const {
 
 Vec3 SurfaceMap::point(Vec2 q, const Continuation& c) const {
     double b[3];
-    weights(triangles_[c.triangle], q, b);
+    plane_weights(triangles_[c.triangle], q, b);
     const Vec3 extended = affine(triangles_[c.triangle], b);
     return c.fold_edge < 0 ? extended : fold(extended, c.triangle, c.fold_edge);
 }
+
+void SurfaceMap::weights(Vec2 q, uint32_t id, double b[3]) const { plane_weights(triangles_[id], q, b); }
 
 Vec3 SurfaceMap::point(Vec2 q, uint32_t id, bool& folded) const {
     const Continuation c = continuation(q, id);

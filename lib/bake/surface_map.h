@@ -44,6 +44,10 @@ public:
     };
     Continuation continuation(Vec2 q, uint32_t id) const;
     Vec3 point(Vec2 q, const Continuation& c) const;
+    // The barycentric weights of q on the plane of triangle `id` (outside
+    // [0, 1] past its edges): where an extended continuation lies, for
+    // interpolating the triangle's other attributes there.
+    void weights(Vec2 q, uint32_t id, double b[3]) const;
 
 private:
     static constexpr uint32_t kNone = UINT32_MAX;

@@ -115,28 +115,8 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
                     perturbed = unit_or(n - (frames[f].grad_u * hu + frames[f].grad_v * hv), n);
                 }
                 Vec3 out = perturbed;
-                if (options.space == Space::Tangent) {
-                    const Channel& t = mesh.tangent;
-                    Vec3 tangent, bitangent;
-                    double sign = 0;
-                    for (int i = 0; i < 3; ++i) {
-                        const double* v = t.value(t.indices[c + size_t(i)]);
-                        Vec3 ti{v[0], v[1], v[2]};
-                        tangent = tangent + ti * b[i];
-                        sign += v[3] * b[i];
-                        if (options.bitangent == Bitangent::PerVertex)
-                            bitangent = bitangent + cross(corner_normal(mesh, c + size_t(i)), ti) * (v[3] * b[i]);
-                    }
-                    // The renderer's frame, unnormalised as it interpolates it.
-                    if (options.bitangent == Bitangent::PerPixel)
-                        bitangent = cross(interpolated, tangent) * (sign < 0 ? -1.0 : 1.0);
-                    Vec3 r0 = cross(bitangent, interpolated), r1 = cross(interpolated, tangent),
-                         r2 = cross(tangent, bitangent);
-                    double det = dot(tangent, r0);
-                    Vec3 local{dot(perturbed, r0), dot(perturbed, r1), dot(perturbed, r2)};
-                    out = unit_or(local * (det < 0 ? -1.0 : 1.0), {0, 0, 1});
-                    if (options.image.y == YAxis::Down) out.y = -out.y;
-                }
+                if (options.space == Space::Tangent)
+                    out = to_tangent_space(tangent_frame(mesh, f, b, options.bitangent), perturbed, options.image.y);
                 float* p = &normals.pixels[(y * size_t(w) + size_t(x)) * 3];
                 p[0] = float(out.x), p[1] = float(out.y), p[2] = float(out.z);
                 filled[y * size_t(w) + size_t(x)] = 1;

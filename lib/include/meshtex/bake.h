@@ -10,8 +10,10 @@
 #pragma once
 
 #include <meshtex/core.h>
+#include <meshtex/normalmap.h>
 #include <meshtex/solid.h>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -96,5 +98,125 @@ struct BakeResult {
 // the probes; memory about 30 bytes per texel besides the image.
 BakeResult bake_solid(const Mesh& mesh, const texture::SolidTexture& texture, const BakeOptions& options,
                       const std::string& mesh_name = "");
+
+// ===========================================================================
+// Transfer from a detailed mesh (lib/bake/transfer_*.cpp): HIGH's detail
+// baked into LOW's UV atlas by casting rays from LOW's surface (raycast.h),
+// as xNormal, Substance and Blender's selected-to-active bakes do.
+
+enum class TransferMap : uint8_t {
+    Normal,         // HIGH's normal in LOW's MikkTSpace frame, encoded n / 2 + 1/2
+    ObjectNormal,   // HIGH's normal in object space, encoded n / 2 + 1/2
+    Height,         // signed distance from LOW to HIGH along LOW's normal (object units)
+    Ao,             // ambient occlusion of HIGH: the unoccluded share of a cosine-weighted hemisphere
+    Position,       // the hit point (object space)
+    Curvature,      // mean curvature of HIGH at the hit (1 / object units; a sphere: +1/R)
+    Thickness,      // mean distance through HIGH, inward, over a cosine-weighted hemisphere
+    Texture,        // a texture of HIGH sampled through HIGH's UVs at the hit
+};
+inline constexpr NamedValue<TransferMap> kTransferMapNames[] = {
+    {"normal", TransferMap::Normal},       {"object-normal", TransferMap::ObjectNormal},
+    {"height", TransferMap::Height},       {"ao", TransferMap::Ao},
+    {"position", TransferMap::Position},   {"curvature", TransferMap::Curvature},
+    {"thickness", TransferMap::Thickness},
+};
+constexpr std::string_view name(TransferMap value) {
+    return value == TransferMap::Texture ? "texture" : name_in(kTransferMapNames, value);
+}
+constexpr std::optional<TransferMap> parse_transfer_map(std::string_view text) {
+    return parse_in<TransferMap>(kTransferMapNames, text);
+}
+// One map to bake. For TransferMap::Texture, `texture` (linear values;
+// colour decoded from sRGB by the caller) is sampled bilinearly, repeating,
+// at HIGH's UV set 0, and `name` names the map.
+struct TransferRequest {
+    TransferMap map = TransferMap::Normal;
+    std::string name;
+    const Image* texture = nullptr;
+};
+
+struct TransferOptions {
+    int width = 1024, height = 1024;   // 1 .. 16384 each
+    int samples = 1;                   // n: an n x n grid of rays per texel, 1 .. 16
+    int padding = 16;                  // gutter texels shaded past every chart's edge, 0 .. 4096
+    // How far rays reach from LOW's surface, both ways along its normal:
+    // object units, or with max_distance_relative a fraction of LOW's
+    // bounding-box diagonal. > 0.
+    double max_distance = 0.05;
+    bool max_distance_relative = true;
+    // A mesh with LOW's topology: each ray starts at the cage's point with
+    // the sample's barycentric coordinates and points at LOW's point, and
+    // reaches max_distance past it; the nearest hit along it wins.
+    const Mesh* cage = nullptr;
+    int ao_rays = 64;                  // per sample, for Ao and Thickness; 1 .. 4096
+    double ao_distance = 0;            // occluders beyond are ignored; 0: HIGH's bounding-box diagonal
+    normalmap::YAxis y = normalmap::YAxis::Up;
+    normalmap::Bitangent bitangent = normalmap::Bitangent::PerPixel;
+    // Progress of the bake, in image rows. Does not change the result.
+    ProgressSink progress{};
+};
+
+// Throws Error(Usage) naming the first option out of range.
+void check_transfer_options(const TransferOptions& options);
+
+struct TransferMapResult {
+    TransferMap map = TransferMap::Normal;
+    std::string name;                 // "normal", ..., or the texture's name
+    Image image;                      // width x height; every texel set
+    double min = 0, max = 0;          // range of the covered texels' values (channel 0 for 1-channel maps)
+    // RMS over up to 4096 covered probe texels of the difference between
+    // their n x n and 2n x 2n means: degrees between the two normals for
+    // normal maps, the map's units otherwise (all channels).
+    double error_estimate = 0;
+};
+
+struct TransferResult {
+    std::vector<TransferMapResult> maps;   // in the order asked for
+    // 1 where a covered texel's rays all missed (its value is pull-push
+    // filled from its neighbours and counted below), else 0; width x height.
+    std::vector<uint8_t> missed;
+    int samples = 0;
+    double max_distance = 0;           // in object units, as applied
+    double ao_distance = 0;
+    size_t covered_texels = 0, gutter_texels = 0, filled_texels = 0;
+    size_t missed_texels = 0;          // covered texels without a hit
+    size_t missed_samples = 0;         // samples of covered texels without a hit
+    size_t overlapping_texels = 0, degenerate_uv_triangles = 0;
+    size_t primary_rays = 0, secondary_rays = 0;   // from LOW, and for Ao and Thickness
+    size_t probe_texels = 0;
+    // Largest |Embree's float distance - the double refinement| of the hits
+    // kept, and the scene's float spacing (raycast::Scene::float_spacing):
+    // the numerical floor of the height map is the refined double's, some
+    // 1e-16 of the model's size.
+    double refinement = 0, float_spacing = 0;
+};
+
+// Bakes `maps` of `high` into `low`'s UV layout (UV set 0; both meshes'
+// polygons triangulated as fans). Every texel of LOW's layout and its
+// gutters (as bake_solid: texel coverage, the chart's plane extended past
+// its edges, the nearest centre-covered triangle for gutter texels) takes
+// n x n samples at (i + (a + 0.5) / n, j + (b + 0.5) / n); each sample is
+// LOW's point P with its interpolated unit normal N, and a ray from P along
+// N and one along -N, each reaching max_distance, of which the nearer hit
+// on HIGH wins (or, with a cage, the one ray from the cage). A texel is
+// the mean of its samples' values over those that hit (normals normalised
+// after averaging). HIGH's normal is its normal channel, or smooth
+// area-weighted normals where it has none, interpolated at the hit. Ao:
+// `ao_rays` rays per hit over a cosine-weighted hemisphere about HIGH's
+// normal, from a stratified sequence keyed by texel and sample (the same
+// for any thread count), stopped by HIGH within ao_distance. Tangent
+// space: LOW's MikkTSpace frames (normalmap::mikktspace_tangents), the
+// exact inverse of the renderer's transform (normalmap::to_tangent_space).
+// Texels past the padding, and covered texels whose rays all missed, are
+// filled by pull-push. Errors: Error(InvalidInput, low_name) for LOW
+// without UVs or faces; Error(InvalidInput, high_name) for HIGH empty or
+// not finite, or without UVs when a texture is asked for;
+// Error(InvalidInput, cage_name) for a cage whose faces are not LOW's;
+// Error(Usage) for a texture map without its texture, or no maps. Cost: about
+// (covered + gutter texels) n^2 (2 + ao_rays) rays.
+TransferResult bake_transfer(const Mesh& low, const Mesh& high, std::span<const TransferRequest> maps,
+                             const TransferOptions& options,
+                             const std::string& low_name = "", const std::string& high_name = "",
+                             const std::string& cage_name = "");
 
 }  // namespace meshtex::bake

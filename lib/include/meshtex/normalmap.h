@@ -152,6 +152,25 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& mesh, con
 // triangles, or lacks UVs or normals. Cost: O(corners log corners).
 Channel mikktspace_tangents(const Mesh& mesh, const std::string& name);
 
+// The frame a renderer rebuilds at a point of a triangle from its corners'
+// MikkTSpace tangents and normals, interpolated with barycentric weights b
+// and not normalised (as a rasterizer interpolates them): t and n
+// interpolated, b = sign * cross(n, t) per pixel or interpolated from the
+// corners' per vertex, sign the interpolated handedness's.
+struct TangentFrame {
+    Vec3 tangent, bitangent, normal;
+};
+// `mesh` is a triangle mesh with normals and tangents; `face` its triangle.
+TangentFrame tangent_frame(const Mesh& mesh, size_t face, const double b[3], Bitangent bitangent);
+
+// The tangent-space unit vector t with normalize(t.x T + t.y B + t.z N) =
+// `direction` (unit, object space): the exact inverse of the renderer's
+// transform (rows B x N, N x T, T x B, signed by the frame's handedness),
+// so a baked map shows the baked normal, not an orthonormalised frame's
+// approximation. `y` Down negates t.y for DirectX-convention maps. A
+// degenerate frame gives (0, 0, 1).
+Vec3 to_tangent_space(const TangentFrame& frame, Vec3 direction, YAxis y);
+
 // The unit normal a texel of an encoded map stands for (its inverse up to
 // quantisation); for tests and tools that compare maps.
 Vec3 decode_normal(const Image& map, int x, int y);
