@@ -13,10 +13,11 @@ MAPS := $(OUT)/bumps-normal.png
 ATLAS := $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png
 RENDERS := $(OUT)/cube-render.png $(OUT)/cube-marble-render.png $(OUT)/cube-sheet.png
 ASSET := $(OUT)/cube-atlas-normal.png $(OUT)/cube-asset.glb
+DETAIL := $(OUT)/cube-detail-normal.png $(OUT)/cube-detail-ao.png $(OUT)/cube-detail-render.png
 # The Khronos glTF-Validator, installed by scripts/install-deps (optional).
 VALIDATOR ?= ../.oracle
 
-all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV) $(MAPS) $(ATLAS) $(RENDERS) $(ASSET)
+all: $(OUT)/cube.info.txt $(OUT)/cube.info.json $(MESHES) $(UV) $(SUBDIV) $(MAPS) $(ATLAS) $(RENDERS) $(ASSET) $(DETAIL)
 	@echo "sample outputs are in $(abspath $(OUT))"
 
 $(OUT):
@@ -102,6 +103,28 @@ $(OUT)/cube-atlas-normal.png: bumps.png $(OUT)/cube-atlas.obj
 $(OUT)/cube-asset.glb: $(OUT)/cube-atlas.obj $(OUT)/cube-marble.png $(OUT)/cube-atlas-normal.png
 	$(BIN)/meshtex-pack -q $< --base-color $(OUT)/cube-marble.png --normal $(OUT)/cube-atlas-normal.png --roughness 0.5 -o $@ --report $@.report.json --depfile $@.d
 
+# Baking from a detailed mesh: the atlas cube subdivided (flat, five
+# levels) and displaced by the height map is the detailed mesh; its
+# normals and ambient occlusion are baked back into the plain cube's atlas
+# by ray casting, and the cube previewed with the baked normal map. The
+# rays start on a cage, the cube pushed 0.1 out along its averaged normals
+# (a constant height of 1, scaled): from the hard-edged cube's own face
+# normals, rays at its edges would run along the detail instead of into it.
+$(OUT)/cube-detail.obj: $(OUT)/cube-atlas.obj bumps.png
+	$(BIN)/meshtex-displace -q $< --height bumps.png --levels 5 --scheme bilinear --scale 0.05 --midlevel 0.5 -o $@ --report $@.report.json --depfile $@.d
+
+$(OUT)/one.png: | $(OUT)
+	$(BIN)/meshtex-bake -q cube.obj --texture 1 --size 4 --padding 0 -o $@
+
+$(OUT)/cube-cage.obj: $(OUT)/cube-atlas.obj $(OUT)/one.png
+	$(BIN)/meshtex-displace -q $< --height $(OUT)/one.png --scale 0.1 -o $@
+
+$(OUT)/cube-detail-normal.png $(OUT)/cube-detail-ao.png &: $(OUT)/cube-atlas.obj $(OUT)/cube-detail.obj $(OUT)/cube-cage.obj
+	$(BIN)/meshtex-bake -q $< --from $(OUT)/cube-detail.obj --cage $(OUT)/cube-cage.obj --map normal,ao --size 256 --max-distance 0.1 -o '$(OUT)/cube-detail-{map}.png' --report $(OUT)/cube-detail.report.json --depfile $(OUT)/cube-detail-normal.png.d --depfile-target $(OUT)/cube-detail-normal.png
+
+$(OUT)/cube-detail-render.png: $(OUT)/cube-atlas.obj $(OUT)/cube-detail-normal.png
+	$(BIN)/meshtex-render -q $< --normal-map $(OUT)/cube-detail-normal.png --size 256x256 --samples 2 -o $@ --report $@.report.json --depfile $@.d
+
 # A preview: the cube with the height map as its albedo, framed
 # automatically, trilinear filtering, 2 x 2 supersampling.
 $(OUT)/cube-render.png: cube.obj bumps.png | $(OUT)
@@ -116,13 +139,15 @@ $(OUT)/cube-render.png: cube.obj bumps.png | $(OUT)
 check: all
 	$(BIN)/meshtex-check -q --closed --format junit -o $(OUT)/check.xml \
 	  $(OUT)/cube-smooth.obj $(OUT)/cube-bumpy.obj $(OUT)/cube-fine.obj $(OUT)/cube-atlas.obj \
-	  $(OUT)/bumps-normal.png $(OUT)/cube-asset.glb
+	  $(OUT)/bumps-normal.png $(OUT)/cube-asset.glb $(OUT)/cube-detail-normal.png
 	@if command -v node >/dev/null && [ -f $(VALIDATOR)/node_modules/gltf-validator/package.json ]; then \
 	  node ../scripts/gltf-validate.js $(VALIDATOR) --forbid UNUSED_OBJECT --forbid UNUSED_MESH_TANGENT \
 	    $(OUT)/cube-asset.glb; \
 	else echo "glTF-Validator not installed (scripts/install-deps): cube-asset.glb not validated"; fi
 	$(BIN)/meshtex-diff -q golden/bumps-normal.png $(OUT)/bumps-normal.png --fail 0.004
 	$(BIN)/meshtex-diff -q golden/cube-render.png $(OUT)/cube-render.png --fail 0.02 --fail-percent 0.5
+	$(BIN)/meshtex-diff -q golden/cube-detail-normal.png $(OUT)/cube-detail-normal.png --fail 0.02 --fail-percent 0.5
+	$(BIN)/meshtex-diff -q golden/cube-detail-ao.png $(OUT)/cube-detail-ao.png --fail 0.02 --fail-percent 0.5
 	$(BIN)/meshtex-diff -q golden/cube-smooth.obj $(OUT)/cube-smooth.obj --max-distance 1e-9 --hausdorff-error 1e-10 --relative
 
 -include $(wildcard $(OUT)/*.d)

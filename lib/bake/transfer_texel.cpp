@@ -33,10 +33,18 @@ TexelShader::TexelShader(const TransferTarget& target, const TransferSource& sou
     : target_(target), source_(source), layout_(layout), reach_(reach), width_(width),
       sums_(size_t(layout.values)) {}
 
-TexelShader::Sample TexelShader::sample_at(Vec2 q, const SurfaceMap::Continuation& c) const {
+TexelShader::Sample TexelShader::sample_at(Vec2 q, const SurfaceMap::Continuation& c, bool inside) const {
     Sample s;
     s.triangle = c.triangle;
     target_.map.weights(q, c.triangle, s.b);
+    if (inside && std::min({s.b[0], s.b[1], s.b[2]}) < 0) {
+        // A sample of a chart's border texel past the chart's edge: onto the
+        // triangle (weights clamped), since the plane extended past a UV seam
+        // leaves the surface (a cube's edge), and rays from there miss.
+        double sum = 0;
+        for (double& b : s.b) b = std::max(b, 0.0), sum += b;
+        for (double& b : s.b) b /= sum;
+    }
     const Mesh& m = target_.mesh;
     for (size_t i = 0; i < 3; ++i) {
         const size_t corner = 3 * size_t(c.triangle) + i;
@@ -137,7 +145,7 @@ TexelShader::Outcome TexelShader::shade(int x, int y, uint32_t id, int n, bool g
     for (int b = 0; b < n; ++b)
         for (int a = 0; a < n; ++a) {
             const Vec2 q{x + (a + 0.5) / n, y + (b + 0.5) / n};
-            const Sample s = sample_at(q, gutter ? centre : map.continuation(q, id));
+            const Sample s = sample_at(q, gutter ? centre : map.continuation(q, id), !gutter);
             samples_.push_back(s);
             if (target_.cage.empty()) {
                 rays_.push_back({s.point, s.normal, 0, reach_.max_distance});

@@ -63,7 +63,8 @@ private:
         uint32_t triangle;
         double b[3];
     };
-    Sample sample_at(Vec2 q, const SurfaceMap::Continuation& c) const;
+    // `inside`: q belongs to a covered texel, whose samples stay on its chart.
+    Sample sample_at(Vec2 q, const SurfaceMap::Continuation& c, bool inside) const;
     raycast::Hit nearest_hit(const Sample& s, size_t first_ray) const;
     void add_values(const Sample& s, const raycast::Hit& hit, uint64_t texel, uint32_t sample_id, Outcome& outcome,
                     double* sums);

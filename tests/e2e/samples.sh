@@ -5,7 +5,8 @@ make -s -C "$SAMPLES" BIN="$MESHTEX_BIN" OUT="$SCRATCH/out" > make.txt 2>&1 || f
 grep -q "sample outputs are in $SCRATCH/out" make.txt && pass "pipeline ran" || fail "no output line: $(cat make.txt)"
 for f in cube.ply cube.off cube.stl cube.om cube.drc cube.glb cube.gltf cube-from-glb.obj cube.info.json \
          vase.obj vase.info.txt vase-cylinder.obj cube-sphere.glb cube-box.obj cube-smooth.obj cube-limit.glb cube-bumpy.obj \
-         cube-fine.obj cube-bumpy-fine.obj bumps-normal.png cube-render.png cube-atlas-normal.png cube-asset.glb; do
+         cube-fine.obj cube-bumpy-fine.obj bumps-normal.png cube-render.png cube-atlas-normal.png cube-asset.glb \
+         cube-detail-normal.png cube-detail-ao.png cube-detail-render.png; do
   [ -s "out/$f" ] && pass "$f" || fail "missing $f"
 done
 validate_gltf "the pipeline's glTF outputs" out/cube.glb out/cube.gltf out/cube-sphere.glb out/cube-limit.glb
@@ -13,7 +14,7 @@ validate_gltf "the finished asset" --forbid UNUSED_OBJECT --forbid UNUSED_MESH_T
 # The CI recipe: outputs against the committed references, with tolerances.
 make -s -C "$SAMPLES" BIN="$MESHTEX_BIN" OUT="$SCRATCH/out" check > check.txt 2>&1 && pass "make check" ||
   fail "make check: $(tail -5 check.txt)"
-grep -c "PASS" check.txt | grep -qx 3 && pass "all three references compared" || fail "check output: $(cat check.txt)"
+grep -c "PASS" check.txt | grep -qx 5 && pass "all five references compared" || fail "check output: $(cat check.txt)"
 # A regression fails the recipe: a reference that differs by a texel.
 cp -r "$SAMPLES" samples-copy
 oiiotool samples-copy/golden/bumps-normal.png --addc 0.02 -o samples-copy/golden/bumps-normal.png 2>/dev/null
