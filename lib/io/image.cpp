@@ -93,6 +93,7 @@ OIIO::ImageSpec output_spec(const Image& image, const ImageWriteOptions& options
     // The OpenEXR writer stamps the current time when DateTime is absent.
     spec.attribute("DateTime", "");
     if (!options.color_space.empty()) spec.attribute("oiio:ColorSpace", options.color_space);
+    for (const auto& [key, value] : options.attributes) spec.attribute(key, value);
     return spec;
 }
 

@@ -13,7 +13,7 @@ namespace meshtex::io {
 
 // Bumped whenever ImageCodec or the types it passes change layout, so a
 // stale module is refused rather than called.
-inline constexpr int kImageCodecVersion = 3;
+inline constexpr int kImageCodecVersion = 4;
 
 struct ImageCodec {
     int version;

@@ -4,7 +4,9 @@
 // beside the executable (the build tree), else where an install puts it
 // (lib/CMakeLists.txt defines MESHTEX_CODEC_*): relative to the program,
 // beside the shared libmeshtex holding this code, and the configured install
-// prefix, for programs linking the static library.
+// prefix, for programs linking the static library. write_image checks
+// ImageWriteOptions::attributes here, once for every format, so the same
+// pairs are valid for PNG and EXR alike.
 #include "image_codec.h"
 #include "png_codec.h"
 
@@ -13,6 +15,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <mutex>
 
@@ -72,6 +75,47 @@ const io::ImageCodec& codec(const std::string& name) {
     return *loaded;
 }
 
+// A key or value for a one-line message: bytes outside printable ASCII as \xNN.
+std::string quoted(std::string_view text) {
+    std::string out = "\"";
+    for (char c : text) out += c >= ' ' && c <= '~' ? std::string(1, c) : fmt::format("\\x{:02x}", uint8_t(c));
+    return out + "\"";
+}
+
+// What is wrong with `key` as a PNG tEXt keyword (the PNG specification's
+// "Keywords and text strings": 1-79 printable Latin-1 characters, no
+// leading, trailing or consecutive space), or with its use here; "" when
+// nothing is.
+std::string key_problem(std::string_view key) {
+    if (key.empty() || key.size() > 79) return fmt::format("is {} characters, not 1 to 79", key.size());
+    const auto bad = std::find_if(key.begin(), key.end(), [](char c) {
+        const auto u = uint8_t(c);
+        return u < 32 || (u > 126 && u < 161);
+    });
+    if (bad != key.end()) return fmt::format("holds \\x{:02x}, which is not printable Latin-1", uint8_t(*bad));
+    if (key.front() == ' ' || key.back() == ' ') return "starts or ends with a space";
+    if (key.find("  ") != std::string_view::npos) return "holds two spaces in a row";
+    if (key.starts_with("oiio:")) return "is in OpenImageIO's own oiio: namespace";
+    return {};
+}
+
+void check_attributes(const ImageWriteOptions& options, const std::string& name) {
+    const auto& pairs = options.attributes;
+    auto usage = [&](const std::string& what) {
+        return Error(ExitStatus::Usage, name, "ImageWriteOptions::attributes " + what)
+            .naming({"ImageWriteOptions::attributes"});
+    };
+    for (size_t i = 0; i < pairs.size(); ++i) {
+        const auto& [key, value] = pairs[i];
+        if (std::string problem = key_problem(key); !problem.empty())
+            throw usage(fmt::format("key {} {}", quoted(key), problem));
+        if (value.find('\0') != std::string::npos)
+            throw usage(fmt::format("value of {} holds a NUL, which PNG's tEXt cannot store", quoted(key)));
+        for (size_t j = 0; j < i; ++j)
+            if (pairs[j].first == key) throw usage(fmt::format("key {} is given twice", quoted(key)));
+    }
+}
+
 }  // namespace
 
 void load_image_support() { codec(""); }
@@ -84,6 +128,7 @@ Image read_image(std::string_view bytes, const std::string& name, ImageSourceFor
 }
 
 std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {
+    check_attributes(options, name);
     if (image_extension(name) == "png" && io::png_writable(image, options)) return io::write_png(image, name, options);
     return codec(name).write(image, name, options);
 }

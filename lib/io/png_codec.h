@@ -32,7 +32,7 @@ bool png_writable(const Image& image, const ImageWriteOptions& options);
 // Encodes `image` as PNG (clamped to [0, 1], rounded to nearest), with the
 // colour-space chunks OpenImageIO writes for options.color_space (sRGB:
 // gAMA, sRGB, cHRM; linear and GammaG: gAMA) and its oiio:ColorSpace tEXt,
-// rows deflated at options.png_level, options.progress counting rows. The
+// a tEXt chunk per options.attributes pair (write_image checked them), rows deflated at options.png_level, options.progress counting rows. The
 // bytes do not depend on the thread count. Throws Error(Usage) for a level outside 0-12. Precondition:
 // png_writable(image, options).
 std::string write_png(const Image& image, const std::string& name, const ImageWriteOptions& options);

@@ -173,6 +173,7 @@ std::string write_png(const Image& image, const std::string& name, const ImageWr
     progress.finish();
 
     size_t size = 256 + 12 * band_count;
+    for (const auto& [key, value] : options.attributes) size += 13 + key.size() + value.size();
     for (const Band& band : bands) size += band.deflated.size();
     std::string png;
     png.reserve(size);
@@ -182,6 +183,9 @@ std::string write_png(const Image& image, const std::string& name, const ImageWr
     ihdr += {char(8 * layout.sample_bytes), char(kColourType[image.channels]), '\0', '\0', '\0'};
     append_chunk(png, "IHDR", ihdr);
     append_colour_chunks(png, options.color_space);
+    // Keys and values were checked by write_image against tEXt's rules.
+    for (const auto& [key, value] : options.attributes)
+        append_chunk(png, "tEXt", {key, std::string_view("", 1), value});
     uint32_t adler = 1;
     for (size_t b = 0; b < band_count; ++b) {
         adler = adler32_join(adler, bands[b].adler, bands[b].filtered_size);

@@ -12,6 +12,8 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace meshtex {
 
@@ -300,6 +302,21 @@ struct ImageWriteOptions {
     int png_level = kDefaultPngLevel;
     // Encoded rows (as OpenImageIO's writers report them for other formats).
     ProgressSink progress{};
+    // Text key/value pairs written with the image (a height map's world-unit
+    // range, say), bytes as given: same input, same bytes. PNG: one tEXt
+    // chunk per pair, in this order, before the image data. Other formats:
+    // string attributes on OpenImageIO's ImageSpec; EXR stores each as a
+    // header attribute (sorted by name, as EXR headers are), formats without
+    // free-form metadata (TIFF, JPEG) keep only the names their writer knows.
+    // Every key follows PNG's tEXt keyword rules, whatever the format: 1-79
+    // printable Latin-1 characters (32-126, 161-255), no leading, trailing or
+    // double space; not given twice; not in OpenImageIO's own "oiio:"
+    // namespace (the colour space is `color_space`). OpenImageIO gives some
+    // names meaning (compression, a format prefix such as "png:" in an EXR),
+    // so prefer a prefix of your own ("meshtex:"). PNG reads text as Latin-1,
+    // EXR as UTF-8: keep values ASCII to read the same everywhere. A value
+    // holds no NUL.
+    std::vector<std::pair<std::string, std::string>> attributes;
 };
 
 // Encodes `image` in the format `name`'s extension names (png, exr, tif,
@@ -308,8 +325,9 @@ struct ImageWriteOptions {
 // thread count. PNG of 1-4 channels goes through meshtex's own encoder
 // (rows filtered per row, deflated with libdeflate in fixed bands on all
 // cores); everything else through OpenImageIO. Throws Error(Usage) naming
-// ImageWriteOptions::png_level outside 0-12, Error(Unsupported) for a
-// format/type combination that cannot be written.
+// ImageWriteOptions::png_level outside 0-12 or an
+// ImageWriteOptions::attributes pair breaking its rules, Error(Unsupported)
+// for a format/type combination that cannot be written.
 std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options);
 
 }  // namespace meshtex
