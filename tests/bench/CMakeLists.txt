@@ -56,3 +56,9 @@ target_link_libraries(meshtex-bench-atlas-metrics PRIVATE meshtex CLI11::CLI11)
 # (tests/bench/render.sh): cold and warm frames, set-up included.
 add_executable(meshtex-bench-render-frames render_frames.cpp)
 target_link_libraries(meshtex-bench-render-frames PRIVATE meshtex meshtex_image CLI11::CLI11)
+
+# Angles between two normal maps and differences of two scalar maps over the
+# texels both cover (tests/bench/transfer.sh: meshtex-bake --from beside
+# Blender's selected-to-active bake).
+add_executable(meshtex-bench-normal-compare normal_map_compare.cpp)
+target_link_libraries(meshtex-bench-normal-compare PRIVATE meshtex meshtex_image CLI11::CLI11)
