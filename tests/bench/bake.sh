@@ -56,7 +56,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 python3 - "$bin" "$mesh" "$work" "$runs" "$ref" "$blender" "$here" "${BLENDER_SIZE:-512}" $sizes <<'PYTHON'
-import json, math, os, statistics, subprocess, sys, time
+import json, math, os, statistics, subprocess, sys
 
 bin, mesh, work, runs, ref, blender, here, blender_size = sys.argv[1:9]
 runs, ref, blender_size = int(runs), int(ref), int(blender_size)
@@ -66,12 +66,8 @@ if not mesh.endswith("spot_triangulated.obj"):
 SINE_MARBLE = ("0.5 + 0.5*sin(6*x + 2*(abs(sin(3*y + 1.7*z)) + abs(sin(6*y + 3.4*z + 1))/2"
                " + abs(sin(12*y + 6.8*z + 2))/4 + abs(sin(24*y + 13.6*z + 3))/8))")
 
-def timed(command):
-    start = time.perf_counter()
-    done = subprocess.run(command, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise RuntimeError(f"{' '.join(command[:3])}: {done.stderr.strip()[-300:]}")
-    return done.stdout, time.perf_counter() - start
+sys.path.insert(0, here)
+from process_timing import printed_seconds, timed
 
 def bake(size, samples, threads, out, texture=None):
     """Median bake-stage and whole-process seconds, and the report's bake section."""
@@ -122,7 +118,7 @@ def blender_bake(samples, out, repeats):
     for _ in range(repeats):
         stdout, whole = timed([blender, "-b", "--factory-startup", "--python", f"{here}/blender_bake.py", "--", mesh,
                                out, str(blender_size), str(samples), "2"])
-        bakes.append(float(next(l.split()[1] for l in stdout.splitlines() if l.startswith("seconds "))))
+        bakes.append(printed_seconds(stdout))
         wholes.append(whole)
     return statistics.median(bakes), statistics.median(wholes)
 
