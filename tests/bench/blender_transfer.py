@@ -10,10 +10,16 @@
 # along LOW's interpolated normal (below). SAMPLES is Cycles' sample count:
 # for normal the anti-aliasing samples per texel, for ao also the AO rays
 # (Cycles shoots one AO ray per sample), which reach AO_DISTANCE (the
-# world's AO distance; default 10, Blender's). No denoising, a MARGIN-texel
-# extend margin, THREADS render threads, into a SIZE-square float image
-# (non-colour data) saved as EXR (linear). Prints one line, "seconds S":
-# the bake operator alone.
+# world's AO distance; default 10, Blender's). Blender casts one ray per
+# texel, from its centre; Cycles' first sample shades that hit and the
+# others points jittered about it within the same HIGH triangle (measured:
+# a crease a quarter texel from a texel's centre is not blended at 16
+# samples), so samples do not anti-alias across HIGH's triangles. A texel
+# whose ray misses is left out of the bake and filled by the margin like a
+# gutter texel, with no sign of it in the image. No denoising, a
+# MARGIN-texel extend margin, THREADS render threads, into a SIZE-square
+# float image (non-colour data) saved as EXR (linear). Prints one line,
+# "seconds S": the bake operator alone.
 import sys
 import time
 

@@ -10,12 +10,13 @@
 //   scalar: the first channel of each (ambient occlusion, height); prints
 //     the texels compared, the RMS and largest |A - B| and the mean A - B
 //     (a bias the RMS hides).
-// A texel is compared where MASK's first channel is above 1/2 (any image of
-// the maps' size, e.g. a coverage bake); without a mask, where neither map
-// is background: channel c equal to the c-th V (the last V for the rest;
-// default 0). Blender clears a normal bake to 0.5,0.5,1, which is also the
-// flat normal, so a mask is the safer choice there. Maps of different
-// sizes, or no texel to compare, are an error (exit 3).
+// A texel is compared where MASK's first channel is not 0 (any image of the
+// maps' size, e.g. Blender's margin-0 bake of a positive texture: non-zero
+// exactly on the texels its rasteriser covers); without a mask, where
+// neither map is background: channel c equal to the c-th V (the last V for
+// the rest; default 0). Blender clears a normal bake to 0.5,0.5,1, which is
+// also the flat normal, so a mask is the safer choice there. Maps of
+// different sizes, or no texel to compare, are an error (exit 3).
 #include <meshtex/cli.h>
 #include <meshtex/normalmap.h>
 
@@ -46,7 +47,7 @@ std::vector<bool> compared_texels(const Image& a, const Image& b, const std::opt
     for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x)
             chosen[size_t(y) * a.width + x] =
-                mask ? mask->at(x, y, 0) > 0.5
+                mask ? mask->at(x, y, 0) != 0
                      : !is_background(a, x, y, background) && !is_background(b, x, y, background);
     return chosen;
 }
@@ -105,7 +106,7 @@ int main(int argc, char** argv) {
     program.app().add_option("KIND", kind)->required()->check(CLI::IsMember({"normal", "scalar"}));
     program.app().add_option("A", a_path)->required();
     program.app().add_option("B", b_path)->required();
-    program.app().add_option("--mask", mask_path, "Compare where this image's first channel is above 1/2");
+    program.app().add_option("--mask", mask_path, "Compare where this image's first channel is not 0");
     program.app()
         .add_option("--background", background, "Without a mask: skip texels whose channels equal these values")
         ->delimiter(',');
