@@ -225,7 +225,9 @@ inline int run_transfer(cli::Program& program, TransferFlags& flags, const std::
             if (normalise) {
                 const double span = map.max > map.min ? map.max - map.min : 1;
                 for (float& v : image.pixels) v = float((v - map.min) / span);
+                e.write.attributes.push_back({"meshtex:range", fmt::format("{:.17g} {:.17g}", map.min, map.max)});
             }
+            e.write.attributes.push_back({"meshtex:map", map.name});
             program.write_image(paths[i], e.srgb ? imageops::encode_srgb(image) : image, e.format, e.write);
             const std::string key = "/transfer/maps/" + map.name;
             report.set(key + "/file", paths[i]);

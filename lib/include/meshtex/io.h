@@ -316,7 +316,7 @@ struct ImageWriteOptions {
     // so prefer a prefix of your own ("meshtex:"). PNG reads text as Latin-1,
     // EXR as UTF-8: keep values ASCII to read the same everywhere. A value
     // holds no NUL.
-    std::vector<std::pair<std::string, std::string>> attributes;
+    std::vector<std::pair<std::string, std::string>> attributes{};
 };
 
 // Encodes `image` in the format `name`'s extension names (png, exr, tif,
