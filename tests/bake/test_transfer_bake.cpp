@@ -2,7 +2,8 @@
 // and normals from the field's own formula and gradient), a sphere (normals
 // and curvature of the exact sphere at every hit), the occlusion a square
 // casts on the plane beneath it (the view factor of a parallel rectangle),
-// a closed dome, a texture through the detailed mesh's own UVs; and its
+// a closed dome, the inside of a hemisphere (half the sky open), a
+// sphere's thickness (its mean chord), a texture through the detailed mesh's own UVs; and its
 // contract: thread counts, cages, misses and bad input.
 #include <meshtex/bake.h>
 
@@ -178,6 +179,58 @@ TEST(TransferBake, InsideAClosedDomeEverythingIsOccludedWithinReach) {
         EXPECT_EQ(closed.maps[0].image.pixels[t], 0.0f);
         EXPECT_EQ(short_reach.maps[0].image.pixels[t], 1.0f);
     }
+}
+
+// From a point on the inside of a sphere, every patch of it subtends a view
+// factor of its area over the sphere's, 1 / (4 pi R^2) per unit area (the
+// sphere's classic property): a bowl, half of it, hides half of the
+// cosine-weighted sky from every point inside it, rim and bottom alike.
+TEST(TransferBake, InsideAHemisphereHalfTheSkyIsOpen) {
+    Mesh low = testing::hemisphere_bowl(32, 8, 0.99), high = testing::hemisphere_bowl(256, 64, 1);
+    const int size = 32;
+    bake::TransferOptions o = options_at(size);
+    o.padding = 0;
+    o.max_distance = 0.05, o.max_distance_relative = false;
+    o.ao_rays = 1024;
+    o.ao_distance = 10;
+    const bake::TransferResult r = bake::bake_transfer(low, high, requests({TransferMap::Ao}), o);
+    EXPECT_EQ(r.missed_texels, 0u);
+    // HIGH's facets tilt its normals by up to pi / 256 from the sphere's.
+    double worst = 0, sum = 0;
+    for (int y = 1; y < size - 1; ++y)   // rows next to the pole hold degenerate UV triangles
+        for (int x = 0; x < size; ++x) {
+            const double ao = r.maps[0].image.at(x, y, 0);
+            worst = std::max(worst, std::abs(ao - 0.5));
+            sum += ao - 0.5;
+        }
+    EXPECT_LT(worst, 0.015);   // measured 0.0068
+    EXPECT_LT(std::abs(sum / (size * (size - 2))), 0.001);
+}
+
+// Into a sphere of radius R from its surface, a ray at angle t to the inward
+// normal runs a chord of 2 R cos t; over cosine-weighted directions the mean
+// of cos t is 2/3, so the thickness is 4 R / 3 at every point.
+TEST(TransferBake, ThicknessOfASphereIsItsMeanChord) {
+    const Mesh low = testing::uv_sphere(16, 8);
+    Mesh high = testing::uv_sphere(256, 128);
+    const double radius = 1.02;
+    for (Vec3& p : high.positions) p = p * radius;
+    const int size = 32;
+    bake::TransferOptions o = options_at(size);
+    o.padding = 0;
+    o.ao_rays = 1024;
+    o.ao_distance = 10;
+    const bake::TransferResult r = bake::bake_transfer(low, high, requests({TransferMap::Thickness}), o);
+    EXPECT_EQ(r.missed_texels, 0u);
+    double worst = 0, sum = 0;
+    for (int y = 1; y < size - 1; ++y)
+        for (int x = 0; x < size; ++x) {
+            const double t = r.maps[0].image.at(x, y, 0) / radius;
+            worst = std::max(worst, std::abs(t - 4.0 / 3));
+            sum += t - 4.0 / 3;
+        }
+    EXPECT_LT(worst, 0.005);   // measured 0.0011
+    EXPECT_LT(std::abs(sum / (size * (size - 2))), 0.001);
 }
 
 // HIGH's UVs run along y where LOW's run along x: the texture arrives

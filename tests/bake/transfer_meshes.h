@@ -6,6 +6,7 @@
 #include <meshtex/core.h>
 
 #include <functional>
+#include <numbers>
 
 namespace meshtex::testing {
 
@@ -57,6 +58,28 @@ inline Mesh merged_positions(const Mesh& a, const Mesh& b) {
             m.face_offsets.push_back(uint32_t(m.face_vertices.size()));
         }
     }
+    return m;
+}
+
+// The lower half (y <= 0) of the sphere of `radius` about the origin, faces
+// turned inward (its inside is its front), u around y and v from the rim
+// (v = 1) to the pole (v = 0).
+inline Mesh hemisphere_bowl(int columns, int rows, double radius) {
+    Mesh m;
+    for (int i = 0; i <= rows; ++i)
+        for (int j = 0; j <= columns; ++j) {
+            const double theta = std::numbers::pi / 2 * (1 + double(i) / rows), phi = 2 * std::numbers::pi * j / columns;
+            m.positions.push_back(
+                Vec3{std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)} * radius);
+            m.uv.values.insert(m.uv.values.end(), {double(j) / columns, 1 - double(i) / rows});
+        }
+    auto id = [columns](int i, int j) { return uint32_t(i * (columns + 1) + j); };
+    for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < columns; ++j) {
+            const uint32_t q[4] = {id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i + 1, j)};
+            m.add_face({q[0], q[1], q[2], q[3]});
+            m.uv.indices.insert(m.uv.indices.end(), q, q + 4);
+        }
     return m;
 }
 
