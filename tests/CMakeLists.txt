@@ -33,13 +33,19 @@ endif()
 
 # End-to-end tests: each tests/e2e/*.sh runs the real programs on real files
 # and pipes. They get the program directory and the shared data directory.
+# MESHTEX_SANITIZED tells the slowest ones (accuracy on real meshes) to run
+# their smallest case only: under the sanitizers they look for memory errors.
 file(GLOB _e2e CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.sh)
+set(_sanitized 0)
+if(MESHTEX_SANITIZE)
+  set(_sanitized 1)
+endif()
 foreach(script IN LISTS _e2e)
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME e2e.${name} COMMAND bash ${script})
   set_tests_properties(e2e.${name} PROPERTIES
     TIMEOUT 300
-    ENVIRONMENT "MESHTEX_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};MESHTEX_SHARED_DATA=${MESHTEX_SHARED_DATA};MESHTEX_SOURCE=${PROJECT_SOURCE_DIR}"
+    ENVIRONMENT "MESHTEX_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};MESHTEX_SHARED_DATA=${MESHTEX_SHARED_DATA};MESHTEX_SOURCE=${PROJECT_SOURCE_DIR};MESHTEX_SANITIZED=${_sanitized}"
     SKIP_RETURN_CODE 77)
 endforeach()
 
