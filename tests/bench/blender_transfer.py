@@ -44,6 +44,13 @@ def import_obj(path):
     bpy.context.view_layer.objects.active = parts[0]
     if len(parts) > 1:
         bpy.ops.object.join()
+    mesh = bpy.context.view_layer.objects.active.data
+    # The importer marks faces of an OBJ without smoothing groups flat, and
+    # Cycles' bake then casts LOW's rays along its face normals and shades
+    # HIGH's hits with HIGH's (measured: a median 3.6 degrees from meshtex's
+    # map on spot). Smooth faces use the file's normals, kept as custom
+    # split normals, for both, as meshtex does.
+    mesh.polygons.foreach_set("use_smooth", [True] * len(mesh.polygons))
     return bpy.context.view_layer.objects.active
 
 

@@ -27,8 +27,9 @@
 # 64) AO rays from its hit; Cycles AO_RAYS samples, each one AO ray from a
 # point jittered about the centre ray's hit within its HIGH triangle.
 #
-# Timed, medians of RUNS runs (Blender's: of BLENDER_RUNS, default RUNS; its
-# 4096 bakes take many minutes each): meshtex-bake's whole process and its
+# Timed, medians of RUNS runs (Blender's: of BLENDER_RUNS, default RUNS, at
+# the sizes of BLENDER_SIZES, default SIZES; its 4096 bakes take many
+# minutes each): meshtex-bake's whole process and its
 # report's bake stage, with the report's rays per second and missed
 # texels; Blender's whole process (start-up and both OBJ imports included)
 # and its bake operator alone. Ratios are Blender's time over meshtex's
@@ -36,7 +37,9 @@
 # of the two bakes on the texels Blender's rasteriser covers (a margin-0
 # bake through blender_bake.py, non-zero exactly there): the angles between
 # the normal maps and the differences of the AO maps
-# (meshtex-bench-normal-compare, built with -DMESHTEX_BENCHMARKS=ON).
+# (meshtex-bench-normal-compare, built with -DMESHTEX_BENCHMARKS=ON), and
+# each AO map's error against a converged one (meshtex at REFERENCE_RAYS,
+# default 512, AO rays).
 # Until meshtex-bake has --from, its side prints "skipped: meshtex-bake has
 # no --from" and Blender's still runs. Prints Markdown; the 4096 rows on
 # bunny take minutes.
@@ -58,12 +61,15 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 python3 - "$bin" "$data" "$work" "$runs" "$blender" "$here" "${SIZES:-1024 4096}" "${MESHES:-spot bunny}" \
-  "${LEVELS:-4}" "${THREADS:-2}" "${AO_RAYS:-64}" "${BLENDER_RUNS:-$runs}" <<'PYTHON'
+  "${LEVELS:-4}" "${THREADS:-2}" "${AO_RAYS:-64}" "${BLENDER_RUNS:-$runs}" "${BLENDER_SIZES:-${SIZES:-1024 4096}}" \
+  "${REFERENCE_RAYS:-512}" <<'PYTHON'
 import json, os, statistics, subprocess, sys, time
 
-bin, data, work, runs, blender, here, sizes, meshes, levels, threads, ao_rays, blender_runs = sys.argv[1:13]
-runs, levels, ao_rays, blender_runs = int(runs), int(levels), int(ao_rays), int(blender_runs)
-sizes, meshes = [int(s) for s in sizes.split()], meshes.split()
+bin, data, work, runs, blender, here, sizes, meshes, levels, threads, ao_rays, blender_runs, blender_sizes, \
+    reference_rays = sys.argv[1:15]
+runs, levels, ao_rays, blender_runs, reference_rays = int(runs), int(levels), int(ao_rays), int(blender_runs), \
+    int(reference_rays)
+sizes, meshes, blender_sizes = [int(s) for s in sizes.split()], meshes.split(), [int(s) for s in blender_sizes.split()]
 sys.path.insert(0, here)
 from process_timing import printed_seconds, timed
 
@@ -146,7 +152,7 @@ def ratio(theirs, ours):
 
 version = subprocess.run([blender, "--version"], capture_output=True, text=True).stdout.split("\n")[0] \
     if blender else "Blender (absent)"
-inputs, speed, agreement = [], [], []
+inputs, speed, agreement, ao_error = [], [], [], []
 for name in meshes:
     low, high, diagonal, low_faces, high_faces, scale, seconds = generate(name)
     reach, ao_reach = 0.05 * diagonal, diagonal
@@ -154,25 +160,37 @@ for name in meshes:
                   f"{ao_reach:.4g} | {seconds:.1f} |")
     for size in sizes:
         mask = f"{work}/{name}-{size}-covered.exr"
-        if blender:
+        with_blender = blender and size in blender_sizes
+        if with_blender:
             timed([blender, "-b", "--factory-startup", "--python", f"{here}/blender_bake.py", "--", low, mask,
                    str(size), "1", threads, "0"])
         maps = {}
         for kind in ("normal", "ao"):
             ours, theirs = f"{work}/{name}-{size}-{kind}-meshtex.exr", f"{work}/{name}-{size}-{kind}-blender.exr"
             m = meshtex_transfer(low, high, kind, size, ours, reach, ao_reach) if has_from else (None,) * 4
-            b = blender_transfer(low, high, kind, size, theirs, reach, ao_reach) if blender else (None,) * 2
+            b = blender_transfer(low, high, kind, size, theirs, reach, ao_reach) if with_blender else (None,) * 2
             speed.append(f"| {name} | {kind} | {size} | {cell(m[0], '.3f')} | {cell(m[1], '.3f')} | "
                          f"{cell(m[2] and m[2] / 1e6, '.2f')} | {cell(m[3], 'd')} | {cell(b[0], '.3f')} | "
                          f"{cell(b[1], '.3f')} | {ratio(b[1], m[1])} | {ratio(b[0], m[0])} |")
             print(speed[-1], file=sys.stderr, flush=True)
             maps[kind] = (ours, theirs)
-        if has_from and blender and os.path.exists(compare):
+        if has_from and with_blender and os.path.exists(compare):
             n = compared("normal", *maps["normal"], mask)
             a = compared("ao", *maps["ao"], mask)
             agreement.append(f"| {name} | {size} | {n['texels']} | {n['median_degrees']:.3f} | "
                              f"{n['mean_degrees']:.3f} | {n['p95_degrees']:.3f} | {n['max_degrees']:.2f} | "
                              f"{a['rms']:.4f} | {a['max']:.3f} | {a['mean_difference']:+.4f} |")
+            # The AO error of each: against a converged bake (meshtex at
+            # REFERENCE_RAYS rays), on the same texels.
+            reference = f"{work}/{name}-{size}-ao-reference.exr"
+            timed([bake, "-q", low, "--from", high, "--map", "ao", "-o", reference, "--size", str(size), "--samples",
+                   "1", "--padding", str(MARGIN), "--max-distance", f"{reach:.9g}", "--threads", threads, "--bits",
+                   "32", "--ao-rays", str(reference_rays), "--ao-distance", f"{ao_reach:.9g}"])
+            ours_error = compared("ao", reference, maps["ao"][0], mask)
+            theirs_error = compared("ao", reference, maps["ao"][1], mask)
+            ao_error.append(f"| {name} | {size} | {ours_error['texels']} | {ours_error['rms']:.4f} | "
+                            f"{ours_error['mean_difference']:+.4f} | {theirs_error['rms']:.4f} | "
+                            f"{theirs_error['mean_difference']:+.4f} |")
 
 print(f"### Inputs (HIGH: LOW at {levels} Catmull-Clark levels, displaced by solid noise)\n")
 print("| mesh | LOW faces | HIGH faces | LOW diagonal | largest displacement | ray reach (both ways) | AO distance | "
@@ -194,4 +212,11 @@ if agreement:
           "AO max | AO mean difference |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     print("\n".join(agreement))
+if ao_error:
+    print(f"\n### AO error against a converged reference (meshtex at {reference_rays} AO rays), {ao_rays} rays each\n")
+    print("Over the texels Blender covers; difference: the map's value minus the reference's. The reference is "
+          "meshtex's own estimator converged, so a bias of meshtex's own would not show.\n")
+    print("| mesh | size | texels | meshtex RMS | meshtex mean difference | Blender RMS | Blender mean difference |")
+    print("|---|---|---|---|---|---|---|")
+    print("\n".join(ao_error))
 PYTHON
