@@ -47,9 +47,10 @@ def import_obj(path):
     mesh = bpy.context.view_layer.objects.active.data
     # The importer marks faces of an OBJ without smoothing groups flat, and
     # Cycles' bake then casts LOW's rays along its face normals and shades
-    # HIGH's hits with HIGH's (measured: a median 3.6 degrees from meshtex's
-    # map on spot). Smooth faces use the file's normals, kept as custom
-    # split normals, for both, as meshtex does.
+    # HIGH's hits with HIGH's. Smooth faces use the file's normals, kept as
+    # custom split normals, for both, as meshtex does. (The maps still
+    # differ by a median 3 to 5 degrees, 3.6 on spot with flat faces:
+    # docs/benchmarks.md.)
     mesh.polygons.foreach_set("use_smooth", [True] * len(mesh.polygons))
     return bpy.context.view_layer.objects.active
 
