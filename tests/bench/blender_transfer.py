@@ -45,13 +45,17 @@ def import_obj(path):
     if len(parts) > 1:
         bpy.ops.object.join()
     mesh = bpy.context.view_layer.objects.active.data
-    # The importer marks faces of an OBJ without smoothing groups flat, and
-    # Cycles' bake then casts LOW's rays along its face normals and shades
-    # HIGH's hits with HIGH's. Smooth faces use the file's normals, kept as
-    # custom split normals, for both, as meshtex does. (The maps still
-    # differ by a median 3 to 5 degrees, 3.6 on spot with flat faces:
-    # docs/benchmarks.md.)
+    # The importer marks faces of an OBJ without smoothing groups flat and
+    # keeps the file's normals as custom split normals; Cycles' bake then
+    # casts LOW's rays along face normals. Faces are marked smooth, and since
+    # Blender stores custom normals relative to each corner fan's own normal
+    # (which marking faces smooth changes), the file's normals are read
+    # before and set again after (without that, LOW baked from itself is a
+    # median 5 degrees off its own normals).
+    mesh.calc_normals_split()
+    normals = [tuple(loop.normal) for loop in mesh.loops]
     mesh.polygons.foreach_set("use_smooth", [True] * len(mesh.polygons))
+    mesh.normals_split_custom_set(normals)
     return bpy.context.view_layer.objects.active
 
 
