@@ -44,9 +44,12 @@ FractalOptions fractal_params(const Instruction& in) {
     return {int(in.k[0]), in.k[1], in.k[2]};
 }
 
+// `stack` holds a spare slot before the values: top starts on it, so that
+// it never points outside the array (stack - 1 would be undefined), and the
+// first push writes stack[1], where the result ends.
 template <bool kWidth>
 void run(const Instruction* code, size_t n, Vec3 p, double footprint, Slot* stack) {
-    Slot* top = stack - 1;   // the top value
+    Slot* top = stack;   // the top value
     for (size_t pc = 0; pc < n; ++pc) {
         const Instruction& in = code[pc];
         switch (Op(in.op)) {
@@ -123,13 +126,17 @@ void run(const Instruction* code, size_t n, Vec3 p, double footprint, Slot* stac
             Slot& a = top[-1];
             const Slot& b = top[0];
             --top;
-            a.v[0] = in.op == Min ? std::min(a.v[0], b.v[0]) : std::max(a.v[0], b.v[0]);
-            a.w = std::max(a.w, b.w);
+            // Copies, not references into the stack: GCC 12's object-size
+            // sanitizer misjudges the slot a reference into it points at.
+            const double x = a.v[0], y = b.v[0], aw = a.w, bw = b.w;
+            a.v[0] = in.op == Min ? std::min(x, y) : std::max(x, y);
+            a.w = std::max(aw, bw);
             break;
         }
         case Clamp: {
             Slot& a = top[-2];
-            a.v[0] = std::max(top[-1].v[0], std::min(a.v[0], top[0].v[0]));
+            const double x = a.v[0], lo = top[-1].v[0], hi = top[0].v[0];
+            a.v[0] = std::max(lo, std::min(x, hi));
             top -= 2;
             break;
         }
@@ -177,7 +184,7 @@ void run(const Instruction* code, size_t n, Vec3 p, double footprint, Slot* stac
             break;
         }
     }
-    assert(top == stack);
+    assert(top == stack + 1);
 }
 
 // Pops and pushes of each instruction, for the stack depth.
@@ -584,9 +591,9 @@ private:
     Slot constant_value_raw(int index) {
         std::vector<Instruction> code;
         emit_raw(index, code);
-        Slot stack[kMaxStack + 8];
+        Slot stack[kMaxStack + 9];   // the spare slot and the slack the unfolded subtree may need
         run<false>(code.data(), code.size(), {}, 0, stack);
-        return stack[0];
+        return stack[1];
     }
 
     void emit_raw(int index, std::vector<Instruction>& code) {
@@ -615,10 +622,10 @@ SolidExpression::SolidExpression(std::string_view text) {
 
 double SolidExpression::evaluate(Vec3 p, double footprint) const {
     const std::vector<detail::Instruction>& code = program_->code;
-    Slot stack[kMaxStack];
+    Slot stack[kMaxStack + 1];
     if (footprint > 0) run<true>(code.data(), code.size(), p, footprint, stack);
     else run<false>(code.data(), code.size(), p, 0, stack);
-    return stack[0].v[0];
+    return stack[1].v[0];
 }
 
 size_t SolidExpression::size() const { return program_->code.size(); }
