@@ -17,6 +17,19 @@ Mesh triangulated_with_normals(const Mesh& high) {
     return mesh;
 }
 
+// The channel's corner values of the hit triangle, blended by the hit's
+// barycentric coordinates into out[0 .. N).
+template <size_t N>
+void interpolate(const Channel& channel, const raycast::Hit& hit, double (&out)[N]) {
+    const size_t c = 3 * size_t(hit.triangle);
+    const double b[3] = {1 - hit.b1 - hit.b2, hit.b1, hit.b2};
+    for (size_t k = 0; k < N; ++k) out[k] = 0;
+    for (size_t i = 0; i < 3; ++i) {
+        const double* v = channel.value(channel.indices[c + i]);
+        for (size_t k = 0; k < N; ++k) out[k] += v[k] * b[i];
+    }
+}
+
 }  // namespace
 
 TransferSource::TransferSource(const Mesh& high, Needs needs, const std::string& name)
@@ -41,25 +54,15 @@ Vec3 TransferSource::point(uint32_t triangle, double b1, double b2) const {
 }
 
 Vec3 TransferSource::normal(const raycast::Hit& hit) const {
-    const size_t c = 3 * size_t(hit.triangle);
-    const double b[3] = {1 - hit.b1 - hit.b2, hit.b1, hit.b2};
-    Vec3 sum;
-    for (size_t i = 0; i < 3; ++i) {
-        const double* n = mesh_.normal.value(mesh_.normal.indices[c + i]);
-        sum = sum + Vec3{n[0], n[1], n[2]} * b[i];
-    }
-    return normalized(sum, facet_normals_[hit.triangle]);
+    double n[3];
+    interpolate(mesh_.normal, hit, n);
+    return normalized({n[0], n[1], n[2]}, facet_normals_[hit.triangle]);
 }
 
 Vec2 TransferSource::uv(const raycast::Hit& hit) const {
-    const size_t c = 3 * size_t(hit.triangle);
-    const double b[3] = {1 - hit.b1 - hit.b2, hit.b1, hit.b2};
-    Vec2 sum;
-    for (size_t i = 0; i < 3; ++i) {
-        const double* t = mesh_.uv.value(mesh_.uv.indices[c + i]);
-        sum = sum + Vec2{t[0], t[1]} * b[i];
-    }
-    return sum;
+    double t[2];
+    interpolate(mesh_.uv, hit, t);
+    return {t[0], t[1]};
 }
 
 double TransferSource::curvature(const raycast::Hit& hit) const {
