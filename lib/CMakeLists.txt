@@ -76,10 +76,11 @@ endif()
 target_compile_definitions(meshtex PRIVATE _USE_MATH_DEFINES)
 
 # CGAL is header-only and heavy: only the CGAL adapter, the surface
-# distances and the atlas' LSCM flattening compile it, with the rounding
-# mode flag CGAL's interval arithmetic requires.
+# distances (their AABB trees) and the atlas' LSCM flattening compile it,
+# with the rounding mode flag CGAL's interval arithmetic requires.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/cgal_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/check/mesh_distance.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/check/hausdorff.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/uv/atlas_flatten_lscm.cpp
   PROPERTIES COMPILE_OPTIONS "-frounding-math")
 

@@ -114,9 +114,8 @@ int main(int argc, char** argv) {
             cli::select_uv_set(mb, uv_set, cli::UvSetUse::Read, b);
             const double diagonal = diagonal_length(bounding_box(ma.positions));
             double unit = relative ? diagonal : 1;
-            // The refinement's cost grows as diagonal / bound on surfaces that
-            // coincide but are triangulated differently: 1e-5 takes well under
-            // a second where 1e-9 would take hours.
+            // 1e-5 of the diagonal: far below what float32 formats keep of a
+            // position's place, and cheap (meshtex-diff(1) gives the cost).
             const double bound = hausdorff_error > 0 ? hausdorff_error * unit : 1e-5 * diagonal;
             if (!std::isfinite(bound))
                 throw Error(ExitStatus::InvalidInput, a,
@@ -141,7 +140,7 @@ int main(int argc, char** argv) {
                 program.warning(ma.uv.present() ? b : a, "has no UVs: the UVs are not compared");
             std::printf("%s: hausdorff %.9g (reference to other %.9g, other to reference %.9g, within %.3g), mean "
                         "%.9g, diagonal %.9g, allowed %.9g",
-                        b.c_str(), d.hausdorff, d.a_to_b, d.b_to_a, d.error_bound, d.mean, d.diagonal, allowed);
+                        b.c_str(), d.hausdorff, d.a_to_b, d.b_to_a, d.achieved_error, d.mean, d.diagonal, allowed);
             if (uv.measured)
                 std::printf("; uv mean %.4g, max %.4g texels at face %zu, %zu of %zu corners over %.3g",
                             uv.mean * resolution, uv.max * resolution, uv.worst_face, uv.over, uv.corners,
@@ -152,6 +151,7 @@ int main(int argc, char** argv) {
             report.set("/diff/reference_to_other", d.a_to_b);
             report.set("/diff/other_to_reference", d.b_to_a);
             report.set("/diff/error_bound", d.error_bound);
+            report.set("/diff/achieved_error", d.achieved_error);
             report.set("/diff/mean", d.mean);
             report.set("/diff/diagonal", d.diagonal);
             report.set("/diff/topology_matches", d.attributes.topology_matches);

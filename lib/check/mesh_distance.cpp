@@ -1,16 +1,16 @@
-// Surface distances through CGAL's Polygon Mesh Processing: the one-sided
-// bounded-error Hausdorff distance both ways, and each vertex's distance to
-// the other surface from an AABB tree for the mean; and UVs compared at the
-// closest surface point, through an AABB tree of the reference's triangles. CGAL stays in this one
-// translation unit (built with -frounding-math).
+// Surface distances: the one-sided Hausdorff distance both ways by bounded
+// refinement (hausdorff.h), and the mean of the vertices' distances; and UVs
+// compared at the closest surface point, through CGAL's AABB tree of the
+// reference's triangles (CGAL stays in this and few other translation units).
 #include <meshtex/adapters/cgal.h>
 #include <meshtex/diff.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include "closest_point.h"
+#include "hausdorff.h"
+
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Polygon_mesh_processing/distance.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -22,66 +22,44 @@ namespace meshtex::diff {
 
 namespace {
 
-namespace PMP = CGAL::Polygon_mesh_processing;
-using Primitive = CGAL::AABB_face_graph_triangle_primitive<CgalMesh>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<CgalKernel, Primitive>>;
-
-CgalMesh triangulated_surface(const Mesh& mesh, const std::string& name, Diagnostics& diag) {
+// `mesh` triangulated, its positions divided by `unit`.
+TriangleSoup triangle_soup(const Mesh& mesh, double unit, const std::string& name) {
     if (mesh.face_count() == 0) throw Error(ExitStatus::InvalidInput, name, "mesh has no faces to compare");
-    Mesh copy;
-    copy.positions = mesh.positions;
-    copy.face_offsets = mesh.face_offsets;
-    copy.face_vertices = mesh.face_vertices;
-    triangulate(copy);
-    Diagnostics local;
-    CgalMesh sm = to_cgal(copy, local);
-    for (const std::string& w : local.warnings) diag.warn(name + ": " + w);
-    if (sm.number_of_faces() == 0) throw Error(ExitStatus::InvalidInput, name, "no face of the mesh could be compared");
-    return sm;
-}
-
-struct VertexDistances {
-    double sum = 0, max = 0;
-};
-
-// The distances of `from`'s vertices to the surface `to`: their sum (for the
-// mean) and their largest, a lower bound on the one-sided Hausdorff distance.
-VertexDistances vertex_distances(const CgalMesh& from, const CgalMesh& to, ProgressCounter& progress) {
-    Tree tree(faces(to).first, faces(to).second, to);
-    tree.accelerate_distance_queries();
-    VertexDistances d;
-    size_t measured = 0;
-    for (auto v : from.vertices()) {
-        const double distance = std::sqrt(tree.squared_distance(from.point(v)));
-        d.sum += distance;
-        d.max = std::max(d.max, distance);
-        if (++measured % 1024 == 0) progress.add(1024);
+    TriangleSoup soup;
+    soup.positions.reserve(mesh.positions.size());
+    for (const Vec3& p : mesh.positions) soup.positions.push_back(p * (1 / unit));
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        const uint32_t c0 = mesh.face_begin(f);
+        for (uint32_t k = 1; k + 1 < mesh.face_size(f); ++k)
+            soup.triangles.push_back(
+                {mesh.face_vertices[c0], mesh.face_vertices[c0 + k], mesh.face_vertices[c0 + k + 1]});
     }
-    progress.add(measured % 1024);
-    return d;
+    const bool has_area = std::any_of(soup.triangles.begin(), soup.triangles.end(), [&](const auto& t) {
+        const Vec3 a = soup.positions[t[0]], b = soup.positions[t[1]], c = soup.positions[t[2]];
+        return length(cross(b - a, c - a)) > 0;
+    });
+    if (!has_area) throw Error(ExitStatus::InvalidInput, name, "no face of the mesh has area to compare");
+    return soup;
 }
 
-// CGAL's bounded-error refinement costs about distance / bound where the
-// surfaces are apart: an absolute 1e-9 on surfaces a unit apart takes
-// minutes. Each direction's bound is the one asked for, or this fraction of
-// that direction's vertex lower bound on the distance when that is larger;
-// the larger of the two is reported as the result's bound.
+// Where the surfaces are apart, refining to an absolute 1e-9 on surfaces a
+// unit apart costs far more than the answer needs: each direction's error
+// is the one asked for or this fraction of its distance, whichever is larger.
 constexpr double kRelativeErrorBound = 1e-4;
 
 // The power of two nearest the largest coordinate magnitude of both meshes
-// (1 for meshes at the origin). CGAL's distances square coordinate
-// differences, which overflow from about 1e154 on, and its bounded-error
-// refinement then never ends; in units of this scale nothing overflows,
-// and since the scale is a power of two every coordinate and distance is
-// the unscaled one exactly, times it.
+// (1 for meshes at the origin). Distances square coordinate differences,
+// which overflow from about 1e154 on; in units of this scale nothing
+// overflows, and since the scale is a power of two every coordinate and
+// distance is the unscaled one exactly, times it.
 double common_unit(const Mesh& a, const Mesh& b) {
     return power_of_two_unit(std::max(largest_coordinate(a.positions), largest_coordinate(b.positions)));
 }
 
-// Distances are squared inside CGAL: in units of the common scale, a mesh
-// smaller than this (a unit cube beside a vertex at 1e300) has squared
-// distances that underflow, and CGAL's bounds cross. Such a pair is input
-// double precision cannot compare.
+// Distances are squared: in units of the common scale, a mesh smaller than
+// this (a unit cube beside a vertex at 1e300) has squared distances that
+// underflow, and the bounds cross. Such a pair is input double precision
+// cannot compare.
 constexpr double kSmallestScaledExtent = 0x1p-480;   // squares stay above 1e-289
 
 void check_dynamic_range(const Mesh& a, const Mesh& b, double unit, const std::string& name_a,
@@ -96,42 +74,31 @@ void check_dynamic_range(const Mesh& a, const Mesh& b, double unit, const std::s
                                 std::max(extent_a, extent_b) / smaller));
 }
 
-void scale_points(CgalMesh& mesh, double factor) {
-    for (auto v : mesh.vertices()) {
-        const auto& p = mesh.point(v);
-        mesh.point(v) = {p.x() * factor, p.y() * factor, p.z() * factor};
-    }
-}
-
 }  // namespace
 
 MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, const std::string& name_a,
                               const std::string& name_b, Diagnostics& diag, const ProgressSink& progress_sink) {
     if (!(error_bound > 0 && std::isfinite(error_bound)))
         throw Error(ExitStatus::Usage, "", "the Hausdorff error bound must be a finite positive number");
-    CgalMesh sa = triangulated_surface(a, name_a, diag), sb = triangulated_surface(b, name_b, diag);
     const double unit = common_unit(a, b);
     check_dynamic_range(a, b, unit, name_a, name_b);
-    if (unit != 1) {
-        scale_points(sa, 1 / unit);
-        scale_points(sb, 1 / unit);
-    }
-    const size_t hausdorff_a = 10 * sa.number_of_faces(), hausdorff_b = 10 * sb.number_of_faces();
-    ProgressCounter progress(progress_sink, sa.number_of_vertices() + sb.number_of_vertices() + hausdorff_a + hausdorff_b);
-    const VertexDistances from_a = vertex_distances(sa, sb, progress), from_b = vertex_distances(sb, sa, progress);
-    // Each direction's bound from its own lower bound, so a surface close to
-    // the other keeps the bound asked for even when the other is far away.
-    const double bound_a = std::max(error_bound / unit, kRelativeErrorBound * from_a.max);
-    const double bound_b = std::max(error_bound / unit, kRelativeErrorBound * from_b.max);
+    const TriangleSoup sa = triangle_soup(a, unit, name_a), sb = triangle_soup(b, unit, name_b);
+    ProgressCounter progress(progress_sink, sa.triangles.size() + sb.triangles.size());
+    const OneSidedHausdorff from_a = one_sided_hausdorff(sa, sb, error_bound / unit, kRelativeErrorBound, progress);
+    const OneSidedHausdorff from_b = one_sided_hausdorff(sb, sa, error_bound / unit, kRelativeErrorBound, progress);
+    for (const auto& [side, name] : {std::pair{&from_a, &name_a}, std::pair{&from_b, &name_b}})
+        if (side->stopped)
+            diag.warn(fmt::format("the Hausdorff distance from {} was bounded only within {:.3g} (the refinement "
+                                  "stopped at its budget of pieces)",
+                                  *name, unit * (side->upper - side->lower)));
     MeshDistance d;
-    d.error_bound = unit * std::max(bound_a, bound_b);
-    d.a_to_b = unit * PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(sa, sb, bound_a);
-    progress.add(hausdorff_a);
-    d.b_to_a = unit * PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(sb, sa, bound_b);
-    progress.add(hausdorff_b);
+    d.a_to_b = unit * from_a.lower;
+    d.b_to_a = unit * from_b.lower;
     d.hausdorff = std::max(d.a_to_b, d.b_to_a);
-    double vertices = double(sa.number_of_vertices() + sb.number_of_vertices());
-    d.mean = unit * ((from_a.sum + from_b.sum) / vertices);
+    d.achieved_error = unit * std::max(from_a.upper - from_a.lower, from_b.upper - from_b.lower);
+    const double bound_used = std::max(error_bound / unit, kRelativeErrorBound * std::max(from_a.lower, from_b.lower));
+    d.error_bound = std::max(unit * bound_used, d.achieved_error);
+    d.mean = unit * ((from_a.vertex_sum + from_b.vertex_sum) / double(sa.positions.size() + sb.positions.size()));
     d.diagonal = diagonal_length(bounding_box(a.positions));
     d.attributes = compare_meshes(a, b);
     d.vertices_a = a.vertex_count(), d.vertices_b = b.vertex_count();
@@ -178,38 +145,6 @@ UvTriangles uv_triangles(const Mesh& mesh) {
         }
     }
     return out;
-}
-
-// The point of triangle abc closest to p, as barycentric weights (the
-// regions of Ericson, Real-Time Collision Detection, 5.1.5).
-std::array<double, 3> closest_weights(Vec3 p, Vec3 a, Vec3 b, Vec3 c) {
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-    if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
-    const Vec3 bp = p - b;
-    const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-    if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-        const double v = d1 / (d1 - d3);
-        return {1 - v, v, 0};
-    }
-    const Vec3 cp = p - c;
-    const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-    if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-        const double w = d2 / (d2 - d6);
-        return {1 - w, 0, w};
-    }
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
-        const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        return {0, 1 - w, w};
-    }
-    const double denom = 1 / (va + vb + vc);
-    const double v = vb * denom, w = vc * denom;
-    return {1 - v - w, v, w};
 }
 
 // The largest singular value of the map from triangle t's plane to its UVs:

@@ -110,8 +110,9 @@ TEST(MeshDistance, BoundIsRelativeForFarSurfaces) {
     // The cube's farthest point from the triangle: corner (1, 1, 1) to the
     // hypotenuse's midpoint (0.5, 0.5, 0).
     const double exact = std::sqrt(0.25 + 0.25 + 1);
-    EXPECT_NEAR(d.a_to_b, exact, d.error_bound);
+    EXPECT_NEAR(d.a_to_b, exact, d.achieved_error);
     EXPECT_NEAR(d.error_bound, 1e-4 * exact, 1e-4 * exact * 0.2);
+    EXPECT_LE(d.achieved_error, d.error_bound);
     EXPECT_NEAR(d.b_to_a, 0, 1e-5);
 }
 

@@ -4,13 +4,12 @@
 # 2 levels on spot, 1 on bunny: about 70 000 and 86 000 quads) and displaced
 # along LOW's own normals by a noise field of amplitude 1% of the diagonal.
 # - Round trip: the height baked from HIGH, fed to meshtex-displace at the
-#   same subdivision along the same normals, rebuilds HIGH vertex for vertex.
-#   The largest distance between matching vertices bounds the Hausdorff
-#   distance between the two surfaces from above (lib/vertex_distance.py
-#   says why); it is bounded, and many times smaller than LOW's own
-#   (LOW subdivided alike, not displaced). CGAL's bounded-error Hausdorff
-#   distance (meshtex-diff) is not used here: on these pairs of near
-#   surfaces it takes minutes (over 150 s for 17 000 quads a side).
+#   same subdivision along the same normals, rebuilds HIGH. The Hausdorff
+#   distance between the two (meshtex-diff, to 1e-5 of the diagonal) is
+#   bounded, and many times smaller than LOW's own (LOW subdivided alike,
+#   not displaced). It is checked against an upper bound that shares no
+#   code with meshtex-diff: the largest distance between matching vertices
+#   (lib/vertex_distance.py says why it bounds the distance).
 # - Tangent space: LOW rendered with the baked normal map against HIGH
 #   rendered itself (PSNR), better than LOW rendered plain by a margin.
 # Figures are printed; TRANSFER_SHEETS=DIR also keeps the contact sheets.
@@ -22,9 +21,9 @@ DATA=${MESHTEX_SHARED_DATA:-$MESHTEX_SOURCE/../shared/data}
 # The noise height map's field, in LOW's normalised box; 0 to 1.
 NOISE='clamp(0.5 + 0.5 * fbm(p * 10, 4), 0, 1)'
 # Bounds asserted, from the figures measured (see the report of issue 16):
-# round trip within 0.1% of the diagonal (measured: spot 0.077% at 1024
+# round trip within 0.1% of the diagonal (measured: spot 0.060% at 1024
 # texels and 0.022% at 2048, bunny 0.033% and 0.017%) and at least 5 times
-# under LOW's own distance (measured 6.5 to 29); renders with the map at
+# under LOW's own distance (measured 8.3 to 29); renders with the map at
 # least 30 dB and 3 dB above LOW rendered plain (measured: spot 40.0 dB
 # against 34.4, bunny 37.3 against 32.3).
 ROUND_TRIP_BOUND=0.001 ROUND_TRIP_GAIN=5 PSNR_FLOOR=30 PSNR_GAIN=3
@@ -32,7 +31,11 @@ ROUND_TRIP_BOUND=0.001 ROUND_TRIP_GAIN=5 PSNR_FLOOR=30 PSNR_GAIN=3
 box_of() {  # box_of MESH: "minx miny minz maxx maxy maxz" from meshtex-info
   meshtex-info "$1" | awk '/^bounds min/ {a = $3 " " $4 " " $5} /^bounds max/ {b = $3 " " $4 " " $5} END {print a, b}'
 }
-hausdorff_bound() { python3 "$HERE/vertex_distance.py" "$1" "$2"; }
+vertex_bound() { python3 "$HERE/vertex_distance.py" "$1" "$2"; }
+hausdorff() {  # hausdorff A B: "distance achieved-error" from meshtex-diff (which exits 1 on the UVs)
+  meshtex-diff -q "$1" "$2" --report hd.json >/dev/null; [ $? -le 1 ] &&
+    json_get hd.json 'd["diff"]["hausdorff"], d["diff"]["achieved_error"]'
+}
 psnr() { meshtex-diff -q "$1" "$2" --fail 1 --report ps.json >/dev/null; json_get ps.json 'd["diff"]["psnr"]'; }
 within() { python3 -c "import sys; sys.exit(0 if $1 else 1)"; }
 
@@ -52,7 +55,8 @@ accuracy() {
     meshtex-displace -q --levels "$levels" --scheme bilinear --height noise.png --scale "$scale" --midlevel 0.5 low.obj \
       --normals mesh -o high.obj &&
     meshtex-subdivide -q --levels "$levels" --scheme bilinear low.obj -o flat.obj || { fail "$name: HIGH"; cd ..; return; }
-  local trivial; trivial=$(hausdorff_bound high.obj flat.obj) || { fail "$name: LOW subdivided"; cd ..; return; }
+  local trivial; trivial=$(hausdorff high.obj flat.obj) || { fail "$name: LOW subdivided"; cd ..; return; }
+  trivial=${trivial% *}
   echo "$name: diagonal $diagonal, displacement scale $scale, LOW subdivided to HIGH: $trivial"
 
   local size sizes=(1024 2048)
@@ -61,11 +65,14 @@ accuracy() {
     meshtex-bake -q low.obj --from high.obj --map height --size $size -o height-$size.exr --report bake-$size.json &&
       meshtex-displace -q --levels "$levels" --scheme bilinear --scale 1 --midlevel 0 --normals mesh --height height-$size.exr \
         low.obj -o round-trip-$size.obj || { fail "$name: round trip at $size"; continue; }
-    local d; d=$(hausdorff_bound high.obj round-trip-$size.obj) || { fail "$name: round trip at $size"; continue; }
-    local figures; figures=$(python3 -c "print(f'{$d:.3g} ({$d / $diagonal:.3%} of the diagonal, {$d / $scale:.3g} of the scale, {$trivial / $d:.3g} times under LOW)')")
+    local measured; measured=$(hausdorff high.obj round-trip-$size.obj) || { fail "$name: round trip at $size"; continue; }
+    local d=${measured% *} error=${measured#* } vertices; vertices=$(vertex_bound high.obj round-trip-$size.obj)
+    local figures; figures=$(python3 -c "print(f'{$d:.3g} within {$error:.2g} ({$d / $diagonal:.3%} of the diagonal, {$d / $scale:.3g} of the scale, {$trivial / $d:.3g} times under LOW; matching vertices {$vertices:.3g})')")
     within "$d <= $ROUND_TRIP_BOUND * $diagonal and $d * $ROUND_TRIP_GAIN <= $trivial" &&
-      pass "$name: round trip at $size: Hausdorff at most $figures" ||
-      fail "$name: round trip at $size: Hausdorff at most $figures"
+      pass "$name: round trip at $size: Hausdorff $figures" ||
+      fail "$name: round trip at $size: Hausdorff $figures"
+    within "$d <= $vertices + $error" && pass "$name: round trip at $size: within the matching vertices' bound" ||
+      fail "$name: round trip at $size: Hausdorff $d over the matching vertices' bound $vertices"
   done
 
   # Renders framed alike: meshtex-render frames the bounding box, so both

@@ -31,7 +31,8 @@ ImageDifference compare_images(const Image& a, const Image& b, double threshold,
 struct MeshDistance {
     double hausdorff = 0;       // max of the two one-sided distances
     double a_to_b = 0, b_to_a = 0;
-    double error_bound = 0;     // each one-sided distance is within this of the exact one (the larger of the two bounds used)
+    double error_bound = 0;     // the resolution asked for: distances this close count as equal (the larger of the two bounds used)
+    double achieved_error = 0;  // each one-sided distance is within this of the exact one (at most error_bound)
     double mean = 0;            // mean distance of both meshes' vertices to the other surface
     double diagonal = 0;        // of the reference's bounding box
     MeshDifference attributes;  // positions, UVs and normals at matching corners (topology_matches)
@@ -73,19 +74,24 @@ UvDistance compare_uvs(const Mesh& reference, const Mesh& other, double toleranc
 // Cost O(materials + image bytes).
 std::vector<std::string> material_differences(const Mesh& reference, const Mesh& other);
 
-// Surfaces are triangulated first; faces CGAL's Surface_mesh cannot hold
-// (non-manifold) are left out with a warning in diag. error_bound: absolute,
-// > 0 (CGAL's bounded-error Hausdorff distance, Polygon Mesh Processing);
-// for each direction raised to 1e-4 of its largest vertex-to-surface
-// distance when that is larger, since the refinement's cost grows as
-// distance / bound (MeshDistance::error_bound is the larger bound used).
-// Cost: where the surfaces coincide but are triangulated differently it
-// grows as diagonal / bound, so bounds below about 1e-6 of the diagonal can
-// take minutes. Coordinates of any finite magnitude are compared without
-// overflow (in units of a power of two).
-// Error(InvalidInput, name) for a mesh without faces. `progress` counts
-// vertices measured, then ten units per face for each direction's
-// Hausdorff distance (one CGAL call each, so it moves by those steps).
+// Surfaces are triangulated first (every face counts, manifold or not).
+// Each one-sided distance is refined until its lower and upper bounds are
+// within error_bound (absolute, > 0) or 1e-4 of the distance, whichever is
+// larger (MeshDistance::error_bound); a_to_b and b_to_a are the lower
+// bounds (distances points of the surfaces have) and achieved_error the
+// larger gap reached, usually well inside the bound. Cost: O(n log n)
+// closest-point queries where the surfaces are apart, near or coincident
+// (measured: spot's round trip through meshtex-bake and meshtex-displace,
+// 140 000 triangles a side 0.06% of the diagonal apart, 1.5 s for the whole
+// meshtex-diff at any error from 1e-4 to 1e-7 of the diagonal; the same
+// surface split along its other diagonals, 2 s); more where the farthest
+// distance is reached all along a fold of the other surface (a ridge),
+// whose pieces refine to O(fold length / sqrt(distance * error)). A
+// refinement past its piece budget stops with a warning in diag and a
+// larger achieved_error. Coordinates of any finite
+// magnitude are compared without overflow (in units of a power of two).
+// Error(InvalidInput, name) for a mesh without faces or whose faces have
+// no area. `progress` counts triangles whose refinement is done.
 MeshDistance compare_surfaces(const Mesh& a, const Mesh& b, double error_bound, const std::string& name_a,
                               const std::string& name_b, Diagnostics& diag, const ProgressSink& progress = {});
 
