@@ -245,16 +245,23 @@ TransferResult bake_transfer(const Mesh& low, const Mesh& high, std::span<const 
         out.name = r.map == TransferMap::Texture ? r.name : std::string(name(r.map));
         out.error_estimate = errors[m];
         out.image = Image(w, h, channels);
+        // Secondary maps (ambient occlusion, thickness) vary slowly and cost
+        // many rays a sample, a third more in the gutters at a padding of 16:
+        // their gutters are filled from the charts' texels by pull-push, as
+        // Blender's and xNormal's margins are, instead of traced.
+        std::vector<uint8_t> map_filled = filled;
+        if (TransferLayout::is_secondary(r.map))
+            for (size_t t = 0; t < texels; ++t) map_filled[t] &= nearest[t] == t;
         double lo = HUGE_VAL, hi = -HUGE_VAL;
         for (size_t t = 0; t < texels; ++t) {
-            if (!filled[t]) continue;
+            if (!map_filled[t]) continue;
             for (int c = 0; c < channels; ++c) {
                 const double v = shaded[t * values + size_t(first + c)];
                 out.image.pixels[t * size_t(channels) + size_t(c)] = float(v);
                 if (coverage.texels[t].coverage != raster::Coverage::None) lo = std::min(lo, v), hi = std::max(hi, v);
             }
         }
-        imageops::pull_push(out.image, filled);
+        imageops::pull_push(out.image, map_filled);
         if (is_normal(r.map)) encode_normals(out.image);
         out.min = lo <= hi ? lo : 0;
         out.max = lo <= hi ? hi : 0;

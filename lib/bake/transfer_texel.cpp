@@ -14,7 +14,7 @@ TransferLayout::TransferLayout(std::span<const TransferRequest> requested) : map
     for (const TransferRequest& r : maps) {
         offsets.push_back(values);
         values += channels(r);
-        secondary |= r.map == TransferMap::Ao || r.map == TransferMap::Thickness;
+        secondary |= is_secondary(r.map);
     }
 }
 
@@ -96,7 +96,7 @@ double TexelShader::thickness(Vec3 point, Vec3 normal, Vec3 facet, uint64_t texe
 }
 
 void TexelShader::add_values(const Sample& s, const raycast::Hit& hit, uint64_t texel, uint32_t sample_id,
-                             Outcome& outcome, double* sums) {
+                             bool gutter, Outcome& outcome, double* sums) {
     const Vec3 point = source_.point(hit.triangle, hit.b1, hit.b2);
     const Vec3 normal = source_.normal(hit);
     // The facet normal on the shading normal's side: secondary rays leave
@@ -106,6 +106,7 @@ void TexelShader::add_values(const Sample& s, const raycast::Hit& hit, uint64_t 
     for (size_t m = 0; m < layout_.maps.size(); ++m) {
         double* v = sums + layout_.offsets[m];
         const TransferRequest& r = layout_.maps[m];
+        if (gutter && TransferLayout::is_secondary(r.map)) continue;
         switch (r.map) {
         case TransferMap::Normal: {
             const normalmap::TangentFrame frame =
@@ -171,7 +172,7 @@ TexelShader::Outcome TexelShader::shade(int x, int y, uint32_t id, int n, bool g
         if (!hit.hit()) continue;
         ++outcome.hits;
         outcome.refinement = std::max(outcome.refinement, hit.refinement);
-        add_values(samples_[i], hit, texel, (uint32_t(n) << 16) | uint32_t(i), outcome, sums_.data());
+        add_values(samples_[i], hit, texel, (uint32_t(n) << 16) | uint32_t(i), gutter, outcome, sums_.data());
     }
     outcome.samples = int(samples_.size());
     if (outcome.hits == 0) return outcome;

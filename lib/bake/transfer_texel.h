@@ -31,6 +31,8 @@ struct TransferLayout {
 
     explicit TransferLayout(std::span<const TransferRequest> requested);
     static int channels(const TransferRequest& request);
+    // Maps whose value comes from rays cast from the hit (many per sample).
+    static bool is_secondary(TransferMap map) { return map == TransferMap::Ao || map == TransferMap::Thickness; }
 };
 
 struct TransferReach {
@@ -55,6 +57,8 @@ public:
     // every sample finds its own triangle, a gutter texel's follow its
     // centre's continuation. Writes layout.values means to `out` (normals
     // unit, in [-1, 1]) when some sample hit; leaves it alone otherwise.
+    // A gutter texel casts no secondary rays: its secondary maps' values
+    // are left 0, for the caller to fill (is_secondary).
     Outcome shade(int x, int y, uint32_t id, int n, bool gutter, double* out);
 
 private:
@@ -66,8 +70,8 @@ private:
     // `inside`: q belongs to a covered texel, whose samples stay on its chart.
     Sample sample_at(Vec2 q, const SurfaceMap::Continuation& c, bool inside) const;
     raycast::Hit nearest_hit(const Sample& s, size_t first_ray) const;
-    void add_values(const Sample& s, const raycast::Hit& hit, uint64_t texel, uint32_t sample_id, Outcome& outcome,
-                    double* sums);
+    void add_values(const Sample& s, const raycast::Hit& hit, uint64_t texel, uint32_t sample_id, bool gutter,
+                    Outcome& outcome, double* sums);
     double ambient_occlusion(Vec3 point, Vec3 normal, Vec3 facet, uint64_t texel, uint32_t sample_id);
     double thickness(Vec3 point, Vec3 normal, Vec3 facet, uint64_t texel, uint32_t sample_id);
 

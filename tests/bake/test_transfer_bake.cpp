@@ -163,6 +163,45 @@ TEST(TransferBake, OcclusionUnderASquareIsOneMinusItsViewFactor) {
     EXPECT_GT(r.secondary_rays, size_t(size * size) * 1024);
 }
 
+// Ambient occlusion casts its rays from the charts' texels only: a gutter
+// adds no secondary rays, and its values extend the chart's (pull-push
+// blends them, so they stay within the chart's range), while the primary
+// maps trace their gutters.
+TEST(TransferBake, SecondaryMapsTraceOnlyTheCharts) {
+    Mesh low = height_field(1, -2, 2, -2, 2, [](double, double) { return 0.0; });
+    for (double& t : low.uv.values) t = 0.25 + 0.5 * t;   // one chart in the middle of the image
+    Mesh high = height_field(8, -4, 4, -4, 4, [](double, double) { return 0.0; });
+    testing::add_box(high, {-0.5, -0.5, 0.5}, {0.5, 0.5, 1});
+    high.uv = {};
+    const int size = 32;
+    bake::TransferOptions o = options_at(size);
+    o.max_distance = 0.1, o.max_distance_relative = false;
+    o.ao_rays = 64;
+    const auto maps = requests({TransferMap::Ao, TransferMap::Height});
+    o.padding = 0;
+    const bake::TransferResult bare = bake::bake_transfer(low, high, maps, o);
+    o.padding = 4;
+    const bake::TransferResult padded = bake::bake_transfer(low, high, maps, o);
+    EXPECT_EQ(bare.gutter_texels, 0u);
+    EXPECT_GT(padded.gutter_texels, 4u * 4 * 16);
+    EXPECT_EQ(padded.secondary_rays, bare.secondary_rays);
+    EXPECT_GT(padded.primary_rays, bare.primary_rays);
+    const Image& ao = padded.maps[0].image;
+    const int first = size / 4, last = 3 * size / 4 - 1;   // the chart's texels
+    float lo = 1, hi = 0;
+    for (int y = first; y <= last; ++y)
+        for (int x = first; x <= last; ++x) lo = std::min(lo, ao.at(x, y, 0)), hi = std::max(hi, ao.at(x, y, 0));
+    for (int k = 1; k <= 4; ++k) {
+        for (int x = first; x <= last; ++x) {
+            EXPECT_GE(ao.at(x, first - k, 0), lo - 1e-6f);
+            EXPECT_LE(ao.at(x, first - k, 0), hi + 1e-6f);
+        }
+        // The height map's gutter is traced: the plane continues, height 0.
+        EXPECT_NEAR(padded.maps[1].image.at(size / 2, first - k, 0), 0, 1e-9);
+    }
+    EXPECT_LT(lo, 0.9f);   // the box occludes part of the chart
+}
+
 TEST(TransferBake, InsideAClosedDomeEverythingIsOccludedWithinReach) {
     const Mesh low = height_field(1, -0.5, 0.5, -0.5, 0.5, [](double, double) { return 0.0; });
     Mesh dome = testing::uv_sphere(64, 32);   // the whole sphere: closed around the plane

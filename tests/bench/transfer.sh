@@ -39,7 +39,9 @@
 # the normal maps and the differences of the AO maps
 # (meshtex-bench-normal-compare, built with -DMESHTEX_BENCHMARKS=ON), and
 # each AO map's error against a converged one (meshtex at REFERENCE_RAYS,
-# default 512, AO rays).
+# default 512, AO rays), and meshtex's times at the fewest AO rays (a
+# multiple of 8) whose error is within Blender's at AO_RAYS samples: the
+# ratio at equal error the benchmark's goal is stated in.
 # Until meshtex-bake has --from, its side prints "skipped: meshtex-bake has
 # no --from" and Blender's still runs. Prints Markdown; the 4096 rows on
 # bunny take minutes.
@@ -109,16 +111,16 @@ def generate(name):
     high_faces = json.load(open(f"{work}/displace.json"))["counts"]["faces"]
     return low, high, diagonal, low_faces, high_faces, scale, time.perf_counter() - start
 
-def meshtex_transfer(low, high, kind, size, out, reach, ao_reach):
+def meshtex_transfer(low, high, kind, size, out, reach, ao_reach, rays=None, repeat=None):
     """Medians of whole-process and bake-stage seconds, rays per second, and missed texels."""
     report = f"{work}/report.json"
     command = [bake, "-q", low, "--from", high, "--map", kind, "-o", out, "--size", str(size), "--samples", "1",
                "--padding", str(MARGIN), "--max-distance", f"{reach:.9g}", "--threads", threads, "--bits", "32",
                "--report", report]
     if kind == "ao":
-        command += ["--ao-rays", str(ao_rays), "--ao-distance", f"{ao_reach:.9g}"]
+        command += ["--ao-rays", str(rays or ao_rays), "--ao-distance", f"{ao_reach:.9g}"]
     wholes, stages, rates = [], [], []
-    for _ in range(runs):
+    for _ in range(repeat or runs):
         _, whole = timed(command)
         d = json.load(open(report))
         stage = d["stages"].get("bake") or d["stages"]["transfer"]
@@ -152,7 +154,8 @@ def ratio(theirs, ours):
 
 version = subprocess.run([blender, "--version"], capture_output=True, text=True).stdout.split("\n")[0] \
     if blender else "Blender (absent)"
-inputs, speed, agreement, ao_error = [], [], [], []
+inputs, speed, agreement, ao_error, equal_error = [], [], [], [], []
+blender_speed = {}
 for name in meshes:
     low, high, diagonal, low_faces, high_faces, scale, seconds = generate(name)
     reach, ao_reach = 0.05 * diagonal, diagonal
@@ -169,6 +172,8 @@ for name in meshes:
             ours, theirs = f"{work}/{name}-{size}-{kind}-meshtex.exr", f"{work}/{name}-{size}-{kind}-blender.exr"
             m = meshtex_transfer(low, high, kind, size, ours, reach, ao_reach) if has_from else (None,) * 4
             b = blender_transfer(low, high, kind, size, theirs, reach, ao_reach) if with_blender else (None,) * 2
+            if kind == "ao":
+                blender_speed[(name, size)] = b
             speed.append(f"| {name} | {kind} | {size} | {cell(m[0], '.3f')} | {cell(m[1], '.3f')} | "
                          f"{cell(m[2] and m[2] / 1e6, '.2f')} | {cell(m[3], 'd')} | {cell(b[0], '.3f')} | "
                          f"{cell(b[1], '.3f')} | {ratio(b[1], m[1])} | {ratio(b[0], m[0])} |")
@@ -191,6 +196,20 @@ for name in meshes:
             ao_error.append(f"| {name} | {size} | {ours_error['texels']} | {ours_error['rms']:.4f} | "
                             f"{ours_error['mean_difference']:+.4f} | {theirs_error['rms']:.4f} | "
                             f"{theirs_error['mean_difference']:+.4f} |")
+            # Equal error: the fewest AO rays (a multiple of 8) at which
+            # meshtex's map is at most Blender's error at AO_RAYS samples, and
+            # meshtex's times there beside Blender's.
+            b = blender_speed[(name, size)]
+            for rays in range(8, ao_rays + 1, 8):
+                candidate = f"{work}/{name}-{size}-ao-{rays}.exr"
+                m = meshtex_transfer(low, high, "ao", size, candidate, reach, ao_reach, rays, 1)
+                error = compared("ao", reference, candidate, mask)
+                if error["rms"] <= theirs_error["rms"]:
+                    m = meshtex_transfer(low, high, "ao", size, candidate, reach, ao_reach, rays)
+                    equal_error.append(f"| {name} | {size} | {ao_rays} | {theirs_error['rms']:.4f} | {rays} | "
+                                       f"{error['rms']:.4f} | {m[1]:.3f} | {m[0]:.3f} | {ratio(b[1], m[1])} | "
+                                       f"{ratio(b[0], m[0])} |")
+                    break
 
 print(f"### Inputs (HIGH: LOW at {levels} Catmull-Clark levels, displaced by solid noise)\n")
 print("| mesh | LOW faces | HIGH faces | LOW diagonal | largest displacement | ray reach (both ways) | AO distance | "
@@ -219,4 +238,12 @@ if ao_error:
     print("| mesh | size | texels | meshtex RMS | meshtex mean difference | Blender RMS | Blender mean difference |")
     print("|---|---|---|---|---|---|---|")
     print("\n".join(ao_error))
+if equal_error:
+    print(f"\n### AO at equal error: meshtex's fewest rays within Blender's error at {ao_rays} samples\n")
+    print(f"Error: RMS against the reference above, over the texels Blender covers; meshtex's times are medians of "
+          f"{runs} runs at that ray count, Blender's those of the speed table. Ratios: Blender's time over meshtex's.\n")
+    print("| mesh | size | Blender samples | Blender RMS | meshtex AO rays | meshtex RMS | meshtex bake s | "
+          "meshtex whole s | bake ratio at equal error | whole ratio at equal error |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    print("\n".join(equal_error))
 PYTHON

@@ -207,13 +207,14 @@ struct TransferResult {
 // for any thread count), stopped by HIGH within ao_distance. Tangent
 // space: LOW's MikkTSpace frames (normalmap::mikktspace_tangents), the
 // exact inverse of the renderer's transform (normalmap::to_tangent_space).
-// Texels past the padding, and covered texels whose rays all missed, are
-// filled by pull-push. Errors: Error(InvalidInput, low_name) for LOW
+// Texels past the padding, covered texels whose rays all missed, and the
+// gutters of the maps that cast rays from the hit (ao, thickness, which
+// vary slowly and cost ao_rays a sample) are filled by pull-push. Errors: Error(InvalidInput, low_name) for LOW
 // without UVs or faces; Error(InvalidInput, high_name) for HIGH empty or
 // not finite, or without UVs when a texture is asked for;
 // Error(InvalidInput, cage_name) for a cage whose faces are not LOW's;
 // Error(Usage) for a texture map without its texture, or no maps. Cost: about
-// (covered + gutter texels) n^2 (2 + ao_rays) rays.
+// (covered + gutter texels) n^2 2 rays, plus covered texels n^2 ao_rays.
 TransferResult bake_transfer(const Mesh& low, const Mesh& high, std::span<const TransferRequest> maps,
                              const TransferOptions& options,
                              const std::string& low_name = "", const std::string& high_name = "",
