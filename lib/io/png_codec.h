@@ -1,7 +1,8 @@
 // meshtex's own PNG path (read_image and write_image send PNG here, every
-// other format to OpenImageIO's codec module): libspng decodes, and the
-// encoder filters rows and deflates them with libdeflate in fixed bands on
-// all cores (zlib_bands.h). It lives in the static library, so a program
+// other format to OpenImageIO's codec module): the decoder inflates with
+// libdeflate (png_image_data.h; libspng for interlaced and damaged files),
+// the encoder filters rows and deflates them with libdeflate in fixed bands
+// on all cores (zlib_bands.h). It lives in the static library, so a program
 // that reads and writes only PNG never loads OpenImageIO.
 // Internal to the io module.
 #pragma once
@@ -13,6 +14,15 @@
 #include <string_view>
 
 namespace meshtex::io {
+
+// The private chunk of a PNG written in independent bands. Its data is the
+// rows per band (4 bytes, big-endian); it says that each IDAT chunk holds
+// one band of that many rows (the last the rest) whose deflate data starts
+// a block, refers to nothing before it and, but for the last band, ends
+// byte-aligned after an empty non-final stored block, and that each band's
+// first row is filtered None or Sub. Other decoders skip it (ancillary);
+// editors drop it (not safe to copy), since rewriting IDAT breaks it.
+inline constexpr std::string_view kPngBandsChunk = "mtBD";
 
 // Whether `bytes` begin with the 8-byte PNG signature.
 bool is_png(std::string_view bytes);

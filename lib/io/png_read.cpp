@@ -1,8 +1,11 @@
-// meshtex's PNG decoder (png_codec.h): libspng checks and inflates the
-// file, samples become k / (2^bits - 1) on all cores, and the colour
+// meshtex's PNG decoder (png_codec.h): non-interlaced files through our
+// libdeflate path (png_image_data.h), interlaced ones and any file that path
+// turns down through libspng, which also names what is wrong with a damaged
+// one; samples become k / (2^bits - 1) on all cores, and the colour
 // metadata is read from the chunks as OpenImageIO reports it.
 #include "png_codec.h"
 #include "png_chunks.h"
+#include "png_image_data.h"
 
 #include <spng.h>
 
@@ -81,16 +84,22 @@ int channels_of(uint8_t colour_type) {
 }
 
 // Big-endian samples (as stored) to k / (2^bits - 1), correctly rounded,
-// as the OpenImageIO path converts them. libspng's own conversion to host
-// order runs on one thread inside its row loop; this runs on all cores.
+// as the OpenImageIO path converts them.
+template <int Bytes>
+void to_float(const uint8_t* raw, size_t count, float* out) {
+    constexpr double scale = Bytes == 1 ? 255.0 : 65535.0;
+    for (size_t i = 0; i < count; ++i) {
+        const unsigned k = Bytes == 1 ? raw[i] : unsigned(raw[2 * i]) << 8 | raw[2 * i + 1];
+        out[i] = float(double(k) / scale);
+    }
+}
+
+// libspng's own conversion to host order runs on one thread inside its row
+// loop; this runs on all cores.
 template <int Bytes>
 void to_float(const std::vector<uint8_t>& raw, Image& image) {
-    constexpr double scale = Bytes == 1 ? 255.0 : 65535.0;
     parallel_for(image.pixels.size(), size_t(1) << 16, [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) {
-            const unsigned k = Bytes == 1 ? raw[i] : unsigned(raw[2 * i]) << 8 | raw[2 * i + 1];
-            image.pixels[i] = float(double(k) / scale);
-        }
+        to_float<Bytes>(raw.data() + Bytes * begin, end - begin, image.pixels.data() + begin);
     });
 }
 
@@ -117,12 +126,52 @@ void decode_rows(spng_ctx* ctx, const spng_ihdr& ihdr, std::vector<uint8_t>& raw
     }
 }
 
+void check_size(const std::string& name, uint64_t width, uint64_t height, int channels) {
+    if (width * height * uint64_t(channels) > kMaxImageValues)
+        throw Error(ExitStatus::InvalidInput, name,
+                    fmt::format("image of {} x {} x {} channels is too large", width, height, channels));
+}
+
+// The libdeflate path; nullopt when the data is damaged, for libspng to
+// say how.
+std::optional<Image> decode_image_data(const PngImageData& data, const std::string& name,
+                                       const ProgressSink& progress) {
+    check_size(name, data.width, data.height, data.channels);
+    Image image(int(data.width), int(data.height), data.channels, Image::Unfilled{});
+    const size_t values = size_t(data.width) * size_t(data.channels);
+    const PngRowSink to_image = [&](size_t first, size_t count, const uint8_t* rows, size_t stride) {
+        for (size_t r = 0; r < count; ++r) {
+            float* out = image.pixels.data() + (first + r) * values;
+            data.bit_depth == 8 ? to_float<1>(rows + r * stride, values, out)
+                                : to_float<2>(rows + r * stride, values, out);
+        }
+    };
+    ProgressCounter counter(progress, data.height);
+    if (!decode_png_rows(data, to_image, [&](size_t rows) { counter.add(rows); })) return std::nullopt;
+    return image;
+}
+
+void describe_source(std::string_view bytes, int bit_depth, const HeaderChunks& chunks, ImageSourceFormat* source) {
+    if (!source) return;
+    source->bits = bit_depth;
+    source->floating = false;
+    source->color_space = chunks.color_space;
+    source->srgb_tagged = png_declares_srgb(bytes);
+}
+
 }  // namespace
 
 bool is_png(std::string_view bytes) { return bytes.substr(0, 8) == kPngSignature; }
 
 std::optional<Image> read_png(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
                               const ProgressSink& progress) {
+    if (std::optional<PngImageData> data = parse_png_image_data(bytes); data && !data->interlaced) {
+        if (data->transparency) return std::nullopt;
+        if (std::optional<Image> image = decode_image_data(*data, name, progress)) {
+            describe_source(bytes, data->bit_depth, header_chunks(bytes), source);
+            return image;
+        }
+    }
     std::unique_ptr<spng_ctx, ContextDeleter> ctx(spng_ctx_new(0));
     if (!ctx) throw std::bad_alloc();
     if (int status = spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size())) corrupt(name, status);
@@ -131,9 +180,7 @@ std::optional<Image> read_png(std::string_view bytes, const std::string& name, I
     const int channels = channels_of(ihdr.color_type);
     const HeaderChunks chunks = header_chunks(bytes);
     if (channels == 0 || ihdr.bit_depth < 8 || chunks.transparency) return std::nullopt;
-    if (uint64_t(ihdr.width) * ihdr.height * uint64_t(channels) > kMaxImageValues)
-        throw Error(ExitStatus::InvalidInput, name,
-                    fmt::format("image of {} x {} x {} channels is too large", ihdr.width, ihdr.height, channels));
+    check_size(name, ihdr.width, ihdr.height, channels);
 
     size_t size = 0;
     if (int status = spng_decoded_image_size(ctx.get(), SPNG_FMT_RAW, &size)) corrupt(name, status);
@@ -144,14 +191,9 @@ std::optional<Image> read_png(std::string_view bytes, const std::string& name, I
     // holds every pixel, and libpng (OpenImageIO's reader) accepts it too.
     if (int status = spng_decode_chunks(ctx.get()); status && !(status == SPNG_IO_EOF && idat_whole(bytes)))
         corrupt(name, status);
-    Image image(int(ihdr.width), int(ihdr.height), channels);
+    Image image(int(ihdr.width), int(ihdr.height), channels, Image::Unfilled{});
     ihdr.bit_depth == 8 ? to_float<1>(raw, image) : to_float<2>(raw, image);
-    if (source) {
-        source->bits = ihdr.bit_depth;
-        source->floating = false;
-        source->color_space = chunks.color_space;
-        source->srgb_tagged = png_declares_srgb(bytes);
-    }
+    describe_source(bytes, ihdr.bit_depth, chunks, source);
     return image;
 }
 

@@ -1,6 +1,8 @@
 // meshtex's PNG encoder (png_codec.h): samples quantized as OpenImageIO's
 // path does, rows filtered per row (png_filter.h) and deflated in bands of a
-// fixed size on all cores (zlib_bands.h), one IDAT chunk per band.
+// fixed size on all cores (zlib_bands.h), one IDAT chunk per band, the
+// bands declared in a private chunk (kPngBandsChunk) so our decoder can
+// inflate them on all cores too.
 #include "png_codec.h"
 #include "png_chunks.h"
 #include "png_filter.h"
@@ -117,22 +119,26 @@ struct Band {
     size_t filtered_size = 0;
 };
 
-// Quantizes, filters and deflates rows [first_row, first_row + rows), with
-// the row above quantized again to filter against: bands share nothing.
+// Quantizes, filters and deflates rows [first_row, first_row + rows). The
+// band's first row is filtered without the row above (None or Sub), so a
+// band decodes alone: bands share nothing, in either direction.
+// The buffers are the worker thread's own, kept from band to band: fresh
+// ones would cost page faults, which the kernel serialises, at every band.
 Band encode_band(const Image& image, const Layout& layout, size_t first_row, size_t rows, int level, bool last) {
     const size_t stride = layout.row_bytes + 1;
-    std::vector<uint8_t> raw(layout.row_bytes * (rows + 1)), filtered(stride * rows), scratch;
-    if (first_row > 0) quantize_rows(image, layout, first_row - 1, 1, raw.data());   // else zeros, as PNG says
-    quantize_rows(image, layout, first_row, rows, raw.data() + layout.row_bytes);
+    thread_local std::vector<uint8_t> raw, filtered, scratch;
+    raw.resize(layout.row_bytes * rows);
+    filtered.resize(stride * rows);
+    quantize_rows(image, layout, first_row, rows, raw.data());
     for (size_t r = 0; r < rows; ++r) {
-        const uint8_t* row = raw.data() + (r + 1) * layout.row_bytes;
-        filter_png_row(row, row - layout.row_bytes, layout.row_bytes, layout.pixel_bytes, filtered.data() + r * stride,
-                       scratch);
+        const uint8_t* row = raw.data() + r * layout.row_bytes;
+        const uint8_t* above = r > 0 ? row - layout.row_bytes : nullptr;
+        filter_png_row(row, above, layout.row_bytes, layout.pixel_bytes, filtered.data() + r * stride, scratch);
     }
     Band band;
-    band.filtered_size = filtered.size();
-    band.adler = adler32(1, filtered.data(), filtered.size());
-    band.deflated = deflate_band(filtered.data(), filtered.size(), level, last);
+    band.filtered_size = stride * rows;
+    band.adler = adler32(1, filtered.data(), band.filtered_size);
+    band.deflated = deflate_band(filtered.data(), band.filtered_size, level, last);
     return band;
 }
 
@@ -186,6 +192,7 @@ std::string write_png(const Image& image, const std::string& name, const ImageWr
     // Keys and values were checked by write_image against tEXt's rules.
     for (const auto& [key, value] : options.attributes)
         append_chunk(png, "tEXt", {key, std::string_view("", 1), value});
+    if (band_count > 1) append_chunk(png, kPngBandsChunk, be32(uint32_t(rows_per_band)));
     uint32_t adler = 1;
     for (size_t b = 0; b < band_count; ++b) {
         adler = adler32_join(adler, bands[b].adler, bands[b].filtered_size);

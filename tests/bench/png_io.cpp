@@ -141,7 +141,7 @@ int main(int argc, char** argv) {
     for (const auto& [writer, bytes] : {std::pair{"meshtex", &ours16}, {"OpenImageIO", &theirs16}}) {
         const Timing t_ours = median_time(runs, [&] { read_image(*bytes, "h.png"); });
         const Timing t_oiio = median_time(runs, [&] { libpng_codec().read(*bytes, "h.png", nullptr, {}); });
-        std::printf("| %s | %.2f | meshtex (libspng) | %.3f | %.3f |\n", writer, bytes->size() / 1e6, t_ours.wall,
+        std::printf("| %s | %.2f | meshtex (libdeflate) | %.3f | %.3f |\n", writer, bytes->size() / 1e6, t_ours.wall,
                     t_ours.cpu);
         std::printf("| %s | %.2f | OpenImageIO (libpng) | %.3f | %.3f |\n", writer, bytes->size() / 1e6, t_oiio.wall,
                     t_oiio.cpu);

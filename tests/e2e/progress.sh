@@ -58,7 +58,7 @@ run_case "atlas" atlas.obj "atlas" -- meshtex-atlas --replace --resolution 256 f
 run_case "bake" bake.png "bake" -- meshtex-bake atlas.obj --texture marble --ramp marble --size 256
 run_case "normalmap" n.png "normalmap" -- meshtex-normalmap bumps.png
 run_case "normalmap --mesh" nm.png "normalmap" -- meshtex-normalmap bumps.png --mesh atlas.obj
-# Images decode and encode by rows: PNG through libspng and our encoder,
+# Images decode and encode by rows: PNG through our decoder and encoder,
 # EXR and TIFF through OpenImageIO.
 run_case "normalmap png" n2.png "read decode normalmap encode write" -- meshtex-normalmap bumps.png
 run_case "normalmap exr" n.exr "decode normalmap encode" -- meshtex-normalmap bumps.png

@@ -242,7 +242,7 @@ using testing::ProgressLog;
 
 TEST(ImageIo, ProgressCountsRowsAndChangesNoByte) {
     const Image img = pattern(64, 600, 3);
-    // PNG (our encoder and libspng), EXR and TIFF (OpenImageIO, in bands).
+    // PNG (our encoder and decoder), EXR and TIFF (OpenImageIO, in bands).
     for (const char* name : {"p.png", "p.exr", "p.tif"}) {
         ImageWriteOptions options = as(std::string_view(name) == "p.exr" ? PixelType::Half : PixelType::UInt16);
         const std::string plain = write_image(img, name, options);
@@ -250,14 +250,12 @@ TEST(ImageIo, ProgressCountsRowsAndChangesNoByte) {
         options.progress = written.sink();
         EXPECT_EQ(write_image(img, name, options), plain) << name;
         // A PNG band holds 512 KiB of rows, so 600 rows of 384 bytes make
-        // one; OpenImageIO is called with bands of 1024 rows here (2^18
-        // values), and libspng row by row.
-        const bool png = std::string_view(name) == "p.png";
-        written.steps(600, std::string("write ") + name);   // one band: the contract, no steps
+        // one, written and read in one step; OpenImageIO is called with
+        // bands of 1024 rows here (2^18 values). The contract, no steps.
+        written.steps(600, std::string("write ") + name);
         ProgressLog read;
         expect_same(read_image(plain, name, nullptr, read.sink()), read_image(plain, name));
-        const std::string what = std::string("read ") + name;
-        EXPECT_GE(read.steps(600, what), png ? 100u : 0u) << what;
+        read.steps(600, std::string("read ") + name);
     }
 }
 

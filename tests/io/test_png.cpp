@@ -155,6 +155,126 @@ TEST(PngCodec, ManyBandsJoinIntoOneValidZlibStream) {
     }
 }
 
+// A chunk as PNG stores it: length, type, data, zlib's CRC-32.
+std::string make_chunk(const std::string& type, const std::string& data) {
+    std::string c;
+    for (int shift = 24; shift >= 0; shift -= 8) c += char(data.size() >> shift & 0xff);
+    c += type + data;
+    const uLong crc = crc32(0, reinterpret_cast<const Bytef*>(c.data() + 4), uInt(c.size() - 4));
+    for (int shift = 24; shift >= 0; shift -= 8) c += char(crc >> shift & 0xff);
+    return c;
+}
+
+std::string ihdr(uint32_t w, uint32_t h, int bits, int colour_type) {
+    std::string d;
+    for (uint32_t v : {w, h})
+        for (int shift = 24; shift >= 0; shift -= 8) d += char(v >> shift & 0xff);
+    return d + std::string{char(bits), char(colour_type), 0, 0, 0};
+}
+
+// Each band's IDAT chunk inflates alone (zlib's raw inflate, given only that
+// chunk) to whole rows whose first is filtered None or Sub: what the bands
+// chunk promises, checked by a decoder that shares no code with ours.
+TEST(PngCodec, BandsDeclaredDecodeAlone) {
+    const Image img = pattern(1400, 400, 3, 65535);   // 8401 bytes a row: 62 rows a band
+    const std::string png = write_image(img, "b.png", png_options(PixelType::UInt16, 2));
+    std::vector<std::string> idat;
+    uint32_t band_rows = 0;
+    for (size_t at = 8; at < png.size(); at += size_t(be32(png, at)) + 12) {
+        const std::string type = png.substr(at + 4, 4);
+        if (type == "mtBD") band_rows = be32(png, at + 8);
+        if (type == "IDAT") idat.push_back(png.substr(at + 8, be32(png, at)));
+    }
+    ASSERT_EQ(band_rows, 62u);
+    ASSERT_EQ(idat.size(), 7u);
+    for (size_t b = 0; b < idat.size(); ++b) {
+        z_stream z{};
+        ASSERT_EQ(inflateInit2(&z, -15), Z_OK);
+        const std::string in = b == 0 ? idat[b].substr(2) : idat[b];
+        const size_t rows = std::min<size_t>(band_rows, 400 - b * band_rows);
+        std::string out(rows * 8401 + 1, '\0');
+        z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+        z.avail_in = uInt(in.size());
+        z.next_out = reinterpret_cast<Bytef*>(out.data());
+        z.avail_out = uInt(out.size());
+        const int status = inflate(&z, Z_SYNC_FLUSH);
+        EXPECT_TRUE(status == Z_OK || status == Z_STREAM_END) << "band " << b << ": " << status;
+        EXPECT_EQ(z.total_out, rows * 8401) << "band " << b;
+        EXPECT_LE(uint8_t(out[0]), 1) << "first row of band " << b;
+        inflateEnd(&z);
+    }
+    // One band: no bands chunk.
+    const std::string small = write_image(pattern(40, 30, 3, 255), "s.png", png_options(PixelType::UInt8, 2));
+    EXPECT_EQ(small.find("mtBD"), std::string::npos);
+}
+
+// Files of other encoders take the one-stream path: libpng's (OpenImageIO's
+// writer, IDAT in 8 KiB chunks) and hand-built ones with every filter type
+// at every pixel size, against libpng's reading of the same bytes.
+TEST(PngCodec, OtherEncodersFilesDecodeAsLibpngReadsThem) {
+    for (int c = 1; c <= 4; ++c)
+        for (PixelType type : {PixelType::UInt8, PixelType::UInt16}) {
+            const Image img = pattern(300, 200, c, type == PixelType::UInt8 ? 255 : 65535);
+            ImageWriteOptions options = png_options(type, 2);
+            const std::string png = libpng_codec().write(img, "l.png", options);
+            EXPECT_GT(split_chunks(png).types.size(), 4u);
+            expect_same(read_image(png, "l.png"), img, fmt::format("libpng's file, {} channels", c));
+        }
+    static constexpr int kColourType[5] = {0, 0, 4, 2, 6};
+    uint32_t state = 99;
+    for (int c = 1; c <= 4; ++c)
+        for (int bits : {8, 16}) {
+            const size_t w = 33, h = 25, row = w * c * bits / 8;
+            std::string rows;
+            for (size_t y = 0; y < h; ++y) {
+                rows += char(y % 5);   // None, Sub, Up, Average, Paeth in turn
+                for (size_t i = 0; i < row; ++i) rows += char((state = state * 1664525u + 1013904223u) >> 24);
+            }
+            uLongf size = compressBound(uLong(rows.size()));
+            std::string deflated(size, '\0');
+            compress(reinterpret_cast<Bytef*>(deflated.data()), &size, reinterpret_cast<const Bytef*>(rows.data()),
+                     uLong(rows.size()));
+            deflated.resize(size);
+            // Split into three IDAT chunks anywhere: one stream.
+            const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) +
+                                    make_chunk("IHDR", ihdr(w, h, bits, kColourType[c])) +
+                                    make_chunk("IDAT", deflated.substr(0, 7)) +
+                                    make_chunk("IDAT", deflated.substr(7, size / 2)) +
+                                    make_chunk("IDAT", deflated.substr(7 + size / 2)) + make_chunk("IEND", "");
+            expect_same(read_image(png, "f.png"), libpng_codec().read(png, "f.png", nullptr, {}),
+                        fmt::format("every filter, {} channels, {}-bit", c, bits));
+        }
+}
+
+// A bands chunk that does not hold (libpng's file, with one added that
+// claims its 8 KiB IDAT chunks are bands) costs a second decode, not a
+// wrong image.
+TEST(PngCodec, AFalseBandsChunkIsNotBelieved) {
+    const Image img = pattern(300, 200, 3, 255);
+    const std::string png = libpng_codec().write(img, "l.png", png_options(PixelType::UInt8, 2));
+    const std::vector<std::string> types = split_chunks(png).types;
+    const size_t idat_count = size_t(std::count(types.begin(), types.end(), "IDAT"));
+    ASSERT_GT(idat_count, 2u);
+    const uint32_t rows = uint32_t((200 + idat_count - 1) / idat_count);
+    ASSERT_EQ((200 + rows - 1) / rows, idat_count);
+    const std::string claim{char(rows >> 24), char(rows >> 16 & 0xff), char(rows >> 8 & 0xff), char(rows & 0xff)};
+    const std::string forged = png.substr(0, 33) + make_chunk("mtBD", claim) + png.substr(33);
+    expect_same(read_image(forged, "f.png"), img, "a false bands chunk");
+}
+
+// The banded decode hands bands to the threads; the image is the same for
+// any count.
+TEST(PngCodec, DecodedImageDoesNotDependOnTheThreadCount) {
+    const Image img = pattern(1100, 300, 4, 255);
+    const std::string png = write_image(img, "t.png", png_options(PixelType::UInt8, 2));
+    const int before = thread_count();
+    for (int threads : {1, 2, 3, 8}) {
+        set_thread_count(threads);
+        expect_same(read_image(png, "t.png"), img, fmt::format("{} threads", threads));
+    }
+    set_thread_count(before);
+}
+
 TEST(PngCodec, BytesDoNotDependOnTheThreadCount) {
     const Image img = pattern(1100, 300, 4, 255);   // 4401 bytes a row: three bands
     const int before = thread_count();

@@ -274,8 +274,10 @@ std::string image_extension(std::string_view path);
 void load_image_support();
 
 // Reads an image held in memory; the content decides the format. PNG of 8
-// or 16 bits without palette or tRNS is decoded by libspng, without
-// loading OpenImageIO; the rest by OpenImageIO. `name` carries the
+// or 16 bits without palette or tRNS is decoded by meshtex's own PNG
+// decoder (libdeflate; libspng for interlaced files), without loading
+// OpenImageIO, on all cores for a PNG written by write_image in bands; the
+// rest by OpenImageIO. `name` carries the
 // extension hint and is used in errors. `source`, when given, receives the stored sample format (so a
 // program can warn that an 8-bit height map bands). `progress` counts
 // decoded rows (as OpenImageIO's readers report them for other formats).
