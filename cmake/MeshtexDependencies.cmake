@@ -23,9 +23,12 @@ get_target_property(_oiio_inc OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTO
 list(FILTER _oiio_inc EXCLUDE REGEX "opencv4")
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${_oiio_inc}")
+# OpenEXR (OpenImageIO's EXR library) for its thread pool's size, which the
+# image codec module empties at exit.
+find_package(OpenEXR CONFIG REQUIRED)
 
-# PNG's own path (lib/io/png_*.cpp): libspng decodes, libdeflate deflates,
-# zlib joins the bands. Neither libspng 0.7.3 nor libdeflate 1.14 ships a
+# PNG's own path (lib/io/png_*.cpp): libdeflate inflates and deflates,
+# libspng decodes interlaced and damaged files, zlib joins the bands. Neither libspng 0.7.3 nor libdeflate 1.14 ships a
 # CMake config; both ship pkg-config files.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)

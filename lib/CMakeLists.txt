@@ -50,7 +50,8 @@ add_library(meshtex-image-codec MODULE io/image.cpp)
 set_target_properties(meshtex-image-codec PROPERTIES PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 target_include_directories(meshtex-image-codec PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(meshtex-image-codec PRIVATE OpenImageIO::OpenImageIO fmt::fmt)
+# OpenEXR directly only to empty its thread pool at exit (image.cpp).
+target_link_libraries(meshtex-image-codec PRIVATE OpenImageIO::OpenImageIO OpenEXR::OpenEXR fmt::fmt)
 
 add_library(meshtex_image INTERFACE)
 target_link_libraries(meshtex_image INTERFACE meshtex)

@@ -107,15 +107,18 @@ int main(int argc, char** argv) {
             options.texel_width = texel_size[0];
             options.texel_height = texel_size.size() > 1 ? texel_size[1] : texel_size[0];
         }
+        // Image mode hands the encoder rows to compute as it asks for them
+        // (a PNG never holds the float map whole), so its bake stage only
+        // checks the heights and builds the stencils, and the write stage
+        // holds the normals' cost.
+        ImageRows rows;
         Image map;
         normalmap::MeshBakeResult baked;
         {
             cli::Stage stage(program, "bake");
             cli::Progress progress(program, "normalmap");
             if (mesh_path.empty()) {
-                options.progress = progress.sink();
-                map = normalmap::normal_map_from_height(height, options, input);
-                options.progress = nullptr;
+                rows = normalmap::normal_map_rows(height, options, input);
             } else {
                 mesh_options.image.progress = progress.sink();
                 baked = normalmap::normal_map_from_height(height, mesh, mesh_options, input, mesh_path);
@@ -133,7 +136,10 @@ int main(int argc, char** argv) {
         }
         {
             cli::Stage stage(program, "write");
-            program.write_image(output, map, encoding.format, encoding.write);
+            if (mesh_path.empty())
+                program.write_image(output, rows, encoding.format, encoding.write);
+            else
+                program.write_image(output, map, encoding.format, encoding.write);
             if (!tangents_path.empty()) {
                 cli::restore_uv_sets(baked.mesh, uv_set);
                 program.write_mesh(tangents_path, baked.mesh, {});
@@ -146,8 +152,8 @@ int main(int argc, char** argv) {
             report.set("/normalmap/overlapping_texels", baked.overlapping_texels);
             report.set("/normalmap/degenerate_uv_triangles", baked.degenerate_uv_triangles);
         }
-        report.set("/normalmap/width", map.width);
-        report.set("/normalmap/height", map.height);
+        report.set("/normalmap/width", mesh_path.empty() ? rows.width : map.width);
+        report.set("/normalmap/height", mesh_path.empty() ? rows.height : map.height);
         report.set("/normalmap/bits", encoding.bits);
         report.set("/normalmap/y", normalmap::name(options.y));
         if (mesh_path.empty()) {

@@ -191,18 +191,28 @@ Image Program::read_image(const std::string& path, ImageSourceFormat* source) {
     return meshtex::read_image(bytes, path, source, progress.sink());
 }
 
-void Program::write_image(const std::string& path, const Image& image, const std::string& format,
-                          ImageWriteOptions options) {
-    std::string bytes;
+// Encodes `pixels` (an Image or ImageRows) for `path`, showing the stage
+// "encode"; errors name `path` where the library named only the format.
+template <class Pixels>
+static std::string encode_image(Program& program, const std::string& path, const Pixels& pixels,
+                                const std::string& format, ImageWriteOptions options) {
     try {
-        Progress progress(*this, "encode", 0, output_name(path));
+        Progress progress(program, "encode", 0, output_name(path));
         options.progress = progress.sink();
-        bytes = meshtex::write_image(image, "image." + format, options);
+        return meshtex::write_image(pixels, "image." + format, options);
     } catch (const Error& e) {
-        // The library named the image by its format only.
         throw Error(e.status(), output_name(path), e.what(), e.where()).naming(e.parameters());
     }
-    write_file(path, std::move(bytes));
+}
+
+void Program::write_image(const std::string& path, const Image& image, const std::string& format,
+                          ImageWriteOptions options) {
+    write_file(path, encode_image(*this, path, image, format, std::move(options)));
+}
+
+void Program::write_image(const std::string& path, const ImageRows& rows, const std::string& format,
+                          ImageWriteOptions options) {
+    write_file(path, encode_image(*this, path, rows, format, std::move(options)));
 }
 
 // ---------------------------------------------------------------------------

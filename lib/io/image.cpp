@@ -8,6 +8,7 @@
 #include "image_codec.h"
 #include "png_chunks.h"
 
+#include <OpenEXR/ImfThreading.h>
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/strutil.h>
@@ -16,6 +17,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdlib>
+#include <mutex>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -265,17 +268,32 @@ std::string encode_image(const Image& image, const std::string& name, const Imag
     return std::string(buffer.begin(), buffer.end());
 }
 
-const io::ImageCodec kCodec = {io::kImageCodecVersion, decode_image, encode_image};
+// OpenEXR compresses and decompresses a file's chunks on a pool of its own:
+// as many workers as meshtex's threads, none for one (the calling thread
+// then does all). Its chunks are the same bytes whoever compresses them.
+// The pool is emptied at exit, before LeakSanitizer's exit check (an atexit
+// handler registered earlier, so run later), whose stop-the-world crashes
+// on the workers of a module loaded at run time; and after the pool itself
+// exists (globalThreadCount creates it), so it is destroyed after our
+// handler has run, not before.
+void set_threads(int threads) {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        Imf::globalThreadCount();
+        std::atexit([] { Imf::setGlobalThreadCount(0); });
+    });
+    OIIO::attribute("exr_threads", threads > 1 ? threads : -1);
+}
+
+const io::ImageCodec kCodec = {io::kImageCodecVersion, decode_image, encode_image, set_threads};
 
 }  // namespace
 
 }  // namespace meshtex
 
-// OpenEXR's own thread pool is turned off (-1: no worker threads): its
-// threads, started inside a module loaded at run time, are still running
-// when LeakSanitizer stops the world at exit and crash its tracer, and
-// meshtex's images are encoded whole in memory, where the pool buys little.
+// One thread until told more (OpenImageIO's default would start a worker a
+// core).
 extern "C" __attribute__((visibility("default"))) const meshtex::io::ImageCodec* meshtex_image_codec() {
-    OIIO::attribute("exr_threads", -1);
+    meshtex::set_threads(1);
     return &meshtex::kCodec;
 }

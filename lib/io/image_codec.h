@@ -13,13 +13,17 @@ namespace meshtex::io {
 
 // Bumped whenever ImageCodec or the types it passes change layout, so a
 // stale module is refused rather than called.
-inline constexpr int kImageCodecVersion = 4;
+inline constexpr int kImageCodecVersion = 5;
 
 struct ImageCodec {
     int version;
     Image (*read)(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
                   const ProgressSink& progress);
     std::string (*write)(const Image& image, const std::string& name, const ImageWriteOptions& options);
+    // The threads the libraries behind it may use (meshtex's thread_count,
+    // which the module cannot ask for: it links none of libmeshtex); set
+    // before each read and write. The bytes do not depend on it.
+    void (*set_threads)(int threads);
 };
 
 }  // namespace meshtex::io

@@ -124,13 +124,25 @@ Image read_image(std::string_view bytes, const std::string& name, ImageSourceFor
                  const ProgressSink& progress) {
     if (io::is_png(bytes))
         if (std::optional<Image> image = io::read_png(bytes, name, source, progress)) return std::move(*image);
-    return codec(name).read(bytes, name, source, progress);
+    const io::ImageCodec& images = codec(name);
+    images.set_threads(thread_count());
+    return images.read(bytes, name, source, progress);
 }
 
 std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {
     check_attributes(options, name);
-    if (image_extension(name) == "png" && io::png_writable(image, options)) return io::write_png(image, name, options);
-    return codec(name).write(image, name, options);
+    if (image_extension(name) == "png" && io::png_writable(image.channels, options))
+        return io::write_png(rows_of(image), name, options);
+    const io::ImageCodec& images = codec(name);
+    images.set_threads(thread_count());
+    return images.write(image, name, options);
+}
+
+std::string write_image(const ImageRows& rows, const std::string& name, const ImageWriteOptions& options) {
+    check_attributes(options, name);
+    if (image_extension(name) == "png" && io::png_writable(rows.channels, options))
+        return io::write_png(rows, name, options);
+    return write_image(to_image(rows), name, options);
 }
 
 }  // namespace meshtex

@@ -7,6 +7,7 @@
 // Internal to the io module.
 #pragma once
 
+#include <meshtex/image_rows.h>
 #include <meshtex/io.h>
 
 #include <optional>
@@ -36,15 +37,16 @@ bool is_png(std::string_view bytes);
 std::optional<Image> read_png(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
                               const ProgressSink& progress);
 
-// Whether write_png encodes this image: 1 to 4 channels, 8 or 16 bits.
-bool png_writable(const Image& image, const ImageWriteOptions& options);
+// Whether write_png encodes an image of `channels`: 1 to 4, 8 or 16 bits.
+bool png_writable(int channels, const ImageWriteOptions& options);
 
 // Encodes `image` as PNG (clamped to [0, 1], rounded to nearest), with the
 // colour-space chunks OpenImageIO writes for options.color_space (sRGB:
 // gAMA, sRGB, cHRM; linear and GammaG: gAMA) and its oiio:ColorSpace tEXt,
 // a tEXt chunk per options.attributes pair (write_image checked them), rows deflated at options.png_level, options.progress counting rows. The
 // bytes do not depend on the thread count. Throws Error(Usage) for a level outside 0-12. Precondition:
-// png_writable(image, options).
-std::string write_png(const Image& image, const std::string& name, const ImageWriteOptions& options);
+// png_writable(image.channels, options). The image's rows are asked for a
+// band at a time, on all cores.
+std::string write_png(const ImageRows& image, const std::string& name, const ImageWriteOptions& options);
 
 }  // namespace meshtex::io

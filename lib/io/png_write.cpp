@@ -104,10 +104,15 @@ struct Layout {
     int sample_bytes;
 };
 
-void quantize_rows(const Image& image, const Layout& layout, size_t first_row, size_t rows, uint8_t* out) {
-    const size_t values = size_t(image.width) * size_t(image.channels);
+// The image's rows [first_row, first_row + rows), asked of the producer
+// into `samples` (or wherever it holds them), quantized into `out`.
+void quantize_rows(const ImageRows& image, const Layout& layout, size_t first_row, size_t rows,
+                   std::vector<float>& samples, uint8_t* out) {
+    const size_t values = image.row_values();
+    samples.resize(rows * values);
+    const float* band = image.rows(first_row, rows, samples.data());
     for (size_t r = 0; r < rows; ++r) {
-        const float* in = image.pixels.data() + (first_row + r) * values;
+        const float* in = band + r * values;
         uint8_t* row = out + r * layout.row_bytes;
         layout.sample_bytes == 1 ? quantize_row<uint8_t>(in, values, row) : quantize_row<uint16_t>(in, values, row);
     }
@@ -124,12 +129,13 @@ struct Band {
 // band decodes alone: bands share nothing, in either direction.
 // The buffers are the worker thread's own, kept from band to band: fresh
 // ones would cost page faults, which the kernel serialises, at every band.
-Band encode_band(const Image& image, const Layout& layout, size_t first_row, size_t rows, int level, bool last) {
+Band encode_band(const ImageRows& image, const Layout& layout, size_t first_row, size_t rows, int level, bool last) {
     const size_t stride = layout.row_bytes + 1;
+    thread_local std::vector<float> samples;
     thread_local std::vector<uint8_t> raw, filtered, scratch;
     raw.resize(layout.row_bytes * rows);
     filtered.resize(stride * rows);
-    quantize_rows(image, layout, first_row, rows, raw.data());
+    quantize_rows(image, layout, first_row, rows, samples, raw.data());
     for (size_t r = 0; r < rows; ++r) {
         const uint8_t* row = raw.data() + r * layout.row_bytes;
         const uint8_t* above = r > 0 ? row - layout.row_bytes : nullptr;
@@ -144,15 +150,14 @@ Band encode_band(const Image& image, const Layout& layout, size_t first_row, siz
 
 }  // namespace
 
-bool png_writable(const Image& image, const ImageWriteOptions& options) {
-    return image.channels >= 1 && image.channels <= 4 &&
+bool png_writable(int channels, const ImageWriteOptions& options) {
+    return channels >= 1 && channels <= 4 &&
            (options.type == PixelType::UInt8 || options.type == PixelType::UInt16);
 }
 
-std::string write_png(const Image& image, const std::string& name, const ImageWriteOptions& options) {
-    assert(png_writable(image, options));
+std::string write_png(const ImageRows& image, const std::string& name, const ImageWriteOptions& options) {
+    assert(png_writable(image.channels, options));
     assert(image.width > 0 && image.height > 0);
-    assert(image.pixels.size() == size_t(image.width) * image.height * image.channels);
     const int level = options.png_level;
     if (level < 0 || level > kMaxDeflateLevel)
         throw Error(ExitStatus::Usage, name,

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <vector>
 
 namespace meshtex::normalmap {
 
@@ -52,57 +54,105 @@ void check_image_options(const ImageOptions& o) {
     if (o.channel < 0) throw Error(ExitStatus::Usage, "", "the channel must not be negative");
 }
 
-Image normal_map_from_height(const Image& height, const ImageOptions& options, const std::string& name) {
-    check_image_options(options);
-    const HeightPlane plane(height, options.channel, name);
-    const int width = plane.width(), rows = plane.height();
-    const Kernel kernel{derivative_stencil(options.filter, options.wrap, width),
-                        derivative_stencil(options.filter, options.wrap, rows),
-                        smoothing_stencil(options.filter, options.wrap, width),
-                        smoothing_stencil(options.filter, options.wrap, rows)};
-    const float kx = float(options.strength * options.height_range / options.texel_width);
-    // Rows run down; OpenGL's +y is up, so its y slope is minus the row slope.
-    const float ky = float(options.strength * options.height_range / options.texel_height) *
-                     (options.y == YAxis::Up ? 1.0f : -1.0f);
-    const float levels = quantisation_levels(options.bits);
+namespace {
 
-    Image out(width, rows, 3, Image::Unfilled{});
-    ProgressCounter progress(options.progress, size_t(rows));
-    parallel_for(size_t(rows), 16, [&](size_t begin, size_t end) {
-        std::vector<float> gx(static_cast<size_t>(width)), gy(static_cast<size_t>(width)), gz(static_cast<size_t>(width));
+// What every row needs: the checked height plane, the stencils and the
+// slope factors. Shared by the rows handed out, so it lives as long as
+// they do.
+class NormalRows {
+public:
+    NormalRows(const Image& height, const ImageOptions& options, const std::string& name)
+        : plane_(height, options.channel, name),
+          kernel_{derivative_stencil(options.filter, options.wrap, plane_.width()),
+                  derivative_stencil(options.filter, options.wrap, plane_.height()),
+                  smoothing_stencil(options.filter, options.wrap, plane_.width()),
+                  smoothing_stencil(options.filter, options.wrap, plane_.height())},
+          kx_(float(options.strength * options.height_range / options.texel_width)),
+          // Rows run down; OpenGL's +y is up, so its y slope is minus the row slope.
+          ky_(float(options.strength * options.height_range / options.texel_height) *
+              (options.y == YAxis::Up ? 1.0f : -1.0f)),
+          levels_(quantisation_levels(options.bits)) {}
+
+    int width() const { return plane_.width(); }
+    int height() const { return plane_.height(); }
+
+    // Rows [begin, end) of the map into `out`, 3 interleaved channels.
+    void compute(size_t begin, size_t end, float* out) const {
+        const size_t width = size_t(plane_.width());
+        thread_local std::vector<float> gx, gy, gz;
+        gx.resize(width);
+        gy.resize(width);
+        gz.resize(width);
         for (size_t y = begin; y < end; ++y) {
-            std::fill(gx.begin(), gx.end(), 0.0f);
-            std::fill(gy.begin(), gy.end(), 0.0f);
-            const Taps& across = kernel.smooth_y.at[y];
-            for (int k = 0; k < across.count; ++k)
-                add_along_row(plane.row(across.index[k]), kernel.dx, across.weight[k], width, gx.data());
-            const Taps& down = kernel.dy.at[y];
-            for (int k = 0; k < down.count; ++k) {
-                const float* row = plane.row(down.index[k]);
-                if (kernel.smooth_x.interior.count == 1) {
-                    for (int x = 0; x < width; ++x) gy[size_t(x)] += down.weight[k] * row[x];
-                } else {
-                    add_along_row(row, kernel.smooth_x, down.weight[k], width, gy.data());
-                }
-            }
-            // Planar first, so each loop vectorises; then interleaved.
-            for (int x = 0; x < width; ++x) {
-                float nx = -kx * gx[size_t(x)], ny = ky * gy[size_t(x)];
-                float inverse = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
-                gx[size_t(x)] = nx * inverse * 0.5f + 0.5f;
-                gy[size_t(x)] = ny * inverse * 0.5f + 0.5f;
-                gz[size_t(x)] = inverse * 0.5f + 0.5f;
-            }
-            if (levels > 0)
-                for (std::vector<float>* channel : {&gx, &gy, &gz})
-                    for (float& e : *channel) e = quantise(e, levels);
-            float* pixel = &out.pixels[y * size_t(width) * 3];
-            for (int x = 0; x < width; ++x) {
-                pixel[3 * x] = gx[size_t(x)];
-                pixel[3 * x + 1] = gy[size_t(x)];
-                pixel[3 * x + 2] = gz[size_t(x)];
+            derivatives(y, gx.data(), gy.data());
+            encode(gx, gy, gz);
+            float* pixel = out + (y - begin) * width * 3;
+            for (size_t x = 0; x < width; ++x) {
+                pixel[3 * x] = gx[x];
+                pixel[3 * x + 1] = gy[x];
+                pixel[3 * x + 2] = gz[x];
             }
         }
+    }
+
+private:
+    // The derivatives of row y along the columns (gx) and the rows (gy).
+    void derivatives(size_t y, float* gx, float* gy) const {
+        const int width = plane_.width();
+        std::fill(gx, gx + width, 0.0f);
+        std::fill(gy, gy + width, 0.0f);
+        const Taps& across = kernel_.smooth_y.at[y];
+        for (int k = 0; k < across.count; ++k)
+            add_along_row(plane_.row(across.index[k]), kernel_.dx, across.weight[k], width, gx);
+        const Taps& down = kernel_.dy.at[y];
+        for (int k = 0; k < down.count; ++k) {
+            const float* row = plane_.row(down.index[k]);
+            if (kernel_.smooth_x.interior.count == 1) {
+                for (int x = 0; x < width; ++x) gy[x] += down.weight[k] * row[x];
+            } else {
+                add_along_row(row, kernel_.smooth_x, down.weight[k], width, gy);
+            }
+        }
+    }
+
+    // Slopes to encoded normals, planar so each loop vectorises.
+    void encode(std::vector<float>& gx, std::vector<float>& gy, std::vector<float>& gz) const {
+        for (size_t x = 0; x < gx.size(); ++x) {
+            float nx = -kx_ * gx[x], ny = ky_ * gy[x];
+            float inverse = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
+            gx[x] = nx * inverse * 0.5f + 0.5f;
+            gy[x] = ny * inverse * 0.5f + 0.5f;
+            gz[x] = inverse * 0.5f + 0.5f;
+        }
+        if (levels_ > 0)
+            for (std::vector<float>* channel : {&gx, &gy, &gz})
+                for (float& e : *channel) e = quantise(e, levels_);
+    }
+
+    HeightPlane plane_;
+    Kernel kernel_;
+    float kx_, ky_, levels_;
+};
+
+}  // namespace
+
+ImageRows normal_map_rows(const Image& height, const ImageOptions& options, const std::string& name) {
+    check_image_options(options);
+    auto normals = std::make_shared<const NormalRows>(height, options, name);
+    ImageRows rows{normals->width(), normals->height(), 3, {}};
+    rows.rows = [normals](size_t first, size_t count, float* scratch) {
+        normals->compute(first, first + count, scratch);
+        return static_cast<const float*>(scratch);
+    };
+    return rows;
+}
+
+Image normal_map_from_height(const Image& height, const ImageOptions& options, const std::string& name) {
+    const ImageRows rows = normal_map_rows(height, options, name);
+    Image out(rows.width, rows.height, 3, Image::Unfilled{});
+    ProgressCounter progress(options.progress, size_t(rows.height));
+    parallel_for(size_t(rows.height), 16, [&](size_t begin, size_t end) {
+        rows.rows(begin, end - begin, &out.pixels[begin * size_t(rows.width) * 3]);
     }, progress);
     return out;
 }

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -273,6 +274,33 @@ TEST(PngCodec, DecodedImageDoesNotDependOnTheThreadCount) {
         expect_same(read_image(png, "t.png"), img, fmt::format("{} threads", threads));
     }
     set_thread_count(before);
+}
+
+// An image handed over as rows computed on request encodes to the bytes of
+// the same image held whole, PNG (asked band by band, never whole) and EXR
+// (gathered first) alike.
+TEST(PngCodec, RowsOnRequestEncodeAsTheWholeImage) {
+    const Image img = pattern(1400, 400, 3, 65535);   // seven PNG bands
+    std::atomic<size_t> largest_request{0}, rows_made{0};
+    ImageRows rows{img.width, img.height, img.channels, {}};
+    rows.rows = [&](size_t first, size_t count, float* scratch) {
+        size_t seen = largest_request;
+        while (count > seen && !largest_request.compare_exchange_weak(seen, count)) {
+        }
+        rows_made += count;
+        std::copy_n(img.pixels.data() + first * rows.row_values(), count * rows.row_values(), scratch);
+        return static_cast<const float*>(scratch);
+    };
+    for (PixelType type : {PixelType::UInt8, PixelType::UInt16}) {
+        rows_made = 0;
+        EXPECT_EQ(write_image(rows, "r.png", png_options(type, 2)), write_image(img, "r.png", png_options(type, 2)));
+        EXPECT_EQ(rows_made, 400u);   // each row once
+    }
+    EXPECT_LT(largest_request, 400u);   // in bands, not whole
+    ImageWriteOptions half;
+    half.type = PixelType::Half;
+    EXPECT_EQ(write_image(rows, "r.exr", half), write_image(img, "r.exr", half));
+    EXPECT_EQ(to_image(rows).pixels, img.pixels);
 }
 
 TEST(PngCodec, BytesDoNotDependOnTheThreadCount) {

@@ -265,6 +265,35 @@ TEST(NormalMapImage, ThreadCountDoesNotChangeTheMap) {
     EXPECT_EQ(one.pixels, all.pixels);
 }
 
+// The rows handed to an encoder are the map's rows however they are asked
+// for: bands of any size, in any order, against the whole map computed at
+// once (the accuracy tests above check that map against exact normals).
+TEST(NormalMapImage, RowsAskedInAnyBandsAreTheMapsRows) {
+    Image h(97, 61, 1);
+    for (size_t i = 0; i < h.pixels.size(); ++i) h.pixels[i] = float(std::sin(double(i) * 0.21) * 0.5 + 0.5);
+    for (Filter filter : {Filter::Central4, Filter::Sobel}) {
+        ImageOptions options;
+        options.filter = filter;
+        options.bits = 16;
+        const Image whole = normalmap::normal_map_from_height(h, options, "h.png");
+        const ImageRows rows = normalmap::normal_map_rows(h, options, "h.png");
+        ASSERT_EQ(rows.width, 97);
+        ASSERT_EQ(rows.height, 61);
+        ASSERT_EQ(rows.channels, 3);
+        const size_t values = rows.row_values();
+        for (size_t band : {size_t(1), size_t(7), size_t(61)}) {
+            std::vector<float> scratch(band * values);
+            for (size_t first = ((61 - 1) / band) * band;; first -= band) {   // last band first
+                const size_t count = std::min(band, size_t(61) - first);
+                const float* got = rows.rows(first, count, scratch.data());
+                for (size_t i = 0; i < count * values; ++i)
+                    ASSERT_EQ(got[i], whole.pixels[first * values + i]) << "band " << band << ", row " << first;
+                if (first == 0) break;
+            }
+        }
+    }
+}
+
 TEST(NormalMapImage, TinyImages) {
     for (int w : {1, 2, 3, 4}) {
         Image h(w, 1, 1);

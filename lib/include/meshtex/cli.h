@@ -241,6 +241,10 @@ public:
     // (write_file). Errors name `path`.
     void write_image(const std::string& path, const Image& image, const std::string& format,
                      ImageWriteOptions options);
+    // The same from rows asked for as the encoder needs them (image_rows.h):
+    // the stage "encode" then also counts the rows' making.
+    void write_image(const std::string& path, const ImageRows& rows, const std::string& format,
+                     ImageWriteOptions options);
     // The bytes staged for `path` by write_file or write_mesh (the last, if
     // staged twice), or null: lets a program re-read what it wrote, side
     // files included, before the run commits it.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <meshtex/core.h>
+#include <meshtex/image_rows.h>
 
 #include <functional>
 #include <optional>
@@ -331,5 +332,10 @@ struct ImageWriteOptions {
 // ImageWriteOptions::attributes pair breaking its rules, Error(Unsupported)
 // for a format/type combination that cannot be written.
 std::string write_image(const Image& image, const std::string& name, const ImageWriteOptions& options);
+
+// The same bytes as write_image(to_image(rows), ...), from rows asked for a
+// band at a time: PNG asks for each band as it deflates it, so the whole
+// float image never exists; other formats gather it first.
+std::string write_image(const ImageRows& rows, const std::string& name, const ImageWriteOptions& options);
 
 }  // namespace meshtex

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <meshtex/core.h>
+#include <meshtex/image_rows.h>
 
 #include <string>
 
@@ -78,6 +79,12 @@ void check_image_options(const ImageOptions& options);
 // height (naming the texel); Error(Usage) for a channel the image lacks or
 // bad options.
 Image normal_map_from_height(const Image& height, const ImageOptions& options, const std::string& name);
+
+// The same map as rows computed when asked for (write_image encodes a PNG
+// from them band by band, so the float map is never held whole). The
+// height is checked and the stencils are built here, once; `height` must
+// outlive the rows. options.progress is not used: the consumer counts.
+ImageRows normal_map_rows(const Image& height, const ImageOptions& options, const std::string& name);
 
 // ---------------------------------------------------------------------------
 // Mesh mode: the height map laid over a mesh's UV layout.
