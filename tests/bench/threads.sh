@@ -4,7 +4,8 @@
 # time, every thread) of its --report. Programs: meshtex-bake (spot at
 # 1024, 4 x 4 samples), meshtex-render (spot at 2048, 4 x 4 samples),
 # meshtex-check (a million-triangle grid as binary PLY), meshtex-normalmap
-# (a 4096 x 4096 16-bit height PNG to an 8-bit PNG, and over spot's UVs),
+# (a 4096 x 4096 16-bit height PNG to an 8-bit PNG and to a float EXR, and
+# over spot's UVs),
 # meshtex-convert (the grid OBJ to PLY, PLY to OBJ, PLY to GLB with the
 # error measured). Every output is compared between the two thread counts:
 # they must be the same bytes. Rows for stages that take under 0.05 s are
@@ -76,6 +77,7 @@ measure meshtex-bake "spot, 1024, 4x4" bake.png "$bin/meshtex-bake" spot.ply --s
 measure meshtex-render "spot, 2048, 4x4" render.png "$bin/meshtex-render" spot.ply --size 2048 --samples 4
 measure meshtex-check "grid, 1M triangles (PLY)" check.txt "$bin/meshtex-check" grid.ply
 measure meshtex-normalmap "4096² 16-bit PNG" normal.png "$bin/meshtex-normalmap" height.png
+measure meshtex-normalmap "4096² 16-bit PNG to 32-bit EXR" normal.exr "$bin/meshtex-normalmap" height.png --bits 32
 measure meshtex-normalmap "spot, 4096² height" mesh-normal.png "$bin/meshtex-normalmap" height.png --mesh spot.ply
 measure meshtex-convert "grid OBJ to PLY" grid.ply "$bin/meshtex-convert" grid.obj
 measure meshtex-convert "grid PLY to OBJ" grid.obj "$bin/meshtex-convert" grid.ply
