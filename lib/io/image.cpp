@@ -282,7 +282,11 @@ void set_threads(int threads) {
         Imf::globalThreadCount();
         std::atexit([] { Imf::setGlobalThreadCount(0); });
     });
+    // OpenImageIO sets the pool from its attribute when it opens some EXR
+    // files, not all: set both, the same.
     OIIO::attribute("exr_threads", threads > 1 ? threads : -1);
+    const int workers = threads > 1 ? threads : 0;
+    if (Imf::globalThreadCount() != workers) Imf::setGlobalThreadCount(workers);
 }
 
 const io::ImageCodec kCodec = {io::kImageCodecVersion, decode_image, encode_image, set_threads};
