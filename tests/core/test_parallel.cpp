@@ -8,6 +8,7 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -146,6 +147,88 @@ TEST_F(Parallel, ReduceOfNothingIsTheIdentity) {
                                  [](int a, int b) { return a + b; });
     EXPECT_EQ(result, 42);
     EXPECT_FALSE(called);
+}
+
+// A loop inside a chunk of another runs in the same threads (parallel.cpp):
+// its chunks are those of the grain, and a chunk that holds a lock while
+// its inner loop runs does not deadlock against chunks that want the lock.
+TEST_F(Parallel, NestedLoopsKeepTheirChunksAndFinishUnderALock) {
+    for (int threads : thread_counts) {
+        SCOPED_TRACE(threads);
+        set_thread_count(threads);
+        std::vector<std::atomic<int>> hits(40 * 1000);
+        std::once_flag once;
+        std::mutex mutex;
+        Chunks inner_chunks;
+        parallel_for(40, 1, [&](size_t begin, size_t end) {
+            for (size_t outer = begin; outer < end; ++outer) {
+                // Every chunk needs what the first to get here computes, with
+                // a loop of its own, under call_once.
+                std::call_once(once, [&] { parallel_for(1000, 10, [](size_t, size_t) {}); });
+                parallel_for(1000, 64, [&](size_t b, size_t e) {
+                    for (size_t i = b; i < e; ++i) hits[outer * 1000 + i].fetch_add(1);
+                    if (outer == 7) {
+                        std::lock_guard lock(mutex);
+                        inner_chunks.push_back({b, e});
+                    }
+                });
+            }
+        });
+        size_t wrong = 0;
+        for (const auto& h : hits) wrong += h.load() != 1;
+        EXPECT_EQ(wrong, 0u);
+        std::sort(inner_chunks.begin(), inner_chunks.end());
+        EXPECT_EQ(inner_chunks, expected_chunks(1000, 64));
+    }
+}
+
+// Tasks that add tasks: every one runs once, whatever the thread count; a
+// halving tree of ranges, gathered and sorted, is the same for any.
+TEST_F(Parallel, TasksRunEveryTaskTheyAdd) {
+    std::vector<std::pair<size_t, size_t>> first;
+    for (int threads : thread_counts) {
+        SCOPED_TRACE(threads);
+        set_thread_count(threads);
+        std::mutex mutex;
+        std::vector<std::pair<size_t, size_t>> leaves;
+        std::function<void(size_t, size_t, TaskFeed&)> split = [&](size_t b, size_t e, TaskFeed& feed) {
+            if (e - b <= 3) {
+                std::lock_guard lock(mutex);
+                leaves.push_back({b, e});
+                return;
+            }
+            const size_t m = b + (e - b) / 2;
+            feed.add([&, b, m](TaskFeed& next) { split(b, m, next); });
+            feed.add([&, m, e](TaskFeed& next) { split(m, e, next); });
+        };
+        std::vector<std::function<void(TaskFeed&)>> tasks;
+        for (size_t r = 0; r < 5; ++r) tasks.push_back([&, r](TaskFeed& feed) { split(r * 1000, (r + 1) * 1000, feed); });
+        parallel_tasks(std::move(tasks));
+        std::sort(leaves.begin(), leaves.end());
+        size_t covered = 0;
+        for (auto [b, e] : leaves) {
+            EXPECT_EQ(b, covered);
+            covered = e;
+        }
+        EXPECT_EQ(covered, 5000u);
+        if (first.empty()) first = leaves;
+        else EXPECT_EQ(leaves, first);
+    }
+}
+
+TEST_F(Parallel, OneThreadRunsTasksOnTheCaller) {
+    set_thread_count(1);
+    const auto caller = std::this_thread::get_id();
+    bool on_caller = true;
+    int runs = 0;
+    std::vector<std::function<void(TaskFeed&)>> tasks;
+    tasks.push_back([&](TaskFeed& feed) {
+        ++runs, on_caller = on_caller && std::this_thread::get_id() == caller;
+        feed.add([&](TaskFeed&) { ++runs, on_caller = on_caller && std::this_thread::get_id() == caller; });
+    });
+    parallel_tasks(std::move(tasks));
+    EXPECT_EQ(runs, 2);
+    EXPECT_TRUE(on_caller);
 }
 
 }  // namespace

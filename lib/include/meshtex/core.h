@@ -357,6 +357,22 @@ private:
 void parallel_for(size_t count, size_t grain, const std::function<void(size_t, size_t)>& body,
                   ProgressCounter& progress);
 
+// Work that grows as it runs: runs every task of `tasks`, and every task a
+// running task adds through the TaskFeed it is given, possibly on several
+// threads at once and in an order that varies with the thread count. For
+// work whose results the caller puts in an order of its own (charts that
+// are split and flattened again, gathered sorted at the end), so that the
+// thread count changes nothing. Tasks given first are started first, so
+// put the longest first. With one thread the tasks run on the caller.
+class TaskFeed {
+public:
+    virtual void add(std::function<void(TaskFeed&)> task) = 0;
+
+protected:
+    ~TaskFeed() = default;
+};
+void parallel_tasks(std::vector<std::function<void(TaskFeed&)>> tasks);
+
 // Reduces chunk results in chunk order: result = combine(...combine(combine(
 // identity, chunk0), chunk1)..., chunkN).
 template <class T, class ChunkFn, class CombineFn>
