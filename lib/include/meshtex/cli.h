@@ -413,8 +413,9 @@ ImageEncoding preview_encoding(const std::string& output, const std::string& ima
 CLI::Option* add_png_level(CLI::App& app, int& level);
 
 // Re-executes the program once with glibc's huge-page tunable set (when the
-// kernel runs transparent huge pages in madvise mode), so the large arrays
-// of mesh programs cost far fewer page faults. Call first thing in main();
+// kernel runs transparent huge pages in madvise mode), and its heap kept
+// for reuse rather than given back (mmap and trim thresholds), so the large
+// arrays of mesh programs cost far fewer page faults. Call first thing in main();
 // returns at once when there is nothing to do. Set GLIBC_TUNABLES to any
 // value naming glibc.malloc.hugetlb to opt out (e.g. glibc.malloc.hugetlb=0).
 void enable_huge_pages(char** argv);
