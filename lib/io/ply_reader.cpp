@@ -272,11 +272,17 @@ public:
         : bytes_(bytes), pos_(offset), options_(options) {}
 
     Location at;
+    static constexpr bool kBinary = true;
 
     double number(Scalar s) {
         need(scalar_size(s));
         const char* p = bytes_.data() + pos_;
         pos_ += scalar_size(s);
+        return value_at(p, s);
+    }
+
+    // The value of type `s` stored at `p`, unchecked.
+    static double value_at(const char* p, Scalar s) {
         switch (s) {
             case Scalar::Int8: return load<int8_t, kSwap>(p);
             case Scalar::UInt8: return load<uint8_t, kSwap>(p);
@@ -298,6 +304,10 @@ public:
     // An upper bound on the scalars left, for reserving.
     size_t max_items() const { return bytes_.size() - pos_; }
     size_t offset() const { return pos_; }
+    // The bytes from here to the end, and a move past `n` of them, for
+    // readers that decode records in place.
+    std::string_view rest() const { return bytes_.substr(pos_); }
+    void advance(size_t n) { pos_ += n; }
 
     // Checks that a list of `count` items of type `s` fits in what remains.
     void check_list(int64_t count, Scalar s) {
@@ -349,6 +359,7 @@ public:
         : bytes_(bytes), pos_(offset), line_(line), options_(options) {}
 
     Location at;
+    static constexpr bool kBinary = false;
 
     double number(Scalar s) {
         if (is_integer(s)) return double(integer(s));
@@ -506,11 +517,65 @@ public:
         counter_.add(offset - counted_);
         counted_ = offset;
     }
+    // Records decoded in parallel chunks: each chunk's bytes, from any
+    // thread; then the offset after them all.
+    void add(size_t bytes) { counter_.add(bytes); }
+    void moved_to(size_t offset) { counted_ = offset; }
 
 private:
     ProgressCounter counter_;
     size_t counted_;
 };
+
+// Records per chunk of the readers that decode records in parallel.
+constexpr size_t kRecordGrain = size_t(1) << 15;
+
+// Binary vertex records without lists all have one size, so chunks of them
+// decode at once, in place, into arrays sized up front. A non-finite value
+// fails at the first vertex that holds one, as the record-by-record loop
+// does. The caller has checked that the records are all there.
+template <class Source>
+void read_fixed_vertices(const Element& e, const VertexLayout& layout, Source& src, PlyData& data,
+                         const MeshReadOptions& options, BodyProgress& progress) {
+    const size_t size = e.min_record_size(), count = e.count, properties = e.properties.size();
+    std::vector<size_t> offset(properties, 0);
+    for (size_t i = 1; i < properties; ++i) offset[i] = offset[i - 1] + scalar_size(e.properties[i - 1].type);
+    const char* body = src.rest().data();
+    data.mesh.positions.resize(count);
+    if (layout.has_normal) data.vertex_normal.resize(3 * count);
+    if (layout.has_uv) data.vertex_uv.resize(2 * count);
+    if (layout.has_source) data.source.resize(count);
+    data.vertex_extra_uvs.assign(layout.extra_uv_sets, std::vector<double>(2 * count));
+    std::vector<uint64_t> bad((count + kRecordGrain - 1) / kRecordGrain, UINT64_MAX);   // per chunk
+    parallel_for(count, kRecordGrain, [&](size_t first, size_t last) {
+        double value[Unused + 1] = {};
+        std::vector<double> extra(2 * layout.extra_uv_sets);
+        for (size_t r = first; r < last; ++r) {
+            const char* record = body + r * size;
+            for (size_t i = 0; i < properties; ++i) {
+                const double x = Source::value_at(record + offset[i], e.properties[i].type);
+                if (layout.roles[i] == ExtraUv) extra[layout.extra_slot[i]] = x;
+                else value[layout.roles[i]] = x;
+            }
+            if (!std::all_of(value, value + ExtraUv, [](double x) { return std::isfinite(x); }) ||
+                !std::all_of(extra.begin(), extra.end(), [](double x) { return std::isfinite(x); })) {
+                bad[first / kRecordGrain] = r;
+                return;
+            }
+            data.mesh.positions[r] = {value[X], value[Y], value[Z]};
+            if (layout.has_normal) std::copy(value + NX, value + NZ + 1, &data.vertex_normal[3 * r]);
+            if (layout.has_uv) std::copy(value + U, value + V + 1, &data.vertex_uv[2 * r]);
+            if (layout.has_source) data.source[r] = int64_t(value[SourceVertex]);   // exact: an integer type
+            for (size_t n = 0; n < layout.extra_uv_sets; ++n)
+                std::copy(&extra[2 * n], &extra[2 * n] + 2, &data.vertex_extra_uvs[n][2 * r]);
+        }
+        progress.add((last - first) * size);
+    });
+    for (uint64_t r : bad)
+        if (r != UINT64_MAX) fail(options, fmt::format("non-finite value in vertex {}", r), fmt::format("vertex {}", r));
+    src.advance(count * size);
+    progress.moved_to(src.offset());
+}
 
 template <class Source>
 void read_vertices(const Element& e, Source& src, PlyData& data, DropWarnings& drops, const MeshReadOptions& options,
@@ -519,6 +584,11 @@ void read_vertices(const Element& e, Source& src, PlyData& data, DropWarnings& d
     if (!layout.has_position) fail(options, "vertex element has no x, y and z properties", fmt::format("line {}", e.line));
     data.has_vertex_normal = layout.has_normal;
     data.has_vertex_uv = layout.has_uv;
+    if constexpr (Source::kBinary) {
+        const size_t size = e.min_record_size();
+        if (!e.has_lists() && size && e.count <= src.rest().size() / size)
+            return read_fixed_vertices(e, layout, src, data, options, progress);
+    }
     data.mesh.positions.reserve(e.count);
     if (layout.has_normal) data.vertex_normal.reserve(3 * e.count);
     if (layout.has_uv) data.vertex_uv.reserve(2 * e.count);
@@ -601,11 +671,97 @@ void read_texcoords(const Property& p, Source& src, std::vector<double>& out, co
     }
 }
 
+// Where each record of a binary face element whose one list is the
+// vertex indices begins, and where its corners begin; nullopt for records
+// the record-by-record reader has to judge (a count that is negative, under
+// 3 or runs past the end; more corners than 2^32), so that it reports what
+// it always has.
+struct FaceRecords {
+    std::vector<uint64_t> offset;        // per record, from the start of `bytes`
+    std::vector<uint32_t> corner_begin;  // per record, and the total
+    uint64_t end = 0;                    // the bytes of all records
+};
+
+template <class Source>
+std::optional<FaceRecords> locate_face_records(const Element& e, size_t list, std::string_view bytes) {
+    size_t before = 0, after = 0;   // the fixed-size properties around the list
+    for (size_t i = 0; i < e.properties.size(); ++i)
+        (i < list ? before : after) += i == list ? 0 : scalar_size(e.properties[i].type);
+    const Property& p = e.properties[list];
+    const size_t count_size = scalar_size(p.count_type), item = scalar_size(p.type);
+    FaceRecords records;
+    records.offset.resize(e.count);
+    records.corner_begin.resize(e.count + 1);
+    uint64_t at = 0, corners = 0;
+    for (size_t r = 0; r < e.count; ++r) {
+        if (bytes.size() - at < before + count_size) return std::nullopt;
+        const double n = Source::value_at(bytes.data() + at + before, p.count_type);
+        if (n < 3 || n > double((bytes.size() - at - before - count_size) / item)) return std::nullopt;
+        const uint64_t size = before + count_size + uint64_t(n) * item + after;
+        if (bytes.size() - at < size || corners + uint64_t(n) > UINT32_MAX) return std::nullopt;
+        records.offset[r] = at, records.corner_begin[r] = uint32_t(corners);
+        at += size, corners += uint64_t(n);
+    }
+    records.corner_begin[e.count] = uint32_t(corners);
+    records.end = at;
+    return records;
+}
+
+// Binary faces whose one list is the vertex indices, decoded in parallel
+// chunks once the records are located; an index out of range fails at the
+// first face that holds one, as the record-by-record loop does. False (and
+// nothing read) when the records need that loop.
+template <class Source>
+bool read_listed_faces(const Element& e, const std::vector<FaceRole>& roles, Source& src, PlyData& data,
+                       const MeshReadOptions& options, BodyProgress& progress) {
+    const size_t list = size_t(std::find(roles.begin(), roles.end(), FaceRole::Indices) - roles.begin());
+    for (size_t i = 0; i < e.properties.size(); ++i)
+        if (i != list && e.properties[i].list) return false;
+    const std::string_view bytes = src.rest();
+    const std::optional<FaceRecords> records = locate_face_records<Source>(e, list, bytes);
+    if (!records) return false;
+    size_t before = 0;
+    for (size_t i = 0; i < list; ++i) before += scalar_size(e.properties[i].type);
+    const Property& p = e.properties[list];
+    const size_t first_item = before + scalar_size(p.count_type), item = scalar_size(p.type);
+    Mesh& mesh = data.mesh;
+    mesh.face_offsets = records->corner_begin;
+    mesh.face_vertices.resize(records->corner_begin.back());
+    struct Bad {
+        uint64_t face = UINT64_MAX;
+        int64_t index = 0;
+    };
+    std::vector<Bad> bad((e.count + kRecordGrain - 1) / kRecordGrain);   // per chunk, its first
+    parallel_for(e.count, kRecordGrain, [&](size_t first, size_t last) {
+        for (size_t r = first; r < last; ++r) {
+            const char* items = bytes.data() + records->offset[r] + first_item;
+            for (uint32_t c = records->corner_begin[r], k = 0; c < records->corner_begin[r + 1]; ++c, ++k) {
+                const int64_t index = int64_t(Source::value_at(items + k * item, p.type));
+                if (index < 0 || uint64_t(index) >= data.vertex_count) {
+                    bad[first / kRecordGrain] = {r, index};
+                    return;
+                }
+                mesh.face_vertices[c] = uint32_t(index);
+            }
+        }
+        progress.add(size_t((last < e.count ? records->offset[last] : records->end) - records->offset[first]));
+    });
+    for (const Bad& b : bad)
+        if (b.face != UINT64_MAX)
+            fail(options, fmt::format("vertex index {} out of range ({} vertices)", b.index, data.vertex_count),
+                 fmt::format("face {}", b.face));
+    src.advance(records->end);
+    progress.moved_to(src.offset());
+    return true;
+}
+
 template <class Source>
 void read_faces(const Element& e, Source& src, PlyData& data, DropWarnings& drops, const MeshReadOptions& options,
                 BodyProgress& progress) {
     std::vector<FaceRole> roles = face_roles(e, drops, options);
     data.has_face_texcoord = std::count(roles.begin(), roles.end(), FaceRole::TexCoord) > 0;
+    if constexpr (Source::kBinary)
+        if (read_listed_faces(e, roles, src, data, options, progress)) return;
     Mesh& mesh = data.mesh;
     mesh.face_offsets.reserve(e.count + 1);
     mesh.face_vertices.reserve(std::min<uint64_t>(3 * e.count, src.max_items()));   // triangles, if the bytes allow

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <chrono>
 #include <cstring>
@@ -751,6 +752,112 @@ TEST(PlyBadInput, GarbageAndMutations) {
             read_survives(mutated, true);
         }
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+}
+
+// Binary records of one size, and faces whose one list is the indices, are
+// decoded in parallel chunks (ply_reader.cpp). A grid of 100,000 vertices
+// and 199,000 triangles spans several chunks: the mesh is the one the same
+// file read as ASCII gives, for any thread count, and an error names the
+// first bad record, even when a later chunk holds another.
+struct BigPly {
+    std::string header, vertices;
+    std::vector<std::string> faces;   // one record each
+    std::string file() const {
+        std::string all = header + vertices;
+        for (const std::string& f : faces) all += f;
+        return all;
+    }
+};
+
+BigPly big_binary_ply() {
+    const int n = 316, rows = 316;   // 317 x 317 vertices
+    BigPly ply;
+    const size_t vertex_count = size_t(n + 1) * (rows + 1), face_count = size_t(2) * n * rows;
+    ply.header = fmt::format("ply\nformat binary_little_endian 1.0\nelement vertex {}\nproperty float x\nproperty double y\n"
+                             "property float z\nproperty uchar flags\nproperty float s\nproperty float t\n"
+                             "element face {}\nproperty short tag\nproperty list uchar uint vertex_indices\nend_header\n",
+                             vertex_count, face_count);
+    Bytes v;
+    for (int j = 0; j <= rows; ++j)
+        for (int i = 0; i <= n; ++i)
+            v.put(float(i) / 3).put(double(j) / 7).put(float(i * j % 11)).put(uint8_t(i)).put(float(i) / n).put(float(j) / rows);
+    ply.vertices = v.data;
+    auto id = [&](int i, int j) { return uint32_t(j * (n + 1) + i); };
+    for (int j = 0; j < rows; ++j)
+        for (int i = 0; i < n; ++i)
+            for (auto tri : {std::array{id(i, j), id(i + 1, j), id(i + 1, j + 1)}, std::array{id(i, j), id(i + 1, j + 1), id(i, j + 1)}}) {
+                Bytes f;
+                f.put(int16_t(i)).put(uint8_t(3)).put(tri[0]).put(tri[1]).put(tri[2]);
+                ply.faces.push_back(f.data);
+            }
+    return ply;
+}
+
+Mesh read_with_threads(const std::string& file, int threads) {
+    set_thread_count(threads);
+    Mesh mesh = read_ply(file);
+    set_thread_count(0);
+    return mesh;
+}
+
+TEST(PlyParallel, BinaryRecordsReadAsTheyDoOneByOne) {
+    const BigPly ply = big_binary_ply();
+    const std::string file = ply.file();
+    const Mesh one = read_with_threads(file, 1);
+    ASSERT_EQ(one.vertex_count(), 317u * 317u);
+    ASSERT_EQ(one.face_count(), 2u * 316u * 316u);
+    // The same mesh as ASCII goes through the record-by-record reader.
+    const Mesh ascii = read_ply(write_ply(one, true));
+    EXPECT_EQ(one.positions, ascii.positions);
+    EXPECT_EQ(one.face_vertices, ascii.face_vertices);
+    EXPECT_EQ(one.face_offsets, ascii.face_offsets);
+    EXPECT_EQ(one.uv.values, ascii.uv.values);
+    EXPECT_EQ(one.positions[318], (Vec3{double(1.0f / 3), 1.0 / 7, 1}));
+    for (int threads : {2, 3}) {
+        const Mesh other = read_with_threads(file, threads);
+        EXPECT_EQ(other.positions, one.positions) << threads;
+        EXPECT_EQ(other.face_vertices, one.face_vertices) << threads;
+        EXPECT_EQ(other.face_offsets, one.face_offsets) << threads;
+        EXPECT_EQ(other.uv.values, one.uv.values) << threads;
+        EXPECT_EQ(other.uv.indices, one.uv.indices) << threads;
+    }
+}
+
+TEST(PlyParallel, TheFirstBadRecordIsReported) {
+    BigPly ply = big_binary_ply();
+    const size_t vertex_size = 4 + 8 + 4 + 1 + 4 + 4;
+    auto poison_vertex = [&](size_t v) {
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        std::memcpy(&ply.vertices[v * vertex_size + 16 + 1 + 4], &nan, 4);   // t
+    };
+    poison_vertex(90000);
+    poison_vertex(40000);
+    for (int threads : {1, 2, 3}) {
+        set_thread_count(threads);
+        expect_error(ply.file(), "non-finite value in vertex 40000", "vertex 40000");
+    }
+    set_thread_count(0);
+    ply = big_binary_ply();
+    auto bad_index = [&](size_t f, uint32_t index) { std::memcpy(&ply.faces[f][3 + 4], &index, 4); };
+    bad_index(150000, 7u << 20);
+    bad_index(70001, 100489);
+    for (int threads : {1, 2, 3}) {
+        set_thread_count(threads);
+        expect_error(ply.file(), "vertex index 100489 out of range (100489 vertices)", "face 70001");
+    }
+    // A count too short for a face goes the record-by-record way, which
+    // skips it with a warning; an index error before it is still first.
+    ply = big_binary_ply();
+    ply.faces[120000] = std::string("\0\0\2", 3) + std::string(8, '\0');
+    Diagnostics diag;
+    for (int threads : {1, 2}) {
+        set_thread_count(threads);
+        EXPECT_EQ(read_ply(ply.file(), diag).face_count(), 2u * 316u * 316u - 1) << threads;
+        bad_index(5, 1u << 30);
+        expect_error(ply.file(), "vertex index 1073741824 out of range", "face 5");
+        ply.faces[5] = big_binary_ply().faces[5];
+    }
+    set_thread_count(0);
 }
 
 }  // namespace
