@@ -1,7 +1,7 @@
 // Vertex arrays: splitting a mesh at its seams into per-vertex attributes
-// (glTF, Draco points), welding them back, and reading decoded Draco meshes.
+// (glTF, Draco points) and reading decoded Draco meshes; welding them back
+// is vertex_weld.cpp.
 #include "draco_mesh.h"
-#include "flat_index.h"
 
 #include <fmt/format.h>
 
@@ -73,51 +73,6 @@ size_t count_isolated_vertices(const Mesh& mesh) {
     std::vector<bool> used(mesh.vertex_count(), false);
     for (uint32_t v : mesh.face_vertices) used[v] = true;
     return size_t(std::count(used.begin(), used.end(), false));
-}
-
-// Numbers the bit-identical values of a per-vertex array in order of first
-// use by the corners; fills `values` and one index per corner.
-static void weld_channel(const std::vector<double>& per_vertex, int dim, const std::vector<uint32_t>& corners,
-                         std::vector<double>& values, std::vector<uint32_t>& indices) {
-    using Key = std::array<uint64_t, 4>;
-    FlatIndex<uint64_t, 4> value_of_key(per_vertex.size() / dim);
-    std::vector<uint32_t> value_of_vertex(per_vertex.size() / dim, kNone);
-    indices.resize(corners.size());
-    for (size_t c = 0; c < corners.size(); ++c) {
-        uint32_t& value = value_of_vertex[corners[c]];
-        if (value == kNone) {
-            Key key{};
-            const double* v = per_vertex.data() + size_t(corners[c]) * dim;
-            std::memcpy(key.data(), v, sizeof(double) * dim);
-            auto [index, added] = value_of_key.insert(key);
-            if (added) values.insert(values.end(), v, v + dim);
-            value = index;
-        }
-        indices[c] = value;
-    }
-}
-
-Mesh weld_vertices(const VertexArrays& arrays) {
-    Mesh mesh;
-    std::vector<double> positions;
-    weld_channel(arrays.positions, 3, arrays.triangles, positions, mesh.face_vertices);
-    mesh.positions.resize(positions.size() / 3);
-    for (size_t i = 0; i < mesh.positions.size(); ++i)
-        mesh.positions[i] = {positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]};
-    size_t faces = arrays.triangles.size() / 3;
-    mesh.face_offsets.resize(faces + 1);
-    for (size_t f = 0; f <= faces; ++f) mesh.face_offsets[f] = uint32_t(3 * f);
-    if (!arrays.uvs.empty()) weld_channel(arrays.uvs, 2, arrays.triangles, mesh.uv.values, mesh.uv.indices);
-    if (!arrays.normals.empty())
-        weld_channel(arrays.normals, 3, arrays.triangles, mesh.normal.values, mesh.normal.indices);
-    if (!arrays.tangents.empty())
-        weld_channel(arrays.tangents, 4, arrays.triangles, mesh.tangent.values, mesh.tangent.indices);
-    if (!arrays.uvs.empty())
-        for (const std::vector<double>& set : arrays.extra_uvs) {
-            Channel& channel = mesh.extra_uvs.emplace_back(Channel{2, {}, {}});
-            weld_channel(set, 2, arrays.triangles, channel.values, channel.indices);
-        }
-    return mesh;
 }
 
 // Reads `dim` components of `attribute` for every point of `mesh` into

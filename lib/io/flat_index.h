@@ -43,10 +43,8 @@ public:
     // Distinct keys in order of first insertion.
     const std::vector<Key>& keys() const { return keys_; }
 
-private:
-    static constexpr uint32_t kEmpty = UINT32_MAX;
-
-    // splitmix64's finaliser folded over the words.
+    // splitmix64's finaliser folded over the words. The table uses its low
+    // bits, so a caller may shard keys by the high ones.
     static size_t hash(const Key& key) {
         uint64_t h = 0x9E3779B97F4A7C15ull;
         for (Word w : key) {
@@ -57,6 +55,9 @@ private:
         h *= 0x94D049BB133111EBull;
         return size_t(h ^ (h >> 29));
     }
+
+private:
+    static constexpr uint32_t kEmpty = UINT32_MAX;
 
     void resize(size_t capacity) {
         size_t size = 16;

@@ -732,7 +732,16 @@ static VertexArrays merge(std::vector<VertexArrays>& parts, Diagnostics& diag) {
     const bool normals = all_have(&VertexArrays::normals, "NORMAL");
     const bool tangents = all_have(&VertexArrays::tangents, "TANGENT");
     const size_t extra_sets = shared_extra_uv_sets(parts, uvs, diag);
+    if (parts.size() == 1 && parts[0].extra_uvs.size() == extra_sets) {
+        // One primitive (every channel kept): moved, not copied.
+        merged = std::move(parts[0]);
+        parts[0] = VertexArrays{};
+        return merged;
+    }
     merged.extra_uvs.resize(extra_sets);
+    size_t triangles = 0;
+    for (const VertexArrays& part : parts) triangles += part.triangles.size();
+    merged.triangles.reserve(triangles);
     for (VertexArrays& part : parts) {
         const uint32_t base = uint32_t(merged.vertex_count());
         for (size_t n = 0; n < extra_sets; ++n)
