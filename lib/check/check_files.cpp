@@ -67,7 +67,12 @@ std::vector<FileReport> check_files(const std::vector<std::string>& paths, const
         const std::optional<MeshFormat> format = mesh_format_from_path(p);
         return is_image_path(p) || format == MeshFormat::Gltf || format == MeshFormat::Glb;
     };
-    if (std::any_of(paths.begin(), paths.end(), decodes_images)) {
+    // Only a loop over several files runs check_file on workers; one file is
+    // checked on this thread, which loads image support itself when an image
+    // first needs it. Loading it is a quarter of a second of dynamic linking
+    // (OpenImageIO and the libraries it pulls in), which a glTF asset without
+    // images, or with PNGs only, never needs.
+    if (paths.size() > 1 && std::any_of(paths.begin(), paths.end(), decodes_images)) {
         try {
             load_image_support();   // on this thread, before the parallel loop
         } catch (const Error&) {

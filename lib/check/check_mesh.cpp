@@ -6,6 +6,7 @@
 #include <meshtex/io.h>
 
 #include <algorithm>
+#include <functional>
 
 namespace meshtex::check {
 
@@ -27,6 +28,47 @@ FileReport unreadable_file(const std::string& name, const Error& error, Subject 
     return report;
 }
 
+namespace {
+
+using RulePass = std::function<void(FindingSink&)>;
+
+// The UV rules over set N (N > 0), swapped into a copy; a mesh without set N
+// is UV_MISSING.
+void check_uv_set(const MeshContext& m, FindingSink& sink) {
+    Mesh swapped = m.mesh;
+    if (m.settings.uv_set < uv_set_count(swapped)) swap_uv_sets(swapped, m.settings.uv_set);
+    else swapped.uv = Channel{2, {}, {}};
+    check_uvs(MeshContext(swapped, m.settings), sink);
+}
+
+// The rule passes, in the order their findings are listed (the order in
+// which they would run one after the other). Each is a few tens of
+// milliseconds on a million triangles (the MikkTSpace comparison seconds),
+// small enough to balance over the cores when they run at once; the
+// longest parallelise inside as well.
+std::vector<RulePass> rule_passes(const MeshContext& m, const Settings& settings) {
+    std::vector<RulePass> passes;
+    auto add = [&](void (*pass)(const MeshContext&, FindingSink&)) {
+        passes.push_back([&m, pass](FindingSink& sink) { pass(m, sink); });
+    };
+    add(check_topology);
+    if (settings.uv_set == 0) {
+        add(check_uv_layout);
+        add([](const MeshContext& m, FindingSink& sink) {
+            if (m.mesh.uv.present()) check_uv_overlap(m, sink);
+        });
+        add(check_uv_density);
+    } else {
+        add(check_uv_set);
+    }
+    add(check_vectors);
+    add(check_tangent_space);
+    add(check_normal_map_convention);
+    return passes;
+}
+
+}  // namespace
+
 FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::string& name, const Settings& settings) {
     FileReport report;
     report.file = name;
@@ -46,7 +88,7 @@ FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::st
         return report;
     }
     // A normal map that is not a PNG decodes through OpenImageIO: load it
-    // here, on the calling thread, not first on a worker of the groups below.
+    // here, on the calling thread, not first on a worker of the passes below.
     for (const Material& material : mesh.materials)
         if (material.normal_texture && !material.normal_texture->image.bytes.empty() &&
             !std::string_view(material.normal_texture->image.bytes).starts_with("\x89PNG")) {
@@ -58,26 +100,15 @@ FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::st
             break;
         }
     const MeshContext context(mesh, settings);
-    // Three groups of rules at once, each into a report of its own, merged
-    // in the order they would run one after the other: the merged report is
-    // that of a single thread whatever the thread count.
-    FileReport parts[3];
-    parallel_for(3, 1, [&](size_t begin, size_t end) {
-        for (size_t group = begin; group < end; ++group) {
-            FindingSink part(parts[group], settings);
-            if (group == 0) {
-                check_topology(context, part);
-            } else if (group == 1 && settings.uv_set == 0) {
-                check_uvs(context, part);
-            } else if (group == 1) {   // the UV rules over set N, swapped into a copy; a mesh without set N is UV_MISSING
-                Mesh swapped = mesh;
-                if (settings.uv_set < uv_set_count(swapped)) swap_uv_sets(swapped, settings.uv_set);
-                else swapped.uv = Channel{2, {}, {}};
-                check_uvs(MeshContext(swapped, settings), part);
-            } else {
-                check_vectors(context, part);
-                check_normal_map_convention(context, part);
-            }
+    // The passes at once, each into a report of its own, merged in the order
+    // they would run one after the other: the merged report is that of a
+    // single thread whatever the thread count.
+    const std::vector<RulePass> passes = rule_passes(context, settings);
+    std::vector<FileReport> parts(passes.size());
+    parallel_for(passes.size(), 1, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            FindingSink part(parts[i], settings);
+            passes[i](part);
         }
     });
     for (FileReport& part : parts) sink.merge(std::move(part));

@@ -72,14 +72,10 @@ int hex_digit(char c) {
     return -1;
 }
 
-std::optional<std::string> buffer_bytes(const Json& buffer, size_t index, const GltfDocument& doc,
+std::optional<std::string> loaded_bytes(const Json& buffer, size_t index, const GltfDocument& doc,
                                         FindingSink& sink) {
     const auto uri = buffer.find("uri");
-    if (uri == buffer.end()) {
-        if (index == 0 && doc.glb_bin) return std::string(*doc.glb_bin);
-        return std::nullopt;
-    }
-    if (!uri->is_string()) return std::nullopt;
+    if (uri == buffer.end() || !uri->is_string()) return std::nullopt;
     const std::string text = uri->get<std::string>();
     if (text.starts_with("data:")) {
         std::optional<DataUri> data = decode_data_uri(text);
@@ -94,6 +90,16 @@ std::optional<std::string> buffer_bytes(const Json& buffer, size_t index, const 
                       fmt::arg("reason", e.what()));
         return std::nullopt;
     }
+}
+
+// Buffer `index`'s bytes: the BIN chunk for a GLB's first buffer without a
+// uri, else what its uri holds, kept in doc.loaded.
+std::optional<std::string_view> buffer_bytes(const Json& buffer, size_t index, GltfDocument& doc, FindingSink& sink) {
+    if (!buffer.contains("uri")) return index == 0 ? doc.glb_bin : std::nullopt;
+    std::optional<std::string> bytes = loaded_bytes(buffer, index, doc, sink);
+    if (!bytes) return std::nullopt;
+    doc.loaded.push_back(std::make_unique<const std::string>(std::move(*bytes)));
+    return std::string_view(*doc.loaded.back());
 }
 
 }  // namespace

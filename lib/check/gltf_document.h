@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,8 +24,13 @@ struct GltfDocument {
     Json root;
     std::optional<std::string_view> glb_bin;   // the GLB's BIN chunk
     // Each buffer's bytes, nullopt where they could not be had (no data,
-    // an unreadable file: IO_ERROR, an invalid data: URI).
-    std::vector<std::optional<std::string>> buffers;
+    // an unreadable file: IO_ERROR, an invalid data: URI). A GLB's BIN
+    // chunk is viewed where it lies in the file's bytes, not copied (tens
+    // of megabytes for a large mesh); decoded data: URIs and external files
+    // are held in `loaded`, boxed so the views stay valid when the document
+    // moves.
+    std::vector<std::optional<std::string_view>> buffers;
+    std::vector<std::unique_ptr<const std::string>> loaded;
     LoadResource load_resource;
 };
 

@@ -44,11 +44,15 @@ bool header_complete(std::string_view b, const std::string& type) {
     return false;
 }
 
+// An image's bytes: viewed in its buffer, or held here (a data: URI
+// decoded, a file read).
 struct ImageBytes {
-    std::string bytes;
+    std::optional<std::string_view> in_buffer;
+    std::string owned;
     std::string declared;      // the mimeType, or the data: URI's media type
     std::string type_pointer;  // where a type mismatch is reported, "" for files
     bool data_uri = false;
+    std::string_view bytes() const { return in_buffer ? *in_buffer : std::string_view(owned); }
 };
 
 std::optional<std::string_view> view_bytes(const GltfDocument& doc, const Json& index) {
@@ -56,7 +60,7 @@ std::optional<std::string_view> view_bytes(const GltfDocument& doc, const Json& 
     const Json& view = doc.root["bufferViews"][index.get<uint64_t>()];
     const std::optional<uint64_t> buffer = gltf_uint(view, "buffer"), length = gltf_uint(view, "byteLength");
     if (!buffer || *buffer >= doc.buffers.size() || !doc.buffers[*buffer] || !length) return std::nullopt;
-    const std::string& bytes = *doc.buffers[*buffer];
+    const std::string_view bytes = *doc.buffers[*buffer];
     const uint64_t offset = gltf_uint(view, "byteOffset").value_or(0);
     if (offset > bytes.size() || *length > bytes.size() - offset) return std::nullopt;
     return std::string_view(bytes).substr(offset, *length);
@@ -68,7 +72,7 @@ std::optional<ImageBytes> image_bytes(const GltfDocument& doc, const Json& image
     if (image.contains("bufferView")) {
         const std::optional<std::string_view> bytes = view_bytes(doc, image["bufferView"]);
         if (!bytes) return std::nullopt;
-        out.bytes = std::string(*bytes);
+        out.in_buffer = *bytes;
         if (const auto type = image.find("mimeType"); type != image.end() && type->is_string())
             out.declared = type->get<std::string>();
         out.type_pointer = where + "/bufferView";
@@ -80,13 +84,14 @@ std::optional<ImageBytes> image_bytes(const GltfDocument& doc, const Json& image
     if (text.starts_with("data:")) {
         std::optional<DataUri> data = decode_data_uri(text);
         if (!data) return std::nullopt;
-        out = {std::move(data->bytes), data->media_type, where + "/uri", true};
+        out.owned = std::move(data->bytes);
+        out.declared = data->media_type, out.type_pointer = where + "/uri", out.data_uri = true;
         return out;
     }
     const std::optional<std::string> path = decode_uri_path(text);
     if (!path || !doc.load_resource) return std::nullopt;
     try {
-        out.bytes = doc.load_resource(*path);
+        out.owned = doc.load_resource(*path);
     } catch (const Error& e) {
         sink.add_json(sink.rule("IO_ERROR"), where + "/uri", fmt::arg("uri", *path), fmt::arg("reason", e.what()));
         return std::nullopt;
@@ -98,13 +103,13 @@ bool image_type(const std::string& type) {
     return type == "image/png" || type == "image/jpeg" || type == "image/webp" || type == "image/ktx2";
 }
 
-// Decoding needs the image codec; without it (or for a format it does not
-// read) this rule stays silent rather than guess.
-void decode(const std::string& bytes, const std::string& where, FindingSink& sink) {
+// JPEG, and the PNG layouts meshtex's own decoder leaves to it, need the
+// image codec, which read_image loads on first use; without it (or for a
+// format it does not read) this rule stays silent rather than guess.
+void decode(const std::string_view bytes, const std::string& where, FindingSink& sink) {
     const int rule = sink.rule("GLTF_IMAGE_UNDECODABLE");
     if (!sink.enabled(rule)) return;
     try {
-        load_image_support();
         read_image(bytes, where);
     } catch (const Error& e) {
         if (e.status() != ExitStatus::Unsupported) sink.add_json(rule, where, fmt::arg("reason", e.what()));
@@ -114,7 +119,7 @@ void decode(const std::string& bytes, const std::string& where, FindingSink& sin
 void check_image(const GltfDocument& doc, const Json& image, const std::string& where, FindingSink& sink) {
     const std::optional<ImageBytes> source = image_bytes(doc, image, where, sink);
     if (!source) return;
-    const std::string type = sniff(source->bytes);
+    const std::string type = sniff(source->bytes());
     if (source->data_uri && image_type(source->declared) && type != source->declared) {
         sink.add_json(sink.rule("INVALID_URI"), source->type_pointer, fmt::arg("declared", source->declared),
                       fmt::arg("found", type.empty() ? "no known image format" : type));
@@ -129,11 +134,11 @@ void check_image(const GltfDocument& doc, const Json& image, const std::string& 
         sink.add_json(sink.rule("IMAGE_UNRECOGNIZED_FORMAT"), where);
         return;
     }
-    if (!header_complete(source->bytes, type)) {
+    if (!header_complete(source->bytes(), type)) {
         sink.add_json(sink.rule("IMAGE_UNEXPECTED_EOS"), where, fmt::arg("type", type));
         return;
     }
-    if (type == "image/png" || type == "image/jpeg") decode(source->bytes, where, sink);
+    if (type == "image/png" || type == "image/jpeg") decode(source->bytes(), where, sink);
 }
 
 }  // namespace

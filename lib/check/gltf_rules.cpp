@@ -165,7 +165,7 @@ std::optional<AccessorData> locate(const GltfDocument& doc, const Json& accessor
     const Json& view = doc.root["bufferViews"][*view_index];
     const std::optional<uint64_t> buffer = gltf_uint(view, "buffer"), length = gltf_uint(view, "byteLength");
     if (!buffer || *buffer >= doc.buffers.size() || !doc.buffers[*buffer] || !length) return std::nullopt;
-    const std::string& bytes = *doc.buffers[*buffer];
+    const std::string_view bytes = *doc.buffers[*buffer];
     const uint64_t view_offset = gltf_uint(view, "byteOffset").value_or(0);
     const uint64_t offset = gltf_uint(accessor, "byteOffset").value_or(0);
     a.stride = gltf_uint(view, "byteStride").value_or(element);
@@ -183,6 +183,44 @@ double declared(const Json& bounds, int k, uint64_t type) {
     return type == 5126 ? double(float(value.get<double>())) : value.get<double>();
 }
 
+// A component's figures over an accessor's elements (NaN skipped): its
+// extremes, and how many elements lie below and above the declared bounds.
+struct ComponentFigures {
+    double min = HUGE_VAL, max = -HUGE_VAL;
+    uint64_t below = 0, above = 0;
+};
+using AccessorFigures = std::vector<ComponentFigures>;
+
+// Every component's figures in one pass over the elements, in parallel
+// chunks combined in order (extremes and counts do not depend on the
+// chunking). `lower` and `upper` hold a declared bound per component, NaN
+// where there is none.
+AccessorFigures accessor_figures(const AccessorData& a, const std::vector<double>& lower,
+                                 const std::vector<double>& upper) {
+    const AccessorFigures none(size_t(a.components));
+    auto chunk = [&](size_t begin, size_t end) {
+        AccessorFigures figures = none;
+        for (size_t e = begin; e < end; ++e)
+            for (int k = 0; k < a.components; ++k) {
+                const double v = a.bytes.empty() ? 0
+                                 : component(a.bytes.data() + e * a.stride + k * component_bytes(a.type), a.type);
+                if (std::isnan(v)) continue;
+                ComponentFigures& f = figures[size_t(k)];
+                f.min = std::min(f.min, v), f.max = std::max(f.max, v);
+                f.below += v < lower[size_t(k)], f.above += v > upper[size_t(k)];
+            }
+        return figures;
+    };
+    auto combine = [](AccessorFigures total, const AccessorFigures& part) {
+        for (size_t k = 0; k < total.size(); ++k) {
+            total[k].min = std::min(total[k].min, part[k].min), total[k].max = std::max(total[k].max, part[k].max);
+            total[k].below += part[k].below, total[k].above += part[k].above;
+        }
+        return total;
+    };
+    return parallel_reduce(size_t(a.count), size_t(1) << 16, none, chunk, combine);
+}
+
 void accessor_bounds(const GltfDocument& doc, const Json& accessor, const std::string& where, FindingSink& sink) {
     const std::optional<AccessorData> a = locate(doc, accessor);
     if (!a) return;
@@ -192,31 +230,38 @@ void accessor_bounds(const GltfDocument& doc, const Json& accessor, const std::s
         const char* out_of_bound;
         bool lower;
     };
-    for (const Side side : {Side{"min", "ACCESSOR_MIN_MISMATCH", "ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND", true},
-                            Side{"max", "ACCESSOR_MAX_MISMATCH", "ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND", false}}) {
-        const auto bounds = accessor.find(side.key);
-        if (bounds == accessor.end() || !bounds->is_array() || bounds->size() != size_t(a->components)) continue;
+    const Side sides[] = {{"min", "ACCESSOR_MIN_MISMATCH", "ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND", true},
+                          {"max", "ACCESSOR_MAX_MISMATCH", "ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND", false}};
+    // The declared bounds, NaN for a side that is not an array of one per
+    // component or a component whose bound is not a number.
+    std::vector<double> bounds[2];
+    bool any = false;
+    for (int s = 0; s < 2; ++s) {
+        bounds[s].assign(size_t(a->components), NAN);
+        const auto declared_side = accessor.find(sides[s].key);
+        if (declared_side == accessor.end() || !declared_side->is_array() ||
+            declared_side->size() != size_t(a->components))
+            continue;
+        for (int k = 0; k < a->components; ++k) bounds[s][size_t(k)] = declared(*declared_side, k, a->type);
+        any = true;
+    }
+    if (!any) return;
+    const AccessorFigures figures = accessor_figures(*a, bounds[0], bounds[1]);
+    for (int s = 0; s < 2; ++s)
         for (int k = 0; k < a->components; ++k) {
-            const double bound = declared(*bounds, k, a->type);
+            const double bound = bounds[s][size_t(k)];
             if (std::isnan(bound)) continue;
-            double actual = side.lower ? HUGE_VAL : -HUGE_VAL;
-            uint64_t outside = 0;
-            for (uint64_t e = 0; e < a->count; ++e) {
-                const double v = a->bytes.empty() ? 0
-                                 : component(a->bytes.data() + e * a->stride + k * component_bytes(a->type), a->type);
-                if (std::isnan(v)) continue;
-                actual = side.lower ? std::min(actual, v) : std::max(actual, v);
-                outside += side.lower ? v < bound : v > bound;
-            }
-            const std::string pointer = fmt::format("{}/{}/{}", where, side.key, k);
+            const ComponentFigures& f = figures[size_t(k)];
+            const double actual = sides[s].lower ? f.min : f.max;
+            const uint64_t outside = sides[s].lower ? f.below : f.above;
+            const std::string pointer = fmt::format("{}/{}/{}", where, sides[s].key, k);
             if (actual != bound)
-                sink.add_json(sink.rule(side.mismatch), pointer, fmt::arg("declared", bound), fmt::arg("actual", actual),
-                              fmt::arg("component", k));
+                sink.add_json(sink.rule(sides[s].mismatch), pointer, fmt::arg("declared", bound),
+                              fmt::arg("actual", actual), fmt::arg("component", k));
             if (outside)
-                sink.add_json(sink.rule(side.out_of_bound), pointer, fmt::arg("count", outside),
+                sink.add_json(sink.rule(sides[s].out_of_bound), pointer, fmt::arg("count", outside),
                               fmt::arg("declared", bound), fmt::arg("component", k));
         }
-    }
 }
 
 }  // namespace

@@ -3,12 +3,12 @@
 // isolated vertices and tiny components. One edge map serves every edge
 // rule; everything else is a pass over faces or vertices.
 #include "mesh_rules.h"
-#include "parallel_sort.h"
 
 #include <meshtex/disjoint_sets.h>
 #include <meshtex/edge_map.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace meshtex::check {
 
@@ -37,45 +37,88 @@ void degenerate_faces(const MeshContext& m, FindingSink& sink) {
         if (m.face_area[f] <= m.degenerate_area) sink.add(rule, Pointer::face(f), fmt::arg("face", f));
 }
 
-// Faces over the same vertex set: sorted by a hash of their sorted
-// vertices, then compared exactly within runs of equal hashes.
-void duplicate_faces(const Mesh& mesh, FindingSink& sink) {
-    const int rule = sink.rule("MESH_DUPLICATE_FACE");
-    if (!sink.enabled(rule)) return;
-    auto sorted_vertices = [&](uint32_t f, std::vector<uint32_t>& out) {
-        out.assign(mesh.face_vertices.begin() + mesh.face_begin(f),
-                   mesh.face_vertices.begin() + mesh.face_offsets[f + 1]);
-        std::sort(out.begin(), out.end());
-    };
-    std::vector<std::pair<uint64_t, uint32_t>> keyed(mesh.face_count());
-    parallel_for(mesh.face_count(), 1 << 14, [&](size_t begin, size_t end) {
+// Faces over the same vertex set: keyed by a hash of their sorted vertices,
+// dealt into shards by the hash's top bits (equal keys share a shard), and
+// each shard sorted and compared exactly within runs of equal hashes, the
+// shards in parallel. Chunks and shards are fixed, and the pairs found are
+// sorted at the end, so the findings do not depend on the thread count.
+constexpr int kShardBits = 8;
+constexpr size_t kShards = size_t(1) << kShardBits;
+constexpr size_t kFaceGrain = size_t(1) << 14;
+
+using Keyed = std::pair<uint64_t, uint32_t>;   // (hash, face)
+
+void sorted_vertices(const Mesh& mesh, uint32_t f, std::vector<uint32_t>& out) {
+    out.assign(mesh.face_vertices.begin() + mesh.face_begin(f), mesh.face_vertices.begin() + mesh.face_offsets[f + 1]);
+    std::sort(out.begin(), out.end());
+}
+
+// Every face keyed, grouped by shard (shard k is [begin[k], begin[k + 1]),
+// in face order): each chunk of faces counts its faces per shard, so that
+// it writes its own stretch of every shard.
+std::vector<Keyed> faces_by_shard(const Mesh& mesh, std::vector<size_t>& begin) {
+    const size_t faces = mesh.face_count(), chunks = (faces + kFaceGrain - 1) / kFaceGrain;
+    std::vector<uint64_t> hash(faces);
+    std::vector<size_t> counts(chunks * kShards, 0);   // per chunk and shard: then where they go
+    parallel_for(faces, kFaceGrain, [&](size_t first, size_t last) {
         std::vector<uint32_t> sorted;
-        for (size_t f = begin; f < end; ++f) {
-            sorted_vertices(uint32_t(f), sorted);
+        size_t* count = counts.data() + first / kFaceGrain * kShards;
+        for (size_t f = first; f < last; ++f) {
+            sorted_vertices(mesh, uint32_t(f), sorted);
             uint64_t h = 1469598103934665603ull;   // FNV-1a over the sorted indices
             for (uint32_t v : sorted) h = (h ^ v) * 1099511628211ull;
-            keyed[f] = {h, uint32_t(f)};
+            hash[f] = h;
+            ++count[h >> (64 - kShardBits)];
         }
     });
-    // The pairs are distinct (faces are), so their order is unique.
-    parallel_sort(keyed, std::less<>());
+    begin.assign(kShards + 1, 0);
+    size_t total = 0;
+    for (size_t k = 0; k < kShards; ++k) {
+        begin[k] = total;
+        for (size_t chunk = 0; chunk < chunks; ++chunk) total += std::exchange(counts[chunk * kShards + k], total);
+    }
+    begin[kShards] = total;
+    std::vector<Keyed> keyed(faces);
+    parallel_for(faces, kFaceGrain, [&](size_t first, size_t last) {
+        size_t* next = counts.data() + first / kFaceGrain * kShards;
+        for (size_t f = first; f < last; ++f) keyed[next[hash[f] >> (64 - kShardBits)]++] = {hash[f], uint32_t(f)};
+    });
+    return keyed;
+}
+
+// Sorts one shard and appends its (face, first face like it) pairs.
+void shard_duplicates(const Mesh& mesh, Keyed* first, Keyed* last, std::vector<std::pair<uint32_t, uint32_t>>& out) {
+    std::sort(first, last);   // the pairs are distinct (faces are), so their order is unique
     std::vector<uint32_t> vs, ws;
-    std::vector<std::pair<uint32_t, uint32_t>> duplicates;   // (face, first face like it)
-    for (size_t i = 0; i < keyed.size();) {
-        size_t j = i + 1;
-        while (j < keyed.size() && keyed[j].first == keyed[i].first) ++j;
-        for (size_t a = i + 1; a < j; ++a) {
-            sorted_vertices(keyed[a].second, vs);
-            for (size_t b = i; b < a; ++b) {
-                sorted_vertices(keyed[b].second, ws);
+    for (Keyed* i = first; i < last;) {
+        Keyed* j = i + 1;
+        while (j < last && j->first == i->first) ++j;
+        for (Keyed* a = i + 1; a < j; ++a) {
+            sorted_vertices(mesh, a->second, vs);
+            for (Keyed* b = i; b < a; ++b) {
+                sorted_vertices(mesh, b->second, ws);
                 if (vs == ws) {
-                    duplicates.push_back({keyed[a].second, keyed[b].second});
+                    out.push_back({a->second, b->second});
                     break;
                 }
             }
         }
         i = j;
     }
+}
+
+void duplicate_faces(const Mesh& mesh, FindingSink& sink) {
+    const int rule = sink.rule("MESH_DUPLICATE_FACE");
+    if (!sink.enabled(rule)) return;
+    std::vector<size_t> begin;
+    std::vector<Keyed> keyed = faces_by_shard(mesh, begin);
+    std::vector<std::vector<std::pair<uint32_t, uint32_t>>> found(kShards);
+    parallel_for(kShards, 1, [&](size_t first, size_t last) {
+        for (size_t k = first; k < last; ++k)
+            shard_duplicates(mesh, keyed.data() + begin[k], keyed.data() + begin[k + 1], found[k]);
+    });
+    std::vector<std::pair<uint32_t, uint32_t>> duplicates;   // (face, first face like it)
+    for (const auto& part : found) duplicates.insert(duplicates.end(), part.begin(), part.end());
     std::sort(duplicates.begin(), duplicates.end());
     for (auto [face, first] : duplicates) sink.add(rule, Pointer::face(face), fmt::arg("face", face), fmt::arg("first", first));
 }

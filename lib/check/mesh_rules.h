@@ -34,13 +34,20 @@ private:
 
 // MESH_DEGENERATE_FACE ... MESH_TINY_COMPONENT (mesh_rules.cpp).
 void check_topology(const MeshContext& mesh, FindingSink& sink);
-// UV_* (uv_rules.cpp).
+// UV_* (uv_rules.cpp): check_uv_layout, then check_uv_overlap when the mesh
+// has UVs, then check_uv_density. The three may run at once, into sinks of
+// their own.
 void check_uvs(const MeshContext& mesh, FindingSink& sink);
-// UV_OVERLAP (uv_overlap.cpp).
+// UV_MISSING, UV_OUT_OF_RANGE, UV_ZERO_AREA_FACE, UV_FLIPPED_FACE, UV_SPANS_HALF_TEXTURE.
+void check_uv_layout(const MeshContext& mesh, FindingSink& sink);
+// UV_OVERLAP (uv_overlap.cpp); needs UVs.
 void check_uv_overlap(const MeshContext& mesh, FindingSink& sink);
-// NORMAL_* and TANGENT_* (vector_rules.cpp).
+// UV_STRETCH, UV_TEXEL_DENSITY_RANGE, UV_TEXEL_DENSITY_VARIATION (nothing without UVs).
+void check_uv_density(const MeshContext& mesh, FindingSink& sink);
+// NORMAL_* and TANGENT_* but TANGENT_NOT_MIKKTSPACE (vector_rules.cpp).
 void check_vectors(const MeshContext& mesh, FindingSink& sink);
-// TANGENT_NOT_MIKKTSPACE (tangent_space_rules.cpp); needs tangents, normals and UVs.
+// TANGENT_NOT_MIKKTSPACE (tangent_space_rules.cpp), on a mesh with tangents,
+// normals and UVs (nothing otherwise): after check_vectors' findings.
 void check_tangent_space(const MeshContext& mesh, FindingSink& sink);
 // NORMAL_MAP_GREEN_FLIPPED (normal_map_convention.cpp): decodes the bound normal maps.
 void check_normal_map_convention(const MeshContext& mesh, FindingSink& sink);

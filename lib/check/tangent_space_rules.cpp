@@ -60,7 +60,7 @@ double frame_angle(const double* stored, const double* reference) {
 void check_tangent_space(const MeshContext& m, FindingSink& sink) {
     const Mesh& mesh = m.mesh;
     const int rule = sink.rule("TANGENT_NOT_MIKKTSPACE");
-    if (!sink.enabled(rule)) return;
+    if (!sink.enabled(rule) || !mesh.tangent.present() || !mesh.normal.present() || !mesh.uv.present()) return;
     const std::vector<uint32_t> sets = normal_map_sets(mesh);
     if (sets.empty()) return;
     const double limit = m.settings.thresholds.tangent_angle;

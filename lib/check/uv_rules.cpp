@@ -10,6 +10,8 @@ namespace meshtex::check {
 
 namespace {
 
+constexpr size_t kFaceGrain = size_t(1) << 14;
+
 Vec2 uv_at(const Mesh& mesh, uint32_t corner) {
     const double* uv = mesh.uv.value(mesh.uv.indices[corner]);
     return {uv[0], uv[1]};
@@ -109,38 +111,63 @@ void face_rules(const MeshContext& m, FindingSink& sink) {
     }
 }
 
+// Texels per unit length per face, 0 for a face without UV or surface area
+// (the faces measured: those whose uv_area > 0 and face_area > degenerate_area).
+std::vector<double> face_densities(const MeshContext& m) {
+    std::vector<double> density(m.mesh.face_count(), 0);
+    parallel_for(density.size(), kFaceGrain, [&](size_t begin, size_t end) {
+        for (size_t f = begin; f < end; ++f) {
+            const double uv_area = std::abs(m.uv_area[f]);
+            if (uv_area > 0 && m.face_area[f] > m.degenerate_area)
+                density[f] = std::sqrt(uv_area / m.face_area[f]) * m.settings.thresholds.resolution;
+        }
+    });
+    return density;
+}
+
 // Stretch and density per face; both are relative figures of the map from
 // UV to the surface, so faces with no UV or no surface area are skipped
-// (other rules report them).
+// (other rules report them). The per-face figures are found in parallel
+// chunks, the median beside them; the sums and the median take the faces
+// in order, as they always have, so every figure is the same to the bit.
 void stretch_and_density(const MeshContext& m, FindingSink& sink) {
     const Mesh& mesh = m.mesh;
     const Thresholds& t = m.settings.thresholds;
     const int stretch = sink.rule("UV_STRETCH"), range = sink.rule("UV_TEXEL_DENSITY_RANGE");
     const int variation = sink.rule("UV_TEXEL_DENSITY_VARIATION");
-    std::vector<double> density(mesh.face_count(), 0);   // texels per unit length
+    const std::vector<double> density = face_densities(m);
     std::vector<std::pair<double, double>> weighted;
     double uv_total = 0, surface_total = 0;
     for (uint32_t f = 0; f < mesh.face_count(); ++f) {
         const double uv_area = std::abs(m.uv_area[f]);
-        if (uv_area > 0 && m.face_area[f] > m.degenerate_area) {
-            density[f] = std::sqrt(uv_area / m.face_area[f]) * t.resolution;
-            weighted.push_back({density[f], m.face_area[f]});
-            uv_total += uv_area, surface_total += m.face_area[f];
-        }
+        if (!(uv_area > 0 && m.face_area[f] > m.degenerate_area)) continue;
+        weighted.push_back({density[f], m.face_area[f]});
+        uv_total += uv_area, surface_total += m.face_area[f];
     }
     if (weighted.empty()) return;
     // Scaled so the mesh's mean density reads 1 (Sander's normalisation).
     const double scale = std::sqrt(uv_total / surface_total);
-    const double median = weighted_median(std::move(weighted));
+    double median = 0;
+    std::vector<double> l2(sink.enabled(stretch) ? mesh.face_count() : 0, 0);
+    const size_t chunks = (l2.size() + kFaceGrain - 1) / kFaceGrain;
+    parallel_for(1 + chunks, 1, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            if (i == 0) {
+                median = weighted_median(std::move(weighted));
+                continue;
+            }
+            for (size_t f = (i - 1) * kFaceGrain; f < std::min(l2.size(), i * kFaceGrain); ++f) {
+                if (density[f] == 0) continue;
+                auto [sum, weight] = face_stretch(mesh, uint32_t(f));
+                l2[f] = weight > 0 ? std::sqrt(sum / weight) * scale : 0;
+            }
+        }
+    });
     for (uint32_t f = 0; f < mesh.face_count(); ++f) {
         if (density[f] == 0) continue;
-        if (sink.enabled(stretch)) {
-            auto [sum, weight] = face_stretch(mesh, f);
-            const double l2 = weight > 0 ? std::sqrt(sum / weight) * scale : 0;
-            if (l2 > t.max_stretch)
-                sink.add(stretch, Pointer::face(f), fmt::arg("face", f), fmt::arg("stretch", l2),
-                         fmt::arg("limit", t.max_stretch));
-        }
+        if (!l2.empty() && l2[f] > t.max_stretch)
+            sink.add(stretch, Pointer::face(f), fmt::arg("face", f), fmt::arg("stretch", l2[f]),
+                     fmt::arg("limit", t.max_stretch));
         if (t.density_max > 0 && (density[f] < t.density_min || density[f] > t.density_max))
             sink.add(range, Pointer::face(f), fmt::arg("face", f), fmt::arg("density", density[f]),
                      fmt::arg("resolution", t.resolution), fmt::arg("min", t.density_min),
@@ -154,15 +181,23 @@ void stretch_and_density(const MeshContext& m, FindingSink& sink) {
 
 }  // namespace
 
-void check_uvs(const MeshContext& m, FindingSink& sink) {
+void check_uv_layout(const MeshContext& m, FindingSink& sink) {
     if (!m.mesh.uv.present()) {
         sink.add(sink.rule("UV_MISSING"), Pointer{});
         return;
     }
     out_of_range(m.mesh, sink, m.settings.thresholds);
     face_rules(m, sink);
-    check_uv_overlap(m, sink);
-    stretch_and_density(m, sink);
+}
+
+void check_uv_density(const MeshContext& m, FindingSink& sink) {
+    if (m.mesh.uv.present()) stretch_and_density(m, sink);
+}
+
+void check_uvs(const MeshContext& m, FindingSink& sink) {
+    check_uv_layout(m, sink);
+    if (m.mesh.uv.present()) check_uv_overlap(m, sink);
+    check_uv_density(m, sink);
 }
 
 }  // namespace meshtex::check

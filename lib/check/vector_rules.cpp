@@ -91,7 +91,6 @@ void check_vectors(const MeshContext& m, FindingSink& sink) {
     tangent_values(m, sink);
     if (mesh.normal.present()) tangent_orthogonality(m, sink);
     if (mesh.uv.present()) tangent_handedness(m, sink);
-    if (mesh.uv.present() && mesh.normal.present()) check_tangent_space(m, sink);
 }
 
 }  // namespace meshtex::check

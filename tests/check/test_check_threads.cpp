@@ -1,14 +1,17 @@
-// The mesh rules run in three groups at once (check_mesh.cpp) and sort
-// with parallel_sort: the report, including which findings a max_issues
-// limit lists, must not depend on the thread count.
+// The mesh rules run in groups at once (check_mesh.cpp), and the duplicate
+// faces and the edge map are found in parallel chunks and shards: the
+// report, including which findings a max_issues limit lists, must not
+// depend on the thread count.
 #include <meshtex/check.h>
 
-#include "../../lib/check/parallel_sort.h"
 #include "fixtures/meshes.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <random>
+#include <algorithm>
+#include <map>
+
 
 using namespace meshtex;
 using namespace meshtex::testing;
@@ -88,27 +91,41 @@ TEST(CheckThreads, MaxIssuesListsTheSameFindings) {
     }
 }
 
-TEST(ParallelSort, SortedAndIndependentOfThreadCount) {
-    std::mt19937 random(7);
-    std::vector<std::pair<uint32_t, uint32_t>> values(300001);
-    for (size_t i = 0; i < values.size(); ++i) values[i] = {random() % 1000, uint32_t(i)};
-    // Compare by key only, so the order of equal keys is the sort's own.
-    auto by_key = [](const auto& a, const auto& b) { return a.first < b.first; };
-    std::vector<std::pair<uint32_t, uint32_t>> reference = values;
-    std::stable_sort(reference.begin(), reference.end(), by_key);
-    std::vector<std::pair<uint32_t, uint32_t>> first;
-    for (int threads : {1, 2, 5}) {
-        for (size_t grain : {size_t(1000), size_t(1) << 16, size_t(1) << 20}) {
-            std::vector<std::pair<uint32_t, uint32_t>> sorted = values;
-            set_thread_count(threads);
-            check::parallel_sort(sorted, by_key, grain);
-            set_thread_count(0);
-            ASSERT_EQ(sorted.size(), reference.size());
-            for (size_t i = 0; i < sorted.size(); ++i) ASSERT_EQ(sorted[i].first, reference[i].first) << i;
-            if (grain == 1000) {
-                if (first.empty()) first = sorted;
-                else EXPECT_EQ(sorted, first) << threads << " threads";
-            }
-        }
+// MESH_DUPLICATE_FACE, found in hash shards at once (mesh_rules.cpp), names
+// the same pairs as a map of every face's sorted vertices does, for any
+// thread count: duplicates near and far from the face they repeat, both
+// windings, and a face repeated three times.
+TEST(CheckThreads, DuplicateFacesAreThoseOfAMapOfVertexSets) {
+    Mesh mesh = uv_grid(250, [](int i, int j) { return Vec3{double(i), double(j), 0}; });
+    const uint32_t grid_faces = uint32_t(mesh.face_count());
+    for (uint32_t f = 0; f < grid_faces; f += 211) {
+        const uint32_t b = mesh.face_begin(f);
+        const uint32_t v0 = mesh.face_vertices[b], v1 = mesh.face_vertices[b + 1], v2 = mesh.face_vertices[b + 2];
+        if (f % 2) mesh.add_face({v2, v1, v0});
+        else mesh.add_face({v1, v2, v0});
+        if (f % 5 == 0) mesh.add_face({v0, v1, v2});
+    }
+    mesh.uv = Channel{2, {}, {}};
+    std::map<std::vector<uint32_t>, uint32_t> first;
+    std::vector<std::string> expected;
+    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
+        std::vector<uint32_t> key(mesh.face_vertices.begin() + mesh.face_begin(f),
+                                  mesh.face_vertices.begin() + mesh.face_offsets[f + 1]);
+        std::sort(key.begin(), key.end());
+        auto [it, added] = first.try_emplace(key, f);
+        if (!added) expected.push_back(fmt::format("/faces/{} face {} uses the same vertices as face {}", f, f, it->second));
+    }
+    ASSERT_GT(expected.size(), 500u);
+    for (int threads : {1, 2, 3}) {
+        check::Settings settings;
+        settings.only = {"MESH_DUPLICATE_FACE"};
+        settings.max_issues = 0;
+        set_thread_count(threads);
+        const check::FileReport report = check::check_mesh(mesh, {}, "grid.obj", settings);
+        set_thread_count(0);
+        std::vector<std::string> found;
+        for (const check::Finding& finding : report.findings)
+            found.push_back(finding.pointer + " " + finding.message);
+        EXPECT_EQ(found, expected) << threads << " threads";
     }
 }
