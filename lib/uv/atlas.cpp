@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <mutex>
 #include <numbers>
 
 namespace meshtex::uv {
@@ -94,27 +95,38 @@ Flattening flatten(const AtlasSurface& s, AtlasChart chart, double max_stretch) 
     return {Outcome::Accepted, std::move(chart)};
 }
 
-// Rounds of parallel flattening; rejected charts are split and retried.
-// Results are gathered in chart order, so the thread count changes nothing.
+// Flattens every chart; a chart that fails, or comes out too stretched, is
+// split and its parts are flattened again, each part a task of its own, so
+// that no chart waits for a round of others to finish. Each chart's fate
+// depends on that chart alone, the charts are gathered sorted by their first
+// face and the counters are sums, so the thread count changes nothing.
 std::vector<AtlasChart> flatten_all(const AtlasSurface& s, std::vector<AtlasChart> pending, double max_stretch,
                                     AtlasResult& result, const std::function<void(size_t faces)>& accepted) {
+    std::mutex mutex;   // guards done, result and accepted
     std::vector<AtlasChart> done;
-    while (!pending.empty()) {
-        std::vector<Flattening> out(pending.size());
-        parallel_for(pending.size(), 1, [&](size_t begin, size_t end) {
-            for (size_t i = begin; i < end; ++i) out[i] = flatten(s, std::move(pending[i]), max_stretch);
-        });
-        pending.clear();
-        for (Flattening& f : out) {
-            if (f.outcome == Outcome::Accepted) {
-                accepted(f.chart.faces.size());
-                done.push_back(std::move(f.chart));
-                continue;
-            }
-            ++(f.outcome == Outcome::Failed ? result.failed_flattenings : result.stretch_splits);
-            for (AtlasChart& part : split_chart(s, f.chart)) pending.push_back(std::move(part));
+    std::function<void(AtlasChart&, TaskFeed&)> flatten_or_split = [&](AtlasChart& chart, TaskFeed& feed) {
+        Flattening f = flatten(s, std::move(chart), max_stretch);
+        if (f.outcome == Outcome::Accepted) {
+            std::lock_guard lock(mutex);
+            accepted(f.chart.faces.size());
+            done.push_back(std::move(f.chart));
+            return;
         }
-    }
+        std::vector<AtlasChart> parts = split_chart(s, f.chart);
+        {
+            std::lock_guard lock(mutex);
+            ++(f.outcome == Outcome::Failed ? result.failed_flattenings : result.stretch_splits);
+        }
+        for (AtlasChart& part : parts)
+            feed.add([&, part = std::move(part)](TaskFeed& next) mutable { flatten_or_split(part, next); });
+    };
+    // Largest first: the longest solves start first and the small ones fill in.
+    std::stable_sort(pending.begin(), pending.end(),
+                     [](const AtlasChart& a, const AtlasChart& b) { return a.faces.size() > b.faces.size(); });
+    std::vector<std::function<void(TaskFeed&)>> tasks;
+    for (AtlasChart& chart : pending)
+        tasks.push_back([&, chart = std::move(chart)](TaskFeed& feed) mutable { flatten_or_split(chart, feed); });
+    parallel_tasks(std::move(tasks));
     std::sort(done.begin(), done.end(), [](const AtlasChart& a, const AtlasChart& b) { return a.faces[0] < b.faces[0]; });
     return done;
 }

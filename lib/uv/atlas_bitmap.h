@@ -10,6 +10,7 @@
 #include <array>
 #include <bit>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -68,6 +69,11 @@ public:
     // footprint tested until one rules out every column (rows spread out,
     // usually a few), each a few word operations per taken run it meets.
     std::optional<std::pair<int, int>> first_fit(const Footprint& f, int max_top) const;   // (x, y)
+    // The same with a bound read again at every candidate row, which other
+    // searches running at once may lower: the answer is first_fit(f, m) for
+    // the bound m last read, so it is the same whenever the bound never drops
+    // below the row of the answer sought.
+    std::optional<std::pair<int, int>> first_fit(const Footprint& f, const std::function<int()>& max_top) const;
 
     // Marks the footprint's texels taken at (x, y); it must fit there.
     void add(const Footprint& f, int x, int y);

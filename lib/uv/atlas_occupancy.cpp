@@ -50,8 +50,12 @@ void Occupancy::keep_free_run(uint64_t* mask, int lo, int hi, int y, int first, 
 }
 
 std::optional<std::pair<int, int>> Occupancy::first_fit(const Footprint& f, int max_top) const {
+    return first_fit(f, [max_top] { return max_top; });
+}
+
+std::optional<std::pair<int, int>> Occupancy::first_fit(const Footprint& f, const std::function<int()>& max_top) const {
     if (f.width > size_ || f.height > size_ || f.texels > free_) return std::nullopt;
-    const int last_y = std::min(size_, max_top) - f.height, last_x = size_ - f.width;
+    const int last_y = size_ - f.height, last_x = size_ - f.width;
     if (last_y < 0) return std::nullopt;
     const int mask_words = last_x / 64 + 1;
     std::vector<uint64_t> mask(mask_words);
@@ -59,7 +63,7 @@ std::optional<std::pair<int, int>> Occupancy::first_fit(const Footprint& f, int 
     // the next, as the likeliest to rule it out again. The answer does not
     // depend on the order of the tests, only their number does.
     int hot = -1;
-    for (int y = 0; y <= last_y; ++y) {
+    for (int y = 0; y <= last_y && y + f.height <= max_top(); ++y) {
         // Every column at once: bit x of the mask says the footprint at
         // (x, y) meets no taken texel in the rows tested so far.
         std::fill(mask.begin(), mask.end(), ~uint64_t(0));

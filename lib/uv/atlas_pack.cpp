@@ -188,11 +188,47 @@ Footprints footprints_at(double scale, const std::vector<AtlasChart>& charts,
 // (keeps the layout low and flat) or of its bottom (fills low holes first).
 enum class Rest { Top, Bottom };
 
-// Places the charts in `order`, each at its first fit (lowest, then
-// leftmost) in the quarter turn whose top (or bottom) is lowest (ties:
-// leftmost, then fewest turns). False as soon as one finds no room, or the
-// fewest texels the charts left could take exceed the free ones, or `stop`
-// says the result is no longer wanted (checked between charts).
+// Where a chart's footprint goes: at the first fit (lowest, then leftmost)
+// of the quarter turn whose top (or bottom) is lowest, ties to the leftmost,
+// then the fewest turns; nullopt when no turn fits. The four turns search at
+// once, each only as high as the best row any of them has found so far
+// allows (the row of the answer, which no search finds below it, stays
+// allowed), so the answer is the one the turns give searched in order.
+std::optional<Placement> best_turn(const Occupancy& atlas, const std::array<Footprint, 4>& turns, Rest rest,
+                                   int resolution) {
+    std::atomic<int> best_row{INT32_MAX};
+    std::array<std::optional<std::pair<int, int>>, 4> found;   // (x, row) per turn
+    parallel_for(4, 1, [&](size_t begin, size_t end) {
+        for (size_t t = begin; t < end; ++t) {
+            const Footprint& f = turns[t];
+            const int lift = rest == Rest::Top ? f.height : 0;
+            const auto at = atlas.first_fit(f, [&] {
+                const int64_t best = best_row.load(std::memory_order_relaxed);
+                return int(std::min<int64_t>(resolution, best == INT32_MAX ? resolution : best - lift + f.height));
+            });
+            if (!at) continue;
+            const int row = at->second + lift;
+            found[t] = std::pair{at->first, row};
+            for (int seen = best_row.load(); row < seen && !best_row.compare_exchange_weak(seen, row);) {}
+        }
+    });
+    std::optional<Placement> best;
+    int best_row_found = INT32_MAX;
+    for (int t = 0; t < 4; ++t) {
+        if (!found[t]) continue;
+        const auto [x, row] = *found[t];
+        if (row < best_row_found || (row == best_row_found && x < best->x)) {
+            const int lift = rest == Rest::Top ? turns[t].height : 0;
+            best = Placement{x, row - lift, t}, best_row_found = row;
+        }
+    }
+    return best;
+}
+
+// Places the charts in `order`, each where best_turn says. False as soon as
+// one finds no room, or the fewest texels the charts left could take exceed
+// the free ones, or `stop` says the result is no longer wanted (checked
+// between charts).
 bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order, Rest rest, int resolution,
                std::vector<Placement>& placed, const std::function<bool()>& stop) {
     std::vector<size_t> still_needed(order.size() + 1, 0);
@@ -205,22 +241,10 @@ bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order,
     for (size_t k = 0; k < order.size(); ++k) {
         if (still_needed[k] > atlas.free_texels() || stop()) return false;
         const uint32_t i = order[k];
-        Placement best;
-        int best_row = INT32_MAX;
-        for (int t = 0; t < 4; ++t) {
-            const Footprint& f = footprints[i][t];
-            const int lift = rest == Rest::Top ? f.height : 0;
-            // Only placements as low as the best so far: the search stops there.
-            const int64_t max_top = best_row == INT32_MAX ? resolution : int64_t(best_row) - lift + f.height;
-            const auto at = atlas.first_fit(f, int(std::min<int64_t>(resolution, max_top)));
-            if (!at) continue;
-            const int row = at->second + lift;
-            if (row < best_row || (row == best_row && at->first < best.x))
-                best = {at->first, at->second, t}, best_row = row;
-        }
-        if (best_row == INT32_MAX) return false;
-        atlas.add(footprints[i][best.turns], best.x, best.y);
-        placed[i] = best;
+        const std::optional<Placement> best = best_turn(atlas, footprints[i], rest, resolution);
+        if (!best) return false;
+        atlas.add(footprints[i][best->turns], best->x, best->y);
+        placed[i] = *best;
     }
     return true;
 }
@@ -247,20 +271,25 @@ double pack_charts(std::vector<AtlasChart>& charts, const Mesh& mesh, int resolu
     const size_t n = charts.size();
     std::vector<std::array<std::vector<Vec2>, 4>> turns(n);
     std::vector<std::vector<uint32_t>> sizes(n);
-    std::vector<double> box_area(n), box_perimeter(n);
+    std::vector<double> box_area(n), box_perimeter(n), chart_area(n, 0);
     std::vector<std::vector<std::array<uint32_t, 2>>> outlines(n);
+    // Each chart on its own, in parallel; the areas are summed in chart order.
+    parallel_for(n, 1, [&](size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            outlines[i] = chart_outline(charts[i], mesh);
+            const Vec2 size = align_chart(charts[i]);
+            if (charts[i].degenerate)
+                for (Vec2& p : charts[i].uv) p = p * (1 / std::max({size.x, size.y, 1e-300}));
+            for (int t = 0; t < 4; ++t) turns[i][t] = turned(charts[i].uv, t);
+            for (uint32_t f : charts[i].faces) sizes[i].push_back(mesh.face_size(f));
+            box_area[i] = charts[i].degenerate ? 0 : size.x * size.y;
+            box_perimeter[i] = charts[i].degenerate ? 0 : size.x + size.y;
+            if (!charts[i].degenerate) chart_area[i] = uv_area(charts[i].uv, sizes[i]);
+        }
+    });
     double area = 0;
-    for (size_t i = 0; i < n; ++i) {
-        outlines[i] = chart_outline(charts[i], mesh);
-        const Vec2 size = align_chart(charts[i]);
-        if (charts[i].degenerate)
-            for (Vec2& p : charts[i].uv) p = p * (1 / std::max({size.x, size.y, 1e-300}));
-        for (int t = 0; t < 4; ++t) turns[i][t] = turned(charts[i].uv, t);
-        for (uint32_t f : charts[i].faces) sizes[i].push_back(mesh.face_size(f));
-        box_area[i] = charts[i].degenerate ? 0 : size.x * size.y;
-        box_perimeter[i] = charts[i].degenerate ? 0 : size.x + size.y;
-        if (!charts[i].degenerate) area += uv_area(charts[i].uv, sizes[i]);
-    }
+    for (size_t i = 0; i < n; ++i)
+        if (!charts[i].degenerate) area += chart_area[i];
     // Three strategies, tried in turn at each scale: largest area first, then
     // longest perimeter first (long thin charts in early, before the square
     // is fragmented), competing on the top; then largest area first on the

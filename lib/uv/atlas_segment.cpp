@@ -19,109 +19,146 @@ namespace meshtex::uv {
 
 namespace {
 
+constexpr uint32_t kFree = UINT32_MAX;
+
 // Quantised so that the order does not hinge on the last bits, which the
 // normalisation of a scaled or moved copy of the mesh may change.
 int64_t quantised(double value) { return std::llround(value * 0x1p40); }
 
-class ChartGrower {
-public:
-    ChartGrower(const AtlasSurface& s, const std::vector<uint32_t>& faces, double cone_cos, double max_area)
-        : s_(s), mesh_(*s.mesh), faces_(faces), chart_of_(faces.size(), kFree), cone_cos_(cone_cos),
-          max_area_(max_area) {}
-
-    // Grows one chart from `seed` (a local index); returns its faces.
-    AtlasChart grow(uint32_t seed) {
-        const uint32_t id = charts_++;
-        vertex_use_.clear();
-        chart_normal_ = {};
-        chart_area_ = 0;
-        Queue queue;
-        add(seed, id, queue);
-        while (!queue.empty() && (max_area_ <= 0 || chart_area_ < max_area_)) {
-            const uint32_t f = queue.top().second;
-            queue.pop();
-            if (chart_of_[f] == kFree && accepts(f, id)) add(f, id, queue);
-        }
-        AtlasChart chart;
-        chart.faces = std::move(members_);
-        members_.clear();
-        std::sort(chart.faces.begin(), chart.faces.end());
-        return chart;
-    }
-
-    bool free(uint32_t local) const { return chart_of_[local] == kFree; }
-
-private:
-    static constexpr uint32_t kFree = UINT32_MAX;
-    static constexpr double kBoundaryWeight = 0.5;
-    using Entry = std::pair<int64_t, uint32_t>;   // (quantised deviation, local face)
-    using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+// The faces being segmented (a subset of the mesh's, ascending) and which
+// chart each has joined.
+struct Segmentation {
+    Segmentation(const AtlasSurface& s, const std::vector<uint32_t>& faces)
+        : s(s), mesh(*s.mesh), faces(faces), all(faces.size() == s.mesh->face_count()), owner(faces.size(), kFree) {}
 
     // Local index of mesh face f in the subset, or kFree when outside it.
     uint32_t local(uint32_t f) const {
         if (f == kNoFace) return kFree;
-        auto it = std::lower_bound(faces_.begin(), faces_.end(), f);
-        return it != faces_.end() && *it == f ? uint32_t(it - faces_.begin()) : kFree;
+        if (all) return f;   // every face, so the subset is the identity
+        auto it = std::lower_bound(faces.begin(), faces.end(), f);
+        return it != faces.end() && *it == f ? uint32_t(it - faces.begin()) : kFree;
     }
+
+    const AtlasSurface& s;
+    const Mesh& mesh;
+    const std::vector<uint32_t>& faces;
+    const bool all;
+    std::vector<uint32_t> owner;   // per local face: its chart, or kFree
+};
+
+// How many faces of the chart growing use each vertex: an array over the
+// mesh's vertices for the whole mesh, a map for the subset of one chart
+// (split in two while the flattening runs, on every thread at once).
+class VertexUse {
+public:
+    VertexUse(size_t vertices, bool dense) : dense_(dense) {
+        if (dense) count_.assign(vertices, 0);
+    }
+    bool used(uint32_t v) const { return dense_ ? count_[v] > 0 : sparse_.count(v) > 0; }
+    void add(uint32_t v) {
+        if (!dense_) ++sparse_[v];
+        else if (count_[v]++ == 0) touched_.push_back(v);
+    }
+    void clear() {
+        for (uint32_t v : touched_) count_[v] = 0;
+        touched_.clear();
+        sparse_.clear();
+    }
+
+private:
+    bool dense_;
+    std::vector<uint32_t> count_, touched_;
+    std::unordered_map<uint32_t, uint32_t> sparse_;
+};
+
+// Grows one chart at a time (its scratch is reused), reading the owners;
+// the caller records the chart's faces as owned.
+class ChartGrower {
+public:
+    ChartGrower(const Segmentation& seg, double cone_cos, double max_area)
+        : seg_(seg), s_(seg.s), mesh_(seg.mesh), in_chart_(seg.faces.size(), 0),
+          vertex_use_(seg.mesh.vertex_count(), seg.all), cone_cos_(cone_cos), max_area_(max_area) {}
+
+    // Grows a chart from `seed` (a local index, free); returns its local faces.
+    std::vector<uint32_t> grow(uint32_t seed) {
+        ++stamp_;
+        chart_normal_ = {};
+        chart_area_ = 0;
+        Queue queue;
+        add(seed, queue);
+        while (!queue.empty() && (max_area_ <= 0 || chart_area_ < max_area_)) {
+            const uint32_t f = queue.top().second;
+            queue.pop();
+            if (free(f) && accepts(f)) add(f, queue);
+        }
+        vertex_use_.clear();
+        std::vector<uint32_t> members = std::move(members_);
+        members_.clear();
+        return members;
+    }
+
+private:
+    static constexpr double kBoundaryWeight = 0.5;
+    using Entry = std::pair<int64_t, uint32_t>;   // (quantised deviation, local face)
+    using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+
+    bool mine(uint32_t local_face) const { return local_face != kFree && in_chart_[local_face] == stamp_; }
+    // Free: in no chart, this one included.
+    bool free(uint32_t local_face) const { return !mine(local_face) && seg_.owner[local_face] == kFree; }
 
     double deviation(uint32_t local_face) const {
         const double len = length(chart_normal_);
-        return len > 0 ? 1 - dot(s_.normal[faces_[local_face]], chart_normal_ * (1 / len)) : 0;
+        return len > 0 ? 1 - dot(s_.normal[seg_.faces[local_face]], chart_normal_ * (1 / len)) : 0;
     }
 
     // Normal deviation, plus a penalty for the sides the face would add to
     // the chart's boundary: faces filling a notch come first, so boundaries
     // stay short and charts pack tightly (xatlas weighs straightness alike).
-    double cost(uint32_t lf, uint32_t id) const {
-        const uint32_t f = faces_[lf], begin = mesh_.face_begin(f), n = mesh_.face_size(f);
+    double cost(uint32_t lf) const {
+        const uint32_t f = seg_.faces[lf], begin = mesh_.face_begin(f), n = mesh_.face_size(f);
         uint32_t shared = 0;
-        for (uint32_t k = 0; k < n; ++k) {
-            const uint32_t other = local(s_.across[begin + k]);
-            shared += other != kFree && chart_of_[other] == id;
-        }
+        for (uint32_t k = 0; k < n; ++k) shared += mine(seg_.local(s_.across[begin + k]));
         return deviation(lf) + kBoundaryWeight * double(n - shared) / n;
     }
 
-    bool accepts(uint32_t lf, uint32_t id) const {
-        const uint32_t f = faces_[lf], begin = mesh_.face_begin(f), n = mesh_.face_size(f);
+    bool accepts(uint32_t lf) const {
+        const uint32_t f = seg_.faces[lf], begin = mesh_.face_begin(f), n = mesh_.face_size(f);
         if (cone_cos_ > -1 && 1 - deviation(lf) < cone_cos_) return false;
         uint32_t shared = 0, runs = 0, touching = 0;
         for (uint32_t k = 0; k < n; ++k) {
-            const uint32_t other = local(s_.across[begin + k]);
-            const uint32_t prev = local(s_.across[begin + (k + n - 1) % n]);
-            const bool in = other != kFree && chart_of_[other] == id;
-            const bool prev_in = prev != kFree && chart_of_[prev] == id;
+            const bool in = mine(seg_.local(s_.across[begin + k]));
+            const bool prev_in = mine(seg_.local(s_.across[begin + (k + n - 1) % n]));
             shared += in;
             runs += in && !prev_in;
-            touching += vertex_use_.count(mesh_.face_vertices[begin + k]);
+            touching += vertex_use_.used(mesh_.face_vertices[begin + k]);
         }
         return shared > 0 && shared < n && runs == 1 && touching == shared + 1;
     }
 
-    void add(uint32_t lf, uint32_t id, Queue& queue) {
-        const uint32_t f = faces_[lf], begin = mesh_.face_begin(f), n = mesh_.face_size(f);
-        chart_of_[lf] = id;
-        members_.push_back(f);
+    void add(uint32_t lf, Queue& queue) {
+        const uint32_t f = seg_.faces[lf], begin = mesh_.face_begin(f), n = mesh_.face_size(f);
+        in_chart_[lf] = stamp_;
+        members_.push_back(lf);
         chart_normal_ = chart_normal_ + s_.normal[f] * s_.area[f];
         chart_area_ += s_.area[f];
-        for (uint32_t k = 0; k < n; ++k) ++vertex_use_[mesh_.face_vertices[begin + k]];
+        for (uint32_t k = 0; k < n; ++k) vertex_use_.add(mesh_.face_vertices[begin + k]);
         for (uint32_t k = 0; k < n; ++k) {
-            const uint32_t other = local(s_.across[begin + k]);
-            if (other != kFree && chart_of_[other] == kFree && !s_.degenerate[faces_[other]])
-                queue.push({quantised(cost(other, id)), other});
+            const uint32_t other = seg_.local(s_.across[begin + k]);
+            if (other != kFree && free(other) && !s_.degenerate[seg_.faces[other]])
+                queue.push({quantised(cost(other)), other});
         }
     }
 
+    const Segmentation& seg_;
     const AtlasSurface& s_;
     const Mesh& mesh_;
-    const std::vector<uint32_t>& faces_;
-    std::vector<uint32_t> chart_of_;
-    std::unordered_map<uint32_t, uint32_t> vertex_use_;
-    std::vector<uint32_t> members_;   // mesh faces of the chart growing
+    std::vector<uint32_t> in_chart_;     // == stamp_: in the chart growing
+    uint32_t stamp_ = 0;
+    VertexUse vertex_use_;
+    std::vector<uint32_t> members_;      // local faces of the chart growing
     Vec3 chart_normal_;
     double chart_area_ = 0;
     double cone_cos_, max_area_;
-    uint32_t charts_ = 0;
 };
 
 // Local indices of the non-degenerate faces, largest area first (ties by index).
@@ -136,14 +173,32 @@ std::vector<uint32_t> seed_order(const AtlasSurface& s, const std::vector<uint32
     return order;
 }
 
+// The chart's faces as mesh faces, ascending.
+AtlasChart chart_of(const Segmentation& seg, const std::vector<uint32_t>& members) {
+    AtlasChart chart;
+    for (uint32_t lf : members) chart.faces.push_back(seg.faces[lf]);
+    std::sort(chart.faces.begin(), chart.faces.end());
+    return chart;
+}
+
 }  // namespace
 
+// One chart after another, each from the next seed no earlier chart took:
+// a chart depends on what the earlier ones took. (Growing the next seeds'
+// charts at once against the charts so far, and keeping each that relied
+// only on faces left free, gives the same charts; on bunny and kitten it
+// was slower than this loop, the charts beside one another as often as not.)
 std::vector<AtlasChart> grow_charts(const AtlasSurface& surface, const std::vector<uint32_t>& faces, double cone_cos,
                                     double max_area) {
-    ChartGrower grower(surface, faces, cone_cos, max_area);
+    Segmentation seg(surface, faces);
+    ChartGrower grower(seg, cone_cos, max_area);
     std::vector<AtlasChart> charts;
-    for (uint32_t seed : seed_order(surface, faces))
-        if (grower.free(seed)) charts.push_back(grower.grow(seed));
+    for (uint32_t seed : seed_order(surface, faces)) {
+        if (seg.owner[seed] != kFree) continue;
+        const std::vector<uint32_t> members = grower.grow(seed);
+        for (uint32_t lf : members) seg.owner[lf] = uint32_t(charts.size());
+        charts.push_back(chart_of(seg, members));
+    }
     return charts;
 }
 
@@ -166,8 +221,8 @@ std::vector<AtlasChart> split_chart(const AtlasSurface& surface, const AtlasChar
         const int64_t key = quantised(dot(d, d));
         if (key > farthest) farthest = key, seed = i;
     }
-    ChartGrower half(surface, chart.faces, -2, 0.5 * total);
-    std::vector<AtlasChart> parts{half.grow(seed)};
+    const Segmentation seg(surface, chart.faces);
+    std::vector<AtlasChart> parts{chart_of(seg, ChartGrower(seg, -2, 0.5 * total).grow(seed))};
     std::vector<uint32_t> rest;
     std::set_difference(chart.faces.begin(), chart.faces.end(), parts[0].faces.begin(), parts[0].faces.end(),
                         std::back_inserter(rest));

@@ -89,6 +89,37 @@ TEST(AtlasBitmap, FirstFitIsTheFirstFreePlaceOfABruteForceScan) {
     }
 }
 
+// The bound the packer's turns share (atlas_pack.cpp, best_turn) falls while
+// a search runs: as long as it stays at or above the answer's top, the
+// answer is the same; below it, there is none.
+TEST(AtlasBitmap, FirstFitWithAFallingBoundFindsTheSamePlace) {
+    std::mt19937 rng(8);
+    std::uniform_real_distribution<double> u(0, 1);
+    const std::vector<uint32_t> sizes{3, 3, 3};
+    const int size = 160;
+    Occupancy atlas(size);
+    int checked = 0;
+    for (int c = 0; c < 60; ++c) {
+        const Footprint f = chart_footprint(random_chart(rng, 1 + 30 * u(rng)), sizes, 1, size);
+        const auto want = atlas.first_fit(f, size);
+        if (!want) continue;
+        const int top = want->second + f.height;
+        for (int after : {0, 1, 5, 40}) {
+            int calls = 0;
+            const auto falling = [&] { return calls++ < after ? size : top; };
+            EXPECT_EQ(atlas.first_fit(f, falling), want) << c << " " << after;
+            calls = 0;
+            const auto too_low = [&] { return calls++ < after ? size : top - 1; };
+            if (after <= want->second) {
+                EXPECT_FALSE(atlas.first_fit(f, too_low)) << c << " " << after;
+            }
+        }
+        ++checked;
+        atlas.add(f, want->first, want->second);
+    }
+    EXPECT_GT(checked, 20);
+}
+
 // A jittered n x m grid of quads (as two triangles each) turned by `angle`,
 // scaled by `cell`, minimum at 0, with cells where `keep` is false left out;
 // kept cells must form a disk or an annulus-free shape for its outline to be

@@ -63,6 +63,34 @@ TEST(Atlas, SameBytesForAnyThreadCount) {
     }
 }
 
+// Charts split and flattened again as tasks of their own, packing with the
+// four turns of a chart searched at once (atlas.cpp, atlas_pack.cpp): a
+// tight stretch bound makes several splits, and the layout, its charts
+// and every counter are the same for 1, 2 and 3 threads.
+TEST(Atlas, SplitsAndPackingAreTheSameForAnyThreadCount) {
+    std::vector<Mesh> meshes;
+    std::vector<uv::AtlasResult> results;
+    for (int threads : {1, 2, 3}) {
+        set_thread_count(threads);
+        Mesh m = atlas_sphere(40, 80);
+        for (Vec3& p : m.positions) p = p * (1 + 0.2 * std::sin(7 * p.x) * std::cos(5 * p.y + 2 * p.z));
+        results.push_back(uv::make_atlas(m, {.max_stretch = 1.02, .cone_degrees = 60}, "test"));
+        meshes.push_back(std::move(m));
+    }
+    set_thread_count(0);
+    EXPECT_GT(results[0].stretch_splits + results[0].failed_flattenings, 4u);
+    EXPECT_GT(results[0].charts, 30u);
+    for (size_t i = 1; i < meshes.size(); ++i) {
+        EXPECT_EQ(meshes[0].uv.indices, meshes[i].uv.indices);
+        EXPECT_EQ(meshes[0].uv.values, meshes[i].uv.values);
+        EXPECT_EQ(results[0].charts, results[i].charts);
+        EXPECT_EQ(results[0].stretch_splits, results[i].stretch_splits);
+        EXPECT_EQ(results[0].failed_flattenings, results[i].failed_flattenings);
+        EXPECT_EQ(results[0].covered_texels, results[i].covered_texels);
+        EXPECT_EQ(results[0].texel_density, results[i].texel_density);
+    }
+}
+
 TEST(Atlas, MaxStretchBoundsEveryChart) {
     Mesh loose = bumpy_sphere(), tight = bumpy_sphere();
     const uv::AtlasResult a = uv::make_atlas(loose, {.max_stretch = 2, .cone_degrees = 89}, "loose");
