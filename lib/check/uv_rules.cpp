@@ -111,18 +111,32 @@ void face_rules(const MeshContext& m, FindingSink& sink) {
     }
 }
 
-// Texels per unit length per face, 0 for a face without UV or surface area
-// (the faces measured: those whose uv_area > 0 and face_area > degenerate_area).
-std::vector<double> face_densities(const MeshContext& m) {
-    std::vector<double> density(m.mesh.face_count(), 0);
-    parallel_for(density.size(), kFaceGrain, [&](size_t begin, size_t end) {
-        for (size_t f = begin; f < end; ++f) {
-            const double uv_area = std::abs(m.uv_area[f]);
-            if (uv_area > 0 && m.face_area[f] > m.degenerate_area)
-                density[f] = std::sqrt(uv_area / m.face_area[f]) * m.settings.thresholds.resolution;
-        }
+// Whether a face has UV and surface area, so that stretch and density mean
+// something for it, and its texels per unit length.
+bool measured(const MeshContext& m, size_t f) { return std::abs(m.uv_area[f]) > 0 && m.face_area[f] > m.degenerate_area; }
+double density_of(const MeshContext& m, size_t f) {
+    return std::sqrt(std::abs(m.uv_area[f]) / m.face_area[f]) * m.settings.thresholds.resolution;
+}
+// The faces the rules judge: measured, and of a density that did not
+// underflow to 0.
+bool judged(const MeshContext& m, size_t f) { return measured(m, f) && density_of(m, f) != 0; }
+
+// (density, surface area) of the measured faces, in face order: each chunk
+// counts its faces, then writes its own stretch.
+std::vector<std::pair<double, double>> weighted_densities(const MeshContext& m) {
+    const size_t faces = m.mesh.face_count(), chunks = (faces + kFaceGrain - 1) / kFaceGrain;
+    std::vector<size_t> begin(chunks + 1, 0);
+    parallel_for(faces, kFaceGrain, [&](size_t first, size_t last) {
+        for (size_t f = first; f < last; ++f) begin[first / kFaceGrain + 1] += measured(m, f);
     });
-    return density;
+    for (size_t c = 0; c < chunks; ++c) begin[c + 1] += begin[c];
+    std::vector<std::pair<double, double>> weighted(begin[chunks]);
+    parallel_for(faces, kFaceGrain, [&](size_t first, size_t last) {
+        size_t at = begin[first / kFaceGrain];
+        for (size_t f = first; f < last; ++f)
+            if (measured(m, f)) weighted[at++] = {density_of(m, f), m.face_area[f]};
+    });
+    return weighted;
 }
 
 // Stretch and density per face; both are relative figures of the map from
@@ -130,51 +144,54 @@ std::vector<double> face_densities(const MeshContext& m) {
 // (other rules report them). The per-face figures are found in parallel
 // chunks, the median beside them; the sums and the median take the faces
 // in order, as they always have, so every figure is the same to the bit.
+// Only the faces over the stretch limit are kept: on a million faces every
+// array a worker allocates is thousands of page faults.
 void stretch_and_density(const MeshContext& m, FindingSink& sink) {
     const Mesh& mesh = m.mesh;
     const Thresholds& t = m.settings.thresholds;
     const int stretch = sink.rule("UV_STRETCH"), range = sink.rule("UV_TEXEL_DENSITY_RANGE");
     const int variation = sink.rule("UV_TEXEL_DENSITY_VARIATION");
-    const std::vector<double> density = face_densities(m);
-    std::vector<std::pair<double, double>> weighted;
-    double uv_total = 0, surface_total = 0;
-    for (uint32_t f = 0; f < mesh.face_count(); ++f) {
-        const double uv_area = std::abs(m.uv_area[f]);
-        if (!(uv_area > 0 && m.face_area[f] > m.degenerate_area)) continue;
-        weighted.push_back({density[f], m.face_area[f]});
-        uv_total += uv_area, surface_total += m.face_area[f];
-    }
+    std::vector<std::pair<double, double>> weighted = weighted_densities(m);
     if (weighted.empty()) return;
+    double uv_total = 0, surface_total = 0;
+    for (uint32_t f = 0; f < mesh.face_count(); ++f)
+        if (measured(m, f)) uv_total += std::abs(m.uv_area[f]), surface_total += m.face_area[f];
     // Scaled so the mesh's mean density reads 1 (Sander's normalisation).
     const double scale = std::sqrt(uv_total / surface_total);
     double median = 0;
-    std::vector<double> l2(sink.enabled(stretch) ? mesh.face_count() : 0, 0);
-    const size_t chunks = (l2.size() + kFaceGrain - 1) / kFaceGrain;
+    const size_t chunks = sink.enabled(stretch) ? (mesh.face_count() + kFaceGrain - 1) / kFaceGrain : 0;
+    std::vector<std::vector<std::pair<uint32_t, double>>> stretched(chunks);   // per chunk: (face, L2) over the limit
     parallel_for(1 + chunks, 1, [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) {
             if (i == 0) {
                 median = weighted_median(std::move(weighted));
                 continue;
             }
-            for (size_t f = (i - 1) * kFaceGrain; f < std::min(l2.size(), i * kFaceGrain); ++f) {
-                if (density[f] == 0) continue;
+            for (size_t f = (i - 1) * kFaceGrain; f < std::min(mesh.face_count(), i * kFaceGrain); ++f) {
+                if (!judged(m, f)) continue;
                 auto [sum, weight] = face_stretch(mesh, uint32_t(f));
-                l2[f] = weight > 0 ? std::sqrt(sum / weight) * scale : 0;
+                const double l2 = weight > 0 ? std::sqrt(sum / weight) * scale : 0;
+                if (l2 > t.max_stretch) stretched[i - 1].push_back({uint32_t(f), l2});
             }
         }
     });
+    size_t chunk = 0, next = 0;   // the next face over the stretch limit
     for (uint32_t f = 0; f < mesh.face_count(); ++f) {
-        if (density[f] == 0) continue;
-        if (!l2.empty() && l2[f] > t.max_stretch)
-            sink.add(stretch, Pointer::face(f), fmt::arg("face", f), fmt::arg("stretch", l2[f]),
+        if (!judged(m, f)) continue;
+        while (chunk < chunks && next == stretched[chunk].size()) ++chunk, next = 0;
+        if (chunk < chunks && stretched[chunk][next].first == f) {
+            sink.add(stretch, Pointer::face(f), fmt::arg("face", f), fmt::arg("stretch", stretched[chunk][next].second),
                      fmt::arg("limit", t.max_stretch));
-        if (t.density_max > 0 && (density[f] < t.density_min || density[f] > t.density_max))
-            sink.add(range, Pointer::face(f), fmt::arg("face", f), fmt::arg("density", density[f]),
+            ++next;
+        }
+        const double density = density_of(m, f);
+        if (t.density_max > 0 && (density < t.density_min || density > t.density_max))
+            sink.add(range, Pointer::face(f), fmt::arg("face", f), fmt::arg("density", density),
                      fmt::arg("resolution", t.resolution), fmt::arg("min", t.density_min),
                      fmt::arg("max", t.density_max));
-        const double ratio = std::max(density[f] / median, median / density[f]);
+        const double ratio = std::max(density / median, median / density);
         if (ratio > t.max_density_ratio)
-            sink.add(variation, Pointer::face(f), fmt::arg("face", f), fmt::arg("ratio", density[f] / median),
+            sink.add(variation, Pointer::face(f), fmt::arg("face", f), fmt::arg("ratio", density / median),
                      fmt::arg("limit", t.max_density_ratio));
     }
 }
