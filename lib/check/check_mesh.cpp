@@ -6,7 +6,9 @@
 #include <meshtex/io.h>
 
 #include <algorithm>
+#include <atomic>
 #include <functional>
+#include <numeric>
 
 namespace meshtex::check {
 
@@ -30,7 +32,12 @@ FileReport unreadable_file(const std::string& name, const Error& error, Subject 
 
 namespace {
 
-using RulePass = std::function<void(FindingSink&)>;
+// A rule pass, and whether it runs on one thread throughout (so it starts
+// first, and passes that parallelise inside fill the threads after it).
+struct RulePass {
+    std::function<void(FindingSink&)> run;
+    bool serial = true;
+};
 
 // The UV rules over set N (N > 0), swapped into a copy; a mesh without set N
 // is UV_MISSING.
@@ -48,16 +55,16 @@ void check_uv_set(const MeshContext& m, FindingSink& sink) {
 // longest parallelise inside as well.
 std::vector<RulePass> rule_passes(const MeshContext& m, const Settings& settings) {
     std::vector<RulePass> passes;
-    auto add = [&](void (*pass)(const MeshContext&, FindingSink&)) {
-        passes.push_back([&m, pass](FindingSink& sink) { pass(m, sink); });
+    auto add = [&](void (*pass)(const MeshContext&, FindingSink&), bool serial = true) {
+        passes.push_back({[&m, pass](FindingSink& sink) { pass(m, sink); }, serial});
     };
-    add(check_topology);
+    add(check_topology, false);
     if (settings.uv_set == 0) {
         add(check_uv_layout);
         add([](const MeshContext& m, FindingSink& sink) {
             if (m.mesh.uv.present()) check_uv_overlap(m, sink);
         });
-        add(check_uv_density);
+        add(check_uv_density, false);
     } else {
         add(check_uv_set);
     }
@@ -105,10 +112,18 @@ FileReport check_mesh(const Mesh& mesh, const Diagnostics& import, const std::st
     // single thread whatever the thread count.
     const std::vector<RulePass> passes = rule_passes(context, settings);
     std::vector<FileReport> parts(passes.size());
-    parallel_for(passes.size(), 1, [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i) {
-            FindingSink part(parts[i], settings);
-            passes[i](part);
+    // Started serial passes first, each thread taking the next pass when it
+    // is done with one, so the longest serial one (the overlap raster, or
+    // the MikkTSpace comparison) does not start last, alone. Which thread
+    // runs which pass changes no part.
+    std::vector<size_t> order(passes.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::stable_partition(order.begin(), order.end(), [&](size_t i) { return passes[i].serial; });
+    std::atomic<size_t> next{0};
+    parallel_for(std::min(passes.size(), size_t(thread_count())), 1, [&](size_t, size_t) {
+        for (size_t k; (k = next++) < order.size();) {
+            FindingSink part(parts[order[k]], settings);
+            passes[order[k]].run(part);
         }
     });
     for (FileReport& part : parts) sink.merge(std::move(part));
