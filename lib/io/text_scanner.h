@@ -23,8 +23,10 @@ struct TextSyntax {
 
 class TextScanner {
 public:
-    explicit TextScanner(std::string_view text, TextSyntax syntax = {})
-        : begin_(text.data()), pos_(text.data()), end_(text.data() + text.size()), syntax_(syntax) {}
+    // `first_line`: the number of the text's first line, for a text that is
+    // a piece of a file (text_chunks.h).
+    explicit TextScanner(std::string_view text, TextSyntax syntax = {}, size_t first_line = 1)
+        : begin_(text.data()), pos_(text.data()), end_(text.data() + text.size()), line_(first_line), syntax_(syntax) {}
 
     bool at_end() const { return pos_ == end_; }
     // 1-based number of the line the scanner is on, and the same as a location.
@@ -72,6 +74,19 @@ public:
             ++line_;
             if (!continued) return;
         }
+    }
+
+    // Moves to the end of the current line unless a backslash continues it
+    // (TextSyntax::continuation), and says whether it moved. Only such a
+    // backslash carries a statement over a line end, so a reader that only
+    // counts statements may skip one this way, wherever its reading of the
+    // statement would stop: the next statement starts on the next line.
+    bool skip_line_unless_continued() {
+        const char* eol = static_cast<const char*>(std::memchr(pos_, '\n', size_t(end_ - pos_)));
+        if (!eol) eol = end_;
+        if (syntax_.continuation && ends_in_backslash(pos_, eol)) return false;
+        pos_ = eol;
+        return true;
     }
 
     // Moves over blank and comment-only lines to the next token, for formats
@@ -129,7 +144,7 @@ private:
     const char* begin_;
     const char* pos_;
     const char* end_;
-    size_t line_ = 1;
+    size_t line_;
     TextSyntax syntax_;
 };
 
