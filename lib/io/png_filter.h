@@ -6,7 +6,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace meshtex::io {
 
@@ -14,11 +13,9 @@ namespace meshtex::io {
 // type, then the filtered bytes). `above` is the unfiltered row above, all
 // zeros for the first row, or null for a row that must decode without the
 // one above (the first row of an independent band: None or Sub only);
-// `bpp` the bytes of one pixel (at least 1). `scratch` is resized as needed
-// and may be reused across calls. Cost: the five filters computed once each
-// over the row.
-void filter_png_row(const uint8_t* row, const uint8_t* above, size_t size, size_t bpp, uint8_t* out,
-                    std::vector<uint8_t>& scratch);
+// `bpp` the bytes of one pixel (at least 1). Cost: a read of the row for
+// each of the five filters and one write of the chosen one.
+void filter_png_row(const uint8_t* row, const uint8_t* above, size_t size, size_t bpp, uint8_t* out);
 
 // Reverses the filter of one row in place: `row` holds the filter type and
 // then `size` filtered bytes, which become the unfiltered bytes (from

@@ -132,14 +132,14 @@ struct Band {
 Band encode_band(const ImageRows& image, const Layout& layout, size_t first_row, size_t rows, int level, bool last) {
     const size_t stride = layout.row_bytes + 1;
     thread_local std::vector<float> samples;
-    thread_local std::vector<uint8_t> raw, filtered, scratch;
+    thread_local std::vector<uint8_t> raw, filtered;
     raw.resize(layout.row_bytes * rows);
     filtered.resize(stride * rows);
     quantize_rows(image, layout, first_row, rows, samples, raw.data());
     for (size_t r = 0; r < rows; ++r) {
         const uint8_t* row = raw.data() + r * layout.row_bytes;
         const uint8_t* above = r > 0 ? row - layout.row_bytes : nullptr;
-        filter_png_row(row, above, layout.row_bytes, layout.pixel_bytes, filtered.data() + r * stride, scratch);
+        filter_png_row(row, above, layout.row_bytes, layout.pixel_bytes, filtered.data() + r * stride);
     }
     Band band;
     band.filtered_size = stride * rows;
