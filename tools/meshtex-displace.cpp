@@ -38,6 +38,15 @@ int main(int argc, char** argv) {
         ->excludes(levels);
     app.add_flag("--tolerance-relative", options.tolerance_relative,
                  "Read --tolerance as a fraction of the bounding-box diagonal");
+    bool best_effort = false;
+    app.add_option("--max-faces", options.subdivision.max_faces,
+                   "With --tolerance: the most output faces; when the tolerance needs more, the output is the finest "
+                   "within the budget, with a warning and exit status 1 (unless --best-effort)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_flag("--best-effort", best_effort,
+                 "With --tolerance: exit 0 when a limit (--max-faces) stops the refinement before the tolerance "
+                 "is met (the warning stays)");
     cli::add_choice(app, "--scheme", options.subdivision.scheme, subdiv::kSchemeNames,
                     "Subdivision scheme with --levels or --tolerance: catmull-clark, loop, bilinear");
     uint32_t uv_set = 0;
@@ -47,6 +56,7 @@ int main(int argc, char** argv) {
                              {"displace::DisplaceOptions::levels", "--levels"},
                              {"displace::DisplaceOptions::tolerance", "--tolerance"},
                              {"displace::DisplaceOptions::tolerance_relative", "--tolerance-relative"},
+                             {"subdiv::SubdivideOptions::max_faces", "--max-faces"},
                              {"displace::NormalSource::Mesh", "--normals mesh"},
                              {"displace::NormalSource::Smooth", "--normals smooth"}});
 
@@ -92,6 +102,8 @@ int main(int argc, char** argv) {
             report.set("/displace/tolerance", result.tolerance);
             report.set("/displace/max_error", result.max_error);
             report.set("/displace/tolerance_met", result.tolerance_met);
+            report.set("/displace/budget_exceeded", result.budget_exceeded);
+            report.set("/displace/split_faces", result.split_faces);
             report.set("/displace/max_rate", result.max_rate);
             report.set("/displace/uniform_levels", result.uniform_levels);
             report.set("/displace/uniform_faces", result.uniform_faces);
@@ -102,6 +114,8 @@ int main(int argc, char** argv) {
         report.set("/counts/input_faces", mesh.face_count());
         report.set("/counts/vertices", result.mesh.vertex_count());
         report.set("/counts/faces", result.mesh.face_count());
+        // Ran, but a limit kept the output above the tolerance (warned above).
+        if (options.tolerance > 0 && !result.tolerance_met && !best_effort) return 1;
         return 0;
     });
 }

@@ -28,6 +28,15 @@ int main(int argc, char** argv) {
         ->excludes(levels);
     app.add_flag("--tolerance-relative", options.tolerance_relative,
                  "Read --tolerance as a fraction of the bounding-box diagonal");
+    bool best_effort = false;
+    app.add_option("--max-faces", options.max_faces,
+                   "With --tolerance: the most output faces; when the tolerance needs more, the output is the finest "
+                   "within the budget, with a warning and exit status 1 (unless --best-effort)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_flag("--best-effort", best_effort,
+                 "With --tolerance: exit 0 when a limit (--max-faces) stops the refinement before the tolerance "
+                 "is met (the warning stays)");
     app.add_flag("--limit", options.limit, "Move the output vertices onto the limit surface");
     app.add_flag("--limit-normals", options.limit_normals,
                  "With --limit or --tolerance: write the limit surface's normals");
@@ -45,6 +54,7 @@ int main(int argc, char** argv) {
                              {"subdiv::SubdivideOptions::limit", "--limit"},
                              {"subdiv::SubdivideOptions::tolerance", "--tolerance"},
                              {"subdiv::SubdivideOptions::tolerance_relative", "--tolerance-relative"},
+                             {"subdiv::SubdivideOptions::max_faces", "--max-faces"},
                              {"subdiv::Boundary::None", "--boundary none"}});
 
     return program.run(argc, argv, [&] {
@@ -74,6 +84,8 @@ int main(int argc, char** argv) {
             report.set("/subdivide/tolerance", result.tolerance);
             report.set("/subdivide/max_distance", result.max_distance);
             report.set("/subdivide/tolerance_met", result.tolerance_met);
+            report.set("/subdivide/budget_exceeded", result.budget_exceeded);
+            report.set("/subdivide/split_faces", result.split_faces);
             report.set("/subdivide/max_rate", result.max_rate);
             report.set("/subdivide/faces_without_limit", result.faces_without_limit);
             report.set("/subdivide/uniform_levels", result.uniform_levels);
@@ -86,6 +98,8 @@ int main(int argc, char** argv) {
         report.set("/counts/input_faces", mesh.face_count());
         report.set("/counts/vertices", result.mesh.vertex_count());
         report.set("/counts/faces", result.mesh.face_count());
+        // Ran, but a limit kept the output above the tolerance (warned above).
+        if (options.tolerance > 0 && !result.tolerance_met && !best_effort) return 1;
         return 0;
     });
 }

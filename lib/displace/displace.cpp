@@ -155,6 +155,8 @@ static Mesh tessellate_for_tolerance(const Mesh& input, const Image& height, con
     result.max_error = tessellation.max_error;
     result.tolerance_met = tessellation.met;
     result.max_rate = tessellation.max_rate;
+    result.budget_exceeded = tessellation.budget_exceeded;
+    result.split_faces = tessellation.split_faces;
     result.uniform_levels = tessellation.uniform_levels;
     result.uniform_faces = tessellation.uniform_faces;
     return std::move(tessellation.mesh);
@@ -171,9 +173,16 @@ DisplaceResult displace(const Mesh& input, const Image& height, const DisplaceOp
             diag.warn(fmt::format("the adaptive tessellation carries UV set 0 only: UV sets 1 to {} dropped "
                                   "(displace by --levels to keep them)",
                                   input.extra_uvs.size()));
-        if (!result.tolerance_met)
+        if (result.budget_exceeded)
+            diag.warn(fmt::format("the tolerance {:g} was not met: the face budget "
+                                  "subdiv::SubdivideOptions::max_faces {} stops the refinement at an estimate of "
+                                  "{:.3g}",
+                                  result.tolerance, options.subdivision.max_faces, result.max_error),
+                      {"subdiv::SubdivideOptions::max_faces"});
+        else if (!result.tolerance_met)
             diag.warn(fmt::format("the tolerance {:g} was not met everywhere: the estimate stays at {:.3g} "
-                                  "(at most 128 segments per base edge; refine the mesh first for a finer result)",
+                                  "(at most 128 segments per edge of a triangle under Loop, or squares of 2^-20 of "
+                                  "a face; refine the mesh first for a finer result)",
                                   result.tolerance, result.max_error));
     } else if (options.levels > 0) {
         subdiv::SubdivideOptions refine = options.subdivision;

@@ -2,11 +2,14 @@
 // rate (segments per edge) at which every facet of its uniform tessellation
 // meets the tolerance; each base edge takes the larger rate of its faces, so
 // the two faces put the same points on it and the output is watertight.
-// Points on shared edges and corners are evaluated once, by the first face in
-// face order, so the result does not depend on the thread count.
+// A quad face that no rate up to the cap meets is cut into squares of its
+// domain instead (domain_quadtree.h); the edges it shares are then cut as its
+// squares' sides ask. Points on shared edges and corners are evaluated once,
+// by the first face in face order, so the result does not depend on the
+// thread count.
 #include "adaptive.h"
 
-#include <opensubdiv/bfr/tessellation.h>
+#include "domain_quadtree.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,67 +21,9 @@ namespace {
 
 using Far::Index;
 
-// One base face's tessellation, its points evaluated on the limit surface.
-struct FacePatch {
-    std::vector<int> rates;          // one per edge, then the inner rate
-    std::vector<double> coords;      // (s, t) per point, boundary points first
-    std::vector<LimitPoint> points;
-    std::vector<int> facets;         // 4 per facet; a triangle's fourth is -1
-    double error = 0;
-};
-
-Vec3 mean(Vec3 a, Vec3 b) { return (a + b) * 0.5; }
-
-bool is_triangle(const int* facet) { return facet[3] < 0; }
-
-double facet_error(const LimitSurface::Face& face, const FacePatch& patch, const int* facet,
-                   const FacetError& measure) {
-    FacetSamples samples;
-    samples.corner_count = is_triangle(facet) ? 3 : 4;
-    const int n = samples.corner_count;
-    for (int i = 0; i < n; ++i) samples.corners[i] = &patch.points[size_t(facet[i])];
-    auto compare = [&](const LimitPoint& limit, Vec3 position, Vec3 normal) {
-        samples.position_error = std::max(samples.position_error, length(position - limit.position));
-        samples.normal_error = std::max(samples.normal_error, length(normal - limit.normal));
-    };
-    auto coord = [&](int corner) { return &patch.coords[2 * size_t(facet[corner])]; };
-    for (int i = 0; i < n; ++i) {
-        int j = (i + 1) % n;
-        double st[2] = {0.5 * (coord(i)[0] + coord(j)[0]), 0.5 * (coord(i)[1] + coord(j)[1])};
-        const LimitPoint &a = *samples.corners[i], &b = *samples.corners[j];
-        compare(face.evaluate(st), mean(a.position, b.position), mean(a.normal, b.normal));
-    }
-    double centre[2] = {0, 0};
-    for (int i = 0; i < n; ++i)
-        for (int k = 0; k < 2; ++k) centre[k] += coord(i)[k] / n;
-    LimitPoint limit = face.evaluate(centre);
-    if (n == 4) {
-        for (int i = 0; i < 2; ++i) {
-            const LimitPoint &a = *samples.corners[i], &b = *samples.corners[i + 2];
-            compare(limit, mean(a.position, b.position), mean(a.normal, b.normal));
-        }
-    } else {
-        const LimitPoint &a = *samples.corners[0], &b = *samples.corners[1], &c = *samples.corners[2];
-        compare(limit, (a.position + b.position + c.position) * (1.0 / 3),
-                (a.normal + b.normal + c.normal) * (1.0 / 3));
-    }
-    return measure(samples);
-}
-
 FacePatch tessellate(const LimitSurface::Face& face, std::vector<int> rates, const FacetError& measure) {
-    FacePatch patch;
-    patch.rates = std::move(rates);
-    Bfr::Tessellation::Options options;
-    options.SetFacetSize(4).PreserveQuads(true);
-    Bfr::Tessellation pattern(face.parameterization(), int(patch.rates.size()), patch.rates.data(), options);
-    patch.coords.resize(size_t(pattern.GetNumCoords()) * 2);
-    pattern.GetCoords(patch.coords.data());
-    patch.facets.resize(size_t(pattern.GetNumFacets()) * 4);
-    pattern.GetFacets(patch.facets.data());
-    patch.points.resize(size_t(pattern.GetNumCoords()));
-    for (size_t i = 0; i < patch.points.size(); ++i) patch.points[i] = face.evaluate(&patch.coords[2 * i]);
-    for (size_t f = 0; f < patch.facets.size(); f += 4)
-        patch.error = std::max(patch.error, facet_error(face, patch, &patch.facets[f], measure));
+    FacePatch patch = tessellation_pattern(face, std::move(rates));
+    measure_patch(face, patch, measure);
     return patch;
 }
 
@@ -96,10 +41,50 @@ struct FaceNeed {
     int rate = 1;
     bool met = true;
     int dyadic_level = 0;   // 2^level segments per edge: the coarsest power of two not known to fail
+    // Set when no rate up to the cap met the tolerance on a quad face: the
+    // face's domain cut into squares (domain_quadtree.h); rate is then the
+    // finest spacing's.
+    std::shared_ptr<const DomainQuadtree> tree;
 };
 
+// Splits the domain of a face whose best uniform rate failed. Below the
+// rate cap, Bfr's Gregory patches near an extraordinary vertex are of the
+// deepest level, 2^-10 of the face: the distance measured there is to that
+// approximation, which the 1/lambda law puts near 1e-6 of the diagonal on a
+// valence-3 cube (docs/subdivision.md), well below any tolerance one asks.
+void split_domain(const LimitSurface& surface, Index f, const AdaptiveOptions& options, const FacetError& measure,
+                  FacetBudget& budget, FaceNeed& need) {
+    LimitSurface::Face face;
+    surface.prepare(f, 1 << DomainQuadtree::max_depth, face);
+    auto tree = std::make_shared<DomainQuadtree>();
+    if (!build_quadtree(face, options.tolerance, measure, budget, *tree)) return;   // over budget: the run is redone
+    need.met = tree->met;
+    need.dyadic_level = tree->finest_level();
+    need.rate = 1 << need.dyadic_level;
+    need.tree = std::move(tree);
+}
+
+// A split face whose facets beside finer neighbours fail: its squares that
+// hold them are refined.
+void refine_failing_leaves(const LimitSurface& surface, Index f, const FacePatch& patch,
+                           const AdaptiveOptions& options, const FacetError& measure, FacetBudget& budget,
+                           FaceNeed& need) {
+    LimitSurface::Face face;
+    surface.prepare(f, 1 << DomainQuadtree::max_depth, face);
+    std::vector<uint32_t> failing;
+    for (size_t k = 0; k < patch.facets.size(); k += 4)
+        if (facet_error(face, patch, &patch.facets[k], measure) > options.tolerance)
+            failing.push_back(patch.pieces[k / 4]);
+    auto tree = std::make_shared<DomainQuadtree>(*need.tree);
+    refine_leaves(face, options.tolerance, measure, failing, budget, *tree);
+    need.met = tree->met;
+    need.dyadic_level = tree->finest_level();
+    need.rate = 1 << need.dyadic_level;
+    need.tree = std::move(tree);
+}
+
 FaceNeed find_need(const LimitSurface& surface, Index f, const AdaptiveOptions& options,
-                   const FacetError& measure) {
+                   const FacetError& measure, FacetBudget& budget) {
     FaceNeed need;
     LimitSurface::Face face;
     if (!surface.prepare(f, 1, face)) return need;
@@ -133,6 +118,11 @@ FaceNeed find_need(const LimitSurface& surface, Index f, const AdaptiveOptions& 
     while (need.dyadic_level > 0 &&
            error_at(1 << (need.dyadic_level - 1)) <= options.tolerance)
         --need.dyadic_level;
+    if (!need.met && options.split && face.parameterization().GetType() == Bfr::Parameterization::QUAD) {
+        split_domain(surface, f, options, measure, budget, need);
+        return need;
+    }
+    budget.spend(size_t(need.rate) * size_t(need.rate));
     return need;
 }
 
@@ -303,14 +293,97 @@ private:
     std::unordered_map<uint32_t, std::vector<uint32_t>> more_normals_;   // crease vertices' other normals
 };
 
-// Each edge's rate: the largest of its faces' (faces without a limit count 0).
-std::vector<int> edge_rates(const Far::TopologyLevel& base, const std::vector<FaceNeed>& needs) {
-    std::vector<int> rates(size_t(base.GetNumEdges()), 1);
-    for (Index f = 0; f < base.GetNumFaces(); ++f) {
-        if (!needs[size_t(f)].has_limit) continue;
-        for (Index e : base.GetFaceEdges(f)) rates[size_t(e)] = std::max(rates[size_t(e)], needs[size_t(f)].rate);
+// How a base edge is cut. Between faces of one rate each: uniformly, at the
+// larger rate. Where a split face meets it: the segments its squares' sides
+// (and those of the split faces across) ask for, in the edge's parameter
+// from its first vertex; where a split face meets an unsplit one, uniformly
+// at a power of two no coarser than either asks, so the split face's squares
+// along it get whole rates.
+struct EdgePlan {
+    int rate = 1;                        // segments along the edge
+    std::vector<LineSegment> segments;   // empty: uniform
+};
+
+bool forward(const Far::TopologyLevel& base, Index f, int k) {
+    return base.GetEdgeVertices(base.GetFaceEdges(f)[k])[0] == base.GetFaceVertices(f)[k];
+}
+
+std::vector<LineSegment> reversed(std::vector<LineSegment> segments) {
+    for (LineSegment& s : segments) s = {kDomainUnit - s.end, kDomainUnit - s.begin, s.level};
+    std::reverse(segments.begin(), segments.end());
+    return segments;
+}
+
+int ceil_log2(int n) {
+    int level = 0;
+    while ((1 << level) < n) ++level;
+    return level;
+}
+
+EdgePlan plan_edge(const Far::TopologyLevel& base, Index e, const std::vector<FaceNeed>& needs) {
+    EdgePlan plan;
+    std::vector<LineSegment> sides;
+    bool split = false, unsplit = false;
+    for (Index f : base.GetEdgeFaces(e)) {
+        const FaceNeed& need = needs[size_t(f)];
+        if (!need.has_limit) continue;
+        if (!need.tree) {
+            plan.rate = std::max(plan.rate, need.rate);
+            unsplit = true;
+            continue;
+        }
+        split = true;
+        Far::ConstIndexArray edges = base.GetFaceEdges(f);
+        for (int k = 0; k < edges.size(); ++k) {
+            if (edges[k] != e) continue;
+            std::vector<LineSegment> local = edge_sides(*need.tree, k);
+            if (!forward(base, f, k)) local = reversed(std::move(local));
+            sides.insert(sides.end(), local.begin(), local.end());
+        }
     }
-    return rates;
+    if (!split) return plan;
+    if (unsplit) {
+        int level = ceil_log2(plan.rate);
+        for (const LineSegment& side : sides) level = std::max(level, side.level);
+        plan.segments = {LineSegment{0, kDomainUnit, level}};
+    } else {
+        plan.segments = merge_sides(std::move(sides));
+    }
+    plan.rate = int(segment_count(plan.segments));
+    return plan;
+}
+
+std::vector<EdgePlan> plan_edges(const Far::TopologyLevel& base, const std::vector<FaceNeed>& needs) {
+    std::vector<EdgePlan> plans(size_t(base.GetNumEdges()));
+    parallel_for(plans.size(), 256, [&](size_t begin, size_t end) {
+        for (size_t e = begin; e < end; ++e) plans[e] = plan_edge(base, Index(e), needs);
+    });
+    return plans;
+}
+
+// A split face's tessellation along its edges' plans.
+FacePatch tessellate_split(const LimitSurface& surface, Index f, const FaceNeed& need,
+                           const std::vector<EdgePlan>& plans, const FacetError& measure, LimitSurface::Face& face) {
+    const Far::TopologyLevel& base = surface.base();
+    Far::ConstIndexArray edges = base.GetFaceEdges(f);
+    std::vector<LineSegment> local[4];
+    for (int k = 0; k < 4; ++k) {
+        const EdgePlan& plan = plans[size_t(edges[k])];
+        local[k] = forward(base, f, k) ? plan.segments : reversed(plan.segments);
+    }
+    surface.prepare(f, 1 << DomainQuadtree::max_depth, face);
+    FacePatch patch = quadtree_pattern(face, *need.tree, local);
+    measure_patch(face, patch, measure);
+    return patch;
+}
+
+// Whether a split face's edges changed since its patch was made (an unsplit
+// neighbour refined in the last round).
+bool redo_split(const Far::TopologyLevel& base, Index f, const std::vector<EdgePlan>& plans, const FacePatch& patch) {
+    Far::ConstIndexArray edges = base.GetFaceEdges(f);
+    for (int k = 0; k < edges.size(); ++k)
+        if (plans[size_t(edges[k])].rate != patch.rates[size_t(k)]) return true;
+    return false;
 }
 
 }  // namespace
@@ -320,20 +393,31 @@ TessellationResult tessellate_surface(const LimitSurface& surface, const Adaptiv
     const Far::TopologyLevel& base = surface.base();
     const size_t face_count = size_t(base.GetNumFaces());
     std::vector<FaceNeed> needs(face_count);
+    TessellationResult result;
     // Measuring each face's need, then the first tessellation round, are
     // nearly all the time; later rounds redo a few faces.
     ProgressCounter progress(options.progress, 2 * face_count);
+    FacetBudget budget(options.max_facets);
     parallel_for(face_count, 16, [&](size_t begin, size_t end) {
-        for (size_t f = begin; f < end; ++f) needs[f] = find_need(surface, Index(f), options, measure);
+        for (size_t f = begin; f < end && !budget.exceeded(); ++f)
+            needs[f] = find_need(surface, Index(f), options, measure, budget);
     }, progress);
+    // Whether the faces' own needs pass the budget does not depend on which
+    // thread stopped first: the total is the same.
+    if (budget.exceeded()) {
+        result.budget_exceeded = true;
+        return result;
+    }
 
     // Tessellate with the shared edge rates. A face whose slivers between a
     // finer edge and its coarser inside exceed the tolerance takes its finest
     // edge's rate, which makes it uniform at a rate it meets; the round
     // repeats for the neighbours whose edges that refined.
     std::vector<FacePatch> patches(face_count);
+    std::vector<EdgePlan> plans;
+    std::vector<char> changed(face_count, 1);   // the faces whose need changed in the last round
     for (int round = 0; round < 8; ++round) {
-        std::vector<int> rates = edge_rates(base, needs);
+        plans = plan_edges(base, needs);
         std::vector<char> redo(face_count, 0);
         ProgressCounter none(ProgressSink{}, 0);
         parallel_for(face_count, 16, [&](size_t begin, size_t end) {
@@ -341,22 +425,47 @@ TessellationResult tessellate_surface(const LimitSurface& surface, const Adaptiv
             for (size_t f = begin; f < end; ++f) {
                 FaceNeed& need = needs[f];
                 if (!need.has_limit) continue;
+                if (need.tree) {
+                    if (changed[f] || redo_split(base, Index(f), plans, patches[f]))
+                        patches[f] = tessellate_split(surface, Index(f), need, plans, measure, face);
+                    if (need.met && patches[f].error > options.tolerance) {
+                        refine_failing_leaves(surface, Index(f), patches[f], options, measure, budget, need);
+                        redo[f] = 1;
+                    }
+                    continue;
+                }
                 std::vector<int> face_rates;
-                for (Index e : base.GetFaceEdges(Index(f))) face_rates.push_back(rates[size_t(e)]);
+                for (Index e : base.GetFaceEdges(Index(f))) face_rates.push_back(plans[size_t(e)].rate);
                 face_rates.push_back(need.rate);
                 surface.prepare(Index(f), *std::max_element(face_rates.begin(), face_rates.end()), face);
                 patches[f] = tessellate(face, std::move(face_rates), measure);
-                if (need.met && patches[f].error > options.tolerance && need.rate < options.max_rate) {
+                if (!need.met || patches[f].error <= options.tolerance) continue;
+                if (need.rate < options.max_rate) {
                     int finest = *std::max_element(patches[f].rates.begin(), patches[f].rates.end() - 1);
                     need.rate = std::min(options.max_rate, std::max(need.rate + 1, (need.rate + finest) / 2));
+                    redo[f] = 1;
+                } else if (options.split && face.parameterization().GetType() == Bfr::Parameterization::QUAD) {
+                    // Its edges beside split faces are finer than any rate
+                    // can follow: split it too, so they can be matched.
+                    split_domain(surface, Index(f), options, measure, budget, need);
                     redo[f] = 1;
                 }
             }
         }, round == 0 ? progress : none);
+        if (budget.exceeded()) {
+            result.budget_exceeded = true;
+            return result;
+        }
         if (std::find(redo.begin(), redo.end(), 1) == redo.end()) break;
+        changed = std::move(redo);
     }
 
-    TessellationResult result;
+    size_t facets = 0;
+    for (const FacePatch& patch : patches) facets += patch.facets.size() / 4;
+    if (facets > options.max_facets) {
+        result.budget_exceeded = true;
+        return result;
+    }
     Assembler assembler(surface, options, result.mesh);
     int uniform_level = 0;
     for (size_t f = 0; f < face_count; ++f) {
@@ -370,9 +479,10 @@ TessellationResult tessellate_surface(const LimitSurface& surface, const Adaptiv
             result.mesh.face_material.resize(result.mesh.face_count(), (*options.face_material)[f]);
         result.max_error = std::max(result.max_error, patches[f].error);
         result.met &= need.met;
-        result.max_rate = std::max(result.max_rate, need.rate);
+        result.split_faces += need.tree != nullptr;
         uniform_level = std::max(uniform_level, need.dyadic_level);
     }
+    for (const EdgePlan& plan : plans) result.max_rate = std::max(result.max_rate, plan.rate);
     result.met &= result.max_error <= options.tolerance;
     result.uniform_levels = options.level_offset + uniform_level;
     // Uniform rate r cuts a quad or triangle parameterization into r^2 facets.

@@ -6,17 +6,27 @@
 
 #include "limit_surface.h"
 
+#include <cstdint>
+
 namespace meshtex::subdiv {
 
 struct AdaptiveOptions {
     double tolerance = 0;    // > 0
-    // Segments per base edge, at most: the finest rate LimitSurface keeps
-    // its approximated regions clear of the samples at.
+    // Segments per base edge of a face cut in one piece, at most: the finest
+    // rate LimitSurface keeps its approximated regions clear of the samples
+    // at. A quad face that needs more is cut into squares instead
+    // (domain_quadtree.h); a triangle (Loop) stops here.
     int max_rate = 128;
+    // false: never cut a face into squares, each face stopping at max_rate
+    // (the tessellation before issue 21; tests/bench/subdivide_corners.cpp).
+    bool split = true;
     // Uniform levels the surface's base mesh already stands for (1 when the
     // caller refined once to make every face a quad), so uniform_levels counts
     // from the user's mesh.
     int level_offset = 0;
+    // The most output facets: past it tessellate_surface stops and says so
+    // (TessellationResult::budget_exceeded), whatever the thread count.
+    size_t max_facets = SIZE_MAX;
     bool uvs = true;         // write the UV channel (if the surface has one)
     bool normals = true;     // write limit normals
     // Progress in base faces measured and tessellated (may be empty).
@@ -26,7 +36,8 @@ struct AdaptiveOptions {
     const std::vector<uint32_t>* face_material = nullptr;
 };
 
-// Fills everything but angle_creases.
+// Fills everything but angle_creases. With budget_exceeded set, nothing else
+// is: the caller asks again with a larger tolerance.
 TessellationResult tessellate_surface(const LimitSurface& surface, const AdaptiveOptions& options,
                                       const FacetError& error);
 

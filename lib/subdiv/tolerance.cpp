@@ -44,7 +44,29 @@ TessellationResult tessellate_to_tolerance(const Mesh& mesh, const SubdivideOpti
     adaptive.normals = normals;
     adaptive.progress = options.progress;
     adaptive.face_material = &base->face_material;   // refined once, the faces carry theirs
+    adaptive.max_facets = options.max_faces;
     TessellationResult result = tessellate_surface(surface, adaptive, error);
+    // Over the face budget: the finest tessellation within it, found by
+    // relaxing the tolerance 4 times a step (each step cuts the faces about
+    // 4 times where the error falls as the square of the rate). Each failed
+    // step stops once it has spent the budget, so the search costs a few
+    // runs of the budget's size.
+    for (int step = 0; result.budget_exceeded; ++step) {
+        if (step == 32)
+            throw Error(ExitStatus::Usage, name,
+                        fmt::format("subdiv::SubdivideOptions::max_faces {} is below the faces of the coarsest "
+                                    "tessellation",
+                                    options.max_faces))
+                .naming({"subdiv::SubdivideOptions::max_faces"});
+        adaptive.tolerance *= 4;
+        adaptive.progress = nullptr;
+        result = tessellate_surface(surface, adaptive, error);
+        if (!result.budget_exceeded) {
+            result.budget_exceeded = true;
+            result.met = false;
+            break;
+        }
+    }
     if (!result.mesh.face_material.empty()) result.mesh.materials = mesh.materials;
     result.angle_creases = angle_creases;
     return result;
@@ -71,12 +93,21 @@ SubdivideResult subdivide_to_tolerance(const Mesh& mesh, const SubdivideOptions&
     result.max_distance = tessellation.max_error;
     result.tolerance_met = tessellation.met;
     result.max_rate = tessellation.max_rate;
+    result.budget_exceeded = tessellation.budget_exceeded;
+    result.rate_capped = !result.tolerance_met && !result.budget_exceeded;
+    result.split_faces = tessellation.split_faces;
     result.faces_without_limit = tessellation.faces_without_limit;
     result.uniform_levels = tessellation.uniform_levels;
     result.uniform_faces = tessellation.uniform_faces;
-    if (!result.tolerance_met)
+    if (result.budget_exceeded)
+        diag.warn(fmt::format("the tolerance {:g} was not met: the face budget subdiv::SubdivideOptions::max_faces "
+                              "{} stops the refinement {:.3g} from the limit",
+                              result.tolerance, options.max_faces, result.max_distance),
+                  {"subdiv::SubdivideOptions::max_faces"});
+    else if (result.rate_capped)
         diag.warn(fmt::format("the tolerance {:g} was not met everywhere: the output is {:.3g} from the limit "
-                              "(at most 128 segments per base edge; refine the mesh first for a finer result)",
+                              "(at most 128 segments per edge of a triangle under Loop, or squares of 2^-20 of a "
+                              "face; refine the mesh first for a finer result)",
                               result.tolerance, result.max_distance));
     if (result.faces_without_limit > 0)
         diag.warn(fmt::format("{} faces have no limit surface (holes, or boundary faces with subdiv::Boundary::None) "

@@ -211,6 +211,9 @@ void check_subdivide_options(const SubdivideOptions& options) {
             .naming({kLimit, kTolerance});
     if (!(options.tolerance >= 0 && options.tolerance < HUGE_VAL))
         throw Error(ExitStatus::Usage, "", "the tolerance must be a finite positive number");
+    if (options.tolerance > 0 && options.max_faces == 0)
+        throw Error(ExitStatus::Usage, "", "subdiv::SubdivideOptions::max_faces must be at least 1")
+            .naming({"subdiv::SubdivideOptions::max_faces"});
     if (options.tolerance_relative && options.tolerance == 0)
         throw Error(ExitStatus::Usage, "", fmt::format("{} needs {}", kToleranceRelative, kTolerance))
             .naming({kToleranceRelative, kTolerance});

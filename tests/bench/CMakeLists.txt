@@ -14,6 +14,11 @@ target_compile_options(meshtex-bench-subdivide-peers PRIVATE -frounding-math)
 add_executable(meshtex-bench-limit-distance limit_distance.cpp)
 target_link_libraries(meshtex-bench-limit-distance PRIVATE meshtex)
 
+# --tolerance near extraordinary vertices before and after issue 21
+# (docs/benchmarks.md); it calls the internal tessellator for "before".
+add_executable(meshtex-bench-subdivide-corners subdivide_corners.cpp)
+target_link_libraries(meshtex-bench-subdivide-corners PRIVATE meshtex)
+
 # The analytic plane of tests/bench/displace.sh.
 add_executable(meshtex-bench-displace-plane displace_plane.cpp)
 target_link_libraries(meshtex-bench-displace-plane PRIVATE meshtex meshtex_image)

@@ -59,6 +59,10 @@ assert c["faces"] <= s["uniform_faces"], (c, s)
 PY
 meshtex-info --json t.obj > tinfo.json
 [ "$(json_get tinfo.json 'd["topology"]["boundary_edges"]')" = 0 ] && pass "tolerance output closed" || fail "a crack opened"
+expect_status 1 "face budget stops the tolerance" -- meshtex-displace --tolerance 1e-5 --max-faces 2000 cube.obj --height ramp.pfm --scale 0.1 -o budget.obj --report b.json
+[ "$(json_get b.json 'd["displace"]["budget_exceeded"] and not d["displace"]["tolerance_met"] and d["counts"]["faces"] <= 2000')" = True ] \
+  && pass "report: over budget, within it" || fail "budget report: $(cat b.json)"
+expect_status 0 "best effort" -- meshtex-displace --tolerance 1e-5 --max-faces 2000 --best-effort cube.obj --height ramp.pfm --scale 0.1 -o best.obj
 expect_status 2 "tolerance with nearest" -- meshtex-displace --tolerance 0.01 --filter nearest cube.obj --height ramp.pfm -o x.obj
 expect_one_error_line meshtex-displace
 expect_status 2 "tolerance with levels" -- meshtex-displace --tolerance 0.01 --levels 1 cube.obj --height ramp.pfm -o x.obj

@@ -25,6 +25,16 @@ meshtex-info --json tol.obj > tinfo.json
 [ "$(json_get tinfo.json 'd["topology"]["boundary_edges"]')" = 0 ] && pass "tolerance output closed" || fail "tolerance output opened"
 meshtex-subdivide --tolerance 0.01 --threads 1 cube.obj -o t1.obj && meshtex-subdivide --tolerance 0.01 --threads 2 cube.obj -o t2.obj
 cmp -s t1.obj t2.obj && pass "tolerance output identical for 1 and 2 threads" || fail "thread count changed the tolerance output"
+# The face budget: the finest output within it, a warning, exit 1; 0 with
+# --best-effort; a budget of 0 is a usage error.
+expect_status 1 "face budget stops the tolerance" -- meshtex-subdivide --tolerance 1e-5 --max-faces 2000 cube.obj -o budget.obj --report b.json
+grep -q "warning: .*--max-faces 2000" err.txt && pass "the warning names --max-faces" || fail "warning: $(cat err.txt)"
+[ "$(json_get b.json 'd["subdivide"]["budget_exceeded"] and not d["subdivide"]["tolerance_met"] and d["counts"]["faces"] <= 2000')" = True ] \
+  && pass "report: over budget, within it" || fail "budget report: $(cat b.json)"
+[ -s budget.obj ] && pass "the output within the budget is written" || fail "no output"
+expect_status 0 "best effort" -- meshtex-subdivide --tolerance 1e-5 --max-faces 2000 --best-effort cube.obj -o best.obj
+cmp -s budget.obj best.obj && pass "the same output either way" || fail "best effort changed the output"
+expect_status 2 "a zero face budget" -- meshtex-subdivide --tolerance 0.01 --max-faces 0 cube.obj -o x.obj
 expect_status 2 "tolerance with levels" -- meshtex-subdivide --tolerance 0.01 --levels 2 cube.obj -o x.obj
 expect_status 2 "tolerance with limit" -- meshtex-subdivide --tolerance 0.01 --limit cube.obj -o x.obj
 expect_status 2 "relative without a tolerance" -- meshtex-subdivide --tolerance-relative cube.obj -o x.obj

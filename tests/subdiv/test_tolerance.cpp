@@ -283,9 +283,15 @@ TEST(SubdivideToTolerance, Errors) {
     options.limit_normals = true;
     EXPECT_NO_THROW(subdiv::check_subdivide_options(options));
 
-    // An unreachable tolerance is reported, not hidden.
-    subdiv::SubdivideResult tight = to_tolerance(seamed_quad_cube(), 1e-9);
+    // A tolerance beyond the face budget is reported, not hidden.
+    subdiv::SubdivideOptions tight_options;
+    tight_options.tolerance = 1e-9;
+    tight_options.max_faces = 20000;
+    Diagnostics diag;
+    subdiv::SubdivideResult tight = subdiv::subdivide(seamed_quad_cube(), tight_options, "test", diag);
     EXPECT_FALSE(tight.tolerance_met);
+    EXPECT_TRUE(tight.budget_exceeded);
+    EXPECT_LE(tight.mesh.face_count(), 20000u);
     EXPECT_GT(tight.max_distance, 1e-9);
 }
 

@@ -56,8 +56,10 @@ struct DisplaceResult {
     // With a tolerance:
     double tolerance = 0;            // the absolute tolerance applied
     double max_error = 0;            // estimated error of the output (see displace())
-    bool tolerance_met = true;       // false: some face stayed above it at the finest rate
+    bool tolerance_met = true;       // false: a limit stopped the refinement (below)
+    bool budget_exceeded = false;    // options.subdivision.max_faces stopped it
     int max_rate = 0;                // most segments any base edge was cut into
+    size_t split_faces = 0;          // base faces cut into squares near extraordinary vertices
     // The coarsest uniform level that could meet the tolerance (at the level
     // below, some face's estimate fails), and its faces.
     int uniform_levels = 0;

@@ -73,6 +73,10 @@ struct SubdivideOptions {
     // tolerance_relative a fraction of the bounding-box diagonal.
     double tolerance = 0;
     bool tolerance_relative = false;
+    // With a tolerance: the most output faces. When meeting the tolerance
+    // would take more, the output is the finest tessellation within this
+    // budget, and the result says the tolerance was not met.
+    size_t max_faces = 50'000'000;
     // Progress of subdivide(): uniformly, in refinement steps (the topology,
     // then each channel's values); with a tolerance, in base faces measured
     // and tessellated. Does not change the result.
@@ -89,8 +93,11 @@ struct SubdivideResult {
     // With a tolerance:
     double tolerance = 0;              // the absolute tolerance applied
     double max_distance = 0;           // measured: the largest facet error of the output
-    bool tolerance_met = true;         // false: some face stayed above it at the finest rate
+    bool tolerance_met = true;         // false: a limit stopped the refinement (the two below)
+    bool budget_exceeded = false;      // max_faces stopped it: the output meets a larger tolerance
+    bool rate_capped = false;          // a triangle face (Loop) needed more than 128 segments per edge
     int max_rate = 0;                  // most segments any base edge was cut into
+    size_t split_faces = 0;            // base faces cut into squares near extraordinary vertices
     size_t faces_without_limit = 0;    // left out: holes, boundary faces under Boundary::None
     // The coarsest uniform level whose limit tessellation could meet the
     // tolerance (at the level below, some face measurably fails) and its faces.
@@ -114,14 +121,21 @@ void check_subdivide_options(const SubdivideOptions& options);
 // refined once first) gets the fewest segments per edge at which every
 // facet's linear interpolation lies within the tolerance of the limit at the
 // facet's edge midpoints and centre; each edge takes the larger rate of its
-// two faces so the output is watertight. The measured maximum is reported,
-// not estimated. UVs are evaluated on their own limit (split where the base
+// two faces so the output is watertight. A quad face that no rate up to 128
+// brings within the tolerance (next to an extraordinary vertex) has its
+// parameter domain cut into squares, each split until it meets the
+// tolerance, their sides matched so there are no cracks or T-junctions. The
+// measured maximum is reported, not estimated; when max_faces (or Loop's
+// 128-segment cap on triangles) stops the refinement, the output is the
+// finest within it, a warning in diag gives the distance reached, and
+// tolerance_met is false. UVs are evaluated on their own limit (split where the base
 // UVs are); limit normals are written when the input had normals or
 // limit_normals is set; creases are not carried (the output is not a control
 // mesh). Cost: about 10 limit evaluations per output facet.
 //
 // Throws Error(InvalidInput, name, ...) for a mesh OpenSubdiv rejects or a
-// non-triangle face under Loop (naming the face), Error(Usage) for bad options.
+// non-triangle face under Loop (naming the face), Error(Usage) for bad options
+// and for a max_faces below the faces of the coarsest tessellation.
 SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, const std::string& name,
                           Diagnostics& diag);
 
@@ -153,8 +167,10 @@ using FacetError = std::function<double(const FacetSamples&)>;
 struct TessellationResult {
     Mesh mesh;                     // positions on the limit, UVs if the input had them, normals if asked
     double max_error = 0;          // largest facet error of the output
-    bool met = true;               // false: some face stayed above the tolerance at the finest rate
-    int max_rate = 0;              // most segments any base edge was cut into (at most 128)
+    bool met = true;               // false: some face stayed above the tolerance (the limits below)
+    bool budget_exceeded = false;  // SubdivideOptions::max_faces stopped the refinement
+    int max_rate = 0;              // most segments any base edge was cut into
+    size_t split_faces = 0;        // base faces whose domain was cut into squares
     size_t faces_without_limit = 0;   // base faces left out: holes, boundary faces under Boundary::None
     size_t angle_creases = 0;      // edges made sharp by options.crease_angle_degrees
     // The coarsest uniform level whose limit tessellation could meet the

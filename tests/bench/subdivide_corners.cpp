@@ -1,0 +1,83 @@
+// --tolerance near extraordinary vertices before and after issue 21, in
+// process: the issue's cube with one corner pulled (size 2, eight valence-3
+// vertices), each face cut at one rate of at most 128 (before) and with the
+// faces that need more cut into squares (after). Per tolerance: faces,
+// CPU seconds on one thread (median of RUNS; CPU time, because these
+// machines are shared and their wall times swing with the load), the
+// measured distance to the limit, met or not.
+// Usage: meshtex-bench-subdivide-corners [RUNS]
+// Prints a Markdown table.
+#include <meshtex/subdiv.h>
+
+#include "../../lib/subdiv/adaptive.h"
+
+#include <algorithm>
+#include <array>
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+using namespace meshtex;
+
+static Mesh pulled_corner_cube() {
+    Mesh cube;
+    for (int i = 0; i < 8; ++i) cube.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
+    cube.positions[7] = {1.6, 1.6, 1.6};
+    for (auto [a, b, c, d] : {std::array{0u, 2u, 3u, 1u}, {4u, 5u, 7u, 6u}, {0u, 1u, 5u, 4u}, {2u, 6u, 7u, 3u},
+                              {0u, 4u, 6u, 2u}, {1u, 3u, 7u, 5u}})
+        cube.add_face({a, b, c, d});
+    return cube;
+}
+
+struct Row {
+    size_t faces = 0;
+    double seconds = 0, distance = 0;
+    bool met = false;
+};
+
+template <class Run>
+static Row median_of(int runs, Run run) {
+    std::vector<double> times;
+    Row row;
+    for (int r = 0; r < runs; ++r) {
+        std::clock_t start = std::clock();
+        row = run();
+        times.push_back(double(std::clock() - start) / CLOCKS_PER_SEC);
+    }
+    std::sort(times.begin(), times.end());
+    row.seconds = times[times.size() / 2];
+    return row;
+}
+
+int main(int argc, char** argv) {
+    int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+    Mesh cube = pulled_corner_cube();
+    set_thread_count(1);
+    std::printf("| tolerance | before: faces | s | distance | after: faces | s | distance | split faces |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    for (double tolerance : {1e-3, 1e-4, 1e-5}) {
+        Row before = median_of(runs, [&] {
+            subdiv::LimitSurface surface(cube, {}, "cube");
+            subdiv::AdaptiveOptions options;
+            options.tolerance = tolerance;
+            options.uvs = options.normals = false;
+            options.split = false;
+            subdiv::TessellationResult t = subdiv::tessellate_surface(
+                surface, options, [](const subdiv::FacetSamples& s) { return s.position_error; });
+            return Row{t.mesh.face_count(), 0, t.max_error, t.met};
+        });
+        size_t split = 0;
+        Row after = median_of(runs, [&] {
+            subdiv::SubdivideOptions options;
+            options.tolerance = tolerance;
+            Diagnostics diag;
+            subdiv::SubdivideResult r = subdiv::subdivide(cube, options, "cube", diag);
+            split = r.split_faces;
+            return Row{r.mesh.face_count(), 0, r.max_distance, r.tolerance_met};
+        });
+        std::printf("| %g | %zu | %.3f | %.3g%s | %zu | %.3f | %.3g%s | %zu |\n", tolerance, before.faces,
+                    before.seconds, before.distance, before.met ? "" : " (not met)", after.faces, after.seconds,
+                    after.distance, after.met ? "" : " (not met)", split);
+    }
+}

@@ -1,0 +1,228 @@
+// --tolerance near extraordinary vertices, where a single rate per face
+// cannot meet it (issue 21): the faces whose best rate fails are cut into
+// squares in their parameter domain. The distance is measured here apart
+// from the tessellator: at points of every output facet other than its
+// vertices (edge midpoints, centroid), each located on the limit by the
+// face and domain point it came from, and compared with Bfr's limit
+// evaluated through LimitSurface, not through the code under test.
+#include <meshtex/statistics.h>
+#include <meshtex/io.h>
+#include <meshtex/subdiv.h>
+
+#include "../lib/subdiv/limit_surface.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+namespace meshtex {
+namespace {
+
+// The issue's shape: the cube [-1, 1]^3 (size 2, eight valence-3 vertices)
+// with the corner (1, 1, 1) pulled out to (1.6, 1.6, 1.6).
+Mesh pulled_corner_cube() {
+    Mesh cube;
+    for (int i = 0; i < 8; ++i) cube.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
+    cube.positions[7] = {1.6, 1.6, 1.6};
+    for (auto [a, b, c, d] : {std::array{0u, 2u, 3u, 1u}, {4u, 5u, 7u, 6u}, {0u, 1u, 5u, 4u}, {2u, 6u, 7u, 3u},
+                              {0u, 4u, 6u, 2u}, {1u, 3u, 7u, 5u}})
+        cube.add_face({a, b, c, d});
+    return cube;
+}
+
+double diagonal(const Mesh& mesh) { return length(bounding_box(mesh.positions).size()); }
+
+// The distance from a point near the limit surface to it: to the tangent
+// plane of the nearest of a dense set of limit samples. The plane's error is
+// about the curvature times the squared sample spacing, a few percent of the
+// tolerance at the spacings below.
+struct Sampling {
+    std::vector<Vec3> points, normals;
+    std::map<std::tuple<long, long, long>, std::vector<uint32_t>> cells;
+    double cell = 0;
+    std::tuple<long, long, long> key(Vec3 p) const {
+        return {long(std::floor(p.x / cell)), long(std::floor(p.y / cell)), long(std::floor(p.z / cell))};
+    }
+    double distance(Vec3 p) const {
+        double best = HUGE_VAL;
+        uint32_t nearest = 0;
+        auto [x, y, z] = key(p);
+        for (long i = x - 1; i <= x + 1; ++i)
+            for (long j = y - 1; j <= y + 1; ++j)
+                for (long k = z - 1; k <= z + 1; ++k) {
+                    auto it = cells.find({i, j, k});
+                    if (it == cells.end()) continue;
+                    for (uint32_t q : it->second)
+                        if (length(points[q] - p) < best) best = length(points[q] - p), nearest = q;
+                }
+        return best == HUGE_VAL ? HUGE_VAL : std::abs(dot(p - points[nearest], normals[nearest]));
+    }
+};
+
+// Dense samples of the limit near every base corner and everywhere else
+// coarser: the rate n grid of every face, plus grids 64 times finer in the
+// squares of 1/n at its corners (where the extraordinary vertices are).
+Sampling limit_sampling(const Mesh& mesh, int n, double cell) {
+    Sampling sampling;
+    sampling.cell = cell;
+    subdiv::LimitSurface surface(mesh, {}, "test");
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        subdiv::LimitSurface::Face face;
+        if (!surface.prepare(OpenSubdiv::Far::Index(f), 1 << 20, face)) continue;
+        auto add = [&](double s, double t) {
+            double st[2] = {s, t};
+            subdiv::LimitPoint point = face.evaluate(st);
+            sampling.points.push_back(point.position);
+            sampling.normals.push_back(point.normal);
+        };
+        for (int i = 0; i <= n; ++i)
+            for (int j = 0; j <= n; ++j) add(double(i) / n, double(j) / n);
+        const int fine = 64;
+        for (int corner = 0; corner < 4; ++corner)
+            for (int i = 0; i <= fine; ++i)
+                for (int j = 0; j <= fine; ++j) {
+                    double s = double(i) / (fine * n), t = double(j) / (fine * n);
+                    add(corner & 1 ? 1 - s : s, corner & 2 ? 1 - t : t);
+                }
+    }
+    for (uint32_t q = 0; q < sampling.points.size(); ++q) sampling.cells[sampling.key(sampling.points[q])].push_back(q);
+    return sampling;
+}
+
+bool watertight_and_closed(const Mesh& mesh) {
+    MeshStatistics stats = compute_statistics(mesh);
+    return stats.boundary_edges == 0 && stats.non_manifold_edges == 0 && stats.components == 1;
+}
+
+subdiv::SubdivideResult to_tolerance(const Mesh& mesh, double tolerance, size_t max_faces = 50'000'000) {
+    subdiv::SubdivideOptions options;
+    options.tolerance = tolerance;
+    options.max_faces = max_faces;
+    Diagnostics diag;
+    return subdiv::subdivide(mesh, options, "test", diag);
+}
+
+// Every edge is used by exactly two facets, in opposite directions: no crack,
+// and no T-junction (a vertex inside another facet's edge leaves that edge
+// with one user).
+bool edges_pair_up(const Mesh& mesh) {
+    std::map<std::pair<uint32_t, uint32_t>, int> directed;
+    for (size_t f = 0; f < mesh.face_count(); ++f)
+        for (uint32_t k = 0, n = mesh.face_size(f); k < n; ++k) {
+            uint32_t a = mesh.face_vertices[mesh.face_begin(f) + k];
+            uint32_t b = mesh.face_vertices[mesh.face_begin(f) + (k + 1) % n];
+            ++directed[{a, b}];
+        }
+    for (const auto& [edge, count] : directed) {
+        auto back = directed.find({edge.second, edge.first});
+        if (count != 1 || back == directed.end() || back->second != 1) return false;
+    }
+    return true;
+}
+
+TEST(ExtraordinaryTolerance, PulledCornerCubeMeetsTheTolerance) {
+    Mesh cube = pulled_corner_cube();
+    const double tolerance = 1e-4;
+    subdiv::SubdivideResult result = to_tolerance(cube, tolerance);
+    EXPECT_TRUE(result.tolerance_met);
+    EXPECT_FALSE(result.budget_exceeded);
+    EXPECT_LE(result.max_distance, tolerance);
+    EXPECT_GT(result.split_faces, 0u);
+    EXPECT_EQ(find_mesh_defect(result.mesh), "");
+    EXPECT_TRUE(watertight_and_closed(result.mesh));
+    EXPECT_TRUE(edges_pair_up(result.mesh));
+    // Refined where the corners need it, not everywhere: a quarter of the
+    // faces of a uniform tessellation at the finest squares' spacing.
+    EXPECT_LT(result.mesh.face_count() * 4, result.uniform_faces);
+
+    // Independently: every facet's edge midpoints and centroid against a
+    // dense sampling of the limit.
+    Sampling limit = limit_sampling(cube, 512, 0.01);
+    double worst = 0;
+    const Mesh& out = result.mesh;
+    for (size_t f = 0; f < out.face_count(); ++f) {
+        uint32_t n = out.face_size(f);
+        const uint32_t* v = &out.face_vertices[out.face_begin(f)];
+        Vec3 centroid;
+        for (uint32_t k = 0; k < n; ++k) {
+            Vec3 a = out.positions[v[k]], b = out.positions[v[(k + 1) % n]];
+            worst = std::max(worst, limit.distance((a + b) * 0.5));
+            centroid = centroid + a * (1.0 / n);
+        }
+        worst = std::max(worst, limit.distance(centroid));
+    }
+    // 1.1 T allows for the tangent planes' error.
+    EXPECT_LE(worst, 1.1 * tolerance);
+    EXPECT_GT(worst, tolerance / 20);   // the check sees the facets' error
+}
+
+TEST(ExtraordinaryTolerance, SplitFacesDoNotDependOnTheThreadCount) {
+    Mesh cube = pulled_corner_cube();
+    set_thread_count(1);
+    Mesh one = to_tolerance(cube, 3e-4).mesh;
+    set_thread_count(0);
+    Mesh all = to_tolerance(cube, 3e-4).mesh;
+    EXPECT_TRUE(one.positions == all.positions);
+    EXPECT_EQ(one.face_vertices, all.face_vertices);
+    EXPECT_EQ(one.face_offsets, all.face_offsets);
+}
+
+TEST(ExtraordinaryTolerance, TheFaceBudgetStopsItAndSaysSo) {
+    Mesh cube = pulled_corner_cube();
+    const size_t budget = 3000;
+    subdiv::SubdivideOptions options;
+    options.tolerance = 1e-4;
+    options.max_faces = budget;
+    Diagnostics diag;
+    subdiv::SubdivideResult result = subdiv::subdivide(cube, options, "cube", diag);
+    EXPECT_TRUE(result.budget_exceeded);
+    EXPECT_FALSE(result.tolerance_met);
+    EXPECT_LE(result.mesh.face_count(), budget);
+    EXPECT_GT(result.max_distance, options.tolerance);
+    EXPECT_TRUE(watertight_and_closed(result.mesh));
+    ASSERT_EQ(diag.warnings.size(), 1u);
+    EXPECT_NE(diag.warnings[0].find("subdiv::SubdivideOptions::max_faces 3000"), std::string::npos) << diag.warnings[0];
+
+    options.max_faces = 0;
+    EXPECT_THROW(subdiv::check_subdivide_options(options), Error);
+    options.max_faces = 5;   // below the six faces of the coarsest tessellation
+    EXPECT_THROW(subdiv::subdivide(cube, options, "cube", diag), Error);
+}
+
+// Regression shapes with extraordinary vertices at 1e-5 of the diagonal,
+// the cheap ones (a few base faces each).
+TEST(ExtraordinaryTolerance, RegressionShapesAtATenThousandthOfAPercent) {
+    std::filesystem::path dir = std::filesystem::path(MESHTEX_SHARED_DATA) / "osd-shapes";
+    if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is absent (the shared test data)";
+    for (const char* name : {"catmark_cube.obj", "catmark_pyramid.obj", "catmark_xord_interior.obj",
+                             "catmark_xord_boundary.obj"}) {
+        SCOPED_TRACE(name);
+        std::ifstream in(dir / name, std::ios::binary);
+        if (!in) {
+            ADD_FAILURE() << "missing " << name;
+            continue;
+        }
+        std::stringstream bytes;
+        bytes << in.rdbuf();
+        Diagnostics diag;
+        Mesh mesh = read_mesh(bytes.str(), MeshFormat::Obj, {name, {}}, diag);
+        subdiv::SubdivideOptions options;
+        options.tolerance = 1e-5;
+        options.tolerance_relative = true;
+        subdiv::SubdivideResult result = subdiv::subdivide(mesh, options, name, diag);
+        EXPECT_TRUE(result.tolerance_met);
+        EXPECT_LE(result.max_distance, 1e-5 * diagonal(mesh) * (1 + 1e-12));
+        EXPECT_EQ(find_mesh_defect(result.mesh), "");
+        EXPECT_TRUE(edges_pair_up(result.mesh) || compute_statistics(mesh).boundary_edges > 0);
+    }
+}
+
+}  // namespace
+}  // namespace meshtex
