@@ -53,9 +53,9 @@ TessellationResult tessellate_to_tolerance(const Mesh& mesh, const SubdivideOpti
     // runs of the budget's size.
     for (int step = 0; result.budget_exceeded; ++step) {
         if (step == 32)
-            throw Error(ExitStatus::Usage, name,
-                        fmt::format("subdiv::SubdivideOptions::max_faces {} is below the faces of the coarsest "
-                                    "tessellation",
+            throw Error(ExitStatus::InvalidInput, name,
+                        fmt::format("the coarsest tessellation of the mesh has more faces than "
+                                    "subdiv::SubdivideOptions::max_faces {}",
                                     options.max_faces))
                 .naming({"subdiv::SubdivideOptions::max_faces"});
         adaptive.tolerance *= 4;

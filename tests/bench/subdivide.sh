@@ -27,6 +27,8 @@
 # Catmull-Clark boundary rule differs ((4V + a + b) / 6, not (6V + a + b) /
 # 8). CGAL and OpenMesh have no limit evaluation: limit rows are meshtex and
 # Blender only.
+# Last, meshtex-bench-subdivide-corners: the pulled-corner cube of issue 21
+# before and after splitting faces near extraordinary vertices.
 # Prints Markdown to standard output; takes about 10 minutes on 2 cores.
 # MAX_LEVEL (environment) caps the levels, e.g. MAX_LEVEL=1 for a smoke run;
 # BLENDER_RUNS (default RUNS) the Blender processes per level (its limit
@@ -208,3 +210,10 @@ for label, path, scheme in shapes:
               f"{s['uniform_levels']} | {s['uniform_faces']} | {s['uniform_faces'] / faces:.1f}x |")
         sys.stdout.flush()
 PYTHON
+
+# Near extraordinary vertices (issue 21): the pulled-corner cube before and
+# after faces were split into squares, in process, CPU seconds on one thread.
+echo
+echo "### --tolerance near extraordinary vertices: the pulled-corner cube"
+echo
+"$bin/meshtex-bench-subdivide-corners" "$runs"

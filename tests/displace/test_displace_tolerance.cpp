@@ -198,3 +198,28 @@ TEST(DisplaceToTolerance, Errors) {
     EXPECT_EQ(status(options), ExitStatus::Usage);
     EXPECT_EQ(status(bilinear_surface(0.01)), ExitStatus::Success);
 }
+
+// One face under a narrow bump: 128 segments per edge leave the bump's
+// facets above the tolerance (h^2/8 f'' = 9.8e-4 at h = 1/128), so the face's
+// domain is cut into squares, and the analytic surface confirms the result.
+TEST(DisplaceToTolerance, AFaceBeyondOneRateIsSplitIntoSquares) {
+    Image image = field_image(kTexels, kTexels, Bump{});
+    const double tolerance = 3e-4;
+    DisplaceResult result = run(quad_plane(1), image, bilinear_surface(tolerance));
+    EXPECT_TRUE(result.tolerance_met);
+    EXPECT_EQ(result.split_faces, 1u);
+    EXPECT_LE(result.max_error, tolerance);
+    EXPECT_LE(plane_error(result.mesh, Bump{}), tolerance + reconstruction_bound(0.08 / (0.025 * 0.025)));
+    MeshStatistics stats = compute_statistics(result.mesh);
+    EXPECT_EQ(stats.non_manifold_edges, 0u);
+    EXPECT_EQ(stats.components, 1u);
+
+    // Under a budget, the finest output within it, and the result says so.
+    DisplaceOptions capped = bilinear_surface(tolerance);
+    capped.subdivision.max_faces = 2000;
+    DisplaceResult within = run(quad_plane(1), image, capped);
+    EXPECT_TRUE(within.budget_exceeded);
+    EXPECT_FALSE(within.tolerance_met);
+    EXPECT_LE(within.mesh.face_count(), 2000u);
+    EXPECT_GT(within.max_error, tolerance);
+}

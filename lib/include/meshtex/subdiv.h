@@ -134,8 +134,8 @@ void check_subdivide_options(const SubdivideOptions& options);
 // mesh). Cost: about 10 limit evaluations per output facet.
 //
 // Throws Error(InvalidInput, name, ...) for a mesh OpenSubdiv rejects or a
-// non-triangle face under Loop (naming the face), Error(Usage) for bad options
-// and for a max_faces below the faces of the coarsest tessellation.
+// non-triangle face under Loop (naming the face) or a max_faces below the
+// faces of the coarsest tessellation, Error(Usage) for bad options.
 SubdivideResult subdivide(const Mesh& mesh, const SubdivideOptions& options, const std::string& name,
                           Diagnostics& diag);
 
