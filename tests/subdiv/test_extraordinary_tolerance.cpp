@@ -197,12 +197,14 @@ TEST(ExtraordinaryTolerance, TheFaceBudgetStopsItAndSaysSo) {
 }
 
 // Regression shapes with extraordinary vertices at 1e-5 of the diagonal,
-// the cheap ones (a few base faces each).
+// the cheap ones (a few base faces each): valence 3 (cube), valence 4 amid
+// triangles (pyramid, refined once into quads) and a boundary
+// extraordinary vertex (xord_boundary). catmark_xord_interior also meets it
+// but takes 4 s of CPU, more than these three together.
 TEST(ExtraordinaryTolerance, RegressionShapesAtATenThousandthOfAPercent) {
     std::filesystem::path dir = std::filesystem::path(MESHTEX_SHARED_DATA) / "osd-shapes";
     if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is absent (the shared test data)";
-    for (const char* name : {"catmark_cube.obj", "catmark_pyramid.obj", "catmark_xord_interior.obj",
-                             "catmark_xord_boundary.obj"}) {
+    for (const char* name : {"catmark_cube.obj", "catmark_pyramid.obj", "catmark_xord_boundary.obj"}) {
         SCOPED_TRACE(name);
         std::ifstream in(dir / name, std::ios::binary);
         if (!in) {
