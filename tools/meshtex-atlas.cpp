@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
     app.add_option("--cone", options.cone_degrees, "Largest angle in degrees of a face normal to its chart's mean normal")
         ->capture_default_str();
     app.add_flag("--replace", options.replace, "Overwrite UVs the mesh already has");
+    app.footer("The charts do not depend on where the mesh is, its scale, or quarter turns about the axes\n"
+               "(meshtex-atlas(1), Normalisation).");
     uint32_t uv_set = 0;
     cli::add_uv_set_flag(app, uv_set, cli::UvSetUse::Write);
     program.bind_parameters({{"uv::AtlasOptions::resolution", "--resolution"},

@@ -86,7 +86,7 @@ Flattening flatten(const AtlasSurface& s, AtlasChart chart, double max_stretch) 
     }
     ChartCheck check = check_chart(s, chart, cm);
     if (!single && !check.valid()) return {Outcome::Failed, std::move(chart)};
-    if (!single && check.l2 > max_stretch) return {Outcome::TooStretched, std::move(chart)};
+    if (!single && decision_key(check.l2) > decision_key(max_stretch)) return {Outcome::TooStretched, std::move(chart)};
     const double mirror = check.area_uv < 0 ? -1 : 1;
     const double k = check.area_uv != 0 ? std::sqrt(check.area_3d / std::abs(check.area_uv)) : 1;
     for (Vec2& p : chart.uv) p = {mirror * p.x * k, p.y * k};

@@ -51,13 +51,20 @@ static std::vector<HalfedgeIndex> single_border(const SurfaceMesh& sm) {
 static double distance2(const Kernel::Point_3& a, const Kernel::Point_3& b) { return CGAL::squared_distance(a, b); }
 
 // Two border vertices far apart: the farthest from the first, then the
-// farthest from that (ties: first along the loop).
+// farthest from that, by rounded distances (decision_key; ties: first along
+// the loop, which starts where the chart's face order puts it). The pins
+// get fixed UVs, so with them the chart's UVs depend on its own shape only,
+// not on how the mesh was moved or turned.
 static std::pair<VertexIndex, VertexIndex> far_pins(const SurfaceMesh& sm, const std::vector<HalfedgeIndex>& loop) {
     auto farthest = [&](VertexIndex from) {
+        std::vector<double> d(loop.size());
+        double largest = 0;
+        for (size_t i = 0; i < loop.size(); ++i)
+            d[i] = distance2(sm.point(sm.target(loop[i])), sm.point(from)), largest = std::max(largest, d[i]);
         VertexIndex best = sm.target(loop[0]);
-        double best_d = -1;
-        for (HalfedgeIndex h : loop)
-            if (double d = distance2(sm.point(sm.target(h)), sm.point(from)); d > best_d) best_d = d, best = sm.target(h);
+        int64_t best_key = -1;
+        for (size_t i = 0; i < loop.size() && largest > 0; ++i)
+            if (const int64_t key = decision_key(d[i], largest); key > best_key) best_key = key, best = sm.target(loop[i]);
         return best;
     };
     const VertexIndex a = farthest(sm.target(loop[0]));

@@ -5,14 +5,31 @@
 #include <meshtex/core.h>
 
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace meshtex::uv {
 
-// The mesh's faces over positions centred on the bounding box and scaled to
-// unit diagonal, with what charting needs per face.
+// Every choice the atlas makes (seed, growth order, cone, split, pins,
+// stretch bound, pack order, alignment) compares keys rounded to 2^-20 of
+// the quantity's range, ties going to the lower face, vertex or chart
+// index. A moved, scaled or quarter-turned copy of a mesh has a normalised
+// input that differs in its last bits (about 1e-10 at 1e6 from the origin):
+// unrounded, every near tie of a symmetric mesh is a coin toss on those
+// bits; rounded, a choice changes only when a value falls within them of a
+// grid line, about once in 10^4 choices for that offset (issue 21).
+constexpr int kDecisionBits = 20;
+inline int64_t decision_key(double value, double range = 1) {
+    return std::llround(value / range * double(int64_t(1) << kDecisionBits));
+}
+
+// The mesh's faces over positions centred on the bounding box (rounded to a
+// grid, see atlas_surface.cpp) and scaled to unit diagonal, with what
+// charting needs per face. A copy of the mesh moved by whole grid steps or
+// scaled by a power of two has the very same normalised positions.
 struct AtlasSurface {
     const Mesh* mesh = nullptr;
     std::vector<Vec3> positions;        // normalised

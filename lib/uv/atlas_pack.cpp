@@ -38,11 +38,19 @@ struct Placement {
     int turns = 0;   // quarter turns counter-clockwise
 };
 
-// The direction turned by whole quarter turns into [0, 90) degrees, so the
-// alignment does not depend on which of a rectangle's sides was chosen.
-Vec2 rotate_to_first_quadrant(Vec2 e) {
-    while (!(e.x > 0 && e.y >= 0)) e = {e.y, -e.x};
-    return e;
+// A unit direction as whole quarter turns and the rest, in [0, 90) degrees,
+// on the rounded angle (decision_key of a quarter turn): a direction a hair
+// below an axis counts as on it, as its twin a hair above does, so the
+// alignment does not depend on which of a rectangle's sides was chosen, nor
+// on the last bits of the chart's UVs.
+struct QuarterTurns {
+    int turns = 0;
+    int64_t rest = 0;
+};
+QuarterTurns quarter_turns(Vec2 e) {
+    const int64_t quarter = decision_key(1), full = 4 * quarter;
+    const int64_t k = ((decision_key(std::atan2(e.y, e.x), std::numbers::pi / 2) % full) + full) % full;
+    return {int(k / quarter), k % quarter};
 }
 
 // Andrew's monotone chain: the hull counter-clockwise, without collinear points.
@@ -64,11 +72,6 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
     return hull;
 }
 
-// Quantised so that near ties (mirror-symmetric charts, a square's four
-// sides) are decided the same way for a scaled or moved copy of the mesh,
-// whose normalised coordinates differ in the last bits.
-int64_t quantised(double value) { return std::llround(value * 0x1p30); }
-
 // Rotates the chart so one hull edge of the minimal-area bounding rectangle
 // lies along u, then moves its box to the origin. Returns the box size.
 // Ties go to the edge direction closest to u (as an angle modulo a quarter
@@ -76,7 +79,7 @@ int64_t quantised(double value) { return std::llround(value * 0x1p30); }
 // hundred points; the calipers' linear walk is not worth its bookkeeping.
 Vec2 align_chart(AtlasChart& chart) {
     const std::vector<Vec2> hull = convex_hull(chart.uv);
-    std::vector<std::tuple<double, double, Vec2>> candidates;   // (area, angle, direction)
+    std::vector<std::tuple<double, int64_t, Vec2>> candidates;   // (area, rest of quarter_turns, direction)
     double smallest = HUGE_VAL;
     for (size_t i = 0; i < hull.size() && hull.size() >= 3; ++i) {
         Vec2 e = hull[(i + 1) % hull.size()] - hull[i];
@@ -90,16 +93,18 @@ Vec2 align_chart(AtlasChart& chart) {
         }
         const double area = (hi_u - lo_u) * (hi_v - lo_v);
         smallest = std::min(smallest, area);
-        candidates.emplace_back(area, std::fmod(std::atan2(e.y, e.x) + 2 * std::numbers::pi, std::numbers::pi / 2), e);
+        candidates.emplace_back(area, quarter_turns(e).rest, e);
     }
     Vec2 best_axis{1, 0};
     std::pair<int64_t, int64_t> best_key{INT64_MAX, INT64_MAX};
     for (const auto& [area, angle, e] : candidates) {
-        const std::pair<int64_t, int64_t> key{quantised(area / smallest), quantised(angle)};
+        // Rounded (decision_key): near ties (mirror-symmetric charts, a
+        // square's four sides) go the same way for a moved or turned copy.
+        const std::pair<int64_t, int64_t> key{decision_key(area, smallest > 0 ? smallest : 1), angle};
         if (key < best_key) best_key = key, best_axis = e;
     }
-    // The edge along u, turned to the quarter turn nearest its angle.
-    best_axis = rotate_to_first_quadrant(best_axis);
+    // The edge along u, turned back by its whole quarter turns (exact).
+    for (int t = quarter_turns(best_axis).turns; t > 0; --t) best_axis = {best_axis.y, -best_axis.x};
     Vec2 lo{HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL};
     for (Vec2& p : chart.uv) {
         p = {p.x * best_axis.x + p.y * best_axis.y, -p.x * best_axis.y + p.y * best_axis.x};
@@ -249,13 +254,13 @@ bool place_all(const Footprints& footprints, const std::vector<uint32_t>& order,
     return true;
 }
 
-// Chart indices by decreasing key, quantised relative to the largest so a
+// Chart indices by decreasing key, rounded relative to the largest so a
 // scaled copy of the mesh sorts the same (ties: index).
 std::vector<uint32_t> decreasing(const std::vector<double>& key) {
     double largest = 0;
     for (double k : key) largest = std::max(largest, k);
     std::vector<int64_t> q(key.size());
-    for (size_t i = 0; i < key.size(); ++i) q[i] = largest > 0 ? quantised(key[i] / largest) : 0;
+    for (size_t i = 0; i < key.size(); ++i) q[i] = largest > 0 ? decision_key(key[i], largest) : 0;
     std::vector<uint32_t> order(key.size());
     std::iota(order.begin(), order.end(), 0u);
     std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return q[a] > q[b]; });

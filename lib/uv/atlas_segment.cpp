@@ -21,10 +21,6 @@ namespace {
 
 constexpr uint32_t kFree = UINT32_MAX;
 
-// Quantised so that the order does not hinge on the last bits, which the
-// normalisation of a scaled or moved copy of the mesh may change.
-int64_t quantised(double value) { return std::llround(value * 0x1p40); }
-
 // The faces being segmented (a subset of the mesh's, ascending) and which
 // chart each has joined.
 struct Segmentation {
@@ -86,7 +82,7 @@ public:
         chart_area_ = 0;
         Queue queue;
         add(seed, queue);
-        while (!queue.empty() && (max_area_ <= 0 || chart_area_ < max_area_)) {
+        while (!queue.empty() && !full()) {
             const uint32_t f = queue.top().second;
             queue.pop();
             if (free(f) && accepts(f)) add(f, queue);
@@ -99,8 +95,12 @@ public:
 
 private:
     static constexpr double kBoundaryWeight = 0.5;
-    using Entry = std::pair<int64_t, uint32_t>;   // (quantised deviation, local face)
+    using Entry = std::pair<int64_t, uint32_t>;   // (decision_key of the cost, local face)
     using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+
+    // Whether the chart has reached max_area_ (rounded: a split of a
+    // symmetric chart meets the half exactly).
+    bool full() const { return max_area_ > 0 && decision_key(chart_area_, max_area_) >= decision_key(1); }
 
     bool mine(uint32_t local_face) const { return local_face != kFree && in_chart_[local_face] == stamp_; }
     // Free: in no chart, this one included.
@@ -123,7 +123,7 @@ private:
 
     bool accepts(uint32_t lf) const {
         const uint32_t f = seg_.faces[lf], begin = mesh_.face_begin(f), n = mesh_.face_size(f);
-        if (cone_cos_ > -1 && 1 - deviation(lf) < cone_cos_) return false;
+        if (cone_cos_ > -1 && decision_key(1 - deviation(lf)) < decision_key(cone_cos_)) return false;
         uint32_t shared = 0, runs = 0, touching = 0;
         for (uint32_t k = 0; k < n; ++k) {
             const bool in = mine(seg_.local(s_.across[begin + k]));
@@ -145,7 +145,7 @@ private:
         for (uint32_t k = 0; k < n; ++k) {
             const uint32_t other = seg_.local(s_.across[begin + k]);
             if (other != kFree && free(other) && !s_.degenerate[seg_.faces[other]])
-                queue.push({quantised(cost(other)), other});
+                queue.push({decision_key(cost(other)), other});
         }
     }
 
@@ -168,7 +168,7 @@ std::vector<uint32_t> seed_order(const AtlasSurface& s, const std::vector<uint32
     for (uint32_t i = 0; i < faces.size(); ++i)
         if (!s.degenerate[faces[i]]) order.push_back(i), largest = std::max(largest, s.area[faces[i]]);
     std::vector<int64_t> key(faces.size(), 0);
-    for (uint32_t i : order) key[i] = quantised(s.area[faces[i]] / largest);
+    for (uint32_t i : order) key[i] = decision_key(s.area[faces[i]], largest);
     std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key[a] > key[b]; });
     return order;
 }
@@ -214,13 +214,17 @@ std::vector<AtlasChart> split_chart(const AtlasSurface& surface, const AtlasChar
     double total = 0;
     for (uint32_t f : chart.faces) centre = centre + face_centroid(surface, f) * surface.area[f], total += surface.area[f];
     centre = centre * (1 / total);
-    uint32_t seed = 0;
-    int64_t farthest = -1;
+    // The farthest by a rounded key, ties to the lowest face.
+    std::vector<double> distance2(chart.faces.size());
+    double largest = 0;
     for (uint32_t i = 0; i < chart.faces.size(); ++i) {
         const Vec3 d = face_centroid(surface, chart.faces[i]) - centre;
-        const int64_t key = quantised(dot(d, d));
-        if (key > farthest) farthest = key, seed = i;
+        distance2[i] = dot(d, d), largest = std::max(largest, distance2[i]);
     }
+    uint32_t seed = 0;
+    int64_t farthest = -1;
+    for (uint32_t i = 0; i < chart.faces.size() && largest > 0; ++i)
+        if (const int64_t key = decision_key(distance2[i], largest); key > farthest) farthest = key, seed = i;
     const Segmentation seg(surface, chart.faces);
     std::vector<AtlasChart> parts{chart_of(seg, ChartGrower(seg, -2, 0.5 * total).grow(seed))};
     std::vector<uint32_t> rest;

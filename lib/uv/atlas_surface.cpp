@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include <cfloat>
+
 namespace meshtex::uv {
 
 // A face is degenerate when its doubled area is at most this times its
@@ -37,11 +39,21 @@ static void normalise_positions(const Mesh& mesh, const std::string& name, Atlas
         if (!finite(mesh.positions[v]))
             throw Error(ExitStatus::InvalidInput, name, "a vertex position is not finite", fmt::format("vertex {}", v));
     const Box3 box = bounding_box(mesh.positions);
-    const Vec3 centre = box.min * 0.5 + box.max * 0.5;   // halves first: no overflow near 1e308
-    s.scale = diagonal_length(box);
-    if (!std::isfinite(s.scale))
+    const double diagonal = diagonal_length(box);
+    if (!std::isfinite(diagonal))
         throw Error(ExitStatus::InvalidInput, name, "the mesh's extent overflows double precision (its diagonal is over 1.8e308)");
-    if (!(s.scale > 0)) throw Error(ExitStatus::InvalidInput, name, "the mesh has zero extent: all its vertices coincide");
+    if (!(diagonal > 0)) throw Error(ExitStatus::InvalidInput, name, "the mesh has zero extent: all its vertices coincide");
+    s.scale = diagonal;
+    // The centre on a grid of 2^-8 of the diagonal's power of two: the
+    // midpoint of a moved copy's box is rounded at the offset's magnitude,
+    // the grid point is not, so a move by whole grid steps keeps p - centre
+    // exact. Off the midpoint by at most 2^-8 of the diagonal, which no
+    // choice depends on. (A copy scaled by a power of two normalises to the
+    // same bits as it is: its box, grid, centre and diagonal scale exactly.)
+    const double grid = std::ldexp(1.0, std::ilogb(diagonal) - 8);
+    auto on_grid = [&](double x) { return grid >= DBL_MIN ? std::round(x / grid) * grid : x; };
+    const Vec3 mid = box.min * 0.5 + box.max * 0.5;   // halves first: no overflow near 1e308
+    const Vec3 centre{on_grid(mid.x), on_grid(mid.y), on_grid(mid.z)};
     s.positions.resize(mesh.vertex_count());
     for (size_t v = 0; v < mesh.vertex_count(); ++v) s.positions[v] = (mesh.positions[v] - centre) * (1 / s.scale);
 }
