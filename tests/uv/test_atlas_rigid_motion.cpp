@@ -4,6 +4,7 @@
 // the normalised input unchanged. The comparison below is written here, from
 // the output alone: charts are the connected components of faces sharing UV
 // values, and the rigid fit is the 2D Procrustes rotation.
+#include "../../lib/uv/atlas_internal.h"
 #include "atlas_checks.h"
 #include "fixtures/meshes.h"
 
@@ -164,13 +165,14 @@ TEST(AtlasRigidMotion, TorusMovedScaledOrTurnedGivesTheSameCharts) {
 }
 
 // Off-centre and on a grid of 2^-33, the torus moves by whole numbers up
-// to 2^20 and scales by powers of two without rounding. The midpoint of the
-// moved box is rounded all the same (it needs a bit more than the corners),
-// which the grid the centre is rounded to absorbs: the normalised input,
+// to 2^20 and scales by powers of two without rounding. Centred at
+// (0.3, -0.7, 0.17), the midpoint of its box moved by 1e6 is rounded all
+// the same on every axis (it needs one bit more than the corners), which
+// the grid the atlas rounds its centre to absorbs: the normalised input,
 // and with it every UV, is the same to the bit.
 TEST(AtlasRigidMotion, ExactMotionsGiveTheSameBytes) {
     const double grid = 0x1p-33;
-    auto off_centre = [&] { return torus(48, 24, grid, {0.123, -0.456, 0.789}); };
+    auto off_centre = [&] { return torus(48, 24, grid, {0.3, -0.7, 0.17}); };
     const Atlased reference = atlas(off_centre());
     const std::vector<std::pair<const char*, Motion>> motions{
         {"moved by (1e5, -1e5, 1e5)", translation({1e5, -1e5, 1e5})},
@@ -184,6 +186,26 @@ TEST(AtlasRigidMotion, ExactMotionsGiveTheSameBytes) {
         EXPECT_EQ(other.result.charts, reference.result.charts);
         EXPECT_EQ(other.mesh.uv.indices, reference.mesh.uv.indices);
         EXPECT_EQ(other.mesh.uv.values, reference.mesh.uv.values);   // bit for bit
+    }
+}
+
+// The same torus, one step down: the normalised positions themselves are
+// the same bits (the LSCM UVs are rounded before packing, so the bytes above
+// would survive a centre off by an ulp; the normalisation should not rely
+// on that).
+TEST(AtlasRigidMotion, ExactMotionsGiveTheSameNormalisedPositions) {
+    const double grid = 0x1p-33;
+    const Mesh reference = torus(48, 24, grid, {0.3, -0.7, 0.17});
+    const uv::AtlasSurface s0 = uv::make_atlas_surface(reference, "reference");
+    for (const Motion& motion : {translation({1e6, -1e6, 1e6}), scaling(0x1p-20)}) {
+        const Mesh other = moved(reference, motion);
+        const uv::AtlasSurface s1 = uv::make_atlas_surface(other, "moved");
+        ASSERT_EQ(s1.positions.size(), s0.positions.size());
+        size_t differing = 0;
+        for (size_t v = 0; v < s0.positions.size(); ++v)
+            differing += s1.positions[v].x != s0.positions[v].x || s1.positions[v].y != s0.positions[v].y ||
+                         s1.positions[v].z != s0.positions[v].z;
+        EXPECT_EQ(differing, 0u);
     }
 }
 
