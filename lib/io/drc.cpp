@@ -1,13 +1,13 @@
-// Draco (.drc) reader and writer through draco::Decoder and draco::Encoder.
+// Draco (.drc) reader and writer through draco::Decoder (bounded, see
+// draco_decode.h) and draco::Encoder.
 //
 // Writing, every distinct (position, uv, normal, tangent, UV set n) corner tuple is a
 // Draco point whose attributes map explicitly to our value arrays, so seams
 // are native and positions stay shared (Draco builds its connectivity from
 // the position values). Reading, Draco's points are welded back by
 // bit-identical position, since Draco duplicates points at seams.
-#include "draco_mesh.h"
+#include "draco_decode.h"
 
-#include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
 #include <fmt/format.h>
 
@@ -32,35 +32,38 @@ static int find_tangent_attribute(const draco::Mesh& mesh) {
     return -1;
 }
 
-static void warn_unread_attributes(const draco::Mesh& mesh, const DracoAttributes& read, Diagnostics& diag) {
+static void list_unread_attributes(const draco::Mesh& mesh, const DracoAttributes& read,
+                                   std::vector<std::string>& dropped) {
     for (int id = 0; id < mesh.num_attributes(); ++id) {
         const draco::PointAttribute* attribute = mesh.attribute(id);
         if (attribute == read.position || attribute == read.uv || attribute == read.normal || attribute == read.tangent ||
             std::find(read.extra_uvs.begin(), read.extra_uvs.end(), attribute) != read.extra_uvs.end())
             continue;
-        diag.warn_unmodelled(fmt::format("Draco attribute {} ({}) is not read: dropped", id,
-                              GeometryAttribute::TypeToString(attribute->attribute_type())));
+        dropped.push_back(fmt::format("Draco attribute {} ({}) is not read: dropped", id,
+                                      GeometryAttribute::TypeToString(attribute->attribute_type())));
     }
 }
 
 bool sniff_drc(std::string_view bytes) { return bytes.starts_with("DRACO"); }
 
+// The attributes read_drc keeps: the first TEX_COORD set and the rest in
+// order, NORMAL, our tagged tangents. Runs in the decoding process.
+static DracoAttributes select_drc_attributes(const draco::Mesh& mesh, std::vector<std::string>& dropped) {
+    const int tangent = find_tangent_attribute(mesh);
+    DracoAttributes attributes{mesh.GetNamedAttribute(GeometryAttribute::POSITION),
+                               mesh.GetNamedAttribute(GeometryAttribute::TEX_COORD),
+                               mesh.GetNamedAttribute(GeometryAttribute::NORMAL),
+                               tangent >= 0 ? mesh.attribute(tangent) : nullptr, {}};
+    for (int n = 1; n < mesh.NumNamedAttributes(GeometryAttribute::TEX_COORD); ++n)
+        attributes.extra_uvs.push_back(mesh.GetNamedAttribute(GeometryAttribute::TEX_COORD, n));
+    list_unread_attributes(mesh, attributes, dropped);
+    return attributes;
+}
+
 Mesh read_drc(std::string_view bytes, const MeshReadOptions& options, Diagnostics& diag) {
-    draco::DecoderBuffer buffer;
-    buffer.Init(bytes.data(), bytes.size());
-    draco::Decoder decoder;
-    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-    if (!decoded.ok()) fail(options, "Draco: " + decoded.status().error_msg_string());
-    const draco::Mesh& draco_mesh = *decoded.value();
-    const int tangent = find_tangent_attribute(draco_mesh);
-    DracoAttributes attributes{draco_mesh.GetNamedAttribute(GeometryAttribute::POSITION),
-                               draco_mesh.GetNamedAttribute(GeometryAttribute::TEX_COORD),
-                               draco_mesh.GetNamedAttribute(GeometryAttribute::NORMAL),
-                               tangent >= 0 ? draco_mesh.attribute(tangent) : nullptr, {}};
-    for (int n = 1; n < draco_mesh.NumNamedAttributes(GeometryAttribute::TEX_COORD); ++n)
-        attributes.extra_uvs.push_back(draco_mesh.GetNamedAttribute(GeometryAttribute::TEX_COORD, n));
-    warn_unread_attributes(draco_mesh, attributes, diag);
-    Mesh mesh = weld_vertices(vertex_arrays_from_draco(draco_mesh, attributes, options, ""));
+    const DecodedDraco decoded = decode_draco(bytes, select_drc_attributes, options, "", draco_budget_for(bytes.size()));
+    for (const std::string& dropped : decoded.dropped) diag.warn_unmodelled(dropped);
+    Mesh mesh = weld_vertices(decoded.arrays);
     diag.note("Draco stores positions as float32");
     return mesh;
 }

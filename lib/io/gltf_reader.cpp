@@ -10,7 +10,7 @@
 // glTF duplicates vertices at seams; weld_vertices joins bit-identical
 // positions and keeps the other channels per corner, so seams stay seams.
 // glTF's v axis points down (spec 3.7.2.1), ours up: v is flipped.
-#include "draco_mesh.h"
+#include "draco_decode.h"
 #include "gltf_accessor.h"
 #include "gltf_extensions.h"
 #include "gltf_format.h"
@@ -18,7 +18,6 @@
 #include "gltf_texture_transform.h"
 #include "text_scanner.h"
 
-#include <draco/compression/decode.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -476,28 +475,32 @@ static bool is_read_uv_set(const json& attributes, const std::string& semantic) 
 }
 
 // KHR_draco_mesh_compression: the primitive's data is one Draco mesh in a
-// buffer view, its attributes named by unique id in the extension.
+// buffer view, its attributes named by unique id in the extension. The ids
+// are read here; the decoding process only looks them up.
 static VertexArrays read_draco_primitive(Document& doc, const json& extension, const std::string& where) {
     const BufferView view = buffer_view(doc, get_uint(doc, extension, "bufferView", where), where);
     const json* ids = member(extension, "attributes");
     if (!ids || !ids->is_object()) fail(doc.options, "\"attributes\" must be an object", where);
-    draco::DecoderBuffer buffer;
-    buffer.Init(view.bytes.data(), view.bytes.size());
-    draco::Decoder decoder;
-    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-    if (!decoded.ok()) fail(doc.options, "Draco: " + decoded.status().error_msg_string(), where);
-    const draco::Mesh& mesh = *decoded.value();
-    auto attribute = [&](const char* semantic) -> const draco::PointAttribute* {
-        if (!member(*ids, semantic)) return nullptr;
-        const uint64_t id = get_uint(doc, *ids, semantic, where + "/attributes");
-        const draco::PointAttribute* found = id <= UINT32_MAX ? mesh.GetAttributeByUniqueId(uint32_t(id)) : nullptr;
-        if (!found) fail(doc.options, fmt::format("the Draco data has no attribute {} for {}", id, semantic), where);
-        return found;
+    auto id_of = [&](const std::string& semantic) -> std::optional<uint64_t> {
+        if (!member(*ids, semantic.c_str())) return std::nullopt;
+        return get_uint(doc, *ids, semantic.c_str(), where + "/attributes");
     };
-    DracoAttributes attributes{attribute("POSITION"), attribute("TEXCOORD_0"), attribute("NORMAL"),
-                               attribute("TANGENT"), {}};
-    for (size_t n = 1; n < primitive_uv_sets(*ids); ++n) attributes.extra_uvs.push_back(attribute(texcoord_name(n).c_str()));
-    return vertex_arrays_from_draco(mesh, attributes, doc.options, where);
+    std::vector<std::string> semantics{"POSITION", "TEXCOORD_0", "NORMAL", "TANGENT"};
+    for (size_t n = 1; n < primitive_uv_sets(*ids); ++n) semantics.push_back(texcoord_name(n));
+    std::vector<std::optional<uint64_t>> wanted;
+    for (const std::string& semantic : semantics) wanted.push_back(id_of(semantic));
+    const MeshReadOptions& options = doc.options;
+    auto select = [&](const draco::Mesh& mesh, std::vector<std::string>&) {
+        std::vector<const draco::PointAttribute*> found;
+        for (size_t k = 0; k < semantics.size(); ++k) {
+            const std::optional<uint64_t> id = wanted[k];
+            found.push_back(id && *id <= UINT32_MAX ? mesh.GetAttributeByUniqueId(uint32_t(*id)) : nullptr);
+            if (id && !found.back())
+                fail(options, fmt::format("the Draco data has no attribute {} for {}", *id, semantics[k]), where);
+        }
+        return DracoAttributes{found[0], found[1], found[2], found[3], {found.begin() + 4, found.end()}};
+    };
+    return decode_draco(view.bytes, select, options, where, draco_budget_for(view.bytes.size())).arrays;
 }
 
 static VertexArrays read_accessor_primitive(Document& doc, const json& attributes, const json& primitive,

@@ -281,8 +281,9 @@ TEST(DrcTest, PointCloudIsInvalidInput) {
 }
 
 // Every prefix and a sweep of single-byte corruptions: a valid mesh or
-// InvalidInput, never a crash or another exception. (Some corruptions of
-// attribute data make libdraco itself take seconds; the sweep stays short.)
+// InvalidInput, never a crash or another exception. (Corruptions of
+// attribute data that make libdraco take seconds are stopped by the decode
+// budget, test_draco_decode.cpp, at 0.5 s of CPU time each.)
 TEST(DrcTest, TruncatedAndCorruptedFilesNeverCrash) {
     for (bool preserve_order : {false, true}) {
         MeshWriteOptions options;

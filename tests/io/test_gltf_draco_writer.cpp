@@ -12,6 +12,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 
 namespace meshtex {
 namespace {
@@ -73,6 +75,54 @@ TEST(GltfDracoWriterTest, RoundTripWithinTheQuantisationBounds) {
             }
             EXPECT_EQ(bytes, write_mesh(mesh, format, options, diag));  // deterministic
         }
+}
+
+// A Draco GLB of ours with its one Draco buffer view replaced by `draco`.
+std::string glb_with_draco_data(const std::string& glb, std::string draco) {
+    uint32_t json_length;
+    std::memcpy(&json_length, glb.data() + 12, 4);
+    json doc = json::parse(glb.substr(20, json_length));
+    EXPECT_EQ(doc["bufferViews"].size(), 1u);
+    doc["bufferViews"][0]["byteOffset"] = 0;
+    doc["bufferViews"][0]["byteLength"] = draco.size();
+    draco.resize((draco.size() + 3) / 4 * 4, '\0');
+    doc["buffers"][0]["byteLength"] = draco.size();
+    std::string text = doc.dump();
+    text.resize((text.size() + 3) / 4 * 4, ' ');
+    const uint32_t header[5] = {0x46546C67, 2, uint32_t(12 + 8 + text.size() + 8 + draco.size()),
+                                uint32_t(text.size()), 0x4E4F534A};
+    const uint32_t bin_header[2] = {uint32_t(draco.size()), 0x004E4942};
+    return std::string(reinterpret_cast<const char*>(header), sizeof header) + text +
+           std::string(reinterpret_cast<const char*>(bin_header), sizeof bin_header) + draco;
+}
+
+// The Draco data of a primitive goes through the same header check and
+// decode budget as a .drc file (lib/io/draco_decode.h), located at the
+// primitive's extension. The damaged data is issue 21's (see
+// test_draco_decode.cpp): box.obj's UV orientation count set to 2^31 - 1.
+TEST(GltfDracoWriterTest, DamagedDracoDataIsRefusedWithinTheBudget) {
+    Diagnostics diag;
+    const std::string glb = write_mesh(testing::seamed_triangle_cube(), MeshFormat::Glb, draco_options(), diag);
+    const std::string where = "/meshes/0/primitives/0/extensions/KHR_draco_mesh_compression";
+    std::string drc = testing::write_bytes(testing::seamed_triangle_cube(), MeshFormat::Drc);
+    drc[8] = 5;
+    testing::expect_read_error(glb_with_draco_data(glb, drc), MeshFormat::Glb, "Draco: unknown mesh encoding method 5",
+                               where);
+
+    std::ifstream in(std::string(MESHTEX_SHARED_DATA) + "/meshes/box.obj", std::ios::binary);
+    if (!in) GTEST_SKIP() << MESHTEX_SHARED_DATA "/meshes/box.obj does not exist";
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string box = testing::write_bytes(testing::read_bytes(text.str(), MeshFormat::Obj), MeshFormat::Drc);
+    int32_t count;
+    std::memcpy(&count, box.data() + 297, 4);
+    ASSERT_EQ(count, 42) << "box.drc's layout changed: find the UV orientation count again";
+    const int32_t huge = INT32_MAX;
+    std::memcpy(box.data() + 297, &huge, 4);
+    testing::expect_read_error(glb_with_draco_data(glb, box), MeshFormat::Glb,
+                               "Draco: decoding exceeded its budget of 0.5 s of CPU time for Draco data of " +
+                                   std::to_string(box.size()) + " bytes: the file is damaged",
+                               where);
 }
 
 }  // namespace
