@@ -137,11 +137,17 @@ void Program::print_line(const std::string& line) {
     std::fflush(stderr);
 }
 
+// With the children waited for: Draco data is decoded in a child process
+// (io/draco_decode.cpp), whose CPU time is the read stage's.
 static double process_cpu_seconds() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
     auto seconds = [](const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) * 1e-6; };
-    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+    double total = 0;
+    for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+        rusage usage{};
+        getrusage(who, &usage);
+        total += seconds(usage.ru_utime) + seconds(usage.ru_stime);
+    }
+    return total;
 }
 
 Stage::Stage(Program& program, std::string name)
