@@ -187,7 +187,7 @@ public:
     DecoderProcess(pid_t pid, int fd, double cpu_seconds)
         : pid_(pid), fd_(fd), cpu_budget_(cpu_seconds),
           wall_deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                            std::chrono::duration<double>(kWallFactor * cpu_seconds + kWallReserve))) {
+                                            std::chrono::duration<double>(wall_limit_seconds()))) {
         if (::clock_getcpuclockid(pid, &cpu_clock_) != 0) cpu_clock_ = -1;
     }
     DecoderProcess(const DecoderProcess&) = delete;
@@ -201,6 +201,9 @@ public:
     }
 
     bool over_budget() const { return over_budget_; }
+    // Whether the budget ran out on the wall clock (the child got too little CPU).
+    bool over_wall_limit() const { return over_wall_limit_; }
+    double wall_limit_seconds() const { return kWallFactor * cpu_budget_ + kWallReserve; }
 
     // Reads exactly `size` bytes; false at the end of the child's output or
     // once it is over its budget (over_budget()).
@@ -255,7 +258,8 @@ private:
 
     bool wait_readable() {
         for (;;) {
-            if (cpu_seconds() >= cpu_budget_ || Clock::now() >= wall_deadline_) return !(over_budget_ = true);
+            over_wall_limit_ = Clock::now() >= wall_deadline_;
+            if (over_wall_limit_ || cpu_seconds() >= cpu_budget_) return !(over_budget_ = true);
             pollfd ready{fd_, POLLIN, 0};
             const int n = ::poll(&ready, 1, kPollMilliseconds);
             if (n > 0) return true;
@@ -268,7 +272,7 @@ private:
     double cpu_budget_;
     Clock::time_point wall_deadline_;
     clockid_t cpu_clock_ = -1;
-    bool over_budget_ = false;
+    bool over_budget_ = false, over_wall_limit_ = false;
 };
 
 static bool read_arrays(DecoderProcess& child, DecodedDraco& out) {
@@ -292,11 +296,17 @@ static std::string data_noun(const std::string& where, size_t bytes) {
     return where.empty() ? fmt::format("a file of {} bytes", bytes) : fmt::format("Draco data of {} bytes", bytes);
 }
 
-[[noreturn]] static void fail_over_time(const MeshReadOptions& options, const std::string& where,
-                                        const DracoBudget& budget, size_t bytes) {
+[[noreturn]] static void fail_over_budget(const DecoderProcess& child, const MeshReadOptions& options,
+                                          const std::string& where, const DracoBudget& budget, size_t bytes) {
+    if (child.over_wall_limit())
+        fail(options,
+             fmt::format("Draco: decoding exceeded its wall-clock limit of {:.1f} s for {}: the decoder got too little "
+                         "CPU time (stopped, or the machine overloaded)",
+                         child.wall_limit_seconds(), data_noun(where, bytes)),
+             where);
     fail(options,
-         fmt::format("Draco: decoding exceeded its budget of {:.1f} s of CPU time for {}: the file is damaged", budget.seconds,
-                     data_noun(where, bytes)),
+         fmt::format("Draco: decoding exceeded its budget of {:.1f} s of CPU time for {}: the file is damaged",
+                     budget.seconds, data_noun(where, bytes)),
          where);
 }
 
@@ -311,9 +321,10 @@ static std::string data_noun(const std::string& where, size_t bytes) {
                 where);
 }
 
-DecodedDraco decode_draco(std::string_view bytes, const DracoSelector& select, const MeshReadOptions& options,
-                          const std::string& where, const DracoBudget& budget) {
-    check_draco_header(bytes, options, where);
+// Forks the child that decodes; returns its pid and the read end of its pipe.
+static std::pair<pid_t, int> start_decoder(std::string_view bytes, const DracoSelector& select,
+                                           const MeshReadOptions& options, const std::string& where,
+                                           uint64_t memory) {
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0)
         throw Error(ExitStatus::Internal, options.name,
@@ -322,7 +333,7 @@ DecodedDraco decode_draco(std::string_view bytes, const DracoSelector& select, c
     const pid_t pid = ::fork();
     if (pid == 0) {
         ::close(fds[0]);
-        run_child(fds[1], bytes, select, options, where, budget.memory_bytes);
+        run_child(fds[1], bytes, select, options, where, memory);
     }
     const int fork_errno = errno;
     ::close(fds[1]);
@@ -331,25 +342,36 @@ DecodedDraco decode_draco(std::string_view bytes, const DracoSelector& select, c
         throw Error(ExitStatus::Internal, options.name,
                     fmt::format("cannot start a process to decode Draco data: {}", std::strerror(fork_errno)), where);
     }
-    DecoderProcess child(pid, fds[0], budget.seconds);
+    return {pid, fds[0]};
+}
+
+// Reads the child's reply into `out`; throws the Error it reports. False
+// when the reply is incomplete (over budget, or the child died).
+static bool read_reply(DecoderProcess& child, DecodedDraco& out, const MeshReadOptions& options,
+                       const std::string& where, const DracoBudget& budget, size_t bytes) {
     char tag = 0;
-    DecodedDraco result;
-    bool complete = child.read(&tag, 1);
-    if (complete && tag == kError) {
-        int32_t status = 0;
-        std::string what, at;
-        if (child.read(&status, sizeof status) && child.read_string(what) && child.read_string(at))
-            throw Error(ExitStatus(status), options.name, what, at);
-        complete = false;
-    } else if (complete && tag == kOutOfMemory) {
+    if (!child.read(&tag, 1)) return false;
+    if (tag == kArrays) return read_arrays(child, out);
+    if (tag == kOutOfMemory)
         fail(options,
              fmt::format("Draco: decoding exceeded its memory budget of {} MiB for {}: the file is damaged",
-                         budget.memory_bytes >> 20, data_noun(where, bytes.size())),
+                         budget.memory_bytes >> 20, data_noun(where, bytes)),
              where);
-    } else if (complete) {
-        complete = tag == kArrays && read_arrays(child, result);
-    }
-    if (child.over_budget()) fail_over_time(options, where, budget, bytes.size());
+    int32_t status = 0;
+    std::string what, at;
+    if (tag != kError || !child.read(&status, sizeof status) || !child.read_string(what) || !child.read_string(at))
+        return false;
+    throw Error(ExitStatus(status), options.name, what, at);
+}
+
+DecodedDraco decode_draco(std::string_view bytes, const DracoSelector& select, const MeshReadOptions& options,
+                          const std::string& where, const DracoBudget& budget) {
+    check_draco_header(bytes, options, where);
+    const auto [pid, fd] = start_decoder(bytes, select, options, where, budget.memory_bytes);
+    DecoderProcess child(pid, fd, budget.seconds);
+    DecodedDraco result;
+    const bool complete = read_reply(child, result, options, where, budget, bytes.size());
+    if (child.over_budget()) fail_over_budget(child, options, where, budget, bytes.size());
     const int status = child.wait();
     if (!complete || !WIFEXITED(status) || WEXITSTATUS(status) != 0) fail_without_reply(options, where, status);
     return result;
