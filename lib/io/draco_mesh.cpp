@@ -6,117 +6,213 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <memory>
 
 namespace meshtex::io {
 
 static constexpr uint32_t kNone = UINT32_MAX;
 
+// Vertices per task of first_corners: a fixed split, so the tasks do not
+// depend on the thread count (nor does the result, on the split). Every
+// task reads all corners, so tasks are few: a million-triangle mesh has 4.
+static constexpr size_t kVerticesPerTask = size_t(1) << 17;
+// Corners per chunk of the parallel loops over corners and points.
+static constexpr size_t kCornerGrain = size_t(1) << 16;
+
+// Whether corners a and b, at one vertex, carry the same value of every channel.
+static bool same_point(const std::vector<const Channel*>& channels, size_t a, size_t b) {
+    for (const Channel* channel : channels)
+        if (channel->present() && channel->indices[a] != channel->indices[b]) return false;
+    return true;
+}
+
+// For every corner, the first corner of its point (itself when it is the
+// first). The points of each vertex are chained: most vertices have one (no
+// seam), so a corner finds its point in a comparison or two, without
+// hashing. Each task owns a range of vertices and runs over all corners in
+// order, taking those at its vertices; the first corner of a point is the
+// same whichever task finds it.
+//
+// Both arrays are left unwritten until the tasks write them (`next` only at
+// first corners, the only ones it is read at), so no thread zeroes them first.
+static std::unique_ptr<uint32_t[]> first_corners(const Mesh& mesh, const std::vector<const Channel*>& channels) {
+    const size_t corners = mesh.corner_count(), vertices = mesh.vertex_count();
+    auto first = std::make_unique_for_overwrite<uint32_t[]>(corners);
+    auto next = std::make_unique_for_overwrite<uint32_t[]>(corners);   // a vertex's chain of points, by first corner
+    parallel_for((vertices + kVerticesPerTask - 1) / kVerticesPerTask, 1, [&](size_t begin, size_t end) {
+        for (size_t task = begin; task < end; ++task) {
+            const size_t lo = task * kVerticesPerTask, n = std::min(vertices, lo + kVerticesPerTask) - lo;
+            std::vector<uint32_t> head(n, kNone);
+            for (size_t c = 0; c < corners; ++c) {
+                const size_t v = mesh.face_vertices[c] - lo;   // wraps below lo: skipped too
+                if (v >= n) continue;
+                uint32_t p = head[v];
+                while (p != kNone && !same_point(channels, p, c)) p = next[p];
+                if (p == kNone) {
+                    p = uint32_t(c);
+                    next[c] = head[v];
+                    head[v] = p;
+                }
+                first[c] = p;
+            }
+        }
+    });
+    return first;
+}
+
 CornerPoints find_corner_points(const Mesh& mesh) {
     const std::vector<const Channel*> channels = corner_channels(mesh);
+    const std::unique_ptr<uint32_t[]> first = first_corners(mesh, channels);
+    const size_t corners = mesh.corner_count(), chunks = (corners + kCornerGrain - 1) / kCornerGrain;
+    // Points are numbered in order of first use: a point's number counts
+    // the first corners before its own, summed per chunk, then in order.
+    std::vector<uint32_t> numbered_before(chunks + 1, 0);
+    parallel_for(chunks, 1, [&](size_t begin, size_t end) {
+        for (size_t k = begin; k < end; ++k)
+            for (size_t c = k * kCornerGrain; c < std::min(corners, (k + 1) * kCornerGrain); ++c)
+                numbered_before[k + 1] += first[c] == c;
+    });
+    for (size_t k = 0; k < chunks; ++k) numbered_before[k + 1] += numbered_before[k];
     CornerPoints result;
     result.width = 1 + channels.size();
-    result.point_of_corner.resize(mesh.corner_count());
-    result.tuples.reserve((mesh.vertex_count() + mesh.vertex_count() / 4) * result.width);
-    // The points of each vertex are chained: most vertices have one (no
-    // seam), so a corner finds its point in a comparison or two, without
-    // hashing, and points are numbered in order of first use.
-    std::vector<uint32_t> first_point(mesh.vertex_count(), kNone), next_point;
-    next_point.reserve(result.tuples.capacity() / result.width);
-    std::vector<uint32_t> tuple(result.width);
-    for (size_t c = 0; c < mesh.corner_count(); ++c) {
-        const uint32_t v = mesh.face_vertices[c];
-        tuple[0] = v;
-        for (size_t k = 0; k < channels.size(); ++k) tuple[k + 1] = channels[k]->present() ? channels[k]->indices[c] : 0;
-        uint32_t p = first_point[v];
-        while (p != kNone && !std::equal(tuple.begin(), tuple.end(), result.tuples.begin() + p * result.width))
-            p = next_point[p];
-        if (p == kNone) {
-            p = uint32_t(result.point_count());
-            result.tuples.insert(result.tuples.end(), tuple.begin(), tuple.end());
-            next_point.push_back(first_point[v]);
-            first_point[v] = p;
+    result.point_of_corner.resize(corners);
+    result.tuples.resize(size_t(numbered_before[chunks]) * result.width);
+    parallel_for(chunks, 1, [&](size_t begin, size_t end) {
+        for (size_t k = begin; k < end; ++k) {
+            uint32_t p = numbered_before[k];
+            for (size_t c = k * kCornerGrain; c < std::min(corners, (k + 1) * kCornerGrain); ++c) {
+                if (first[c] != c) continue;
+                uint32_t* tuple = &result.tuples[size_t(p) * result.width];
+                tuple[0] = mesh.face_vertices[c];
+                for (size_t i = 0; i < channels.size(); ++i)
+                    tuple[i + 1] = channels[i]->present() ? channels[i]->indices[c] : 0;
+                result.point_of_corner[c] = p++;
+            }
         }
-        result.point_of_corner[c] = p;
-    }
+    });
+    // Every other corner takes its point from the first corner, numbered above.
+    parallel_for(corners, kCornerGrain, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c)
+            if (first[c] != c) result.point_of_corner[c] = result.point_of_corner[first[c]];
+    });
     return result;
 }
 
-// Appends the `slot` value of every point's tuple from `channel`.
+// The `slot` value of every point's tuple from `channel`, in point order.
 static void gather_channel(const Channel& channel, const CornerPoints& points, size_t slot, std::vector<double>& out) {
     if (!channel.present()) return;
-    out.reserve(points.point_count() * channel.dimension);
-    for (size_t p = 0; p < points.point_count(); ++p) {
-        const double* v = channel.value(points.index(p, slot));
-        out.insert(out.end(), v, v + channel.dimension);
-    }
+    const size_t dim = size_t(channel.dimension);
+    out.resize(points.point_count() * dim);
+    parallel_for(points.point_count(), kCornerGrain, [&](size_t begin, size_t end) {
+        for (size_t p = begin; p < end; ++p) std::copy_n(channel.value(points.index(p, slot)), dim, &out[p * dim]);
+    });
 }
 
 VertexArrays split_vertices(const Mesh& mesh) {
-    CornerPoints points = find_corner_points(mesh);
+    const CornerPoints points = find_corner_points(mesh);
     VertexArrays out;
-    out.positions.reserve(points.point_count() * 3);
-    for (size_t p = 0; p < points.point_count(); ++p) {
-        const Vec3& position = mesh.positions[points.index(p, 0)];
-        out.positions.insert(out.positions.end(), {position.x, position.y, position.z});
-    }
+    out.positions.resize(points.point_count() * 3);
+    parallel_for(points.point_count(), kCornerGrain, [&](size_t begin, size_t end) {
+        for (size_t p = begin; p < end; ++p) {
+            const Vec3& position = mesh.positions[points.index(p, 0)];
+            double* out_position = &out.positions[3 * p];
+            out_position[0] = position.x, out_position[1] = position.y, out_position[2] = position.z;
+        }
+    });
     gather_channel(mesh.uv, points, 1, out.uvs);
     gather_channel(mesh.normal, points, 2, out.normals);
     gather_channel(mesh.tangent, points, 3, out.tangents);
     out.extra_uvs.resize(mesh.extra_uvs.size());
     for (size_t n = 0; n < mesh.extra_uvs.size(); ++n) gather_channel(mesh.extra_uvs[n], points, 4 + n, out.extra_uvs[n]);
-    out.triangles = std::move(points.point_of_corner);
+    out.triangles.assign(points.point_of_corner.begin(), points.point_of_corner.end());
     return out;
 }
 
+// Marks from many threads store the same value: relaxed atomic stores.
 size_t count_isolated_vertices(const Mesh& mesh) {
-    std::vector<bool> used(mesh.vertex_count(), false);
-    for (uint32_t v : mesh.face_vertices) used[v] = true;
-    return size_t(std::count(used.begin(), used.end(), false));
+    std::vector<uint8_t> used(mesh.vertex_count(), 0);
+    parallel_for(mesh.corner_count(), kCornerGrain, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c)
+            std::atomic_ref<uint8_t>(used[mesh.face_vertices[c]]).store(1, std::memory_order_relaxed);
+    });
+    return size_t(std::count(used.begin(), used.end(), uint8_t(0)));
+}
+
+// The referenced vertices in order of first use by the corners, and each
+// vertex's place in that order (kNone if no corner uses it).
+struct FirstUse {
+    std::vector<uint32_t> order;
+    std::vector<uint32_t> rank;
+};
+
+static FirstUse first_use(const std::vector<uint32_t>& corners, size_t vertex_count) {
+    FirstUse use;
+    use.rank.assign(vertex_count, kNone);
+    for (uint32_t v : corners)
+        if (use.rank[v] == kNone) {
+            use.rank[v] = uint32_t(use.order.size());
+            use.order.push_back(v);
+        }
+    return use;
 }
 
 // Numbers the bit-identical values of a per-vertex array in order of first
-// use by the corners; fills `values` and one index per corner.
-static void weld_channel(const std::vector<double>& per_vertex, int dim, const std::vector<uint32_t>& corners,
-                         std::vector<double>& values, std::vector<uint32_t>& indices) {
+// use by the corners; fills `values` and one index per corner. The hashing
+// runs over the vertices in `use` order (one thread: it decides the
+// numbering), the corners' indices in parallel.
+static void weld_channel(const std::vector<double>& per_vertex, int dim, const FirstUse& use,
+                         const std::vector<uint32_t>& corners, std::vector<double>& values,
+                         std::vector<uint32_t>& indices) {
     using Key = std::array<uint64_t, 4>;
-    FlatIndex<uint64_t, 4> value_of_key(per_vertex.size() / dim);
-    std::vector<uint32_t> value_of_vertex(per_vertex.size() / dim, kNone);
-    indices.resize(corners.size());
-    for (size_t c = 0; c < corners.size(); ++c) {
-        uint32_t& value = value_of_vertex[corners[c]];
-        if (value == kNone) {
-            Key key{};
-            const double* v = per_vertex.data() + size_t(corners[c]) * dim;
-            std::memcpy(key.data(), v, sizeof(double) * dim);
-            auto [index, added] = value_of_key.insert(key);
-            if (added) values.insert(values.end(), v, v + dim);
-            value = index;
-        }
-        indices[c] = value;
+    FlatIndex<uint64_t, 4> value_of_key(use.order.size());
+    std::vector<uint32_t> value_of_rank(use.order.size());
+    for (size_t r = 0; r < use.order.size(); ++r) {
+        Key key{};
+        const double* v = per_vertex.data() + size_t(use.order[r]) * dim;
+        std::memcpy(key.data(), v, sizeof(double) * dim);
+        auto [index, added] = value_of_key.insert(key);
+        if (added) values.insert(values.end(), v, v + dim);
+        value_of_rank[r] = index;
     }
+    indices.resize(corners.size());
+    parallel_for(corners.size(), size_t(1) << 16, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c) indices[c] = value_of_rank[use.rank[corners[c]]];
+    });
 }
 
 Mesh weld_vertices(const VertexArrays& arrays) {
     Mesh mesh;
+    const FirstUse use = first_use(arrays.triangles, arrays.vertex_count());
+    // The channels weld independently: one task each, at the same time.
+    struct Weld {
+        const std::vector<double>* per_vertex;
+        int dim;
+        std::vector<double>* values;
+        std::vector<uint32_t>* indices;
+    };
     std::vector<double> positions;
-    weld_channel(arrays.positions, 3, arrays.triangles, positions, mesh.face_vertices);
+    std::vector<Weld> welds{{&arrays.positions, 3, &positions, &mesh.face_vertices}};
+    if (!arrays.uvs.empty()) welds.push_back({&arrays.uvs, 2, &mesh.uv.values, &mesh.uv.indices});
+    if (!arrays.normals.empty()) welds.push_back({&arrays.normals, 3, &mesh.normal.values, &mesh.normal.indices});
+    if (!arrays.tangents.empty()) welds.push_back({&arrays.tangents, 4, &mesh.tangent.values, &mesh.tangent.indices});
+    if (!arrays.uvs.empty()) {
+        mesh.extra_uvs.assign(arrays.extra_uvs.size(), Channel{2, {}, {}});
+        for (size_t n = 0; n < arrays.extra_uvs.size(); ++n)
+            welds.push_back({&arrays.extra_uvs[n], 2, &mesh.extra_uvs[n].values, &mesh.extra_uvs[n].indices});
+    }
+    parallel_for(welds.size(), 1, [&](size_t begin, size_t end) {
+        for (size_t k = begin; k < end; ++k)
+            weld_channel(*welds[k].per_vertex, welds[k].dim, use, arrays.triangles, *welds[k].values,
+                         *welds[k].indices);
+    });
     mesh.positions.resize(positions.size() / 3);
     for (size_t i = 0; i < mesh.positions.size(); ++i)
         mesh.positions[i] = {positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]};
     size_t faces = arrays.triangles.size() / 3;
     mesh.face_offsets.resize(faces + 1);
     for (size_t f = 0; f <= faces; ++f) mesh.face_offsets[f] = uint32_t(3 * f);
-    if (!arrays.uvs.empty()) weld_channel(arrays.uvs, 2, arrays.triangles, mesh.uv.values, mesh.uv.indices);
-    if (!arrays.normals.empty())
-        weld_channel(arrays.normals, 3, arrays.triangles, mesh.normal.values, mesh.normal.indices);
-    if (!arrays.tangents.empty())
-        weld_channel(arrays.tangents, 4, arrays.triangles, mesh.tangent.values, mesh.tangent.indices);
-    if (!arrays.uvs.empty())
-        for (const std::vector<double>& set : arrays.extra_uvs) {
-            Channel& channel = mesh.extra_uvs.emplace_back(Channel{2, {}, {}});
-            weld_channel(set, 2, arrays.triangles, channel.values, channel.indices);
-        }
     return mesh;
 }
 

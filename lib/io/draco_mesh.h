@@ -38,10 +38,13 @@ struct VertexArrays {
 // tuples of a mesh's corners, numbered in order of first use: what glTF
 // calls vertices and Draco points. A channel the mesh lacks has index 0 in
 // every tuple. Slot 0 is the position, then corner_channels' order.
+// Both arrays are written in parallel by find_corner_points, their pages
+// first touched there: the allocator leaves new elements unwritten.
 struct CornerPoints {
-    std::vector<uint32_t> point_of_corner;  // one per corner
+    using Indices = std::vector<uint32_t, detail::UninitializedAllocator<uint32_t>>;
+    Indices point_of_corner;                // one per corner
     size_t width = 4;                       // slots per tuple: 4 + extra UV sets
-    std::vector<uint32_t> tuples;           // `width` per point
+    Indices tuples;                         // `width` per point
 
     size_t point_count() const { return tuples.size() / width; }
     uint32_t index(size_t point, size_t slot) const { return tuples[point * width + slot]; }

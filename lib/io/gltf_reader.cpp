@@ -732,6 +732,11 @@ static VertexArrays merge(std::vector<VertexArrays>& parts, Diagnostics& diag) {
     const bool normals = all_have(&VertexArrays::normals, "NORMAL");
     const bool tangents = all_have(&VertexArrays::tangents, "TANGENT");
     const size_t extra_sets = shared_extra_uv_sets(parts, uvs, diag);
+    if (parts.size() == 1) {   // most files: every channel it has survives, moved rather than copied
+        merged = std::move(parts.front());
+        merged.extra_uvs.resize(extra_sets);
+        return merged;
+    }
     merged.extra_uvs.resize(extra_sets);
     for (VertexArrays& part : parts) {
         const uint32_t base = uint32_t(merged.vertex_count());

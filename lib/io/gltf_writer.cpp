@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <span>
 
 namespace meshtex::io {
 
@@ -37,46 +38,101 @@ struct Gltf {
 
 }  // namespace
 
-// Appends `bytes` as a new buffer view, 4-byte aligned (spec 3.6.2.4);
-// returns its index.
-static size_t add_buffer_view(Gltf& gltf, const void* bytes, size_t size, int target) {
+// Elements per chunk of the parallel loops that fill the buffer.
+constexpr size_t kGrain = size_t(1) << 16;
+
+// Appends a new buffer view of `size` bytes, 4-byte aligned (spec 3.6.2.4),
+// whose bytes fill(destination) writes in place; returns its index.
+template <class Fill>
+static size_t add_buffer_view(Gltf& gltf, size_t size, int target, Fill fill) {
     const size_t offset = gltf.bin.size();
-    gltf.bin.append(static_cast<const char*>(bytes), size);
-    gltf.bin.resize((gltf.bin.size() + 3) / 4 * 4, '\0');
+    gltf.bin.resize((offset + size + 3) / 4 * 4, '\0');
+    fill(gltf.bin.data() + offset);
     ordered_json view = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}};
     if (target) view["target"] = target;   // 0: not vertex data (an image)
     gltf.buffer_views.push_back(std::move(view));
     return gltf.buffer_views.size() - 1;
 }
 
-// write_mesh_files refused values beyond float32's range before any writer.
-static std::vector<float> to_float32(const std::vector<double>& values) {
-    std::vector<float> out(values.size());
-    for (size_t i = 0; i < values.size(); ++i) {
-        out[i] = float(values[i]);
-        assert(std::isfinite(out[i]));
-    }
-    return out;
+// A buffer view of `count` elements of type T, element i being convert(i),
+// converted in parallel.
+template <class T, class Convert>
+static size_t add_converted_view(Gltf& gltf, size_t count, int target, Convert convert) {
+    return add_buffer_view(gltf, count * sizeof(T), target, [&](char* out) {
+        parallel_for(count, kGrain, [&](size_t begin, size_t end) {
+            for (size_t i = begin; i < end; ++i) {
+                const T value = convert(i);
+                std::memcpy(out + i * sizeof(T), &value, sizeof(T));
+            }
+        });
+    });
 }
 
-// A FLOAT vertex attribute accessor; POSITION carries min and max, which
+// A buffer view holding a copy of `bytes`.
+static size_t add_buffer_view(Gltf& gltf, const void* bytes, size_t size, int target) {
+    return add_buffer_view(gltf, size, target, [&](char* out) { std::memcpy(out, bytes, size); });
+}
+
+// Per component, the least and greatest float32 value of an attribute
+// (get as in add_attribute). Reduced over fixed chunks in order, so of
+// equal values (0 and -0) the first one wins, as in a single pass.
+struct Bounds {
+    std::vector<double> min, max;
+};
+
+template <class Get>
+static Bounds float32_bounds(size_t vertices, int components, const Get& get) {
+    const size_t n = size_t(components);
+    const Bounds none{std::vector<double>(n, HUGE_VAL), std::vector<double>(n, -HUGE_VAL)};
+    return parallel_reduce(
+        vertices, kGrain, none,
+        [&](size_t begin, size_t end) {
+            Bounds b = none;
+            double v[4] = {};
+            for (size_t i = begin; i < end; ++i) {
+                get(i, v);
+                for (size_t k = 0; k < n; ++k) {
+                    const double value = float(v[k]);
+                    b.min[k] = std::min(b.min[k], value), b.max[k] = std::max(b.max[k], value);
+                }
+            }
+            return b;
+        },
+        [n](Bounds a, const Bounds& b) {
+            for (size_t k = 0; k < n; ++k)
+                a.min[k] = std::min(a.min[k], b.min[k]), a.max[k] = std::max(a.max[k], b.max[k]);
+            return a;
+        });
+}
+
+// A FLOAT vertex attribute accessor: get(vertex, out) writes the
+// `components` values of each of `vertices` vertices, in double, to out[0..3];
+// converted into the buffer in parallel. POSITION carries min and max, which
 // the spec requires (3.7.2.1). Returns the accessor index.
-static size_t add_attribute(Gltf& gltf, const std::vector<double>& values, int components, bool bounds) {
-    const std::vector<float> data = to_float32(values);
-    const size_t count = data.size() / components;
+template <class Get>
+static size_t add_attribute(Gltf& gltf, size_t vertices, int components, bool bounds, const Get& get) {
     static const char* types[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
-    ordered_json accessor = {{"bufferView", add_buffer_view(gltf, data.data(), data.size() * 4, kArrayBuffer)},
-                             {"componentType", kFloat},
-                             {"count", count},
-                             {"type", types[components]}};
+    const size_t n = size_t(components);
+    const size_t view = add_buffer_view(gltf, vertices * n * 4, kArrayBuffer, [&](char* out) {
+        parallel_for(vertices, kGrain, [&](size_t begin, size_t end) {
+            double v[4] = {};
+            for (size_t i = begin; i < end; ++i) {
+                get(i, v);
+                for (size_t k = 0; k < n; ++k) {
+                    // write_mesh_files refused values beyond float32's range before any writer.
+                    const float value = float(v[k]);
+                    assert(std::isfinite(value));
+                    std::memcpy(out + (i * n + k) * 4, &value, 4);
+                }
+            }
+        });
+    });
+    ordered_json accessor = {
+        {"bufferView", view}, {"componentType", kFloat}, {"count", vertices}, {"type", types[components]}};
     if (bounds) {
-        std::vector<double> min(components, HUGE_VAL), max(components, -HUGE_VAL);
-        for (size_t i = 0; i < data.size(); ++i) {
-            min[i % components] = std::min(min[i % components], double(data[i]));
-            max[i % components] = std::max(max[i % components], double(data[i]));
-        }
-        accessor["min"] = min;
-        accessor["max"] = max;
+        Bounds b = float32_bounds(vertices, components, get);
+        accessor["min"] = b.min;
+        accessor["max"] = b.max;
     }
     gltf.accessors.push_back(std::move(accessor));
     return gltf.accessors.size() - 1;
@@ -84,15 +140,16 @@ static size_t add_attribute(Gltf& gltf, const std::vector<double>& values, int c
 
 // UNSIGNED_SHORT when every index fits below 65535, which the spec reserves
 // (3.7.2.1: the maximum value of the component type must not be used).
-static size_t add_indices(Gltf& gltf, const std::vector<uint32_t>& indices, size_t vertex_count) {
+static size_t add_indices(Gltf& gltf, std::span<const uint32_t> indices, size_t vertex_count) {
     size_t view;
     int type;
     if (vertex_count <= 65535) {
-        std::vector<uint16_t> shorts(indices.begin(), indices.end());
-        view = add_buffer_view(gltf, shorts.data(), shorts.size() * 2, kElementArrayBuffer);
+        view = add_converted_view<uint16_t>(gltf, indices.size(), kElementArrayBuffer,
+                                            [&](size_t i) { return uint16_t(indices[i]); });
         type = kUnsignedShort;
     } else {
-        view = add_buffer_view(gltf, indices.data(), indices.size() * 4, kElementArrayBuffer);
+        view = add_converted_view<uint32_t>(gltf, indices.size(), kElementArrayBuffer,
+                                            [&](size_t i) { return indices[i]; });
         type = kUnsignedInt;
     }
     gltf.accessors.push_back(
@@ -101,46 +158,172 @@ static size_t add_indices(Gltf& gltf, const std::vector<uint32_t>& indices, size
 }
 
 // glTF requires unit normals and tangents, tangent w = +-1 (spec 3.7.2.1).
-// Vectors off by more than the validator's tolerance are normalised (zero
-// vectors cannot be and stay); returns how many values changed.
+// A vector (3 values, or 4 with w) off by more than the validator's
+// tolerance is normalised (a zero vector cannot be and stays); returns
+// whether it changed.
+static bool make_unit(double* v, int stride) {
+    const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    bool fix = n > 0 && std::abs(n - 1) > 5e-4;
+    if (fix)
+        for (int k = 0; k < 3; ++k) v[k] /= n;
+    if (stride == 4 && v[3] != 1 && v[3] != -1) {
+        v[3] = v[3] < 0 ? -1 : 1;
+        fix = true;
+    }
+    return fix;
+}
+
+// make_unit on every vector of `values`; returns how many changed.
 static size_t make_unit(std::vector<double>& values, int stride) {
     size_t changed = 0;
-    for (size_t i = 0; i < values.size(); i += stride) {
-        double* v = &values[i];
-        const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-        bool fix = n > 0 && std::abs(n - 1) > 5e-4;
-        if (fix)
-            for (int k = 0; k < 3; ++k) v[k] /= n;
-        if (stride == 4 && v[3] != 1 && v[3] != -1) {
-            v[3] = v[3] < 0 ? -1 : 1;
-            fix = true;
-        }
-        changed += fix;
-    }
+    for (size_t i = 0; i < values.size(); i += stride) changed += make_unit(&values[i], stride);
     return changed;
 }
 
 // The triangles (as vertex indices) of each primitive: one group per
-// material that faces use, in material order, or one group without one.
+// material that faces use, in material order, or without materials one
+// group of every triangle, a view of the caller's array (no copy).
 struct PrimitiveGroup {
     std::optional<size_t> material;
-    std::vector<uint32_t> triangles;
+    std::vector<uint32_t> gathered;         // a material's triangles
+    std::span<const uint32_t> triangles;    // `gathered`, or every triangle
 };
 
-static std::vector<PrimitiveGroup> group_by_material(const Mesh& mesh, const std::vector<uint32_t>& triangles) {
-    if (mesh.face_material.empty()) return {{std::nullopt, triangles}};
-    std::vector<PrimitiveGroup> groups(mesh.materials.size());
+// The views are set last: a group's move keeps `gathered`'s buffer, so the
+// returned groups (moved, never copied) stay valid.
+static std::vector<PrimitiveGroup> group_by_material(const Mesh& mesh, std::span<const uint32_t> triangles) {
+    std::vector<PrimitiveGroup> groups;
+    if (mesh.face_material.empty()) {
+        groups.push_back({std::nullopt, {}, triangles});
+        return groups;
+    }
+    groups.resize(mesh.materials.size());
     for (size_t m = 0; m < groups.size(); ++m) groups[m].material = m;
     for (size_t f = 0; f < mesh.face_count(); ++f) {
         const uint32_t* t = triangles.data() + 3 * f;
-        groups[mesh.face_material[f]].triangles.insert(groups[mesh.face_material[f]].triangles.end(), t, t + 3);
+        groups[mesh.face_material[f]].gathered.insert(groups[mesh.face_material[f]].gathered.end(), t, t + 3);
     }
-    std::erase_if(groups, [](const PrimitiveGroup& g) { return g.triangles.empty(); });
+    std::erase_if(groups, [](const PrimitiveGroup& g) { return g.gathered.empty(); });
+    for (PrimitiveGroup& group : groups) group.triangles = group.gathered;
     return groups;
 }
 
 // How a container stores the binary data and images.
 enum class Container { Glb, EmbeddedGltf, ExternalGltf };
+
+static void warn_made_unit(Diagnostics& diag, size_t changed) {
+    if (changed)
+        diag.warn(
+            fmt::format("glTF requires unit normals and tangents: {} vertex normals/tangents normalised", changed));
+}
+
+// A compressed primitive encodes its attributes and indices together: one
+// primitive over every triangle, from the mesh de-indexed into vertex
+// arrays, which the encoders take.
+static ordered_json compressed_primitive(const Mesh& mesh, const MeshWriteOptions& options, Gltf& gltf,
+                                         ordered_json& node, uint64_t& fallback_bytes, Diagnostics& diag) {
+    VertexArrays v = split_vertices(mesh);
+    warn_made_unit(diag, make_unit(v.normals, 3) + make_unit(v.tangents, 4));
+    for (std::vector<double>* set : v.uv_sets())
+        for (size_t i = 1; i < set->size(); i += 2) (*set)[i] = 1.0 - (*set)[i];  // glTF's v points down
+    const std::vector<PrimitiveGroup> groups = group_by_material(mesh, v.triangles);
+    ordered_json primitive;
+    if (options.draco.gltf_extension) {
+        primitive = add_draco_primitive(gltf.accessors, gltf.buffer_views, gltf.bin, v, options.draco);
+        diag.note("Draco stores positions as float32");
+    } else {
+        MeshoptPrimitive quantised = add_meshopt_primitive(gltf.accessors, gltf.buffer_views, gltf.bin,
+                                                           fallback_bytes, v, options.meshopt, diag);
+        node["translation"] = quantised.translation;
+        node["scale"] = {quantised.scale, quantised.scale, quantised.scale};
+        primitive = {{"attributes", std::move(quantised.attributes)}, {"indices", quantised.indices}, {"mode", 4}};
+    }
+    if (groups.size() > 1)
+        diag.warn(fmt::format("a compressed glTF mesh is written as one primitive: the faces of all {} "
+                              "materials get the first's",
+                              groups.size()));
+    if (groups.front().material) primitive["material"] = *groups.front().material;
+    return primitive;
+}
+
+// The glTF vertices of a mesh, its corner points, read straight from the
+// mesh with what glTF asks of each channel applied on the way: unit normals
+// and tangents (make_unit), v pointing down. Each getter writes one
+// vertex's components, in double, to `out`.
+struct GltfVertices {
+    const Mesh& mesh;
+    const CornerPoints& points;
+
+    size_t count() const { return points.point_count(); }
+    // Slot 0 of the points' tuples is the position, then corner_channels' order.
+    const double* value(const Channel& channel, size_t slot, size_t vertex) const {
+        return channel.value(points.index(vertex, slot));
+    }
+    void position(size_t vertex, double* out) const {
+        const Vec3& p = mesh.positions[points.index(vertex, 0)];
+        out[0] = p.x, out[1] = p.y, out[2] = p.z;
+    }
+    // These return whether make_unit changed the vector.
+    bool normal(size_t vertex, double* out) const {
+        std::copy_n(value(mesh.normal, 2, vertex), 3, out);
+        return make_unit(out, 3);
+    }
+    bool tangent(size_t vertex, double* out) const {
+        std::copy_n(value(mesh.tangent, 3, vertex), 4, out);
+        return make_unit(out, 4);
+    }
+    void uv(size_t set, size_t vertex, double* out) const {
+        const double* t = value(uv_set(mesh, set), set == 0 ? 1 : 3 + set, vertex);
+        out[0] = t[0], out[1] = 1.0 - t[1];   // glTF's v points down
+    }
+
+    // The normals and tangents make_unit changes.
+    size_t made_unit() const {
+        return parallel_reduce(
+            count(), kGrain, size_t(0),
+            [&](size_t begin, size_t end) {
+                size_t changed = 0;
+                double v[4] = {};
+                for (size_t i = begin; i < end; ++i)
+                    changed += (mesh.normal.present() && normal(i, v)) + (mesh.tangent.present() && tangent(i, v));
+                return changed;
+            },
+            [](size_t a, size_t b) { return a + b; });
+    }
+};
+
+// Plain primitives, one per material, sharing one set of attributes, which
+// are converted from the mesh into the buffer in parallel: no de-indexed
+// copy of the mesh, whose allocation one thread would zero.
+static ordered_json plain_primitives(const Mesh& mesh, Gltf& gltf, Diagnostics& diag) {
+    const CornerPoints points = find_corner_points(mesh);
+    const GltfVertices v{mesh, points};
+    const size_t n = v.count();
+    warn_made_unit(diag, v.made_unit());
+    // One allocation for the vertex data and indices: growing the buffer
+    // view by view would copy it again at every doubling.
+    const size_t floats =
+        3 + (mesh.normal.present() ? 3 : 0) + (mesh.tangent.present() ? 4 : 0) + 2 * uv_set_count(mesh);
+    gltf.bin.reserve(4 * (n * floats + mesh.corner_count() + 5 + mesh.extra_uvs.size() + mesh.materials.size()));
+    ordered_json attributes = {
+        {"POSITION", add_attribute(gltf, n, 3, true, [&](size_t i, double* out) { v.position(i, out); })}};
+    if (mesh.normal.present())
+        attributes["NORMAL"] = add_attribute(gltf, n, 3, false, [&](size_t i, double* out) { v.normal(i, out); });
+    if (mesh.tangent.present())
+        attributes["TANGENT"] = add_attribute(gltf, n, 4, false, [&](size_t i, double* out) { v.tangent(i, out); });
+    for (size_t set = 0; set < uv_set_count(mesh); ++set)
+        attributes[texcoord_name(set)] =
+            add_attribute(gltf, n, 2, false, [&](size_t i, double* out) { v.uv(set, i, out); });
+    ordered_json primitives = ordered_json::array();
+    for (const PrimitiveGroup& group : group_by_material(mesh, points.point_of_corner)) {
+        ordered_json primitive = {{"attributes", attributes}, {"indices", add_indices(gltf, group.triangles, n)}};
+        if (group.material) primitive["material"] = *group.material;
+        primitive["mode"] = 4;
+        primitives.push_back(std::move(primitive));
+    }
+    diag.note("glTF stores float32: values rounded");
+    return primitives;
+}
 
 static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& options, Container container,
                                   Diagnostics& diag, std::string& bin, std::vector<SideFile>& side_files) {
@@ -153,53 +336,14 @@ static ordered_json make_document(const Mesh& mesh, const MeshWriteOptions& opti
     }
     if (size_t isolated = count_isolated_vertices(mesh))
         diag.warn(fmt::format("glTF keeps only vertices of faces: {} isolated vertices dropped", isolated));
-    VertexArrays v = split_vertices(mesh);
-    if (size_t changed = make_unit(v.normals, 3) + make_unit(v.tangents, 4))
-        diag.warn(
-            fmt::format("glTF requires unit normals and tangents: {} vertex normals/tangents normalised", changed));
-    for (std::vector<double>* set : v.uv_sets())
-        for (size_t i = 1; i < set->size(); i += 2) (*set)[i] = 1.0 - (*set)[i];  // glTF's v points down
     Gltf gltf;
     ordered_json node = {{"mesh", 0}};
     uint64_t fallback_bytes = 0;  // EXT_meshopt_compression's decoded views
-    const std::vector<PrimitiveGroup> groups = group_by_material(mesh, v.triangles);
     ordered_json primitives = ordered_json::array();
-    if (options.draco.gltf_extension || options.meshopt.enabled) {
-        // A compressed primitive encodes its attributes and indices together:
-        // one primitive over every triangle.
-        ordered_json primitive;
-        if (options.draco.gltf_extension) {
-            primitive = add_draco_primitive(gltf.accessors, gltf.buffer_views, gltf.bin, v, options.draco);
-            diag.note("Draco stores positions as float32");
-        } else {
-            MeshoptPrimitive quantised = add_meshopt_primitive(gltf.accessors, gltf.buffer_views, gltf.bin,
-                                                               fallback_bytes, v, options.meshopt, diag);
-            node["translation"] = quantised.translation;
-            node["scale"] = {quantised.scale, quantised.scale, quantised.scale};
-            primitive = {{"attributes", std::move(quantised.attributes)}, {"indices", quantised.indices}, {"mode", 4}};
-        }
-        if (groups.size() > 1)
-            diag.warn(fmt::format("a compressed glTF mesh is written as one primitive: the faces of all {} "
-                                  "materials get the first's",
-                                  groups.size()));
-        if (groups.front().material) primitive["material"] = *groups.front().material;
-        primitives.push_back(std::move(primitive));
-    } else {
-        ordered_json attributes = {{"POSITION", add_attribute(gltf, v.positions, 3, true)}};
-        if (!v.normals.empty()) attributes["NORMAL"] = add_attribute(gltf, v.normals, 3, false);
-        if (!v.tangents.empty()) attributes["TANGENT"] = add_attribute(gltf, v.tangents, 4, false);
-        if (!v.uvs.empty()) attributes["TEXCOORD_0"] = add_attribute(gltf, v.uvs, 2, false);
-        for (size_t n = 1; n <= v.extra_uvs.size(); ++n)
-            attributes[texcoord_name(n)] = add_attribute(gltf, v.extra_uvs[n - 1], 2, false);
-        for (const PrimitiveGroup& group : groups) {
-            ordered_json primitive = {{"attributes", attributes},
-                                      {"indices", add_indices(gltf, group.triangles, v.vertex_count())}};
-            if (group.material) primitive["material"] = *group.material;
-            primitive["mode"] = 4;
-            primitives.push_back(std::move(primitive));
-        }
-        diag.note("glTF stores float32: values rounded");
-    }
+    if (options.draco.gltf_extension || options.meshopt.enabled)
+        primitives.push_back(compressed_primitive(mesh, options, gltf, node, fallback_bytes, diag));
+    else
+        primitives = plain_primitives(mesh, gltf, diag);
     const std::string stem = file_stem(options.file_name);
     ImageFileNames names(stem);
     GltfImagePlacement placement;

@@ -18,12 +18,18 @@
 //
 // A channel present in only one mesh gives an infinite error for it; absent
 // from both, 0.
+//
+// Threads: the maxima are reductions over fixed chunks (a maximum does not
+// depend on the order it is taken in), the nearest-point queries a parallel
+// loop, and the two meshes are grouped and their trees built at the same
+// time, the top levels of each tree in parallel too.
+#include "flat_index.h"
+
 #include <meshtex/io.h>
 
 #include <array>
 #include <cstring>
 #include <numeric>
-#include <unordered_map>
 
 namespace meshtex {
 
@@ -39,7 +45,7 @@ class PointTree {
 public:
     explicit PointTree(const std::vector<Vec3>& points) : points_(points), order_(points.size()), axis_(points.size()) {
         std::iota(order_.begin(), order_.end(), 0u);
-        build(0, order_.size());
+        build(0, order_.size(), kParallelLevels);
     }
 
     // Index of the point nearest `q` (the lowest index among equals); the
@@ -52,7 +58,15 @@ public:
     }
 
 private:
-    void build(size_t lo, size_t hi) {
+    // Levels whose two subtrees are built in parallel; below, ranges are
+    // small enough that one thread per subtree keeps the cores busy.
+    static constexpr int kParallelLevels = 4;
+    static constexpr size_t kParallelRange = 1 << 14;
+
+    // A node's two subtrees are disjoint ranges of order_, and what
+    // nth_element leaves in a range depends only on the range, so building
+    // them at once gives the tree a single thread builds.
+    void build(size_t lo, size_t hi, int parallel_levels) {
         if (hi - lo < 2) return;
         Box3 box;
         for (size_t i = lo; i < hi; ++i) {
@@ -68,8 +82,15 @@ private:
             return ca < cb || (ca == cb && a < b);
         });
         axis_[mid] = uint8_t(axis);
-        build(lo, mid);
-        build(mid + 1, hi);
+        if (parallel_levels == 0 || hi - lo < kParallelRange) {
+            build(lo, mid, 0);
+            build(mid + 1, hi, 0);
+            return;
+        }
+        parallel_for(2, 1, [&](size_t begin, size_t end) {
+            for (size_t side = begin; side < end; ++side)
+                side == 0 ? build(lo, mid, parallel_levels - 1) : build(mid + 1, hi, parallel_levels - 1);
+        });
     }
 
     void search(size_t lo, size_t hi, Vec3 q, uint32_t& best, double& best_d2) const {
@@ -101,21 +122,13 @@ struct PositionCorners {
 
 constexpr uint32_t kNone = UINT32_MAX;
 
-struct BitsHash {
-    size_t operator()(const std::array<uint64_t, 3>& key) const {
-        uint64_t h = 0;
-        for (uint64_t w : key) h = ((h ^ w) * 0xBF58476D1CE4E5B9ull) ^ (h >> 29);
-        return size_t(h);
-    }
-};
-
 // Corners between progress reports in the serial loops.
 constexpr size_t kCornersPerReport = size_t(1) << 16;
 
 PositionCorners group_corners(const Mesh& mesh, ProgressCounter& progress) {
     PositionCorners g;
     g.unique_of_vertex.assign(mesh.vertex_count(), kNone);
-    std::unordered_map<std::array<uint64_t, 3>, uint32_t, BitsHash> unique_of_bits;
+    io::FlatIndex<uint64_t, 3> unique_of_bits(mesh.vertex_count());
     std::vector<uint32_t> counts;
     for (size_t c = 0; c < mesh.face_vertices.size(); ++c) {
         if (c % kCornersPerReport == kCornersPerReport - 1) progress.add(kCornersPerReport);
@@ -124,12 +137,12 @@ PositionCorners group_corners(const Mesh& mesh, ProgressCounter& progress) {
         if (u == kNone) {
             std::array<uint64_t, 3> bits;
             std::memcpy(bits.data(), &mesh.positions[v], sizeof bits);
-            auto [it, added] = unique_of_bits.try_emplace(bits, uint32_t(g.positions.size()));
+            auto [index, added] = unique_of_bits.insert(bits);
             if (added) {
                 g.positions.push_back(mesh.positions[v]);
                 counts.push_back(0);
             }
-            u = it->second;
+            u = index;
         }
         ++counts[u];
     }
@@ -169,19 +182,39 @@ bool same_topology(const Mesh& a, const Mesh& b) {
     return a.face_offsets == b.face_offsets && a.face_vertices == b.face_vertices;
 }
 
+// Items per chunk of the parallel maxima.
+constexpr size_t kMaxGrain = size_t(1) << 15;
+
+// The largest of value(i) over [0, count), in parallel (NaN never wins,
+// as in a serial std::max from 0).
+template <class Value>
+double parallel_max(size_t count, Value value) {
+    return parallel_reduce(
+        count, kMaxGrain, 0.0,
+        [&](size_t begin, size_t end) {
+            double worst = 0;
+            for (size_t i = begin; i < end; ++i) worst = std::max(worst, value(i));
+            return worst;
+        },
+        [](double a, double b) { return std::max(a, b); });
+}
+
 MeshDifference compare_corners(const Mesh& reference, const Mesh& other) {
     MeshDifference d;
     d.topology_matches = true;
     const size_t uv_sets = std::min(uv_set_count(reference), uv_set_count(other));
-    const bool normal = reference.normal.present() && other.normal.present();
-    for (size_t c = 0; c < reference.corner_count(); ++c) {
+    const size_t corners = reference.corner_count();
+    d.max_position_error = parallel_max(corners, [&](size_t c) {
         const uint32_t v = reference.face_vertices[c];
-        d.max_position_error = std::max(d.max_position_error, length(reference.positions[v] - other.positions[v]));
-        for (size_t n = 0; n < uv_sets; ++n)
-            d.max_uv_error = std::max(d.max_uv_error, channel_distance(uv_set(reference, n), c, uv_set(other, n), c));
-        if (normal)
-            d.max_normal_error = std::max(d.max_normal_error, channel_distance(reference.normal, c, other.normal, c));
-    }
+        return length(reference.positions[v] - other.positions[v]);
+    });
+    for (size_t n = 0; n < uv_sets; ++n)
+        d.max_uv_error = std::max(d.max_uv_error, parallel_max(corners, [&](size_t c) {
+                                      return channel_distance(uv_set(reference, n), c, uv_set(other, n), c);
+                                  }));
+    if (reference.normal.present() && other.normal.present())
+        d.max_normal_error =
+            parallel_max(corners, [&](size_t c) { return channel_distance(reference.normal, c, other.normal, c); });
     return d;
 }
 
@@ -190,15 +223,13 @@ MeshDifference compare_corners(const Mesh& reference, const Mesh& other) {
 double matched_channel_error(const PositionCorners& ref_groups, const Channel& ref_channel, const Mesh& other,
                              const PositionCorners& other_groups, const Channel& other_channel,
                              const std::vector<uint32_t>& match) {
-    double worst = 0;
-    for (size_t c = 0; c < other.corner_count(); ++c) {
+    return parallel_max(other.corner_count(), [&](size_t c) {
         const uint32_t u = match[other_groups.unique_of_vertex[other.face_vertices[c]]];
         double best = HUGE_VAL;
         for (uint32_t k = ref_groups.begin[u]; k < ref_groups.begin[u + 1]; ++k)
             best = std::min(best, channel_distance(ref_channel, ref_groups.corners[k], other_channel, c));
-        worst = std::max(worst, best);
-    }
-    return worst;
+        return best;
+    });
 }
 
 // Progress in corners grouped and positions matched, both sides: the
@@ -222,10 +253,9 @@ MeshDifference compare_matched(const Mesh& reference, const Mesh& other, Progres
                 side == 0 ? match_nearest(oth.positions, ref.positions, progress)
                           : match_nearest(ref.positions, oth.positions, progress);
     });
-    for (size_t i = 0; i < to_ref.size(); ++i)
-        d.max_position_error = std::max(d.max_position_error, length(oth.positions[i] - ref.positions[to_ref[i]]));
-    for (size_t i = 0; i < to_other.size(); ++i)
-        d.max_position_error = std::max(d.max_position_error, length(ref.positions[i] - oth.positions[to_other[i]]));
+    d.max_position_error = std::max(
+        parallel_max(to_ref.size(), [&](size_t i) { return length(oth.positions[i] - ref.positions[to_ref[i]]); }),
+        parallel_max(to_other.size(), [&](size_t i) { return length(ref.positions[i] - oth.positions[to_other[i]]); }));
     for (size_t n = 0, sets = std::min(uv_set_count(reference), uv_set_count(other)); n < sets; ++n)
         d.max_uv_error = std::max(d.max_uv_error, matched_channel_error(ref, uv_set(reference, n), other, oth,
                                                                         uv_set(other, n), to_ref));

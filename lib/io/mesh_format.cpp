@@ -116,10 +116,28 @@ static void fit_to_format(Mesh& mesh, MeshFormat format, Diagnostics& diag) {
 // naming the value in the mesh being written.
 static bool fits_float32(double value) { return std::isfinite(float(value)); }
 
+// The least i in [0, count) for which bad(i), or count; a reduction over
+// fixed chunks, so the same i for any thread count.
+template <class Bad>
+static size_t first_where(size_t count, const Bad& bad) {
+    return parallel_reduce(
+        count, size_t(1) << 16, count,
+        [&](size_t begin, size_t end) {
+            for (size_t i = begin; i < end; ++i)
+                if (bad(i)) return i;
+            return count;
+        },
+        [](size_t a, size_t b) { return std::min(a, b); });
+}
+
 static void check_float32_range(const Mesh& mesh, MeshFormat format) {
     const char* title = mesh_format_info(format).title;
     static constexpr char kAxis[] = {'x', 'y', 'z'};
-    for (size_t v = 0; v < mesh.positions.size(); ++v)
+    const size_t v = first_where(mesh.positions.size(), [&](size_t i) {
+        const Vec3& p = mesh.positions[i];
+        return !fits_float32(p.x) || !fits_float32(p.y) || !fits_float32(p.z);
+    });
+    if (v < mesh.positions.size())
         for (int k = 0; k < 3; ++k)
             if (double x = (&mesh.positions[v].x)[k]; !fits_float32(x))
                 throw Error(ExitStatus::Unsupported, "",
@@ -130,11 +148,12 @@ static void check_float32_range(const Mesh& mesh, MeshFormat format) {
         channels.emplace_back(&mesh.extra_uvs[n - 1], fmt::format("UV set {}", n));
     for (const auto& [channel, name] : channels) {
         if (!channel->present()) continue;
-        for (size_t i = 0; i < channel->values.size(); ++i)
-            if (!fits_float32(channel->values[i]))
-                throw Error(ExitStatus::Unsupported, "",
-                            fmt::format("{} stores float32, which cannot hold {} value {}'s component {} = {}", title,
-                                        name, i / channel->dimension, i % channel->dimension, channel->values[i]));
+        const std::vector<double>& values = channel->values;
+        const size_t i = first_where(values.size(), [&](size_t j) { return !fits_float32(values[j]); });
+        if (i < values.size())
+            throw Error(ExitStatus::Unsupported, "",
+                        fmt::format("{} stores float32, which cannot hold {} value {}'s component {} = {}", title,
+                                    name, i / channel->dimension, i % channel->dimension, values[i]));
     }
 }
 

@@ -14,6 +14,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <memory>
+#include <span>
 
 namespace meshtex::normalmap {
 
@@ -51,6 +53,59 @@ Frame uv_frame(const Mesh& m, size_t f, Vec3 normal) {
     return {cross(pv, normal) * (1 / volume), cross(normal, pu) * (1 / volume), true};
 }
 
+// The triangles in the texel space of a w x h map.
+std::vector<raster::TexelTriangle> texel_triangles(const Mesh& mesh, int w, int h) {
+    std::vector<raster::TexelTriangle> triangles(mesh.face_count());
+    parallel_for(mesh.face_count(), 4096, [&](size_t begin, size_t end) {
+        for (size_t f = begin; f < end; ++f)
+            for (int i = 0; i < 3; ++i) {
+                const double* t = mesh.uv.value(mesh.uv.indices[3 * f + size_t(i)]);
+                triangles[f].p[i] = raster::uv_to_texel({t[0], t[1]}, w, h);
+            }
+    });
+    return triangles;
+}
+
+// Every triangle's frame, at the mean of its corner normals.
+std::vector<Frame> uv_frames(const Mesh& mesh) {
+    std::vector<Frame> frames(mesh.face_count());
+    parallel_for(mesh.face_count(), 4096, [&](size_t begin, size_t end) {
+        for (size_t f = begin; f < end; ++f) {
+            Vec3 n = unit_or(corner_normal(mesh, 3 * f) + corner_normal(mesh, 3 * f + 1) +
+                                 corner_normal(mesh, 3 * f + 2),
+                             {0, 0, 1});
+            frames[f] = uv_frame(mesh, f, n);
+        }
+    });
+    return frames;
+}
+
+// The texels inside the layout, before padding.
+size_t count_filled(std::span<const uint8_t> filled) {
+    return parallel_reduce(
+        filled.size(), size_t(1) << 20, size_t(0),
+        [&](size_t begin, size_t end) {
+            size_t n = 0;
+            for (size_t t = begin; t < end; ++t) n += filled[t];
+            return n;
+        },
+        [](size_t a, size_t b) { return a + b; });
+}
+
+// Filled texels' normals renormalised (padding averaged them) and encoded,
+// the rest flat; in place, each texel's three values replaced by their
+// encoding, which saves a second image of the map's size.
+void encode_in_place(Image& map, std::span<const uint8_t> filled, int bits) {
+    const Vec3 flat{0, 0, 1};
+    parallel_for(filled.size(), size_t(1) << 16, [&](size_t begin, size_t end) {
+        for (size_t t = begin; t < end; ++t) {
+            float* p = &map.pixels[3 * t];
+            Vec3 n = filled[t] ? unit_or({p[0], p[1], p[2]}, flat) : flat;
+            encode_normal(n, bits, p);
+        }
+    });
+}
+
 }  // namespace
 
 void check_mesh_options(const MeshOptions& options) {
@@ -75,34 +130,33 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
     MeshBakeResult result;
     if (options.space == Space::Tangent) mesh.tangent = mikktspace_tangents(mesh, mesh_name);
     const int w = height.width, h = height.height;
-    std::vector<raster::TexelTriangle> triangles(mesh.face_count());
-    for (size_t f = 0; f < mesh.face_count(); ++f)
-        for (int i = 0; i < 3; ++i) {
-            const double* t = mesh.uv.value(mesh.uv.indices[3 * f + size_t(i)]);
-            triangles[f].p[i] = raster::uv_to_texel({t[0], t[1]}, w, h);
-        }
-    raster::TexelCoverage coverage = raster::rasterize(triangles, w, h);
+    raster::TexelCoverage coverage = raster::rasterize(texel_triangles(mesh, w, h), w, h);
     result.overlapping_texels = coverage.overlapping_centres;
     IslandGradient gradient(field, coverage, mesh, options.image);
-
-    std::vector<Frame> frames(mesh.face_count());
-    for (size_t f = 0; f < mesh.face_count(); ++f) {
-        Vec3 n = unit_or(corner_normal(mesh, 3 * f) + corner_normal(mesh, 3 * f + 1) + corner_normal(mesh, 3 * f + 2),
-                         {0, 0, 1});
-        frames[f] = uv_frame(mesh, f, n);
-        result.degenerate_uv_triangles += !frames[f].valid;
-    }
+    const std::vector<Frame> frames = uv_frames(mesh);
+    for (const Frame& frame : frames) result.degenerate_uv_triangles += !frame.valid;
 
     // Unit normals (tangent or object space), then padding, then encoding.
-    Image normals(w, h, 3);
-    std::vector<uint8_t> filled(size_t(w) * size_t(h), 0);
+    // Every texel of both buffers is written here (the normals of empty
+    // ones 0, which no later step reads), so their pages are first touched
+    // by all threads, not zeroed by one beforehand.
+    Image normals(w, h, 3, Image::Unfilled{});
+    const size_t texels = size_t(w) * size_t(h);
+    const std::unique_ptr<uint8_t[]> filled_storage = std::make_unique_for_overwrite<uint8_t[]>(texels);
+    const std::span<uint8_t> filled(filled_storage.get(), texels);
     const double k = options.image.strength * options.image.height_range;
     ProgressCounter progress(options.image.progress, size_t(h));
     parallel_for(size_t(h), 8, [&](size_t begin, size_t end) {
         for (size_t y = begin; y < end; ++y)
             for (int x = 0; x < w; ++x) {
+                const size_t t = y * size_t(w) + size_t(x);
+                float* p = &normals.pixels[3 * t];
                 const raster::TexelSample& s = coverage.at(x, int(y));
-                if (s.coverage == raster::Coverage::None) continue;
+                filled[t] = s.coverage != raster::Coverage::None;
+                if (!filled[t]) {
+                    p[0] = p[1] = p[2] = 0;
+                    continue;
+                }
                 size_t f = s.triangle, c = 3 * f;
                 double b[3] = {1.0 - s.b1 - s.b2, s.b1, s.b2};
                 Vec3 interpolated = corner_normal(mesh, c) * b[0] + corner_normal(mesh, c + 1) * b[1] +
@@ -117,20 +171,13 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
                 Vec3 out = perturbed;
                 if (options.space == Space::Tangent)
                     out = to_tangent_space(tangent_frame(mesh, f, b, options.bitangent), perturbed, options.image.y);
-                float* p = &normals.pixels[(y * size_t(w) + size_t(x)) * 3];
                 p[0] = float(out.x), p[1] = float(out.y), p[2] = float(out.z);
-                filled[y * size_t(w) + size_t(x)] = 1;
             }
     }, progress);
-    for (uint8_t f : filled) result.covered_texels += f;
+    result.covered_texels = count_filled(filled);
     imageops::dilate(normals, filled, options.padding);
-    const Vec3 flat{0, 0, 1};
-    result.map = Image(w, h, 3, Image::Unfilled{});
-    for (size_t t = 0; t < filled.size(); ++t) {
-        const float* p = &normals.pixels[3 * t];
-        Vec3 n = filled[t] ? unit_or({p[0], p[1], p[2]}, flat) : flat;
-        encode_normal(n, options.image.bits, &result.map.pixels[3 * t]);
-    }
+    result.map = std::move(normals);
+    encode_in_place(result.map, filled, options.image.bits);
     result.mesh = std::move(mesh);
     return result;
 }

@@ -214,3 +214,26 @@ TEST(NormalMapMesh, StencilsDoNotReadAcrossIslands) {
             for (int i = 0; i < 64; ++i) ASSERT_EQ(r.map.at(i, j, 2), 1.0f) << int(filter) << " " << i << "," << j;
     }
 }
+
+// Coverage, the normals, padding and encoding run in parallel over rows: the
+// map (8-bit, tangent space, 16 rings of padding over the 16 bands of 256
+// rows) and the counts are the same for 1, 2 and 3 threads.
+TEST(NormalMapMesh, SameForAnyThreadCount) {
+    const Layout& layout = kLayouts[3];   // rotated: islands' edges cross every band
+    normalmap::MeshOptions options = options_for(normalmap::Space::Tangent);
+    options.image.bits = 8;
+    options.padding = 16;
+    auto bake = [&](int threads) {
+        set_thread_count(threads);
+        normalmap::MeshBakeResult r =
+            normalmap::normal_map_from_height(height_image(layout), quad(layout), options, "h.exr", "quad.obj");
+        set_thread_count(0);
+        return r;
+    };
+    const normalmap::MeshBakeResult one = bake(1);
+    for (int threads : {2, 3}) {
+        const normalmap::MeshBakeResult r = bake(threads);
+        EXPECT_EQ(r.covered_texels, one.covered_texels);
+        EXPECT_EQ(r.map.pixels, one.map.pixels) << threads;
+    }
+}

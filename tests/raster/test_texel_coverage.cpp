@@ -3,6 +3,7 @@
 // texel centres), barycentrics reproduce the sample points, triangles smaller
 // than a texel still own one.
 #include <meshtex/raster.h>
+#include <meshtex/texel_scan.h>
 
 #include <gtest/gtest.h>
 
@@ -141,4 +142,99 @@ TEST(TexelCoverage, OverlapsDegenerateAndOutside) {
     EXPECT_EQ(c.degenerate_triangles, 2u);   // the collinear one and the NaN one
     for (const auto& s : c.texels) EXPECT_NE(s.triangle, 1u);   // the duplicate never wins
     EXPECT_TRUE(raster::rasterize(t, 0, 0).texels.empty());
+}
+
+namespace {
+
+// Random triangles over a 100 x 200 grid and beyond it: overlapping,
+// thinner than a texel, large, a few collinear and one with a NaN.
+std::vector<TexelTriangle> random_layout(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> x(-20, 120), y(-20, 220), unit(-1, 1);
+    std::exponential_distribution<double> size(0.1);
+    std::vector<TexelTriangle> triangles;
+    for (int t = 0; t < 500; ++t) {
+        const Vec2 c{x(rng), y(rng)};
+        const double s = size(rng) + 0.2;
+        triangles.push_back({{c, c + Vec2{s * unit(rng), s * unit(rng)}, c + Vec2{s * unit(rng), s * unit(rng)}}});
+        if (t % 50 == 0) {   // collinear even once snapped: whole texels
+            const Vec2 q{std::floor(c.x), std::floor(c.y)};
+            const double k = std::floor(s) + 1;
+            triangles.push_back({{q, q + Vec2{k, k}, q + Vec2{2 * k, 2 * k}}});
+        }
+    }
+    triangles.push_back({{{NAN, 3}, {5, 5}, {3, 5}}});
+    return triangles;
+}
+
+// The first triangle in id order holding each texel centre, as one serial
+// pass over the whole grid finds it, the specification the bands keep; and
+// the triangles the scanner finds degenerate or unscannable.
+struct SerialCentres {
+    std::vector<uint32_t> owner;
+    size_t degenerate = 0;
+};
+
+SerialCentres serial_centre_owners(const std::vector<TexelTriangle>& triangles, int w, int h) {
+    struct Owner {
+        std::vector<uint32_t>& owner;
+        int w;
+        uint32_t id;
+        void cover_span(int row, int column, int64_t length) {
+            for (int64_t x = column; x < column + length; ++x) {
+                uint32_t& o = owner[size_t(row) * size_t(w) + size_t(x)];
+                if (o == raster::kNoTriangle) o = id;
+            }
+        }
+    };
+    SerialCentres out{std::vector<uint32_t>(size_t(w) * size_t(h), raster::kNoTriangle)};
+    const TexelScan scan{w, h, EdgeRule::TopLeft, TexelWrap::Clip};
+    for (uint32_t id = 0; id < triangles.size(); ++id) {
+        Owner sink{out.owner, w, id};
+        out.degenerate += scan_texel_centres(triangles[id].p, scan, sink) != TexelScanResult::Scanned;
+    }
+    return out;
+}
+
+raster::TexelCoverage rasterize_with(int threads, const std::vector<TexelTriangle>& triangles, bool conservative) {
+    set_thread_count(threads);
+    raster::TexelCoverage c = raster::rasterize(triangles, 100, 200, conservative);
+    set_thread_count(0);
+    return c;
+}
+
+}  // namespace
+
+// Rows are rasterized in bands of 16, in parallel: every centre still goes
+// to the first triangle holding it, as in one pass over the grid.
+TEST(TexelCoverage, BandsGiveTheCentresOfOneSerialPass) {
+    const auto triangles = random_layout(11);
+    const raster::TexelCoverage c = rasterize_with(2, triangles, false);
+    const SerialCentres serial = serial_centre_owners(triangles, 100, 200);
+    size_t centres = 0;
+    for (size_t t = 0; t < serial.owner.size(); ++t) {
+        EXPECT_EQ(c.texels[t].triangle, serial.owner[t]) << t;
+        centres += serial.owner[t] != raster::kNoTriangle;
+    }
+    EXPECT_EQ(count(c, Coverage::Centre), centres);
+    EXPECT_GT(c.overlapping_centres, 0u);
+    EXPECT_GE(serial.degenerate, 11u);   // ten collinear, one NaN, maybe tiny ones
+    EXPECT_EQ(c.degenerate_triangles, serial.degenerate);
+}
+
+TEST(TexelCoverage, SameForAnyThreadCount) {
+    const auto triangles = random_layout(12);
+    const raster::TexelCoverage one = rasterize_with(1, triangles, true);
+    EXPECT_GT(count(one, Coverage::Conservative), 0u);
+    for (int threads : {2, 3}) {
+        const raster::TexelCoverage c = rasterize_with(threads, triangles, true);
+        EXPECT_EQ(c.overlapping_centres, one.overlapping_centres);
+        EXPECT_EQ(c.degenerate_triangles, one.degenerate_triangles);
+        ASSERT_EQ(c.texels.size(), one.texels.size());
+        for (size_t t = 0; t < c.texels.size(); ++t) {
+            const raster::TexelSample &a = c.texels[t], &b = one.texels[t];
+            ASSERT_TRUE(a.triangle == b.triangle && a.coverage == b.coverage && a.b1 == b.b1 && a.b2 == b.b2)
+                << threads << " threads, texel " << t;
+        }
+    }
 }

@@ -11,6 +11,7 @@
 #include <meshtex/core.h>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace meshtex::imageops {
@@ -54,8 +55,9 @@ Image downsample_box(const Image& image, int factor);
 // matter; bilinear and mipmapped sampling near an island's edge then read
 // island values, not the background. `filled` is updated (the grown texels
 // become 1). Stops early when a pass grows nothing. Cost: O(texels x
-// passes); threads: one.
-void dilate(Image& image, std::vector<uint8_t>& filled, int texels);
+// passes); threads: all, over bands of rows, with results that do not
+// depend on their number.
+void dilate(Image& image, std::span<uint8_t> filled, int texels);
 
 // Pull-push hole filling (Gortler et al., "The Lumigraph", 1996): every
 // texel whose `filled` entry is 0 gets a value, in place, all channels;

@@ -37,7 +37,9 @@ struct TexelSample {
 
 struct TexelCoverage {
     int width = 0, height = 0;
-    std::vector<TexelSample> texels;   // row-major, y down
+    // Row-major, y down. The allocator leaves new elements unwritten, so
+    // that rasterize's parallel bands are the first to touch the pages.
+    std::vector<TexelSample, detail::UninitializedAllocator<TexelSample>> texels;
     // Texel centres inside more than one triangle (overlapping UV islands);
     // the smallest triangle id keeps them.
     size_t overlapping_centres = 0;
@@ -59,7 +61,8 @@ struct TexelCoverage {
 //   triangles smaller than a texel still own texels and barycentrics never
 //   extrapolate.
 // Triangles outside the grid are clipped to it. Cost: O(texels in the
-// triangles' bounding boxes).
+// triangles' bounding boxes); threads: all, over bands of rows, with results
+// that do not depend on their number.
 TexelCoverage rasterize(const std::vector<TexelTriangle>& triangles, int width, int height,
                         bool conservative = true);
 
