@@ -9,6 +9,9 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
 endif()
 
 option(MESHTEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The fuzz targets (tests/fuzz) with clang's libFuzzer instead of our portable
+# driver, everything built with coverage and the sanitizers (docs/fuzzing.md).
+option(MESHTEX_FUZZ "Build the fuzz targets with libFuzzer (clang only)" OFF)
 # As a subproject (add_subdirectory, FetchContent) meshtex builds only the
 # library and the programs, and installs nothing unless asked.
 option(MESHTEX_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
@@ -29,6 +32,14 @@ set(MESHTEX_INSTALL_CODECDIR ${CMAKE_INSTALL_LIBDIR}/meshtex)
 
 if(MESHTEX_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MESHTEX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MESHTEX_FUZZ needs clang's libFuzzer: configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -64,6 +64,9 @@ if(MESHTEX_INSTALL)
   endforeach()
 endif()
 
+# One fuzz target per reader; a bounded run of each is a test (label fuzz).
+add_subdirectory(fuzz)
+
 if(MESHTEX_BENCHMARKS)
   add_subdirectory(bench)
 endif()

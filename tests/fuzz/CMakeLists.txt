@@ -1,0 +1,53 @@
+# Fuzz targets, one per reader (docs/fuzzing.md). Each tests/fuzz/fuzz_<t>.cpp
+# defines LLVMFuzzerTestOneInput over one reader of io.h; it links either
+# with libFuzzer (MESHTEX_FUZZ=ON, clang) for coverage-guided long runs, or
+# with our portable mutation driver (fuzz_driver.cpp) for the bounded run
+# every CTest run makes (label `fuzz`). Both are meshtex-fuzz-<t> in
+# build/bin; meshtex-fuzz-seeds writes the seed corpus for libFuzzer.
+set(MESHTEX_FUZZ_TARGETS obj mtl ply off stl om drc gltf glb png image profile)
+
+# The seeds and mutations, shared by every target (seeds need zlib for the
+# PNG layouts our writer does not make).
+add_library(meshtex_fuzz_support STATIC seed_corpus.cpp mutator.cpp)
+target_link_libraries(meshtex_fuzz_support PUBLIC meshtex_image PRIVATE ZLIB::ZLIB)
+
+add_executable(meshtex-fuzz-seeds seed_corpus_writer.cpp)
+target_link_libraries(meshtex-fuzz-seeds PRIVATE meshtex_fuzz_support)
+
+# Mutated inputs per bounded run. Under the sanitizers (CI's build-asan) a
+# run is some 10 times slower per input and looks for more, so it gets the
+# longer runs; the README's Release build keeps them short. Each target
+# stays within a few seconds (docs/fuzzing.md has the measured times).
+if(MESHTEX_SANITIZE)
+  set(_iterations 3000)
+else()
+  set(_iterations 1000)
+endif()
+
+foreach(target IN LISTS MESHTEX_FUZZ_TARGETS)
+  set(exe meshtex-fuzz-${target})
+  if(MESHTEX_FUZZ)
+    add_executable(${exe} fuzz_${target}.cpp)
+    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${exe} fuzz_${target}.cpp fuzz_driver.cpp)
+    target_compile_definitions(${exe} PRIVATE MESHTEX_FUZZ_TARGET="${target}")
+    set(_run --iterations ${_iterations} --threads 2)
+    # libdraco decodes some mutated seeds for seconds (its TexCoords
+    # prediction decoder, being fixed separately): few inputs, and slow ones
+    # reported as a known issue instead of failing CI.
+    if(target STREQUAL "drc")
+      set(_run --iterations 60 --threads 2 --slow-is-known)
+    endif()
+    add_test(NAME fuzz.${target}
+      COMMAND ${exe} ${_run} --findings ${CMAKE_CURRENT_BINARY_DIR}/findings)
+    set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT 300
+      FIXTURES_REQUIRED fuzz_findings)
+  endif()
+  target_link_libraries(${exe} PRIVATE meshtex_fuzz_support)
+endforeach()
+
+if(NOT MESHTEX_FUZZ)
+  add_test(NAME fuzz.findings_directory COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/findings)
+  set_tests_properties(fuzz.findings_directory PROPERTIES FIXTURES_SETUP fuzz_findings LABELS fuzz)
+endif()
