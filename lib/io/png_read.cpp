@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -126,17 +127,44 @@ void decode_rows(spng_ctx* ctx, const spng_ihdr& ihdr, std::vector<uint8_t>& raw
     }
 }
 
-void check_size(const std::string& name, uint64_t width, uint64_t height, int channels) {
+// The bytes of image data the IDAT chunks hold, counting only what lies
+// inside the file.
+uint64_t idat_bytes(std::string_view bytes) {
+    uint64_t total = 0;
+    for (size_t at = 8; at + 8 <= bytes.size();) {
+        uint32_t size = 0;
+        for (size_t k = 0; k < 4; ++k) size = size << 8 | uint8_t(bytes[at + k]);
+        if (bytes.substr(at + 4, 4) == "IDAT") total += std::min<uint64_t>(size, bytes.size() - at - 8);
+        if (size_t(size) + 12 > bytes.size() - at) break;
+        at += size_t(size) + 12;
+    }
+    return total;
+}
+
+// Deflate expands at most 1032 to 1 (a 258-byte match in under two bits:
+// zlib's technical notes), so a header whose image the IDAT data could not
+// hold is refused before gigabytes are allocated for it (a 40-byte file
+// claiming 70 million columns took 27 s to be refused).
+constexpr uint64_t kMaxDeflateRatio = 1032;
+
+void check_size(const std::string& name, std::string_view bytes, uint64_t width, uint64_t height, int channels,
+                int bit_depth) {
     if (width * height * uint64_t(channels) > kMaxImageValues)
         throw Error(ExitStatus::InvalidInput, name,
                     fmt::format("image of {} x {} x {} channels is too large", width, height, channels));
+    const uint64_t image_bytes = width * height * uint64_t(channels) * uint64_t(bit_depth / 8);
+    const uint64_t data = idat_bytes(bytes);
+    if (image_bytes > kMaxDeflateRatio * (data + 1))
+        throw Error(ExitStatus::InvalidInput, name,
+                    fmt::format("not a valid PNG: {} bytes of image data cannot hold a {} x {} image", data, width,
+                                height));
 }
 
 // The libdeflate path; nullopt when the data is damaged, for libspng to
 // say how.
-std::optional<Image> decode_image_data(const PngImageData& data, const std::string& name,
+std::optional<Image> decode_image_data(std::string_view bytes, const PngImageData& data, const std::string& name,
                                        const ProgressSink& progress) {
-    check_size(name, data.width, data.height, data.channels);
+    check_size(name, bytes, data.width, data.height, data.channels, data.bit_depth);
     Image image(int(data.width), int(data.height), data.channels, Image::Unfilled{});
     const size_t values = size_t(data.width) * size_t(data.channels);
     const PngRowSink to_image = [&](size_t first, size_t count, const uint8_t* rows, size_t stride) {
@@ -167,7 +195,7 @@ std::optional<Image> read_png(std::string_view bytes, const std::string& name, I
                               const ProgressSink& progress) {
     if (std::optional<PngImageData> data = parse_png_image_data(bytes); data && !data->interlaced) {
         if (data->transparency) return std::nullopt;
-        if (std::optional<Image> image = decode_image_data(*data, name, progress)) {
+        if (std::optional<Image> image = decode_image_data(bytes, *data, name, progress)) {
             describe_source(bytes, data->bit_depth, header_chunks(bytes), source);
             return image;
         }
@@ -180,7 +208,7 @@ std::optional<Image> read_png(std::string_view bytes, const std::string& name, I
     const int channels = channels_of(ihdr.color_type);
     const HeaderChunks chunks = header_chunks(bytes);
     if (channels == 0 || ihdr.bit_depth < 8 || chunks.transparency) return std::nullopt;
-    check_size(name, ihdr.width, ihdr.height, channels);
+    check_size(name, bytes, ihdr.width, ihdr.height, channels, ihdr.bit_depth);
 
     size_t size = 0;
     if (int status = spng_decoded_image_size(ctx.get(), SPNG_FMT_RAW, &size)) corrupt(name, status);

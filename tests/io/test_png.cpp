@@ -386,6 +386,38 @@ TEST(PngCodec, DamagedBandsAreInvalidInput) {
     }
 }
 
+// Found by fuzz.png (tests/fuzz): a header claiming 70 million columns of
+// RGBA over a 2-byte IDAT. The decoder allocated 5.6 GB of floats and
+// zeroed 1.4 GB of rows before finding the data short (27 s); it now
+// refuses the header against deflate's 1032:1 limit before allocating.
+TEST(PngCodec, AHeaderItsDataCannotHoldIsRefusedUpFront) {
+    const std::string idat_cut = std::string("\0\0\0\x16IDATx^", 10);   // claims 22 bytes, holds 2
+    for (bool interlaced : {false, true}) {
+        std::string header = ihdr(0x04390007, 5, 8, 6);
+        header.back() = char(interlaced);
+        const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + make_chunk("IHDR", header) + idat_cut;
+        try {
+            read_image(png, "wide.png");
+            ADD_FAILURE() << "read";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.status(), ExitStatus::InvalidInput);
+            EXPECT_NE(std::string(e.what()).find("2 bytes of image data cannot hold a 70844423 x 5 image"),
+                      std::string::npos) << e.what();
+        }
+    }
+}
+
+// The bound is deflate's, not a guess: the most compressible image there
+// is (zeros, the smallest level-12 stream) still reads.
+TEST(PngCodec, TheMostCompressibleImageIsNotRefused) {
+    const Image zeros(2048, 2048, 1);
+    const std::string png = write_image(zeros, "z.png", png_options(PixelType::UInt8, 12));
+    ASSERT_LT(png.size() * 200, size_t(2048) * 2048) << "not compressible enough to test the bound";
+    const Image back = read_image(png, "z.png");
+    EXPECT_EQ(back.width, 2048);
+    EXPECT_EQ(back.height, 2048);
+}
+
 // A palette PNG (which our decoder leaves to OpenImageIO) still reads: a
 // 2 x 1 image of two palette colours, built here with zlib.
 TEST(PngCodec, PaletteImagesFallBackToOpenImageIO) {
