@@ -213,7 +213,10 @@ private:
     void attribute(const ChunkHeader& c, const std::string& name, uint64_t count) {
         switch (c.type) {
             case kCustom: return custom(c.entity, name, count);
-            case kStatus: return in_.skip(count * 4, "a status chunk");
+            case kStatus:
+                // OMReader asserts one value per element (found by fuzz.om).
+                require(c.dim == 0, "status chunk of more than one value per element");
+                return in_.skip(count * 4, "a status chunk");
             case kColor:
                 require(c.entity == kVertex || c.entity == kFace, "colour chunk on an edge or halfedge");
                 return in_.skip(count * 3, "a colour chunk");

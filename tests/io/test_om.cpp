@@ -160,6 +160,31 @@ TEST(OmFormat, AbsurdCountsFailFast) {
     }
 }
 
+// Found by fuzz.om (tests/fuzz): an edge status chunk of two values per
+// edge passed the validator, and OpenMesh's OMReader asserted (aborting
+// the program) on it. Built here as a status chunk inserted before the end
+// chunk; the validator now refuses it before OpenMesh sees it.
+TEST(OmFormat, AStatusChunkOfTwoValuesPerElementIsInvalidInput) {
+    std::string bytes = write_om(seamed_cube());
+    const uint16_t end_chunk = 7 << 2;
+    ASSERT_GE(bytes.size(), 18u);
+    ASSERT_EQ(uint8_t(bytes[bytes.size() - 2]) | uint8_t(bytes[bytes.size() - 1]) << 8, end_chunk);
+    uint32_t edges = 0;
+    std::memcpy(&edges, bytes.data() + 12, 4);
+    for (unsigned entity : {4u, 0u, 2u}) {   // edge, vertex, face
+        const unsigned dim = 1, bits = 2;    // two values of 32 bits
+        const uint16_t header = uint16_t(entity << 2 | 3u << 5 | dim << 11 | bits << 14);
+        const size_t count = entity == 4 ? edges : entity == 0 ? 8 : 6;
+        std::string chunk{char(header & 0xff), char(header >> 8)};
+        chunk += std::string(count * 8, '\0');
+        std::string bad = bytes;
+        bad.insert(bad.size() - 2, chunk);
+        SCOPED_TRACE("entity " + std::to_string(entity));
+        testing::expect_read_error(bad, MeshFormat::Om, "status chunk of more than one value per element",
+                                   "byte " + std::to_string(bytes.size() - 2));
+    }
+}
+
 TEST(OmFormat, VersionsOutsideTwoPointXAreRejected) {
     std::string bytes = write_om(seamed_cube());
     bytes[3] = char(2 << 5 | 3);   // 2.3: newer than OpenMesh 9.0 reads
