@@ -19,9 +19,12 @@
 #include <cassert>
 #include <cstdlib>
 #include <mutex>
+#include <new>
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string_view>
 
 namespace meshtex {
 
@@ -197,6 +200,11 @@ bool read_rows(OIIO::ImageInput& in, const Image& image, OIIO::TypeDesc format, 
     report(sink, 0, rows);
     for (size_t y = 0; y < rows; y += band) {
         const size_t end = std::min(rows, y + band);
+        // Zeroed band by band, not when allocated: a header claiming 2^31
+        // samples over a few bytes of data (found by fuzz.image) then fails
+        // at its first band instead of after zeroing 8 GiB, while a reader
+        // that leaves samples unwritten still leaves zeros, as before.
+        std::fill(data.data() + y * row_values, data.data() + end * row_values, 0);
         if (!in.read_scanlines(0, 0, spec.y + int(y), spec.y + int(end), spec.z, 0, image.channels, format,
                                data.data() + y * row_values))
             return false;
@@ -210,7 +218,7 @@ bool read_rows(OIIO::ImageInput& in, const Image& image, OIIO::TypeDesc format, 
 // converted by OpenImageIO.
 template <class T>
 void read_integers(OIIO::ImageInput& in, Image& image, const std::string& name, const ProgressSink& progress) {
-    std::vector<T> raw(image.pixels.size());
+    std::vector<T, detail::UninitializedAllocator<T>> raw(image.pixels.size());   // read_rows zeroes each band
     if (!read_rows(in, image, OIIO::TypeDesc(OIIO::BaseTypeFromC<T>::value), raw, progress))
         invalid(name, in.geterror());
     constexpr double scale = double(std::numeric_limits<T>::max());
@@ -230,9 +238,48 @@ void read_pixels(OIIO::ImageInput& in, Image& image, const std::string& name, co
     if (std::string error = in.geterror(); !error.empty()) invalid(name, error);
 }
 
+// OpenEXR 3.1 sizes (and zeroes) a header attribute's value by the size the
+// file claims before reading it, so 371 bytes claiming a 2 GB string took
+// 34 s to be refused (found by fuzz.image, tests/fuzz). Checked here first:
+// every attribute (name, type name, int32 size, value: the OpenEXR file
+// layout) must end inside the file. Anything else malformed is left to
+// OpenEXR, whose messages name it.
+void check_exr_attribute_sizes(std::string_view bytes, const std::string& name) {
+    if (bytes.size() < 8 || bytes.substr(0, 4) != std::string_view("\x76\x2f\x31\x01", 4)) return;
+    const bool multipart = uint8_t(bytes[5]) & 0x10;   // version flag bit 12
+    size_t at = 8;
+    auto next_string = [&]() -> std::optional<std::string_view> {
+        const size_t end = bytes.find('\0', at);
+        if (end == std::string_view::npos) return std::nullopt;
+        const std::string_view text = bytes.substr(at, end - at);
+        at = end + 1;
+        return text;
+    };
+    while (at < bytes.size()) {
+        const std::optional<std::string_view> attribute = next_string();
+        if (!attribute) return;
+        if (attribute->empty()) {   // end of a header; a multi-part file's list ends with an empty one
+            if (!multipart || at >= bytes.size() || bytes[at] == '\0') return;
+            continue;
+        }
+        if (!next_string() || bytes.size() - at < 4) return;
+        uint32_t size = 0;
+        for (int k = 3; k >= 0; --k) size = size << 8 | uint8_t(bytes[at + size_t(k)]);
+        at += 4;
+        if (int32_t(size) < 0 || size > bytes.size() - at) {
+            std::string printable(*attribute);
+            for (char& c : printable) c = c >= ' ' && c <= '~' ? c : '?';
+            invalid(name, fmt::format("EXR header attribute '{}' claims {} bytes, more than the file holds",
+                                      printable, int32_t(size)));
+        }
+        at += size;
+    }
+}
+
 Image decode_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
                    const ProgressSink& progress) {
     if (bytes.empty()) invalid(name, "file is empty");
+    check_exr_attribute_sizes(bytes, name);
     OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
     auto in = open_input(proxy, name);
     const OIIO::ImageSpec& spec = in->spec();
@@ -245,9 +292,17 @@ Image decode_image(std::string_view bytes, const std::string& name, ImageSourceF
                                   ? io::png_declares_srgb(bytes)
                                   : OIIO::Strutil::iequals(source->color_space, "sRGB");
     }
-    Image image(spec.width, spec.height, spec.nchannels);
-    read_pixels(*in, image, name, progress);
-    return image;
+    // A header may claim what no memory holds; OpenImageIO's conversion
+    // buffers then throw std::bad_alloc (found by fuzz.image): the input's
+    // fault, not ours, so it is reported as invalid input.
+    try {
+        Image image(spec.width, spec.height, spec.nchannels, Image::Unfilled{});   // read_rows zeroes each band
+        read_pixels(*in, image, name, progress);
+        return image;
+    } catch (const std::bad_alloc&) {
+        invalid(name, fmt::format("image of {} x {} x {} channels does not fit in memory", spec.width, spec.height,
+                                  spec.nchannels));
+    }
 }
 
 std::string encode_image(const Image& image, const std::string& name, const ImageWriteOptions& options) {

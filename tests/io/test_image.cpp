@@ -186,6 +186,32 @@ TEST(ImageIo, AbsurdDimensionsAreRejectedBeforeAllocating) {
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
 
+// Found by fuzz.image (tests/fuzz): an EXR header attribute claiming more
+// bytes than the file holds. OpenEXR allocated and zeroed the claimed size
+// first (34 s for 371 bytes); read_image now refuses it before OpenEXR
+// sees it, naming the attribute. Every attribute of a valid file is
+// checked on the way, so the valid file must still read.
+TEST(ImageIo, AnExrAttributeLargerThanTheFileIsRefused) {
+    const std::string exr = write_image(pattern(4, 3, 3, 255), "a.exr", as(PixelType::Half));
+    ASSERT_EQ(read_image(exr, "a.exr").width, 4);
+    const size_t channels = exr.find(std::string("channels\0chlist\0", 16));
+    ASSERT_NE(channels, std::string::npos);
+    for (uint32_t claimed : {0x7fffff00u, 0x80000000u, uint32_t(exr.size())}) {
+        std::string bad = exr;
+        for (int k = 0; k < 4; ++k) bad[channels + 16 + k] = char(claimed >> (8 * k));
+        for (const char* name : {"a.exr", "a"}) {
+            try {
+                read_image(bad, name);
+                ADD_FAILURE() << "read";
+            } catch (const Error& e) {
+                EXPECT_EQ(e.status(), ExitStatus::InvalidInput);
+                EXPECT_NE(std::string(e.what()).find("EXR header attribute 'channels' claims"), std::string::npos)
+                    << e.what();
+            }
+        }
+    }
+}
+
 TEST(ImageIo, UnsupportedCombinationsAreUnsupported) {
     Image img = pattern(4, 4, 3);
     EXPECT_EQ(write_status(img, "f.png", PixelType::Float), ExitStatus::Unsupported);
