@@ -241,7 +241,10 @@ private:
         require(have_positions_, "vertex data before the vertex positions");
         switch (c.type) {
             case kNormal: return vectors(c, n, "the vertex normals");
-            case kTexcoord: return in_.skip(uint64_t(n) * 8, "the vertex texcoords");   // always 2 floats
+            case kTexcoord:
+                // OMReader reads 2 floats, asserting the header says so (found by fuzz.om).
+                require(c.dim == 1, "texcoord chunk that is not 2 values per vertex");
+                return in_.skip(uint64_t(n) * 8, "the vertex texcoords");
             case kTopology:
                 for (uint32_t v = 0; v < n; ++v) halfedge_index(c.bits, true);
                 return;

@@ -185,6 +185,20 @@ TEST(OmFormat, AStatusChunkOfTwoValuesPerElementIsInvalidInput) {
     }
 }
 
+// Found by fuzz.om with libFuzzer: a vertex texcoord chunk whose header
+// says 1 or 3 values per vertex; OMReader asserted on it.
+TEST(OmFormat, ATexcoordChunkOfOtherThanTwoValuesIsInvalidInput) {
+    const std::string bytes = write_om(seamed_cube());
+    for (unsigned dim : {0u, 2u}) {   // 1 and 3 values
+        const uint16_t header = uint16_t(0u << 2 | 2u << 5 | dim << 11);
+        std::string bad = bytes;
+        bad.insert(bad.size() - 2, std::string{char(header & 0xff), char(header >> 8)} + std::string(8 * 8, '\0'));
+        SCOPED_TRACE("dim field " + std::to_string(dim));
+        testing::expect_read_error(bad, MeshFormat::Om, "texcoord chunk that is not 2 values per vertex",
+                                   "byte " + std::to_string(bytes.size() - 2));
+    }
+}
+
 TEST(OmFormat, VersionsOutsideTwoPointXAreRejected) {
     std::string bytes = write_om(seamed_cube());
     bytes[3] = char(2 << 5 | 3);   // 2.3: newer than OpenMesh 9.0 reads
