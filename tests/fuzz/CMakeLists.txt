@@ -18,10 +18,15 @@ target_link_libraries(meshtex-fuzz-seeds PRIVATE meshtex_fuzz_support)
 # run is some 10 times slower per input and looks for more, so it gets the
 # longer runs; the README's Release build keeps them short. Each target
 # stays within a few seconds (docs/fuzzing.md has the measured times).
+# The time limit of 2 s per input is for optimised code; the sanitizers
+# slow the readers 3 to 10 times (and OpenImageIO's allocations more), so
+# their build allows 10 s.
 if(MESHTEX_SANITIZE)
   set(_iterations 3000)
+  set(_time_limit 10)
 else()
   set(_iterations 1000)
+  set(_time_limit 2)
 endif()
 
 foreach(target IN LISTS MESHTEX_FUZZ_TARGETS)
@@ -32,12 +37,12 @@ foreach(target IN LISTS MESHTEX_FUZZ_TARGETS)
   else()
     add_executable(${exe} fuzz_${target}.cpp fuzz_driver.cpp)
     target_compile_definitions(${exe} PRIVATE MESHTEX_FUZZ_TARGET="${target}")
-    set(_run --iterations ${_iterations} --threads 2)
+    set(_run --iterations ${_iterations} --time-limit ${_time_limit} --threads 2)
     # libdraco decodes some mutated seeds for seconds (its TexCoords
     # prediction decoder, being fixed separately): few inputs, and slow ones
     # reported as a known issue instead of failing CI.
     if(target STREQUAL "drc")
-      set(_run --iterations 60 --threads 2 --slow-is-known)
+      set(_run --iterations 60 --time-limit ${_time_limit} --threads 2 --slow-is-known)
     endif()
     add_test(NAME fuzz.${target}
       COMMAND ${exe} ${_run} --findings ${CMAKE_CURRENT_BINARY_DIR}/findings)
