@@ -219,6 +219,8 @@ private:
                 return in_.skip(count * 4, "a status chunk");
             case kColor:
                 require(c.entity == kVertex || c.entity == kFace, "colour chunk on an edge or halfedge");
+                // OMReader asserts 3 values per element (found by fuzz.om).
+                require(c.dim == 2, "colour chunk that is not 3 values per element");
                 return in_.skip(count * 3, "a colour chunk");
             default: bad(fmt::format("unknown chunk type {} for entity {}", c.type, c.entity));
         }

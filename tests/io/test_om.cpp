@@ -199,6 +199,21 @@ TEST(OmFormat, ATexcoordChunkOfOtherThanTwoValuesIsInvalidInput) {
     }
 }
 
+// Found by fuzz.om with libFuzzer: a face colour chunk of other than 3
+// values per face; OMReader asserted on it (vertex colours alike).
+TEST(OmFormat, AColourChunkOfOtherThanThreeValuesIsInvalidInput) {
+    const std::string bytes = write_om(seamed_cube());
+    for (unsigned entity : {2u, 0u})   // face, vertex
+        for (unsigned dim : {0u, 3u}) {   // 1 and 4 values
+            const uint16_t header = uint16_t(entity << 2 | 4u << 5 | dim << 11);
+            std::string bad = bytes;
+            bad.insert(bad.size() - 2, std::string{char(header & 0xff), char(header >> 8)} + std::string(8 * 4, '\0'));
+            SCOPED_TRACE("entity " + std::to_string(entity) + ", dim field " + std::to_string(dim));
+            testing::expect_read_error(bad, MeshFormat::Om, "colour chunk that is not 3 values per element",
+                                       "byte " + std::to_string(bytes.size() - 2));
+        }
+}
+
 TEST(OmFormat, VersionsOutsideTwoPointXAreRejected) {
     std::string bytes = write_om(seamed_cube());
     bytes[3] = char(2 << 5 | 3);   // 2.3: newer than OpenMesh 9.0 reads
