@@ -41,6 +41,13 @@ foreach(target IN LISTS MESHTEX_FUZZ_TARGETS)
     # libdraco decodes some mutated seeds for seconds (its TexCoords
     # prediction decoder, being fixed separately): few inputs, and slow ones
     # reported as a known issue instead of failing CI.
+    # OpenImageIO tries every reader on a nameless input: some 20 ms an
+    # input under the sanitizers, so a third of the others' inputs keeps it
+    # near 20 s there.
+    if(target STREQUAL "image")
+      math(EXPR _image_iterations "${_iterations} / 3")
+      set(_run --iterations ${_image_iterations} --time-limit ${_time_limit} --threads 2)
+    endif()
     if(target STREQUAL "drc")
       set(_run --iterations 60 --time-limit ${_time_limit} --threads 2 --slow-is-known)
     endif()
