@@ -213,9 +213,14 @@ private:
     void attribute(const ChunkHeader& c, const std::string& name, uint64_t count) {
         switch (c.type) {
             case kCustom: return custom(c.entity, name, count);
-            case kStatus: return in_.skip(count * 4, "a status chunk");
+            case kStatus:
+                // OMReader asserts one value per element (found by fuzz.om).
+                require(c.dim == 0, "status chunk of more than one value per element");
+                return in_.skip(count * 4, "a status chunk");
             case kColor:
                 require(c.entity == kVertex || c.entity == kFace, "colour chunk on an edge or halfedge");
+                // OMReader asserts 3 values per element (found by fuzz.om).
+                require(c.dim == 2, "colour chunk that is not 3 values per element");
                 return in_.skip(count * 3, "a colour chunk");
             default: bad(fmt::format("unknown chunk type {} for entity {}", c.type, c.entity));
         }
@@ -238,7 +243,10 @@ private:
         require(have_positions_, "vertex data before the vertex positions");
         switch (c.type) {
             case kNormal: return vectors(c, n, "the vertex normals");
-            case kTexcoord: return in_.skip(uint64_t(n) * 8, "the vertex texcoords");   // always 2 floats
+            case kTexcoord:
+                // OMReader reads 2 floats, asserting the header says so (found by fuzz.om).
+                require(c.dim == 1, "texcoord chunk that is not 2 values per vertex");
+                return in_.skip(uint64_t(n) * 8, "the vertex texcoords");
             case kTopology:
                 for (uint32_t v = 0; v < n; ++v) halfedge_index(c.bits, true);
                 return;
