@@ -7,7 +7,7 @@ for page in "$MESHTEX_SOURCE"/man/*.[17]; do
 done
 for program in "$MESHTEX_BIN"/meshtex-*; do
   name=$(basename "$program")
-  [[ $name == meshtex-test-* || $name == meshtex-bench-* || $name == *.so ]] && continue
+  [[ $name == meshtex-test-* || $name == meshtex-bench-* || $name == meshtex-fuzz-* || $name == *.so ]] && continue
   page="$MESHTEX_SOURCE/man/$name.1"
   [ -f "$page" ] || { fail "$name has no man page"; continue; }
   grep -q "$name" "$MESHTEX_SOURCE/README.md" || fail "$name is not in the README"

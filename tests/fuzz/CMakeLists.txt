@@ -38,9 +38,9 @@ foreach(target IN LISTS MESHTEX_FUZZ_TARGETS)
     add_executable(${exe} fuzz_${target}.cpp fuzz_driver.cpp)
     target_compile_definitions(${exe} PRIVATE MESHTEX_FUZZ_TARGET="${target}")
     set(_run --iterations ${_iterations} --time-limit ${_time_limit} --threads 2)
-    # libdraco decodes some mutated seeds for seconds (its TexCoords
-    # prediction decoder, being fixed separately): few inputs, and slow ones
-    # reported as a known issue instead of failing CI.
+    # Every Draco decode runs in a child process (draco_decode.cpp), and a
+    # damaged file may spend the child's CPU budget (0.5 s for the small
+    # seeds) before it is refused: a fifth of the others' inputs.
     # OpenImageIO tries every reader on a nameless input: some 20 ms an
     # input under the sanitizers, so a third of the others' inputs keeps it
     # near 20 s there.
@@ -49,7 +49,8 @@ foreach(target IN LISTS MESHTEX_FUZZ_TARGETS)
       set(_run --iterations ${_image_iterations} --time-limit ${_time_limit} --threads 2)
     endif()
     if(target STREQUAL "drc")
-      set(_run --iterations 60 --time-limit ${_time_limit} --threads 2 --slow-is-known)
+      math(EXPR _drc_iterations "${_iterations} / 5")
+      set(_run --iterations ${_drc_iterations} --time-limit ${_time_limit} --threads 2)
     endif()
     add_test(NAME fuzz.${target}
       COMMAND ${exe} ${_run} --findings ${CMAKE_CURRENT_BINARY_DIR}/findings)
