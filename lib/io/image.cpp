@@ -103,13 +103,19 @@ OIIO::ImageSpec output_spec(const Image& image, const ImageWriteOptions& options
     return spec;
 }
 
-// Rows per read_scanlines / write_scanlines call: about a MiB of floats, a
-// multiple of OpenEXR's 16-row chunks, so reading and writing in bands costs
-// nothing over whole images and lets progress count rows (OpenImageIO's own
-// progress callbacks report only the end for most formats).
+// Rows per read_scanlines / write_scanlines call: an eighth of the image,
+// in whole 16-row chunks of OpenEXR's, and at most about 2^24 values (the
+// band OpenImageIO converts to the file's type at once). OpenEXR compresses
+// the chunks of one call on its pool, so bands of many chunks keep every
+// worker busy (bands of one chunk, as a MiB was for a 4096-wide RGB image,
+// left all but one idle), and eight bands let progress count rows
+// (OpenImageIO's own progress callbacks report only the end for most
+// formats).
 size_t band_rows(const Image& image) {
-    const size_t row_values = size_t(image.width) * size_t(image.channels);
-    return std::max<size_t>(16, (size_t(1) << 18) / std::max<size_t>(row_values, 1) / 16 * 16);
+    const size_t row_values = std::max<size_t>(size_t(image.width) * size_t(image.channels), 1);
+    const size_t eighth = size_t(image.height) / 8 / 16 * 16;
+    const size_t most = std::max<size_t>(16, (size_t(1) << 24) / row_values / 16 * 16);
+    return std::clamp<size_t>(eighth, 16, most);
 }
 
 // The module links none of libmeshtex (ProgressCounter included): bands are

@@ -287,7 +287,7 @@ TEST(ImageIo, ProgressCountsRowsAndChangesNoByte) {
 
 TEST(ImageIo, WriteAndReadProgressFollowTheirBands) {
     // 1024 rows of 3072 values: PNG bands of 170 rows (six and a rest),
-    // OpenImageIO bands of 80 rows (2^18 values, in 16-row steps).
+    // OpenImageIO bands of 128 rows (an eighth, in 16-row steps).
     const Image img = pattern(1024, 1024, 3);
     for (const char* name : {"big.png", "big.exr"}) {
         ProgressLog written, read;
