@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "face_budget_flags.h"
+
 using namespace meshtex;
 
 int main(int argc, char** argv) {
@@ -39,14 +41,7 @@ int main(int argc, char** argv) {
     app.add_flag("--tolerance-relative", options.tolerance_relative,
                  "Read --tolerance as a fraction of the bounding-box diagonal");
     bool best_effort = false;
-    app.add_option("--max-faces", options.subdivision.max_faces,
-                   "With --tolerance: the most output faces; when the tolerance needs more, the output is the finest "
-                   "within the budget, with a warning and exit status 1 (unless --best-effort)")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_flag("--best-effort", best_effort,
-                 "With --tolerance: exit 0 when a limit (--max-faces) stops the refinement before the tolerance "
-                 "is met (the warning stays)");
+    add_face_budget_flags(app, options.subdivision.max_faces, best_effort);
     cli::add_choice(app, "--scheme", options.subdivision.scheme, subdiv::kSchemeNames,
                     "Subdivision scheme with --levels or --tolerance: catmull-clark, loop, bilinear");
     uint32_t uv_set = 0;

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "face_budget_flags.h"
+
 using namespace meshtex;
 
 int main(int argc, char** argv) {
@@ -29,14 +31,7 @@ int main(int argc, char** argv) {
     app.add_flag("--tolerance-relative", options.tolerance_relative,
                  "Read --tolerance as a fraction of the bounding-box diagonal");
     bool best_effort = false;
-    app.add_option("--max-faces", options.max_faces,
-                   "With --tolerance: the most output faces; when the tolerance needs more, the output is the finest "
-                   "within the budget, with a warning and exit status 1 (unless --best-effort)")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_flag("--best-effort", best_effort,
-                 "With --tolerance: exit 0 when a limit (--max-faces) stops the refinement before the tolerance "
-                 "is met (the warning stays)");
+    add_face_budget_flags(app, options.max_faces, best_effort);
     app.add_flag("--limit", options.limit, "Move the output vertices onto the limit surface");
     app.add_flag("--limit-normals", options.limit_normals,
                  "With --limit or --tolerance: write the limit surface's normals");

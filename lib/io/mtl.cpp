@@ -128,22 +128,11 @@ private:
 
     void new_material() {
         finish_material();
-        std::string name = rest_of_line();
+        std::string name = in_.rest_of_line();
         if (name.empty()) fail_here("'newmtl' without a name");
         current_ = &materials_[name];
         *current_ = Material{};
         current_->name = name;
-    }
-
-    // The remaining tokens of the line joined by single spaces (names and
-    // paths may hold spaces).
-    std::string rest_of_line() {
-        std::string out;
-        for (std::string_view t = in_.token(); !t.empty(); t = in_.token()) {
-            if (!out.empty()) out += ' ';
-            out += t;
-        }
-        return out;
     }
 
     // map_* [options] path

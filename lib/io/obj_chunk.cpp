@@ -248,26 +248,16 @@ private:
         if (arrays_->face_use) (*arrays_->face_use)[face] = chunk_.current_use;
     }
 
-    // The rest of the line, tokens joined by single spaces: names and paths
-    // may hold spaces, and exporters write one library per mtllib.
-    std::string rest_of_line() {
-        std::string out;
-        for (std::string_view t = in_.token(); !t.empty(); t = in_.token()) {
-            if (!out.empty()) out += ' ';
-            out += t;
-        }
-        return out;
-    }
-
+    // One library per mtllib, as exporters write it: its path may hold spaces.
     void read_mtllib() {
-        std::string name = rest_of_line();
+        std::string name = in_.rest_of_line();
         if (name.empty()) fail_here("'mtllib' without a file name");
         std::replace(name.begin(), name.end(), '\\', '/');
         chunk_.libraries.push_back(std::move(name));
     }
 
     void use_material() {
-        std::string name = rest_of_line();
+        std::string name = in_.rest_of_line();
         auto it = std::find(chunk_.materials.begin(), chunk_.materials.end(), name);
         chunk_.current_use = uint32_t(it - chunk_.materials.begin());
         if (it == chunk_.materials.end()) chunk_.materials.push_back(std::move(name));

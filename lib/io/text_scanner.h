@@ -49,6 +49,17 @@ public:
         return {start, size_t(pos_ - start)};
     }
 
+    // The rest of the current line's tokens joined by single spaces: names
+    // and paths in OBJ and MTL may hold spaces.
+    std::string rest_of_line() {
+        std::string out;
+        for (std::string_view t = token(); !t.empty(); t = token()) {
+            if (!out.empty()) out += ' ';
+            out += t;
+        }
+        return out;
+    }
+
     // True when nothing but blanks or a comment is left on the current line.
     bool at_line_end() {
         skip_blanks();

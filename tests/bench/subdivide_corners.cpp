@@ -10,6 +10,7 @@
 #include <meshtex/subdiv.h>
 
 #include "../../lib/subdiv/adaptive.h"
+#include "../fixtures/cubes.h"
 
 #include <algorithm>
 #include <array>
@@ -20,15 +21,7 @@
 
 using namespace meshtex;
 
-static Mesh pulled_corner_cube() {
-    Mesh cube;
-    for (int i = 0; i < 8; ++i) cube.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
-    cube.positions[7] = {1.6, 1.6, 1.6};
-    for (auto [a, b, c, d] : {std::array{0u, 2u, 3u, 1u}, {4u, 5u, 7u, 6u}, {0u, 1u, 5u, 4u}, {2u, 6u, 7u, 3u},
-                              {0u, 4u, 6u, 2u}, {1u, 3u, 7u, 5u}})
-        cube.add_face({a, b, c, d});
-    return cube;
-}
+using testing::pulled_corner_cube;
 
 struct Row {
     size_t faces = 0;

@@ -5,6 +5,8 @@
 // and OpenImageIO).
 #include "seed_corpus.h"
 
+#include "../fixtures/cubes.h"
+
 #include <zlib.h>
 
 #include <array>
@@ -14,23 +16,11 @@ namespace meshtex::fuzz {
 
 namespace {
 
-// A unit cube of six quads with 13 UVs (seams), one normal per face, two
-// creased edges and a sharp corner: every channel the mesh formats hold.
+// The seamed unit cube of six quads with 13 UVs and one normal per face,
+// plus two creased edges and a sharp corner: every channel the mesh formats
+// hold.
 Mesh quad_cube() {
-    Mesh m;
-    m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
-    const uint32_t faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-    const uint32_t uvs[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {3, 8, 5, 4}, {8, 9, 6, 5}, {9, 10, 7, 6}, {11, 12, 4, 7}};
-    for (int u = 0; u < 13; ++u) m.uv.values.insert(m.uv.values.end(), {u * 0.0625, 1 - u * 0.03125});
-    const double normals[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
-    for (int f = 0; f < 6; ++f) {
-        m.add_face({faces[f][0], faces[f][1], faces[f][2], faces[f][3]});
-        m.normal.values.insert(m.normal.values.end(), normals[f], normals[f] + 3);
-        for (int k = 0; k < 4; ++k) {
-            m.uv.indices.push_back(uvs[f][k]);
-            m.normal.indices.push_back(uint32_t(f));
-        }
-    }
+    Mesh m = testing::seamed_quad_cube();
     m.creases = {{0, 1, 2.5}, {1, 2, 10}};
     m.corners = {{6, 3}};
     return m;

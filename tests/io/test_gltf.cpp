@@ -1,6 +1,7 @@
 // glTF 2.0 (.gltf and .glb) reading and writing through read_mesh / write_mesh.
 #include <meshtex/io.h>
 
+#include "fixtures/gltf_builder.h"
 #include "fixtures/meshes.h"
 
 #include <draco/compression/encode.h>
@@ -23,6 +24,7 @@ using json = nlohmann::json;
 
 using testing::rounded_to_float;
 using testing::seamed_triangle_cube;
+using testing::split_glb;
 
 std::string write(const Mesh& mesh, MeshFormat format, Diagnostics* diag_out = nullptr) {
     Diagnostics diag;
@@ -106,14 +108,6 @@ struct Doc {
     }
 };
 
-// The JSON and BIN chunks of a GLB written by us (offsets fixed by the spec).
-std::pair<json, std::string> split_glb(const std::string& glb) {
-    uint32_t json_length, bin_length = 0;
-    std::memcpy(&json_length, glb.data() + 12, 4);
-    json doc = json::parse(glb.substr(20, json_length));
-    if (glb.size() > 20 + json_length) std::memcpy(&bin_length, glb.data() + 20 + json_length, 4);
-    return {doc, glb.substr(28 + json_length, bin_length)};
-}
 
 // ---------------------------------------------------------------------------
 // Round trips

@@ -6,6 +6,7 @@
 // finds are checked against a plain serial numbering in order of first use.
 #include <meshtex/io.h>
 
+#include "fixtures/gltf_builder.h"
 #include "fixtures/meshes.h"
 
 #include <gtest/gtest.h>
@@ -21,6 +22,7 @@ namespace meshtex {
 namespace {
 
 using json = nlohmann::json;
+using testing::split_glb;
 
 // A 420 x 420 grid (177241 vertices, 352800 triangles) with what stresses
 // the writer: UV seams (every 7th column's vertices take another UV in the
@@ -69,14 +71,6 @@ std::string write_as(MeshFormat format, int threads) {
     return with_threads(threads, [&] { return testing::write_bytes(mesh(), format); });
 }
 
-// The JSON and BIN chunks of a GLB (offsets fixed by the spec).
-std::pair<json, std::string> split_glb(const std::string& glb) {
-    uint32_t json_length, bin_length = 0;
-    std::memcpy(&json_length, glb.data() + 12, 4);
-    json doc = json::parse(glb.substr(20, json_length));
-    if (glb.size() > 20 + json_length) std::memcpy(&bin_length, glb.data() + 20 + json_length, 4);
-    return {doc, glb.substr(28 + json_length, bin_length)};
-}
 
 }  // namespace
 

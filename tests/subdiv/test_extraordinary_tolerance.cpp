@@ -10,6 +10,7 @@
 #include <meshtex/subdiv.h>
 
 #include "../lib/subdiv/limit_surface.h"
+#include "fixtures/cubes.h"
 
 #include <gtest/gtest.h>
 
@@ -25,17 +26,7 @@
 namespace meshtex {
 namespace {
 
-// The shape: the cube [-1, 1]^3 (size 2, eight valence-3 vertices)
-// with the corner (1, 1, 1) pulled out to (1.6, 1.6, 1.6).
-Mesh pulled_corner_cube() {
-    Mesh cube;
-    for (int i = 0; i < 8; ++i) cube.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
-    cube.positions[7] = {1.6, 1.6, 1.6};
-    for (auto [a, b, c, d] : {std::array{0u, 2u, 3u, 1u}, {4u, 5u, 7u, 6u}, {0u, 1u, 5u, 4u}, {2u, 6u, 7u, 3u},
-                              {0u, 4u, 6u, 2u}, {1u, 3u, 7u, 5u}})
-        cube.add_face({a, b, c, d});
-    return cube;
-}
+using testing::pulled_corner_cube;   // the shape (fixtures/cubes.h)
 
 double diagonal(const Mesh& mesh) { return length(bounding_box(mesh.positions).size()); }
 
