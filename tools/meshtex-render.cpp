@@ -20,7 +20,7 @@ namespace {
 // The environment named by `path`, or the procedural sky for "". 8-bit
 // images are sRGB colour; float images linear.
 std::unique_ptr<texture::Environment> read_environment(cli::Program& program, const std::string& path) {
-    if (path.empty()) return std::make_unique<texture::SkyEnvironment>();
+    if (path.empty()) return std::make_unique<texture::StudioEnvironment>();
     ImageSourceFormat stored;
     Image image = program.read_image(path, &stored);
     return texture::environment_from_image(image, {.srgb = !stored.floating}, path);
@@ -91,7 +91,8 @@ struct Flags {
     std::string solid_text, solid_ramp;
     texture::Space solid_space = texture::Space::Object;
     CLI::Option *checker_flag = nullptr, *views_flag = nullptr, *reflect_flag = nullptr, *refract_flag = nullptr;
-    CLI::Option* environment_flag = nullptr;
+    CLI::Option *environment_flag = nullptr, *view_flag = nullptr, *ground_flag = nullptr;
+    bool ground = true;
     uint32_t uv_set = 0;
 
     void add_to(CLI::App& app);
@@ -109,10 +110,11 @@ void Flags::add_to(CLI::App& app) {
     app.add_option("-o,--output", output, "Image (- for standard output, with --image-format)");
     app.add_option("--image-format", image_format, "Output format when it cannot come from the name: png, exr, tif ...");
     cli::add_png_level(app, png_level);
-    app.add_option("--view", view, "Camera direction AZIMUTH,ELEVATION in degrees (azimuth 0 on +z, 90 on +x)")
-        ->delimiter(',')
-        ->expected(2)
-        ->default_str("30,20");
+    view_flag = app.add_option("--view", view,
+                               "Camera direction AZIMUTH,ELEVATION in degrees (azimuth 0 on +z, 90 on +x); "
+                               "default 30,20 from the mesh's detected front")
+                    ->delimiter(',')
+                    ->expected(2);
     app.add_option("--fov", options.framing.fov_y, "Vertical field of view, degrees")->capture_default_str();
     app.add_option("--distance", options.framing.distance, "Camera distance, a multiple of the fitting distance")
         ->capture_default_str();
@@ -146,6 +148,9 @@ void Flags::add_to(CLI::App& app) {
     app.add_option("--shadow-size", options.shadow_size, "Shadow map texels per side, 16-8192")
         ->capture_default_str()
         ->needs(shadows_flag);
+    ground_flag = app.add_flag("--ground,!--no-ground", ground,
+                               "A shadow-catching ground under the mesh (default with --shadows; --ground alone "
+                               "turns shadows on)");
     reflect_flag =
         app.add_option("--reflect", options.reflectance,
                        "Reflect the environment with Fresnel reflectance F0 at normal incidence, 0-1 (1: a mirror)");
@@ -186,6 +191,11 @@ void Flags::apply() {
     options.height = pixels.height;
     options.framing.azimuth = view[0];
     options.framing.elevation = view[1];
+    // --ground brings shadows with it; --shadows brings the ground unless --no-ground.
+    if (ground_flag->count() > 0 && ground) options.shadows = true;
+    options.ground = options.shadows && ground;
+    // Without --view the default 30,20 is a three-quarter view of the mesh's front.
+    options.framing.front = view_flag->count() > 0 ? render::FrontAxis::PlusZ : render::FrontAxis::Detected;
     parse_background(background, options);
     options.environment_surface = reflect_flag->count() > 0   ? render::EnvironmentSurface::Reflect
                                   : refract_flag->count() > 0 ? render::EnvironmentSurface::Refract

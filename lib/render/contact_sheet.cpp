@@ -57,9 +57,11 @@ RenderResult render_contact_sheet(const Mesh& mesh, const RenderOptions& options
         result.image.pixels[i + 1] = float(options.background.y);
         result.image.pixels[i + 2] = float(options.background.z);
     }
+    const Framing first = resolve_front(mesh, options.framing);   // detected once for every view
     for (int k = 0; k < sheet.views; ++k) {
         RenderOptions view = options;
-        view.framing.azimuth = options.framing.azimuth + k * 360.0 / sheet.views;
+        view.framing = first;
+        view.framing.azimuth = first.azimuth + k * 360.0 / sheet.views;
         if (options.progress) {   // view k is the k-th of `views` equal parts
             constexpr size_t kPart = 1000;
             view.progress = [&options, k, views = size_t(sheet.views)](size_t done, size_t total) {

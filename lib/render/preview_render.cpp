@@ -2,6 +2,7 @@
 // screen-space rasterizer, shaded per pixel in linear light (the shader is
 // in preview_shading.cpp, the shadow map in shadow_map.cpp).
 #include "environment_shading.h"
+#include "ground_plane.h"
 #include "preview_scene.h"
 #include "preview_shading.h"
 #include "shadow_map.h"
@@ -96,7 +97,7 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     if (uv_reason && !mesh.uv.present()) throw Error(ExitStatus::InvalidInput, mesh_name, uv_reason);
     RenderResult result;
     result.camera = options.camera ? *options.camera
-                                   : frame_camera(bounding_box(mesh.positions), options.framing, options.width,
+                                   : frame_points(mesh.positions, resolve_front(mesh, options.framing), options.width,
                                                   options.height);
     const detail::Scene scene = detail::build_scene(
         mesh, result.camera,
@@ -121,6 +122,14 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     draw_options.cull_back_faces = options.cull_back_faces;
     draw_options.progress = options.progress;
     result.stats = raster::draw(frame, scene.clip, scene.indices, draw_options, shading);
+    if (shadow && options.ground) {
+        const detail::GroundPlane plane(bounding_box(mesh.positions), cam);
+        raster::DrawOptions ground_options = draw_options;
+        ground_options.cull_back_faces = true;   // no ground seen from below
+        ground_options.progress = {};
+        raster::draw(frame, plane.clip, detail::GroundPlane::kIndices, ground_options,
+                     detail::GroundShading{plane, *shadow});
+    }
     result.image = factor == 1 ? std::move(frame.colour) : imageops::downsample_box(frame.colour, factor);
     return result;
 }

@@ -51,6 +51,9 @@ double ShadowMap::lit(Vec3 p, Vec3 n) const {
     const double fx = (dot(d, right_) / radius_ + 1) * 0.5 * size_ - 0.5;
     const double fy = (1 - dot(d, up_) / radius_) * 0.5 * size_ - 0.5;
     const double depth = -dot(d, light_) / radius_;
+    // Beyond the map's square nothing was drawn: lit (a receiver such as the
+    // ground plane reaches there; the clamped edge texels would smear).
+    if (!(fx > -2 && fy > -2 && fx < size_ + 1 && fy < size_ + 1)) return 1;
     // The filter reads texels up to 2 * sqrt(2) texels from p, where a plane
     // tilted by theta from the light lies tan(theta) texels of depth deeper
     // per texel: 3 tan(theta) covers them, 1 more the rounding of curved

@@ -47,6 +47,10 @@ int main(int argc, char** argv) {
         options.sampler.filter = *texture::parse_mip_filter(sampler);
         render::check_render_options(options);
         const Mesh mesh = program.read_mesh(mesh_path);
+        // The camera render_llvmpipe builds (the bounding sphere's), so both
+        // sides draw the same pixels; meshtex-render's own default frames
+        // the projected bounds instead.
+        options.camera = render::frame_camera(bounding_box(mesh.positions), {}, options.width, options.height);
         const Image albedo = read_image(program.read_file(albedo_path), albedo_path);
 
         Image last;

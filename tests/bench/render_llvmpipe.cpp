@@ -26,7 +26,7 @@
 // rasterizer threads included). LP_NUM_THREADS sets llvmpipe's rasterizer
 // threads. Exits 3 (Unsupported) when no llvmpipe context can be made.
 //
-// What matches meshtex-render's defaults (lib/render/preview_render.cpp):
+// What matches meshtex-bench-render-frames (tests/bench/render_frames.cpp):
 //   camera    render::frame_camera with the default Framing; the matrix is
 //             Camera::clip's (gluPerspective) built from its basis;
 //   normals   the mesh's own, else smooth_vertex_normals, normalised per

@@ -71,6 +71,10 @@ TEST(RenderSeams, SeamColourLiesOnExactlyTheSeamEdges) {
     o.width = o.height = 160;
     o.specular = 0;
     o.show_seams = true;
+    // Tight framing puts a corner 10 pixels from the border, where a face
+    // seen nearly edge-on covers pixels within 0.4 of a seam that its
+    // neighbour draws; a little margin keeps this test about seams.
+    o.framing.distance = 1.25;
     const render::RenderResult r = render::render(cube, o);
     const render::Camera& cam = r.camera;
     auto screen = [&](Vec3 p) {

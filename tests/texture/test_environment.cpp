@@ -162,3 +162,43 @@ TEST(EnvironmentFromImage, AnyOtherAspectIsInvalidInputNamingTheFile) {
         EXPECT_STREQ(e.what(), "8x8: an environment is a 2:1 latitude-longitude map or a 4:3 or 3:4 cube cross");
     }
 }
+
+// The studio: a floor whose checker is box-filtered over the footprint, a
+// horizon that joins it to the sky without a step, and a key light box.
+TEST(StudioEnvironment, FilteredFloorMatchesASupersampledFloor) {
+    const texture::StudioEnvironment studio;
+    const texture::StudioOptions o;
+    // Reference: the mean of 64 x 64 point samples across the footprint
+    // (zero derivatives: the unfiltered checker) against one filtered lookup.
+    for (const Vec3 r : {Vec3{0.31, -0.8, 0.2}, Vec3{-0.5, -0.45, 0.62}, Vec3{0.05, -1, -0.07}}) {
+        for (const double width : {0.01, 0.08, 0.4}) {
+            const Vec3 dx{width, 0, 0}, dz{0, 0, width};
+            Vec3 mean{0, 0, 0};
+            constexpr int kSide = 64;
+            for (int j = 0; j < kSide; ++j)
+                for (int i = 0; i < kSide; ++i)
+                    mean = mean + studio.radiance(r + dx * ((i + 0.5) / kSide - 0.5) + dz * ((j + 0.5) / kSide - 0.5));
+            mean = mean * (1.0 / (kSide * kSide));
+            const Vec3 filtered = studio.radiance(r, dx, dz);
+            // Within a tenth of the checker's step: the filter is a box in
+            // floor coordinates, the reference a box in directions.
+            EXPECT_NEAR(filtered.y, mean.y, 0.1 * o.checker_contrast * o.ground.y) << r.x << " " << width;
+        }
+    }
+    // A footprint of many squares: the floor's mean, exactly.
+    const Vec3 far = studio.radiance({0, -1, 0}, {20, 0, 0}, {0, 0, 20});
+    EXPECT_NEAR(far.y, o.ground.y * (1 - o.checker_contrast / 2), 1e-9);
+}
+
+TEST(StudioEnvironment, HorizonIsContinuousAndTheKeyLightIsBright) {
+    const texture::StudioEnvironment studio;
+    const texture::StudioOptions o;
+    for (double x = -1; x <= 1; x += 0.25) {
+        const Vec3 below = studio.radiance({x, -1e-5, 1}), above = studio.radiance({x, 1e-5, 1});
+        EXPECT_NEAR(below.y, above.y, 0.01);
+    }
+    // The floor reads darker than the sky at the horizon, the key brighter than anything else.
+    EXPECT_LT(studio.radiance({0.2, -0.7, 0.6}).y, 0.5 * studio.radiance({0.2, 0.05, 0.9}).y);
+    EXPECT_GT(studio.radiance(o.key_direction).y, 2.5);
+    EXPECT_LT(studio.radiance({0.45, 0.75, -0.5}).y, 1.5);   // opposite the key, above the fill
+}

@@ -40,16 +40,29 @@ struct Camera {
     Vec3 ray(double x, double y, int width, int height) const;
 };
 
+// Which way azimuth 0 looks from.
+enum class FrontAxis : uint8_t {
+    PlusZ,      // azimuth 0 is on +z (glTF's front), 90 on +x
+    Detected,   // azimuth 0 is on the mesh's front as detect_front_azimuth() finds it
+};
+
 // Where the camera looks from, relative to the scene.
 struct Framing {
-    // The eye's direction from the box centre: azimuth about +y, 0 on +z and
-    // 90 on +x; elevation above the xz plane, in [-90, 90] (degrees).
+    // The eye's direction from the centre: azimuth about +y, from `front`
+    // (0 on +z and 90 on +x with FrontAxis::PlusZ); elevation above the xz
+    // plane, in [-90, 90] (degrees).
     double azimuth = 30, elevation = 20;
+    FrontAxis front = FrontAxis::PlusZ;
     double fov_y = 40;          // degrees, in (0, 180)
-    // A multiple of the fitting distance (> 0): 1 frames the bounding sphere
-    // tightly, larger moves the eye away.
+    // A multiple of the fitting distance (> 0): 1 fits the mesh tightly
+    // (its projected vertices with a margin of kFramingMargin, or the
+    // bounding sphere for frame_camera), larger moves the eye away.
     double distance = 1;
 };
+
+// The fraction of the image's half width (or height) frame_points leaves
+// empty on each side of the limiting axis.
+inline constexpr double kFramingMargin = 0.05;
 
 // The camera that looks at the centre of `box` from the direction `framing`
 // names, at the distance where the box's bounding sphere (centre and half
@@ -63,6 +76,37 @@ struct Framing {
 // width, height > 0; framing in range (check_render_options says so for
 // users). Cost: O(1).
 Camera frame_camera(const Box3& box, const Framing& framing, int width, int height);
+
+// The camera that looks from the direction `framing` names (azimuth from
+// +z: `front` is the caller's to resolve) at the points' projected bounds:
+// the eye, moved across the view as well as back, is at the smallest
+// distance where every point projects inside the image less the margin
+// (kFramingMargin of each half side), centred in the limiting direction,
+// then framing.distance times as far. This is what a preview should frame:
+// the sphere of frame_camera leaves ~40% of the image empty for elongated
+// meshes. The result is exact (a linear program in the eye's offset and
+// distance, solved in closed form per axis). near and far enclose the
+// points as frame_camera's do. Points of zero extent are framed as
+// frame_camera frames their box. Preconditions as frame_camera's, points
+// not empty. Cost: O(points), one pass.
+Camera frame_points(const std::vector<Vec3>& points, const Framing& framing, int width, int height);
+
+// The azimuth (0, 90, 180 or 270 degrees: +z, +x, -z, -x) a mesh faces: the
+// horizontal axis direction towards which its surface detail lies. Detail is
+// each face's turning of the smooth vertex normals against its own normal
+// times its perimeter (the discrete total absolute curvature of its edges),
+// weighted by how far the face lies from the bounding box's centre towards
+// that direction, as a fraction of the half extent. A direction wins when it
+// holds at least 1.2 times the detail of its opposite; of two winning axes
+// the one with the larger ratio; with none, +z (glTF's front). A head, a
+// spout, a face: the end of a figure an artist would show first. Invariant
+// under translation and uniform scale; rotating the mesh by 90 degrees about
+// +y rotates the answer with it. Deterministic. Cost: O(corners).
+double detect_front_azimuth(const Mesh& mesh);
+
+// `framing` with its azimuth counted from +z: for FrontAxis::Detected,
+// detect_front_azimuth(mesh) is added and `front` becomes PlusZ.
+Framing resolve_front(const Mesh& mesh, Framing framing);
 
 enum class PreviewView : uint8_t {
     Shaded,      // Blinn-Phong with the albedo (texture or constant)
@@ -111,7 +155,7 @@ enum class EnvironmentSurface : uint8_t {
 
 struct RenderOptions {
     int width = 512, height = 512;   // output pixels, 1 .. 16384 each
-    // The camera; absent: frame_camera(bounds of the mesh, framing, width, height).
+    // The camera; absent: frame_points(the mesh's positions, resolve_front(mesh, framing), width, height).
     std::optional<Camera> camera;
     Framing framing;
     Vec3 background{0.21586, 0.21586, 0.21586};   // linear RGB (sRGB 128 / 255 grey)
@@ -178,6 +222,12 @@ struct RenderOptions {
     // the mesh, 8 bytes per texel (32 MiB at 2048), 16 reads per fragment.
     bool shadows = false;
     int shadow_size = 2048;          // texels per side, 16 .. 8192
+    // With shadows: a shadow-catching ground under the mesh (the plane
+    // y = min y of its bounds): the background behind it is darkened by 0.6
+    // times the shadowed fraction and left as it is elsewhere, so the mesh
+    // has something to cast onto and the ground no edge (ground_plane.h).
+    // Not seen from below. Without shadows it has no effect.
+    bool ground = false;
 
     // The environment (world space, y up): radiance E(direction) from a
     // cube, latitude-longitude or sky environment. Every lookup is filtered
@@ -253,7 +303,8 @@ struct RenderResult {
 RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::string& mesh_name = "");
 
 // A contact sheet: `views` renders of one mesh side by side, view k from
-// azimuth options.framing.azimuth + k * 360 / views at the framing's
+// azimuth options.framing.azimuth + k * 360 / views (from the front
+// resolve_front finds, once for all views) at the framing's
 // elevation, each cell options.width x options.height and rendered exactly
 // as render() renders that single view (so cell k equals it pixel for
 // pixel), in a grid of columns = ceil(sqrt(views)) and rows =

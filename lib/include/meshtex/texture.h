@@ -349,6 +349,50 @@ private:
     Vec3 sun_unit_;
 };
 
+// A photographer's studio, y up, in linear radiance: what meshtex-render
+// reflects, refracts and shows behind a mesh when no environment image is
+// given. Sky: `horizon` at elevation 0 to `zenith` straight up (weight
+// 1 - (1 - sin e)^2), with two soft-edged round light boxes, the key of
+// radiance `key` and angular radius key_radius about key_direction (upper
+// front left, where the preview's light comes from) and a dimmer `fill`
+// opposite it, low behind on the right. Ground: the infinite floor y = -1 seen
+// from the origin, a checker of `ground` and `ground` * (1 - checker_contrast)
+// in squares of checker_size, box-filtered over the footprint on the floor
+// (per floor axis: its contrast fades out as a square shrinks below the
+// footprint, so it neither aliases nor moires towards the horizon), darkening from the
+// horizon haze (`horizon` * horizon_haze) at the horizon band, so the
+// horizon reads as a line and the floor as a floor: reflected and refracted
+// floor reads as floor, not as holes in the background. Every term is a
+// smooth function of the direction and the footprint. Cost: a few products,
+// two smoothsteps per box; no tables.
+struct StudioOptions {
+    Vec3 key_direction{-0.45, 0.75, 0.5};
+    double key_radius = 0.45;                // radians
+    Vec3 key{3.0, 2.9, 2.7};
+    Vec3 fill_direction{0.6, 0.25, -0.75};
+    double fill_radius = 0.6;
+    Vec3 fill{0.9, 0.95, 1.1};
+    Vec3 zenith{0.30, 0.34, 0.42};
+    Vec3 horizon{0.80, 0.80, 0.78};
+    Vec3 ground{0.30, 0.28, 0.26};
+    double checker_size = 0.5;               // floor units (the floor is 1 below the eye)
+    double checker_contrast = 0.25;
+    double horizon_haze = 0.5;
+    double horizon_blend = 0.03;             // in sin(elevation): the band joining floor and sky
+};
+
+class StudioEnvironment final : public Environment {
+public:
+    explicit StudioEnvironment(StudioOptions options = {});
+    Vec3 radiance(Vec3 direction) const override;
+    Vec3 radiance(Vec3 direction, Vec3 ddir_dx, Vec3 ddir_dy) const override;
+
+private:
+    Vec3 floor(Vec3 direction, Vec3 ddir_dx, Vec3 ddir_dy) const;
+    StudioOptions options_;
+    Vec3 key_unit_, fill_unit_;
+};
+
 // The environment an image holds, told by its aspect: 2:1 is a
 // latitude-longitude map (EquirectEnvironment), 4:3 or 3:4 a cube cross
 // (split_cube_cross, CubeEnvironment); each mipmapped with `mip` (for colour
