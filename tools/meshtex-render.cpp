@@ -162,7 +162,7 @@ void Flags::add_to(CLI::App& app) {
     environment_flag = app.add_option(
         "--environment", environment_path,
         "Environment for --reflect, --refract, --background environment: latitude-longitude (2:1) or cube cross "
-        "(4:3, 3:4) image; default a sky");
+        "(4:3, 3:4) image; default a studio (sky, light boxes, floor)");
     CLI::Option* solid_flag =
         app.add_option("--solid", solid_text, "Albedo: a solid texture (as meshtex-bake --texture) evaluated per pixel")
             ->excludes(albedo_flag);
