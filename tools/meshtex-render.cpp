@@ -75,6 +75,11 @@ texture::MipMap read_data_map(cli::Program& program, const std::string& path, co
     return texture::build_mipmap(image);
 }
 
+constexpr NamedValue<render::Framing::Fit> kFitNames[] = {
+    {"bounds", render::Framing::Fit::ProjectedBounds},
+    {"sphere", render::Framing::Fit::BoundingSphere},
+};
+
 // The flags, and the options they set directly.
 struct Flags {
     std::string input = "-", output = "-", image_format, albedo_path, normal_map_path, bump_path, environment_path;
@@ -85,7 +90,9 @@ struct Flags {
     render::RenderOptions options;
     std::vector<double> view{options.framing.azimuth, options.framing.elevation};
     int checker = 0;
-    int samples = 1;   // per side of the pixel's grid: RenderOptions::samples is its square
+    // Per side of the pixel's grid (RenderOptions::samples is its square): 2 by
+    // default, smooth silhouettes for a preview at a sixth to a half more time.
+    int samples = 2;
     bool normals = false;
     texture::Wrap wrap = texture::Wrap::Repeat;
     std::string solid_text, solid_ramp;
@@ -115,6 +122,9 @@ void Flags::add_to(CLI::App& app) {
                                "default 30,20 from the mesh's detected front")
                     ->delimiter(',')
                     ->expected(2);
+    cli::add_choice(app, "--frame", options.framing.fit, kFitNames,
+                    "What fills the image: bounds (the projected mesh) or sphere (the bounding box's sphere: the "
+                    "same camera for meshes of one box)");
     app.add_option("--fov", options.framing.fov_y, "Vertical field of view, degrees")->capture_default_str();
     app.add_option("--distance", options.framing.distance, "Camera distance, a multiple of the fitting distance")
         ->capture_default_str();

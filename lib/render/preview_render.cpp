@@ -89,6 +89,13 @@ void fill(raster::Framebuffer& frame, Vec3 colour) {
     });
 }
 
+Camera default_camera(const Mesh& mesh, const RenderOptions& options) {
+    const Framing framing = resolve_front(mesh, options.framing);
+    if (framing.fit == Framing::Fit::BoundingSphere)
+        return frame_camera(bounding_box(mesh.positions), framing, options.width, options.height);
+    return frame_points(mesh.positions, framing, options.width, options.height);
+}
+
 }  // namespace
 
 RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::string& mesh_name) {
@@ -96,9 +103,7 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     const char* uv_reason = uv_need(options);
     if (uv_reason && !mesh.uv.present()) throw Error(ExitStatus::InvalidInput, mesh_name, uv_reason);
     RenderResult result;
-    result.camera = options.camera ? *options.camera
-                                   : frame_points(mesh.positions, resolve_front(mesh, options.framing), options.width,
-                                                  options.height);
+    result.camera = options.camera ? *options.camera : default_camera(mesh, options);
     const detail::Scene scene = detail::build_scene(
         mesh, result.camera,
         {.uv = uv_reason != nullptr, .tangents = options.normal_map != nullptr, .seams = options.show_seams});

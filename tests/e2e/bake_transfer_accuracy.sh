@@ -75,8 +75,10 @@ accuracy() {
       fail "$name: round trip at $size: Hausdorff $d over the matching vertices' bound $vertices"
   done
 
-  # Renders framed alike: meshtex-render frames the bounding box, so both
-  # meshes get two specks at the corners of the box holding both.
+  # Renders framed alike: with --frame sphere meshtex-render frames the
+  # bounding box, so both meshes get two specks at the corners of the box
+  # holding both; --view fixes the direction (the detected front follows
+  # the detail, which differs between the two).
   meshtex-bake -q low.obj --from high.obj --map normal --size 1024 --bits 16 -o normal.png || fail "$name: normal bake"
   local box; box=$(python3 -c "import sys; a, b = sys.argv[1].split(), sys.argv[2].split(); print(*[min(float(a[i]), float(b[i])) for i in range(3)], *[max(float(a[i]), float(b[i])) for i in range(3, 6)])" "$(box_of low.obj)" "$(box_of high.obj)")
   python3 "$HERE/anchor_box.py" low.obj low-anchored.obj $box &&
@@ -85,7 +87,7 @@ accuracy() {
   # MikkTSpace frames (those the bake used) as glTF TANGENT.
   meshtex-normalmap -q height-1024.exr --mesh low-anchored.obj --write-tangents low-tangents.glb -o unused.png ||
     fail "$name: tangents"
-  local view=(--size 384 --samples 2)
+  local view=(--size 384 --samples 2 --frame sphere --view 30,20)
   meshtex-render -q high-anchored.obj "${view[@]}" -o render-high.png &&
     meshtex-render -q low-tangents.glb --normal-map normal.png "${view[@]}" -o render-mapped.png &&
     meshtex-render -q low-tangents.glb "${view[@]}" -o render-plain.png || fail "$name: renders"

@@ -39,7 +39,7 @@ expect_status 0 "normals" -- meshtex-render cube.obj --normals --size 128x128 --
 [ "$(pixel normals.png 64 64)" = "128 128 255" ] &&
   pass "+z normal is (128, 128, 255)" || fail "centre: $(pixel normals.png 64 64)"
 expect_status 0 "wireframe" -- meshtex-render cube.obj --wireframe --size 128x128 -o wire.png
-expect_status 0 "plain" -- meshtex-render cube.obj --size 128x128 -o plain.png
+expect_status 0 "plain" -- meshtex-render cube.obj --samples 1 --size 128x128 -o plain.png
 [ "$(stats wire.png Min | cut -d' ' -f1)" -lt "$(stats plain.png Min | cut -d' ' -f1)" ] && pass "wireframe draws dark lines" ||
   fail "wire min $(stats wire.png Min), plain $(stats plain.png Min)"
 expect_status 0 "supersampled" -- meshtex-render cube.obj --samples 2 --size 128x128 -o aa.png

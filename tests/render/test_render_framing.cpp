@@ -187,3 +187,25 @@ TEST(RenderFraming, GroundCatchesTheShadowAndChangesNothingElse) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(RenderFraming, SphereFitIsTheBoxCameraWhateverTheVertices) {
+    // Two meshes of one bounding box: the sphere fit sees them from the same
+    // camera, the projected bounds do not.
+    Mesh a = standing_box(), b = standing_box();
+    b.positions[6] = {-0.5, 0.2, 0.5};   // a corner pulled down: other outlines, the same box
+    render::RenderOptions o;
+    o.width = o.height = 64;
+    o.framing.fit = render::Framing::Fit::BoundingSphere;
+    const render::Camera ca = render::render(a, o).camera, cb = render::render(b, o).camera;
+    const render::Camera box_camera = render::frame_camera(bounding_box(a.positions), o.framing, 64, 64);
+    EXPECT_EQ(ca.eye.x, box_camera.eye.x);
+    EXPECT_EQ(ca.eye.z, box_camera.eye.z);
+    EXPECT_EQ(cb.eye.x, ca.eye.x);
+    EXPECT_EQ(cb.eye.y, ca.eye.y);
+    o.framing.fit = render::Framing::Fit::ProjectedBounds;
+    EXPECT_NE(render::render(a, o).camera.eye.x, render::render(b, o).camera.eye.x);
+}
+
+}  // namespace

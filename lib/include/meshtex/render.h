@@ -53,6 +53,11 @@ struct Framing {
     // plane, in [-90, 90] (degrees).
     double azimuth = 30, elevation = 20;
     FrontAxis front = FrontAxis::PlusZ;
+    // What render() fits into the image: the projected vertices
+    // (frame_points), or the bounding box's sphere (frame_camera), which
+    // depends on the box alone, so meshes of one box (a low and a high
+    // version) are seen by the same camera.
+    enum class Fit : uint8_t { ProjectedBounds, BoundingSphere } fit = Fit::ProjectedBounds;
     double fov_y = 40;          // degrees, in (0, 180)
     // A multiple of the fitting distance (> 0): 1 fits the mesh tightly
     // (its projected vertices with a margin of kFramingMargin, or the
@@ -155,7 +160,8 @@ enum class EnvironmentSurface : uint8_t {
 
 struct RenderOptions {
     int width = 512, height = 512;   // output pixels, 1 .. 16384 each
-    // The camera; absent: frame_points(the mesh's positions, resolve_front(mesh, framing), width, height).
+    // The camera; absent: frame_points(the mesh's positions, resolve_front(mesh, framing), width, height)
+    // (frame_camera of their bounding box with Framing::Fit::BoundingSphere).
     std::optional<Camera> camera;
     Framing framing;
     Vec3 background{0.21586, 0.21586, 0.21586};   // linear RGB (sRGB 128 / 255 grey)
