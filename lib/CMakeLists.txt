@@ -14,7 +14,7 @@ endforeach()
 # on first use. A program that never touches an image never pays for it.
 # meshtex_image is the library plus the codec: every program and test binary
 # links it, so building any of them builds the codec.
-list(REMOVE_ITEM _sources ${CMAKE_CURRENT_SOURCE_DIR}/io/image.cpp)
+list(REMOVE_ITEM _sources ${CMAKE_CURRENT_SOURCE_DIR}/io/image.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/exr_header.cpp)
 
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/meshtex/version.h @ONLY)
 
@@ -46,7 +46,7 @@ endfunction()
 add_library(meshtex STATIC ${_sources})
 meshtex_public_interface(meshtex)
 
-add_library(meshtex-image-codec MODULE io/image.cpp)
+add_library(meshtex-image-codec MODULE io/image.cpp io/exr_header.cpp)
 set_target_properties(meshtex-image-codec PROPERTIES PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 target_include_directories(meshtex-image-codec PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -181,8 +181,8 @@ DisplaceResult displace(const Mesh& input, const Image& height, const DisplaceOp
                       {"subdiv::SubdivideOptions::max_faces"});
         else if (!result.tolerance_met)
             diag.warn(fmt::format("the tolerance {:g} was not met everywhere: the estimate stays at {:.3g} "
-                                  "(at most 128 segments per edge of a triangle under Loop, or squares of 2^-20 of "
-                                  "a face; refine the mesh first for a finer result)",
+                                  "(cells of 2^-20 of a face's domain at most; refine the mesh first for a "
+                                  "finer result)",
                                   result.tolerance, result.max_error));
     } else if (options.levels > 0) {
         subdiv::SubdivideOptions refine = options.subdivision;

@@ -5,6 +5,7 @@
 // own clamping and rounding.
 #include <meshtex/io.h>
 
+#include "exr_header.h"
 #include "image_codec.h"
 #include "png_chunks.h"
 
@@ -244,48 +245,13 @@ void read_pixels(OIIO::ImageInput& in, Image& image, const std::string& name, co
     if (std::string error = in.geterror(); !error.empty()) invalid(name, error);
 }
 
-// OpenEXR 3.1 sizes (and zeroes) a header attribute's value by the size the
-// file claims before reading it, so 371 bytes claiming a 2 GB string took
-// 34 s to be refused (found by fuzz.image, tests/fuzz). Checked here first:
-// every attribute (name, type name, int32 size, value: the OpenEXR file
-// layout) must end inside the file. Anything else malformed is left to
-// OpenEXR, whose messages name it.
-void check_exr_attribute_sizes(std::string_view bytes, const std::string& name) {
-    if (bytes.size() < 8 || bytes.substr(0, 4) != std::string_view("\x76\x2f\x31\x01", 4)) return;
-    const bool multipart = uint8_t(bytes[5]) & 0x10;   // version flag bit 12
-    size_t at = 8;
-    auto next_string = [&]() -> std::optional<std::string_view> {
-        const size_t end = bytes.find('\0', at);
-        if (end == std::string_view::npos) return std::nullopt;
-        const std::string_view text = bytes.substr(at, end - at);
-        at = end + 1;
-        return text;
-    };
-    while (at < bytes.size()) {
-        const std::optional<std::string_view> attribute = next_string();
-        if (!attribute) return;
-        if (attribute->empty()) {   // end of a header; a multi-part file's list ends with an empty one
-            if (!multipart || at >= bytes.size() || bytes[at] == '\0') return;
-            continue;
-        }
-        if (!next_string() || bytes.size() - at < 4) return;
-        uint32_t size = 0;
-        for (int k = 3; k >= 0; --k) size = size << 8 | uint8_t(bytes[at + size_t(k)]);
-        at += 4;
-        if (int32_t(size) < 0 || size > bytes.size() - at) {
-            std::string printable(*attribute);
-            for (char& c : printable) c = c >= ' ' && c <= '~' ? c : '?';
-            invalid(name, fmt::format("EXR header attribute '{}' claims {} bytes, more than the file holds",
-                                      printable, int32_t(size)));
-        }
-        at += size;
-    }
-}
-
 Image decode_image(std::string_view bytes, const std::string& name, ImageSourceFormat* source,
                    const ProgressSink& progress) {
     if (bytes.empty()) invalid(name, "file is empty");
-    check_exr_attribute_sizes(bytes, name);
+    // OpenEXR 3.1 sizes (and zeroes) what a header claims before reading
+    // it: a 2 GB attribute in 371 bytes took 34 s to be refused, a huge data
+    // window 2.4 s (found by fuzz.image, tests/fuzz).
+    io::check_exr_header(bytes, name);
     OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
     auto in = open_input(proxy, name);
     const OIIO::ImageSpec& spec = in->spec();

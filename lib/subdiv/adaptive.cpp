@@ -2,9 +2,9 @@
 // rate (segments per edge) at which every facet of its uniform tessellation
 // meets the tolerance; each base edge takes the larger rate of its faces, so
 // the two faces put the same points on it and the output is watertight.
-// A quad face that no rate up to the cap meets is cut into squares of its
-// domain instead (domain_quadtree.h); the edges it shares are then cut as its
-// squares' sides ask. Points on shared edges and corners are evaluated once,
+// A quad or triangle face that no rate up to the cap meets is cut into
+// cells of its domain instead (domain_quadtree.h); the edges it shares are
+// then cut as its cells' sides ask. Points on shared edges and corners are evaluated once,
 // by the first face in face order, so the result does not depend on the
 // thread count.
 #include "adaptive.h"
@@ -41,8 +41,8 @@ struct FaceNeed {
     int rate = 1;
     bool met = true;
     int dyadic_level = 0;   // 2^level segments per edge: the coarsest power of two not known to fail
-    // Set when no rate up to the cap met the tolerance on a quad face: the
-    // face's domain cut into squares (domain_quadtree.h); rate is then the
+    // Set when no rate up to the cap met the tolerance on a quad or triangle
+    // face: its domain cut into cells (domain_quadtree.h); rate is then the
     // finest spacing's.
     std::shared_ptr<const DomainQuadtree> tree;
 };
@@ -64,7 +64,7 @@ void split_domain(const LimitSurface& surface, Index f, const AdaptiveOptions& o
     need.tree = std::move(tree);
 }
 
-// A split face whose facets beside finer neighbours fail: its squares that
+// A split face whose facets beside finer neighbours fail: its cells that
 // hold them are refined.
 void refine_failing_leaves(const LimitSurface& surface, Index f, const FacePatch& patch,
                            const AdaptiveOptions& options, const FacetError& measure, FacetBudget& budget,
@@ -118,7 +118,7 @@ FaceNeed find_need(const LimitSurface& surface, Index f, const AdaptiveOptions& 
     while (need.dyadic_level > 0 &&
            error_at(1 << (need.dyadic_level - 1)) <= options.tolerance)
         --need.dyadic_level;
-    if (!need.met && options.split && face.parameterization().GetType() == Bfr::Parameterization::QUAD) {
+    if (!need.met && options.split && splittable(face)) {
         split_domain(surface, f, options, measure, budget, need);
         return need;
     }
@@ -294,10 +294,10 @@ private:
 };
 
 // How a base edge is cut. Between faces of one rate each: uniformly, at the
-// larger rate. Where a split face meets it: the segments its squares' sides
+// larger rate. Where a split face meets it: the segments its cells' sides
 // (and those of the split faces across) ask for, in the edge's parameter
 // from its first vertex; where a split face meets an unsplit one, uniformly
-// at a power of two no coarser than either asks, so the split face's squares
+// at a power of two no coarser than either asks, so the split face's cells
 // along it get whole rates.
 struct EdgePlan {
     int rate = 1;                        // segments along the edge
@@ -367,7 +367,7 @@ FacePatch tessellate_split(const LimitSurface& surface, Index f, const FaceNeed&
     const Far::TopologyLevel& base = surface.base();
     Far::ConstIndexArray edges = base.GetFaceEdges(f);
     std::vector<LineSegment> local[4];
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < edges.size(); ++k) {
         const EdgePlan& plan = plans[size_t(edges[k])];
         local[k] = forward(base, f, k) ? plan.segments : reversed(plan.segments);
     }
@@ -444,7 +444,7 @@ TessellationResult tessellate_surface(const LimitSurface& surface, const Adaptiv
                     int finest = *std::max_element(patches[f].rates.begin(), patches[f].rates.end() - 1);
                     need.rate = std::min(options.max_rate, std::max(need.rate + 1, (need.rate + finest) / 2));
                     redo[f] = 1;
-                } else if (options.split && face.parameterization().GetType() == Bfr::Parameterization::QUAD) {
+                } else if (options.split && splittable(face)) {
                     // Its edges beside split faces are finer than any rate
                     // can follow: split it too, so they can be matched.
                     split_domain(surface, Index(f), options, measure, budget, need);

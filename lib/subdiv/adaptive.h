@@ -14,10 +14,11 @@ struct AdaptiveOptions {
     double tolerance = 0;    // > 0
     // Segments per base edge of a face cut in one piece, at most: the finest
     // rate LimitSurface keeps its approximated regions clear of the samples
-    // at. A quad face that needs more is cut into squares instead
-    // (domain_quadtree.h); a triangle (Loop) stops here.
+    // at. A quad or triangle face that needs more is cut into cells instead
+    // (domain_quadtree.h); only Bfr's quadrant faces (not quads nor
+    // triangles) stop here.
     int max_rate = 128;
-    // false: never cut a face into squares, each face stopping at max_rate
+    // false: never cut a face into cells, each face stopping at max_rate
     // (the tessellation before issue 21; tests/bench/subdivide_corners.cpp).
     bool split = true;
     // Uniform levels the surface's base mesh already stands for (1 when the

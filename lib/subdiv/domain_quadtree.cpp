@@ -1,7 +1,10 @@
-// The parameter-domain quadtree of one quad face: built by splitting the
-// squares whose uniform tessellation fails, tessellated by Bfr square by
-// square, its squares' sides matched so that the pieces share every point.
+// The parameter-domain quadtree of one quad or triangle face: built by
+// splitting the cells whose uniform tessellation fails, tessellated by Bfr
+// cell by cell, its cells' sides matched so that the pieces share every
+// point.
 #include "domain_quadtree.h"
+
+#include "domain_cells.h"
 
 #include <algorithm>
 #include <cassert>
@@ -12,22 +15,14 @@ namespace meshtex::subdiv {
 
 namespace {
 
-struct LeafBox {
-    uint32_t x0, y0, x1, y1;
-};
-
-LeafBox box(const QuadtreeLeaf& leaf) {
-    uint32_t size = kDomainUnit >> leaf.depth;
-    return {leaf.i * size, leaf.j * size, (leaf.i + 1) * size, (leaf.j + 1) * size};
-}
-
-DomainSquare square(const QuadtreeLeaf& leaf) {
-    double size = std::ldexp(1.0, -leaf.depth);
-    return {leaf.i * size, leaf.j * size, size};
+DomainShape shape_of(const LimitSurface::Face& face) {
+    return face.parameterization().GetType() == Bfr::Parameterization::TRI ? DomainShape::Triangle
+                                                                           : DomainShape::Quad;
 }
 
 double uniform_error(const LimitSurface::Face& face, const QuadtreeLeaf& node, int rate, const FacetError& measure) {
-    FacePatch patch = tessellation_pattern(face, std::vector<int>(5, rate), square(node));
+    int edges = corner_count(shape_of(face));
+    FacePatch patch = tessellation_pattern(face, std::vector<int>(size_t(edges) + 1, rate), leaf_cell(node));
     measure_patch(face, patch, measure);
     return patch.error;
 }
@@ -43,33 +38,27 @@ const LineSegment& holding(const std::vector<LineSegment>& segments, uint32_t be
     return found;
 }
 
-// The domain's inner lines: horizontal (t fixed) and vertical (s fixed),
-// each with the segments of the leaf sides along it.
+// The domain's inner lines (leaf_side's families), each with the segments
+// of the leaf sides along it.
 class InnerLines {
 public:
     explicit InnerLines(const DomainQuadtree& tree) {
         std::unordered_map<uint64_t, std::vector<LineSegment>> sides;
         for (const QuadtreeLeaf& leaf : tree.leaves) {
-            LeafBox b = box(leaf);
             int level = leaf.depth + leaf.log_rate;
-            auto add = [&](bool vertical, uint32_t at, uint32_t begin, uint32_t end) {
-                if (at != 0 && at != kDomainUnit) sides[key(vertical, at)].push_back({begin, end, level});
-            };
-            add(false, b.y0, b.x0, b.x1);
-            add(false, b.y1, b.x0, b.x1);
-            add(true, b.x0, b.y0, b.y1);
-            add(true, b.x1, b.y0, b.y1);
+            for (int k = 0; k < corner_count(tree.shape); ++k) {
+                LeafSide side = leaf_side(leaf, tree.shape, k);
+                if (side.base_edge < 0) sides[key(side)].push_back({side.begin, side.end, level});
+            }
         }
         for (auto& [k, list] : sides) lines_[k] = merge_sides(std::move(list));
     }
 
     // The level of a leaf side on an inner line.
-    int level(bool vertical, uint32_t at, uint32_t begin, uint32_t end) const {
-        return holding(lines_.at(key(vertical, at)), begin, end).level;
-    }
+    int level(const LeafSide& side) const { return holding(lines_.at(key(side)), side.begin, side.end).level; }
 
 private:
-    static uint64_t key(bool vertical, uint32_t at) { return (uint64_t(vertical) << 32) | at; }
+    static uint64_t key(const LeafSide& side) { return (uint64_t(side.family) << 32) | side.at; }
     std::unordered_map<uint64_t, std::vector<LineSegment>> lines_;
 };
 
@@ -80,18 +69,9 @@ uint64_t point_key(const double* st) {
     return (unit(st[0]) << 32) | unit(st[1]);
 }
 
-// Local edge k's parameter p as domain coordinates (Bfr's edge order:
-// bottom, right, top, left, counter-clockwise).
-void edge_point(int k, uint32_t p, double st[2]) {
-    double x = double(p) / double(kDomainUnit);
-    const double s[4] = {x, 1, 1 - x, 0}, t[4] = {0, x, 1, 1 - x};
-    st[0] = s[k];
-    st[1] = t[k];
-}
-
 // Sets node.log_rate to the smallest that meets the tolerance and returns
 // true, or false when none up to max_log_rate does (`hopeless`: nor would
-// smaller squares, the measure being NaN or infinite). As in a face's rate
+// smaller cells, the measure being NaN or infinite). As in a face's rate
 // search, the error is taken to fall as the square of the rate to guess the
 // next rate to try, so few rates are tried.
 bool fitting_rate(const LimitSurface::Face& face, double tolerance, const FacetError& measure, QuadtreeLeaf& node,
@@ -125,9 +105,16 @@ int DomainQuadtree::finest_level() const {
     return finest;
 }
 
+bool splittable(const LimitSurface::Face& face) {
+    Bfr::Parameterization::Type type = face.parameterization().GetType();
+    return type == Bfr::Parameterization::QUAD || type == Bfr::Parameterization::TRI;
+}
+
 bool build_quadtree(const LimitSurface::Face& face, double tolerance, const FacetError& measure,
                     FacetBudget& budget, DomainQuadtree& tree) {
+    assert(splittable(face));
     tree = {};
+    tree.shape = shape_of(face);
     std::vector<QuadtreeLeaf> pending{QuadtreeLeaf{}};
     while (!pending.empty()) {
         QuadtreeLeaf node = pending.back();
@@ -135,8 +122,8 @@ bool build_quadtree(const LimitSurface::Face& face, double tolerance, const Face
         bool hopeless = false;
         bool fits = fitting_rate(face, tolerance, measure, node, hopeless);
         if (!fits && !hopeless && node.depth < DomainQuadtree::max_depth) {
-            for (uint32_t c = 4; c-- > 0;)   // reversed, so quadrant 0 is visited first
-                pending.push_back({node.depth + 1, 0, 2 * node.i + (c & 1), 2 * node.j + (c >> 1)});
+            std::array<QuadtreeLeaf, 4> children = leaf_children(node, tree.shape);
+            pending.insert(pending.end(), children.rbegin(), children.rend());   // the first visited first
             continue;
         }
         if (!fits) {
@@ -153,15 +140,11 @@ bool build_quadtree(const LimitSurface::Face& face, double tolerance, const Face
 
 std::vector<LineSegment> edge_sides(const DomainQuadtree& tree, int k) {
     std::vector<LineSegment> sides;
-    for (const QuadtreeLeaf& leaf : tree.leaves) {
-        LeafBox b = box(leaf);
-        int level = leaf.depth + leaf.log_rate;
-        const bool on[4] = {b.y0 == 0, b.x1 == kDomainUnit, b.y1 == kDomainUnit, b.x0 == 0};
-        if (!on[k]) continue;
-        const uint32_t begin[4] = {b.x0, b.y0, kDomainUnit - b.x1, kDomainUnit - b.y1};
-        const uint32_t end[4] = {b.x1, b.y1, kDomainUnit - b.x0, kDomainUnit - b.y0};
-        sides.push_back({begin[k], end[k], level});
-    }
+    for (const QuadtreeLeaf& leaf : tree.leaves)
+        for (int corner = 0; corner < corner_count(tree.shape); ++corner) {
+            LeafSide side = leaf_side(leaf, tree.shape, corner);
+            if (side.base_edge == k) sides.push_back({side.edge_begin, side.edge_end, leaf.depth + leaf.log_rate});
+        }
     return sides;
 }
 
@@ -191,6 +174,8 @@ size_t segment_count(const std::vector<LineSegment>& segments) {
 
 FacePatch quadtree_pattern(const LimitSurface::Face& face, const DomainQuadtree& tree,
                            const std::vector<LineSegment> edges[4]) {
+    assert(tree.shape == shape_of(face));
+    const int corners = corner_count(tree.shape);
     FacePatch patch;
     std::unordered_map<uint64_t, int> index;
     auto add_point = [&](const double* st) {
@@ -199,14 +184,14 @@ FacePatch quadtree_pattern(const LimitSurface::Face& face, const DomainQuadtree&
         return it->second;
     };
     // The boundary first, corner k then the points inside edge k.
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < corners; ++k) {
         double st[2];
-        edge_point(k, 0, st);
+        base_edge_point(tree.shape, k, 0, st);
         add_point(st);
         for (const LineSegment& s : edges[k]) {
             uint32_t step = kDomainUnit >> s.level;
             for (uint32_t p = s.begin == 0 ? step : s.begin; p < s.end; p += step) {
-                edge_point(k, p, st);
+                base_edge_point(tree.shape, k, p, st);
                 add_point(st);
             }
         }
@@ -216,30 +201,38 @@ FacePatch quadtree_pattern(const LimitSurface::Face& face, const DomainQuadtree&
     InnerLines lines(tree);
     int finest_inner = 1;
     for (const QuadtreeLeaf& leaf : tree.leaves) {
-        LeafBox b = box(leaf);
-        // The rate of a side with `level`: its length over the spacing.
-        auto rate = [&](int level) { return 1 << (level - leaf.depth); };
-        auto side = [&](int k, bool vertical, uint32_t at, uint32_t begin, uint32_t end) {
-            const bool on_edge[4] = {b.y0 == 0, b.x1 == kDomainUnit, b.y1 == kDomainUnit, b.x0 == 0};
-            if (!on_edge[k]) return rate(lines.level(vertical, at, begin, end));
-            const uint32_t edge_begin[4] = {b.x0, b.y0, kDomainUnit - b.x1, kDomainUnit - b.y1};
-            const uint32_t edge_end[4] = {b.x1, b.y1, kDomainUnit - b.x0, kDomainUnit - b.y0};
-            return rate(holding(edges[k], edge_begin[k], edge_end[k]).level);
+        // A side's rate: its length over the spacing of its line's segment.
+        auto side_rate = [&](int k) {
+            LeafSide side = leaf_side(leaf, tree.shape, k);
+            int level = side.base_edge < 0
+                            ? lines.level(side)
+                            : holding(edges[side.base_edge], side.edge_begin, side.edge_end).level;
+            return 1 << (level - leaf.depth);
         };
-        std::vector<int> rates = {side(0, false, b.y0, b.x0, b.x1), side(1, true, b.x1, b.y0, b.y1),
-                                  side(2, false, b.y1, b.x0, b.x1), side(3, true, b.x0, b.y0, b.y1),
-                                  1 << leaf.log_rate};
+        std::vector<int> rates;
+        for (int k = 0; k < corners; ++k) rates.push_back(side_rate(k));
+        // Bfr joins a triangle's finer sides to its inside by a ring of
+        // facets larger than the inside's, enough to fail a tolerance the
+        // inside just meets (the octahedron took 24 rounds of refining
+        // them): a triangle cell is cut at its finest side's rate instead,
+        // up to the finest rate, so only a side finer than that leaves a
+        // ring. A quad's ring is no coarser than its inside.
+        int inner = 1 << leaf.log_rate;
+        if (tree.shape == DomainShape::Triangle)
+            inner = std::max(inner, std::min(*std::max_element(rates.begin(), rates.end()),
+                                             1 << DomainQuadtree::max_log_rate));
+        rates.push_back(inner);
         finest_inner = std::max(finest_inner, rates.back());
-        FacePatch piece = tessellation_pattern(face, std::move(rates), square(leaf));
+        FacePatch piece = tessellation_pattern(face, std::move(rates), leaf_cell(leaf));
         std::vector<int> local(piece.coords.size() / 2);
         for (size_t p = 0; p < local.size(); ++p) local[p] = add_point(&piece.coords[2 * p]);
         for (int v : piece.facets) patch.facets.push_back(v < 0 ? v : local[size_t(v)]);
         patch.pieces.resize(patch.facets.size() / 4, uint32_t(&leaf - tree.leaves.data()));
     }
-    // Every point a square puts on the boundary is one of the edges' points
+    // Every point a cell puts on the boundary is one of the edges' points
     // (else the neighbour across would not have it: a crack).
-    for (size_t p = 2 * boundary; p < patch.coords.size(); ++p)
-        assert(patch.coords[p] > 0 && patch.coords[p] < 1);
+    for (size_t p = 2 * boundary; p < patch.coords.size(); p += 2)
+        assert(strictly_inside(tree.shape, &patch.coords[p]));
     (void)boundary;
     patch.rates.push_back(finest_inner);
     return patch;
@@ -262,8 +255,7 @@ bool refine_leaves(const LimitSurface::Face& face, double tolerance, const Facet
             ++leaf.log_rate;
             finer.push_back(leaf);
         } else if (leaf.depth < DomainQuadtree::max_depth) {
-            for (uint32_t c = 0; c < 4; ++c) {
-                QuadtreeLeaf child{leaf.depth + 1, 0, 2 * leaf.i + (c & 1), 2 * leaf.j + (c >> 1)};
+            for (QuadtreeLeaf child : leaf_children(leaf, tree.shape)) {
                 bool hopeless = false;
                 if (!fitting_rate(face, tolerance, measure, child, hopeless)) child.log_rate = DomainQuadtree::max_log_rate;
                 finer.push_back(child);

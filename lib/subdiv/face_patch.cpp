@@ -54,7 +54,7 @@ double facet_error(const LimitSurface::Face& face, const FacePatch& patch, const
     return measure(samples);
 }
 
-FacePatch tessellation_pattern(const LimitSurface::Face& face, std::vector<int> rates, DomainSquare square) {
+FacePatch tessellation_pattern(const LimitSurface::Face& face, std::vector<int> rates, DomainCell cell) {
     FacePatch patch;
     patch.rates = std::move(rates);
     Bfr::Tessellation::Options options;
@@ -63,8 +63,8 @@ FacePatch tessellation_pattern(const LimitSurface::Face& face, std::vector<int> 
     patch.coords.resize(size_t(pattern.GetNumCoords()) * 2);
     pattern.GetCoords(patch.coords.data());
     for (size_t i = 0; i < patch.coords.size(); i += 2) {
-        patch.coords[i] = square.s + square.size * patch.coords[i];
-        patch.coords[i + 1] = square.t + square.size * patch.coords[i + 1];
+        patch.coords[i] = cell.s + cell.size * patch.coords[i];
+        patch.coords[i + 1] = cell.t + cell.size * patch.coords[i + 1];
     }
     patch.facets.resize(size_t(pattern.GetNumFacets()) * 4);
     pattern.GetFacets(patch.facets.data());

@@ -1,7 +1,7 @@
 // Internal: one base face's tessellation with its points on the limit
 // surface and its measured error, the unit the adaptive tessellator
 // assembles (adaptive.cpp) whether Bfr cut the face in one piece or the
-// corner quadtree cut it in many (corner_quadtree.cpp).
+// domain quadtree cut it in many (domain_quadtree.cpp).
 #pragma once
 
 #include "limit_surface.h"
@@ -19,21 +19,24 @@ struct FacePatch {
     std::vector<LimitPoint> points;
     std::vector<int> facets;         // 4 per facet; a triangle's fourth is -1
     double error = 0;                // the largest facet error
-    std::vector<uint32_t> pieces;    // per facet, the square it came from (split faces only)
+    std::vector<uint32_t> pieces;    // per facet, the cell it came from (split faces only)
 };
 
-// A square [s, s + size] x [t, t + size] of a quad face's parameter domain.
-struct DomainSquare {
+// A cell of a face's parameter domain: the points (s, t) + size * (x, y) for
+// (x, y) in the face's own domain (unit square or unit triangle). A negative
+// size turns the cell half a turn, which is how the middle triangle of a
+// split triangle sits (domain_quadtree.h); the orientation is kept.
+struct DomainCell {
     double s = 0, t = 0, size = 1;
 };
 
 inline bool is_triangle(const int* facet) { return facet[3] < 0; }
 
-// Bfr's tessellation of `square` (the whole domain by default, which is the
-// only choice for a face that is not a quad) at `rates` (one per edge, then
+// Bfr's tessellation of `cell` (the whole domain by default, which is the
+// only choice for a face split into quadrants: not a quad, not a triangle) at `rates` (one per edge, then
 // the inner rate), its coordinates in the face's domain. Points and error
 // are left empty.
-FacePatch tessellation_pattern(const LimitSurface::Face& face, std::vector<int> rates, DomainSquare square = {});
+FacePatch tessellation_pattern(const LimitSurface::Face& face, std::vector<int> rates, DomainCell cell = {});
 
 // Evaluates every point of `patch` on the limit and sets its error: each
 // facet's linear interpolation against the limit at its edge midpoints and

@@ -106,8 +106,8 @@ SubdivideResult subdivide_to_tolerance(const Mesh& mesh, const SubdivideOptions&
                   {"subdiv::SubdivideOptions::max_faces"});
     else if (result.rate_capped)
         diag.warn(fmt::format("the tolerance {:g} was not met everywhere: the output is {:.3g} from the limit "
-                              "(at most 128 segments per edge of a triangle under Loop, or squares of 2^-20 of a "
-                              "face; refine the mesh first for a finer result)",
+                              "(cells of 2^-20 of a face's domain at most; refine the mesh first for a finer "
+                              "result)",
                               result.tolerance, result.max_distance));
     if (result.faces_without_limit > 0)
         diag.warn(fmt::format("{} faces have no limit surface (holes, or boundary faces with subdiv::Boundary::None) "

@@ -28,7 +28,8 @@
 # 8). CGAL and OpenMesh have no limit evaluation: limit rows are meshtex and
 # Blender only.
 # Last, meshtex-bench-subdivide-corners: the pulled-corner cube of issue 21
-# before and after splitting faces near extraordinary vertices.
+# and its Loop case, the pulled-vertex octahedron, before and after
+# splitting faces near extraordinary vertices.
 # Prints Markdown to standard output; takes about 10 minutes on 2 cores.
 # MAX_LEVEL (environment) caps the levels, e.g. MAX_LEVEL=1 for a smoke run;
 # BLENDER_RUNS (default RUNS) the Blender processes per level (its limit
@@ -211,9 +212,10 @@ for label, path, scheme in shapes:
         sys.stdout.flush()
 PYTHON
 
-# Near extraordinary vertices (issue 21): the pulled-corner cube before and
-# after faces were split into squares, in process, CPU seconds on one thread.
+# Near extraordinary vertices (issue 21): the pulled-corner cube and the
+# pulled-vertex octahedron (Loop) before and after faces were split into
+# cells, in process, CPU seconds on one thread.
 echo
-echo "### --tolerance near extraordinary vertices: the pulled-corner cube"
+echo "### --tolerance near extraordinary vertices: the pulled-corner cube and octahedron"
 echo
 "$bin/meshtex-bench-subdivide-corners" "$runs"

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -55,6 +56,26 @@ struct Bump {
         return 0.08 * std::exp(-r2 / (2 * 0.025 * 0.025));
     }
 };
+
+// The same plane as 2 n^2 triangles (each quad cut along the same
+// diagonal), for Loop. With its corners sharp, Loop's limit of this regular
+// lattice is the plane itself, each point at its own UV (the scheme
+// reproduces linear functions there), so plane_error applies unchanged.
+Mesh triangle_plane(int n) {
+    Mesh quads = quad_plane(n), mesh;
+    mesh.positions = quads.positions;
+    mesh.uv.values = quads.uv.values;
+    for (size_t f = 0; f < quads.face_count(); ++f) {
+        const uint32_t* v = &quads.face_vertices[quads.face_begin(f)];
+        for (auto [a, b, c] : {std::array{v[0], v[1], v[2]}, {v[0], v[2], v[3]}}) {
+            mesh.add_face({a, b, c});
+            mesh.uv.indices.insert(mesh.uv.indices.end(), {a, b, c});
+        }
+    }
+    for (uint32_t corner : {0u, uint32_t(n), uint32_t(n * (n + 1)), uint32_t((n + 1) * (n + 1) - 1)})
+        mesh.corners.push_back({corner, 10});   // Sdc's infinitely sharp
+    return mesh;
+}
 
 DisplaceOptions bilinear_surface(double tolerance) {
     DisplaceOptions options;
@@ -202,6 +223,34 @@ TEST(DisplaceToTolerance, Errors) {
 // One face under a narrow bump: 128 segments per edge leave the bump's
 // facets above the tolerance (h^2/8 f'' = 9.8e-4 at h = 1/128), so the face's
 // domain is cut into squares, and the analytic surface confirms the result.
+// The same under Loop: the triangle faces under the bump are cut into
+// triangles of their domain, matched across their edges.
+TEST(DisplaceToTolerance, ALoopFaceBeyondOneRateIsSplitIntoTriangles) {
+    Image image = field_image(kTexels, kTexels, Bump{});
+    const double tolerance = 3e-4;
+    DisplaceOptions options = bilinear_surface(tolerance);
+    options.subdivision.scheme = subdiv::Scheme::Loop;
+    options.subdivision.uv_interpolation = subdiv::UvInterpolation::All;
+    DisplaceResult result = run(triangle_plane(2), image, options);
+    EXPECT_TRUE(result.tolerance_met);
+    EXPECT_GT(result.split_faces, 0u);
+    EXPECT_LE(result.max_error, tolerance);
+    EXPECT_LE(plane_error(result.mesh, Bump{}), tolerance + reconstruction_bound(0.08 / (0.025 * 0.025)));
+    MeshStatistics stats = compute_statistics(result.mesh);
+    EXPECT_EQ(stats.non_manifold_edges, 0u);
+    EXPECT_EQ(stats.boundary_loops, 1u);   // a crack or T-junction would open another
+    EXPECT_EQ(stats.components, 1u);
+    EXPECT_EQ(result.mesh.corner_count(), 3 * result.mesh.face_count());
+
+    DisplaceOptions capped = options;
+    capped.subdivision.max_faces = 2000;
+    DisplaceResult within = run(triangle_plane(2), image, capped);
+    EXPECT_TRUE(within.budget_exceeded);
+    EXPECT_FALSE(within.tolerance_met);
+    EXPECT_LE(within.mesh.face_count(), 2000u);
+    EXPECT_GT(within.max_error, tolerance);
+}
+
 TEST(DisplaceToTolerance, AFaceBeyondOneRateIsSplitIntoSquares) {
     Image image = field_image(kTexels, kTexels, Bump{});
     const double tolerance = 3e-4;

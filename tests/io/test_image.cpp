@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <tuple>
 #include <thread>
 #include <vector>
 
@@ -209,6 +210,44 @@ TEST(ImageIo, AnExrAttributeLargerThanTheFileIsRefused) {
                     << e.what();
             }
         }
+    }
+}
+
+// Found by fuzz.image (tests/fuzz, seed 7, iteration 5131): an EXR header
+// whose data window claims far more than the file holds. OpenImageIO and
+// OpenEXR sized and zeroed the claimed rows before finding the chunks
+// missing (2.4 s in Release for under a kilobyte); read_image now weighs the
+// window against the file first: the chunks' offsets must fit after the
+// header, and the samples must fit io::kExrSamplesPerByte a byte.
+TEST(ImageIo, AnExrDataWindowLargerThanTheFileIsRefusedAtOnce) {
+    const std::string exr = write_image(pattern(16, 16, 3, 255), "w.exr", as(PixelType::Half));
+    ASSERT_EQ(read_image(exr, "w.exr").width, 16);   // and the codec is loaded before the clock starts
+    const size_t window = exr.find(std::string("dataWindow\0box2i\0", 17));
+    ASSERT_NE(window, std::string::npos);
+    auto with_window = [&](int32_t width, int32_t height) {
+        std::string bad = exr;
+        const int32_t box[4] = {0, 0, width - 1, height - 1};
+        for (int i = 0; i < 4; ++i)
+            for (int k = 0; k < 4; ++k) bad[window + 21 + 4 * size_t(i) + size_t(k)] = char(uint32_t(box[i]) >> (8 * k));
+        return bad;
+    };
+    // Wide: 2^22 x 128 x 3 samples in a few hundred bytes. Tall: few
+    // samples per row, but 2^20 rows need 65536 chunk offsets.
+    for (auto [width, height, what] : {std::tuple{1 << 22, 128, "samples than a file of"},
+                                       {1, 1 << 20, "chunks, more than the"},
+                                       {1 << 16, 1 << 16, "samples than a file of"}}) {
+        SCOPED_TRACE(what);
+        const std::string bad = with_window(width, height);
+        const auto start = std::chrono::steady_clock::now();
+        try {
+            read_image(bad, "w.exr");
+            ADD_FAILURE() << "read";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.status(), ExitStatus::InvalidInput);
+            EXPECT_EQ(e.file(), "w.exr");
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+        EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(100));
     }
 }
 

@@ -59,7 +59,7 @@ struct DisplaceResult {
     bool tolerance_met = true;       // false: a limit stopped the refinement (below)
     bool budget_exceeded = false;    // options.subdivision.max_faces stopped it
     int max_rate = 0;                // most segments any base edge was cut into
-    size_t split_faces = 0;          // base faces cut into squares near extraordinary vertices
+    size_t split_faces = 0;          // base faces cut into cells (squares, triangles) of their domain
     // The coarsest uniform level that could meet the tolerance (at the level
     // below, some face's estimate fails), and its faces.
     int uniform_levels = 0;

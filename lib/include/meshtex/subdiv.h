@@ -95,9 +95,9 @@ struct SubdivideResult {
     double max_distance = 0;           // measured: the largest facet error of the output
     bool tolerance_met = true;         // false: a limit stopped the refinement (the two below)
     bool budget_exceeded = false;      // max_faces stopped it: the output meets a larger tolerance
-    bool rate_capped = false;          // a triangle face (Loop) needed more than 128 segments per edge
+    bool rate_capped = false;          // a face's finest cells (2^-20 of it) still missed the tolerance
     int max_rate = 0;                  // most segments any base edge was cut into
-    size_t split_faces = 0;            // base faces cut into squares near extraordinary vertices
+    size_t split_faces = 0;            // base faces cut into cells (squares, triangles) near extraordinary vertices
     size_t faces_without_limit = 0;    // left out: holes, boundary faces under Boundary::None
     // The coarsest uniform level whose limit tessellation could meet the
     // tolerance (at the level below, some face measurably fails) and its faces.
@@ -170,7 +170,7 @@ struct TessellationResult {
     bool met = true;               // false: some face stayed above the tolerance (the limits below)
     bool budget_exceeded = false;  // SubdivideOptions::max_faces stopped the refinement
     int max_rate = 0;              // most segments any base edge was cut into
-    size_t split_faces = 0;        // base faces whose domain was cut into squares
+    size_t split_faces = 0;        // base faces whose domain was cut into cells
     size_t faces_without_limit = 0;   // base faces left out: holes, boundary faces under Boundary::None
     size_t angle_creases = 0;      // edges made sharp by options.crease_angle_degrees
     // The coarsest uniform level whose limit tessellation could meet the
