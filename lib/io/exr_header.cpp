@@ -43,6 +43,61 @@ int lines_per_chunk(int compression) {
     return compression >= 0 && compression < 10 ? lines[compression] : 256;
 }
 
+// The most raw bytes each compression makes of one stored byte (a chunk
+// that would not shrink is stored raw, so never less than 1): RLE's runs
+// of 128 in 2 bytes; deflate's 1032:1 for ZIP, ZIPS and PXR24 (whose 24-bit
+// floats add 4/3) and as a bound on PIZ's Huffman runs (255 values in 9
+// bits at least, about 450:1); B44's 4x4 blocks in 14 bytes, or 3 when
+// flat (B44A); DWA's two bytes of DC and end-of-block code per 64 halves
+// behind deflate (33024). 0: unknown, not checked.
+double raw_bytes_per_byte(int compression) {
+    constexpr double ratio[] = {1, 64, 1032, 1032, 1032, 1376, 32.0 / 14, 32.0 / 3, 33024, 33024};
+    return compression >= 0 && compression < 10 ? ratio[compression] : 0;
+}
+
+// Bytes per pixel of a row over `channels`, or 0 when a channel is
+// subsampled (its rows are not every row's).
+int64_t pixel_bytes(std::string_view channels) {
+    int64_t bytes = 0;
+    size_t at = 0;
+    while (at < channels.size() && channels[at] != '\0') {
+        size_t end = channels.find('\0', at);
+        if (end == std::string_view::npos || channels.size() - end < 17) return 0;
+        if (int32_at(channels, end + 9) != 1 || int32_at(channels, end + 13) != 1) return 0;
+        bytes += int32_at(channels, end + 1) == 1 ? 2 : 4;   // half, else uint or float
+        at = end + 17;
+    }
+    return bytes;
+}
+
+// A single-part scanline file's chunks, from its offset table at `table`:
+// each must lie inside the file, and its rows must be no more than its
+// compression can make of its stored bytes. OpenEXR sizes its buffers by
+// the rows before it reads a chunk's data.
+void check_chunks(const PartClaims& part, std::string_view bytes, size_t table, int64_t chunks,
+                  const std::string& name) {
+    const int64_t row_bytes = pixel_bytes(*part.channels);
+    const double ratio = raw_bytes_per_byte(part.compression);
+    if (row_bytes == 0 || ratio == 0) return;
+    const int64_t width = int64_t(int32_at(*part.data_window, 8)) - int32_at(*part.data_window, 0) + 1;
+    const int64_t height = int64_t(int32_at(*part.data_window, 12)) - int32_at(*part.data_window, 4) + 1;
+    const int64_t lines = lines_per_chunk(part.compression);
+    for (int64_t i = 0; i < chunks; ++i) {
+        uint64_t offset = 0;
+        for (int k = 7; k >= 0; --k) offset = offset << 8 | uint8_t(bytes[table + 8 * size_t(i) + size_t(k)]);
+        if (offset > bytes.size() || bytes.size() - offset < 8)
+            invalid(name, fmt::format("EXR chunk {} lies past the end of the file", i));
+        const int64_t stored = int32_at(bytes, size_t(offset) + 4);
+        if (stored < 0 || uint64_t(stored) > bytes.size() - offset - 8)
+            invalid(name, fmt::format("EXR chunk {} claims {} bytes, more than the file holds", i, stored));
+        const int64_t rows = std::min(lines, height - i * lines);
+        const double raw = double(width) * double(rows) * double(row_bytes);
+        if (raw > std::max(1.0, double(stored)) * ratio)
+            invalid(name, fmt::format("EXR chunk {} of {} x {} pixels cannot come from its {} stored bytes", i,
+                                      width, rows, stored));
+    }
+}
+
 // Samples in a width x height window over `channels` (a chlist value: name,
 // int32 pixel type, 4 bytes of flags, int32 x and y sampling, per channel;
 // an empty name ends it). The count of channels is returned too.
@@ -138,6 +193,10 @@ void check_exr_header(std::string_view bytes, const std::string& name) {
         invalid(name, fmt::format("EXR data window claims {:.0f} chunks, more than the {} bytes after the header "
                                   "hold offsets for",
                                   chunks, rest));
+    const PartClaims& part = parts[0];
+    if (!multipart && !single_tiled && !part.deep && part.data_window && part.data_window->size() == 16 &&
+        part.channels && chunks > 0)
+        check_chunks(part, bytes, at, int64_t(chunks), name);
 }
 
 }  // namespace meshtex::io

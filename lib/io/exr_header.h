@@ -14,7 +14,9 @@ namespace meshtex::io {
 // - a header attribute that ends past the end of the file;
 // - a data window of more chunks than the rest of the file can hold
 //   offsets for (8 bytes each), or of more samples than kExrSamplesPerByte
-//   per byte of the file.
+//   per byte of the file;
+// - in a single-part scanline file, a chunk outside the file, or holding
+//   more rows than its compression could make of its stored bytes.
 // Deep parts are left out of the data-window checks; anything else
 // malformed is left to OpenEXR, whose messages name it. Linear in the
 // header's size.

@@ -218,7 +218,8 @@ TEST(ImageIo, AnExrAttributeLargerThanTheFileIsRefused) {
 // OpenEXR sized and zeroed the claimed rows before finding the chunks
 // missing (2.4 s in Release for under a kilobyte); read_image now weighs the
 // window against the file first: the chunks' offsets must fit after the
-// header, and the samples must fit io::kExrSamplesPerByte a byte.
+// header, the samples must fit io::kExrSamplesPerByte a byte, and each
+// chunk's rows must fit what its compression makes of its stored bytes.
 TEST(ImageIo, AnExrDataWindowLargerThanTheFileIsRefusedAtOnce) {
     const std::string exr = write_image(pattern(16, 16, 3, 255), "w.exr", as(PixelType::Half));
     ASSERT_EQ(read_image(exr, "w.exr").width, 16);   // and the codec is loaded before the clock starts
@@ -232,10 +233,13 @@ TEST(ImageIo, AnExrDataWindowLargerThanTheFileIsRefusedAtOnce) {
         return bad;
     };
     // Wide: 2^22 x 128 x 3 samples in a few hundred bytes. Tall: few
-    // samples per row, but 2^20 rows need 65536 chunk offsets.
+    // samples per row, but 2^20 rows need 65536 chunk offsets. Last, within
+    // both bounds, but 2^18 x 14 pixels from the one chunk's few dozen bytes
+    // of deflate (1032:1 at most).
     for (auto [width, height, what] : {std::tuple{1 << 22, 128, "samples than a file of"},
                                        {1, 1 << 20, "chunks, more than the"},
-                                       {1 << 16, 1 << 16, "samples than a file of"}}) {
+                                       {1 << 16, 1 << 16, "samples than a file of"},
+                                       {1 << 18, 14, "cannot come from its"}}) {
         SCOPED_TRACE(what);
         const std::string bad = with_window(width, height);
         const auto start = std::chrono::steady_clock::now();
