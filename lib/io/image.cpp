@@ -205,6 +205,14 @@ bool read_rows(OIIO::ImageInput& in, const Image& image, OIIO::TypeDesc format, 
     const size_t rows = size_t(image.height), band = band_rows(image);
     const size_t row_values = size_t(image.width) * size_t(image.channels);
     report(sink, 0, rows);
+    if (spec.tile_width > 0) {
+        // OpenImageIO 2.4's read_scanlines divides by zero on a tiled file
+        // (SIGFPE on a 64 x 64-tiled EXR): tiled images are read whole.
+        std::fill(data.begin(), data.end(), 0);
+        if (!in.read_image(0, 0, 0, image.channels, format, data.data())) return false;
+        report(sink, rows, rows);
+        return true;
+    }
     for (size_t y = 0; y < rows; y += band) {
         const size_t end = std::min(rows, y + band);
         // Zeroed band by band, not when allocated: a header claiming 2^31

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 
 namespace meshtex {
 namespace {
@@ -155,6 +156,30 @@ TEST(ImageAttributes, AttributesOnlyAddTextChunksDeterministically) {
     const Image exr = ramp(40, 40, 1);
     EXPECT_EQ(write_image(exr, "a.exr", with(PixelType::Half, kRange)),
               write_image(exr, "a.exr", with(PixelType::Half, kRange)));
+}
+
+// A tiled EXR (oiiotool's, since write_image writes scanlines) reads with
+// its values: OpenImageIO 2.4's scanline reading of a tiled file divided by
+// zero (SIGFPE), so tiled files are read whole. Sizes that are not a
+// multiple of the tile leave partial tiles at the right and the bottom.
+TEST(ImageAttributes, ATiledExrReads) {
+    if (!installed("oiiotool")) GTEST_SKIP() << "oiiotool not installed (scripts/install-deps)";
+    const std::string path = ::testing::TempDir() + "/attributes-tiled.exr";
+    const ToolRun made =
+        run("oiiotool --pattern constant:color=0.25,0.5,0.75 100x70 3 -d half --tile 32 32 -o " + path);
+    ASSERT_EQ(made.status, 0) << made.output;
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const Image image = read_image(bytes, "tiled.exr");
+    ASSERT_EQ(image.width, 100);
+    ASSERT_EQ(image.height, 70);
+    ASSERT_EQ(image.channels, 3);
+    for (int j : {0, 69})
+        for (int i : {0, 99}) {
+            EXPECT_EQ(image.at(i, j, 0), 0.25f);
+            EXPECT_EQ(image.at(i, j, 1), 0.5f);
+            EXPECT_EQ(image.at(i, j, 2), 0.75f);
+        }
 }
 
 }  // namespace
