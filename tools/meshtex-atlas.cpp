@@ -27,6 +27,12 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--cone", options.cone_degrees, "Largest angle in degrees of a face normal to its chart's mean normal")
         ->capture_default_str();
+    app.add_option("--merge-stretch", options.merge_stretch,
+                   "Largest L2 stretch of a chart made by merging two neighbours, >= 1 (0: no merging)")
+        ->capture_default_str();
+    app.add_option("--arap-iterations", options.arap_iterations,
+                   "As-rigid-as-possible steps after LSCM per chart, 0 to 100 (0: LSCM only)")
+        ->capture_default_str();
     app.add_flag("--replace", options.replace, "Overwrite UVs the mesh already has");
     app.footer("The charts do not depend on where the mesh is, its scale, or quarter turns about the axes\n"
                "(meshtex-atlas(1), Normalisation).");
@@ -37,6 +43,8 @@ int main(int argc, char** argv) {
                              {"uv::AtlasOptions::texel_density", "--texel-density"},
                              {"uv::AtlasOptions::max_stretch", "--max-stretch"},
                              {"uv::AtlasOptions::cone_degrees", "--cone"},
+                             {"uv::AtlasOptions::merge_stretch", "--merge-stretch"},
+                             {"uv::AtlasOptions::arap_iterations", "--arap-iterations"},
                              {"uv::AtlasOptions::replace", "--replace"}});
     program.add_mesh_format_flags(true, true);
     return program.run(argc, argv, [&] {
@@ -63,6 +71,8 @@ int main(int argc, char** argv) {
                                                uv_set));
         cli::JsonObject& report = program.report();
         report.set("/atlas/charts", result.charts);
+        report.set("/atlas/seam_texels", result.seam_texels);
+        report.set("/atlas/merges", result.merges);
         report.set("/atlas/uv_set", size_t(uv_set));
         report.set("/atlas/resolution", options.resolution);
         report.set("/atlas/padding", options.padding);

@@ -31,6 +31,10 @@ void check_options(const AtlasOptions& o) {
     if (!(o.texel_density >= 0) || !std::isfinite(o.texel_density)) usage("texel_density", "must be finite and >= 0");
     if (!(o.max_stretch >= 1) || !std::isfinite(o.max_stretch)) usage("max_stretch", "must be finite and >= 1");
     if (!(o.cone_degrees > 0 && o.cone_degrees <= 90)) usage("cone_degrees", "must be in (0, 90] degrees");
+    if (!(o.merge_stretch == 0 || o.merge_stretch >= 1) || !std::isfinite(o.merge_stretch))
+        usage("merge_stretch", "must be 0 (no merging) or finite and >= 1");
+    if (o.arap_iterations < 0 || o.arap_iterations > 100)
+        usage("arap_iterations", fmt::format("{} is outside [0, 100]", o.arap_iterations));
 }
 
 // A zero-area face's chart: its corners on a small regular polygon, so the
@@ -44,6 +48,15 @@ AtlasChart degenerate_chart(const Mesh& mesh, uint32_t f) {
     }
     return chart;
 }
+
+// Charts that fill less of their convex hull than this are split like
+// stretched ones: with ARAP, kitten kept a band around its body (its hull
+// fill 0.17, its length the square's side) that LSCM's stretch had split,
+// and its utilisation fell from 55 % to 41 %. A merged chart must fill more,
+// or merging trades seams for packing: without that bound merging took
+// spot's utilisation from 61 % to 48 %.
+constexpr double kMinChartFill = 0.4;
+constexpr double kMinMergedFill = 0.75;
 
 enum class Outcome { Accepted, Failed, TooStretched };
 
@@ -74,19 +87,30 @@ void snap(std::vector<Vec2>& uv) {
 
 // Flattens and checks one chart; mirrors a clockwise result and scales it to
 // its surface area (one texel density for all charts).
-Flattening flatten(const AtlasSurface& s, AtlasChart chart, double max_stretch) {
+// LSCM, then ARAP where it passes the checks with a lower stretch: ARAP
+// lowers the stretch of curved charts, but it may let distant parts of the
+// boundary meet, and on a nearly developable chart LSCM may already be best.
+Flattening flatten(const AtlasSurface& s, AtlasChart chart, double max_stretch, int arap_iterations, double min_fill) {
     const ChartMesh cm = make_chart_mesh(s, chart);
     const bool single = chart.faces.size() == 1;
+    std::optional<std::vector<Vec2>> uv;
     if (single) {
         chart.uv = flatten_face(s, chart.faces[0]);
     } else {
-        std::optional<std::vector<Vec2>> uv = flatten_lscm(cm);
+        uv = flatten_lscm(cm);
         if (!uv) return {Outcome::Failed, std::move(chart)};
         chart.uv = corner_uvs(cm, *uv);
     }
     ChartCheck check = check_chart(s, chart, cm);
     if (!single && !check.valid()) return {Outcome::Failed, std::move(chart)};
+    if (!single && relax_arap(cm, *uv, arap_iterations)) {
+        AtlasChart relaxed{chart.faces, corner_uvs(cm, *uv), chart.degenerate};
+        const ChartCheck relaxed_check = check_chart(s, relaxed, cm);
+        if (relaxed_check.valid() && decision_key(relaxed_check.l2) < decision_key(check.l2))
+            chart = std::move(relaxed), check = relaxed_check;
+    }
     if (!single && decision_key(check.l2) > decision_key(max_stretch)) return {Outcome::TooStretched, std::move(chart)};
+    if (!single && decision_key(check.fill) < decision_key(min_fill)) return {Outcome::TooStretched, std::move(chart)};
     const double mirror = check.area_uv < 0 ? -1 : 1;
     const double k = check.area_uv != 0 ? std::sqrt(check.area_3d / std::abs(check.area_uv)) : 1;
     for (Vec2& p : chart.uv) p = {mirror * p.x * k, p.y * k};
@@ -101,11 +125,12 @@ Flattening flatten(const AtlasSurface& s, AtlasChart chart, double max_stretch) 
 // depends on that chart alone, the charts are gathered sorted by their first
 // face and the counters are sums, so the thread count changes nothing.
 std::vector<AtlasChart> flatten_all(const AtlasSurface& s, std::vector<AtlasChart> pending, double max_stretch,
-                                    AtlasResult& result, const std::function<void(size_t faces)>& accepted) {
+                                    int arap_iterations, AtlasResult& result,
+                                    const std::function<void(size_t faces)>& accepted) {
     std::mutex mutex;   // guards done, result and accepted
     std::vector<AtlasChart> done;
     std::function<void(AtlasChart&, TaskFeed&)> flatten_or_split = [&](AtlasChart& chart, TaskFeed& feed) {
-        Flattening f = flatten(s, std::move(chart), max_stretch);
+        Flattening f = flatten(s, std::move(chart), max_stretch, arap_iterations, kMinChartFill);
         if (f.outcome == Outcome::Accepted) {
             std::lock_guard lock(mutex);
             accepted(f.chart.faces.size());
@@ -195,18 +220,29 @@ AtlasResult make_atlas(Mesh& mesh, const AtlasOptions& options, const std::strin
     lap("segment");
     progress.add(faces);
     size_t flattened = 0;
-    std::vector<AtlasChart> charts = flatten_all(s, std::move(grown), options.max_stretch, result, [&](size_t n) {
-        flattened += n;
-        progress.add(6 * n);
-    });
+    std::vector<AtlasChart> charts =
+        flatten_all(s, std::move(grown), options.max_stretch, options.arap_iterations, result, [&](size_t n) {
+            flattened += n;
+            progress.add(6 * n);
+        });
     progress.add(6 * (faces - std::min(faces, flattened)));   // degenerate faces
+    lap("flatten");
+    if (options.merge_stretch > 0) {
+        const double bound = std::min(options.merge_stretch, options.max_stretch);
+        charts = merge_charts(s, std::move(charts), [&](AtlasChart chart) -> std::optional<AtlasChart> {
+            Flattening f = flatten(s, std::move(chart), bound, options.arap_iterations, kMinMergedFill);
+            if (f.outcome != Outcome::Accepted) return std::nullopt;
+            return std::move(f.chart);
+        }, result.merges);
+    }
     for (uint32_t f = 0; f < mesh.face_count(); ++f)
         if (s.degenerate[f]) charts.push_back(degenerate_chart(mesh, f)), ++result.degenerate_faces;
-    lap("flatten");
+    lap("merge");
     // Texels per normalised unit = texels per world unit * world units per normalised unit.
     const double scale = pack_charts(charts, mesh, options.resolution, options.padding, options.texel_density * s.scale);
     result.texel_density = scale / s.scale;
     result.charts = charts.size();
+    result.seam_texels = seam_texels(mesh, charts, options.resolution);
     write_uvs(s, charts, mesh);
     lap("pack");
     progress.add(2 * faces);

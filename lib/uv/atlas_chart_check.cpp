@@ -2,12 +2,14 @@
 // "Validation"): finite UVs, no degenerate or flipped triangle, vertex angle
 // sums (boundary at most 2 pi, interior 2 pi: xatlas' overlaps without
 // flips show up only here), no crossing boundary edges, and Sander's L2 and
-// L-infinity stretch (Sander et al. 2001, as in distortion.cpp).
+// L-infinity stretch (Sander et al. 2001, as in distortion.cpp), and how much
+// of its convex hull the chart fills.
 #include "atlas_internal.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <tuple>
 #include <unordered_map>
 
 namespace meshtex::uv {
@@ -50,6 +52,26 @@ bool any_crossing(std::vector<Segment> segments) {
 }
 
 double squared(Vec2 v) { return v.x * v.x + v.y * v.y; }
+
+// Twice the area of the convex hull of the points (Andrew's monotone chain).
+double hull_area2(std::vector<Vec2> p) {
+    std::sort(p.begin(), p.end(), [](Vec2 a, Vec2 b) { return std::tie(a.x, a.y) < std::tie(b.x, b.y); });
+    if (p.size() < 3) return 0;
+    std::vector<Vec2> hull(2 * p.size());
+    size_t k = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+        while (k >= 2 && cross2(hull[k - 1] - hull[k - 2], p[i] - hull[k - 2]) <= 0) --k;
+        hull[k++] = p[i];
+    }
+    for (size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
+        while (k >= lower && cross2(hull[k - 1] - hull[k - 2], p[i] - hull[k - 2]) <= 0) --k;
+        hull[k++] = p[i];
+    }
+    double area = 0;
+    for (size_t i = 0; i + 1 < k; ++i) area += cross2(hull[i], hull[i + 1]);
+    return area;
+}
+
 
 }  // namespace
 
@@ -125,6 +147,7 @@ ChartCheck check_chart(const AtlasSurface& surface, const AtlasChart& chart, con
         check.l2 = std::sqrt(mean_square / check.area_3d * norm);
         check.linf = std::sqrt(linf2 * norm);
     }
+    if (const double hull = hull_area2(chart.uv); hull > 0) check.fill = 2 * std::abs(check.area_uv) / hull;
     return check;
 }
 

@@ -1,7 +1,8 @@
 // A chart as the solver's indexed triangle list, and the isometric layout of
-// a single face (atlas_internal.h).
+// a single face, and the disk test of a chart mesh (atlas_internal.h).
 #include "atlas_internal.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -45,6 +46,34 @@ std::vector<Vec2> flatten_face(const AtlasSurface& surface, uint32_t face) {
         uv[k + 1] = {r * std::cos(direction), r * std::sin(direction)};
     }
     return uv;
+}
+
+}  // namespace meshtex::uv
+
+namespace meshtex::uv {
+
+// Euler characteristic V - E + F = 2 - 2 genus - loops is 1 for a connected
+// surface only as a disk; the edge and vertex tests make it a surface
+// (every edge on one or two triangles, oppositely directed, and no vertex
+// where two boundary arcs pinch).
+bool is_disk(const ChartMesh& cm) {
+    std::unordered_map<uint64_t, int> use;   // (lower, higher vertex) -> +1 per lower-to-higher side, -1 per other
+    std::unordered_map<uint64_t, int> count;
+    for (const auto& t : cm.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const uint32_t a = t[k], b = t[(k + 1) % 3];
+            const uint64_t key = (uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+            use[key] += a < b ? 1 : -1;
+            ++count[key];
+        }
+    std::vector<int> boundary_sides(cm.position.size(), 0);
+    for (const auto& [key, n] : count) {
+        if (n > 2 || (n == 2 && use[key] != 0)) return false;
+        if (n == 1) ++boundary_sides[key >> 32], ++boundary_sides[key & 0xffffffffu];
+    }
+    for (int sides : boundary_sides)
+        if (sides != 0 && sides != 2) return false;
+    return int64_t(cm.position.size()) - int64_t(count.size()) + int64_t(cm.triangles.size()) == 1;
 }
 
 }  // namespace meshtex::uv

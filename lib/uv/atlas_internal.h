@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -81,10 +82,22 @@ struct ChartMesh {
 };
 ChartMesh make_chart_mesh(const AtlasSurface& surface, const AtlasChart& chart);
 
+// Whether the chart mesh is one topological disk (Euler characteristic 1, a
+// manifold with one boundary loop and no pinched vertex).
+bool is_disk(const ChartMesh& chart);
+
 // LSCM by CGAL (atlas_flatten_lscm.cpp, the one CGAL translation unit of
 // the atlas) with two border vertices far apart pinned. One UV per local
 // vertex, or nullopt when CGAL reports an error or the mesh is not a disk.
 std::optional<std::vector<Vec2>> flatten_lscm(const ChartMesh& chart);
+
+// As-rigid-as-possible relaxation (Liu et al. 2008; atlas_flatten_arap.cpp)
+// of `uv`, one UV per local vertex of a layout without flipped triangles:
+// `iterations` local/global steps over one factorisation, each step
+// shortened until no triangle flips. Returns false, `uv` untouched, when
+// nothing moved (no iterations, a flipped start, a failed factorisation).
+// Overlaps of distant parts are not prevented: the caller checks the chart.
+bool relax_arap(const ChartMesh& chart, std::vector<Vec2>& uv, int iterations);
 
 // Lays a single face out true to size, its fan triangles unfolded about corner 0.
 std::vector<Vec2> flatten_face(const AtlasSurface& surface, uint32_t face);
@@ -98,10 +111,27 @@ struct ChartCheck {
     bool boundary_crosses = false;    // two boundary edges intersect
     double l2 = 1, linf = 1;          // Sander stretch of the chart
     double area_3d = 0, area_uv = 0;  // signed UV area (> 0: counter-clockwise)
+    // UV area over the area of the UVs' convex hull: a long curved band or a
+    // ragged chart fills little of the space it takes in the packing.
+    double fill = 1;
     bool valid() const { return finite && !flipped && !degenerate && !bad_angle_vertices && !boundary_crosses; }
 };
 // `cm` is make_chart_mesh(surface, chart).
 ChartCheck check_chart(const AtlasSurface& surface, const AtlasChart& chart, const ChartMesh& cm);
+
+// Chart merging (atlas_merge.cpp): joins neighbouring charts, cheapest
+// first, while the joined chart is a disk and `flatten` accepts it (returns
+// it flattened; nullopt rejects). `charts` are flattened; the result is
+// sorted by first face; `merges` counts the joins. Calls `flatten` on
+// several threads at once; the result does not depend on their number.
+std::vector<AtlasChart> merge_charts(const AtlasSurface& surface, std::vector<AtlasChart> charts,
+                                     const std::function<std::optional<AtlasChart>(AtlasChart)>& flatten,
+                                     size_t& merges);
+
+// The UV length, in texels of a `resolution` square, of every chart-boundary
+// side whose mesh edge a face of another chart also has; both sides of a
+// seam count (atlas_seam_length.cpp). Charts are packed (UVs in [0, 1]).
+double seam_texels(const Mesh& mesh, const std::vector<AtlasChart>& charts, int resolution);
 
 // Packing (atlas_pack.cpp): rotates each chart to its minimal-area bounding
 // rectangle, scales all by one factor (texels per normalised unit; 0: the

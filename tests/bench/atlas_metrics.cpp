@@ -5,7 +5,10 @@
 //     RESOLUTION grid of the UV square), and
 //   utilisation: texel centres of a RESOLUTION x RESOLUTION atlas that some
 //     UV triangle covers (raster::rasterize's centre pass, each texel counted
-//     once however many triangles hold it), over all texels.
+//     once however many triangles hold it), over all texels, and
+//   seam_texels: per mesh edge (two vertices) with sides on two or more
+//     faces whose UVs at its ends differ, the UV length of every side, times
+//     RESOLUTION (both sides of a seam count).
 // Usage: meshtex-bench-atlas-metrics MESH [RESOLUTION]   (default 1024)
 #include <meshtex/cli.h>
 #include <meshtex/raster.h>
@@ -15,6 +18,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 
 using namespace meshtex;
 
@@ -41,6 +45,34 @@ double utilisation(const Mesh& mesh, int resolution) {
     return double(covered) / double(coverage.texels.size());
 }
 
+// UV seams from the mesh alone, whichever tool made the UVs: sides of one
+// mesh edge that disagree on the UVs of its ends.
+double seam_texels(const Mesh& mesh, int resolution) {
+    struct Side {
+        Vec2 from, to;   // UVs at the lower and the higher vertex
+    };
+    std::map<std::pair<uint32_t, uint32_t>, std::vector<Side>> sides;
+    for (size_t f = 0; f < mesh.face_count(); ++f) {
+        const uint32_t n = mesh.face_size(f), begin = mesh.face_begin(f);
+        for (uint32_t k = 0; k < n; ++k) {
+            const uint32_t ca = begin + k, cb = begin + (k + 1) % n;
+            const uint32_t a = mesh.face_vertices[ca], b = mesh.face_vertices[cb];
+            const double *ua = mesh.uv.value(mesh.uv.indices[ca]), *ub = mesh.uv.value(mesh.uv.indices[cb]);
+            Side side{{ua[0], ua[1]}, {ub[0], ub[1]}};
+            if (b < a) std::swap(side.from, side.to);
+            sides[{std::min(a, b), std::max(a, b)}].push_back(side);
+        }
+    }
+    double total = 0;
+    for (const auto& [edge, on] : sides) {
+        bool seam = false;
+        for (const Side& s : on) seam |= !(s.from == on[0].from && s.to == on[0].to);
+        if (!seam) continue;
+        for (const Side& s : on) total += std::hypot(s.to.x - s.from.x, s.to.y - s.from.y);
+    }
+    return total * resolution;
+}
+
 // A JSON number, or null for an infinite stretch (a UV triangle of no area
 // is left out, but a sliver can still make it overflow).
 std::string number(double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : "null"; }
@@ -57,9 +89,9 @@ int main(int argc, char** argv) {
         const Mesh mesh = program.read_mesh(path);
         if (!mesh.uv.present()) throw Error(ExitStatus::InvalidInput, path, "the mesh has no UVs");
         const uv::DistortionMetrics m = uv::measure_distortion(mesh, {.overlap_resolution = resolution});
-        fmt::print("{{\"charts\": {}, \"utilisation\": {:.6f}, \"l2_stretch\": {}, \"linf_stretch\": {}, "
+        fmt::print("{{\"charts\": {}, \"seam_texels\": {:.1f}, \"utilisation\": {:.6f}, \"l2_stretch\": {}, \"linf_stretch\": {}, "
                    "\"flipped\": {}, \"overlap_texels\": {}, \"degenerate_uv\": {}}}\n",
-                   m.charts, utilisation(mesh, resolution), number(m.l2_stretch), number(m.linf_stretch), m.flipped, m.overlap_texels,
+                   m.charts, seam_texels(mesh, resolution), utilisation(mesh, resolution), number(m.l2_stretch), number(m.linf_stretch), m.flipped, m.overlap_texels,
                    m.degenerate_uv);
         return 0;
     });

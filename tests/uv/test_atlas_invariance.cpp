@@ -74,7 +74,10 @@ TEST(Atlas, SplitsAndPackingAreTheSameForAnyThreadCount) {
         set_thread_count(threads);
         Mesh m = atlas_sphere(40, 80);
         for (Vec3& p : m.positions) p = p * (1 + 0.2 * std::sin(7 * p.x) * std::cos(5 * p.y + 2 * p.z));
-        results.push_back(uv::make_atlas(m, {.max_stretch = 1.02, .cone_degrees = 60}, "test"));
+        // Unmerged and LSCM only, so that splits happen (merging has its own
+        // thread test in test_atlas_merge.cpp).
+        results.push_back(uv::make_atlas(
+            m, {.max_stretch = 1.02, .cone_degrees = 60, .merge_stretch = 0, .arap_iterations = 0}, "test"));
         meshes.push_back(std::move(m));
     }
     set_thread_count(0);
@@ -93,8 +96,13 @@ TEST(Atlas, SplitsAndPackingAreTheSameForAnyThreadCount) {
 
 TEST(Atlas, MaxStretchBoundsEveryChart) {
     Mesh loose = bumpy_sphere(), tight = bumpy_sphere();
-    const uv::AtlasResult a = uv::make_atlas(loose, {.max_stretch = 2, .cone_degrees = 89}, "loose");
-    const uv::AtlasResult b = uv::make_atlas(tight, {.max_stretch = 1.02, .cone_degrees = 89}, "tight");
+    // Unmerged and LSCM only: the bound on splits alone.
+    const uv::AtlasOptions plain{.merge_stretch = 0, .arap_iterations = 0};
+    uv::AtlasOptions loose_options = plain, tight_options = plain;
+    loose_options.max_stretch = 2, loose_options.cone_degrees = 89;
+    tight_options.max_stretch = 1.02, tight_options.cone_degrees = 89;
+    const uv::AtlasResult a = uv::make_atlas(loose, loose_options, "loose");
+    const uv::AtlasResult b = uv::make_atlas(tight, tight_options, "tight");
     expect_valid_atlas(loose, a);
     expect_valid_atlas(tight, b);
     EXPECT_GT(b.charts, a.charts);

@@ -15,7 +15,8 @@ uv::AtlasResult atlas(Mesh& m, uv::AtlasOptions options = {}) { return uv::make_
 
 TEST(Atlas, CubeGetsOneChartPerSide) {
     Mesh m = atlas_cube();
-    const uv::AtlasResult r = atlas(m);
+    // Unmerged: merging unfolds neighbouring sides into nets (test_atlas_merge.cpp).
+    const uv::AtlasResult r = atlas(m, {.merge_stretch = 0});
     expect_valid_atlas(m, r);
     EXPECT_EQ(r.charts, 6u);   // 90 degrees between sides, beyond the 60 degree cone
     // Squares flatten isometrically.
@@ -185,7 +186,7 @@ TEST(Atlas, PaddingSeparatesCharts) {
     // is approximated by checking the UV boxes' gaps.
     Mesh m = atlas_cube();
     const int resolution = 256, padding = 6;
-    atlas(m, {.resolution = resolution, .padding = padding});
+    atlas(m, {.resolution = resolution, .padding = padding, .merge_stretch = 0});   // one chart per side
     std::vector<std::array<double, 4>> boxes;
     for (size_t f = 0; f < m.face_count(); ++f) {
         std::array<double, 4> b{1e9, 1e9, -1e9, -1e9};

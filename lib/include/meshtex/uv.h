@@ -201,10 +201,16 @@ Charts find_charts(const Mesh& mesh, const EdgeMap& map);
 // `cone_degrees` of the chart's mean normal, accepting a face only when the
 // chart stays a topological disk (so closed and annular charts never form).
 // Each chart is flattened by CGAL's LSCM with two far-apart border vertices
-// pinned, and checked (finite, no flipped or degenerate triangle, boundary
-// not self-intersecting, vertex angle sums at most 2 pi); a chart that fails
-// or whose L2 stretch exceeds `max_stretch` is split in two and retried,
-// down to single faces, which are laid out isometrically. Faces of zero area
+// pinned, relaxed by `arap_iterations` as-rigid-as-possible steps (Liu et
+// al. 2008; kept only where they lower the stretch without flipping), and
+// checked (finite, no flipped or degenerate triangle, boundary not
+// self-intersecting, vertex angle sums at most 2 pi); a chart that fails or
+// whose L2 stretch exceeds `max_stretch` is split in two and retried, down
+// to single faces, which are laid out isometrically. Then neighbouring
+// charts are merged, cheapest first (normal spread of the merged chart plus
+// the part of the smaller chart's boundary left open), in rounds of disjoint
+// pairs, each merge kept when the merged chart is a disk that flattens
+// validly within `merge_stretch` (xatlas' chart merging). Faces of zero area
 // (or naming a vertex twice) get charts of their own with a small valid UV
 // triangle. Charts are rotated to their minimal-area bounding rectangle and
 // packed at one texel density into a `resolution` square with `padding`
@@ -218,6 +224,10 @@ struct AtlasOptions {
     double texel_density = 0;          // texels per world unit; 0: the largest that fits
     double max_stretch = 1.25;         // per-chart L2 stretch bound, >= 1
     double cone_degrees = 60;          // normal cone half-angle of a chart, (0, 90]
+    // Neighbouring charts are merged while the merged chart's L2 stretch
+    // stays within this bound (>= 1; 0: no merging).
+    double merge_stretch = 1.02;
+    int arap_iterations = 10;          // ARAP steps after LSCM per chart, [0, 100]; 0: LSCM only
     bool replace = false;              // overwrite existing UVs (otherwise Error(Usage))
     // Progress of make_atlas, in faces weighted by stage (segmenting 1,
     // flattening 6, packing 2, validating 1). Does not change the result.
@@ -229,6 +239,8 @@ struct AtlasResult {
     size_t failed_flattenings = 0;     // charts CGAL's result was rejected for, then split
     size_t stretch_splits = 0;         // charts split for exceeding max_stretch
     size_t degenerate_faces = 0;       // zero-area faces given charts of their own
+    size_t merges = 0;                 // pairs of neighbouring charts merged into one
+    double seam_texels = 0;            // UV length of chart-boundary sides on other charts' faces, both sides
     double texel_density = 0;          // texels per world unit used
     size_t covered_texels = 0;         // texel centres strictly inside a UV triangle
     double utilisation = 0;            // covered_texels / resolution^2
@@ -237,7 +249,7 @@ struct AtlasResult {
     size_t flipped = 0;                // faces against their chart's orientation
     size_t overlapping_texels = 0;     // raster test at `resolution`
     size_t bad_angle_vertices = 0;     // chart-boundary vertices with UV angle sum over 2 pi
-    std::vector<std::pair<std::string, double>> stage_seconds;   // wall time: segment, flatten, pack, validate
+    std::vector<std::pair<std::string, double>> stage_seconds;   // wall time: segment, flatten, merge, pack, validate
     std::vector<std::pair<std::string, double>> stage_cpu_seconds;   // the same stages' process CPU time
     bool valid() const { return flipped == 0 && overlapping_texels == 0 && bad_angle_vertices == 0; }
 };
