@@ -4,7 +4,8 @@
 # tool starts from positions and faces alone). Per mesh and tool: the
 # unwrap time and, measured by one tool on every output OBJ
 # (meshtex-bench-atlas-metrics, tests/bench/atlas_metrics.cpp): charts
-# (UV-connected components), utilisation (covered texel centres of a
+# (UV-connected components), seam length (texels of RESOLUTION, both sides
+# of every cut edge), utilisation (covered texel centres of a
 # RESOLUTION-square atlas), Sander's L2 and L-infinity stretch, flipped
 # faces and overlapping texels.
 #
@@ -159,9 +160,9 @@ print(f"Metrics at {RESOLUTION} x {RESOLUTION} for every tool (xatlas-web cannot
       "padding: it packs at its own); utilisation = covered texel centres / all texels; overlap = texel "
       f"centres inside two or more triangles. Medians of {runs} runs. ratio = peer seconds / meshtex-atlas "
       f"seconds at padding {PADDING} (unwrap / whole process).\n")
-print("| mesh | faces | tool | padding | unwrap s | whole s | ratio (peer / meshtex) | charts | utilisation % "
-      "| L2 stretch | L-inf stretch | flipped | overlap texels |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("| mesh | faces | tool | padding | unwrap s | whole s | ratio (peer / meshtex) | charts | seam texels "
+      "| utilisation % | L2 stretch | L-inf stretch | flipped | overlap texels |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for label, name in MESHES:
     source = f"{work}/{label}.obj"
     strip_uvs(f"{data}/meshes/{name}", source)
@@ -177,12 +178,12 @@ for label, name in MESHES:
             ratio = f"{seconds / reference[0]:.2f} / {whole / reference[1]:.2f}" if reference and \
                 not tool.startswith("meshtex") else ("1.00" if tool.startswith("meshtex") else "")
             print(f"| {label} | {faces} | {tool} | {padding} | {seconds:.3f} | {whole:.3f} | {ratio} | {m['charts']} | "
-                  f"{100 * m['utilisation']:.1f} | {fmt(m['l2_stretch'])} | {fmt(m['linf_stretch'])} | "
+                  f"{m['seam_texels']:.0f} | {100 * m['utilisation']:.1f} | {fmt(m['l2_stretch'])} | {fmt(m['linf_stretch'])} | "
                   f"{m['flipped']} | {m['overlap_texels']} |")
         except subprocess.TimeoutExpired:
-            print(f"| {label} | {faces} | {tool} | {padding} | > {xatlas_timeout:.0f} (gave up) | | | | | | | | |")
+            print(f"| {label} | {faces} | {tool} | {padding} | > {xatlas_timeout:.0f} (gave up) | | | | | | | | | |")
         except RuntimeError as error:
-            print(f"| {label} | {faces} | {tool} | {padding} | failed: {error} | | | | | | | | |")
+            print(f"| {label} | {faces} | {tool} | {padding} | failed: {error} | | | | | | | | | |")
         sys.stdout.flush()
 
 if ours:

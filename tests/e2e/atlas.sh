@@ -39,6 +39,12 @@ expect_status 0 "--replace" -- meshtex-atlas --replace cube-atlas.obj -o again.o
 expect_status 2 "resolution too small" -- meshtex-atlas --resolution 8 cube.obj -o bad.obj
 expect_status 2 "density that does not fit" -- meshtex-atlas --texel-density 1e6 cube.obj -o bad.obj
 expect_one_error_line meshtex-atlas
+expect_status 2 "merge stretch below 1" -- meshtex-atlas --merge-stretch 0.5 cube.obj -o bad.obj
+expect_one_error_line meshtex-atlas
+expect_status 2 "too many ARAP iterations" -- meshtex-atlas --arap-iterations 101 cube.obj -o bad.obj
+expect_one_error_line meshtex-atlas
+json_get cube.json "d['atlas']['seam_texels'] > 0 and d['atlas']['merges'] == 0" | grep -q True \
+  && pass "seam length, no merges of the cube's sides" || fail "seams: $(json_get cube.json "d['atlas']")"
 printf 'v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n' > line.obj
 expect_status 3 "only zero-area faces" -- meshtex-atlas line.obj -o bad.obj
 expect_one_error_line meshtex-atlas
