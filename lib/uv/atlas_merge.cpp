@@ -1,6 +1,7 @@
 // Chart merging after the first flattening (atlas_internal.h), after
 // xatlas' MergeCharts (jpcy/xatlas): neighbouring charts are joined when the
-// joined chart is a disk and still flattens within the merge stretch bound.
+// joined chart is a disk and still flattens within the merge stretch bound
+// (and fills enough of its convex hull, atlas.cpp).
 // Region growing alone stops at its normal cone and leaves small charts
 // between big ones; each of those costs a seam, gutter texels and a
 // normal-map discontinuity.
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace meshtex::uv {
 
@@ -29,11 +31,11 @@ namespace {
 constexpr double kOpenBoundaryWeight = 0.5;
 
 // Pairs beyond these bounds are not tried. Both keep the packing tight
-// (measured on bunny, spot, kitten and teapot, docs/benchmarks.md): merged
-// up to the stretch bound alone, bunny's 92 charts became 6, and its
-// utilisation fell from 58 % to 52 %, one chart taking a quarter of the
-// surface and most of the square's side. A spread of 0.25 is that of a
-// spherical cap of half-angle 60 degrees, the segmentation's default cone.
+// (measured on bunny, spot, kitten and teapot, docs/uv-mapping.md, "Stretch
+// and chart merging"): merged up to the stretch bound alone, bunny's 92
+// charts became 6 and its utilisation fell from 58 % to 52 %. A spread of
+// 0.25 is that of a spherical cap of half-angle 60 degrees, the
+// segmentation's default cone. They also bound the size of the solves.
 constexpr double kMaxMergedSpread = 0.25;
 constexpr double kMaxMergedShare = 0.2;   // of the surface's area
 
