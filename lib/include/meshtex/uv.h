@@ -262,8 +262,11 @@ struct AtlasResult {
 // position or no face of non-zero area. A layout that fails validation is
 // still written into `mesh`; the caller checks result.valid(). The result
 // does not depend on the thread count. Cost: near-linear in the faces for
-// segmentation; LSCM solves one sparse system (LDLT) per chart and retry;
-// packing rasterizes every chart in 4 turns and, per chart, scans the rows
+// segmentation; LSCM solves one sparse system (LDLT) per chart and retry,
+// ARAP factors one more and back-substitutes twice per iteration; every
+// merge tried flattens the merged chart again, and a round tries each chart
+// at most once, so merging costs up to one flattening of the mesh per round
+// (bunny: 3.5 times the CPU time without it, kitten 6 times); packing rasterizes every chart in 4 turns and, per chart, scans the rows
 // of the square, every column of a row at once, with a few word operations
 // per run of taken texels met, per trial scale and strategy (up to three
 // orders, run in parallel), with 11 trial scales when the density is not
