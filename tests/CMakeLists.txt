@@ -48,6 +48,10 @@ foreach(script IN LISTS _e2e)
     ENVIRONMENT "MESHTEX_BIN=${CMAKE_RUNTIME_OUTPUT_DIRECTORY};MESHTEX_SHARED_DATA=${MESHTEX_SHARED_DATA};MESHTEX_SOURCE=${PROJECT_SOURCE_DIR};MESHTEX_SANITIZED=${_sanitized}"
     SKIP_RETURN_CODE 77)
 endforeach()
+# The Slurm job scripts on a one-node cluster of this machine (slurm-wlm,
+# munge): label `cluster`, so `ctest -LE cluster` leaves it out. It checks
+# its own time limit (240 s) inside the ctest timeout.
+set_tests_properties(e2e.cluster PROPERTIES LABELS cluster)
 
 # The installed library and CMake package, and the source tree as a
 # subproject, used by a project as a user's would (tests/consumer/).
