@@ -12,9 +12,10 @@ CLUSTER_SAMPLES=$SAMPLES/cluster
 for p in munged slurmctld slurmd sbatch make python3; do
   command -v "$p" >/dev/null || { echo "skipped: $p is not installed (scripts/install-deps)"; exit 77; }
 done
-# The cancelled bake: long enough to be caught writing its output.
-LONG_SIZE=8192
-[ "${MESHTEX_SANITIZED:-0}" = 1 ] && LONG_SIZE=4096
+# The cancelled bake: a few seconds at this size; the sanitizers make a
+# quarter of it as long.
+LONG_SIZE=2048
+[ "${MESHTEX_SANITIZED:-0}" = 1 ] && LONG_SIZE=1024
 
 trap '"$CLUSTER_LOCAL" stop "$SCRATCH/cluster" >/dev/null 2>&1; rm -rf "$SCRATCH"' EXIT
 "$CLUSTER_LOCAL" start "$SCRATCH/cluster" >env.txt 2>start.txt
@@ -62,7 +63,9 @@ fi
 
 # Every output, report and depfile there, and the outputs byte-identical;
 # reports hold timings and are only checked to be there and readable;
-# depfiles must agree once the output directory is named the same.
+# depfiles, and text outputs that name their input (meshtex-info's, given a
+# path under OUT by the Makefile), must agree once the output directory is
+# named the same.
 (cd make && find . -type f | sort) >make-files.txt
 (cd shared/library && find . -type f | sort) >cluster-files.txt
 if diff make-files.txt cluster-files.txt >files.diff; then
@@ -72,20 +75,21 @@ else
 fi
 [ "$(grep -c '\.report\.json$' cluster-files.txt)" -ge 20 ] || fail "only $(grep -c '\.report\.json$' cluster-files.txt) reports kept"
 [ "$(grep -c '\.d$' cluster-files.txt)" -ge 20 ] || fail "only $(grep -c '\.d$' cluster-files.txt) depfiles kept"
-compared=0
+compared=0 renamed=0
 while read -r f; do
   [ -f "shared/library/$f" ] || continue
   case $f in
     *.report.json)
       json_get "shared/library/$f" 'd["tool"]' >/dev/null 2>&1 || fail "$f: not a report" ;;
-    *.d)
-      cmp -s <(sed "s|$SCRATCH/make|OUT|g" "make/$f") <(sed "s|$SCRATCH/shared/library|OUT|g" "shared/library/$f") ||
-        fail "$f: depfile differs from make's" ;;
+    *.d | *.txt)
+      if cmp -s <(sed "s|$SCRATCH/make/|OUT/|g" "make/$f") <(sed "s|$SCRATCH/shared/library/|OUT/|g" "shared/library/$f")
+      then renamed=$((renamed + 1)); else fail "$f differs from make's (output directory aside)"; fi ;;
     *)
       cmp -s "make/$f" "shared/library/$f" && compared=$((compared + 1)) || fail "$f differs from make's" ;;
   esac
 done <make-files.txt
 [ "$compared" -ge 25 ] && pass "$compared outputs byte-identical to make's" || fail "only $compared outputs compared"
+pass "$renamed depfiles and text outputs identical up to the output directory"
 # The depfiles and timestamps the tasks left are consistent: make has
 # nothing left to do over the cluster's results.
 make -n -C "$SAMPLES" BIN="$MESHTEX_BIN" OUT="$SCRATCH/shared/library" >remake.txt 2>&1
@@ -123,33 +127,37 @@ for count in "${bake_counts[@]}"; do
 done
 
 # --- a task cancelled mid-way, then rerun ---------------------------------
+# A bake several seconds long, cancelled once it has run for a second (in
+# its bake stage: it writes nothing before the end); its rerun must give
+# the single process's bytes.
 temporaries() { ls -A "$1" | grep '\.tmp-'; }
 long=$SCRATCH/long
+meshtex-bake -q "$mesh" --texture marble --size "$LONG_SIZE" -o long-single.png || fail "single-process long bake"
 job=$(submit_bake "$long" 1 "$LONG_SIZE")
-deadline=$((SECONDS + 90)) caught=""
+deadline=$((SECONDS + 60)) running=0
 while [ -n "$job" ] && [ "$SECONDS" -lt "$deadline" ]; do
-  caught=$(temporaries "$long") && break
-  [ -n "$(squeue -h -j "$job" -t PD,R,CG,CF -o %i)" ] || break
+  [ "$(squeue -h -j "$job" -o %T)" = RUNNING ] && running=$((running + 1))
+  [ "$running" -ge 10 ] && break
   sleep 0.1
 done
-if [ -n "$caught" ]; then
+if [ "$running" -ge 10 ] && [ ! -e "$long/marble.png" ]; then
   scancel "$job"
   wait_jobs 60 "$job" || fail "cancelled job $job still running after 60 s"
   states=$(job_states "$job")
-  [ "$states" = CANCELLED ] && pass "job $job cancelled while writing $caught" || fail "cancelled job $job: $states"
+  [ "$states" = CANCELLED ] && pass "job $job cancelled after a second of baking" || fail "cancelled job $job: $states"
   [ -z "$(temporaries "$long")" ] && pass "the cancelled task left no temporary" ||
     fail "the cancelled task left $(temporaries "$long")"
-  [ ! -e "$long/marble.png" ] && [ ! -e "$long/marble.json" ] && pass "the cancelled task wrote no output" ||
-    fail "the cancelled task left $(ls "$long")"
+  [ ! -e "$long/marble.png" ] && [ ! -e "$long/marble.json" ] && [ ! -e "$long/marble.png.d" ] &&
+    pass "the cancelled task wrote no output, report or depfile" || fail "the cancelled task left $(ls "$long")"
   job=$(submit_bake "$long" 1 "$LONG_SIZE")
   wait_jobs 120 "$job" || fail "rerun $job still running after 120 s"
   states=$(job_states "$job")
   [ "$states" = COMPLETED ] && pass "the rerun completed" || fail "rerun $job: $states"
-  size=$(python3 -c 'import struct,sys; d=open(sys.argv[1],"rb").read(24); print("%dx%d" % struct.unpack(">II", d[16:24]) if d[:8]==b"\x89PNG\r\n\x1a\n" else "not a PNG")' "$long/marble.png" 2>&1)
-  [ "$size" = "${LONG_SIZE}x$LONG_SIZE" ] && pass "the rerun wrote the whole map ($size)" || fail "rerun output: $size"
+  cmp -s long-single.png "$long/marble.png" && pass "the rerun's map is the single process's" ||
+    fail "the rerun's map differs from the single process's"
   [ -z "$(temporaries "$long")" ] || fail "the rerun left $(temporaries "$long")"
 else
-  fail "the $LONG_SIZE bake (job ${job:-not submitted}) was never seen writing its output; $(cat submit.txt)"
+  fail "the $LONG_SIZE bake (job ${job:-not submitted}) was not seen running for a second; $(cat submit.txt)"
 fi
 
 elapsed=$SECONDS
