@@ -3,12 +3,19 @@
 // space.
 #include <meshtex/cli.h>
 #include <meshtex/normalmap.h>
+#include <meshtex/tiles.h>
 
 #include <CLI/CLI.hpp>
 
 #include <fmt/format.h>
 
 using namespace meshtex;
+
+// The options a tile's digest leaves out: file names (their bytes count),
+// outputs and how the run talks (tiles::run_digest).
+static const std::vector<std::string> kNotPixels{"HEIGHT", "output", "mesh", "write-tangents", "report", "depfile",
+                                                 "depfile-target", "threads", "quiet", "verbose", "progress",
+                                                 "png-level"};
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
@@ -66,6 +73,8 @@ int main(int argc, char** argv) {
         ->default_str("8; exr: 16");
     int png_level = kDefaultPngLevel;
     cli::add_png_level(app, png_level);
+    tiles::TileFlags tile;
+    tile.add(app);
     program.bind_parameters({{"pixel_type_for_bits(format)", "--image-format"},
                              {"pixel_type_for_bits(bits)", "--bits"},
                              {"normalmap::ImageOptions::bits", "--bits"},
@@ -107,11 +116,17 @@ int main(int argc, char** argv) {
             options.texel_width = texel_size[0];
             options.texel_height = texel_size.size() > 1 ? texel_size[1] : texel_size[0];
         }
+        // A tile: the map's region, computed alone (tiles.h).
+        const std::optional<tiles::Region> region = tile.region(height.width, height.height);
+        if (region && !mesh_path.empty()) {
+            mesh_options.region_x = region->x, mesh_options.region_y = region->y;
+            mesh_options.region_width = region->width, mesh_options.region_height = region->height;
+        }
         // Image mode hands the encoder rows to compute as it asks for them
         // (a PNG never holds the float map whole), so its bake stage only
         // checks the heights and builds the stencils, and the write stage
         // holds the normals' cost.
-        ImageRows rows;
+        ImageRows rows, rows_view;
         Image map;
         normalmap::MeshBakeResult baked;
         {
@@ -119,6 +134,9 @@ int main(int argc, char** argv) {
             cli::Progress progress(program, "normalmap");
             if (mesh_path.empty()) {
                 rows = normalmap::normal_map_rows(height, options, input);
+                // Rows asked of the whole map's rows: their stencils read the
+                // height rows around them, which the whole height map holds.
+                if (region) rows = tiles::region_rows(rows, *region);
             } else {
                 mesh_options.image.progress = progress.sink();
                 baked = normalmap::normal_map_from_height(height, mesh, mesh_options, input, mesh_path);
@@ -136,10 +154,18 @@ int main(int argc, char** argv) {
         }
         {
             cli::Stage stage(program, "write");
-            if (mesh_path.empty())
-                program.write_image(output, rows, encoding.format, encoding.write);
-            else
-                program.write_image(output, map, encoding.format, encoding.write);
+            if (mesh_path.empty()) rows_view = rows;
+            else rows_view = rows_of(map);
+            if (region) {
+                const std::vector<std::string> inputs{input, mesh_path};
+                const tiles::TileInfo info = tiles::tile_info(program.name(), height.width, height.height, *region,
+                                                              tiles::run_digest(program.app(), inputs, kNotPixels),
+                                                              encoding.format, encoding.write);
+                tiles::write_tile(program, output, rows_view, encoding.format, encoding.write, info);
+                tiles::report_tile(program.report(), info, {{"/normalmap/covered_texels", "sum"}});
+            } else {
+                program.write_image(output, rows_view, encoding.format, encoding.write);
+            }
             if (!tangents_path.empty()) {
                 cli::restore_uv_sets(baked.mesh, uv_set);
                 program.write_mesh(tangents_path, baked.mesh, {});
@@ -152,8 +178,8 @@ int main(int argc, char** argv) {
             report.set("/normalmap/overlapping_texels", baked.overlapping_texels);
             report.set("/normalmap/degenerate_uv_triangles", baked.degenerate_uv_triangles);
         }
-        report.set("/normalmap/width", mesh_path.empty() ? rows.width : map.width);
-        report.set("/normalmap/height", mesh_path.empty() ? rows.height : map.height);
+        report.set("/normalmap/width", height.width);
+        report.set("/normalmap/height", height.height);
         report.set("/normalmap/bits", encoding.bits);
         report.set("/normalmap/y", normalmap::name(options.y));
         if (mesh_path.empty()) {

@@ -5,6 +5,7 @@
 #include <meshtex/render.h>
 #include <meshtex/solid.h>
 #include <meshtex/texture.h>
+#include <meshtex/tiles.h>
 
 #include <CLI/CLI.hpp>
 
@@ -93,6 +94,7 @@ struct Flags {
     CLI::Option *checker_flag = nullptr, *views_flag = nullptr, *reflect_flag = nullptr, *refract_flag = nullptr;
     CLI::Option* environment_flag = nullptr;
     uint32_t uv_set = 0;
+    tiles::TileFlags tile;
 
     void add_to(CLI::App& app);
     // The flags that are not options yet, into `options`; Error(Usage) for
@@ -175,6 +177,7 @@ void Flags::add_to(CLI::App& app) {
         ->needs(views_flag);
     app.add_option("--samples", samples, "N: an N x N grid of samples per pixel (1, 2 or 4), averaged in linear light")
         ->capture_default_str();
+    tile.add(app);
 }
 
 void Flags::apply() {
@@ -199,6 +202,12 @@ void Flags::apply() {
         options.checker_squares = checker;
     }
     if (normals) options.view = render::PreviewView::Normals;
+    if (tile.active() && contact_sheet())
+        throw Error(ExitStatus::Usage, "", "--tile and --region render one view: not with --views");
+    if (const std::optional<tiles::Region> r = tile.region(options.width, options.height)) {
+        options.region_x = r->x, options.region_y = r->y;
+        options.region_width = r->width, options.region_height = r->height;
+    }
     if (contact_sheet())
         render::check_contact_sheet(options, sheet);
     else
@@ -248,9 +257,10 @@ void read_inputs(cli::Program& program, const Flags& flags, const texture::Ramp&
     options.environment = in.environment.get();
 }
 
-void report_render(cli::JsonObject& report, const render::RenderResult& result, int views, int samples) {
-    report.set("/render/width", result.image.width);
-    report.set("/render/height", result.image.height);
+void report_render(cli::JsonObject& report, const render::RenderResult& result, int width, int height, int views,
+                   int samples) {
+    report.set("/render/width", width);
+    report.set("/render/height", height);
     report.set("/render/views", views);
     report.set("/render/samples", samples);
     report.set("/render/triangles", result.triangles);
@@ -260,6 +270,20 @@ void report_render(cli::JsonObject& report, const render::RenderResult& result, 
     report.set("/render/camera/eye", std::vector<double>{result.camera.eye.x, result.camera.eye.y,
                                                          result.camera.eye.z});
     report.set("/render/camera/near", result.camera.near);
+}
+
+// What a tile of this run records: the frame, its region, the digest of the
+// inputs and of every flag but the outputs' names and the run's verbosity.
+tiles::TileInfo tile_info(cli::Program& program, const Flags& flags, const cli::ImageEncoding& encoding) {
+    const render::RenderOptions& o = flags.options;
+    const std::vector<std::string> inputs{flags.input,         flags.albedo_path,   flags.normal_map_path,
+                                          flags.bump_path,     flags.specular_path, flags.shininess_path,
+                                          flags.environment_path};
+    const std::vector<std::string> ignored{"MESH",      "output",    "albedo",      "normal-map", "bump",
+                                           "specular",  "shininess", "environment", "report",     "depfile",
+                                           "depfile-target", "threads", "quiet", "verbose", "progress", "png-level"};
+    return tiles::tile_info(program.name(), o.width, o.height, {o.region_x, o.region_y, o.region_width, o.region_height},
+                            tiles::run_digest(program.app(), inputs, ignored), encoding.format, encoding.write);
 }
 
 }  // namespace
@@ -325,12 +349,21 @@ int main(int argc, char** argv) {
                                            : render::render(in.mesh, options, input);
             options.progress = nullptr;
         }
+        const int width = result.image.width, height = result.image.height;   // a contact sheet's, or the frame's
         {
             cli::Stage stage(program, "write");
             const Image& image = linear_output ? result.image : imageops::encode_srgb(result.image);
-            program.write_image(flags.output, image, encoding.format, encoding.write);
+            if (flags.tile.active()) {
+                const tiles::TileInfo info = tile_info(program, flags, encoding);
+                tiles::write_tile(program, flags.output, rows_of(image), encoding.format, encoding.write, info);
+                tiles::report_tile(program.report(), info, {{"/render/fragments", "sum"}});
+            } else {
+                program.write_image(flags.output, image, encoding.format, encoding.write);
+            }
         }
-        report_render(program.report(), result, flags.contact_sheet() ? flags.sheet.views : 1, options.samples);
+        report_render(program.report(), result, flags.tile.active() ? options.width : width,
+                      flags.tile.active() ? options.height : height, flags.contact_sheet() ? flags.sheet.views : 1,
+                      options.samples);
         return 0;
     });
 }

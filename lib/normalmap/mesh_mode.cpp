@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <span>
@@ -145,6 +146,16 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
     const std::unique_ptr<uint8_t[]> filled_storage = std::make_unique_for_overwrite<uint8_t[]>(texels);
     const std::span<uint8_t> filled(filled_storage.get(), texels);
     const double k = options.image.strength * options.image.height_range;
+    // The texels computed: the region and, around it, every texel the
+    // padding's dilation reaches it from (each pass reads 8-neighbours
+    // only, so after `padding` passes a texel depends on those within that
+    // many rings). The wrong values dilation makes at the window's edge
+    // travel a ring per pass and stop short of the region.
+    const bool region = options.region_width > 0;
+    const int x0 = region ? std::max(0, options.region_x - options.padding) : 0;
+    const int y0 = region ? std::max(0, options.region_y - options.padding) : 0;
+    const int x1 = region ? std::min(w, options.region_x + options.region_width + options.padding) : w;
+    const int y1 = region ? std::min(h, options.region_y + options.region_height + options.padding) : h;
     ProgressCounter progress(options.image.progress, size_t(h));
     parallel_for(size_t(h), 8, [&](size_t begin, size_t end) {
         for (size_t y = begin; y < end; ++y)
@@ -152,7 +163,8 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
                 const size_t t = y * size_t(w) + size_t(x);
                 float* p = &normals.pixels[3 * t];
                 const raster::TexelSample& s = coverage.at(x, int(y));
-                filled[t] = s.coverage != raster::Coverage::None;
+                const bool window = x >= x0 && x < x1 && int(y) >= y0 && int(y) < y1;
+                filled[t] = window && s.coverage != raster::Coverage::None;
                 if (!filled[t]) {
                     p[0] = p[1] = p[2] = 0;
                     continue;
@@ -174,10 +186,35 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
                 p[0] = float(out.x), p[1] = float(out.y), p[2] = float(out.z);
             }
     }, progress);
-    result.covered_texels = count_filled(filled);
-    imageops::dilate(normals, filled, options.padding);
-    result.map = std::move(normals);
-    encode_in_place(result.map, filled, options.image.bits);
+    if (!region) {
+        result.covered_texels = count_filled(filled);
+    } else {
+        for (int y = options.region_y; y < options.region_y + options.region_height; ++y)
+            result.covered_texels += count_filled(filled.subspan(size_t(y) * size_t(w) + size_t(options.region_x),
+                                                                 size_t(options.region_width)));
+    }
+    if (!region) {
+        imageops::dilate(normals, filled, options.padding);
+        result.map = std::move(normals);
+        encode_in_place(result.map, filled, options.image.bits);
+    } else {
+        // Dilated in the window alone: its edge is as empty as the texels
+        // past it were.
+        const int ww = x1 - x0, wh = y1 - y0;
+        Image window = imageops::crop(normals, x0, y0, ww, wh);
+        std::vector<uint8_t> window_filled(size_t(ww) * size_t(wh));
+        for (int y = 0; y < wh; ++y)
+            std::copy_n(&filled[size_t(y0 + y) * size_t(w) + size_t(x0)], size_t(ww),
+                        &window_filled[size_t(y) * size_t(ww)]);
+        imageops::dilate(window, window_filled, options.padding);
+        const int rx = options.region_x - x0, ry = options.region_y - y0;
+        result.map = imageops::crop(window, rx, ry, options.region_width, options.region_height);
+        std::vector<uint8_t> region_filled(result.map.pixels.size() / 3);
+        for (int y = 0; y < options.region_height; ++y)
+            std::copy_n(&window_filled[size_t(ry + y) * size_t(ww) + size_t(rx)], size_t(options.region_width),
+                        &region_filled[size_t(y) * size_t(options.region_width)]);
+        encode_in_place(result.map, region_filled, options.image.bits);
+    }
     result.mesh = std::move(mesh);
     return result;
 }

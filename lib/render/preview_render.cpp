@@ -60,6 +60,11 @@ void check_render_options(const RenderOptions& o) {
     if (o.shadow_size < 16 || o.shadow_size > 8192)
         fail_on("shadow_size", fmt::format("{}: must be 16 to 8192 texels", o.shadow_size));
     if (o.normal_map && o.bump) fail("a normal map and a bump map cannot be combined: give one");
+    if (o.region_width > 0 && (o.region_x < 0 || o.region_y < 0 || o.region_height < 1 ||
+                               o.region_x + o.region_width > o.width || o.region_y + o.region_height > o.height))
+        fail_on("region_{x,y,width,height}",
+                fmt::format("{},{},{},{}: the region must be a rectangle of at least 1 pixel inside the {}x{} frame",
+                            o.region_x, o.region_y, o.region_width, o.region_height, o.width, o.height));
 }
 
 namespace {
@@ -120,8 +125,20 @@ RenderResult render(const Mesh& mesh, const RenderOptions& options, const std::s
     draw_options.near_w = cam.near;
     draw_options.cull_back_faces = options.cull_back_faces;
     draw_options.progress = options.progress;
+    const bool region = options.region_width > 0;
+    if (region) {
+        // Samples of the region's pixels only: the box resolve of a pixel reads
+        // its own factor x factor block, so the crop commutes with it.
+        draw_options.scissor_x0 = options.region_x * factor;
+        draw_options.scissor_y0 = options.region_y * factor;
+        draw_options.scissor_x1 = (options.region_x + options.region_width) * factor;
+        draw_options.scissor_y1 = (options.region_y + options.region_height) * factor;
+    }
     result.stats = raster::draw(frame, scene.clip, scene.indices, draw_options, shading);
-    result.image = factor == 1 ? std::move(frame.colour) : imageops::downsample_box(frame.colour, factor);
+    Image samples = region ? imageops::crop(frame.colour, draw_options.scissor_x0, draw_options.scissor_y0,
+                                            options.region_width * factor, options.region_height * factor)
+                           : std::move(frame.colour);
+    result.image = factor == 1 ? std::move(samples) : imageops::downsample_box(samples, factor);
     return result;
 }
 

@@ -44,6 +44,15 @@ Image encode_srgb(const Image& linear);
 Image downsample_box(const Image& image, int factor);
 
 // ===========================================================================
+// Cropping (crop.cpp)
+
+// Returns the width x height pixels of `image` whose top-left is (x, y),
+// every channel: one tile of an image computed in parts (tiles.h).
+// Preconditions (asserted): the rectangle lies inside the image. Cost: one
+// copy of the rectangle; threads: one.
+Image crop(const Image& image, int x, int y, int width, int height);
+
+// ===========================================================================
 // Hole filling: texels outside a coverage mask, from those inside it.
 // `filled` holds one entry per texel (row-major, width * height), nonzero
 // where the texel holds a value.

@@ -115,15 +115,21 @@ struct MeshOptions {
     Space space = Space::Tangent;
     Bitangent bitangent = Bitangent::PerPixel;
     int padding = 16;   // texels of gutter filled around every island
+    // region_width > 0: only the texels [region_x, region_x + region_width)
+    // x [region_y, region_y + region_height) of the map, each exactly as the
+    // whole map has it (one tile of a map computed in parts, tiles.h): the
+    // normals are computed `padding` texels around it, the reach of the
+    // gutter's dilation, and the rest of the map is left empty.
+    int region_x = 0, region_y = 0, region_width = 0, region_height = 0;
 };
 
 struct MeshBakeResult {
-    Image map;                       // the encoded normal map, the height map's size
+    Image map;                       // the encoded normal map, the height map's size (or the region's)
     // The triangulated mesh baked against, with the normals used and, in
     // tangent space, the MikkTSpace frames (Mesh::tangent), so a viewer can
     // read the map in exactly its frame.
     Mesh mesh;
-    size_t covered_texels = 0;       // texels inside the layout, before padding
+    size_t covered_texels = 0;       // texels inside the layout, before padding (in the region)
     size_t overlapping_texels = 0;   // centres inside more than one triangle (overlapping UVs)
     size_t degenerate_uv_triangles = 0;   // no UV or surface area: their texels keep the unperturbed normal
 };

@@ -101,6 +101,13 @@ struct DrawOptions {
     // Progress of draw(), in binned triangle entries (plus one per tile)
     // drawn. Does not change the result.
     ProgressSink progress{};
+    // Only pixels x in [scissor_x0, scissor_x1), y in [scissor_y0,
+    // scissor_y1) are drawn: one tile of an image computed in parts
+    // (tiles.h). Every pixel inside gets exactly the value of a draw
+    // without it, since each pixel's coverage, depth and attributes come
+    // from its triangle's setup alone; tiles of the binning outside are
+    // skipped. Binning and setup still see the whole frame.
+    int scissor_x0 = 0, scissor_y0 = 0, scissor_x1 = INT32_MAX, scissor_y1 = INT32_MAX;
 };
 
 // Colour and depth of one frame. Colour is an Image (any channel count, rows
@@ -165,7 +172,8 @@ struct DrawStats {
 namespace detail {
 struct Binning;
 template <class Shader>
-size_t draw_tile(const Binning& binning, size_t tile, Framebuffer& target, DepthTest test, Shader& shader);
+size_t draw_tile(const Binning& binning, size_t tile, Framebuffer& target, const DrawOptions& options,
+                 Shader& shader);
 Binning bin_triangles(int width, int height, std::span<const ClipPosition> positions,
                       std::span<const uint32_t> indices, const DrawOptions& options);
 }  // namespace detail
@@ -251,17 +259,23 @@ bool setup_triangle(const Binning& binning, uint32_t entry, size_t tile, Triangl
 void setup_planes(const Binning& binning, TriangleSetup& setup);
 
 template <class Shader>
-size_t draw_triangle(const Binning& binning, TriangleSetup& s, Framebuffer& target, DepthTest test, Shader& shader) {
+size_t draw_triangle(const Binning& binning, TriangleSetup& s, Framebuffer& target, const DrawOptions& options,
+                     Shader& shader) {
+    const DepthTest test = options.depth_test;
     const int width = target.width(), channels = target.colour.channels;
     size_t shaded = 0;
     bool planes = false;
     int64_t row[3] = {s.edge[0], s.edge[1], s.edge[2]};
+    // Pixels outside the scissor are stepped over, not set up from another
+    // origin, so the ones inside see the same arithmetic as without it.
     for (int y = s.y0; y <= s.y1; ++y) {
         const double ry = y - s.y0;
         int64_t e0 = row[0], e1 = row[1], e2 = row[2];
         const size_t row_start = size_t(y) * size_t(width);
-        for (int x = s.x0; x <= s.x1; ++x, e0 += s.step_x[0], e1 += s.step_x[1], e2 += s.step_x[2]) {
+        const bool row_in = y >= options.scissor_y0 && y < options.scissor_y1;
+        for (int x = s.x0; x <= s.x1 && row_in; ++x, e0 += s.step_x[0], e1 += s.step_x[1], e2 += s.step_x[2]) {
             if (!s.inside && (e0 | e1 | e2) < 0) continue;
+            if (x < options.scissor_x0 || x >= options.scissor_x1) continue;
             if (!planes) setup_planes(binning, s), planes = true;
             const double rx = x - s.x0;
             const float depth = float(s.z.at + s.z.dy * ry + s.z.dx * rx);
@@ -293,12 +307,17 @@ size_t draw_triangle(const Binning& binning, TriangleSetup& s, Framebuffer& targ
 }
 
 template <class Shader>
-size_t draw_tile(const Binning& binning, size_t tile, Framebuffer& target, DepthTest test, Shader& shader) {
+size_t draw_tile(const Binning& binning, size_t tile, Framebuffer& target, const DrawOptions& options,
+                 Shader& shader) {
+    const int tx = int(tile % size_t(binning.tiles_x)) * kTileSize, ty = int(tile / size_t(binning.tiles_x)) * kTileSize;
+    if (tx >= options.scissor_x1 || ty >= options.scissor_y1 || tx + kTileSize <= options.scissor_x0 ||
+        ty + kTileSize <= options.scissor_y0)
+        return 0;
     size_t shaded = 0;
     TriangleSetup setup;
     for (uint32_t i = binning.bin_begin[tile]; i < binning.bin_begin[tile + 1]; ++i)
         if (setup_triangle(binning, binning.entries[i], tile, setup))
-            shaded += draw_triangle(binning, setup, target, test, shader);
+            shaded += draw_triangle(binning, setup, target, options, shader);
     return shaded;
 }
 
@@ -313,7 +332,7 @@ DrawStats draw(Framebuffer& target, std::span<const ClipPosition> positions, std
     ProgressCounter progress(options.progress, binning.entries.size() + binning.tile_count());
     parallel_for(binning.tile_count(), 1, [&](size_t begin, size_t end) {
         for (size_t t = begin; t < end; ++t) {
-            shaded[t] = detail::draw_tile(binning, t, target, options.depth_test, shader);
+            shaded[t] = detail::draw_tile(binning, t, target, options, shader);
             progress.add(binning.bin_begin[t + 1] - binning.bin_begin[t] + 1);
         }
     });

@@ -205,6 +205,12 @@ struct RenderOptions {
     // Progress of render(), in triangle-tile pairs drawn (a contact sheet: in
     // views, each split the same way). Does not change the result.
     ProgressSink progress{};
+    // region_width > 0: render() draws only the output pixels [region_x,
+    // region_x + region_width) x [region_y, region_y + region_height) of the
+    // width x height frame, and returns just them, each exactly as the whole
+    // frame has it (one tile of an image computed in parts, tiles.h). The
+    // camera is still framed for the whole frame.
+    int region_x = 0, region_y = 0, region_width = 0, region_height = 0;
 };
 
 // Throws Error(Usage) naming the first option out of range: size, framing
