@@ -141,30 +141,32 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
     // Every texel of both buffers is written here (the normals of empty
     // ones 0, which no later step reads), so their pages are first touched
     // by all threads, not zeroed by one beforehand.
-    Image normals(w, h, 3, Image::Unfilled{});
-    const size_t texels = size_t(w) * size_t(h);
-    const std::unique_ptr<uint8_t[]> filled_storage = std::make_unique_for_overwrite<uint8_t[]>(texels);
-    const std::span<uint8_t> filled(filled_storage.get(), texels);
-    const double k = options.image.strength * options.image.height_range;
-    // The texels computed: the region and, around it, every texel the
-    // padding's dilation reaches it from (each pass reads 8-neighbours
-    // only, so after `padding` passes a texel depends on those within that
-    // many rings). The wrong values dilation makes at the window's edge
-    // travel a ring per pass and stop short of the region.
+    // The texels computed, the window: the whole map, or for a region the
+    // region and, around it, every texel the padding's dilation reaches it
+    // from (each pass reads 8-neighbours only, so after `padding` passes a
+    // texel depends on those within that many rings). The window's edge is
+    // as empty as the texels past it were: the wrong values dilation makes
+    // there travel a ring per pass and stop short of the region.
     const bool region = options.region_width > 0;
     const int x0 = region ? std::max(0, options.region_x - options.padding) : 0;
     const int y0 = region ? std::max(0, options.region_y - options.padding) : 0;
     const int x1 = region ? std::min(w, options.region_x + options.region_width + options.padding) : w;
     const int y1 = region ? std::min(h, options.region_y + options.region_height + options.padding) : h;
-    ProgressCounter progress(options.image.progress, size_t(h));
-    parallel_for(size_t(h), 8, [&](size_t begin, size_t end) {
-        for (size_t y = begin; y < end; ++y)
-            for (int x = 0; x < w; ++x) {
-                const size_t t = y * size_t(w) + size_t(x);
+    const int ww = x1 - x0, wh = y1 - y0;
+    Image normals(ww, wh, 3, Image::Unfilled{});
+    const size_t texels = size_t(ww) * size_t(wh);
+    const std::unique_ptr<uint8_t[]> filled_storage = std::make_unique_for_overwrite<uint8_t[]>(texels);
+    const std::span<uint8_t> filled(filled_storage.get(), texels);
+    const double k = options.image.strength * options.image.height_range;
+    ProgressCounter progress(options.image.progress, size_t(wh));
+    parallel_for(size_t(wh), 8, [&](size_t begin, size_t end) {
+        for (size_t wy = begin; wy < end; ++wy)
+            for (int wx = 0; wx < ww; ++wx) {
+                const int x = x0 + wx, y = y0 + int(wy);
+                const size_t t = wy * size_t(ww) + size_t(wx);
                 float* p = &normals.pixels[3 * t];
-                const raster::TexelSample& s = coverage.at(x, int(y));
-                const bool window = x >= x0 && x < x1 && int(y) >= y0 && int(y) < y1;
-                filled[t] = window && s.coverage != raster::Coverage::None;
+                const raster::TexelSample& s = coverage.at(x, y);
+                filled[t] = s.coverage != raster::Coverage::None;
                 if (!filled[t]) {
                     p[0] = p[1] = p[2] = 0;
                     continue;
@@ -176,7 +178,7 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
                 Vec3 n = unit_or(interpolated, {0, 0, 1});
                 Vec3 perturbed = n;
                 if (frames[f].valid) {
-                    Vec2 g = gradient.at(x, int(y));   // data per texel, along x and down the rows
+                    Vec2 g = gradient.at(x, y);   // data per texel, along x and down the rows
                     double hu = k * g.x * w, hv = -k * g.y * h;   // world units per UV unit, v up
                     perturbed = unit_or(n - (frames[f].grad_u * hu + frames[f].grad_v * hv), n);
                 }
@@ -188,30 +190,19 @@ MeshBakeResult normal_map_from_height(const Image& height, const Mesh& input, co
     }, progress);
     if (!region) {
         result.covered_texels = count_filled(filled);
-    } else {
-        for (int y = options.region_y; y < options.region_y + options.region_height; ++y)
-            result.covered_texels += count_filled(filled.subspan(size_t(y) * size_t(w) + size_t(options.region_x),
-                                                                 size_t(options.region_width)));
-    }
-    if (!region) {
         imageops::dilate(normals, filled, options.padding);
         result.map = std::move(normals);
         encode_in_place(result.map, filled, options.image.bits);
     } else {
-        // Dilated in the window alone: its edge is as empty as the texels
-        // past it were.
-        const int ww = x1 - x0, wh = y1 - y0;
-        Image window = imageops::crop(normals, x0, y0, ww, wh);
-        std::vector<uint8_t> window_filled(size_t(ww) * size_t(wh));
-        for (int y = 0; y < wh; ++y)
-            std::copy_n(&filled[size_t(y0 + y) * size_t(w) + size_t(x0)], size_t(ww),
-                        &window_filled[size_t(y) * size_t(ww)]);
-        imageops::dilate(window, window_filled, options.padding);
         const int rx = options.region_x - x0, ry = options.region_y - y0;
-        result.map = imageops::crop(window, rx, ry, options.region_width, options.region_height);
+        for (int y = ry; y < ry + options.region_height; ++y)
+            result.covered_texels +=
+                count_filled(filled.subspan(size_t(y) * size_t(ww) + size_t(rx), size_t(options.region_width)));
+        imageops::dilate(normals, filled, options.padding);
+        result.map = imageops::crop(normals, rx, ry, options.region_width, options.region_height);
         std::vector<uint8_t> region_filled(result.map.pixels.size() / 3);
         for (int y = 0; y < options.region_height; ++y)
-            std::copy_n(&window_filled[size_t(ry + y) * size_t(ww) + size_t(rx)], size_t(options.region_width),
+            std::copy_n(&filled[size_t(ry + y) * size_t(ww) + size_t(rx)], size_t(options.region_width),
                         &region_filled[size_t(y) * size_t(options.region_width)]);
         encode_in_place(result.map, region_filled, options.image.bits);
     }
