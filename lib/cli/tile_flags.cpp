@@ -58,6 +58,10 @@ std::string run_digest(const CLI::App& app, std::span<const std::string> input_p
 
 void write_tile(cli::Program& program, const std::string& path, const ImageRows& rows, const std::string& format,
                 const ImageWriteOptions& whole, const TileInfo& info) {
+    // The formats whose writers keep free-form text (io.h, ImageWriteOptions::attributes).
+    if (format != "png" && format != "exr")
+        throw Error(ExitStatus::Unsupported, path,
+                    fmt::format("a tile is a PNG or OpenEXR file: {} cannot hold the tile's metadata", format));
     program.write_image(path, rows, format, tile_write_options(info, whole));
 }
 

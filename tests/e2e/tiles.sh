@@ -145,7 +145,9 @@ done
 for bad in "0,0,0,5" "90,0,10,10" "0,0,96" "0,-1,5,5"; do
   expect_status 2 "--region $bad" -- meshtex-normalmap bumps.png --region "$bad" -o bad.png
 done
+expect_status 5 "a TIFF tile, which cannot hold the metadata" -- meshtex-render cube.obj --tile 0/2 -o bad.tif
+expect_one_error_line meshtex-render
 expect_status 2 "--tile with --region" -- meshtex-render cube.obj --tile 0/2 --region 0,0,4,4 -o bad.png
 expect_status 2 "--tile from standard input" -- sh -c 'meshtex-normalmap - --tile 0/2 -o bad.png <bumps.png'
-[ ! -e bad.png ] && pass "no output for usage errors" || fail "bad.png written"
+[ ! -e bad.png ] && [ ! -e bad.tif ] && pass "no output for usage errors" || fail "bad.png or bad.tif written"
 finish

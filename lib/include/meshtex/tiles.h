@@ -126,8 +126,10 @@ struct TileFlags {
 std::string run_digest(const CLI::App& app, std::span<const std::string> input_paths,
                        std::span<const std::string> ignored);
 
-// Writes a tile: `image` (the region's pixels) with the tile's metadata, as
-// program.write_image would write the whole image with `whole`.
+// Writes a tile: `rows` (the region's pixels) with the tile's metadata, as
+// program.write_image would write the whole image with `whole`. Throws
+// Error(Unsupported, path) for a format other than png and exr, whose
+// writers drop the metadata.
 void write_tile(cli::Program& program, const std::string& path, const ImageRows& rows, const std::string& format,
                 const ImageWriteOptions& whole, const TileInfo& info);
 
