@@ -104,10 +104,10 @@ submit_bake() {
   TILE_COUNT=$2 TILE_SIZE=$3 "$CLUSTER_SAMPLES/submit-tiled-bake" "$1" "$mesh" 2>submit.txt | tail -n 1
 }
 bake_counts=(1)
-if [ -x "$MESHTEX_BIN/meshtex-assemble" ]; then
+if [ -x "$MESHTEX_BIN/meshtex-assemble" ] && "$MESHTEX_BIN/meshtex-bake" --help | grep -q -- '--tile'; then
   bake_counts+=(4 3)
 else
-  echo "skipped: tiled bake in 4 and 3 tiles: no meshtex-assemble in $MESHTEX_BIN (the tile interface is not merged)"
+  echo "skipped: tiled bake in 4 and 3 tiles: no meshtex-assemble or no meshtex-bake --tile in $MESHTEX_BIN"
 fi
 for count in "${bake_counts[@]}"; do
   dir=$SCRATCH/tiled-$count
