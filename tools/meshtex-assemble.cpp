@@ -3,6 +3,7 @@
 // the image a single run writes, byte for byte; and their reports merged.
 #include <meshtex/cli.h>
 #include <meshtex/image_attributes.h>
+#include <meshtex/imageops.h>
 #include <meshtex/io.h>
 #include <meshtex/tiles.h>
 
@@ -48,6 +49,9 @@ int main(int argc, char** argv) {
         {
             cli::Stage stage(program, "assemble");
             whole = tiles::assemble(parts);
+            // The fill the tiles left (meshtex-bake's pull-push beyond the
+            // padding), over the joined values as the whole run fills its own.
+            if (info.fill == "pull-push") imageops::pull_push(whole, tiles::shaded_flags(parts));
         }
         {
             cli::Stage stage(program, "write");

@@ -7,6 +7,7 @@
 #include <meshtex/cli.h>
 #include <meshtex/imageops.h>
 #include <meshtex/render.h>
+#include <meshtex/tiles.h>
 
 #include "bake_transfer.h"
 
@@ -15,6 +16,11 @@
 #include <fmt/format.h>
 
 using namespace meshtex;
+
+// The options a tile's digest leaves out: file names (their bytes count),
+// outputs and how the run talks (tiles::run_digest).
+static const std::vector<std::string> kNotPixels{"MESH", "output", "report", "depfile", "depfile-target", "threads",
+                                                 "quiet", "verbose", "progress", "png-level"};
 
 int main(int argc, char** argv) {
     cli::enable_huge_pages(argv);
@@ -61,6 +67,8 @@ int main(int argc, char** argv) {
     solid_only.push_back(
         app.add_option("--also-render", preview, "Also write a meshtex-render preview (PNG) with the bake as albedo"));
     transfer.add(app);
+    tiles::TileFlags tile;
+    tile.add(app);
     for (CLI::Option* o : solid_only) o->excludes(transfer.from_flag);
     program.bind_parameters({{"pixel_type_for_bits(format)", "--image-format"},
                              {"pixel_type_for_bits(bits)", "--bits"},
@@ -79,6 +87,8 @@ int main(int argc, char** argv) {
                              {"bake::TransferOptions::ao_distance", "--ao-distance"}});
 
     return program.run(argc, argv, [&] {
+        if (!transfer.from.empty() && tile.active())
+            throw Error(ExitStatus::Usage, "", "--tile and --region are not supported with --from yet");
         if (!transfer.from.empty()) {
             transfer.options.samples = samples_flag->count() ? options.samples : 1;
             transfer.options.padding = options.padding;
@@ -103,6 +113,16 @@ int main(int argc, char** argv) {
             throw Error(ExitStatus::Usage, "", fmt::format("--also-render '{}': the preview is a .png", preview));
         // An expression error is a usage error: compile before reading the mesh.
         texture::check_solid_texture(texture_text);
+        // A tile shades its region; the fill beyond the padding needs the
+        // whole image, so it runs in meshtex-assemble (tiles.h).
+        const std::optional<tiles::Region> region = tile.region(options.width, options.height);
+        if (region && !preview.empty())
+            throw Error(ExitStatus::Usage, "", "--also-render needs the whole bake: not with --tile or --region");
+        if (region) {
+            options.region_x = region->x, options.region_y = region->y;
+            options.region_width = region->width, options.region_height = region->height;
+        }
+        options.fill = false;
 
         Mesh mesh;
         {
@@ -127,10 +147,32 @@ int main(int argc, char** argv) {
                                                options.tolerance, baked.samples, baked.samples, baked.error_estimate));
         {
             cli::Stage stage(program, "write");
-            const Image& image = ramp.empty() || linear_file ? baked.image : imageops::encode_srgb(baked.image);
-            program.write_image(output, image, encoding.format, encoding.write);
+            // The fill beyond the padding runs on the values the file stores
+            // (encoded, rounded), as meshtex-assemble runs it on the tiles'.
+            Image image = ramp.empty() || linear_file ? baked.image : imageops::encode_srgb(baked.image);
+            tiles::round_to_stored(image, encoding.write.type);
+            if (region) {
+                tiles::TileInfo info = tiles::tile_info(program.name(), options.width, options.height, *region,
+                                                        tiles::run_digest(program.app(), std::vector{input}, kNotPixels),
+                                                        encoding.format, encoding.write);
+                tiles::set_fill(info, "pull-push", baked.shaded);
+                const ImageRows all = rows_of(image);   // outlives its region's view
+                tiles::write_tile(program, output, tiles::region_rows(all, *region), encoding.format, encoding.write,
+                                  info);
+                tiles::report_tile(program.report(), info,
+                                   {{"/bake/covered_texels", "sum"}, {"/bake/gutter_texels", "sum"},
+                                    {"/bake/filled_texels", "sum"}, {"/bake/folded_samples", "sum"},
+                                    {"/bake/evaluations", "sum"}});
+            } else {
+                imageops::pull_push(image, baked.shaded);
+                program.write_image(output, image, encoding.format, encoding.write);
+            }
             if (!preview.empty()) {
-                texture::MipMap albedo = texture::build_mipmap(baked.image);   // linear already
+                // The preview's albedo is filled in linear floats, as it was
+                // before the file's fill moved after rounding.
+                Image linear = baked.image;
+                imageops::pull_push(linear, baked.shaded);
+                texture::MipMap albedo = texture::build_mipmap(linear);
                 render::RenderOptions view;
                 view.albedo = &albedo;
                 const render::RenderResult shown = render::render(mesh, view, input);

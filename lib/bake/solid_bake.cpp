@@ -92,6 +92,10 @@ void check_bake_options(const BakeOptions& o) {
     if (!(o.tolerance >= 0) || !std::isfinite(o.tolerance))
         fail("tolerance", fmt::format("{}: must be a finite number >= 0", o.tolerance));
     if (o.padding < 0 || o.padding > 4096) fail("padding", fmt::format("{}: must be 0 to 4096 texels", o.padding));
+    if (o.region_width > 0 && (o.region_x < 0 || o.region_y < 0 || o.region_height < 1 ||
+                               o.region_x + o.region_width > o.width || o.region_y + o.region_height > o.height))
+        fail("region_{x,y,width,height}", fmt::format("{},{},{},{}: must lie inside the image", o.region_x,
+                                                      o.region_y, o.region_width, o.region_height));
 }
 
 BakeResult bake_solid(const Mesh& input, const texture::SolidTexture& texture, const BakeOptions& options,
@@ -142,10 +146,13 @@ BakeResult bake_solid(const Mesh& input, const texture::SolidTexture& texture, c
     result.image = Image(w, h, channels);
     std::vector<uint8_t> filled(coverage.texels.size(), 0);
     std::vector<size_t> folded_rows(size_t(h), 0), shaded_rows(size_t(h), 0);
-    ProgressCounter progress(options.progress, size_t(h));
-    parallel_for(size_t(h), 4, [&](size_t begin, size_t end) {
-        for (size_t y = begin; y < end; ++y)
-            for (int x = 0; x < w; ++x) {
+    const bool windowed = options.region_width > 0;
+    const int x0 = windowed ? options.region_x : 0, x1 = windowed ? options.region_x + options.region_width : w;
+    const int y0 = windowed ? options.region_y : 0, y1 = windowed ? options.region_y + options.region_height : h;
+    ProgressCounter progress(options.progress, size_t(y1 - y0));
+    parallel_for(size_t(y1 - y0), 4, [&](size_t begin, size_t end) {
+        for (size_t y = size_t(y0) + begin; y < size_t(y0) + end; ++y)
+            for (int x = x0; x < x1; ++x) {
                 const size_t t = y * size_t(w) + size_t(x);
                 if (nearest[t] == UINT32_MAX) continue;
                 const bool gutter = nearest[t] != t;
@@ -164,10 +171,21 @@ BakeResult bake_solid(const Mesh& input, const texture::SolidTexture& texture, c
     }, progress);
     size_t shaded = 0;
     for (size_t y = 0; y < size_t(h); ++y) result.folded_samples += folded_rows[y], shaded += shaded_rows[y];
-    result.gutter_texels = shaded - result.covered_texels;
-    result.filled_texels = coverage.texels.size() - shaded;
+    // A region's counts are the region's: its covered texels, and the rest
+    // of its texels shaded (gutter) or left to the fill.
+    size_t covered = result.covered_texels;
+    if (windowed) {
+        covered = 0;
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x)
+                covered += coverage.texels[size_t(y) * size_t(w) + size_t(x)].coverage != raster::Coverage::None;
+        result.covered_texels = covered;
+    }
+    result.gutter_texels = shaded - covered;
+    result.filled_texels = size_t(x1 - x0) * size_t(y1 - y0) - shaded;
     result.evaluations += shaded * size_t(n) * size_t(n);
-    imageops::pull_push(result.image, filled);
+    if (options.fill) imageops::pull_push(result.image, filled);
+    else result.shaded = std::move(filled);
     return result;
 }
 

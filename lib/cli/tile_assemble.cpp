@@ -30,6 +30,8 @@ void check_same_run(const Tile& tile, const Tile& first) {
     if (a.format != b.format || a.type != b.type || a.color_space != b.color_space || a.png_level != b.png_level ||
         a.attributes != b.attributes)
         fail("written with other output settings than the first tile");
+    if (a.fill != b.fill)
+        fail(fmt::format("fill '{}' differs from the first tile's '{}'", a.fill, b.fill));
 }
 
 // The first rectangle no tile covers, scanning rows from the top: the

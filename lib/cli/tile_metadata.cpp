@@ -65,6 +65,10 @@ ImageWriteOptions tile_write_options(const TileInfo& info, ImageWriteOptions who
         if (type == info.type) add("pixel_type", std::string(name));
     add("color_space", info.color_space);
     add("png_level", fmt::format("{}", info.png_level));
+    if (!info.fill.empty()) {
+        add("fill", info.fill);
+        add("shaded", encode_runs(info.shaded, r.width, r.height));
+    }
     return whole;
 }
 
@@ -107,6 +111,10 @@ TileInfo parse_tile_info(const std::vector<std::pair<std::string, std::string>>&
     if (!typed) bad("pixel_type");
     info.png_level = to_int(fields["png_level"], ok);
     if (!ok) bad("png_level");
+    info.fill = fields["fill"];
+    if (!info.fill.empty() && info.fill != "pull-push") bad("fill");
+    if (!info.fill.empty())
+        info.shaded = decode_runs(fields["shaded"], info.region.width, info.region.height, name);
     return info;
 }
 

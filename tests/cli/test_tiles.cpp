@@ -144,3 +144,69 @@ TEST(TileMetadata, DigestSeparatesParts) {
     EXPECT_NE(tiles::digest(std::vector<std::string>{"ab", "c"}), tiles::digest(std::vector<std::string>{"a", "bc"}));
     EXPECT_EQ(tiles::digest(std::vector<std::string>{"x"}).size(), 16u);
 }
+
+TEST(TileFill, ShadedFlagsRoundTripThroughATilesMetadata) {
+    // A 5 x 3 region cut from a 7 x 4 image's flags: rows that start shaded,
+    // start unshaded, are all one or the other.
+    const int w = 7, h = 4;
+    std::vector<uint8_t> whole(size_t(w) * h, 0);
+    const char* rows[h] = {"0110011", "1111111", "0000000", "1010101"};
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) whole[size_t(y) * w + x] = rows[y][x] == '1';
+    tiles::TileInfo info;
+    info.program = "meshtex-bake";
+    info.full_width = w;
+    info.full_height = h;
+    info.region = {1, 1, 5, 3};
+    info.digest = "0123456789abcdef";
+    info.format = "png";
+    tiles::set_fill(info, "pull-push", whole);
+    EXPECT_EQ(tiles::encode_runs(info.shaded, 5, 3), "0,5;5;1,1,1,1,1");   // "11111", "00000", "01010"
+    const std::string bytes = write_image(Image(5, 3, 1), "t.png", tiles::tile_write_options(info, {}));
+    const tiles::TileInfo back = tiles::parse_tile_info(read_image_attributes(bytes), "t.png");
+    EXPECT_EQ(back.fill, "pull-push");
+    EXPECT_EQ(back.shaded, info.shaded);
+
+    // Joined with the tiles around it, the flags are the image's.
+    std::vector<tiles::Tile> parts;
+    for (const tiles::Region r : {tiles::Region{0, 0, 7, 1}, tiles::Region{0, 1, 1, 3}, tiles::Region{1, 1, 5, 3},
+                                  tiles::Region{6, 1, 1, 3}}) {
+        tiles::Tile t = make_tile("t", r, w, h, 0);
+        tiles::set_fill(t.info, "pull-push", whole);
+        parts.push_back(std::move(t));
+    }
+    EXPECT_EQ(tiles::shaded_flags(parts), whole);
+}
+
+TEST(TileFill, RefusesRunsThatDoNotAddUp) {
+    for (const char* text : {"0,6;5;5", "5;5", "5;5;5;5", "x;5;5", "2,-1,4;5;5", "5;5;5;"}) {
+        try {
+            tiles::decode_runs(text, 5, 3, "t.png");
+            ADD_FAILURE() << text << " decoded";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.status(), ExitStatus::InvalidInput) << text;
+            EXPECT_EQ(e.file(), "t.png");
+        }
+    }
+}
+
+TEST(TileFill, RoundsAsTheFilesStoreAndReadBack) {
+    // The reference is a write and a read of each file type, which share no
+    // code with round_to_stored.
+    Image image(64, 4, 1);
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        image.pixels[i] = float(double(i) * 0.00397 - 0.05 + (i % 7) * 1e-5);   // past both ends of [0, 1]
+    image.pixels[3] = 0.5f / 255.0f;   // a tie
+    for (const auto& [type, name] :
+         {std::pair{PixelType::UInt8, "t.png"}, std::pair{PixelType::UInt16, "t.png"},
+          std::pair{PixelType::Half, "t.exr"}, std::pair{PixelType::Float, "t.exr"}}) {
+        ImageWriteOptions write;
+        write.type = type;
+        const Image stored = read_image(write_image(image, name, write), name);
+        Image rounded = image;
+        tiles::round_to_stored(rounded, type);
+        ASSERT_EQ(stored.pixels.size(), rounded.pixels.size());
+        for (size_t i = 0; i < rounded.pixels.size(); ++i)
+            ASSERT_EQ(rounded.pixels[i], stored.pixels[i]) << "type " << int(type) << " value " << i;
+    }
+}

@@ -1,4 +1,4 @@
-# --tile and --region on meshtex-normalmap and meshtex-render, joined by
+# --tile and --region on meshtex-normalmap, meshtex-render and meshtex-bake, joined by
 # meshtex-assemble: for 1, 3 and 7 bands and a 2 x 2 grid of regions the
 # assembled image is byte-identical (cmp) to the single run's, for 8- and
 # 16-bit PNG and EXR; its refusals (a missing tile, an overlapping pair,
@@ -43,6 +43,37 @@ done
 split_and_join render-png png 96 80 meshtex-render cube.obj --albedo bumps.png --size 96x80 --samples 2 --shadows
 split_and_join render-exr exr 96 80 meshtex-render cube.obj --show-seams --size 96x80
 split_and_join render-wire png 61 37 meshtex-render cube.obj --wireframe --size 61x37 --samples 4
+
+# meshtex-bake's solid bakes: a small padding leaves texels to the fill,
+# which meshtex-assemble runs over the joined tiles; data and sRGB colour,
+# odd sizes, and a grid picked by --tolerance (from the whole image's probes).
+for depth in "png 8" "png 16" "exr 16" "exr 32"; do
+  set -- $depth
+  split_and_join "bake-$1-$2" "$1" 64 64 meshtex-bake cube.obj --texture marble --size 64 --padding 2 --bits "$2"
+  split_and_join "bake-ramp-$1-$2" "$1" 61 37 meshtex-bake cube.obj --texture 'marble(p*3)' --ramp marble \
+    --size 61x37 --padding 1 --samples 3 --bits "$2"
+done
+split_and_join bake-tolerance png 50 50 meshtex-bake cube.obj --texture granite --size 50 --tolerance 0.01 \
+  --gutter fold --padding 0
+filled=$(meshtex-bake cube.obj --texture marble --size 64 --padding 2 -o w.png --report - |
+  python3 -c 'import json,sys; b=json.load(sys.stdin)["bake"]; print(b["filled_texels"], b["covered_texels"])')
+[ "${filled%% *}" -gt 0 ] && pass "the bake leaves $filled (filled, covered) texels" ||
+  fail "no texel left to the fill: the fill is not tested"
+[ "$(json_get bake-png-8-7.json 'd["merged"]["bake"]["filled_texels"], d["merged"]["bake"]["covered_texels"]' |
+  tr -d '(),')" = "$filled" ] && pass "merged filled and covered texels = whole run's" ||
+  fail "merged bake counts: $(json_get bake-png-8-7.json 'd["merged"]["bake"]')"
+meshtex-bake cube.obj --size 64 --padding 2 --tile 1/3 -o bt1.png --threads 1 &&
+  meshtex-bake cube.obj --size 64 --padding 2 --tile 1/3 -o bt3.png --threads 3 && cmp -s bt1.png bt3.png &&
+  pass "a bake tile is the same for 1 and 3 threads" || fail "a bake tile depends on the thread count"
+meshtex-bake cube.obj --size 64 --padding 2 --tile 0/2 -o bp0.png
+meshtex-bake cube.obj --size 64 --padding 2 --tile 1/2 --texture wood -o bp1.png
+expect_status 3 "bake tiles of other textures" -- meshtex-assemble bp0.png bp1.png -o out.png
+expect_one_error_line meshtex-assemble
+expect_status 2 "--tile with --also-render" -- meshtex-bake cube.obj --size 64 --tile 0/2 -o bad.png \
+  --also-render bad-preview.png
+expect_status 2 "--tile with --from" -- meshtex-bake cube.obj --from cube.obj --map normal --size 64 --tile 0/2 \
+  -o bad.png
+expect_one_error_line meshtex-bake
 
 # The same with another thread count: the tiles do not depend on it.
 meshtex-render cube.obj --size 96x80 --tile 1/3 -o t1.png --threads 1 &&

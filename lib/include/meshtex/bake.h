@@ -51,6 +51,16 @@ struct BakeOptions {
     // mip level L stays seamless with at least 2^L. 0 .. 4096.
     int padding = 16;
     Gutter gutter = Gutter::Extend;
+    // region_width > 0: shade only the texels [region_x, region_x +
+    // region_width) x [region_y, region_y + region_height) (a tile,
+    // tiles.h); coverage, gutters and the probes are still the whole
+    // image's, so every shaded texel is the whole bake's.
+    int region_x = 0, region_y = 0, region_width = 0, region_height = 0;
+    // false: texels beyond the padding (and outside the region) are left 0
+    // and BakeResult::shaded says which were shaded, for a pull-push run by
+    // the caller on the values the file stores (meshtex-bake does, so that
+    // meshtex-assemble can run the same fill over joined tiles).
+    bool fill = true;
     // Progress of the bake, in image rows shaded. Does not change the result.
     ProgressSink progress{};
 };
@@ -75,6 +85,9 @@ struct BakeResult {
     size_t degenerate_uv_triangles = 0;
     size_t folded_samples = 0;       // sub-samples folded across a UV seam
     size_t evaluations = 0;          // texture evaluations, probes included
+    // With BakeOptions::fill false: 1 for every shaded texel, else 0;
+    // width x height. Empty otherwise.
+    std::vector<uint8_t> shaded;
 };
 
 // Bakes `texture` into `mesh`'s UV layout (polygons triangulated as fans).

@@ -74,6 +74,11 @@ struct TileInfo {
     std::string color_space;
     int png_level = kDefaultPngLevel;
     std::vector<std::pair<std::string, std::string>> attributes;
+    // "pull-push": the texels `shaded` leaves 0 were not computed, and
+    // meshtex-assemble fills them over the joined image as the whole run
+    // fills its own (meshtex-bake: texels beyond --padding). Empty: none.
+    std::string fill;
+    std::vector<uint8_t> shaded;   // with fill: region.area() flags, row by row
 };
 
 // The record of a tile of `program`'s run: the whole image's size, the
@@ -155,6 +160,31 @@ struct Tile {
 // naming the first missing rectangle when the tiles leave part of the image
 // uncovered. Cost: O(pixels) plus O(tiles^2) for the overlap checks.
 Image assemble(std::span<const Tile> tiles);
+
+// ---------------------------------------------------------------------------
+// Fills over the whole image (tile_fill.cpp).
+
+// The fill a tile of `info`'s run records: `shaded` (the whole image's
+// width x height flags) cut to the region, and `fill` named.
+void set_fill(TileInfo& info, std::string fill, const std::vector<uint8_t>& shaded);
+
+// The whole image's shaded flags from `tiles` of a fill (their regions
+// checked by assemble first), width x height.
+std::vector<uint8_t> shaded_flags(std::span<const Tile> tiles);
+
+// Rounds every value of `image` to what a file of pixel type `type` stores
+// and reads back (8 and 16 bits: k / (2^bits - 1) after the writers'
+// clamp-and-round; half: IEEE binary16, nearest even; float: unchanged), so
+// that a fill run before writing sees the values meshtex-assemble reads
+// from the tiles. Cost: O(values); threads: all.
+void round_to_stored(Image& image, PixelType type);
+
+// The flags of a tile's region as text, and back: per row, the lengths of
+// alternating runs, the first of unshaded texels (possibly 0), joined by
+// ','; rows joined by ';'. decode throws Error(InvalidInput, name) for text
+// that does not parse or does not add up to `width` x `height`.
+std::string encode_runs(std::span<const uint8_t> flags, int width, int height);
+std::vector<uint8_t> decode_runs(std::string_view text, int width, int height, const std::string& name);
 
 // ---------------------------------------------------------------------------
 // Reports (tile_reports.cpp).
