@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
                              {"bake::BakeOptions::samples", "--samples"},
                              {"bake::BakeOptions::tolerance", "--tolerance"},
                              {"bake::BakeOptions::padding", "--padding"},
+                             {"bake::BakeOptions::region_{x,y,width,height}", "--region"},
                              {"texture::parse_ramp(text)", "--ramp"},
                              {"texture::SolidTexture(texture)", "--texture"},
                              {"texture::Space::Normalised", "--space normalised"},
