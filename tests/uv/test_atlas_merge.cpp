@@ -124,8 +124,8 @@ TEST(AtlasArap, FlatGridStaysIsometric) {
 TEST(AtlasMerge, SphereGetsFewerChartsAndStaysValid) {
     // A narrow cone gives many small caps for merging to join.
     Mesh unmerged = atlas_sphere(16, 32), merged = unmerged;
-    const uv::AtlasResult r0 = atlas(unmerged, {.cone_degrees = 20, .merge_stretch = 0});
-    const uv::AtlasResult r1 = atlas(merged, {.cone_degrees = 20});
+    const uv::AtlasResult r0 = atlas(unmerged, {.cone_degrees = 20, .merge_stretch = 0, .arap_iterations = 10});
+    const uv::AtlasResult r1 = atlas(merged, {.cone_degrees = 20, .merge_stretch = 1.02, .arap_iterations = 10});
     expect_valid_atlas(merged, r1);
     EXPECT_GT(r1.merges, 0u);
     EXPECT_EQ(r1.charts + r1.merges, r0.charts);
@@ -174,10 +174,10 @@ Mesh bent_strip() {
 TEST(AtlasSeams, MergingABentStripRemovesItsSeams) {
     const double density = 20;
     Mesh unmerged = bent_strip(), merged = bent_strip();
-    const uv::AtlasResult r0 = atlas(unmerged, {.resolution = 512, .texel_density = density, .cone_degrees = 5, .merge_stretch = 0});
+    const uv::AtlasResult r0 = atlas(unmerged, {.resolution = 512, .texel_density = density, .cone_degrees = 5, .merge_stretch = 0, .arap_iterations = 10});
     ASSERT_EQ(r0.charts, 12u);
     EXPECT_NEAR(r0.seam_texels, 2 * 11 * density, 1e-6 * density);
-    const uv::AtlasResult r = atlas(merged, {.resolution = 512, .texel_density = density, .cone_degrees = 5});
+    const uv::AtlasResult r = atlas(merged, {.resolution = 512, .texel_density = density, .cone_degrees = 5, .merge_stretch = 1.02, .arap_iterations = 10});
     expect_valid_atlas(merged, r);
     EXPECT_GE(r.charts, 6u);
     EXPECT_LT(r.charts, 12u);

@@ -225,9 +225,13 @@ struct AtlasOptions {
     double max_stretch = 1.25;         // per-chart L2 stretch bound, >= 1
     double cone_degrees = 60;          // normal cone half-angle of a chart, (0, 90]
     // Neighbouring charts are merged while the merged chart's L2 stretch
-    // stays within this bound (>= 1; 0: no merging).
-    double merge_stretch = 1.02;
-    int arap_iterations = 10;          // ARAP steps after LSCM per chart, [0, 100]; 0: LSCM only
+    // stays within this bound (>= 1; 0: no merging). Off by default, as is
+    // ARAP, until they stop costing bake accuracy: with merging at 1.02 and
+    // 10 ARAP steps, spot's height round trip at 1024 (e2e
+    // bake_transfer_accuracy) came out 2.2x less accurate (Hausdorff 0.00319
+    // against 0.00143), and kitten's unwrap took 6x as long.
+    double merge_stretch = 0;
+    int arap_iterations = 0;           // ARAP steps after LSCM per chart, [0, 100]; 0: LSCM only
     bool replace = false;              // overwrite existing UVs (otherwise Error(Usage))
     // Progress of make_atlas, in faces weighted by stage (segmenting 1,
     // flattening 6, packing 2, validating 1). Does not change the result.
