@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
@@ -122,6 +123,15 @@ bool watertight_and_closed(const Mesh& mesh) {
     return stats.boundary_edges == 0 && stats.non_manifold_edges == 0 && stats.components == 1;
 }
 
+// A shared regression shape (OBJ), or nothing when the file is absent.
+std::optional<Mesh> read_shape(const std::filesystem::path& path, Diagnostics& diag) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    return read_mesh(bytes.str(), MeshFormat::Obj, {path.filename().string(), {}}, diag);
+}
+
 subdiv::SubdivideOptions loop_scheme() {
     subdiv::SubdivideOptions options;
     options.scheme = subdiv::Scheme::Loop;
@@ -220,15 +230,13 @@ TEST(ExtraordinaryTolerance, RegressionShapesAtATenThousandthOfAPercent) {
     if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is absent (the shared test data)";
     for (const char* name : {"catmark_cube.obj", "catmark_pyramid.obj", "catmark_xord_boundary.obj"}) {
         SCOPED_TRACE(name);
-        std::ifstream in(dir / name, std::ios::binary);
-        if (!in) {
+        Diagnostics diag;
+        std::optional<Mesh> read = read_shape(dir / name, diag);
+        if (!read) {
             ADD_FAILURE() << "missing " << name;
             continue;
         }
-        std::stringstream bytes;
-        bytes << in.rdbuf();
-        Diagnostics diag;
-        Mesh mesh = read_mesh(bytes.str(), MeshFormat::Obj, {name, {}}, diag);
+        Mesh& mesh = *read;
         subdiv::SubdivideOptions options;
         options.tolerance = 1e-5;
         options.tolerance_relative = true;
@@ -314,15 +322,13 @@ TEST(ExtraordinaryTolerance, LoopRegressionShapesAtATenThousandthOfAPercent) {
     size_t split = 0;
     for (const char* name : {"loop_tetrahedron.obj", "loop_xord_interior.obj", "loop_xord_boundary.obj"}) {
         SCOPED_TRACE(name);
-        std::ifstream in(dir / name, std::ios::binary);
-        if (!in) {
+        Diagnostics diag;
+        std::optional<Mesh> read = read_shape(dir / name, diag);
+        if (!read) {
             ADD_FAILURE() << "missing " << name;
             continue;
         }
-        std::stringstream bytes;
-        bytes << in.rdbuf();
-        Diagnostics diag;
-        Mesh mesh = read_mesh(bytes.str(), MeshFormat::Obj, {name, {}}, diag);
+        Mesh& mesh = *read;
         subdiv::SubdivideOptions options = loop_scheme();
         options.tolerance = 1e-5;
         options.tolerance_relative = true;
