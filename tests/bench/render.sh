@@ -156,8 +156,13 @@ def fields(line):
 def meshtex_render(width, height, sampler, threads, output, extra=()):
     """Whole-process wall, cold (mipmap + render stages) wall and CPU, triangles."""
     report = f"{work}/render.json"
+    # The llvmpipe program's frame: the bounding sphere's camera from 30,20
+    # and one sample per pixel, not meshtex-render's defaults (projected
+    # bounds, the detected front, 2 x 2 samples), so both draw the same pixels.
+    same_frame = ["--frame", "sphere", "--view", "30,20"] + ([] if "--samples" in extra else ["--samples", "1"])
     _, wall = run([f"{bin}/meshtex-render", "-q", mesh, "--albedo", texture, "--sampler", sampler, "--size",
-                   f"{width}x{height}", "--threads", str(threads), "-o", output, "--report", report, *extra])
+                   f"{width}x{height}", "--threads", str(threads), "-o", output, "--report", report, *same_frame,
+                   *extra])
     with open(report) as f:
         d = json.load(f)
     stages = [d["stages"][k] for k in ("mipmap", "render") if k in d["stages"]]
